@@ -1,0 +1,35 @@
+# The simulation core: plant, controllers, signals, simulator, scenario I/O. No Qt.
+
+# resources/presets/*.json become string literals in the library, regenerated whenever a
+# preset file changes.
+file(GLOB SMARM_PRESET_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
+set(SMARM_PRESETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/presets_data.cpp)
+add_custom_command(
+  OUTPUT ${SMARM_PRESETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${SMARM_PRESETS_CPP} "-DINPUTS=${SMARM_PRESET_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
+  DEPENDS ${SMARM_PRESET_FILES} ${PROJECT_SOURCE_DIR}/cmake/EmbedPresets.cmake
+  COMMENT "Embedding scenario presets"
+  VERBATIM)
+
+add_library(smarm_core STATIC
+  adaptive_controller.cpp
+  controller.cpp
+  csv.cpp
+  cvode_integrator.cpp
+  metrics.cpp
+  parameters.cpp
+  phase.cpp
+  plant.cpp
+  presets.cpp
+  scenario.cpp
+  signal.cpp
+  simulator.cpp
+  thermal.cpp
+  ${SMARM_PRESETS_CPP})
+target_include_directories(smarm_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(smarm_core
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE smarm_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+          SUNDIALS::sunlinsoldense)
+target_compile_definitions(smarm_core PUBLIC SMARM_VERSION="${PROJECT_VERSION}")

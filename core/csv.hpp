@@ -1,0 +1,40 @@
+// CSV logs of runs: the columns of kSampleColumns with a header row, one sample a row.
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "core/sample.hpp"
+
+namespace smarm {
+
+/// Writes the header and the samples.
+void write_csv(std::ostream& out, std::span<const Sample> samples);
+
+/// An output file written whole or not at all: the data go to a temporary file beside the
+/// target, renamed over it on commit(); destroyed uncommitted, it removes the temporary.
+class AtomicFile {
+ public:
+  /// Opens the temporary file; throws std::runtime_error naming the path if it cannot.
+  explicit AtomicFile(std::filesystem::path target);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream();
+  /// Flushes, closes and renames onto the target; throws std::runtime_error on failure.
+  void commit();
+  const std::filesystem::path& target() const { return target_; }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temp_;
+  struct Stream;
+  std::unique_ptr<Stream> out_;
+  bool committed_ = false;
+};
+
+}  // namespace smarm

@@ -1,0 +1,195 @@
+#include "core/cvode_integrator.hpp"
+
+#include <cmath>
+#include <type_traits>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "core/text.hpp"
+
+namespace smarm {
+
+struct CvodeIntegrator::Handles {
+  struct ContextDeleter {
+    void operator()(SUNContext c) const { SUNContext_Free(&c); }
+  };
+  struct VectorDeleter {
+    void operator()(N_Vector v) const { N_VDestroy(v); }
+  };
+  struct MatrixDeleter {
+    void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+  };
+  struct SolverDeleter {
+    void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+  };
+  struct MemoryDeleter {
+    void operator()(void* mem) const { CVodeFree(&mem); }
+  };
+
+  // Destroyed in reverse order: the CVODE memory first, the context last.
+  std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
+  std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
+  std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> ls;
+  std::unique_ptr<void, MemoryDeleter> mem;
+};
+
+struct CvodeIntegrator::Callbacks {
+  static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self_ptr);
+  static int root(sunrealtype t, N_Vector y, sunrealtype* g, void* self_ptr);
+  static void error(int code, const char* module, const char* function, char* msg,
+                    void* self_ptr);
+};
+
+namespace {
+
+void check(int flag, const char* what, const std::string& detail = {}) {
+  if (flag < 0) {
+    throw SolverError(0.0, std::string(what) + " failed (CVODE flag " + std::to_string(flag) +
+                               ")" + (detail.empty() ? "" : ": " + detail));
+  }
+}
+
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& settings)
+    : h_(std::make_unique<Handles>()), system_(system), settings_(settings) {
+  const int n = system_.size();
+  SUNContext ctx = nullptr;
+  if (SUNContext_Create(nullptr, &ctx) != 0) throw SolverError(0.0, "SUNContext_Create failed");
+  h_->ctx.reset(ctx);
+  h_->y.reset(N_VNew_Serial(n, ctx));
+  if (!h_->y) throw SolverError(0.0, "CVODE allocation failed");
+  N_VConst(0.0, h_->y.get());
+  h_->A.reset(SUNDenseMatrix(n, n, ctx));
+  h_->ls.reset(SUNLinSol_Dense(h_->y.get(), h_->A.get(), ctx));
+  h_->mem.reset(CVodeCreate(CV_BDF, ctx));
+  if (!h_->A || !h_->ls || !h_->mem) throw SolverError(0.0, "CVODE allocation failed");
+  void* mem = h_->mem.get();
+  check(CVodeSetErrHandlerFn(mem, &Callbacks::error, this), "CVodeSetErrHandlerFn");
+  check(CVodeInit(mem, &Callbacks::rhs, 0.0, h_->y.get()), "CVodeInit");
+  check(CVodeSetUserData(mem, this), "CVodeSetUserData");
+  check(CVodeSetLinearSolver(mem, h_->ls.get(), h_->A.get()), "CVodeSetLinearSolver");
+  if (system_.num_roots() > 0) {
+    check(CVodeRootInit(mem, system_.num_roots(), &Callbacks::root), "CVodeRootInit");
+    check(CVodeSetNoInactiveRootWarn(mem), "CVodeSetNoInactiveRootWarn");
+  }
+  roots_found_.assign(static_cast<std::size_t>(system_.num_roots()), 0);
+  set_settings(settings);
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::set_settings(const IntegratorSettings& s) {
+  settings_ = s;
+  void* mem = h_->mem.get();
+  check(CVodeSStolerances(mem, s.rtol, s.atol), "CVodeSStolerances");
+  check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
+  check(CVodeSetMaxNumSteps(mem, s.max_steps), "CVodeSetMaxNumSteps");
+}
+
+void CvodeIntegrator::count_before_restart() {
+  long nst = 0;
+  long nfe = 0;
+  CVodeGetNumSteps(h_->mem.get(), &nst);
+  CVodeGetNumRhsEvals(h_->mem.get(), &nfe);
+  steps_before_ += nst;
+  rhs_before_ += nfe;
+}
+
+void CvodeIntegrator::reinit(double t, std::span<const double> y) {
+  count_before_restart();  // CVodeReInit zeroes CVODE's counters
+  double* data = N_VGetArrayPointer(h_->y.get());
+  for (std::size_t i = 0; i < y.size(); ++i) data[i] = y[i];
+  check(CVodeReInit(h_->mem.get(), t, h_->y.get()), "CVodeReInit", last_error_);
+}
+
+CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, double& t,
+                                                 std::span<double> y) {
+  void* mem = h_->mem.get();
+  check(CVodeSetStopTime(mem, tstop), "CVodeSetStopTime");
+  pending_exception_.clear();
+  last_error_.clear();
+  double tret = t;
+  const int flag = CVode(mem, tout, h_->y.get(), &tret, CV_NORMAL);
+  if (!pending_exception_.empty()) throw SolverError(tret, pending_exception_);
+  if (flag < 0) {
+    double tcur = tret;
+    CVodeGetCurrentTime(mem, &tcur);
+    throw SolverError(tcur, last_error_.empty() ? "CVODE failed with flag " + std::to_string(flag)
+                                                : last_error_);
+  }
+  const double* data = N_VGetArrayPointer(h_->y.get());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];
+  t = tret;
+  if (flag == CV_ROOT_RETURN) {
+    check(CVodeGetRootInfo(mem, roots_found_.data()), "CVodeGetRootInfo");
+    return Result::root;
+  }
+  return flag == CV_TSTOP_RETURN ? Result::stop_time : Result::reached;
+}
+
+long CvodeIntegrator::steps() const {
+  long nst = 0;
+  CVodeGetNumSteps(h_->mem.get(), &nst);
+  return steps_before_ + nst;
+}
+
+long CvodeIntegrator::rhs_evals() const {
+  long nfe = 0;
+  CVodeGetNumRhsEvals(h_->mem.get(), &nfe);
+  return rhs_before_ + nfe;
+}
+
+int CvodeIntegrator::Callbacks::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self_ptr) {
+  auto* self = static_cast<CvodeIntegrator*>(self_ptr);
+  const int n = self->system_.size();
+  std::span<const double> yv(N_VGetArrayPointer(y), n);
+  std::span<double> dv(N_VGetArrayPointer(ydot), n);
+  try {
+    self->system_.rhs(t, yv, dv);
+  } catch (const std::exception& e) {
+    self->pending_exception_ = e.what();
+    return -1;
+  } catch (...) {
+    self->pending_exception_ = "unknown exception in the right-hand side";
+    return -1;
+  }
+  for (double d : dv) {
+    if (!std::isfinite(d)) return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  return 0;
+}
+
+int CvodeIntegrator::Callbacks::root(sunrealtype t, N_Vector y, sunrealtype* g, void* self_ptr) {
+  auto* self = static_cast<CvodeIntegrator*>(self_ptr);
+  const int n = self->system_.size();
+  std::span<const double> yv(N_VGetArrayPointer(y), n);
+  try {
+    self->system_.roots(t, yv, std::span<double>(g, self->system_.num_roots()));
+  } catch (const std::exception& e) {
+    self->pending_exception_ = e.what();
+    return -1;
+  } catch (...) {
+    self->pending_exception_ = "unknown exception in a switching function";
+    return -1;
+  }
+  return 0;
+}
+
+void CvodeIntegrator::Callbacks::error(int code, const char* /*module*/, const char* function,
+                                       char* msg, void* self_ptr) {
+  auto* self = static_cast<CvodeIntegrator*>(self_ptr);
+  std::string text = std::string(function ? function : "CVODE") + ": " + (msg ? msg : "");
+  if (code > 0) {  // CV_WARNING
+    ++self->warnings_;
+    self->last_warning_ = std::move(text);
+  } else {
+    self->last_error_ = std::move(text);
+  }
+}
+
+}  // namespace smarm

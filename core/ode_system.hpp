@@ -1,0 +1,31 @@
+// What an integrator integrates: y' = f(t, y) with root (switching) functions g(t, y).
+#pragma once
+
+#include <span>
+#include <stdexcept>
+#include <string>
+
+namespace smarm {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int size() const = 0;
+  virtual int num_roots() const = 0;
+  /// May throw; integrators must not let the exception cross C code.
+  virtual void rhs(double t, std::span<const double> y, std::span<double> ydot) = 0;
+  virtual void roots(double t, std::span<const double> y, std::span<double> g) = 0;
+};
+
+/// The integrator could not go on: at which simulated time, and why.
+class SolverError : public std::runtime_error {
+ public:
+  SolverError(double t_s, const std::string& message)
+      : std::runtime_error(message), t_s_(t_s) {}
+  double t_s() const { return t_s_; }
+
+ private:
+  double t_s_;
+};
+
+}  // namespace smarm

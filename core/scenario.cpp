@@ -1,0 +1,416 @@
+#include "core/scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/text.hpp"
+
+namespace smarm {
+namespace {
+
+using nlohmann::json;
+
+std::string join_key(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+std::string type_name(const json& v) {
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  return "null";
+}
+
+// Reads the keys of one JSON object, and reports the ones nobody asked for.
+class ObjectReader {
+ public:
+  ObjectReader(const json& obj, std::string prefix, const std::string& source)
+      : obj_(obj), prefix_(std::move(prefix)), source_(source) {
+    if (!obj_.is_object()) fail("", "must be an object, got " + type_name(obj_));
+  }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& reason) const {
+    throw ScenarioError(source_, key.empty() ? prefix_ : join_key(prefix_, key), reason);
+  }
+
+  const json* find(std::string_view key) {
+    seen_.insert(std::string(key));
+    const auto it = obj_.find(std::string(key));
+    return it == obj_.end() ? nullptr : &*it;
+  }
+
+  void number(std::string_view key, double& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_number()) fail(key, "must be a number, got " + type_name(*v));
+      out = v->get<double>();
+      if (!std::isfinite(out)) fail(key, "must be a finite number");
+    }
+  }
+
+  void integer(std::string_view key, long& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_number_integer()) fail(key, "must be a whole number, got " + type_name(*v));
+      out = v->get<long>();
+    }
+  }
+
+  void boolean(std::string_view key, bool& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_boolean()) fail(key, "must be true or false, got " + type_name(*v));
+      out = v->get<bool>();
+    }
+  }
+
+  void string(std::string_view key, std::string& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_string()) fail(key, "must be a string, got " + type_name(*v));
+      out = v->get<std::string>();
+    }
+  }
+
+  const std::string& prefix() const { return prefix_; }
+  const std::string& source() const { return source_; }
+
+  void finish() const {
+    for (const auto& [key, value] : obj_.items()) {
+      if (!seen_.contains(key)) fail(key, "unknown key");
+    }
+  }
+
+ private:
+  const json& obj_;
+  std::string prefix_;
+  const std::string& source_;
+  std::set<std::string, std::less<>> seen_;
+};
+
+SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_view unit,
+                       const std::string& source, const std::filesystem::path& base_dir) {
+  ObjectReader r(obj, prefix, source);
+  SignalSpec s;
+  std::string type = "constant";
+  r.string("type", type);
+  const auto t = signal_type_from_string(type);
+  if (!t) {
+    r.fail("type", "unknown signal type '" + type +
+                       "' (known: constant, step, sine, square, triangle, ramp, chirp, table)");
+  }
+  s.type = *t;
+  const std::string u(unit);
+  r.number("offset_" + u, s.offset);
+  r.number("amplitude_" + u, s.amplitude);
+  r.number("period_s", s.period_s);
+  r.number("start_s", s.start_s);
+  if (s.type == SignalType::ramp) r.number("rise_time_s", s.rise_time_s);
+  if (s.type == SignalType::chirp) {
+    r.number("start_frequency_Hz", s.start_frequency_Hz);
+    r.number("end_frequency_Hz", s.end_frequency_Hz);
+    r.number("sweep_time_s", s.sweep_time_s);
+  }
+  if (s.type == SignalType::table) {
+    const json* points = r.find("points");
+    r.string("file", s.file);
+    if (points && !s.file.empty()) r.fail("file", "give either 'points' or 'file', not both");
+    if (points) {
+      if (!points->is_array()) r.fail("points", "must be an array of [time_s, value] pairs");
+      for (std::size_t i = 0; i < points->size(); ++i) {
+        const json& p = (*points)[i];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+          r.fail("points[" + std::to_string(i) + "]", "must be a [time_s, value] pair of numbers");
+        }
+        s.points.emplace_back(p[0].get<double>(), p[1].get<double>());
+      }
+    } else if (!s.file.empty()) {
+      const std::filesystem::path path = base_dir / s.file;
+      std::ifstream in(path);
+      if (!in) r.fail("file", "cannot read '" + path.string() + "'");
+      std::stringstream text;
+      text << in.rdbuf();
+      try {
+        s.points = parse_table_csv(text.str());
+      } catch (const std::exception& e) {
+        r.fail("file", path.string() + ": " + e.what());
+      }
+    } else {
+      r.fail("points", "a table needs 'points' or 'file'");
+    }
+  }
+  r.finish();
+  if (auto err = check(s)) {
+    const auto colon = err->find(':');
+    r.fail(err->substr(0, colon), err->substr(colon + 2));
+  }
+  return s;
+}
+
+json signal_to_json(const SignalSpec& s, std::string_view unit) {
+  const std::string u(unit);
+  json j = {{"type", std::string(to_string(s.type))},
+            {"offset_" + u, s.offset},
+            {"amplitude_" + u, s.amplitude},
+            {"period_s", s.period_s},
+            {"start_s", s.start_s}};
+  if (s.type == SignalType::ramp) j["rise_time_s"] = s.rise_time_s;
+  if (s.type == SignalType::chirp) {
+    j["start_frequency_Hz"] = s.start_frequency_Hz;
+    j["end_frequency_Hz"] = s.end_frequency_Hz;
+    j["sweep_time_s"] = s.sweep_time_s;
+  }
+  if (s.type == SignalType::table) {
+    json pts = json::array();
+    for (const auto& [t, v] : s.points) pts.push_back({t, v});
+    j["points"] = pts;  // self-contained: the table travels with the scenario
+  }
+  return j;
+}
+
+void throw_first(const std::vector<ParameterError>& errors, const std::string& source) {
+  if (!errors.empty()) throw ScenarioError(source, errors.front().field, errors.front().message);
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string where, std::string key, std::string reason)
+    : std::runtime_error(where + ": " + (key.empty() ? "" : key + ": ") + reason),
+      where_(std::move(where)),
+      key_(std::move(key)),
+      reason_(std::move(reason)) {}
+
+std::string_view to_string(ControllerType t) {
+  return t == ControllerType::adaptive ? "adaptive" : "open_loop";
+}
+
+bool operator==(const PlantParameters& a, const PlantParameters& b) {
+  for (const auto& info : plant_parameter_table()) {
+    if (a.*info.member != b.*info.member) return false;
+  }
+  return a.latent_heat == b.latent_heat;
+}
+
+bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
+  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma &&
+         a.anti_windup == b.anti_windup && a.v_min_V == b.v_min_V && a.v_max_V == b.v_max_V;
+}
+
+bool operator==(const Scenario& a, const Scenario& b) {
+  return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
+         a.output_rate_hz == b.output_rate_hz && a.plant == b.plant &&
+         a.controller == b.controller && a.reference == b.reference && a.solver == b.solver;
+}
+
+json parse_json_text(std::string_view text, const std::string& source) {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into line and column.
+    std::size_t line = 1;
+    std::size_t column = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
+    // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
+    if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
+                        "malformed JSON: " + what);
+  }
+}
+
+void validate(const Scenario& s, const std::string& source) {
+  if (!(s.duration_s > 0.0) || s.duration_s > 1e6) {
+    throw ScenarioError(source, "duration_s",
+                        "must be in (0, 1e6] s (got " + num(s.duration_s) + ")");
+  }
+  if (!(s.output_rate_hz > 0.0) || s.output_rate_hz > 10000.0) {
+    throw ScenarioError(source, "output_rate_hz",
+                        "must be in (0, 10000] Hz (got " + num(s.output_rate_hz) + ")");
+  }
+  if (s.duration_s * s.output_rate_hz > 2e7) {
+    throw ScenarioError(source, "output_rate_hz",
+                        "duration_s × output_rate_hz is over 20 million samples; lower one of them");
+  }
+  throw_first(smarm::validate(s.plant), source);
+  throw_first(smarm::validate(s.controller.gains), source);
+  if (!(s.solver.rtol >= 1e-12 && s.solver.rtol <= 0.1)) {
+    throw ScenarioError(source, "solver.rtol", "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
+  }
+  if (!(s.solver.atol > 0.0 && s.solver.atol <= 1.0)) {
+    throw ScenarioError(source, "solver.atol", "must be in (0, 1] (got " + num(s.solver.atol) + ")");
+  }
+  if (!(s.solver.max_step_s > 0.0)) {
+    throw ScenarioError(source, "solver.max_step_s",
+                        "must be positive (got " + num(s.solver.max_step_s) + ")");
+  }
+  if (s.solver.max_steps < 1) {
+    throw ScenarioError(source, "solver.max_steps",
+                        "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
+  }
+  if (s.controller.type == ControllerType::adaptive && !s.reference) {
+    throw ScenarioError(source, "reference", "the adaptive controller needs a reference");
+  }
+  auto check_signal = [&](const SignalSpec& sig, const std::string& key) {
+    if (auto err = check(sig)) {
+      const auto colon = err->find(':');
+      throw ScenarioError(source, key + "." + err->substr(0, colon), err->substr(colon + 2));
+    }
+  };
+  if (s.reference) check_signal(*s.reference, "reference");
+  check_signal(s.controller.voltage, "controller.voltage");
+}
+
+Scenario scenario_from_json(const json& doc, const std::string& source,
+                            const std::filesystem::path& base_dir) {
+  Scenario s;
+  ObjectReader top(doc, "", source);
+  top.string("name", s.name);
+  top.string("description", s.description);
+  top.number("duration_s", s.duration_s);
+  top.number("output_rate_hz", s.output_rate_hz);
+
+  if (const json* plant = top.find("plant")) {
+    ObjectReader r(*plant, "plant", source);
+    for (const auto& info : plant_parameter_table()) {
+      double v = s.plant.*info.member / info.to_si;
+      r.number(info.key, v);
+      s.plant.*info.member = v * info.to_si;
+    }
+    r.boolean("latent_heat", s.plant.latent_heat);
+    r.finish();
+  }
+
+  bool has_voltage = false;
+  if (const json* ctrl = top.find("controller")) {
+    ObjectReader r(*ctrl, "controller", source);
+    std::string type = "adaptive";
+    r.string("type", type);
+    if (type == "adaptive") {
+      s.controller.type = ControllerType::adaptive;
+    } else if (type == "open_loop") {
+      s.controller.type = ControllerType::open_loop;
+    } else {
+      r.fail("type", "unknown controller type '" + type + "' (known: adaptive, open_loop)");
+    }
+    ControllerParameters& g = s.controller.gains;
+    r.number("K", g.K);
+    r.number("alpha", g.alpha);
+    r.number("Gamma", g.Gamma);
+    r.boolean("anti_windup", g.anti_windup);
+    r.number("v_min_V", g.v_min_V);
+    r.number("v_max_V", g.v_max_V);
+    if (const json* v = r.find("voltage")) {
+      s.controller.voltage = read_signal(*v, "controller.voltage", "V", source, base_dir);
+      has_voltage = true;
+    }
+    r.finish();
+  }
+  if (s.controller.type == ControllerType::open_loop && !has_voltage) {
+    throw ScenarioError(source, "controller.voltage",
+                        "required when controller.type is open_loop (the voltage program)");
+  }
+
+  if (const json* ref = top.find("reference")) {
+    if (ref->is_null()) {
+      s.reference.reset();
+    } else {
+      s.reference = read_signal(*ref, "reference", "deg", source, base_dir);
+    }
+  } else if (s.controller.type == ControllerType::open_loop) {
+    s.reference.reset();  // an open-loop run has no target unless one is given
+  }
+
+  if (const json* solver = top.find("solver")) {
+    ObjectReader r(*solver, "solver", source);
+    r.number("rtol", s.solver.rtol);
+    r.number("atol", s.solver.atol);
+    r.number("max_step_s", s.solver.max_step_s);
+    r.integer("max_steps", s.solver.max_steps);
+    r.finish();
+  }
+  top.finish();
+  validate(s, source);
+  return s;
+}
+
+Scenario load_scenario_file(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(source, "", "cannot open the file for reading");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ScenarioError(source, "", "cannot read the file");
+  return scenario_from_json(parse_json_text(text.str(), source), source, path.parent_path());
+}
+
+json scenario_to_json(const Scenario& s) {
+  json plant = json::object();
+  for (const auto& info : plant_parameter_table()) {
+    plant[std::string(info.key)] = s.plant.*info.member / info.to_si;
+  }
+  plant["latent_heat"] = s.plant.latent_heat;
+  const ControllerParameters& g = s.controller.gains;
+  json controller = {{"type", std::string(to_string(s.controller.type))},
+                     {"K", g.K},
+                     {"alpha", g.alpha},
+                     {"Gamma", g.Gamma},
+                     {"anti_windup", g.anti_windup},
+                     {"v_min_V", g.v_min_V},
+                     {"v_max_V", g.v_max_V},
+                     {"voltage", signal_to_json(s.controller.voltage, "V")}};
+  json doc = {{"name", s.name},
+              {"description", s.description},
+              {"duration_s", s.duration_s},
+              {"output_rate_hz", s.output_rate_hz},
+              {"plant", plant},
+              {"controller", controller},
+              {"reference", s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr)},
+              {"solver",
+               {{"rtol", s.solver.rtol},
+                {"atol", s.solver.atol},
+                {"max_step_s", s.solver.max_step_s},
+                {"max_steps", s.solver.max_steps}}}};
+  return doc;
+}
+
+void apply_override(json& doc, std::string_view assignment) {
+  const std::string text(assignment);
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ScenarioError("--set " + text, "", "expected KEY=VALUE, e.g. controller.K=5");
+  }
+  const std::string path(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  json* node = &doc;
+  std::size_t begin = 0;
+  while (true) {
+    const auto dot = path.find('.', begin);
+    const std::string part = path.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    if (part.empty()) throw ScenarioError("--set " + text, path, "empty part in the key path");
+    if (!node->is_object()) {
+      throw ScenarioError("--set " + text, path.substr(0, begin ? begin - 1 : 0),
+                          "is not an object, cannot set '" + part + "' in it");
+    }
+    if (dot == std::string::npos) {
+      json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
+      (*node)[part] = parsed.is_discarded() ? json(value) : parsed;
+      return;
+    }
+    node = &(*node)[part];
+    if (node->is_null()) *node = json::object();
+    begin = dot + 1;
+  }
+}
+
+}  // namespace smarm

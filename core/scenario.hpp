@@ -1,0 +1,85 @@
+// Scenarios: everything that defines a run, read from and written to JSON (nlohmann_json).
+// The keys are listed in docs/model.md, "Scenario files". Unknown keys are errors.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/parameters.hpp"
+#include "core/signal.hpp"
+
+namespace smarm {
+
+/// Bad input: where (file, or file:line:column), which key (dotted path, may be empty), why.
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string where, std::string key, std::string reason);
+  const std::string& where() const { return where_; }
+  const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string where_;
+  std::string key_;
+  std::string reason_;
+};
+
+struct SolverSettings {
+  double rtol = 1e-6;
+  double atol = 1e-8;         ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
+  double max_step_s = 0.05;   ///< Upper bound on CVODE's step, so no event hides inside one.
+  long max_steps = 100000;    ///< Most internal steps between two outputs.
+  bool operator==(const SolverSettings&) const = default;
+};
+
+enum class ControllerType { adaptive, open_loop };
+std::string_view to_string(ControllerType t);
+
+struct ControllerSettings {
+  ControllerType type = ControllerType::adaptive;
+  ControllerParameters gains;
+  SignalSpec voltage;  ///< The open-loop program, V (used when type is open_loop).
+  bool operator==(const ControllerSettings&) const = default;
+};
+
+struct Scenario {
+  std::string name = "untitled";
+  std::string description;
+  double duration_s = 60.0;
+  double output_rate_hz = 100.0;
+  PlantParameters plant;
+  ControllerSettings controller;
+  std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
+  SolverSettings solver;
+};
+
+bool operator==(const PlantParameters& a, const PlantParameters& b);
+bool operator==(const ControllerParameters& a, const ControllerParameters& b);
+bool operator==(const Scenario& a, const Scenario& b);
+
+/// Parses JSON text; a syntax error becomes ScenarioError("source:line:column", "", …).
+nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+
+/// Builds and validates a scenario. `base_dir` resolves relative table files.
+Scenario scenario_from_json(const nlohmann::json& doc, const std::string& source,
+                            const std::filesystem::path& base_dir = {});
+/// Reads a scenario file (errors name the file).
+Scenario load_scenario_file(const std::filesystem::path& path);
+/// Every key, explicitly: scenario_from_json(scenario_to_json(s)) == s.
+nlohmann::json scenario_to_json(const Scenario& s);
+
+/// Applies "a.b.c=VALUE" to a scenario document: VALUE is read as JSON when it parses
+/// (numbers, true/false, quoted strings, objects), else taken as a string. Missing objects
+/// on the path are created. Throws ScenarioError("--set", …) on a malformed assignment.
+void apply_override(nlohmann::json& doc, std::string_view assignment);
+
+/// Throws ScenarioError if the scenario is not runnable (also used by the GUI before applying).
+void validate(const Scenario& s, const std::string& source);
+
+}  // namespace smarm

@@ -1,0 +1,421 @@
+#include "core/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+
+#include "core/adaptive_controller.hpp"
+#include "core/cvode_integrator.hpp"
+#include "core/open_loop_controller.hpp"
+#include "core/plant.hpp"
+#include "core/signal.hpp"
+
+namespace smarm {
+namespace {
+
+// Layout of the integrated state. σ is integrated in MPa so that one absolute tolerance
+// suits every component (°C, MPa, rad, rad/s, J, s, V).
+constexpr int kT = 0;
+constexpr int kSigma = 1;
+constexpr int kTheta = 2;
+constexpr int kOmega = 3;
+constexpr int kEnergy = 4;
+constexpr int kSatTime = 5;
+constexpr int kController = 6;
+constexpr double kPaPerMPa = 1e6;
+
+// Root functions after the plant's: the two voltage limits and the anti-windup switch.
+constexpr int kRootVmax = Plant::kNumSwitches;
+constexpr int kRootVmin = Plant::kNumSwitches + 1;
+constexpr int kRootWindup = Plant::kNumSwitches + 2;
+constexpr int kNumRoots = Plant::kNumSwitches + 3;
+
+// Events closer together than this count as happening at the same instant; this many of
+// them in a row means the modes chatter and time cannot advance.
+constexpr double kSameInstant_s = 1e-10;
+constexpr int kMaxEventsAtOneInstant = 500;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::unique_ptr<Controller> make_controller(const ControllerSettings& c) {
+  if (c.type == ControllerType::open_loop) {
+    return std::make_unique<OpenLoopController>(c.gains, c.voltage);
+  }
+  return std::make_unique<AdaptiveController>(c.gains);
+}
+
+IntegratorSettings integrator_settings(const SolverSettings& s) {
+  return {s.rtol, s.atol, s.max_step_s, s.max_steps};
+}
+
+}  // namespace
+
+class Simulator::Impl final : public OdeSystem {
+ public:
+  explicit Impl(const Scenario& s) : scenario_(s), plant_(s.plant) {
+    validate(scenario_, scenario_.name);
+    controller_ = make_controller(scenario_.controller);
+    build_reference();
+    start_from_initial_state();
+  }
+
+  // --- OdeSystem -------------------------------------------------------------------------
+  int size() const override { return kController + controller_->state_size(); }
+  int num_roots() const override { return kNumRoots; }
+
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    const ControllerInput in = input(t, y);
+    const auto xc = y.subspan(kController);
+    const double V = applied_voltage(controller_->command_V(in, xc));
+    const PlantRates r = plant_.rates(plant_state(y), V);
+    ydot[kT] = r.dT_C_per_s;
+    ydot[kSigma] = r.dsigma_Pa_per_s / kPaPerMPa;
+    ydot[kTheta] = r.dtheta_rad_per_s;
+    ydot[kOmega] = r.domega_rad_per_s2;
+    ydot[kEnergy] = V * V / plant_.parameters().wire_resistance_ohm();
+    ydot[kSatTime] = sat_ == Saturation::none ? 0.0 : 1.0;
+    controller_->derivatives(in, xc, frozen_, ydot.subspan(kController));
+  }
+
+  void roots(double t, std::span<const double> y, std::span<double> g) override {
+    const ControllerInput in = input(t, y);
+    const auto xc = y.subspan(kController);
+    const double u = controller_->command_V(in, xc);
+    plant_.switching_functions(plant_state(y), applied_voltage(u), g.first(Plant::kNumSwitches));
+    const ControllerParameters& c = controller_->parameters();
+    g[kRootVmax] = u - c.v_max_V;
+    g[kRootVmin] = u - c.v_min_V;
+    g[kRootWindup] = c.anti_windup && sat_ != Saturation::none && controller_->state_size() > 0
+                         ? controller_->windup_drive(in, xc)
+                         : 1.0;
+  }
+
+  // --- stepping --------------------------------------------------------------------------
+  void advance_to(double t_target, std::vector<Sample>& out) {
+    while (true) {
+      const double t_sample = static_cast<double>(next_sample_) / scenario_.output_rate_hz;
+      if (t_sample <= t_) {
+        out.push_back(sample_at(t_, y_));
+        last_emitted_s_ = t_;
+        ++next_sample_;
+        continue;
+      }
+      if (t_ >= t_target) return;
+      const double tout = std::min({t_sample, t_target, segment_end_});
+      const double tstop = std::isfinite(segment_end_) ? segment_end_ : tout + 1e9;
+      double t = t_;
+      const auto result = integrator_->advance(tout, tstop, t, y_);
+      t_ = t;
+      if (result == CvodeIntegrator::Result::root) {
+        handle_roots(integrator_->root_directions());
+      }
+      if (t_ >= segment_end_) {
+        // A discontinuity of the reference or the voltage program: restart just after it.
+        update_segment_end();
+        settle_and_restart();
+      }
+    }
+  }
+
+  Sample sample_at(double t, std::span<const double> y) const {
+    const ControllerInput in = input(t, y);
+    const auto xc = y.subspan(kController);
+    const double u = controller_->command_V(in, xc);
+    Sample s;
+    s.t_s = t;
+    s.theta_deg = y[kTheta] * kDeg;
+    s.theta_ref_deg = in.theta_ref_rad * kDeg;
+    s.voltage_V = applied_voltage(u);
+    s.temperature_C = y[kT];
+    s.martensite = plant_.martensite_fraction(plant_state(y));
+    s.stress_MPa = y[kSigma];
+    s.omega_deg_s = y[kOmega] * kDeg;
+    s.beta_hat = controller_->beta_hat(xc);
+    s.error_deg = s.theta_ref_deg - s.theta_deg;
+    s.energy_J = y[kEnergy];
+    s.saturated_time_s = y[kSatTime];
+    s.command_V = u;
+    return s;
+  }
+
+  Sample current_sample() const { return sample_at(t_, y_); }
+  double time_s() const { return t_; }
+  const Scenario& scenario() const { return scenario_; }
+
+  SolverStats stats() const {
+    SolverStats s = retired_;
+    s.steps += integrator_->steps();
+    s.rhs_evals += integrator_->rhs_evals();
+    s.warnings += integrator_->warnings();
+    s.events = events_;
+    s.restarts = restarts_;
+    return s;
+  }
+
+  void reset() {
+    plant_.reset();
+    start_from_initial_state();
+  }
+
+  // --- live changes ----------------------------------------------------------------------
+  void set_plant_parameters(const PlantParameters& p) {
+    if (const auto errors = validate(p); !errors.empty()) {
+      throw ScenarioError("plant parameters", errors.front().field, errors.front().message);
+    }
+    plant_.set_parameters(p, plant_state(y_), current_voltage());
+    scenario_.plant = p;
+    settle_and_restart();
+  }
+
+  void set_controller_parameters(const ControllerParameters& c) {
+    if (const auto errors = validate(c); !errors.empty()) {
+      throw ScenarioError("controller", errors.front().field, errors.front().message);
+    }
+    controller_->set_parameters(c);
+    scenario_.controller.gains = c;
+    settle_and_restart();
+  }
+
+  void set_controller(const ControllerSettings& c) {
+    Scenario trial = scenario_;
+    trial.controller = c;
+    validate(trial, "controller");
+    const double V_now = current_voltage();
+    auto controller = make_controller(c);
+    scenario_.controller = c;
+    controller_ = std::move(controller);
+    y_.resize(static_cast<std::size_t>(size()));
+    controller_->initial_state(std::span<double>(y_).subspan(kController));
+    if (c.type == ControllerType::adaptive) y_[kController] = V_now;  // bumpless: u = β̂ at r = 0
+    new_integrator();
+    update_segment_end();
+    settle_and_restart();
+  }
+
+  void set_reference(const std::optional<SignalSpec>& reference) {
+    Scenario trial = scenario_;
+    trial.reference = reference;
+    validate(trial, "reference");
+    scenario_.reference = reference;
+    build_reference();
+    update_segment_end();
+    settle_and_restart();
+  }
+
+  void set_solver(const SolverSettings& s) {
+    Scenario trial = scenario_;
+    trial.solver = s;
+    validate(trial, "solver");
+    scenario_.solver = s;
+    integrator_->set_settings(integrator_settings(s));
+    settle_and_restart();
+  }
+
+  void set_output_rate(double hz) {
+    Scenario trial = scenario_;
+    trial.output_rate_hz = hz;
+    validate(trial, "output_rate_hz");
+    scenario_.output_rate_hz = hz;
+    // The next grid time after the last emitted sample.
+    next_sample_ = last_emitted_s_ < 0.0 ? 0 : static_cast<long>(std::floor(last_emitted_s_ * hz)) + 1;
+    while (static_cast<double>(next_sample_) / hz <= last_emitted_s_) ++next_sample_;
+  }
+
+ private:
+  PlantState plant_state(std::span<const double> y) const {
+    return {y[kT], y[kSigma] * kPaPerMPa, y[kTheta], y[kOmega]};
+  }
+
+  void store_plant_state(const PlantState& x) {
+    y_[kT] = x.T_C;
+    y_[kSigma] = x.sigma_Pa / kPaPerMPa;
+    y_[kTheta] = x.theta_rad;
+    y_[kOmega] = x.omega_rad_s;
+  }
+
+  ControllerInput input(double t, std::span<const double> y) const {
+    // Up to a breakpoint the signals take their values from the left of it.
+    const double ts = t >= segment_end_ ? std::nextafter(segment_end_, -kInf) : t;
+    ControllerInput in;
+    in.t_s = ts;
+    in.theta_rad = y[kTheta];
+    in.omega_rad_s = y[kOmega];
+    in.theta_ref_rad = reference_ ? reference_->value(ts) : kNaN;
+    in.theta_ref_rate_rad_s = reference_ ? reference_->rate(ts) : kNaN;
+    return in;
+  }
+
+  double applied_voltage(double u) const {
+    const ControllerParameters& c = controller_->parameters();
+    switch (sat_) {
+      case Saturation::high:
+        return c.v_max_V;
+      case Saturation::low:
+        return c.v_min_V;
+      case Saturation::none:
+        break;
+    }
+    return u;
+  }
+
+  double current_voltage() const {
+    return applied_voltage(controller_->command_V(input(t_, y_), std::span(y_).subspan(kController)));
+  }
+
+  void build_reference() {
+    reference_.reset();
+    if (scenario_.reference) reference_.emplace(*scenario_.reference, std::numbers::pi / 180.0);
+  }
+
+  void update_segment_end() {
+    double next = kInf;
+    if (reference_) next = std::min(next, reference_->next_breakpoint(t_).value_or(kInf));
+    next = std::min(next, controller_->next_breakpoint(t_).value_or(kInf));
+    segment_end_ = next;
+  }
+
+  void new_integrator() {
+    if (integrator_) {
+      retired_.steps += integrator_->steps();
+      retired_.rhs_evals += integrator_->rhs_evals();
+      retired_.warnings += integrator_->warnings();
+    }
+    integrator_ = std::make_unique<CvodeIntegrator>(*this, integrator_settings(scenario_.solver));
+  }
+
+  void start_from_initial_state() {
+    t_ = 0.0;
+    next_sample_ = 0;
+    last_emitted_s_ = -1.0;
+    events_ = 0;
+    restarts_ = 0;
+    retired_ = {};
+    integrator_.reset();
+    y_.assign(static_cast<std::size_t>(size()), 0.0);
+    store_plant_state(plant_.initial_state());
+    controller_->initial_state(std::span<double>(y_).subspan(kController));
+    sat_ = Saturation::none;
+    frozen_ = false;
+    new_integrator();
+    update_segment_end();
+    settle_and_restart();
+  }
+
+  bool windup_frozen(const ControllerInput& in) const {
+    if (!controller_->parameters().anti_windup || controller_->state_size() == 0) return false;
+    const double drive = controller_->windup_drive(in, std::span(y_).subspan(kController));
+    return (sat_ == Saturation::high && drive > 0.0) || (sat_ == Saturation::low && drive < 0.0);
+  }
+
+  // Chooses every mode from the state and inputs at t_ (just after a discontinuity).
+  void settle_and_restart() {
+    const ControllerInput in = input(t_, y_);
+    const double u = controller_->command_V(in, std::span(y_).subspan(kController));
+    const ControllerParameters& c = controller_->parameters();
+    sat_ = u > c.v_max_V ? Saturation::high : u < c.v_min_V ? Saturation::low : Saturation::none;
+    PlantState x = plant_state(y_);
+    plant_.settle_modes(x, applied_voltage(u));
+    store_plant_state(x);
+    frozen_ = windup_frozen(in);
+    integrator_->reinit(t_, y_);
+    ++restarts_;
+  }
+
+  void handle_roots(const std::vector<int>& dirs) {
+    if (t_ - last_event_s_ < kSameInstant_s) {
+      if (++events_at_instant_ > kMaxEventsAtOneInstant) {
+        throw SolverError(t_, "the model's modes chatter: more than " +
+                                  std::to_string(kMaxEventsAtOneInstant) +
+                                  " events without time advancing");
+      }
+    } else {
+      events_at_instant_ = 0;
+    }
+    last_event_s_ = t_;
+    ++events_;
+
+    const ControllerInput in = input(t_, y_);
+    const double u = controller_->command_V(in, std::span(y_).subspan(kController));
+    const double V = applied_voltage(u);
+    PlantState x = plant_state(y_);
+    if (std::getenv("SMARM_DEBUG_EVENTS")) {
+      const auto& ph = plant_.modes().phase;
+      std::fprintf(stderr, "t=%.6f roots:", t_);
+      for (int d : dirs) std::fprintf(stderr, " %d", d);
+      std::fprintf(stderr, " | dir=%d follow=%d hold=%.4f xiM=%.4f xiA=%.4f slack=%d T=%.3f sig=%.3f V=%.3f\n",
+                   ph.direction == Direction::heating, ph.following, ph.xi_hold, ph.xi_M, ph.xi_A,
+                   plant_.modes().slack, x.T_C, x.sigma_Pa * 1e-6, V);
+    }
+    for (int i = 0; i < Plant::kNumSwitches; ++i) {
+      if (dirs[static_cast<std::size_t>(i)] != 0) plant_.on_switch(i, dirs[i], x, V);
+    }
+    store_plant_state(x);
+
+    const Saturation before = sat_;
+    if (const int d = dirs[kRootVmax]; d > 0 && sat_ == Saturation::none) sat_ = Saturation::high;
+    else if (d < 0 && sat_ == Saturation::high) sat_ = Saturation::none;
+    if (const int d = dirs[kRootVmin]; d < 0 && sat_ == Saturation::none) sat_ = Saturation::low;
+    else if (d > 0 && sat_ == Saturation::low) sat_ = Saturation::none;
+
+    if (const int d = dirs[kRootWindup]; d != 0 && sat_ != Saturation::none) {
+      frozen_ = sat_ == Saturation::high ? d > 0 : d < 0;
+    } else if (sat_ != before) {
+      frozen_ = windup_frozen(in);
+    }
+    integrator_->reinit(t_, y_);
+    ++restarts_;
+  }
+
+  Scenario scenario_;
+  Plant plant_;
+  std::unique_ptr<Controller> controller_;
+  std::optional<Signal> reference_;
+  std::unique_ptr<CvodeIntegrator> integrator_;
+  std::vector<double> y_;
+  double t_ = 0.0;
+  double segment_end_ = kInf;
+  long next_sample_ = 0;
+  double last_emitted_s_ = -1.0;
+  Saturation sat_ = Saturation::none;
+  bool frozen_ = false;
+  SolverStats retired_;
+  long events_ = 0;
+  long restarts_ = 0;
+  double last_event_s_ = -1.0;
+  int events_at_instant_ = 0;
+};
+
+Simulator::Simulator(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
+Simulator::~Simulator() = default;
+
+void Simulator::advance_to(double t_s, std::vector<Sample>& out) { impl_->advance_to(t_s, out); }
+
+std::vector<Sample> Simulator::run_to_end() {
+  std::vector<Sample> out;
+  out.reserve(static_cast<std::size_t>(
+      std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
+                        impl_->scenario().output_rate_hz) + 2.0));
+  impl_->advance_to(impl_->scenario().duration_s, out);
+  return out;
+}
+
+double Simulator::time_s() const { return impl_->time_s(); }
+Sample Simulator::current_sample() const { return impl_->current_sample(); }
+const Scenario& Simulator::scenario() const { return impl_->scenario(); }
+SolverStats Simulator::stats() const { return impl_->stats(); }
+void Simulator::reset() { impl_->reset(); }
+void Simulator::set_plant_parameters(const PlantParameters& p) { impl_->set_plant_parameters(p); }
+void Simulator::set_controller_parameters(const ControllerParameters& c) {
+  impl_->set_controller_parameters(c);
+}
+void Simulator::set_controller(const ControllerSettings& c) { impl_->set_controller(c); }
+void Simulator::set_reference(const std::optional<SignalSpec>& r) { impl_->set_reference(r); }
+void Simulator::set_solver(const SolverSettings& s) { impl_->set_solver(s); }
+void Simulator::set_output_rate(double hz) { impl_->set_output_rate(hz); }
+
+}  // namespace smarm

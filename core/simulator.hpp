@@ -1,0 +1,63 @@
+// Plant + controller + reference, integrated with CVODE, with events at every mode change.
+//
+// A stepping API for interactive use: advance_to(t) emits samples at the output rate;
+// changes made between calls take effect from the current simulated time on.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/sample.hpp"
+#include "core/scenario.hpp"
+
+namespace smarm {
+
+struct SolverStats {
+  long steps = 0;       ///< CVODE internal steps.
+  long rhs_evals = 0;   ///< Right-hand-side evaluations.
+  long events = 0;      ///< Root events (mode changes) handled.
+  long restarts = 0;    ///< Integrator restarts (events, breakpoints, live changes).
+  long warnings = 0;    ///< CVODE warnings.
+};
+
+class Simulator {
+ public:
+  /// Validates the scenario (ScenarioError) and sets up the initial state at t = 0.
+  explicit Simulator(const Scenario& scenario);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Integrates to t_s (not before the current time) and appends the samples with times
+  /// k / output_rate_hz in (last emitted, t_s]. Throws SolverError.
+  void advance_to(double t_s, std::vector<Sample>& out);
+  /// Runs from the current time to the scenario's duration and returns the new samples.
+  std::vector<Sample> run_to_end();
+
+  double time_s() const;
+  /// The state now, as a sample (need not be on the output grid).
+  Sample current_sample() const;
+  const Scenario& scenario() const;
+  SolverStats stats() const;
+
+  /// Back to t = 0 and the initial state, keeping the current settings.
+  void reset();
+
+  // Live changes, effective from time_s() on. Each validates first and throws ScenarioError
+  // (naming the key) without changing anything when the new value is not usable.
+  void set_plant_parameters(const PlantParameters& p);
+  void set_controller_parameters(const ControllerParameters& c);
+  /// Switches the controller (type, gains, program). β̂ starts at the voltage applied now,
+  /// so the switch is bumpless.
+  void set_controller(const ControllerSettings& c);
+  void set_reference(const std::optional<SignalSpec>& reference);
+  void set_solver(const SolverSettings& s);
+  void set_output_rate(double output_rate_hz);
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace smarm
