@@ -46,12 +46,10 @@ BranchValue xi_cooling(const PlantParameters& p, double xi_A, double T_C, double
 BranchValue martensite_fraction(const PlantParameters& p, const PhaseMemory& m, double T_C,
                                 double sigma_Pa) {
   if (!m.following) return {m.xi_hold, 0.0, 0.0};
-  return m.direction == Direction::heating ? xi_heating(p, m.xi_M, T_C, sigma_Pa)
-                                           : xi_cooling(p, m.xi_A, T_C, sigma_Pa);
+  return branch_value(p, m, T_C, sigma_Pa);
 }
 
 double activation_threshold_C(const PlantParameters& p, const PhaseMemory& m) {
-  if (m.blocked) return m.direction == Direction::heating ? kInf : -kInf;
   if (m.direction == Direction::heating) {
     // Solve ξ_M/2 (cos(a_A (x − A_s)) + 1) = ξ_hold for x in [A_s, A_f].
     if (m.xi_hold <= 0.0 || m.xi_M <= 0.0) return kInf;
@@ -82,34 +80,33 @@ void reverse(PhaseMemory& m, Direction d, double xi_now) {
   }
   m.direction = d;
   m.following = false;
-  m.blocked = false;
+  m.catching_up = false;
   m.xi_hold = xi_now;
   m.xi_phase_start = xi_now;
 }
 
+BranchValue branch_value(const PlantParameters& p, const PhaseMemory& m, double T_C,
+                         double sigma_Pa) {
+  return m.direction == Direction::heating ? xi_heating(p, m.xi_M, T_C, sigma_Pa)
+                                           : xi_cooling(p, m.xi_A, T_C, sigma_Pa);
+}
+
 void reconcile(const PlantParameters& p, PhaseMemory& m, double T_C, double sigma_Pa) {
-  if (m.following || m.blocked) return;
+  if (m.following || m.catching_up) return;
   const double x = shifted_temperature_C(p, m.direction, T_C, sigma_Pa);
   const double threshold = activation_threshold_C(p, m);
-  if (m.direction == Direction::heating) {
-    if (!(x > threshold)) return;
-    // ξ_h = ξ_M · shape(x), shape from 1 at A_s to 0 at A_f.
-    const double shape = xi_heating(p, 1.0, T_C, sigma_Pa).xi;
-    if (shape > 1e-9) {
-      m.xi_M = m.xi_hold / shape;
-    } else {
-      m.blocked = true;
-    }
-  } else {
-    if (!(x < threshold)) return;
-    // ξ_c = w + ξ_A (1 − w), w from 0 at M_s to 1 at M_f.
-    const double w = xi_cooling(p, 0.0, T_C, sigma_Pa).xi;
-    if (w < 1.0 - 1e-9) {
-      m.xi_A = (m.xi_hold - w) / (1.0 - w);
-    } else {
-      m.blocked = true;
-    }
-  }
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(x));
+  const bool past = m.direction == Direction::heating ? x > threshold + tolerance
+                                                      : x < threshold - tolerance;
+  if (past) m.catching_up = true;
+}
+
+double catch_up_rate(const PlantParameters& p, const PhaseMemory& m, double xi, double T_C,
+                     double sigma_Pa) {
+  const double target = branch_value(p, m, T_C, sigma_Pa).xi;
+  const double aim = m.direction == Direction::heating ? target - kCatchUpOvershoot
+                                                       : target + kCatchUpOvershoot;
+  return (aim - xi) / kCatchUpTime_s;
 }
 
 QuasiStaticPhase::QuasiStaticPhase(const PlantParameters& p, double T0_C, PhaseMemory m)
@@ -118,19 +115,14 @@ QuasiStaticPhase::QuasiStaticPhase(const PlantParameters& p, double T0_C, PhaseM
 
 double QuasiStaticPhase::step(double T_C, double sigma_Pa) {
   if (T_C != T_prev_C_) {
-    const Direction d = T_C > T_prev_C_ ? Direction::heating : Direction::cooling;
-    if (d != m_.direction) {
-      reverse(m_, d, xi_);
-      reconcile(p_, m_, T_prev_C_, sigma_prev_Pa_);  // at the turning point
-    }
+    reverse(m_, T_C > T_prev_C_ ? Direction::heating : Direction::cooling, xi_);
   }
   T_prev_C_ = T_C;
-  sigma_prev_Pa_ = sigma_Pa;
   const bool heating = m_.direction == Direction::heating;
   const double branch = heating ? xi_heating(p_, m_.xi_M, T_C, sigma_Pa).xi
                                 : xi_cooling(p_, m_.xi_A, T_C, sigma_Pa).xi;
   // A branch takes over only while it asks for a smaller ξ (heating) or a larger ξ (cooling).
-  const bool follows = !m_.blocked && (heating ? branch < xi_ : branch > xi_);
+  const bool follows = heating ? branch < xi_ : branch > xi_;
   if (follows) xi_ = branch;
   m_.following = follows;
   m_.xi_hold = xi_;

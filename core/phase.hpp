@@ -41,14 +41,26 @@ struct PhaseMemory {
   double xi_M = 1.0;       ///< Scale of the heating branch (ξ when the current heating began).
   double xi_A = 0.0;       ///< Scale of the cooling branch (ξ when the current cooling began).
   double xi_phase_start = 1.0;  ///< ξ when the current phase (direction) began.
-  /// The branch cannot act until the next reversal: x went past its whole range while ξ
-  /// held, and following it now would make ξ jump.
-  bool blocked = false;
+  /// ξ relaxes towards its branch, which asks for a smaller (heating) or larger (cooling) ξ
+  /// than it has: the stress moved the shifted temperature past the take-over point while
+  /// the other branch was active. ξ is then a state of its own; see reconcile().
+  bool catching_up = false;
 };
 
+/// Time constant with which ξ catches up with its branch, s: fast against the arm (about
+/// 1 s) and the wire's heating (about 4 s), so the catch-up acts as the jump a fixed-step
+/// model would make, but ξ stays continuous and the stress follows through eq. (9).
+inline constexpr double kCatchUpTime_s = 0.01;
+/// The catch-up aims this far past the branch so that it ends in finite time.
+inline constexpr double kCatchUpOvershoot = 1e-4;
+
 /// ξ and its partials for the given memory: the branch while following, else the held value.
+/// (While catching up ξ is a state of its own; this returns the held value then.)
 BranchValue martensite_fraction(const PlantParameters& p, const PhaseMemory& m, double T_C,
                                 double sigma_Pa);
+/// The value of the current direction's branch at (T, σ), whatever the mode.
+BranchValue branch_value(const PlantParameters& p, const PhaseMemory& m, double T_C,
+                         double sigma_Pa);
 
 /// Shifted temperature at which the holding branch takes over: heating follows once
 /// x ≥ threshold, cooling once x ≤ threshold. ±infinity when it never can (ξ already at the
@@ -62,14 +74,18 @@ double range_end_C(const PlantParameters& p, Direction d);
 /// Switches the memory to direction `d` at fraction `xi_now` (no-op if already there).
 void reverse(PhaseMemory& m, Direction d, double xi_now);
 
-/// Keeps ξ continuous when a holding branch finds the shifted temperature already past its
+/// Starts a catch-up when a holding branch finds the shifted temperature already past its
 /// take-over point (the stress moved x while the other branch was active, or the parameters
-/// changed): rescales ξ_M (heating) or ξ_A (cooling) so the branch passes through the held
-/// ξ at (T, σ), or blocks the branch when no rescaling can.
+/// changed): following the branch at once would make ξ jump.
 void reconcile(const PlantParameters& p, PhaseMemory& m, double T_C, double sigma_Pa);
 
+/// Rate of ξ while catching up, 1/s: towards the branch value, slightly beyond it.
+double catch_up_rate(const PlantParameters& p, const PhaseMemory& m, double xi, double T_C,
+                     double sigma_Pa);
+
 /// Drives a PhaseMemory through a sequence of (T, σ) points, as slowly as one likes: the
-/// quasi-static form of the same rules the simulator applies with root events.
+/// quasi-static form of the same rules the simulator applies with root events (a catch-up
+/// is instantaneous here).
 class QuasiStaticPhase {
  public:
   QuasiStaticPhase(const PlantParameters& p, double T0_C, PhaseMemory m = {});
@@ -83,7 +99,6 @@ class QuasiStaticPhase {
   PlantParameters p_;
   PhaseMemory m_;
   double T_prev_C_;
-  double sigma_prev_Pa_ = 0.0;
   double xi_;
 };
 

@@ -17,7 +17,7 @@ bool transforming_direction(Direction d, double shifted_rate) {
 
 Plant::Plant(const PlantParameters& p) : p_(p) { reset(); }
 
-PlantState Plant::initial_state() const { return {p_.T_amb_C, 0.0, 0.0, 0.0}; }
+PlantState Plant::initial_state() const { return {p_.T_amb_C, 0.0, 0.0, 0.0, 1.0}; }
 
 void Plant::reset() {
   modes_ = {};
@@ -27,7 +27,12 @@ void Plant::reset() {
 }
 
 double Plant::martensite_fraction(const PlantState& x) const {
+  if (modes_.phase.catching_up) return x.xi;
   return smarm::martensite_fraction(p_, modes_.phase, x.T_C, x.sigma_Pa).xi;
+}
+
+void Plant::sync(PlantState& x) const {
+  if (!modes_.phase.catching_up) x.xi = martensite_fraction(x);
 }
 
 PlantRates Plant::rates(const PlantState& x, double voltage_V) const {
@@ -36,7 +41,8 @@ PlantRates Plant::rates(const PlantState& x, double voltage_V) const {
 
 PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double voltage_V) const {
   PlantRates r;
-  const BranchValue br = smarm::martensite_fraction(p_, m.phase, x.T_C, x.sigma_Pa);
+  BranchValue br = smarm::martensite_fraction(p_, m.phase, x.T_C, x.sigma_Pa);
+  if (m.phase.catching_up) br = {x.xi, 0.0, 0.0};
   r.xi = br.xi;
   r.c_p_eff_J_per_kgK = effective_specific_heat_J_per_kgK(p_, m.phase, x.T_C, x.sigma_Pa);
   r.dT_C_per_s = net_heating_power_W(p_, voltage_V, x.T_C) /
@@ -45,13 +51,21 @@ PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double volt
   const double eps_rate = -p_.coupler_radius_m * x.omega_rad_s / p_.wire_length_m;  // eq. (11)
   const double E = br.xi * p_.E_M_Pa + (1.0 - br.xi) * p_.E_A_Pa;                    // eq. (10)
   const double Omega = -E * p_.eps_L;
-  if (!m.slack) {
-    // Eq. (9) with dξ/dt = ∂ξ/∂T dT/dt + ∂ξ/∂σ dσ/dt, solved for dσ/dt.
-    r.dsigma_Pa_per_s =
-        (E * eps_rate + (Omega * br.dxi_dT + p_.Theta_Pa_per_K) * r.dT_C_per_s) /
-        (1.0 - Omega * br.dxi_dsigma);
+  if (m.phase.catching_up) {
+    // ξ relaxes on its own; eq. (9) is then explicit in dξ/dt.
+    r.dxi_per_s = catch_up_rate(p_, m.phase, x.xi, x.T_C, x.sigma_Pa);
+    if (!m.slack) {
+      r.dsigma_Pa_per_s = E * eps_rate + Omega * r.dxi_per_s + p_.Theta_Pa_per_K * r.dT_C_per_s;
+    }
+  } else {
+    if (!m.slack) {
+      // Eq. (9) with dξ/dt = ∂ξ/∂T dT/dt + ∂ξ/∂σ dσ/dt, solved for dσ/dt.
+      r.dsigma_Pa_per_s =
+          (E * eps_rate + (Omega * br.dxi_dT + p_.Theta_Pa_per_K) * r.dT_C_per_s) /
+          (1.0 - Omega * br.dxi_dsigma);
+    }
+    r.dxi_per_s = br.dxi_dT * r.dT_C_per_s + br.dxi_dsigma * r.dsigma_Pa_per_s;
   }
-  r.dxi_per_s = br.dxi_dT * r.dT_C_per_s + br.dxi_dsigma * r.dsigma_Pa_per_s;
 
   r.wire_torque_Nm = p_.wire_area_m2 * std::max(x.sigma_Pa, 0.0) * p_.coupler_radius_m;  // eq. (13)
   if (m.contact == Contact::lower) {
@@ -84,7 +98,10 @@ void Plant::switching_functions(const PlantState& x, double voltage_V, std::span
   const bool heating = ph.direction == Direction::heating;
   const double shifted = shifted_temperature_C(p_, ph.direction, x.T_C, x.sigma_Pa);
   g[0] = net_heating_power_W(p_, voltage_V, x.T_C);
-  if (ph.following) {
+  if (ph.catching_up) {
+    g[1] = x.xi - branch_value(p_, ph, x.T_C, x.sigma_Pa).xi;
+    g[2] = 1.0;
+  } else if (ph.following) {
     g[1] = shifted_rate(modes_, x, voltage_V);
     g[2] = shifted - range_end_C(p_, ph.direction);
   } else {
@@ -132,7 +149,12 @@ void Plant::on_switch(int index, int direction, PlantState& x, double voltage_V)
       note_turning(direction > 0 ? 1.0 : -1.0, x.T_C);
       break;
     case 1:
-      if (ph.following) {
+      if (ph.catching_up) {
+        if (heating ? direction < 0 : direction > 0) {  // ξ has met its branch
+          ph.catching_up = false;
+          ph.following = true;
+        }
+      } else if (ph.following) {
         if (heating ? direction < 0 : direction > 0) stop_following(x);
       } else if (heating ? direction > 0 : direction < 0) {
         ph.following = true;
@@ -172,10 +194,12 @@ void Plant::on_switch(int index, int direction, PlantState& x, double voltage_V)
     default:
       break;
   }
+  sync(x);
 }
 
-void Plant::settle_phase(const PlantState& x, double voltage_V) {
+void Plant::settle_phase(PlantState& x, double voltage_V) {
   PhaseMemory& ph = modes_.phase;
+  if (ph.catching_up) return;
   if (ph.following) {
     if (!transforming_direction(ph.direction, shifted_rate(modes_, x, voltage_V))) {
       stop_following(x);
@@ -183,6 +207,10 @@ void Plant::settle_phase(const PlantState& x, double voltage_V) {
     return;
   }
   reconcile(p_, ph, x.T_C, x.sigma_Pa);
+  if (ph.catching_up) {
+    x.xi = ph.xi_hold;
+    return;
+  }
   const double threshold = activation_threshold_C(p_, ph);
   if (!std::isfinite(threshold)) return;
   const double shifted = shifted_temperature_C(p_, ph.direction, x.T_C, x.sigma_Pa);
@@ -222,6 +250,7 @@ void Plant::settle_modes(PlantState& x, double voltage_V) {
     settle_slack(x, voltage_V);
     settle_phase(x, voltage_V);
   }
+  sync(x);
 }
 
 void Plant::set_parameters(const PlantParameters& p, const PlantState& x, double voltage_V) {

@@ -19,6 +19,9 @@ struct PlantState {
   double sigma_Pa = 0.0;
   double theta_rad = 0.0;
   double omega_rad_s = 0.0;
+  /// Martensite fraction as integrated. The plant's ξ is algebraic (eq. 7–8 or the held
+  /// value) except while catching up; Plant::sync() keeps this equal to it otherwise.
+  double xi = 1.0;
 };
 
 enum class Contact { none, lower, upper };
@@ -87,7 +90,8 @@ class Plant {
  private:
   PlantRates rates_in(const PlantModes& m, const PlantState& x, double voltage_V) const;
   double shifted_rate(const PlantModes& m, const PlantState& x, double voltage_V) const;
-  void settle_phase(const PlantState& x, double voltage_V);
+  void settle_phase(PlantState& x, double voltage_V);
+  void sync(PlantState& x) const;
   void settle_slack(PlantState& x, double voltage_V);
   void note_turning(double q_W, double T_C);
   void stop_following(const PlantState& x);

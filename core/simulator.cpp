@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 
@@ -22,9 +20,10 @@ constexpr int kT = 0;
 constexpr int kSigma = 1;
 constexpr int kTheta = 2;
 constexpr int kOmega = 3;
-constexpr int kEnergy = 4;
-constexpr int kSatTime = 5;
-constexpr int kController = 6;
+constexpr int kXi = 4;
+constexpr int kEnergy = 5;
+constexpr int kSatTime = 6;
+constexpr int kController = 7;
 constexpr double kPaPerMPa = 1e6;
 
 // Root functions after the plant's: the two voltage limits and the anti-windup switch.
@@ -77,6 +76,7 @@ class Simulator::Impl final : public OdeSystem {
     ydot[kSigma] = r.dsigma_Pa_per_s / kPaPerMPa;
     ydot[kTheta] = r.dtheta_rad_per_s;
     ydot[kOmega] = r.domega_rad_per_s2;
+    ydot[kXi] = r.dxi_per_s;
     ydot[kEnergy] = V * V / plant_.parameters().wire_resistance_ohm();
     ydot[kSatTime] = sat_ == Saturation::none ? 0.0 : 1.0;
     controller_->derivatives(in, xc, frozen_, ydot.subspan(kController));
@@ -228,7 +228,7 @@ class Simulator::Impl final : public OdeSystem {
 
  private:
   PlantState plant_state(std::span<const double> y) const {
-    return {y[kT], y[kSigma] * kPaPerMPa, y[kTheta], y[kOmega]};
+    return {y[kT], y[kSigma] * kPaPerMPa, y[kTheta], y[kOmega], y[kXi]};
   }
 
   void store_plant_state(const PlantState& x) {
@@ -236,6 +236,7 @@ class Simulator::Impl final : public OdeSystem {
     y_[kSigma] = x.sigma_Pa / kPaPerMPa;
     y_[kTheta] = x.theta_rad;
     y_[kOmega] = x.omega_rad_s;
+    y_[kXi] = x.xi;
   }
 
   ControllerInput input(double t, std::span<const double> y) const {
@@ -343,14 +344,6 @@ class Simulator::Impl final : public OdeSystem {
     const double u = controller_->command_V(in, std::span(y_).subspan(kController));
     const double V = applied_voltage(u);
     PlantState x = plant_state(y_);
-    if (std::getenv("SMARM_DEBUG_EVENTS")) {
-      const auto& ph = plant_.modes().phase;
-      std::fprintf(stderr, "t=%.6f roots:", t_);
-      for (int d : dirs) std::fprintf(stderr, " %d", d);
-      std::fprintf(stderr, " | dir=%d follow=%d hold=%.4f xiM=%.4f xiA=%.4f slack=%d T=%.3f sig=%.3f V=%.3f\n",
-                   ph.direction == Direction::heating, ph.following, ph.xi_hold, ph.xi_M, ph.xi_A,
-                   plant_.modes().slack, x.T_C, x.sigma_Pa * 1e-6, V);
-    }
     for (int i = 0; i < Plant::kNumSwitches; ++i) {
       if (dirs[static_cast<std::size_t>(i)] != 0) plant_.on_switch(i, dirs[i], x, V);
     }
