@@ -53,7 +53,8 @@ smarm::Scenario build_scenario(const RunOptions& opt) {
   std::string text;
   std::string source;
   std::filesystem::path base_dir;
-  if (!opt.file.empty() && !opt.preset.empty()) bad_input("give a scenario FILE or --preset NAME, not both");
+  if (!opt.file.empty() && !opt.preset.empty())
+    bad_input("give a scenario FILE or --preset NAME, not both");
   if (!opt.preset.empty()) {
     bool found = false;
     for (const auto& p : smarm::presets()) {
@@ -94,8 +95,8 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 int run(const RunOptions& opt) {
   const smarm::Scenario scenario = build_scenario(opt);
   if (!(opt.metrics_from_s >= 0.0) || opt.metrics_from_s > scenario.duration_s) {
-    bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) + ": must be within the run (0 … " +
-              smarm::num(scenario.duration_s) + " s)");
+    bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) +
+              ": must be within the run (0 … " + smarm::num(scenario.duration_s) + " s)");
   }
   std::unique_ptr<smarm::AtomicFile> csv;
   if (!opt.csv.empty()) {
@@ -112,7 +113,8 @@ int run(const RunOptions& opt) {
   try {
     samples = sim.run_to_end();
   } catch (const smarm::SolverError& e) {
-    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what() << '\n';
+    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what()
+              << '\n';
     return kExitSolverFailed;
   }
   const double wall_ms =
@@ -148,9 +150,10 @@ int run(const RunOptions& opt) {
     auto line = [](const char* name, const std::string& value, const char* unit) {
       std::printf("  %-20s %12s %s\n", name, value.c_str(), unit);
     };
-    std::printf("%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n",
-                scenario.name.c_str(), std::string(smarm::to_string(scenario.controller.type)).c_str(),
-                smarm::num(scenario.duration_s).c_str(), samples.size(), smarm::num(m.from_s).c_str());
+    std::printf(
+        "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n", scenario.name.c_str(),
+        std::string(smarm::to_string(scenario.controller.type)).c_str(),
+        smarm::num(scenario.duration_s).c_str(), samples.size(), smarm::num(m.from_s).c_str());
     line("rms_error_deg", smarm::num(m.rms_error_deg), "deg");
     line("max_error_deg", smarm::num(m.max_error_deg), "deg");
     line("peak_temperature_C", smarm::num(m.peak_temperature_C), "°C");
@@ -192,16 +195,19 @@ Exit status: 0 success, 2 bad input (the message names the file, key and reason)
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario and print its metrics");
   run_cmd->add_option("file", opt.file, "Scenario JSON file");
   run_cmd->add_option("--preset", opt.preset, "Run a built-in preset (see 'smarm presets')");
-  run_cmd->add_option("--set", opt.overrides,
-                      "Override a scenario key, dotted path: controller.K=5, "
-                      "reference.period_s=20, plant.latent_heat=true")
+  run_cmd
+      ->add_option("--set", opt.overrides,
+                   "Override a scenario key, dotted path: controller.K=5, "
+                   "reference.period_s=20, plant.latent_heat=true")
       ->type_name("KEY=VALUE");
   run_cmd->add_option("--duration", opt.duration_s, "Simulated duration, s (overrides duration_s)")
       ->type_name("S");
-  run_cmd->add_option("--csv", opt.csv, "Write every sample to this CSV file")->type_name("OUT.csv");
+  run_cmd->add_option("--csv", opt.csv, "Write every sample to this CSV file")
+      ->type_name("OUT.csv");
   run_cmd->add_flag("--json", opt.json_summary, "Print the summary as one JSON object");
-  run_cmd->add_option("--metrics-from", opt.metrics_from_s,
-                      "Compute metrics over t >= S only (default 0)")
+  run_cmd
+      ->add_option("--metrics-from", opt.metrics_from_s,
+                   "Compute metrics over t >= S only (default 0)")
       ->type_name("S");
   CLI::App* presets_cmd = app.add_subcommand("presets", "List the built-in presets");
 
@@ -225,7 +231,8 @@ Exit status: 0 success, 2 bad input (the message names the file, key and reason)
     std::cerr << "smarm: error: " << e.what() << '\n';
     return kExitBadInput;
   } catch (const smarm::SolverError& e) {
-    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what() << '\n';
+    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what()
+              << '\n';
     return kExitSolverFailed;
   } catch (const std::exception& e) {
     std::cerr << "smarm: error: " << e.what() << '\n';

@@ -1,6 +1,6 @@
 // The controller interface: a block from (time, measured θ, ω, reference) to a voltage
 // command, with its own continuous state. The simulator saturates the command to
-// [v_min_V, v_max_V] and tells the controller when it is saturated (for anti-windup).
+// [v_min_V, v_max_V] and tells the controller by how much (for anti-windup).
 #pragma once
 
 #include <memory>
@@ -32,14 +32,10 @@ class Controller {
   virtual void initial_state(std::span<double> x) const = 0;
   /// Voltage command before saturation, V.
   virtual double command_V(const ControllerInput& in, std::span<const double> x) const = 0;
-  /// State derivatives. `frozen` is set while anti-windup holds the integrator.
-  virtual void derivatives(const ControllerInput& in, std::span<const double> x, bool frozen,
+  /// State derivatives. `excess_V` is the command minus the applied voltage: zero unless
+  /// the command is beyond a limit.
+  virtual void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                            std::span<double> dx) const = 0;
-  /// Which way the integrator pushes the command (its sign; 0 when it has none). Anti-windup
-  /// freezes the integrator while saturated and pushing further into the limit.
-  virtual double windup_drive(const ControllerInput& /*in*/, std::span<const double> /*x*/) const {
-    return 0.0;
-  }
   /// Next time after t_s at which the command itself (not through θ) is discontinuous.
   virtual std::optional<double> next_breakpoint(double /*t_s*/) const { return std::nullopt; }
   /// Value reported as β̂ in samples (NaN when the controller has no such state).

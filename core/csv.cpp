@@ -67,7 +67,8 @@ void AtomicFile::commit() {
   }
   std::error_code ec;
   std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw std::runtime_error(target_.string() + ": cannot replace the file (" + ec.message() + ")");
+  if (ec)
+    throw std::runtime_error(target_.string() + ": cannot replace the file (" + ec.message() + ")");
   committed_ = true;
 }
 

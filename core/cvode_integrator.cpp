@@ -1,12 +1,12 @@
 #include "core/cvode_integrator.hpp"
 
-#include <cmath>
-#include <type_traits>
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <cmath>
+#include <type_traits>
 
 #include "core/text.hpp"
 
@@ -40,16 +40,15 @@ struct CvodeIntegrator::Handles {
 struct CvodeIntegrator::Callbacks {
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self_ptr);
   static int root(sunrealtype t, N_Vector y, sunrealtype* g, void* self_ptr);
-  static void error(int code, const char* module, const char* function, char* msg,
-                    void* self_ptr);
+  static void error(int code, const char* module, const char* function, char* msg, void* self_ptr);
 };
 
 namespace {
 
 void check(int flag, const char* what, const std::string& detail = {}) {
   if (flag < 0) {
-    throw SolverError(0.0, std::string(what) + " failed (CVODE flag " + std::to_string(flag) +
-                               ")" + (detail.empty() ? "" : ": " + detail));
+    throw SolverError(0.0, std::string(what) + " failed (CVODE flag " + std::to_string(flag) + ")" +
+                               (detail.empty() ? "" : ": " + detail));
   }
 }
 
@@ -119,8 +118,8 @@ CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, doub
   if (flag < 0) {
     double tcur = tret;
     CVodeGetCurrentTime(mem, &tcur);
-    throw SolverError(tcur, last_error_.empty() ? "CVODE failed with flag " + std::to_string(flag)
-                                                : last_error_);
+    throw SolverError(
+        tcur, last_error_.empty() ? "CVODE failed with flag " + std::to_string(flag) : last_error_);
   }
   const double* data = N_VGetArrayPointer(h_->y.get());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];

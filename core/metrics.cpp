@@ -13,8 +13,8 @@ namespace {
 template <typename Field>
 double cumulative_at(std::span<const Sample> s, double t, Field field) {
   if (t <= s.front().t_s) return field(s.front());
-  const auto hi = std::lower_bound(s.begin(), s.end(), t,
-                                   [](const Sample& a, double x) { return a.t_s < x; });
+  const auto hi =
+      std::lower_bound(s.begin(), s.end(), t, [](const Sample& a, double x) { return a.t_s < x; });
   if (hi == s.end()) return field(s.back());
   if (hi->t_s == t || hi == s.begin()) return field(*hi);
   const auto lo = hi - 1;
@@ -46,9 +46,8 @@ RunMetrics compute_metrics(std::span<const Sample> samples, double from_s) {
   m.peak_temperature_C = peak_T;
   const double t0 = std::max(from_s, samples.front().t_s);
   const double t1 = samples.back().t_s;
-  m.energy_J = samples.back().energy_J - cumulative_at(samples, t0, [](const Sample& s) {
-                 return s.energy_J;
-               });
+  m.energy_J = samples.back().energy_J -
+               cumulative_at(samples, t0, [](const Sample& s) { return s.energy_J; });
   const double saturated =
       samples.back().saturated_time_s -
       cumulative_at(samples, t0, [](const Sample& s) { return s.saturated_time_s; });

@@ -9,8 +9,8 @@ namespace smarm {
 
 struct RunMetrics {
   double from_s = 0.0;
-  double rms_error_deg = 0.0;       ///< NaN without a reference.
-  double max_error_deg = 0.0;       ///< Largest |θ_d − θ|; NaN without a reference.
+  double rms_error_deg = 0.0;  ///< NaN without a reference.
+  double max_error_deg = 0.0;  ///< Largest |θ_d − θ|; NaN without a reference.
   double peak_temperature_C = 0.0;
   double energy_J = 0.0;            ///< ∫ V²/R_wire dt over the window.
   double saturated_fraction = 0.0;  ///< Share of the window with the command beyond a limit.

@@ -20,8 +20,7 @@ class OdeSystem {
 /// The integrator could not go on: at which simulated time, and why.
 class SolverError : public std::runtime_error {
  public:
-  SolverError(double t_s, const std::string& message)
-      : std::runtime_error(message), t_s_(t_s) {}
+  SolverError(double t_s, const std::string& message) : std::runtime_error(message), t_s_(t_s) {}
   double t_s() const { return t_s_; }
 
  private:

@@ -18,7 +18,7 @@ class OpenLoopController final : public Controller {
   double command_V(const ControllerInput& in, std::span<const double> /*x*/) const override {
     return program_.value(in.t_s);
   }
-  void derivatives(const ControllerInput&, std::span<const double>, bool,
+  void derivatives(const ControllerInput&, std::span<const double>, double,
                    std::span<double>) const override {}
   std::optional<double> next_breakpoint(double t_s) const override {
     return program_.next_breakpoint(t_s);

@@ -83,8 +83,8 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
 
   for (auto key : {"E_M_Pa", "E_A_Pa", "C_A_Pa_per_K", "C_M_Pa_per_K", "eps_L", "c_p_J_per_kgK",
                    "wire_area_m2", "wire_surface_m2", "wire_mass_per_length_kg_per_m",
-                   "wire_resistance_ohm_per_m", "wire_length_m", "coupler_radius_m",
-                   "link_mass_kg", "link_length_m", "stop_stiffness_Nm_per_rad"}) {
+                   "wire_resistance_ohm_per_m", "wire_length_m", "coupler_radius_m", "link_mass_kg",
+                   "link_length_m", "stop_stiffness_Nm_per_rad"}) {
     positive(key);
   }
   for (auto key : {"latent_heat_J_per_m3", "h0_W_per_m2K", "h2_W_per_m2K3", "k_s_Nm_per_rad",
@@ -95,10 +95,12 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
   require(p.h0_W_per_m2K > 0.0 || p.h2_W_per_m2K3 > 0.0, "h0_W_per_m2K",
           "h0 and h2 cannot both be zero: the wire could never cool");
   require(p.eps_L < 1.0, "eps_L", "must be below 1 (got " + num(p.eps_L) + ")");
-  require(p.A_f_C > p.A_s_C, "A_f_C",
-          "must be greater than plant.A_s_C (" + num(p.A_s_C) + " °C, got " + num(p.A_f_C) + " °C)");
-  require(p.M_s_C > p.M_f_C, "M_s_C",
-          "must be greater than plant.M_f_C (" + num(p.M_f_C) + " °C, got " + num(p.M_s_C) + " °C)");
+  require(
+      p.A_f_C > p.A_s_C, "A_f_C",
+      "must be greater than plant.A_s_C (" + num(p.A_s_C) + " °C, got " + num(p.A_f_C) + " °C)");
+  require(
+      p.M_s_C > p.M_f_C, "M_s_C",
+      "must be greater than plant.M_f_C (" + num(p.M_f_C) + " °C, got " + num(p.M_s_C) + " °C)");
   for (auto key : {"A_s_C", "A_f_C", "M_s_C", "M_f_C", "T_amb_C"}) {
     const double v = shown(p, key);
     require(v > -273.15, key, "must be above absolute zero (got " + num(v) + " °C)");
@@ -117,20 +119,24 @@ std::vector<ParameterError> validate(const ControllerParameters& c) {
     if (!std::isfinite(v)) {
       errors.push_back({"controller." + std::string(key), "must be a finite number"});
     } else if (strictly_positive ? v <= 0.0 : v < 0.0) {
-      errors.push_back({"controller." + std::string(key),
-                        std::string(strictly_positive ? "must be positive" : "must not be negative") +
-                            " (got " + num(v) + ")"});
+      errors.push_back(
+          {"controller." + std::string(key),
+           std::string(strictly_positive ? "must be positive" : "must not be negative") + " (got " +
+               num(v) + ")"});
     }
   };
   check(c.K, "K", false);
   check(c.alpha, "alpha", false);
   check(c.Gamma, "Gamma", true);  // the update law divides by Γ
-  if (!std::isfinite(c.v_min_V)) errors.push_back({"controller.v_min_V", "must be a finite number"});
-  if (!std::isfinite(c.v_max_V)) errors.push_back({"controller.v_max_V", "must be a finite number"});
+  check(c.anti_windup_time_s, "anti_windup_time_s", true);
+  if (!std::isfinite(c.v_min_V))
+    errors.push_back({"controller.v_min_V", "must be a finite number"});
+  if (!std::isfinite(c.v_max_V))
+    errors.push_back({"controller.v_max_V", "must be a finite number"});
   if (std::isfinite(c.v_min_V) && std::isfinite(c.v_max_V) && c.v_min_V >= c.v_max_V) {
-    errors.push_back({"controller.v_max_V",
-                      "must be greater than controller.v_min_V (" + num(c.v_min_V) + " V, got " +
-                          num(c.v_max_V) + " V)"});
+    errors.push_back({"controller.v_max_V", "must be greater than controller.v_min_V (" +
+                                                num(c.v_min_V) + " V, got " + num(c.v_max_V) +
+                                                " V)"});
   }
   if (std::isfinite(c.v_min_V) && c.v_min_V < 0.0) {
     errors.push_back({"controller.v_min_V",

@@ -15,43 +15,43 @@ namespace smarm {
 /// Physical parameters of the wire, the joint and the link (model-spec §1).
 struct PlantParameters {
   // Wire material.
-  double E_M_Pa = 28e9;         ///< Young's modulus, martensite.
-  double E_A_Pa = 75e9;         ///< Young's modulus, austenite.
-  double A_s_C = 88.0;          ///< Austenite start at zero stress.
-  double A_f_C = 98.0;          ///< Austenite finish at zero stress.
-  double M_s_C = 72.0;          ///< Martensite start at zero stress.
-  double M_f_C = 62.0;          ///< Martensite finish at zero stress.
-  double C_A_Pa_per_K = 10e6;   ///< Stress influence coefficient, austenite.
-  double C_M_Pa_per_K = 10e6;   ///< Stress influence coefficient, martensite.
-  double eps_L = 0.023;         ///< Maximum recoverable strain (ε_L, also ε_0 in Ω = −E ε_0).
-  double Theta_Pa_per_K = -0.055e6;  ///< Thermal coefficient Θ of eq. (9).
-  double c_p_J_per_kgK = 320.0;      ///< Specific heat.
+  double E_M_Pa = 28e9;        ///< Young's modulus, martensite.
+  double E_A_Pa = 75e9;        ///< Young's modulus, austenite.
+  double A_s_C = 88.0;         ///< Austenite start at zero stress.
+  double A_f_C = 98.0;         ///< Austenite finish at zero stress.
+  double M_s_C = 72.0;         ///< Martensite start at zero stress.
+  double M_f_C = 62.0;         ///< Martensite finish at zero stress.
+  double C_A_Pa_per_K = 10e6;  ///< Stress influence coefficient, austenite.
+  double C_M_Pa_per_K = 10e6;  ///< Stress influence coefficient, martensite.
+  double eps_L = 0.023;        ///< Maximum recoverable strain (ε_L, also ε_0 in Ω = −E ε_0).
+  double Theta_Pa_per_K = -0.055e6;         ///< Thermal coefficient Θ of eq. (9).
+  double c_p_J_per_kgK = 320.0;             ///< Specific heat.
   double latent_heat_J_per_m3 = 0.06183e9;  ///< ΔH, volumetric (0.06183 J/mm³).
-  bool latent_heat = false;  ///< Use eq. (3)–(6) (latent heat) instead of eq. (1).
+  bool latent_heat = false;                 ///< Use eq. (3)–(6) (latent heat) instead of eq. (1).
 
   // Wire geometry and environment.
-  double wire_area_m2 = 4.9e-8;                 ///< Cross-section A (also A in eq. 13).
-  double wire_surface_m2 = 290.45e-6;           ///< Surface A_w of the whole wire.
+  double wire_area_m2 = 4.9e-8;                   ///< Cross-section A (also A in eq. 13).
+  double wire_surface_m2 = 290.45e-6;             ///< Surface A_w of the whole wire.
   double wire_mass_per_length_kg_per_m = 6.8e-4;  ///< m_w.
   double wire_resistance_ohm_per_m = 20.0;        ///< R per unit length.
-  double wire_length_m = 0.37;                  ///< l0.
-  double h0_W_per_m2K = 20.0;                   ///< Convection h = h0 + h2 T² (T in °C).
+  double wire_length_m = 0.37;                    ///< l0.
+  double h0_W_per_m2K = 20.0;                     ///< Convection h = h0 + h2 T² (T in °C).
   double h2_W_per_m2K3 = 0.001;
   double T_amb_C = 25.0;  ///< Ambient temperature.
 
   // Joint and link.
-  double coupler_radius_m = 7.5e-3;                               ///< r.
-  double k_s_Nm_per_rad = 0.0018 * 180.0 / std::numbers::pi;      ///< Torsional spring.
-  double b_s_Nms_per_rad = 0.5;                                   ///< Spring friction.
-  double c_Nms_per_rad = 0.1;                                     ///< Joint viscous term C.
-  double link_mass_kg = 0.015;                                    ///< Moving link mass.
-  double link_length_m = 0.150;                                   ///< Moving link length L.
+  double coupler_radius_m = 7.5e-3;                           ///< r.
+  double k_s_Nm_per_rad = 0.0018 * 180.0 / std::numbers::pi;  ///< Torsional spring.
+  double b_s_Nms_per_rad = 0.5;                               ///< Spring friction.
+  double c_Nms_per_rad = 0.1;                                 ///< Joint viscous term C.
+  double link_mass_kg = 0.015;                                ///< Moving link mass.
+  double link_length_m = 0.150;                               ///< Moving link length L.
   double fixed_link_length_m = 0.100;  ///< Fixed (base) link length; geometry only.
   double gravity_m_per_s2 = 9.81;
-  double theta_min_rad = 0.0;                             ///< Lower end stop.
+  double theta_min_rad = 0.0;                              ///< Lower end stop.
   double theta_max_rad = 85.0 * std::numbers::pi / 180.0;  ///< Upper end stop.
-  double stop_stiffness_Nm_per_rad = 100.0;  ///< Stiffness of the end stops.
-  double stop_damping_Nms_per_rad = 0.2;     ///< Damping of the end stops (while in contact).
+  double stop_stiffness_Nm_per_rad = 100.0;                ///< Stiffness of the end stops.
+  double stop_damping_Nms_per_rad = 0.2;  ///< Damping of the end stops (while in contact).
 
   // Derived quantities.
   double wire_mass_kg() const { return wire_mass_per_length_kg_per_m * wire_length_m; }
@@ -63,12 +63,13 @@ struct PlantParameters {
 
 /// Gains and limits of the adaptive controller (model-spec §3), shared by all controllers.
 struct ControllerParameters {
-  double K = 10.0;      ///< Gain on the filtered error r, V s/rad.
-  double alpha = 2.0;   ///< Filter gain α in r = ė + α e, 1/s.
-  double Gamma = 0.2;   ///< Adaptation gain Γ in dβ̂/dt = Γ⁻¹ r, rad/V.
-  bool anti_windup = false;  ///< Freeze β̂ while saturated and r pushes further into the limit.
-  double v_min_V = 0.0;      ///< Lower voltage saturation.
-  double v_max_V = 10.0;     ///< Upper voltage saturation.
+  double K = 10.0;                  ///< Gain on the filtered error r, V s/rad.
+  double alpha = 2.0;               ///< Filter gain α in r = ė + α e, 1/s.
+  double Gamma = 0.2;               ///< Adaptation gain Γ in dβ̂/dt = Γ⁻¹ r, rad/V.
+  bool anti_windup = false;         ///< Back-calculation: bleed the saturation excess out of β̂.
+  double anti_windup_time_s = 0.1;  ///< Tracking time constant T_t of the back-calculation.
+  double v_min_V = 0.0;             ///< Lower voltage saturation.
+  double v_max_V = 10.0;            ///< Upper voltage saturation.
 };
 
 /// One broken rule: the scenario key of the offending field and what is wrong with it.
@@ -84,10 +85,10 @@ std::vector<ParameterError> validate(const ControllerParameters& c);
 
 /// Descriptor of one numeric plant parameter, for scenario I/O and parameter editors.
 struct PlantParameterInfo {
-  std::string_view key;          ///< Scenario key (unit suffix included), e.g. "A_s_C".
-  std::string_view symbol;       ///< Symbol as in the paper, e.g. "A_s".
-  std::string_view description;  ///< What it is, for tooltips and docs.
-  std::string_view unit;         ///< Unit of the scenario value, e.g. "°C".
+  std::string_view key;             ///< Scenario key (unit suffix included), e.g. "A_s_C".
+  std::string_view symbol;          ///< Symbol as in the paper, e.g. "A_s".
+  std::string_view description;     ///< What it is, for tooltips and docs.
+  std::string_view unit;            ///< Unit of the scenario value, e.g. "°C".
   double PlantParameters::*member;  ///< Field in PlantParameters.
   double to_si;  ///< Scenario value × to_si = stored value (π/180 for degrees, else 1).
 };

@@ -96,22 +96,24 @@ void reconcile(const PlantParameters& p, PhaseMemory& m, double T_C, double sigm
   const double x = shifted_temperature_C(p, m.direction, T_C, sigma_Pa);
   const double threshold = activation_threshold_C(p, m);
   const double tolerance = 1e-9 * std::max(1.0, std::abs(x));
-  const bool past = m.direction == Direction::heating ? x > threshold + tolerance
-                                                      : x < threshold - tolerance;
+  const bool past =
+      m.direction == Direction::heating ? x > threshold + tolerance : x < threshold - tolerance;
   if (past) m.catching_up = true;
 }
 
 double catch_up_rate(const PlantParameters& p, const PhaseMemory& m, double xi, double T_C,
                      double sigma_Pa) {
   const double target = branch_value(p, m, T_C, sigma_Pa).xi;
-  const double aim = m.direction == Direction::heating ? target - kCatchUpOvershoot
-                                                       : target + kCatchUpOvershoot;
+  const double aim =
+      m.direction == Direction::heating ? target - kCatchUpOvershoot : target + kCatchUpOvershoot;
   return (aim - xi) / kCatchUpTime_s;
 }
 
 QuasiStaticPhase::QuasiStaticPhase(const PlantParameters& p, double T0_C, PhaseMemory m)
-    : p_(p), m_(m), T_prev_C_(T0_C), xi_(m.following ? martensite_fraction(p, m, T0_C, 0.0).xi
-                                                     : m.xi_hold) {}
+    : p_(p),
+      m_(m),
+      T_prev_C_(T0_C),
+      xi_(m.following ? martensite_fraction(p, m, T0_C, 0.0).xi : m.xi_hold) {}
 
 double QuasiStaticPhase::step(double T_C, double sigma_Pa) {
   if (T_C != T_prev_C_) {

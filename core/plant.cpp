@@ -49,7 +49,7 @@ PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double volt
                  (p_.wire_mass_kg() * r.c_p_eff_J_per_kgK);  // eq. (1)/(3)
 
   const double eps_rate = -p_.coupler_radius_m * x.omega_rad_s / p_.wire_length_m;  // eq. (11)
-  const double E = br.xi * p_.E_M_Pa + (1.0 - br.xi) * p_.E_A_Pa;                    // eq. (10)
+  const double E = br.xi * p_.E_M_Pa + (1.0 - br.xi) * p_.E_A_Pa;                   // eq. (10)
   const double Omega = -E * p_.eps_L;
   if (m.phase.catching_up) {
     // ξ relaxes on its own; eq. (9) is then explicit in dξ/dt.
@@ -60,9 +60,8 @@ PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double volt
   } else {
     if (!m.slack) {
       // Eq. (9) with dξ/dt = ∂ξ/∂T dT/dt + ∂ξ/∂σ dσ/dt, solved for dσ/dt.
-      r.dsigma_Pa_per_s =
-          (E * eps_rate + (Omega * br.dxi_dT + p_.Theta_Pa_per_K) * r.dT_C_per_s) /
-          (1.0 - Omega * br.dxi_dsigma);
+      r.dsigma_Pa_per_s = (E * eps_rate + (Omega * br.dxi_dT + p_.Theta_Pa_per_K) * r.dT_C_per_s) /
+                          (1.0 - Omega * br.dxi_dsigma);
     }
     r.dxi_per_s = br.dxi_dT * r.dT_C_per_s + br.dxi_dsigma * r.dsigma_Pa_per_s;
   }
@@ -80,10 +79,10 @@ PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double volt
   const double gravity_Nm =
       p_.link_mass_kg * p_.gravity_m_per_s2 * 0.5 * p_.link_length_m * std::sin(x.theta_rad);
   r.dtheta_rad_per_s = x.omega_rad_s;
-  r.domega_rad_per_s2 = (r.wire_torque_Nm - p_.k_s_Nm_per_rad * x.theta_rad -
-                         (p_.b_s_Nms_per_rad + p_.c_Nms_per_rad) * x.omega_rad_s - gravity_Nm +
-                         r.stop_torque_Nm) /
-                        p_.inertia_kgm2();  // eq. (12)
+  r.domega_rad_per_s2 =
+      (r.wire_torque_Nm - p_.k_s_Nm_per_rad * x.theta_rad -
+       (p_.b_s_Nms_per_rad + p_.c_Nms_per_rad) * x.omega_rad_s - gravity_Nm + r.stop_torque_Nm) /
+      p_.inertia_kgm2();  // eq. (12)
   return r;
 }
 
@@ -110,8 +109,8 @@ void Plant::switching_functions(const PlantState& x, double voltage_V, std::span
     g[2] = 1.0;
   }
   g[3] = !modes_.reversal_pending ? 1.0
-         : heating               ? x.T_C - (modes_.turn_T_C - kReversalHysteresis_K)
-                                 : x.T_C - (modes_.turn_T_C + kReversalHysteresis_K);
+         : heating                ? x.T_C - (modes_.turn_T_C - kReversalHysteresis_K)
+                                  : x.T_C - (modes_.turn_T_C + kReversalHysteresis_K);
   if (modes_.slack) {
     PlantModes taut = modes_;
     taut.slack = false;
@@ -127,9 +126,12 @@ void Plant::note_turning(double q_W, double T_C) {
   const bool heating = modes_.phase.direction == Direction::heating;
   const bool against = heating ? q_W < 0.0 : q_W > 0.0;
   const bool along = heating ? q_W > 0.0 : q_W < 0.0;
-  if (against && !modes_.reversal_pending) {
+  if (against) {
+    // The turning point is the extreme temperature of the phase so far, even if a brief
+    // return along the direction went unnoticed.
+    const bool further = heating ? T_C > modes_.turn_T_C : T_C < modes_.turn_T_C;
+    if (!modes_.reversal_pending || further) modes_.turn_T_C = T_C;
     modes_.reversal_pending = true;
-    modes_.turn_T_C = T_C;
   } else if (along) {
     modes_.reversal_pending = false;
   }

@@ -48,7 +48,7 @@ struct PlantRates {
   double dsigma_Pa_per_s = 0.0;
   double dtheta_rad_per_s = 0.0;
   double domega_rad_per_s2 = 0.0;
-  double xi = 0.0;           ///< Martensite fraction.
+  double xi = 0.0;  ///< Martensite fraction.
   double dxi_per_s = 0.0;
   double c_p_eff_J_per_kgK = 0.0;
   double wire_torque_Nm = 0.0;

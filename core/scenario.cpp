@@ -194,8 +194,9 @@ bool operator==(const PlantParameters& a, const PlantParameters& b) {
 }
 
 bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
-  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma &&
-         a.anti_windup == b.anti_windup && a.v_min_V == b.v_min_V && a.v_max_V == b.v_max_V;
+  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma && a.anti_windup == b.anti_windup &&
+         a.anti_windup_time_s == b.anti_windup_time_s && a.v_min_V == b.v_min_V &&
+         a.v_max_V == b.v_max_V;
 }
 
 bool operator==(const Scenario& a, const Scenario& b) {
@@ -239,16 +240,19 @@ void validate(const Scenario& s, const std::string& source) {
                         "must be in (0, 10000] Hz (got " + num(s.output_rate_hz) + ")");
   }
   if (s.duration_s * s.output_rate_hz > 2e7) {
-    throw ScenarioError(source, "output_rate_hz",
-                        "duration_s × output_rate_hz is over 20 million samples; lower one of them");
+    throw ScenarioError(
+        source, "output_rate_hz",
+        "duration_s × output_rate_hz is over 20 million samples; lower one of them");
   }
   throw_first(smarm::validate(s.plant), source);
   throw_first(smarm::validate(s.controller.gains), source);
   if (!(s.solver.rtol >= 1e-12 && s.solver.rtol <= 0.1)) {
-    throw ScenarioError(source, "solver.rtol", "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
+    throw ScenarioError(source, "solver.rtol",
+                        "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
   }
   if (!(s.solver.atol > 0.0 && s.solver.atol <= 1.0)) {
-    throw ScenarioError(source, "solver.atol", "must be in (0, 1] (got " + num(s.solver.atol) + ")");
+    throw ScenarioError(source, "solver.atol",
+                        "must be in (0, 1] (got " + num(s.solver.atol) + ")");
   }
   if (!(s.solver.max_step_s > 0.0)) {
     throw ScenarioError(source, "solver.max_step_s",
@@ -308,6 +312,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     r.number("alpha", g.alpha);
     r.number("Gamma", g.Gamma);
     r.boolean("anti_windup", g.anti_windup);
+    r.number("anti_windup_time_s", g.anti_windup_time_s);
     r.number("v_min_V", g.v_min_V);
     r.number("v_max_V", g.v_max_V);
     if (const json* v = r.find("voltage")) {
@@ -366,6 +371,7 @@ json scenario_to_json(const Scenario& s) {
                      {"alpha", g.alpha},
                      {"Gamma", g.Gamma},
                      {"anti_windup", g.anti_windup},
+                     {"anti_windup_time_s", g.anti_windup_time_s},
                      {"v_min_V", g.v_min_V},
                      {"v_max_V", g.v_max_V},
                      {"voltage", signal_to_json(s.controller.voltage, "V")}};

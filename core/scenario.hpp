@@ -32,9 +32,9 @@ class ScenarioError : public std::runtime_error {
 
 struct SolverSettings {
   double rtol = 1e-6;
-  double atol = 1e-8;         ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
-  double max_step_s = 0.05;   ///< Upper bound on CVODE's step, so no event hides inside one.
-  long max_steps = 100000;    ///< Most internal steps between two outputs.
+  double atol = 1e-8;        ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
+  double max_step_s = 0.05;  ///< Upper bound on CVODE's step, so no event hides inside one.
+  long max_steps = 100000;   ///< Most internal steps between two outputs.
   bool operator==(const SolverSettings&) const = default;
 };
 

@@ -27,8 +27,10 @@ constexpr TypeName kTypeNames[] = {
 double cycle_phase(double tau, double period) { return tau / period - std::floor(tau / period); }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -57,10 +59,14 @@ std::optional<SignalType> signal_type_from_string(std::string_view s) {
 }
 
 std::optional<std::string> check(const SignalSpec& s) {
-  for (auto [v, name] : {std::pair{s.offset, "offset"}, {s.amplitude, "amplitude"},
-                         {s.period_s, "period_s"}, {s.start_s, "start_s"},
-                         {s.rise_time_s, "rise_time_s"}, {s.start_frequency_Hz, "start_frequency_Hz"},
-                         {s.end_frequency_Hz, "end_frequency_Hz"}, {s.sweep_time_s, "sweep_time_s"}}) {
+  for (auto [v, name] : {std::pair{s.offset, "offset"},
+                         {s.amplitude, "amplitude"},
+                         {s.period_s, "period_s"},
+                         {s.start_s, "start_s"},
+                         {s.rise_time_s, "rise_time_s"},
+                         {s.start_frequency_Hz, "start_frequency_Hz"},
+                         {s.end_frequency_Hz, "end_frequency_Hz"},
+                         {s.sweep_time_s, "sweep_time_s"}}) {
     if (!std::isfinite(v)) return std::string(name) + ": must be a finite number";
   }
   switch (s.type) {
@@ -70,12 +76,14 @@ std::optional<std::string> check(const SignalSpec& s) {
       if (s.period_s <= 0.0) return "period_s: must be positive (got " + num(s.period_s) + ")";
       break;
     case SignalType::ramp:
-      if (s.rise_time_s <= 0.0) return "rise_time_s: must be positive (got " + num(s.rise_time_s) + ")";
+      if (s.rise_time_s <= 0.0)
+        return "rise_time_s: must be positive (got " + num(s.rise_time_s) + ")";
       break;
     case SignalType::chirp:
       if (s.start_frequency_Hz < 0.0 || s.end_frequency_Hz < 0.0)
         return "start_frequency_Hz/end_frequency_Hz: must not be negative";
-      if (s.sweep_time_s <= 0.0) return "sweep_time_s: must be positive (got " + num(s.sweep_time_s) + ")";
+      if (s.sweep_time_s <= 0.0)
+        return "sweep_time_s: must be positive (got " + num(s.sweep_time_s) + ")";
       break;
     case SignalType::table:
       if (s.points.empty()) return "points: a table needs at least one (time, value) point";
@@ -107,8 +115,7 @@ std::vector<std::pair<double, double>> parse_table_csv(std::string_view text) {
     const auto comma = line.find(',');
     double t = 0.0;
     double v = 0.0;
-    const bool ok = comma != std::string_view::npos &&
-                    parse_number(line.substr(0, comma), t) &&
+    const bool ok = comma != std::string_view::npos && parse_number(line.substr(0, comma), t) &&
                     parse_number(line.substr(comma + 1, line.find(',', comma + 1) - comma - 1), v);
     if (!ok) {
       if (!seen_data && points.empty()) {  // a header line
@@ -122,7 +129,8 @@ std::vector<std::pair<double, double>> parse_table_csv(std::string_view text) {
     seen_data = true;
     if (!points.empty() && t <= points.back().first) {
       throw std::runtime_error("line " + std::to_string(line_no) + ": time " + num(t) +
-                               " s does not increase (previous " + num(points.back().first) + " s)");
+                               " s does not increase (previous " + num(points.back().first) +
+                               " s)");
     }
     points.emplace_back(t, v);
   }

@@ -20,22 +20,22 @@ enum class SignalType { constant, step, sine, square, triangle, ramp, chirp, tab
 
 /// All signal types, in menu order.
 inline constexpr SignalType kSignalTypes[] = {
-    SignalType::constant, SignalType::step,  SignalType::sine,  SignalType::square,
-    SignalType::triangle, SignalType::ramp,  SignalType::chirp, SignalType::table};
+    SignalType::constant, SignalType::step, SignalType::sine,  SignalType::square,
+    SignalType::triangle, SignalType::ramp, SignalType::chirp, SignalType::table};
 
 std::string_view to_string(SignalType t);
 std::optional<SignalType> signal_type_from_string(std::string_view s);
 
 struct SignalSpec {
   SignalType type = SignalType::constant;
-  double offset = 0.0;      ///< Owner's unit (deg or V).
-  double amplitude = 0.0;   ///< Owner's unit.
-  double period_s = 60.0;   ///< sine, square, triangle.
-  double start_s = 0.0;     ///< Step time; start of every other signal.
-  double rise_time_s = 10.0;           ///< ramp: offset → offset + amplitude in this time.
-  double start_frequency_Hz = 0.01;    ///< chirp, at start_s.
-  double end_frequency_Hz = 0.1;       ///< chirp, from start_s + sweep_time_s on.
-  double sweep_time_s = 120.0;         ///< chirp.
+  double offset = 0.0;               ///< Owner's unit (deg or V).
+  double amplitude = 0.0;            ///< Owner's unit.
+  double period_s = 60.0;            ///< sine, square, triangle.
+  double start_s = 0.0;              ///< Step time; start of every other signal.
+  double rise_time_s = 10.0;         ///< ramp: offset → offset + amplitude in this time.
+  double start_frequency_Hz = 0.01;  ///< chirp, at start_s.
+  double end_frequency_Hz = 0.1;     ///< chirp, from start_s + sweep_time_s on.
+  double sweep_time_s = 120.0;       ///< chirp.
   std::vector<std::pair<double, double>> points;  ///< table: (time s, value), times increasing.
   std::string file;  ///< table: the CSV the points came from, as written in the scenario.
 

@@ -26,11 +26,10 @@ constexpr int kSatTime = 6;
 constexpr int kController = 7;
 constexpr double kPaPerMPa = 1e6;
 
-// Root functions after the plant's: the two voltage limits and the anti-windup switch.
+// Root functions after the plant's: the two voltage limits.
 constexpr int kRootVmax = Plant::kNumSwitches;
 constexpr int kRootVmin = Plant::kNumSwitches + 1;
-constexpr int kRootWindup = Plant::kNumSwitches + 2;
-constexpr int kNumRoots = Plant::kNumSwitches + 3;
+constexpr int kNumRoots = Plant::kNumSwitches + 2;
 
 // Events closer together than this count as happening at the same instant; this many of
 // them in a row means the modes chatter and time cannot advance.
@@ -70,7 +69,8 @@ class Simulator::Impl final : public OdeSystem {
   void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
     const ControllerInput in = input(t, y);
     const auto xc = y.subspan(kController);
-    const double V = applied_voltage(controller_->command_V(in, xc));
+    const double u = controller_->command_V(in, xc);
+    const double V = applied_voltage(u);
     const PlantRates r = plant_.rates(plant_state(y), V);
     ydot[kT] = r.dT_C_per_s;
     ydot[kSigma] = r.dsigma_Pa_per_s / kPaPerMPa;
@@ -79,7 +79,7 @@ class Simulator::Impl final : public OdeSystem {
     ydot[kXi] = r.dxi_per_s;
     ydot[kEnergy] = V * V / plant_.parameters().wire_resistance_ohm();
     ydot[kSatTime] = sat_ == Saturation::none ? 0.0 : 1.0;
-    controller_->derivatives(in, xc, frozen_, ydot.subspan(kController));
+    controller_->derivatives(in, xc, u - V, ydot.subspan(kController));
   }
 
   void roots(double t, std::span<const double> y, std::span<double> g) override {
@@ -90,9 +90,6 @@ class Simulator::Impl final : public OdeSystem {
     const ControllerParameters& c = controller_->parameters();
     g[kRootVmax] = u - c.v_max_V;
     g[kRootVmin] = u - c.v_min_V;
-    g[kRootWindup] = c.anti_windup && sat_ != Saturation::none && controller_->state_size() > 0
-                         ? controller_->windup_drive(in, xc)
-                         : 1.0;
   }
 
   // --- stepping --------------------------------------------------------------------------
@@ -222,7 +219,8 @@ class Simulator::Impl final : public OdeSystem {
     validate(trial, "output_rate_hz");
     scenario_.output_rate_hz = hz;
     // The next grid time after the last emitted sample.
-    next_sample_ = last_emitted_s_ < 0.0 ? 0 : static_cast<long>(std::floor(last_emitted_s_ * hz)) + 1;
+    next_sample_ =
+        last_emitted_s_ < 0.0 ? 0 : static_cast<long>(std::floor(last_emitted_s_ * hz)) + 1;
     while (static_cast<double>(next_sample_) / hz <= last_emitted_s_) ++next_sample_;
   }
 
@@ -261,11 +259,13 @@ class Simulator::Impl final : public OdeSystem {
       case Saturation::none:
         break;
     }
-    return u;
+    // Inside the limits by the mode; the clamp only guards a crossing the root finder missed.
+    return std::clamp(u, c.v_min_V, c.v_max_V);
   }
 
   double current_voltage() const {
-    return applied_voltage(controller_->command_V(input(t_, y_), std::span(y_).subspan(kController)));
+    return applied_voltage(
+        controller_->command_V(input(t_, y_), std::span(y_).subspan(kController)));
   }
 
   void build_reference() {
@@ -301,16 +301,9 @@ class Simulator::Impl final : public OdeSystem {
     store_plant_state(plant_.initial_state());
     controller_->initial_state(std::span<double>(y_).subspan(kController));
     sat_ = Saturation::none;
-    frozen_ = false;
     new_integrator();
     update_segment_end();
     settle_and_restart();
-  }
-
-  bool windup_frozen(const ControllerInput& in) const {
-    if (!controller_->parameters().anti_windup || controller_->state_size() == 0) return false;
-    const double drive = controller_->windup_drive(in, std::span(y_).subspan(kController));
-    return (sat_ == Saturation::high && drive > 0.0) || (sat_ == Saturation::low && drive < 0.0);
   }
 
   // Chooses every mode from the state and inputs at t_ (just after a discontinuity).
@@ -322,7 +315,6 @@ class Simulator::Impl final : public OdeSystem {
     PlantState x = plant_state(y_);
     plant_.settle_modes(x, applied_voltage(u));
     store_plant_state(x);
-    frozen_ = windup_frozen(in);
     integrator_->reinit(t_, y_);
     ++restarts_;
   }
@@ -349,17 +341,15 @@ class Simulator::Impl final : public OdeSystem {
     }
     store_plant_state(x);
 
-    const Saturation before = sat_;
-    if (const int d = dirs[kRootVmax]; d > 0 && sat_ == Saturation::none) sat_ = Saturation::high;
-    else if (d < 0 && sat_ == Saturation::high) sat_ = Saturation::none;
-    if (const int d = dirs[kRootVmin]; d < 0 && sat_ == Saturation::none) sat_ = Saturation::low;
-    else if (d > 0 && sat_ == Saturation::low) sat_ = Saturation::none;
+    if (const int d = dirs[kRootVmax]; d > 0 && sat_ == Saturation::none)
+      sat_ = Saturation::high;
+    else if (d < 0 && sat_ == Saturation::high)
+      sat_ = Saturation::none;
+    if (const int d = dirs[kRootVmin]; d < 0 && sat_ == Saturation::none)
+      sat_ = Saturation::low;
+    else if (d > 0 && sat_ == Saturation::low)
+      sat_ = Saturation::none;
 
-    if (const int d = dirs[kRootWindup]; d != 0 && sat_ != Saturation::none) {
-      frozen_ = sat_ == Saturation::high ? d > 0 : d < 0;
-    } else if (sat_ != before) {
-      frozen_ = windup_frozen(in);
-    }
     integrator_->reinit(t_, y_);
     ++restarts_;
   }
@@ -375,7 +365,6 @@ class Simulator::Impl final : public OdeSystem {
   long next_sample_ = 0;
   double last_emitted_s_ = -1.0;
   Saturation sat_ = Saturation::none;
-  bool frozen_ = false;
   SolverStats retired_;
   long events_ = 0;
   long restarts_ = 0;
@@ -390,9 +379,10 @@ void Simulator::advance_to(double t_s, std::vector<Sample>& out) { impl_->advanc
 
 std::vector<Sample> Simulator::run_to_end() {
   std::vector<Sample> out;
-  out.reserve(static_cast<std::size_t>(
-      std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
-                        impl_->scenario().output_rate_hz) + 2.0));
+  out.reserve(
+      static_cast<std::size_t>(std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
+                                                 impl_->scenario().output_rate_hz) +
+                               2.0));
   impl_->advance_to(impl_->scenario().duration_s, out);
   return out;
 }

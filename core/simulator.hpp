@@ -14,11 +14,11 @@
 namespace smarm {
 
 struct SolverStats {
-  long steps = 0;       ///< CVODE internal steps.
-  long rhs_evals = 0;   ///< Right-hand-side evaluations.
-  long events = 0;      ///< Root events (mode changes) handled.
-  long restarts = 0;    ///< Integrator restarts (events, breakpoints, live changes).
-  long warnings = 0;    ///< CVODE warnings.
+  long steps = 0;      ///< CVODE internal steps.
+  long rhs_evals = 0;  ///< Right-hand-side evaluations.
+  long events = 0;     ///< Root events (mode changes) handled.
+  long restarts = 0;   ///< Integrator restarts (events, breakpoints, live changes).
+  long warnings = 0;   ///< CVODE warnings.
 };
 
 class Simulator {

@@ -16,7 +16,7 @@ double net_heating_power_W(const PlantParameters& p, double voltage_V, double T_
 /// Effective specific heat c_p* of eq. (3), J/(kg K): c_p with the latent-heat option off or
 /// while no branch is transforming, else c_p plus the bell of eq. (4)–(6) over the active
 /// branch's stress-shifted range, with ΔH per unit mass = ΔH / ρ, ρ = m_w / A.
-double effective_specific_heat_J_per_kgK(const PlantParameters& p, const PhaseMemory& m,
-                                         double T_C, double sigma_Pa);
+double effective_specific_heat_J_per_kgK(const PlantParameters& p, const PhaseMemory& m, double T_C,
+                                         double sigma_Pa);
 
 }  // namespace smarm

@@ -1,0 +1,206 @@
+// The smarm binary end to end: runs, CSV read back, exit codes and error messages.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs smarm with the arguments (a shell-quoted string) and captures both streams; stderr
+// goes through a file in `scratch`.
+Result run_smarm(const std::string& args, const fs::path& scratch) {
+  const fs::path err_file = scratch / "stderr.txt";
+  const std::string cmd = std::string(SMARM_CLI) + " " + args + " 2>" + err_file.string();
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(err_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  in.close();
+  fs::remove(err_file);
+  return r;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("smarm_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  Result smarm(const std::string& args) const { return run_smarm(args, dir_); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+  }
+  // A failure prints exactly one line naming what was wrong.
+  static void expect_one_line(const Result& r, int status, const std::string& needle) {
+    EXPECT_EQ(r.status, status) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "'" << needle << "' not in: " << r.err;
+  }
+  fs::path dir_;
+};
+
+std::vector<std::vector<std::string>> read_csv(const std::string& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
+  const Result r =
+      smarm("run --preset step --csv " + path("out.csv") + " --json --metrics-from 20");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  const auto rows = read_csv(path("out.csv"));
+  ASSERT_EQ(rows.size(), 6002u);  // header + 60 s at 100 Hz, both ends
+  const std::vector<std::string> first = {
+      "t_s",        "theta_deg",  "theta_ref_deg", "voltage_V", "temperature_C",
+      "martensite", "stress_MPa", "omega_deg_s",   "beta_hat",  "error_deg"};
+  ASSERT_GE(rows[0].size(), first.size());
+  EXPECT_TRUE(std::equal(first.begin(), first.end(), rows[0].begin()));
+  // Recompute the metrics from the CSV columns.
+  double sum_sq = 0.0;
+  double max_err = 0.0;
+  double peak_T = 0.0;
+  int n = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double t = std::stod(rows[i][0]);
+    EXPECT_NEAR(t, (i - 1) * 0.01, 1e-9);
+    if (t < 20.0) continue;
+    const double theta = std::stod(rows[i][1]);
+    const double ref = std::stod(rows[i][2]);
+    const double err = std::stod(rows[i][9]);
+    EXPECT_NEAR(err, ref - theta, 1e-6);
+    sum_sq += err * err;
+    max_err = std::max(max_err, std::abs(err));
+    peak_T = std::max(peak_T, std::stod(rows[i][4]));
+    ++n;
+  }
+  EXPECT_NEAR(summary["rms_error_deg"].get<double>(), std::sqrt(sum_sq / n), 1e-6);
+  EXPECT_NEAR(summary["max_error_deg"].get<double>(), max_err, 1e-6);
+  EXPECT_NEAR(summary["peak_temperature_C"].get<double>(), peak_T, 1e-6);
+  for (const char* key : {"energy_J", "saturated_fraction", "solver_steps", "wall_time_ms"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_GT(summary["solver_steps"].get<long>(), 100);
+}
+
+TEST_F(CliTest, OverridesAndDurationChangeTheRun) {
+  const Result a = smarm("run --preset step --json --duration 20");
+  const Result b = smarm("run --preset step --json --duration 20 --set controller.K=2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(b.status, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out);
+  const auto jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["duration_s"].get<double>(), 20.0);
+  EXPECT_NE(ja["rms_error_deg"].get<double>(), jb["rms_error_deg"].get<double>());
+}
+
+TEST_F(CliTest, TextSummaryAndListings) {
+  const Result r = smarm("run --preset paper-hysteresis --duration 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("peak_temperature_C"), std::string::npos);
+  const Result p = smarm("presets");
+  EXPECT_EQ(p.status, 0);
+  for (const char* name : {"paper-tracking", "paper-hysteresis", "step"}) {
+    EXPECT_NE(p.out.find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(smarm("--version").status, 0);
+  const Result h = smarm("run --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("--metrics-from"), std::string::npos);
+  EXPECT_NE(smarm("--help").out.find("Examples"), std::string::npos);
+}
+
+TEST_F(CliTest, ScenarioFileRuns) {
+  write(
+      "s.json",
+      R"({"name": "mine", "duration_s": 5, "reference": {"type": "constant", "offset_deg": 20}})");
+  const Result r = smarm("run " + path("s.json") + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["scenario"], "mine");
+}
+
+TEST_F(CliTest, BadInputGetsOneLineAndStatusTwo) {
+  write("bad.json", "{\n  \"duration_s\": 10,\n  oops\n}");
+  expect_one_line(smarm("run " + path("bad.json")), 2, "bad.json:3:3");
+  write("unknown.json", R"({"plant": {"A_s": 80}})");
+  expect_one_line(smarm("run " + path("unknown.json")), 2, "plant.A_s: unknown key");
+  write("type.json", R"({"controller": {"K": "ten"}})");
+  expect_one_line(smarm("run " + path("type.json")), 2, "controller.K: must be a number");
+  write("range.json", R"({"plant": {"A_f_C": 50}})");
+  expect_one_line(smarm("run " + path("range.json")), 2, "plant.A_f_C");
+  expect_one_line(smarm("run " + path("absent.json")), 2, "absent.json");
+  expect_one_line(smarm("run --preset nope"), 2, "unknown preset");
+  expect_one_line(smarm("run --preset step --set controller.KK=1"), 2,
+                  "--set controller.KK=1: controller.KK: unknown key");
+  expect_one_line(smarm("run --preset step --set reference.period_s=-3 --set reference.type=sine"),
+                  2, "reference.period_s");
+  expect_one_line(smarm("run --preset step --set nonsense"), 2, "KEY=VALUE");
+  expect_one_line(smarm("run --preset step --metrics-from 100"), 2, "--metrics-from");
+  expect_one_line(smarm("run"), 2, "--preset");
+  expect_one_line(smarm("run --bogus"), 2, "bogus");
+  expect_one_line(smarm(""), 2, "subcommand");
+}
+
+TEST_F(CliTest, UnwritableOutputIsRefusedBeforeRunningAndLeavesNothing) {
+  const std::string target = path("no/such/dir/out.csv");
+  expect_one_line(smarm("run --preset step --csv " + target), 2, "--csv");
+  EXPECT_FALSE(fs::exists(target));
+  expect_one_line(smarm("run --preset step --csv " + dir_.string()), 2, "is a directory");
+}
+
+TEST_F(CliTest, SolverFailureReportsTheTimeWithStatusThreeAndWritesNoCsv) {
+  const Result r =
+      smarm("run --preset paper-tracking --set solver.max_steps=3 --csv " + path("x.csv"));
+  expect_one_line(r, 3, "solver failed at t = ");
+  EXPECT_FALSE(fs::exists(path("x.csv")));
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    ADD_FAILURE() << "left behind: " << entry.path();
+  }
+}
+
+TEST_F(CliTest, ExistingCsvIsReplacedWhole) {
+  write("out.csv", "old contents\n");
+  ASSERT_EQ(smarm("run --preset step --duration 1 --csv " + path("out.csv")).status, 0);
+  const auto rows = read_csv(path("out.csv"));
+  EXPECT_EQ(rows.size(), 102u);
+  EXPECT_EQ(rows[0][0], "t_s");
+}
+
+}  // namespace
