@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
+option(SMARM_BUILD_GUI "Build the desktop workbench (Qt 5, Qwt, OpenSceneGraph)" ON)
 option(SMARM_BUILD_TESTS "Build the test suite" ON)
 option(SMARM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(SMARM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
@@ -31,7 +32,17 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense su
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 
+if(SMARM_BUILD_GUI)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg OpenGL Test)
+  find_package(Qwt 6.1 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)
+endif()
+
 add_subdirectory(core)
+if(SMARM_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(SMARM_BUILD_TESTS)

@@ -1,0 +1,82 @@
+// smarm-workbench: the desktop application. Everything but main() lives in ui/.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+
+#include "core/presets.hpp"
+#include "core/scenario.hpp"
+#include "ui/main_window.hpp"
+
+int main(int argc, char** argv) {
+  // Debian's OpenSceneGraph is built for the compatibility profile: keep Qt's default format.
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("smarm-workbench");
+  QApplication::setApplicationVersion(SMARM_VERSION);
+  QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(
+      "SMArm Workbench: simulate, teach and tune the adaptive control of an SMA-actuated arm.\n\n"
+      "Examples:\n"
+      "  smarm-workbench\n"
+      "  smarm-workbench --preset paper-hysteresis\n"
+      "  smarm-workbench my-scenario.json\n"
+      "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90");
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
+                            "[FILE]");
+  QCommandLineOption preset({"p", "preset"}, "Open a built-in preset (default paper-tracking)",
+                            "NAME", "paper-tracking");
+  QCommandLineOption screenshot("screenshot", "Run to --at, save the window as a PNG and exit",
+                                "OUT.png");
+  QCommandLineOption at("at", "Simulated time for --screenshot, in seconds (default 60)", "SECONDS",
+                        "60");
+  QCommandLineOption paused("paused", "Open paused instead of running");
+  cli.addOptions({preset, screenshot, at, paused});
+  cli.process(app);
+
+  smarm::Scenario scenario;
+  try {
+    const QStringList files = cli.positionalArguments();
+    if (files.size() > 1)
+      throw smarm::ScenarioError("command line", "", "give at most one scenario file");
+    scenario = files.isEmpty() ? smarm::load_preset(cli.value(preset).toStdString())
+                               : smarm::load_scenario_file(files.front().toStdString());
+  } catch (const smarm::ScenarioError& e) {
+    std::fprintf(stderr, "smarm-workbench: error: %s\n", e.what());
+    return 2;
+  }
+
+  if (cli.isSet(screenshot)) {
+    bool ok = false;
+    const double t = cli.value(at).toDouble(&ok);
+    if (!ok || !(t >= 0.0) || t > 1e6) {
+      std::fprintf(stderr, "smarm-workbench: error: --at %s: expected seconds in [0, 1e6]\n",
+                   qPrintable(cli.value(at)));
+      return 2;
+    }
+    smarm::ui::MainWindow window(scenario, /*start_running=*/false);
+    window.show();
+    window.run_until(t);
+    // Let the window lay out and the 3D view draw a few frames.
+    QElapsedTimer settle;
+    settle.start();
+    while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+    const QImage image = window.render_window();
+    if (!image.save(cli.value(screenshot), "PNG")) {
+      std::fprintf(stderr, "smarm-workbench: error: --screenshot %s: cannot write the file\n",
+                   qPrintable(cli.value(screenshot)));
+      return 2;
+    }
+    return 0;
+  }
+
+  smarm::ui::MainWindow window(scenario, !cli.isSet(paused));
+  window.show();
+  return QApplication::exec();
+}

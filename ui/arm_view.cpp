@@ -1,0 +1,454 @@
+#include "ui/arm_view.hpp"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <osg/BlendFunc>
+#include <osg/Depth>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/LineStipple>
+#include <osg/LineWidth>
+#include <osg/Material>
+#include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/Viewer>
+
+namespace smarm::ui {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kDeg = kPi / 180.0;
+// The scene is in millimetres: the arm is 250 mm across.
+constexpr double kMm = 1000.0;
+constexpr double kBarTop_C = 200.0;
+
+osg::Vec4 rgba(QColor c, float alpha = 1.0f) {
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+          static_cast<float>(c.blueF()), alpha};
+}
+
+void set_material(osg::Node* node, osg::Vec4 colour) {
+  auto* m = new osg::Material;
+  m->setDiffuse(osg::Material::FRONT_AND_BACK, colour);
+  m->setAmbient(osg::Material::FRONT_AND_BACK, colour * 0.45f);
+  m->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
+  m->setShininess(osg::Material::FRONT_AND_BACK, 30.0f);
+  m->setAlpha(osg::Material::FRONT_AND_BACK, colour.a());
+  node->getOrCreateStateSet()->setAttributeAndModes(m, osg::StateAttribute::ON);
+}
+
+osg::Geode* solid(osg::Shape* shape, osg::Vec4 colour) {
+  auto* d = new osg::ShapeDrawable(shape);
+  auto* hints = new osg::TessellationHints;
+  hints->setDetailRatio(1.5f);
+  d->setTessellationHints(hints);
+  auto* g = new osg::Geode;
+  g->addDrawable(d);
+  set_material(g, colour);
+  return g;
+}
+
+// A line strip whose vertices and colour change every frame.
+osg::Geometry* dynamic_lines(float width, osg::Vec4 colour, bool stipple = false) {
+  auto* g = new osg::Geometry;
+  g->setUseDisplayList(false);
+  g->setUseVertexBufferObjects(true);
+  g->setDataVariance(osg::Object::DYNAMIC);
+  g->setVertexArray(new osg::Vec3Array);
+  auto* colours = new osg::Vec4Array;
+  colours->push_back(colour);
+  g->setColorArray(colours, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(new osg::DrawArrays(GL_LINE_STRIP, 0, 0));
+  osg::StateSet* ss = g->getOrCreateStateSet();
+  ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  ss->setAttributeAndModes(new osg::LineWidth(width));
+  ss->setMode(GL_LINE_SMOOTH, osg::StateAttribute::ON);
+  if (stipple) ss->setAttributeAndModes(new osg::LineStipple(2, 0x00FF));
+  return g;
+}
+
+void set_points(osg::Geometry* g, const std::vector<osg::Vec3>& pts) {
+  auto* v = static_cast<osg::Vec3Array*>(g->getVertexArray());
+  v->assign(pts.begin(), pts.end());
+  v->dirty();
+  static_cast<osg::DrawArrays*>(g->getPrimitiveSet(0))->setCount(static_cast<GLsizei>(pts.size()));
+  g->dirtyBound();
+}
+
+void set_colour(osg::Geometry* g, osg::Vec4 c) {
+  auto* colours = static_cast<osg::Vec4Array*>(g->getColorArray());
+  (*colours)[0] = c;
+  colours->dirty();
+}
+
+// A point of the x–z plane (the arm's plane) at depth y.
+osg::Vec3 xz(double x, double z, double y = 0.0) {
+  return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
+}
+
+osg::Matrix rotation_of(double theta_deg) {
+  // θ raises the hanging link towards +x: a rotation by −θ about +y.
+  return osg::Matrix::rotate(-theta_deg * kDeg, osg::Vec3(0, 1, 0));
+}
+
+}  // namespace
+
+QColor temperature_colour(double T_C, double cold_C, double hot_C) {
+  const double f = std::clamp((T_C - cold_C) / std::max(1.0, hot_C - cold_C), 0.0, 1.0);
+  // Blue → violet → red, at constant-ish lightness so that every step reads.
+  const QColor stops[] = {QColor(40, 100, 235), QColor(150, 70, 200), QColor(230, 35, 35)};
+  const double x = f * 2.0;
+  const int i = std::min(1, static_cast<int>(x));
+  const double w = x - i;
+  auto mix = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * w)); };
+  return {mix(stops[i].red(), stops[i + 1].red()), mix(stops[i].green(), stops[i + 1].green()),
+          mix(stops[i].blue(), stops[i + 1].blue())};
+}
+
+ArmView::ArmView(QWidget* parent) : QOpenGLWidget(parent) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 260);
+  setMouseTracking(false);
+  setToolTip(
+      "Left drag: orbit · right drag: zoom · middle drag: pan · wheel: zoom · "
+      "double-click: reset view");
+}
+
+ArmView::~ArmView() {
+  makeCurrent();
+  viewer_ = nullptr;
+  window_ = nullptr;
+  doneCurrent();
+}
+
+void ArmView::set_plant(const PlantParameters& p) {
+  plant_ = p;
+  geometry_dirty_ = true;
+  update();
+}
+
+void ArmView::set_state(const ArmState& s) {
+  state_ = s;
+  update();
+}
+
+void ArmView::set_safety_limits(double max_temperature_C, double max_stress_MPa) {
+  max_temperature_C_ = max_temperature_C;
+  max_stress_MPa_ = max_stress_MPa;
+  update();
+}
+
+void ArmView::reset_view() {
+  if (manipulator_) manipulator_->home(0.0);
+  update();
+}
+
+void ArmView::initializeGL() {
+  const double dpr = devicePixelRatioF();
+  viewer_ = new osgViewer::Viewer;
+  window_ = viewer_->setUpViewerAsEmbeddedInWindow(0, 0, static_cast<int>(width() * dpr),
+                                                   static_cast<int>(height() * dpr));
+  viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
+  viewer_->getCamera()->setClearColor(osg::Vec4(0.93f, 0.95f, 0.98f, 1.0f));
+  viewer_->getCamera()->setProjectionMatrixAsPerspective(
+      30.0, std::max(1.0, static_cast<double>(width()) / std::max(1, height())), 10.0, 5000.0);
+  manipulator_ = new osgGA::TrackballManipulator;
+  manipulator_->setAllowThrow(false);
+  viewer_->setCameraManipulator(manipulator_, false);
+  build_scene();
+  viewer_->setSceneData(root_);
+  manipulator_->setHomePosition(osg::Vec3d(-30, -720, 40), osg::Vec3d(-30, 0, -40),
+                                osg::Vec3d(0, 0, 1));
+  manipulator_->home(0.0);
+  viewer_->realize();
+}
+
+void ArmView::resizeGL(int w, int h) {
+  if (!window_) return;
+  const double dpr = devicePixelRatioF();
+  const int pw = static_cast<int>(w * dpr);
+  const int ph = static_cast<int>(h * dpr);
+  window_->resized(0, 0, pw, ph);
+  window_->getEventQueue()->windowResize(0, 0, pw, ph);
+  viewer_->getCamera()->setViewport(0, 0, pw, ph);
+  viewer_->getCamera()->setProjectionMatrixAsPerspective(
+      30.0, static_cast<double>(pw) / std::max(1, ph), 10.0, 5000.0);
+}
+
+void ArmView::build_scene() {
+  root_ = new osg::Group;
+  static_parts_ = new osg::Group;
+  root_->addChild(static_parts_);
+  link_ = new osg::MatrixTransform;
+  ghost_ = new osg::MatrixTransform;
+  root_->addChild(link_);
+  root_->addChild(ghost_);
+
+  auto* wire_geode = new osg::Geode;
+  wire_ = dynamic_lines(5.0f, osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
+  wire_geode->addDrawable(wire_);
+  root_->addChild(wire_geode);
+
+  auto* arc_geode = new osg::Geode;
+  arc_ = dynamic_lines(2.0f, osg::Vec4(0.25f, 0.25f, 0.3f, 1.0f));
+  arc_geode->addDrawable(arc_);
+  root_->addChild(arc_geode);
+  geometry_dirty_ = true;
+}
+
+void ArmView::update_scene() {
+  const double r = plant_.coupler_radius_m * kMm;
+  const double L = plant_.link_length_m * kMm;
+  const double L0 = plant_.fixed_link_length_m * kMm;
+  if (geometry_dirty_) {
+    geometry_dirty_ = false;
+    static_parts_->removeChildren(0, static_parts_->getNumChildren());
+    link_->removeChildren(0, link_->getNumChildren());
+    ghost_->removeChildren(0, ghost_->getNumChildren());
+    const osg::Vec4 carbon(0.18f, 0.19f, 0.21f, 1.0f);
+    const osg::Vec4 alu(0.72f, 0.74f, 0.78f, 1.0f);
+    // Base: a wall plate with the winding wheel, then the fixed link to the joint.
+    static_parts_->addChild(solid(new osg::Box(xz(-L0 - 12.0, 0.0), 14.0f, 70.0f, 110.0f), alu));
+    static_parts_->addChild(
+        solid(new osg::Box(xz(-L0 / 2.0, 0.0, 6.0), static_cast<float>(L0), 8.0f, 8.0f), carbon));
+    auto* wheel = new osg::Cylinder(xz(-L0 + 14.0, r + 12.0, -8.0), 12.0f, 5.0f);
+    wheel->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+    static_parts_->addChild(solid(wheel, alu));
+    // The joint: coupler 1 (the SMA wire's, in front) and coupler 2 (the rigid wire's).
+    for (double y : {-8.0, 8.0}) {
+      auto* c = new osg::Cylinder(xz(0, 0, y), static_cast<float>(r), 5.0f);
+      c->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+      static_parts_->addChild(solid(c, y < 0 ? osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f) : alu));
+    }
+    auto* axle = new osg::Cylinder(xz(0, 0, 0), 1.5f, 26.0f);
+    axle->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+    static_parts_->addChild(solid(axle, carbon));
+    // The torsional spring between the couplers: a helix around the axis.
+    auto* spring_geode = new osg::Geode;
+    auto* spring = dynamic_lines(2.0f, osg::Vec4(0.55f, 0.57f, 0.6f, 1.0f));
+    std::vector<osg::Vec3> coil;
+    for (int i = 0; i <= 200; ++i) {
+      const double a = i / 200.0 * 6.0 * 2 * kPi;
+      coil.push_back(xz(0.55 * r * std::cos(a), 0.55 * r * std::sin(a), -5.0 + 10.0 * i / 200.0));
+    }
+    set_points(spring, coil);
+    spring_geode->addDrawable(spring);
+    static_parts_->addChild(spring_geode);
+    // End-stop marks at θ_min and θ_max.
+    for (double th : {plant_.theta_min_rad, plant_.theta_max_rad}) {
+      auto* stop = new osg::MatrixTransform(rotation_of(th / kDeg));
+      stop->addChild(solid(new osg::Box(xz(0, -r - 26.0, -14.0), 3.0f, 3.0f, 16.0f),
+                           osg::Vec4(0.8f, 0.2f, 0.2f, 1.0f)));
+      static_parts_->addChild(stop);
+    }
+    // The moving link hangs from the joint; the ghost shows where θ_d would put it.
+    link_->addChild(
+        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 9.0f, 9.0f, static_cast<float>(L)), carbon));
+    link_->addChild(
+        solid(new osg::Sphere(xz(0, -L, 2.0), 7.0f), osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f)));
+    osg::Geode* ghost =
+        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)),
+              osg::Vec4(1.0f, 0.55f, 0.1f, 0.3f));
+    osg::StateSet* ss = ghost->getOrCreateStateSet();
+    ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+    ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    ghost_->addChild(ghost);
+  }
+
+  link_->setMatrix(rotation_of(state_.theta_deg));
+  const bool has_ref = std::isfinite(state_.theta_ref_deg);
+  ghost_->setNodeMask(has_ref ? ~0u : 0u);
+  if (has_ref) ghost_->setMatrix(rotation_of(state_.theta_ref_deg));
+
+  // The wire: from the winding wheel along the fixed link to the top of coupler 1, then
+  // wrapped around it down to its anchor, which turns with the link (angle θ from +x).
+  std::vector<osg::Vec3> wire;
+  const double y = -11.0;
+  const double wheel_x = -L0 + 14.0;
+  const double wheel_z = r + 12.0;
+  for (int i = 0; i <= 24; ++i) {  // half a turn around the wheel, top to bottom
+    const double a = kPi / 2 + kPi * i / 24.0;
+    wire.push_back(xz(wheel_x + 12.5 * std::cos(a), wheel_z + 12.5 * std::sin(a), y));
+  }
+  wire.push_back(xz(0.0, r + 0.5, y));
+  const double anchor = state_.theta_deg * kDeg;  // from +x towards +z
+  const int n = 24;
+  for (int i = 1; i <= n; ++i) {
+    const double a = kPi / 2 + (anchor - kPi / 2) * i / n;
+    wire.push_back(xz((r + 0.6) * std::cos(a), (r + 0.6) * std::sin(a), y));
+  }
+  set_points(wire_, wire);
+  const bool hot = state_.temperature_C > max_temperature_C_;
+  const bool overstressed = state_.stress_MPa > max_stress_MPa_;
+  QColor c = temperature_colour(state_.temperature_C, plant_.T_amb_C, kBarTop_C);
+  if (hot || overstressed) {
+    // A warning that reads at a glance: the wire glows yellow-white over the limit.
+    c = overstressed && !hot ? QColor(200, 0, 230) : QColor(255, 230, 80);
+  }
+  set_colour(wire_, rgba(c));
+  wire_->getOrCreateStateSet()->setAttributeAndModes(
+      new osg::LineWidth(hot || overstressed ? 8.0f : 5.0f));
+
+  // The angle arc, from straight down to the link, in front of the joint.
+  std::vector<osg::Vec3> arc;
+  const double R = 42.0;
+  arc.push_back(xz(0, -R - 14.0, -14.0));
+  arc.push_back(xz(0, 0, -14.0));
+  const int m = std::max(2, static_cast<int>(std::abs(state_.theta_deg) / 2.0));
+  for (int i = 0; i <= m; ++i) {
+    const double a = -kPi / 2 + state_.theta_deg * kDeg * i / m;
+    arc.push_back(xz(R * std::cos(a), R * std::sin(a), -14.0));
+  }
+  set_points(arc_, arc);
+}
+
+void ArmView::paintGL() {
+  if (!viewer_) return;
+  // Qt renders into its own framebuffer object, whose id changes on resize.
+  window_->setDefaultFboId(defaultFramebufferObject());
+  update_scene();
+  viewer_->frame();
+  draw_overlay();
+}
+
+void ArmView::draw_overlay() {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  QFont big = font();
+  big.setPointSizeF(12.5);
+  big.setBold(true);
+  QFont small = font();
+  small.setPointSizeF(9.0);
+
+  // Readouts, top left.
+  p.setPen(QColor(20, 90, 200));
+  p.setFont(big);
+  p.drawText(QPoint(12, 24), QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1));
+  if (std::isfinite(state_.theta_ref_deg)) {
+    p.setPen(QColor(215, 105, 0));
+    p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
+  }
+  p.setFont(small);
+  p.setPen(QColor(40, 40, 40));
+  p.drawText(QPoint(12, 68), QString("T = %1 °C   σ = %2 MPa   V = %3 V")
+                                 .arg(state_.temperature_C, 0, 'f', 1)
+                                 .arg(state_.stress_MPa, 0, 'f', 0)
+                                 .arg(state_.voltage_V, 0, 'f', 2));
+  p.drawText(QPoint(12, 86), QString("t = %1 s").arg(state_.t_s, 0, 'f', 1));
+
+  // Colour bar with °C labels, right edge.
+  const int bar_w = 14;
+  const int top = 30;
+  const int bottom = height() - 40;
+  const int x = width() - bar_w - 44;
+  const double cold = plant_.T_amb_C;
+  QLinearGradient grad(0, bottom, 0, top);
+  for (int i = 0; i <= 10; ++i) {
+    grad.setColorAt(i / 10.0,
+                    temperature_colour(cold + (kBarTop_C - cold) * i / 10.0, cold, kBarTop_C));
+  }
+  p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
+  p.setPen(QColor(90, 90, 90));
+  p.drawRect(QRect(x, top, bar_w, bottom - top));
+  auto y_of = [&](double T) {
+    return bottom - static_cast<int>((std::clamp(T, cold, kBarTop_C) - cold) / (kBarTop_C - cold) *
+                                     (bottom - top));
+  };
+  p.setFont(small);
+  for (double T : {cold, 50.0, 100.0, 150.0, 200.0}) {
+    if (T < cold || (T != cold && T - cold < 12.0)) continue;
+    const int y = y_of(T);
+    p.drawLine(x + bar_w, y, x + bar_w + 4, y);
+    p.drawText(QPoint(x + bar_w + 6, y + 4), QString("%1").arg(T, 0, 'f', 0));
+  }
+  p.drawText(QPoint(x - 8, top - 10), "wire °C");
+  // Safe limit and the current temperature on the bar.
+  p.setPen(QPen(QColor(200, 0, 0), 2));
+  p.drawLine(x - 4, y_of(max_temperature_C_), x + bar_w + 4, y_of(max_temperature_C_));
+  const int yt = y_of(state_.temperature_C);
+  QPolygon tri;
+  tri << QPoint(x - 2, yt) << QPoint(x - 10, yt - 5) << QPoint(x - 10, yt + 5);
+  p.setBrush(Qt::black);
+  p.setPen(Qt::NoPen);
+  p.drawPolygon(tri);
+
+  // Safety warnings, bottom left.
+  QStringList warnings;
+  if (state_.temperature_C > max_temperature_C_) {
+    warnings << QString("Wire above the safe limit (%1 °C)").arg(max_temperature_C_, 0, 'f', 0);
+  }
+  if (state_.stress_MPa > max_stress_MPa_) {
+    warnings << QString("Wire stress above %1 MPa").arg(max_stress_MPa_, 0, 'f', 0);
+  }
+  if (!warnings.isEmpty()) {
+    QFont wf = font();
+    wf.setBold(true);
+    wf.setPointSizeF(10.5);
+    p.setFont(wf);
+    const QString text = "⚠ " + warnings.join("  ·  ");
+    const QRect box(8, height() - 34,
+                    std::min(width() - 16, p.fontMetrics().horizontalAdvance(text) + 16), 26);
+    p.setBrush(QColor(200, 20, 20, 225));
+    p.drawRoundedRect(box, 5, 5);
+    p.setPen(Qt::white);
+    p.drawText(box, Qt::AlignCenter, text);
+  }
+}
+
+namespace {
+int osg_button(Qt::MouseButton b) {
+  switch (b) {
+    case Qt::LeftButton:
+      return 1;
+    case Qt::MiddleButton:
+      return 2;
+    case Qt::RightButton:
+      return 3;
+    default:
+      return 0;
+  }
+}
+}  // namespace
+
+void ArmView::mousePressEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const double dpr = devicePixelRatioF();
+  window_->getEventQueue()->mouseButtonPress(
+      static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr), osg_button(e->button()));
+  update();
+}
+
+void ArmView::mouseReleaseEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const double dpr = devicePixelRatioF();
+  window_->getEventQueue()->mouseButtonRelease(
+      static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr), osg_button(e->button()));
+  update();
+}
+
+void ArmView::mouseMoveEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const double dpr = devicePixelRatioF();
+  window_->getEventQueue()->mouseMotion(static_cast<float>(e->x() * dpr),
+                                        static_cast<float>(e->y() * dpr));
+  update();
+}
+
+void ArmView::mouseDoubleClickEvent(QMouseEvent*) { reset_view(); }
+
+void ArmView::wheelEvent(QWheelEvent* e) {
+  if (!window_) return;
+  window_->getEventQueue()->mouseScroll(e->angleDelta().y() > 0
+                                            ? osgGA::GUIEventAdapter::SCROLL_UP
+                                            : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  update();
+}
+
+}  // namespace smarm::ui

@@ -1,0 +1,88 @@
+// The live 3D view of the arm: OpenSceneGraph inside a QOpenGLWidget through
+// osgViewer::GraphicsWindowEmbedded (a thin adapter of our own; see stack-notes). Geometry
+// comes from the plant parameters; the state from the latest sample.
+#pragma once
+
+#include <QImage>
+#include <QOpenGLWidget>
+#include <osg/ref_ptr>
+
+#include "core/parameters.hpp"
+
+namespace osg {
+class Geometry;
+class Group;
+class MatrixTransform;
+}  // namespace osg
+namespace osgGA {
+class TrackballManipulator;
+}
+namespace osgViewer {
+class GraphicsWindowEmbedded;
+class Viewer;
+}  // namespace osgViewer
+
+namespace smarm::ui {
+
+/// What the view shows of one instant.
+struct ArmState {
+  double theta_deg = 0.0;
+  double theta_ref_deg = 0.0;  ///< NaN: no reference, no ghost.
+  double temperature_C = 25.0;
+  double stress_MPa = 0.0;
+  double voltage_V = 0.0;
+  double t_s = 0.0;
+};
+
+/// Ambient blue to hot red, for the wire and the colour bar.
+QColor temperature_colour(double T_C, double cold_C, double hot_C);
+
+class ArmView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit ArmView(QWidget* parent = nullptr);
+  ~ArmView() override;
+
+  void set_plant(const PlantParameters& p);
+  void set_state(const ArmState& s);
+  /// Temperatures above this colour the wire as a warning, stresses above the other too.
+  void set_safety_limits(double max_temperature_C, double max_stress_MPa);
+  const ArmState& state() const { return state_; }
+
+ public slots:
+  void reset_view();
+
+ protected:
+  void initializeGL() override;
+  void resizeGL(int w, int h) override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+
+ private:
+  void build_scene();
+  void update_scene();
+  void draw_overlay();
+
+  PlantParameters plant_;
+  ArmState state_;
+  double max_temperature_C_ = 150.0;
+  double max_stress_MPa_ = 200.0;
+  bool geometry_dirty_ = true;
+
+  osg::ref_ptr<osgViewer::Viewer> viewer_;
+  osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
+  osg::ref_ptr<osgGA::TrackballManipulator> manipulator_;
+  osg::ref_ptr<osg::Group> root_;
+  osg::ref_ptr<osg::Group> static_parts_;
+  osg::ref_ptr<osg::MatrixTransform> link_;
+  osg::ref_ptr<osg::MatrixTransform> ghost_;
+  osg::ref_ptr<osg::Geometry> wire_;
+  osg::ref_ptr<osg::Geometry> arc_;
+};
+
+}  // namespace smarm::ui

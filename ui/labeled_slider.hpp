@@ -1,0 +1,41 @@
+// A slider and a spin box showing one value with its unit; the slider can be logarithmic
+// for ranges that span decades.
+#pragma once
+
+#include <QWidget>
+
+class QSlider;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace smarm::ui {
+
+class LabeledSlider : public QWidget {
+  Q_OBJECT
+
+ public:
+  LabeledSlider(const QString& label, const QString& unit, double min, double max, int decimals,
+                bool logarithmic, QWidget* parent = nullptr);
+
+  double value() const;
+  /// Sets without emitting valueChanged (for showing what the simulation has).
+  void set_value_silently(double v);
+  void set_value(double v);  ///< Emits valueChanged, as a user would.
+  QSlider* slider() const { return slider_; }
+  QDoubleSpinBox* spin_box() const { return spin_; }
+
+ signals:
+  void valueChanged(double value);
+
+ private:
+  int to_slider(double v) const;
+  double from_slider(int pos) const;
+
+  QSlider* slider_;
+  QDoubleSpinBox* spin_;
+  double min_;
+  double max_;
+  bool log_;
+};
+
+}  // namespace smarm::ui

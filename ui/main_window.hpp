@@ -1,0 +1,108 @@
+// The workbench window: the 3D arm and the hysteresis plot, the stacked live plots, the
+// control dock, a toolbar to run, pause, step, reset and set the speed, and a status bar.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QThread>
+#include <memory>
+
+#include "core/scenario.hpp"
+#include "ui/plot_panel.hpp"
+#include "ui/run_history.hpp"
+#include "ui/sample_buffer.hpp"
+#include "ui/simulation_worker.hpp"
+
+class QAction;
+class QLabel;
+class QSlider;
+class QTimer;
+class QDoubleSpinBox;
+class QCheckBox;
+
+namespace smarm::ui {
+
+class ArmView;
+class ControlDock;
+class ParameterEditor;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// Opens on the scenario, running unless `start_running` is false.
+  explicit MainWindow(const Scenario& scenario, bool start_running = true,
+                      QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
+  void run_until(double t_s);
+  /// The whole window as a picture, with the 3D view's overlay.
+  QImage render_window();
+  /// Moves everything the simulation has produced into the plots and the 3D view now.
+  void drain_samples();
+
+  // For tests and scripting.
+  const Scenario& scenario() const { return scenario_; }
+  const RunHistory& history() const { return history_; }
+  ControlDock* control_dock() const { return controls_; }
+  ParameterEditor* parameter_editor() const { return parameters_; }
+  PlotPanel* plot_panel() const { return plots_; }
+  ArmView* arm_view() const { return arm_; }
+  QAction* run_action() const { return run_; }
+  QAction* reset_action() const { return reset_; }
+  bool running() const { return status_.running; }
+  /// Number of changes the simulation has applied since start (tests wait on it).
+  int applied_changes() const { return applied_changes_; }
+
+ public slots:
+  void set_running(bool running);
+  void reset_run();
+  void load_preset(const QString& name);
+
+ private:
+  void build_actions();
+  void build_layout();
+  void on_frame();
+  void on_status(const WorkerStatus& st);
+  void on_restarted(const Scenario& s);
+  void on_applied(const Scenario& s);
+  void on_failed(const QString& message);
+  void on_rejected(const QString& message);
+  void send_plant(const PlantParameters& p);
+  void show_scenario(const Scenario& s);
+  void update_title();
+  template <typename F>
+  void post(F&& f);
+
+  Scenario scenario_;
+  SampleBuffer buffer_{200000};
+  RunHistory history_;
+  QThread thread_;
+  SimulationWorker* worker_ = nullptr;
+  WorkerStatus status_;
+  int applied_changes_ = 0;
+
+  ArmView* arm_ = nullptr;
+  PlotPanel* plots_ = nullptr;
+  ControlDock* controls_ = nullptr;
+  ParameterEditor* parameters_ = nullptr;
+  QAction* run_ = nullptr;
+  QAction* step_ = nullptr;
+  QAction* reset_ = nullptr;
+  QSlider* speed_ = nullptr;
+  QLabel* speed_label_ = nullptr;
+  QDoubleSpinBox* window_s_ = nullptr;
+  QCheckBox* whole_run_ = nullptr;
+  QAction* live_ = nullptr;
+  QLabel* status_time_ = nullptr;
+  QLabel* status_factor_ = nullptr;
+  QLabel* status_steps_ = nullptr;
+  QLabel* status_fps_ = nullptr;
+  QTimer* frame_timer_ = nullptr;
+  QElapsedTimer fps_clock_;
+  int frames_ = 0;
+  double fps_ = 0.0;
+};
+
+}  // namespace smarm::ui

@@ -1,0 +1,493 @@
+#include "ui/plot_panel.hpp"
+
+#include <qwt_legend.h>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+#include <qwt_plot_legenditem.h>
+#include <qwt_plot_magnifier.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_zoneitem.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_draw.h>
+#include <qwt_scale_widget.h>
+#include <qwt_series_data.h>
+#include <qwt_symbol.h>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace smarm::ui {
+
+// A window onto the run history as (x, y) points, without copying the samples.
+class HistorySeries : public QwtSeriesData<QPointF> {
+ public:
+  HistorySeries(const RunHistory* h, double Sample::*x, double Sample::*y)
+      : history_(h), x_(x), y_(y) {}
+
+  void set_range(std::size_t begin, std::size_t end, std::size_t stride) {
+    begin_ = begin;
+    end_ = std::max(begin, end);
+    stride_ = std::max<std::size_t>(1, stride);
+    count_ = (end_ - begin_ + stride_ - 1) / stride_;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (std::size_t i = 0; i < count_; ++i) {
+      const QPointF p = sample(i);
+      if (!std::isfinite(p.y())) continue;
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+      y0 = std::min(y0, p.y());
+      y1 = std::max(y1, p.y());
+    }
+    rect_ = count_ && x0 <= x1 ? QRectF(x0, y0, x1 - x0, y1 - y0) : QRectF(1, 1, -2, -2);
+  }
+
+  size_t size() const override { return count_; }
+  QPointF sample(size_t i) const override {
+    const Sample& s = history_->samples()[begin_ + i * stride_];
+    return {s.*x_, s.*y_};
+  }
+  QRectF boundingRect() const override { return rect_; }
+  double max_y() const { return rect_.isValid() ? rect_.bottom() : 0.0; }
+
+ private:
+  const RunHistory* history_;
+  double Sample::*x_;
+  double Sample::*y_;
+  std::size_t begin_ = 0;
+  std::size_t end_ = 0;
+  std::size_t stride_ = 1;
+  std::size_t count_ = 0;
+  QRectF rect_;
+};
+
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr std::size_t kMaxPointsPerCurve = 4000;
+
+// Reads values under the cursor with their units; zooms with a rubber band.
+class Zoomer : public QwtPlotZoomer {
+ public:
+  Zoomer(QWidget* canvas, QString x_name, QString x_unit, QString y_name, QString y_unit)
+      : QwtPlotZoomer(canvas),
+        x_name_(std::move(x_name)),
+        x_unit_(std::move(x_unit)),
+        y_name_(std::move(y_name)),
+        y_unit_(std::move(y_unit)) {
+    setTrackerMode(QwtPicker::AlwaysOn);
+    setRubberBandPen(QPen(QColor(40, 40, 40), 1, Qt::DashLine));
+    setTrackerPen(QPen(QColor(20, 20, 20)));
+  }
+
+ protected:
+  QwtText trackerTextF(const QPointF& p) const override {
+    QwtText t(QString("%1 = %2 %3,  %4 = %5 %6")
+                  .arg(x_name_)
+                  .arg(p.x(), 0, 'f', 2)
+                  .arg(x_unit_)
+                  .arg(y_name_)
+                  .arg(p.y(), 0, 'f', 2)
+                  .arg(y_unit_));
+    t.setBackgroundBrush(QColor(255, 255, 255, 210));
+    return t;
+  }
+
+ private:
+  QString x_name_, x_unit_, y_name_, y_unit_;
+};
+
+class Magnifier : public QwtPlotMagnifier {
+ public:
+  Magnifier(QWidget* canvas, std::function<void()> on_zoom)
+      : QwtPlotMagnifier(canvas), on_zoom_(std::move(on_zoom)) {}
+
+ protected:
+  void rescale(double factor) override {
+    QwtPlotMagnifier::rescale(factor);
+    on_zoom_();
+  }
+
+ private:
+  std::function<void()> on_zoom_;
+};
+
+QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
+  auto* plot = new QwtPlot(parent);
+  plot->setCanvasBackground(Qt::white);
+  plot->setAxisTitle(QwtPlot::yLeft, y_title);
+  QFont f = plot->axisFont(QwtPlot::yLeft);
+  f.setPointSizeF(8.5);
+  plot->setAxisFont(QwtPlot::yLeft, f);
+  plot->setAxisFont(QwtPlot::xBottom, f);
+  QwtText title = plot->axisTitle(QwtPlot::yLeft);
+  QFont tf = title.font();
+  tf.setPointSizeF(9.0);
+  tf.setBold(false);
+  title.setFont(tf);
+  plot->setAxisTitle(QwtPlot::yLeft, title);
+  auto* grid = new QwtPlotGrid;
+  grid->setMajorPen(QPen(QColor(225, 225, 225), 0));
+  grid->attach(plot);
+  if (auto* canvas = qobject_cast<QwtPlotCanvas*>(plot->canvas())) {
+    canvas->setFrameStyle(static_cast<int>(QFrame::Box) | static_cast<int>(QFrame::Plain));
+    canvas->setLineWidth(1);
+  }
+  plot->setMinimumHeight(110);
+  return plot;
+}
+
+QwtPlotCurve* make_curve(const QString& title, QColor color, Qt::PenStyle style, QwtPlot* plot,
+                         double width = 1.6) {
+  auto* c = new QwtPlotCurve(title);
+  c->setPen(QPen(color, width, style));
+  c->setRenderHint(QwtPlotItem::RenderAntialiased, true);
+  c->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
+  c->attach(plot);
+  return c;
+}
+
+QwtPlotMarker* make_hline(QwtPlot* plot, QColor color, const QString& label) {
+  auto* m = new QwtPlotMarker;
+  m->setLineStyle(QwtPlotMarker::HLine);
+  m->setLinePen(QPen(color, 1.2, Qt::DashLine));
+  QwtText t(label);
+  t.setColor(color);
+  QFont f = t.font();
+  f.setPointSizeF(8.0);
+  t.setFont(f);
+  m->setLabel(t);
+  m->setLabelAlignment(Qt::AlignLeft | Qt::AlignTop);
+  m->attach(plot);
+  return m;
+}
+
+QwtPlotZoneItem* make_band(QwtPlot* plot, QColor color, Qt::Orientation orientation) {
+  auto* z = new QwtPlotZoneItem;
+  z->setOrientation(orientation);
+  z->setBrush(color);
+  z->setPen(QPen(Qt::NoPen));
+  z->setZ(-1);
+  z->attach(plot);
+  return z;
+}
+
+void add_legend(QwtPlot* plot) {
+  auto* legend = new QwtPlotLegendItem;
+  legend->setAlignment(Qt::AlignTop | Qt::AlignRight);
+  legend->setBackgroundBrush(QColor(255, 255, 255, 200));
+  legend->setBorderPen(QPen(QColor(200, 200, 200)));
+  legend->setBorderRadius(3);
+  legend->setMargin(2);
+  legend->setSpacing(2);
+  legend->setItemMargin(0);
+  QFont f = legend->font();
+  f.setPointSizeF(8.0);
+  legend->setFont(f);
+  legend->setMaxColumns(4);
+  legend->attach(plot);
+}
+
+// Sets n zones of the pool to the time intervals where pred holds, hiding the rest.
+template <typename Pred>
+void mark_intervals(std::vector<QwtPlotZoneItem*>& pool, QwtPlot* plot, QColor color,
+                    const std::vector<Sample>& s, std::size_t i0, std::size_t i1, Pred pred) {
+  std::size_t used = 0;
+  std::size_t i = i0;
+  while (i < i1) {
+    while (i < i1 && !pred(s[i])) ++i;
+    if (i >= i1) break;
+    const std::size_t start = i;
+    while (i < i1 && pred(s[i])) ++i;
+    if (used == pool.size()) pool.push_back(make_band(plot, color, Qt::Vertical));
+    pool[used]->setInterval(s[start].t_s, s[std::min(i, i1 - 1)].t_s);
+    pool[used]->setVisible(true);
+    ++used;
+  }
+  for (std::size_t k = used; k < pool.size(); ++k) pool[k]->setVisible(false);
+}
+
+}  // namespace
+
+PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
+    : QWidget(parent), history_(history) {
+  build_time_plots();
+  build_xy_plot();
+  set_scenario(scenario_);
+}
+
+PlotPanel::~PlotPanel() = default;
+
+void PlotPanel::build_time_plots() {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+
+  plots_[kAngle] = make_plot("angle (deg)", this);
+  plots_[kVoltage] = make_plot("voltage (V)", this);
+  plots_[kTemperature] = make_plot("temperature (°C)", this);
+  plots_[kMartensite] = make_plot("martensite ξ (–)", this);
+  plots_[kMartensite]->setAxisTitle(QwtPlot::xBottom, "time (s)");
+
+  auto add = [&](Plot p, const QString& title, QColor color, Qt::PenStyle style,
+                 double Sample::*y) {
+    auto* curve = make_curve(title, color, style, plots_[p]);
+    auto* series = new HistorySeries(history_, &Sample::t_s, y);
+    curve->setData(series);
+    curves_.push_back(curve);
+    series_.push_back(series);
+  };
+  // Bands first, so the curves are drawn over them.
+  austenite_band_ = make_band(plots_[kTemperature], QColor(255, 150, 60, 55), Qt::Horizontal);
+  martensite_band_ = make_band(plots_[kTemperature], QColor(80, 140, 255, 55), Qt::Horizontal);
+  austenite_band_->setTitle("A_s…A_f");
+  martensite_band_->setTitle("M_f…M_s");
+
+  add(kAngle, "θ", QColor(20, 90, 200), Qt::SolidLine, &Sample::theta_deg);
+  add(kAngle, "θ_d (reference)", QColor(240, 120, 0), Qt::DashLine, &Sample::theta_ref_deg);
+  add(kVoltage, "V", QColor(20, 140, 60), Qt::SolidLine, &Sample::voltage_V);
+  add(kTemperature, "T", QColor(200, 30, 30), Qt::SolidLine, &Sample::temperature_C);
+  add(kMartensite, "ξ", QColor(120, 50, 160), Qt::SolidLine, &Sample::martensite);
+
+  v_min_line_ = make_hline(plots_[kVoltage], QColor(110, 110, 110), "V_min");
+  v_max_line_ = make_hline(plots_[kVoltage], QColor(110, 110, 110), "V_max");
+  v_min_line_->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+  T_limit_line_ = make_hline(plots_[kTemperature], QColor(200, 0, 0), "safe limit");
+
+  plots_[kAngle]->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
+  plots_[kVoltage]->setAxisScale(QwtPlot::yLeft, -0.5, 10.5, 2.0);
+  plots_[kMartensite]->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
+
+  const QString names[] = {"θ", "V", "T", "ξ"};
+  const QString units[] = {"°", "V", "°C", ""};
+  for (int p = kAngle; p <= kMartensite; ++p) {
+    QwtPlot* plot = plots_[p];
+    add_legend(plot);
+    auto* zoomer = new Zoomer(plot->canvas(), "t", "s", names[p], units[p]);
+    zoomers_[static_cast<std::size_t>(p)] = zoomer;
+    connect(zoomer, &QwtPlotZoomer::zoomed, this, [this, plot](const QRectF&) {
+      // One time axis: a zoom in one plot sets the time range of all of them.
+      const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
+      for (int q = kAngle; q <= kMartensite; ++q) {
+        if (plots_[q] != plot)
+          plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
+      }
+      set_scrolling_paused(true);
+      refresh();
+    });
+    auto* panner = new QwtPlotPanner(plot->canvas());
+    panner->setMouseButton(Qt::MiddleButton);
+    connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) {
+      const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
+      for (int q = kAngle; q <= kMartensite; ++q) {
+        if (plots_[q] != plot)
+          plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
+      }
+      set_scrolling_paused(true);
+      refresh();
+    });
+    new Magnifier(plot->canvas(), [this] { set_scrolling_paused(true); });
+    layout->addWidget(plot, p == kMartensite ? 5 : 4);
+  }
+  band_label_ = new QLabel(this);
+  band_label_->setStyleSheet("color: #555; font-size: 8pt;");
+  layout->addWidget(band_label_);
+  align_axes();
+}
+
+void PlotPanel::build_xy_plot() {
+  xy_box_ = new QWidget;
+  auto* v = new QVBoxLayout(xy_box_);
+  v->setContentsMargins(0, 0, 0, 0);
+  v->setSpacing(2);
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel("Hysteresis:"));
+  xy_choice_ = new QComboBox;
+  xy_choice_->addItem("θ against V");
+  xy_choice_->addItem("ξ against T");
+  xy_choice_->setToolTip("What the X–Y plot shows over the visible time range");
+  row->addWidget(xy_choice_, 1);
+  v->addLayout(row);
+  plots_[kXY] = make_plot("angle θ (deg)", xy_box_);
+  plots_[kXY]->setMinimumHeight(160);
+  v->addWidget(plots_[kXY], 1);
+  xy_curve_ = make_curve("", QColor(20, 90, 200), Qt::SolidLine, plots_[kXY], 1.3);
+  xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
+  xy_curve_->setData(xy_series_);
+  xy_now_ = new QwtPlotMarker;
+  xy_now_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(230, 40, 40)),
+                                   QPen(Qt::black, 1), QSize(9, 9)));
+  xy_now_->attach(plots_[kXY]);
+  new Zoomer(plots_[kXY]->canvas(), "x", "", "y", "");
+  connect(xy_choice_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+    set_xy_mode(i == 0 ? XYMode::theta_vs_voltage : XYMode::xi_vs_temperature);
+  });
+  set_xy_mode(XYMode::theta_vs_voltage);
+}
+
+void PlotPanel::set_xy_mode(XYMode mode) {
+  xy_mode_ = mode;
+  xy_choice_->blockSignals(true);
+  xy_choice_->setCurrentIndex(mode == XYMode::theta_vs_voltage ? 0 : 1);
+  xy_choice_->blockSignals(false);
+  QwtPlot* p = plots_[kXY];
+  if (mode == XYMode::theta_vs_voltage) {
+    xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
+    p->setAxisTitle(QwtPlot::xBottom, "voltage V (V)");
+    p->setAxisTitle(QwtPlot::yLeft, "angle θ (deg)");
+    p->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
+  } else {
+    xy_series_ = new HistorySeries(history_, &Sample::temperature_C, &Sample::martensite);
+    p->setAxisTitle(QwtPlot::xBottom, "temperature T (°C)");
+    p->setAxisTitle(QwtPlot::yLeft, "martensite ξ (–)");
+    p->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
+  }
+  xy_curve_->setData(xy_series_);  // the curve owns and deletes the previous series
+  refresh();
+}
+
+void PlotPanel::align_axes() {
+  int extent = 0;
+  for (int p = kAngle; p <= kMartensite; ++p) {
+    QwtScaleWidget* w = plots_[p]->axisWidget(QwtPlot::yLeft);
+    extent = std::max(extent, static_cast<int>(w->scaleDraw()->extent(w->font())));
+  }
+  for (int p = kAngle; p <= kMartensite; ++p) {
+    plots_[p]->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
+  }
+}
+
+void PlotPanel::set_scenario(const Scenario& scenario) {
+  scenario_ = scenario;
+  const ControllerParameters& g = scenario.controller.gains;
+  v_min_line_->setYValue(g.v_min_V);
+  v_max_line_->setYValue(g.v_max_V);
+  plots_[kVoltage]->setAxisScale(QwtPlot::yLeft, g.v_min_V - 0.05 * (g.v_max_V - g.v_min_V),
+                                 g.v_max_V + 0.05 * (g.v_max_V - g.v_min_V));
+  const double lo = scenario.plant.theta_min_rad * kDeg;
+  const double hi = scenario.plant.theta_max_rad * kDeg;
+  plots_[kAngle]->setAxisScale(QwtPlot::yLeft, lo - 5.0, hi + 5.0, 15.0);
+  set_safety_limits(safety_);
+}
+
+void PlotPanel::set_safety_limits(const SafetyLimits& limits) {
+  safety_ = limits;
+  T_limit_line_->setYValue(limits.max_temperature_C);
+  T_limit_line_->setLabel(QwtText(QString("safe limit %1 °C").arg(limits.max_temperature_C)));
+  refresh();
+}
+
+void PlotPanel::set_window_s(double seconds) {
+  window_s_ = std::max(1.0, seconds);
+  refresh();
+}
+
+void PlotPanel::set_whole_run(bool whole) {
+  whole_run_ = whole;
+  refresh();
+}
+
+void PlotPanel::set_scrolling_paused(bool paused) {
+  if (paused == paused_) return;
+  paused_ = paused;
+  if (!paused) {
+    for (auto* z : zoomers_) z->setZoomBase(false);
+  }
+  emit scrolling_paused_changed(paused);
+  refresh();
+}
+
+std::size_t PlotPanel::plotted_points() const { return series_.front()->size(); }
+
+void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
+  const auto& s = history_->samples();
+  const ControllerParameters& g = scenario_.controller.gains;
+  mark_intervals(
+      saturation_zones_, plots_[kVoltage], QColor(230, 60, 60, 45), s, i0, i1,
+      [&](const Sample& x) { return x.command_V > g.v_max_V || x.command_V < g.v_min_V; });
+  mark_intervals(hot_zones_, plots_[kTemperature], QColor(255, 0, 0, 40), s, i0, i1,
+                 [&](const Sample& x) { return x.temperature_C > safety_.max_temperature_C; });
+  mark_intervals(stress_zones_, plots_[kTemperature], QColor(150, 0, 200, 35), s, i0, i1,
+                 [&](const Sample& x) { return x.stress_MPa > safety_.max_stress_MPa; });
+}
+
+void PlotPanel::refresh() {
+  const auto& s = history_->samples();
+  double t0 = 0.0;
+  double t1 = window_s_;
+  if (paused_) {
+    const QwtInterval x = plots_[kAngle]->axisInterval(QwtPlot::xBottom);
+    t0 = x.minValue();
+    t1 = x.maxValue();
+  } else if (!s.empty()) {
+    const double t_end = s.back().t_s;
+    if (whole_run_) {
+      t0 = s.front().t_s;
+      t1 = std::max(t_end, t0 + 1.0);
+    } else {
+      t1 = std::max(t_end, window_s_);
+      t0 = t1 - window_s_;
+    }
+  }
+  if (!paused_) {
+    for (int p = kAngle; p <= kMartensite; ++p) plots_[p]->setAxisScale(QwtPlot::xBottom, t0, t1);
+  }
+  const std::size_t i0 = history_->lower_index(t0);
+  const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
+  const std::size_t stride = (i1 > i0 ? i1 - i0 : 0) / kMaxPointsPerCurve + 1;
+  for (auto* series : series_) series->set_range(i0, i1, stride);
+  xy_series_->set_range(i0, i1, stride);
+
+  // Temperature: room for the start-up overshoot, but a steady scale otherwise.
+  double T_top = std::max(160.0, safety_.max_temperature_C + 10.0);
+  for (auto* series : series_) {
+    if (series == series_[3])
+      T_top = std::max(T_top, std::ceil(series->max_y() * 1.05 / 50.0) * 50.0);
+  }
+  plots_[kTemperature]->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
+
+  // Transformation bands, shifted by the current stress.
+  const double sigma = s.empty() ? 0.0 : std::max(0.0, s.back().stress_MPa) * 1e6;
+  const PlantParameters& p = scenario_.plant;
+  austenite_band_->setInterval(p.A_s_C + sigma / p.C_A_Pa_per_K, p.A_f_C + sigma / p.C_A_Pa_per_K);
+  martensite_band_->setInterval(p.M_f_C + sigma / p.C_M_Pa_per_K, p.M_s_C + sigma / p.C_M_Pa_per_K);
+  band_label_->setText(
+      QString(
+          "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 MPa. "
+          "Red time zones: command beyond a voltage limit / T over %6 °C; purple: σ over %7 MPa.")
+          .arg(p.A_s_C + sigma / p.C_A_Pa_per_K, 0, 'f', 0)
+          .arg(p.A_f_C + sigma / p.C_A_Pa_per_K, 0, 'f', 0)
+          .arg(p.M_f_C + sigma / p.C_M_Pa_per_K, 0, 'f', 0)
+          .arg(p.M_s_C + sigma / p.C_M_Pa_per_K, 0, 'f', 0)
+          .arg(sigma * 1e-6, 0, 'f', 0)
+          .arg(safety_.max_temperature_C, 0, 'f', 0)
+          .arg(safety_.max_stress_MPa, 0, 'f', 0));
+  band_label_->setWordWrap(true);
+  update_zones(i0, i1);
+
+  QwtPlot* xy = plots_[kXY];
+  if (xy_mode_ == XYMode::theta_vs_voltage) {
+    const ControllerParameters& g = scenario_.controller.gains;
+    xy->setAxisScale(QwtPlot::xBottom, g.v_min_V, g.v_max_V);
+  } else {
+    xy->setAxisScale(QwtPlot::xBottom, 0.0, T_top);
+  }
+  if (!s.empty()) {
+    const Sample& last = s.back();
+    xy_now_->setValue(xy_mode_ == XYMode::theta_vs_voltage ? last.voltage_V : last.temperature_C,
+                      xy_mode_ == XYMode::theta_vs_voltage ? last.theta_deg : last.martensite);
+    xy_now_->setVisible(true);
+  } else {
+    xy_now_->setVisible(false);
+  }
+  for (auto* plot : plots_) plot->replot();
+}
+
+}  // namespace smarm::ui

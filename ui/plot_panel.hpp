@@ -1,0 +1,101 @@
+// The live plots: angle, voltage, temperature and martensite fraction stacked on one time
+// axis, and an X–Y plot of the hysteresis (θ against V, or ξ against T).
+#pragma once
+
+#include <QWidget>
+#include <array>
+#include <vector>
+
+#include "core/scenario.hpp"
+#include "ui/run_history.hpp"
+
+class QwtPlot;
+class QwtPlotCurve;
+class QwtPlotMarker;
+class QwtPlotZoneItem;
+class QwtPlotZoomer;
+class QComboBox;
+class QCheckBox;
+class QDoubleSpinBox;
+class QPushButton;
+class QLabel;
+
+namespace smarm::ui {
+
+class HistorySeries;
+
+/// Safety cues a teacher can point at.
+struct SafetyLimits {
+  double max_temperature_C = 150.0;
+  double max_stress_MPa = 200.0;
+};
+
+class PlotPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum Plot { kAngle = 0, kVoltage, kTemperature, kMartensite, kXY, kPlotCount };
+  enum class XYMode { theta_vs_voltage, xi_vs_temperature };
+
+  PlotPanel(const RunHistory* history, QWidget* parent = nullptr);
+  ~PlotPanel() override;
+
+  /// Redraws from the history (call after appending samples).
+  void refresh();
+  /// Limits, transformation temperatures and stop angles come from the scenario.
+  void set_scenario(const Scenario& scenario);
+  void set_safety_limits(const SafetyLimits& limits);
+  const SafetyLimits& safety_limits() const { return safety_; }
+
+  void set_window_s(double seconds);
+  double window_s() const { return window_s_; }
+  void set_whole_run(bool whole);
+  /// While paused the time axis stops scrolling (zooming or panning pauses it too).
+  void set_scrolling_paused(bool paused);
+  bool scrolling_paused() const { return paused_; }
+  void set_xy_mode(XYMode mode);
+
+  QwtPlot* plot(Plot p) const { return plots_[p]; }
+  /// The time plots' own widget, without the XY plot (which the window places elsewhere).
+  QWidget* xy_widget() const { return xy_box_; }
+  /// Points in the angle plot's θ curve now (for tests).
+  std::size_t plotted_points() const;
+
+ signals:
+  void scrolling_paused_changed(bool paused);
+
+ private:
+  void build_time_plots();
+  void build_xy_plot();
+  void update_zones(std::size_t i0, std::size_t i1);
+  void align_axes();
+
+  const RunHistory* history_;
+  Scenario scenario_;
+  SafetyLimits safety_;
+  double window_s_ = 60.0;
+  bool whole_run_ = false;
+  bool paused_ = false;
+  XYMode xy_mode_ = XYMode::theta_vs_voltage;
+
+  std::array<QwtPlot*, kPlotCount> plots_{};
+  std::vector<QwtPlotCurve*> curves_;
+  std::vector<HistorySeries*> series_;
+  QwtPlotCurve* xy_curve_ = nullptr;
+  HistorySeries* xy_series_ = nullptr;
+  QwtPlotMarker* xy_now_ = nullptr;
+  QwtPlotMarker* v_min_line_ = nullptr;
+  QwtPlotMarker* v_max_line_ = nullptr;
+  QwtPlotMarker* T_limit_line_ = nullptr;
+  QwtPlotZoneItem* austenite_band_ = nullptr;
+  QwtPlotZoneItem* martensite_band_ = nullptr;
+  std::vector<QwtPlotZoneItem*> saturation_zones_;
+  std::vector<QwtPlotZoneItem*> hot_zones_;
+  std::vector<QwtPlotZoneItem*> stress_zones_;
+  std::array<QwtPlotZoomer*, 4> zoomers_{};
+  QWidget* xy_box_ = nullptr;
+  QComboBox* xy_choice_ = nullptr;
+  QLabel* band_label_ = nullptr;
+};
+
+}  // namespace smarm::ui

@@ -1,0 +1,44 @@
+// The samples of the current run, kept on the GUI thread for plots, the 3D view and export.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "core/sample.hpp"
+
+namespace smarm::ui {
+
+class RunHistory {
+ public:
+  /// Keeps at most `capacity` samples (the oldest go first): 2 h at 100 Hz by default.
+  explicit RunHistory(std::size_t capacity = 720000) : capacity_(capacity) {}
+
+  void append(const std::vector<Sample>& samples) {
+    samples_.insert(samples_.end(), samples.begin(), samples.end());
+    if (samples_.size() > capacity_) {
+      samples_.erase(samples_.begin(),
+                     samples_.begin() + static_cast<std::ptrdiff_t>(samples_.size() - capacity_));
+    }
+  }
+  void clear() { samples_.clear(); }
+
+  const std::vector<Sample>& samples() const { return samples_; }
+  bool empty() const { return samples_.empty(); }
+  std::size_t size() const { return samples_.size(); }
+  const Sample& latest() const { return samples_.back(); }
+
+  /// Index of the first sample with t ≥ t_s.
+  std::size_t lower_index(double t_s) const {
+    return static_cast<std::size_t>(
+        std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                         [](const Sample& s, double t) { return s.t_s < t; }) -
+        samples_.begin());
+  }
+
+ private:
+  std::size_t capacity_;
+  std::vector<Sample> samples_;
+};
+
+}  // namespace smarm::ui

@@ -1,0 +1,88 @@
+// Runs the Simulator on its own thread. The GUI never touches the simulator: it calls the
+// slots below through queued connections (QMetaObject::invokeMethod), which Qt delivers on
+// the worker thread between two integration chunks, so every change applies at a step
+// boundary from the current simulated time. Samples travel back through a SampleBuffer.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+
+#include "core/scenario.hpp"
+#include "core/simulator.hpp"
+#include "ui/sample_buffer.hpp"
+
+namespace smarm::ui {
+
+/// What the status bar shows; sent after every chunk.
+struct WorkerStatus {
+  double sim_time_s = 0.0;
+  double achieved_factor = 0.0;  ///< Simulated seconds per wall second, recent average.
+  double requested_factor = 1.0;
+  long solver_steps = 0;
+  bool running = false;
+};
+
+class SimulationWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `buffer` must outlive the worker. Throws ScenarioError for an invalid scenario.
+  SimulationWorker(const Scenario& scenario, SampleBuffer* buffer, QObject* parent = nullptr);
+  ~SimulationWorker() override;
+
+  /// The scenario as the simulator has it now (call on the worker thread, or when stopped).
+  const Scenario& scenario() const;
+
+ public slots:
+  void start_timer();  ///< Call once on the worker thread.
+  void set_running(bool running);
+  void set_speed(double factor);  ///< 0.1× … 100× real time.
+  void step_once(double dt_s);    ///< Advances by dt_s while paused.
+  void reset();
+  void run_until(double t_s);  ///< As fast as it can, then pauses (screenshots, tests).
+  void load_scenario(const smarm::Scenario& scenario);
+  void set_controller_parameters(const smarm::ControllerParameters& c);
+  void set_plant_parameters(const smarm::PlantParameters& p);
+  void set_reference(const smarm::SignalSpec& reference);
+  void set_controller(const smarm::ControllerSettings& c);
+
+ signals:
+  void status(const smarm::ui::WorkerStatus& status);
+  /// The solver failed: the run is paused, the message says when and why.
+  void failed(const QString& message);
+  /// A change was refused (it names the key); nothing changed.
+  void rejected(const QString& message);
+  /// The simulator was rebuilt or reset: the GUI should forget the samples it has.
+  void restarted(const smarm::Scenario& scenario);
+  /// A change was applied (gains, parameters, reference): what the simulator now runs.
+  void applied(const smarm::Scenario& scenario);
+
+ private:
+  void tick();
+  void advance(double target_s);
+  void emit_status();
+  template <typename F>
+  void apply(F&& change);
+
+  std::unique_ptr<Simulator> sim_;
+  SampleBuffer* buffer_;
+  QTimer* timer_ = nullptr;
+  QElapsedTimer wall_;
+  double last_wall_s_ = 0.0;
+  double speed_ = 1.0;
+  bool running_ = false;
+  double achieved_ = 0.0;
+  std::vector<Sample> scratch_;
+};
+
+}  // namespace smarm::ui
+
+Q_DECLARE_METATYPE(smarm::ui::WorkerStatus)
+Q_DECLARE_METATYPE(smarm::Scenario)
+Q_DECLARE_METATYPE(smarm::ControllerParameters)
+Q_DECLARE_METATYPE(smarm::PlantParameters)
+Q_DECLARE_METATYPE(smarm::SignalSpec)
+Q_DECLARE_METATYPE(smarm::ControllerSettings)
