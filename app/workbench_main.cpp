@@ -14,6 +14,7 @@
 int main(int argc, char** argv) {
   // Debian's OpenSceneGraph is built for the compatibility profile: keep Qt's default format.
   QApplication app(argc, argv);
+  Q_INIT_RESOURCE(resources);  // the icon, compiled into the static ui library
   QApplication::setApplicationName("smarm-workbench");
   QApplication::setApplicationVersion(SMARM_VERSION);
   QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));

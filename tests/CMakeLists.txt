@@ -16,3 +16,21 @@ target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::g
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)
 gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+if(SMARM_BUILD_GUI)
+  # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
+  find_program(XVFB_RUN xvfb-run REQUIRED)
+  add_executable(smarm_ui_tests ui/workbench_test.cpp)
+  set_target_properties(smarm_ui_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(smarm_ui_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
+  add_test(NAME ui.workbench
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_tests>)
+  set_tests_properties(ui.workbench PROPERTIES LABELS ui TIMEOUT 300)
+
+  # The headless screenshot of the README: it must be a real picture of the window.
+  add_test(NAME ui.screenshot
+           COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-test.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
+  set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120)
+endif()

@@ -1,0 +1,31 @@
+# Runs `smarm-workbench --screenshot` under Xvfb and checks that it wrote a PNG of the
+# window's size with a non-trivial picture in it.
+file(REMOVE ${OUT})
+execute_process(
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
+          --screenshot ${OUT} --at 90
+  RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "smarm-workbench --screenshot exited with ${status}")
+endif()
+if(NOT EXISTS ${OUT})
+  message(FATAL_ERROR "no screenshot written")
+endif()
+file(READ ${OUT} head LIMIT 24 HEX)
+string(SUBSTRING "${head}" 0 16 magic)
+if(NOT magic STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "not a PNG: ${magic}")
+endif()
+# Width and height from the IHDR chunk (bytes 16–23).
+string(SUBSTRING "${head}" 32 8 w_hex)
+string(SUBSTRING "${head}" 40 8 h_hex)
+math(EXPR width "0x${w_hex}")
+math(EXPR height "0x${h_hex}")
+if(width LESS 1280 OR height LESS 800)
+  message(FATAL_ERROR "screenshot is ${width}x${height}, expected at least 1280x800")
+endif()
+file(SIZE ${OUT} size)
+if(size LESS 60000)
+  message(FATAL_ERROR "screenshot is only ${size} bytes: the window looks empty")
+endif()
+message(STATUS "screenshot ${width}x${height}, ${size} bytes")

@@ -1,0 +1,205 @@
+// Widget tests of the workbench window (run under Xvfb by ctest).
+#include <QAction>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QSlider>
+#include <QTableWidget>
+#include <QtTest/QtTest>
+#include <cmath>
+#include <numbers>
+
+#include "core/presets.hpp"
+#include "ui/arm_view.hpp"
+#include "ui/control_dock.hpp"
+#include "ui/labeled_slider.hpp"
+#include "ui/main_window.hpp"
+#include "ui/parameter_editor.hpp"
+#include "ui/plot_panel.hpp"
+
+using smarm::Sample;
+using smarm::ui::MainWindow;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// r = ė + α e from the logged signals of the paper's sine reference, rad/s.
+double filtered_error(const Sample& s, double alpha) {
+  const double deg = kPi / 180.0;
+  const double ref_rate = 15.0 * 2 * kPi / 60.0 * std::cos(2 * kPi * s.t_s / 60.0);
+  return (ref_rate - s.omega_deg_s) * deg + alpha * s.error_deg * deg;
+}
+
+}  // namespace
+
+class WorkbenchTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void opensOnThePaperExperimentRunning() {
+    MainWindow w(smarm::load_preset("paper-tracking"));
+    w.show();
+    QVERIFY(w.running());
+    QCOMPARE(QString::fromStdString(w.scenario().name), QString("paper-tracking"));
+    QVERIFY(w.width() >= 1280 && w.height() >= 800);
+    QTRY_VERIFY_WITH_TIMEOUT(w.history().size() > 10, 5000);  // samples are arriving
+  }
+
+  void movingTheKSliderChangesTheGainTheSimulationUses() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(100.0);
+    const int before = w.applied_changes();
+    smarm::ui::LabeledSlider* K = w.control_dock()->K_slider();
+    K->slider()->setValue(K->slider()->value() - 150);  // drag it left
+    const double new_K = K->value();
+    QVERIFY(std::abs(new_K - 10.0) > 1.0);
+    QTRY_VERIFY(w.applied_changes() > before);
+    QCOMPARE(w.scenario().controller.gains.K, new_K);
+    w.run_until(130.0);
+    int checked = 0;
+    for (const Sample& s : w.history().samples()) {
+      if (s.t_s <= 100.0 || s.voltage_V <= 0.0 || s.voltage_V >= 10.0) continue;
+      // The command the running simulation applies is β̂ + K_new r.
+      QVERIFY2(std::abs(s.voltage_V - (s.beta_hat + new_K * filtered_error(s, 2.0))) < 1e-6,
+               qPrintable(QString("t = %1").arg(s.t_s)));
+      ++checked;
+    }
+    QVERIFY(checked > 100);
+  }
+
+  void resetRestoresTheInitialState() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(15.0);
+    QVERIFY(w.history().latest().temperature_C > 60.0);
+    w.reset_action()->trigger();
+    QTRY_VERIFY(w.history().empty());
+    w.run_until(0.0);
+    QCOMPARE(w.history().size(), std::size_t{1});
+    const Sample& s = w.history().latest();
+    QCOMPARE(s.t_s, 0.0);
+    QCOMPARE(s.theta_deg, 0.0);
+    QCOMPARE(s.temperature_C, 25.0);
+    QCOMPARE(s.martensite, 1.0);
+    QCOMPARE(s.beta_hat, 0.0);
+  }
+
+  void plotsReceiveSamples() {
+    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
+    w.show();
+    QCOMPARE(w.plot_panel()->plotted_points(), std::size_t{0});
+    w.run_until(30.0);
+    QCOMPARE(w.plot_panel()->plotted_points(), std::size_t{3001});  // 30 s at 100 Hz
+    w.plot_panel()->set_window_s(10.0);
+    QCOMPARE(w.plot_panel()->plotted_points(), std::size_t{1001});
+  }
+
+  void parameterEditorRejectsAnInvalidValueAndKeepsTheOld() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    smarm::ui::ParameterEditor* editor = w.parameter_editor();
+    const int row = editor->row_of("A_f_C");
+    QVERIFY(row >= 0);
+    editor->table()->item(row, 1)->setText("50");  // below A_s = 88
+    QVERIFY(editor->message().contains("plant.A_f_C"));
+    QVERIFY(editor->message().contains("A_s_C"));
+    QCOMPARE(editor->table()->item(row, 1)->text(), QString("98"));
+    QCOMPARE(editor->parameters().A_f_C, 98.0);
+    editor->table()->item(row, 1)->setText("abc");
+    QVERIFY(editor->message().contains("not a number"));
+    QCOMPARE(editor->table()->item(row, 1)->text(), QString("98"));
+    // A valid edit is applied by the simulation.
+    const int before = w.applied_changes();
+    editor->table()->item(editor->row_of("T_amb_C"), 1)->setText("30");
+    QVERIFY(editor->message().isEmpty());
+    QTRY_VERIFY(w.applied_changes() > before);
+    QCOMPARE(w.scenario().plant.T_amb_C, 30.0);
+    QCOMPARE(w.scenario().plant.A_f_C, 98.0);
+  }
+
+  void invalidGainsAreNotSent() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    const int before = w.applied_changes();
+    w.control_dock()->v_max_box()->setValue(0.0);  // V_max ≤ V_min = 0
+    QVERIFY(!w.control_dock()->message_label()->isHidden());
+    QVERIFY(w.control_dock()->message_label()->text().contains("controller.v_max_V"));
+    QTest::qWait(100);
+    QCOMPARE(w.applied_changes(), before);
+    QCOMPARE(w.scenario().controller.gains.v_max_V, 10.0);
+  }
+
+  void manualModeMakesTheReferenceFollowTheSlider() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.control_dock()->manual_box()->setChecked(true);
+    w.control_dock()->manual_slider()->set_value(55.0);
+    QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 55.0);
+    QCOMPARE(w.scenario().reference->type, smarm::SignalType::constant);
+    w.run_until(5.0);
+    QCOMPARE(w.history().latest().theta_ref_deg, 55.0);
+  }
+
+  void solverFailurePausesAndSaysWhy() {
+    smarm::Scenario s = smarm::load_preset("paper-tracking");
+    s.solver.max_steps = 3;
+    MainWindow w(s, true);
+    w.show();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 5000);
+    QVERIFY(w.run_action()->text() == "Run");
+  }
+
+  void armViewIsNotBlankMovesAndColoursTheWire() {
+    smarm::ui::ArmView view;
+    view.resize(480, 400);
+    view.set_plant(smarm::PlantParameters{});
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.set_state({0.0, std::nan(""), 25.0, 0.0, 0.0, 0.0});
+    QTest::qWait(100);
+    const QImage down = view.grabFramebuffer();
+    const QRgb background = down.pixel(5, down.height() / 2);
+    int drawn = 0;
+    for (int y = 0; y < down.height(); y += 2) {
+      for (int x = 0; x < down.width(); x += 2) drawn += down.pixel(x, y) != background;
+    }
+    QVERIFY2(drawn > down.width() * down.height() / 4 / 20, "the 3D view is blank");
+
+    view.set_state({60.0, std::nan(""), 25.0, 0.0, 0.0, 10.0});
+    QTest::qWait(100);
+    const QImage up = view.grabFramebuffer();
+    int moved = 0;
+    for (int y = 0; y < up.height(); ++y) {
+      for (int x = 0; x < up.width(); ++x) moved += up.pixel(x, y) != down.pixel(x, y);
+    }
+    QVERIFY2(moved > 2000, qPrintable(QString("only %1 pixels changed").arg(moved)));
+
+    // The wire takes the colour bar's colour for its temperature.
+    auto count_near = [](const QImage& img, QColor c) {
+      int n = 0;
+      for (int y = 0; y < img.height(); ++y) {
+        for (int x = 0; x < img.width() - 80; ++x) {  // leave out the colour bar
+          const QColor p = img.pixelColor(x, y);
+          n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
+                   std::abs(p.blue() - c.blue()) < 30;
+        }
+      }
+      return n;
+    };
+    const QColor cold = smarm::ui::temperature_colour(25.0, 25.0, 200.0);
+    const QColor warm = smarm::ui::temperature_colour(140.0, 25.0, 200.0);
+    const int cold_before = count_near(up, cold);
+    const int warm_before = count_near(up, warm);
+    view.set_state({60.0, std::nan(""), 140.0, 100.0, 3.0, 10.0});
+    QTest::qWait(100);
+    const QImage hot = view.grabFramebuffer();
+    QVERIFY2(cold_before > 100, qPrintable(QString("cold wire pixels: %1").arg(cold_before)));
+    QVERIFY(count_near(hot, warm) > 100 + warm_before);
+    QVERIFY(count_near(hot, cold) < cold_before / 4);
+  }
+};
+
+QTEST_MAIN(WorkbenchTest)
+#include "workbench_test.moc"
