@@ -86,8 +86,12 @@ ParameterEditor::ParameterEditor(QWidget* parent) : QWidget(parent) {
   show_values();
 }
 
-QString ParameterEditor::message() const {
-  return message_->isVisible() ? message_->text() : QString();
+QString ParameterEditor::message() const { return message_text_; }
+
+void ParameterEditor::show_message(const QString& text) {
+  message_text_ = text;
+  message_->setText(text);
+  message_->setVisible(!text.isEmpty());
 }
 
 int ParameterEditor::row_of(const QString& key) const {
@@ -122,12 +126,11 @@ void ParameterEditor::show_values() {
 bool ParameterEditor::try_apply(const PlantParameters& candidate) {
   const auto errors = validate(candidate);
   if (!errors.empty()) {
-    message_->setText(QString::fromStdString(errors.front().field + ": " + errors.front().message));
-    message_->setVisible(true);
+    show_message(QString::fromStdString(errors.front().field + ": " + errors.front().message));
     show_values();  // the value in force comes back
     return false;
   }
-  message_->setVisible(false);
+  show_message({});
   params_ = candidate;
   show_values();
   emit parameters_changed(params_);
@@ -140,11 +143,9 @@ void ParameterEditor::on_cell_changed(int row, int column) {
   bool ok = false;
   const double v = table_->item(row, kValue)->text().trimmed().toDouble(&ok);
   if (!ok || !std::isfinite(v)) {
-    message_->setText(
-        QString("plant.%1: '%2' is not a number")
-            .arg(QString::fromUtf8(info.key.data(), static_cast<int>(info.key.size())),
-                 table_->item(row, kValue)->text()));
-    message_->setVisible(true);
+    show_message(QString("plant.%1: '%2' is not a number")
+                     .arg(QString::fromUtf8(info.key.data(), static_cast<int>(info.key.size())),
+                          table_->item(row, kValue)->text()));
     show_values();
     return;
   }

@@ -35,10 +35,12 @@ class ParameterEditor : public QWidget {
   void reset_row(int row);
   void show_values();
   bool try_apply(const PlantParameters& candidate);
+  void show_message(const QString& text);
 
   PlantParameters params_;
   QTableWidget* table_;
   QLabel* message_;
+  QString message_text_;
   QCheckBox* latent_;
   bool updating_ = false;
 };

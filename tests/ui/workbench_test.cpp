@@ -103,7 +103,7 @@ class WorkbenchTest : public QObject {
     const int row = editor->row_of("A_f_C");
     QVERIFY(row >= 0);
     editor->table()->item(row, 1)->setText("50");  // below A_s = 88
-    QVERIFY(editor->message().contains("plant.A_f_C"));
+    QVERIFY2(editor->message().contains("plant.A_f_C"), qPrintable(editor->message() + " / " + editor->table()->item(row, 1)->text()));
     QVERIFY(editor->message().contains("A_s_C"));
     QCOMPARE(editor->table()->item(row, 1)->text(), QString("98"));
     QCOMPARE(editor->parameters().A_f_C, 98.0);
