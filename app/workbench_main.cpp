@@ -38,7 +38,16 @@ int main(int argc, char** argv) {
   QCommandLineOption at("at", "Simulated time for --screenshot, in seconds (default 60)", "SECONDS",
                         "60");
   QCommandLineOption paused("paused", "Open paused instead of running");
-  cli.addOptions({preset, screenshot, at, paused});
+  QCommandLineOption speed("speed", "Start at this speed factor, 0.1 … 100 (default 1)", "FACTOR",
+                           "1");
+  QCommandLineOption quit_after(
+      "quit-after",
+      "Quit after this many wall-clock seconds and print the frame rate and the "
+      "speed achieved (for scripted demos and measurements)",
+      "SECONDS");
+  QCommandLineOption plot_window("plot-window", "Seconds of history the plots show (default 60)",
+                                 "SECONDS", "60");
+  cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window});
   cli.process(app);
 
   smarm::Scenario scenario;
@@ -77,7 +86,39 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  bool speed_ok = false;
+  const double factor = cli.value(speed).toDouble(&speed_ok);
+  if (!speed_ok || !(factor >= 0.1 && factor <= 100.0)) {
+    std::fprintf(stderr, "smarm-workbench: error: --speed %s: expected a factor in [0.1, 100]\n",
+                 qPrintable(cli.value(speed)));
+    return 2;
+  }
+  bool window_ok = false;
+  const double window_s = cli.value(plot_window).toDouble(&window_ok);
+  if (!window_ok || !(window_s >= 5.0 && window_s <= 3600.0)) {
+    std::fprintf(stderr, "smarm-workbench: error: --plot-window %s: expected 5 … 3600 s\n",
+                 qPrintable(cli.value(plot_window)));
+    return 2;
+  }
   smarm::ui::MainWindow window(scenario, !cli.isSet(paused));
+  window.set_speed(factor);
+  window.set_plot_window(window_s);
   window.show();
+  if (cli.isSet(quit_after)) {
+    bool ok = false;
+    const double seconds = cli.value(quit_after).toDouble(&ok);
+    if (!ok || !(seconds > 0.0)) {
+      std::fprintf(stderr, "smarm-workbench: error: --quit-after %s: expected seconds > 0\n",
+                   qPrintable(cli.value(quit_after)));
+      return 2;
+    }
+    QTimer::singleShot(static_cast<int>(seconds * 1000), &window, [&window] {
+      const auto& st = window.status();
+      std::printf("t_sim_s=%.2f achieved_factor=%.2f requested_factor=%.2f fps=%.1f samples=%zu\n",
+                  st.sim_time_s, st.achieved_factor, st.requested_factor,
+                  window.frames_per_second(), window.history().size());
+      QApplication::quit();
+    });
+  }
   return QApplication::exec();
 }

@@ -162,7 +162,8 @@ void ArmView::initializeGL() {
   viewer_->setCameraManipulator(manipulator_, false);
   build_scene();
   viewer_->setSceneData(root_);
-  manipulator_->setHomePosition(osg::Vec3d(-30, -720, 40), osg::Vec3d(-30, 0, -40),
+  // A little from the left and above, so the joint's depth reads.
+  manipulator_->setHomePosition(osg::Vec3d(-190, -520, 150), osg::Vec3d(-15, 0, -45),
                                 osg::Vec3d(0, 0, 1));
   manipulator_->home(0.0);
   viewer_->realize();

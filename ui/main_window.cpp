@@ -18,6 +18,7 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
+#include <algorithm>
 #include <cmath>
 
 #include "core/presets.hpp"
@@ -271,6 +272,12 @@ void MainWindow::set_running(bool running) {
   status_.running = running;
   post([running](SimulationWorker& w) { w.set_running(running); });
 }
+
+void MainWindow::set_speed(double factor) {
+  speed_->setValue(pos_of(std::clamp(factor, 0.1, 100.0)));
+}
+
+void MainWindow::set_plot_window(double seconds) { window_s_->setValue(seconds); }
 
 void MainWindow::reset_run() {
   post([](SimulationWorker& w) { w.reset(); });

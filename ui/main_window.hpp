@@ -52,6 +52,11 @@ class MainWindow : public QMainWindow {
   QAction* run_action() const { return run_; }
   QAction* reset_action() const { return reset_; }
   bool running() const { return status_.running; }
+  const WorkerStatus& status() const { return status_; }
+  double frames_per_second() const { return fps_; }
+  /// Sets the speed factor as the toolbar slider would.
+  void set_speed(double factor);
+  void set_plot_window(double seconds);
   /// Number of changes the simulation has applied since start (tests wait on it).
   int applied_changes() const { return applied_changes_; }
 

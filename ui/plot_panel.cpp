@@ -119,6 +119,15 @@ class Magnifier : public QwtPlotMagnifier {
   std::function<void()> on_zoom_;
 };
 
+void set_axis_title(QwtPlot* plot, int axis, const QString& text) {
+  QwtText title(text);
+  QFont tf = plot->axisFont(axis);
+  tf.setPointSizeF(9.0);
+  tf.setBold(false);
+  title.setFont(tf);
+  plot->setAxisTitle(axis, title);
+}
+
 QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
   auto* plot = new QwtPlot(parent);
   plot->setCanvasBackground(Qt::white);
@@ -127,12 +136,7 @@ QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
   f.setPointSizeF(8.5);
   plot->setAxisFont(QwtPlot::yLeft, f);
   plot->setAxisFont(QwtPlot::xBottom, f);
-  QwtText title = plot->axisTitle(QwtPlot::yLeft);
-  QFont tf = title.font();
-  tf.setPointSizeF(9.0);
-  tf.setBold(false);
-  title.setFont(tf);
-  plot->setAxisTitle(QwtPlot::yLeft, title);
+  set_axis_title(plot, QwtPlot::yLeft, y_title);
   auto* grid = new QwtPlotGrid;
   grid->setMajorPen(QPen(QColor(225, 225, 225), 0));
   grid->attach(plot);
@@ -234,7 +238,7 @@ void PlotPanel::build_time_plots() {
   plots_[kVoltage] = make_plot("voltage (V)", this);
   plots_[kTemperature] = make_plot("temperature (°C)", this);
   plots_[kMartensite] = make_plot("martensite ξ (–)", this);
-  plots_[kMartensite]->setAxisTitle(QwtPlot::xBottom, "time (s)");
+  set_axis_title(plots_[kMartensite], QwtPlot::xBottom, "time (s)");
 
   auto add = [&](Plot p, const QString& title, QColor color, Qt::PenStyle style,
                  double Sample::*y) {
@@ -245,8 +249,8 @@ void PlotPanel::build_time_plots() {
     series_.push_back(series);
   };
   // Bands first, so the curves are drawn over them.
-  austenite_band_ = make_band(plots_[kTemperature], QColor(255, 150, 60, 55), Qt::Horizontal);
-  martensite_band_ = make_band(plots_[kTemperature], QColor(80, 140, 255, 55), Qt::Horizontal);
+  austenite_band_ = make_band(plots_[kTemperature], QColor(255, 140, 40, 90), Qt::Horizontal);
+  martensite_band_ = make_band(plots_[kTemperature], QColor(60, 120, 255, 80), Qt::Horizontal);
   austenite_band_->setTitle("A_s…A_f");
   martensite_band_->setTitle("M_f…M_s");
 
@@ -340,13 +344,13 @@ void PlotPanel::set_xy_mode(XYMode mode) {
   QwtPlot* p = plots_[kXY];
   if (mode == XYMode::theta_vs_voltage) {
     xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
-    p->setAxisTitle(QwtPlot::xBottom, "voltage V (V)");
-    p->setAxisTitle(QwtPlot::yLeft, "angle θ (deg)");
+    set_axis_title(p, QwtPlot::xBottom, "voltage V (V)");
+    set_axis_title(p, QwtPlot::yLeft, "angle θ (deg)");
     p->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
   } else {
     xy_series_ = new HistorySeries(history_, &Sample::temperature_C, &Sample::martensite);
-    p->setAxisTitle(QwtPlot::xBottom, "temperature T (°C)");
-    p->setAxisTitle(QwtPlot::yLeft, "martensite ξ (–)");
+    set_axis_title(p, QwtPlot::xBottom, "temperature T (°C)");
+    set_axis_title(p, QwtPlot::yLeft, "martensite ξ (–)");
     p->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
   }
   xy_curve_->setData(xy_series_);  // the curve owns and deletes the previous series
@@ -446,7 +450,7 @@ void PlotPanel::refresh() {
   xy_series_->set_range(i0, i1, stride);
 
   // Temperature: room for the start-up overshoot, but a steady scale otherwise.
-  double T_top = std::max(160.0, safety_.max_temperature_C + 10.0);
+  double T_top = std::max(200.0, std::ceil((safety_.max_temperature_C + 30.0) / 50.0) * 50.0);
   for (auto* series : series_) {
     if (series == series_[3])
       T_top = std::max(T_top, std::ceil(series->max_y() * 1.05 / 50.0) * 50.0);

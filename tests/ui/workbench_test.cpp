@@ -103,7 +103,8 @@ class WorkbenchTest : public QObject {
     const int row = editor->row_of("A_f_C");
     QVERIFY(row >= 0);
     editor->table()->item(row, 1)->setText("50");  // below A_s = 88
-    QVERIFY2(editor->message().contains("plant.A_f_C"), qPrintable(editor->message() + " / " + editor->table()->item(row, 1)->text()));
+    QVERIFY2(editor->message().contains("plant.A_f_C"),
+             qPrintable(editor->message() + " / " + editor->table()->item(row, 1)->text()));
     QVERIFY(editor->message().contains("A_s_C"));
     QCOMPARE(editor->table()->item(row, 1)->text(), QString("98"));
     QCOMPARE(editor->parameters().A_f_C, 98.0);
@@ -183,7 +184,8 @@ class WorkbenchTest : public QObject {
         for (int x = 0; x < img.width() - 80; ++x) {  // leave out the colour bar
           const QColor p = img.pixelColor(x, y);
           n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) +
-                   std::abs(p.blue() - c.blue()) < 30;
+                   std::abs(p.blue() - c.blue()) <
+               30;
         }
       }
       return n;
