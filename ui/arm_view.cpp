@@ -191,9 +191,18 @@ void ArmView::build_scene() {
   root_->addChild(ghost_);
 
   auto* wire_geode = new osg::Geode;
+  glow_ = dynamic_lines(15.0f, osg::Vec4(1.0f, 0.85f, 0.1f, 0.55f));
+  osg::StateSet* glow_state = glow_->getOrCreateStateSet();
+  glow_state->setMode(GL_BLEND, osg::StateAttribute::ON);
+  glow_state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  glow_state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+  glow_state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
   wire_ = dynamic_lines(5.0f, osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
   wire_geode->addDrawable(wire_);
   root_->addChild(wire_geode);
+  auto* glow_geode = new osg::Geode;
+  glow_geode->addDrawable(glow_);
+  root_->addChild(glow_geode);
 
   auto* arc_geode = new osg::Geode;
   arc_ = dynamic_lines(2.0f, osg::Vec4(0.25f, 0.25f, 0.3f, 1.0f));
@@ -288,14 +297,17 @@ void ArmView::update_scene() {
   set_points(wire_, wire);
   const bool hot = state_.temperature_C > max_temperature_C_;
   const bool overstressed = state_.stress_MPa > max_stress_MPa_;
-  QColor c = temperature_colour(state_.temperature_C, plant_.T_amb_C, kBarTop_C);
-  if (hot || overstressed) {
-    // A warning that reads at a glance: the wire glows yellow-white over the limit.
-    c = overstressed && !hot ? QColor(200, 0, 230) : QColor(255, 230, 80);
+  // The wire keeps its temperature's colour; over the safe temperature it glows yellow,
+  // over the safe stress it is drawn dashed.
+  set_colour(wire_, rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, kBarTop_C)));
+  osg::StateSet* wire_state = wire_->getOrCreateStateSet();
+  if (overstressed) {
+    wire_state->setAttributeAndModes(new osg::LineStipple(3, 0x3F3F), osg::StateAttribute::ON);
+  } else {
+    wire_state->setMode(GL_LINE_STIPPLE, osg::StateAttribute::OFF);
   }
-  set_colour(wire_, rgba(c));
-  wire_->getOrCreateStateSet()->setAttributeAndModes(
-      new osg::LineWidth(hot || overstressed ? 8.0f : 5.0f));
+  set_points(glow_, wire);
+  glow_->setNodeMask(hot ? ~0u : 0u);
 
   // The angle arc, from straight down to the link, in front of the joint.
   std::vector<osg::Vec3> arc;
@@ -383,23 +395,28 @@ void ArmView::draw_overlay() {
   // Safety warnings, bottom left.
   QStringList warnings;
   if (state_.temperature_C > max_temperature_C_) {
-    warnings << QString("Wire above the safe limit (%1 °C)").arg(max_temperature_C_, 0, 'f', 0);
+    warnings << QString("Wire above %1 °C (glowing)").arg(max_temperature_C_, 0, 'f', 0);
   }
   if (state_.stress_MPa > max_stress_MPa_) {
-    warnings << QString("Wire stress above %1 MPa").arg(max_stress_MPa_, 0, 'f', 0);
+    warnings << QString("Wire stress above %1 MPa (dashed)").arg(max_stress_MPa_, 0, 'f', 0);
   }
-  if (!warnings.isEmpty()) {
-    QFont wf = font();
-    wf.setBold(true);
-    wf.setPointSizeF(10.5);
-    p.setFont(wf);
-    const QString text = "⚠ " + warnings.join("  ·  ");
-    const QRect box(8, height() - 34,
-                    std::min(width() - 16, p.fontMetrics().horizontalAdvance(text) + 16), 26);
+  // One line per warning, stacked from the bottom, each as wide as its text.
+  QFont wf = font();
+  wf.setBold(true);
+  wf.setPointSizeF(10.0);
+  p.setFont(wf);
+  int y_box = height() - 34;
+  for (const QString& w : warnings) {
+    const QString text = "⚠ " + w;
+    const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
+    const QRect box(8, y_box, std::min(width() - 70, text_w), 26);
+    p.setPen(Qt::NoPen);
     p.setBrush(QColor(200, 20, 20, 225));
     p.drawRoundedRect(box, 5, 5);
     p.setPen(Qt::white);
-    p.drawText(box, Qt::AlignCenter, text);
+    p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
+               p.fontMetrics().elidedText(text, Qt::ElideRight, box.width() - 10));
+    y_box -= 30;
   }
 }
 

@@ -82,6 +82,7 @@ class ArmView : public QOpenGLWidget {
   osg::ref_ptr<osg::MatrixTransform> link_;
   osg::ref_ptr<osg::MatrixTransform> ghost_;
   osg::ref_ptr<osg::Geometry> wire_;
+  osg::ref_ptr<osg::Geometry> glow_;
   osg::ref_ptr<osg::Geometry> arc_;
 };
 
