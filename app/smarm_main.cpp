@@ -1,10 +1,14 @@
 // smarm: the headless command-line tool. Runs scenarios, prints metrics, writes CSV logs.
+#include <unistd.h>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -16,6 +20,7 @@
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
 #include "core/simulator.hpp"
+#include "core/sweep.hpp"
 #include "core/text.hpp"
 
 namespace {
@@ -49,45 +54,64 @@ const std::string* override_for(const std::vector<std::string>& overrides, const
   return nullptr;
 }
 
-smarm::Scenario build_scenario(const RunOptions& opt) {
-  std::string text;
+struct ScenarioDocument {
+  json doc;
   std::string source;
   std::filesystem::path base_dir;
-  if (!opt.file.empty() && !opt.preset.empty())
+};
+
+// The scenario JSON from a file or a preset, with --set overrides applied.
+ScenarioDocument load_document(const std::string& file, const std::string& preset,
+                               const std::vector<std::string>& overrides) {
+  ScenarioDocument d;
+  std::string text;
+  if (!file.empty() && !preset.empty())
     bad_input("give a scenario FILE or --preset NAME, not both");
-  if (!opt.preset.empty()) {
+  if (!preset.empty()) {
     bool found = false;
     for (const auto& p : smarm::presets()) {
-      if (p.name == opt.preset) {
+      if (p.name == preset) {
         text = p.json;
         found = true;
       }
     }
-    if (!found) smarm::load_preset(opt.preset);  // throws the "unknown preset" error
-    source = "preset " + opt.preset;
-  } else if (!opt.file.empty()) {
-    std::ifstream in(opt.file, std::ios::binary);
-    if (!in) throw smarm::ScenarioError(opt.file, "", "cannot open the file for reading");
+    if (!found) smarm::load_preset(preset);  // throws the "unknown preset" error
+    d.source = "preset " + preset;
+  } else if (!file.empty()) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw smarm::ScenarioError(file, "", "cannot open the file for reading");
     std::stringstream ss;
     ss << in.rdbuf();
     text = ss.str();
-    source = opt.file;
-    base_dir = std::filesystem::path(opt.file).parent_path();
+    d.source = file;
+    d.base_dir = std::filesystem::path(file).parent_path();
   } else {
     bad_input("give a scenario FILE or --preset NAME (see 'smarm presets')");
   }
-  json doc = smarm::parse_json_text(text, source);
-  if (!doc.is_object()) throw smarm::ScenarioError(source, "", "a scenario must be a JSON object");
-  for (const auto& o : opt.overrides) smarm::apply_override(doc, o);
-  if (!std::isnan(opt.duration_s)) doc["duration_s"] = opt.duration_s;
+  d.doc = smarm::parse_json_text(text, d.source);
+  if (!d.doc.is_object())
+    throw smarm::ScenarioError(d.source, "", "a scenario must be a JSON object");
+  for (const auto& o : overrides) smarm::apply_override(d.doc, o);
+  return d;
+}
+
+// Parses a document, blaming the --set override an error is about, if any.
+smarm::Scenario parse_document(const ScenarioDocument& d,
+                               const std::vector<std::string>& overrides) {
   try {
-    return smarm::scenario_from_json(doc, source, base_dir);
+    return smarm::scenario_from_json(d.doc, d.source, d.base_dir);
   } catch (const smarm::ScenarioError& e) {
-    if (const std::string* o = override_for(opt.overrides, e.key())) {
+    if (const std::string* o = override_for(overrides, e.key())) {
       throw smarm::ScenarioError("--set " + *o, e.key(), e.reason());
     }
     throw;
   }
+}
+
+smarm::Scenario build_scenario(const RunOptions& opt) {
+  ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
+  if (!std::isnan(opt.duration_s)) d.doc["duration_s"] = opt.duration_s;
+  return parse_document(d, opt.overrides);
 }
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -166,6 +190,95 @@ int run(const RunOptions& opt) {
   return 0;
 }
 
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_interrupt(int) { g_stop.store(true); }
+
+struct SweepOptions {
+  std::string file;
+  std::string preset;
+  std::vector<std::string> grids;
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  std::string csv;
+  double metrics_from_s = 0.0;
+};
+
+constexpr int kExitInterrupted = 130;
+
+int sweep(const SweepOptions& opt) {
+  const ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
+  parse_document(d, opt.overrides);  // the base scenario must be valid itself
+  if (opt.grids.empty()) bad_input("give at least one --grid KEY=FROM:TO:N");
+  std::vector<smarm::GridAxis> axes;
+  for (const auto& g : opt.grids) {
+    axes.push_back(smarm::parse_grid(g));
+    for (std::size_t k = 0; k + 1 < axes.size(); ++k) {
+      if (axes[k].key == axes.back().key)
+        bad_input("--grid " + g + ": " + axes.back().key + " is gridded twice");
+    }
+  }
+  if (!(opt.metrics_from_s >= 0.0)) bad_input("--metrics-from: must not be negative");
+  std::unique_ptr<smarm::AtomicFile> csv;
+  if (!opt.csv.empty()) {
+    try {
+      csv = std::make_unique<smarm::AtomicFile>(opt.csv);
+    } catch (const std::exception& e) {
+      bad_input(std::string("--csv ") + e.what());
+    }
+  }
+  smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, opt.metrics_from_s);
+  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const bool tty = isatty(fileno(stderr)) != 0;
+  std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), jobs, jobs == 1 ? "" : "s");
+  std::signal(SIGINT, on_interrupt);
+  std::size_t last_percent = 0;
+  const auto& rows =
+      sw.run(jobs, g_stop, [&](std::size_t done, std::size_t total, std::size_t failed) {
+        if (tty) {
+          const int width = 30;
+          const int filled = static_cast<int>(width * done / total);
+          std::fprintf(stderr, "\r[%.*s%.*s] %zu/%zu runs, %zu failed", filled,
+                       "##############################", width - filled,
+                       "------------------------------", done, total, failed);
+          if (done == total) std::fprintf(stderr, "\n");
+        } else {
+          const std::size_t percent = done * 100 / total;
+          if (percent >= last_percent + 10 || done == total) {
+            last_percent = percent;
+            std::fprintf(stderr, "sweep: %zu/%zu runs done, %zu failed\n", done, total, failed);
+          }
+        }
+        std::fflush(stderr);
+      });
+  std::signal(SIGINT, SIG_DFL);
+  std::size_t finished = 0;
+  std::size_t failed = 0;
+  for (const auto& r : rows) {
+    finished += r.finished;
+    failed += r.finished && !r.error.empty();
+  }
+  if (csv) {
+    smarm::write_sweep_csv(csv->stream(), sw, rows);
+    try {
+      csv->commit();
+    } catch (const std::exception& e) {
+      bad_input(std::string("--csv ") + e.what());
+    }
+  } else {
+    smarm::write_sweep_csv(std::cout, sw, rows);
+  }
+  if (g_stop.load()) {
+    if (tty) std::fprintf(stderr, "\n");
+    std::fprintf(stderr, "sweep: interrupted; kept the %zu of %zu runs that finished\n", finished,
+                 rows.size());
+    return kExitInterrupted;
+  }
+  std::fprintf(stderr, "sweep: %zu runs, %zu failed%s%s\n", finished, failed, csv ? ", wrote " : "",
+               csv ? opt.csv.c_str() : "");
+  return 0;
+}
+
 int list_presets() {
   for (const auto& p : smarm::presets()) {
     const smarm::Scenario s = smarm::load_preset(p.name);
@@ -186,10 +299,13 @@ int main(int argc, char** argv) {
   smarm run --preset step --set controller.K=5 --set controller.alpha=1 --set controller.Gamma=2
   smarm run --preset paper-tracking --set reference.period_s=20 --csv fast.csv
   smarm run my-scenario.json --duration 30 --csv out.csv
+  smarm sweep --preset paper-tracking --grid controller.K=2:20:4 --grid controller.Gamma=0.1:1:3 \\
+              --metrics-from 120 --csv gains.csv
   smarm presets
 
 Exit status: 0 success, 2 bad input (the message names the file, key and reason),
-3 solver failure (the message gives the simulated time).)");
+3 solver failure (the message gives the simulated time), 130 sweep interrupted (Ctrl-C;
+the rows finished so far are written).)");
 
   RunOptions opt;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario and print its metrics");
@@ -211,6 +327,24 @@ Exit status: 0 success, 2 bad input (the message names the file, key and reason)
       ->type_name("S");
   CLI::App* presets_cmd = app.add_subcommand("presets", "List the built-in presets");
 
+  SweepOptions sweep_opt;
+  CLI::App* sweep_cmd =
+      app.add_subcommand("sweep", "Run a grid of scenarios in parallel, one CSV row per run");
+  sweep_cmd->add_option("file", sweep_opt.file, "Scenario JSON file");
+  sweep_cmd->add_option("--preset", sweep_opt.preset, "Start from a built-in preset");
+  sweep_cmd
+      ->add_option("--grid", sweep_opt.grids,
+                   "KEY=FROM:TO:N: N evenly spaced values from FROM to TO inclusive; "
+                   "several --grid form a product")
+      ->type_name("KEY=FROM:TO:N");
+  sweep_cmd->add_option("--set", sweep_opt.overrides, "Override a scenario key for every run")
+      ->type_name("KEY=VALUE");
+  sweep_cmd->add_option("--jobs", sweep_opt.jobs, "Threads (default: all cores)")->type_name("N");
+  sweep_cmd->add_option("--csv", sweep_opt.csv, "Write the rows here (default: standard output)")
+      ->type_name("OUT.csv");
+  sweep_cmd->add_option("--metrics-from", sweep_opt.metrics_from_s, "Metrics over t >= S only")
+      ->type_name("S");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -227,6 +361,7 @@ Exit status: 0 success, 2 bad input (the message names the file, key and reason)
   try {
     if (*presets_cmd) return list_presets();
     if (*run_cmd) return run(opt);
+    if (*sweep_cmd) return sweep(sweep_opt);
   } catch (const smarm::ScenarioError& e) {
     std::cerr << "smarm: error: " << e.what() << '\n';
     return kExitBadInput;

@@ -25,6 +25,7 @@ add_library(smarm_core STATIC
   scenario.cpp
   signal.cpp
   simulator.cpp
+  sweep.cpp
   thermal.cpp
   ${SMARM_PRESETS_CPP})
 target_include_directories(smarm_core PUBLIC ${PROJECT_SOURCE_DIR})

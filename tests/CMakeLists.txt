@@ -7,6 +7,7 @@ add_executable(smarm_core_tests
   core/scenario_test.cpp
   core/signal_test.cpp
   core/simulator_test.cpp
+  core/sweep_test.cpp
   core/thermal_test.cpp)
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

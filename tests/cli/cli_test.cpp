@@ -23,10 +23,11 @@ struct Result {
 };
 
 // Runs smarm with the arguments (a shell-quoted string) and captures both streams; stderr
-// goes through a file in `scratch`.
-Result run_smarm(const std::string& args, const fs::path& scratch) {
+// goes through a file in `scratch`. `prefix` goes before the command (e.g. "timeout ...").
+Result run_smarm_with_prefix(const std::string& prefix, const std::string& args,
+                             const fs::path& scratch) {
   const fs::path err_file = scratch / "stderr.txt";
-  const std::string cmd = std::string(SMARM_CLI) + " " + args + " 2>" + err_file.string();
+  const std::string cmd = prefix + std::string(SMARM_CLI) + " " + args + " 2>" + err_file.string();
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -41,6 +42,10 @@ Result run_smarm(const std::string& args, const fs::path& scratch) {
   in.close();
   fs::remove(err_file);
   return r;
+}
+
+Result run_smarm(const std::string& args, const fs::path& scratch) {
+  return run_smarm_with_prefix("", args, scratch);
 }
 
 class CliTest : public ::testing::Test {
@@ -201,6 +206,50 @@ TEST_F(CliTest, ExistingCsvIsReplacedWhole) {
   const auto rows = read_csv(path("out.csv"));
   EXPECT_EQ(rows.size(), 102u);
   EXPECT_EQ(rows[0][0], "t_s");
+}
+
+TEST_F(CliTest, SweepWritesOneRowPerRunWithTheGridColumns) {
+  const Result r = smarm(
+      "sweep --preset step --set duration_s=10 --grid controller.K=2:10:2 "
+      "--grid controller.Gamma=0.2:2:3 --jobs 2 --csv " +
+      path("sweep.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(path("sweep.csv"));
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0][0], "controller.K");
+  EXPECT_EQ(rows[0][1], "controller.Gamma");
+  EXPECT_EQ(rows[0][2], "rms_error_deg");
+  EXPECT_EQ(rows[3][0], "2");
+  EXPECT_EQ(rows[3][1], "2");
+  EXPECT_EQ(rows[4][0], "10");
+  EXPECT_EQ(rows[4][1], "0.2");
+  EXPECT_NE(r.err.find("6 runs, 0 failed"), std::string::npos) << r.err;
+  // Without --csv the rows go to standard output.
+  const Result out = smarm("sweep --preset step --set duration_s=2 --grid controller.K=1:2:2");
+  ASSERT_EQ(out.status, 0) << out.err;
+  EXPECT_EQ(std::count(out.out.begin(), out.out.end(), '\n'), 3);
+}
+
+TEST_F(CliTest, SweepBadGridIsBadInput) {
+  expect_one_line(smarm("sweep --preset step --grid controller.K=1:2"), 2,
+                  "--grid controller.K=1:2");
+  expect_one_line(smarm("sweep --preset step"), 2, "--grid");
+  expect_one_line(smarm("sweep --preset step --grid controller.K=1:2:2 --grid controller.K=3:4:2"),
+                  2, "twice");
+}
+
+TEST_F(CliTest, SweepInterruptedKeepsTheFinishedRows) {
+  // Long runs, interrupted after a second: the sweep stops and writes what finished.
+  const Result r = run_smarm_with_prefix("timeout --preserve-status -s INT 1 ",
+                                         "sweep --preset paper-tracking --set duration_s=50000 "
+                                         "--grid controller.K=1:10:4 --jobs 2 --csv " +
+                                             path("s.csv"),
+                                         dir_);
+  EXPECT_EQ(r.status, 130) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  const auto rows = read_csv(path("s.csv"));
+  ASSERT_GE(rows.size(), 1u);
+  EXPECT_EQ(rows[0][0], "controller.K");
 }
 
 }  // namespace
