@@ -23,6 +23,12 @@
 #include "core/sweep.hpp"
 #include "core/text.hpp"
 
+#ifdef SMARM_WITH_FIGURES
+#include <QApplication>
+
+#include "ui/figure.hpp"
+#endif
+
 namespace {
 
 using nlohmann::json;
@@ -30,7 +36,23 @@ using nlohmann::json;
 constexpr int kExitBadInput = 2;
 constexpr int kExitSolverFailed = 3;
 
+struct FigureRequest {
+  std::string png;
+  std::string svg;
+  std::string pdf;
+  std::string size = "1200x1500";
+  bool any() const { return !png.empty() || !svg.empty() || !pdf.empty(); }
+  std::vector<std::string> paths() const {
+    std::vector<std::string> p;
+    for (const auto* s : {&png, &svg, &pdf}) {
+      if (!s->empty()) p.push_back(*s);
+    }
+    return p;
+  }
+};
+
 struct RunOptions {
+  FigureRequest figures;
   std::string file;
   std::string preset;
   std::vector<std::string> overrides;
@@ -114,6 +136,61 @@ smarm::Scenario build_scenario(const RunOptions& opt) {
   return parse_document(d, opt.overrides);
 }
 
+#ifdef SMARM_WITH_FIGURES
+// Figures need Qt; it runs on the offscreen platform, so no display is needed.
+void write_figures(const FigureRequest& f, const std::vector<smarm::Sample>& samples,
+                   const smarm::Scenario& scenario) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "smarm";
+  static char* argv[] = {name, nullptr};
+  static QApplication* app = new QApplication(argc, argv);
+  (void)app;
+  const auto size = smarm::ui::parse_size(QString::fromStdString(f.size));
+  smarm::ui::FigureOptions o;
+  o.width_px = size->first;
+  o.height_px = size->second;
+  for (const std::string& path : f.paths()) {
+    // Whole or not at all: render beside the target, then rename over it.
+    const std::filesystem::path target(path);
+    std::filesystem::path temp = target;
+    temp.replace_filename("." + target.filename().string() + ".tmp" + target.extension().string());
+    try {
+      smarm::ui::write_figure(samples, scenario, QString::fromStdString(temp.string()), o);
+      std::filesystem::rename(temp, target);
+    } catch (const std::exception& e) {
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      bad_input(path + ": " + e.what());
+    }
+  }
+}
+#endif
+
+// Checks figure options before any work: formats, size, writable folders.
+void check_figures(const FigureRequest& f) {
+  if (!f.any()) return;
+#ifndef SMARM_WITH_FIGURES
+  bad_input("--png/--svg/--pdf: this smarm was built without the workbench (SMARM_BUILD_GUI=OFF)");
+#else
+  if (!smarm::ui::parse_size(QString::fromStdString(f.size))) {
+    bad_input("--size " + f.size +
+              ": expected WIDTHxHEIGHT in pixels, e.g. 1600x1200 (100 … 20000)");
+  }
+  const std::pair<const std::string*, const char*> wanted[] = {
+      {&f.png, ".png"}, {&f.svg, ".svg"}, {&f.pdf, ".pdf"}};
+  for (const auto& [path, ext] : wanted) {
+    if (path->empty()) continue;
+    const std::filesystem::path p(*path);
+    if (p.extension() != ext) bad_input(*path + ": the file name must end in " + std::string(ext));
+    const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) bad_input(*path + ": no folder " + dir.string());
+    if (access(dir.c_str(), W_OK) != 0) bad_input(*path + ": cannot write in " + dir.string());
+  }
+#endif
+}
+
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 int run(const RunOptions& opt) {
@@ -122,6 +199,7 @@ int run(const RunOptions& opt) {
     bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) +
               ": must be within the run (0 … " + smarm::num(scenario.duration_s) + " s)");
   }
+  check_figures(opt.figures);
   std::unique_ptr<smarm::AtomicFile> csv;
   if (!opt.csv.empty()) {
     try {
@@ -153,6 +231,9 @@ int run(const RunOptions& opt) {
     }
   }
 
+#ifdef SMARM_WITH_FIGURES
+  if (opt.figures.any()) write_figures(opt.figures, samples, scenario);
+#endif
   const smarm::RunMetrics m = smarm::compute_metrics(samples, opt.metrics_from_s);
   const smarm::SolverStats stats = sim.stats();
   if (opt.json_summary) {
@@ -186,7 +267,39 @@ int run(const RunOptions& opt) {
     line("solver_steps", std::to_string(stats.steps), "");
     line("wall_time_ms", smarm::num(wall_ms), "ms");
     if (csv) std::printf("  wrote %s\n", opt.csv.c_str());
+    for (const auto& f : opt.figures.paths()) std::printf("  wrote %s\n", f.c_str());
   }
+  return 0;
+}
+
+struct ReplayOptions {
+  std::string log;
+  FigureRequest figures;
+};
+
+int replay(const ReplayOptions& opt) {
+  if (!opt.figures.any()) bad_input("replay: give --png, --svg or --pdf (what to render)");
+  check_figures(opt.figures);
+  smarm::CsvLog log;
+  try {
+    log = smarm::read_csv_log_file(opt.log);
+  } catch (const std::exception& e) {
+    bad_input(e.what());
+  }
+  // The scenario saved beside the log (OUT.scenario.json), for limits and names, if any.
+  smarm::Scenario scenario;
+  std::filesystem::path sidecar(opt.log);
+  sidecar.replace_extension(".scenario.json");
+  if (std::filesystem::exists(sidecar)) {
+    scenario = smarm::load_scenario_file(sidecar);
+  } else {
+    scenario.name = std::filesystem::path(opt.log).stem().string();
+    scenario.description = "replay of " + opt.log;
+  }
+#ifdef SMARM_WITH_FIGURES
+  write_figures(opt.figures, log.samples, scenario);
+#endif
+  for (const auto& f : opt.figures.paths()) std::printf("wrote %s\n", f.c_str());
   return 0;
 }
 
@@ -301,6 +414,8 @@ int main(int argc, char** argv) {
   smarm run my-scenario.json --duration 30 --csv out.csv
   smarm sweep --preset paper-tracking --grid controller.K=2:20:4 --grid controller.Gamma=0.1:1:3 \\
               --metrics-from 120 --csv gains.csv
+  smarm run --preset paper-hysteresis --png loop.png --svg loop.svg --size 1600x1200
+  smarm replay run.csv --pdf run.pdf
   smarm presets
 
 Exit status: 0 success, 2 bad input (the message names the file, key and reason),
@@ -325,7 +440,22 @@ the rows finished so far are written).)");
       ->add_option("--metrics-from", opt.metrics_from_s,
                    "Compute metrics over t >= S only (default 0)")
       ->type_name("S");
+  auto add_figure_options = [](CLI::App* cmd, FigureRequest& f) {
+    cmd->add_option("--png", f.png, "Render the stacked figure to a PNG file")
+        ->type_name("OUT.png");
+    cmd->add_option("--svg", f.svg, "... to an SVG file")->type_name("OUT.svg");
+    cmd->add_option("--pdf", f.pdf, "... to a PDF file")->type_name("OUT.pdf");
+    cmd->add_option("--size", f.size, "Figure size in pixels (default 1200x1500)")
+        ->type_name("WxH");
+  };
+  add_figure_options(run_cmd, opt.figures);
   CLI::App* presets_cmd = app.add_subcommand("presets", "List the built-in presets");
+
+  ReplayOptions replay_opt;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "Render the figure of a saved CSV log");
+  replay_cmd->add_option("log", replay_opt.log, "CSV log (smarm's, or any with t_s and theta_deg)")
+      ->required();
+  add_figure_options(replay_cmd, replay_opt.figures);
 
   SweepOptions sweep_opt;
   CLI::App* sweep_cmd =
@@ -362,6 +492,7 @@ the rows finished so far are written).)");
     if (*presets_cmd) return list_presets();
     if (*run_cmd) return run(opt);
     if (*sweep_cmd) return sweep(sweep_opt);
+    if (*replay_cmd) return replay(replay_opt);
   } catch (const smarm::ScenarioError& e) {
     std::cerr << "smarm: error: " << e.what() << '\n';
     return kExitBadInput;

@@ -6,6 +6,8 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/sample.hpp"
 
@@ -13,6 +15,20 @@ namespace smarm {
 
 /// Writes the header and the samples.
 void write_csv(std::ostream& out, std::span<const Sample> samples);
+
+/// A run read back from a CSV log.
+struct CsvLog {
+  std::vector<Sample> samples;
+  std::vector<std::string> columns;  ///< The header as written.
+  bool has_column(std::string_view name) const;
+};
+
+/// Reads a log this project wrote, or any CSV with at least `t_s` and `theta_deg` columns
+/// (others of kSampleColumns are used when present, missing ones read as NaN; unknown ones
+/// are ignored). '#' lines are comments. Times must increase. Throws std::runtime_error
+/// naming the line and column on bad input.
+CsvLog read_csv_log(std::istream& in);
+CsvLog read_csv_log_file(const std::filesystem::path& path);
 
 /// An output file written whole or not at all: the data go to a temporary file beside the
 /// target, renamed over it on commit(); destroyed uncommitted, it removes the temporary.

@@ -378,13 +378,18 @@ void PlotPanel::set_scenario(const Scenario& scenario) {
   const double lo = scenario.plant.theta_min_rad * kDeg;
   const double hi = scenario.plant.theta_max_rad * kDeg;
   plots_[kAngle]->setAxisScale(QwtPlot::yLeft, lo - 5.0, hi + 5.0, 15.0);
+  // No reference (open loop without one): no θ_d curve, nor its legend entry.
+  curves_[1]->setItemAttribute(QwtPlotItem::Legend, scenario.reference.has_value());
+  curves_[1]->setVisible(scenario.reference.has_value());
   set_safety_limits(safety_);
 }
 
 void PlotPanel::set_safety_limits(const SafetyLimits& limits) {
   safety_ = limits;
   T_limit_line_->setYValue(limits.max_temperature_C);
-  T_limit_line_->setLabel(QwtText(QString("safe limit %1 °C").arg(limits.max_temperature_C)));
+  QwtText label = T_limit_line_->label();
+  label.setText(QString("safe limit %1 °C").arg(limits.max_temperature_C));
+  T_limit_line_->setLabel(label);
   refresh();
 }
 

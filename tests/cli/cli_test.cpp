@@ -252,4 +252,55 @@ TEST_F(CliTest, SweepInterruptedKeepsTheFinishedRows) {
   EXPECT_EQ(rows[0][0], "controller.K");
 }
 
+std::string head(const std::string& file, std::size_t n) {
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes(n, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(n));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+TEST_F(CliTest, RunRendersPngSvgAndPdfFigures) {
+  const Result r = smarm("run --preset step --duration 20 --png " + path("f.png") + " --svg " +
+                         path("f.svg") + " --pdf " + path("f.pdf") + " --size 900x1100");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(head(path("f.png"), 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(head(path("f.pdf"), 5), "%PDF-");
+  EXPECT_NE(head(path("f.svg"), 200).find("<svg"), std::string::npos);
+  for (const char* f : {"f.png", "f.svg", "f.pdf"}) EXPECT_GT(fs::file_size(path(f)), 20000u) << f;
+  // The PNG has the size asked for (IHDR: width and height, big-endian, at bytes 16–23).
+  const std::string ihdr = head(path("f.png"), 24);
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(ihdr[at]) << 24) |
+           (static_cast<unsigned char>(ihdr[at + 1]) << 16) |
+           (static_cast<unsigned char>(ihdr[at + 2]) << 8) |
+           static_cast<unsigned char>(ihdr[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 900u);
+  EXPECT_EQ(be32(20), 1100u);
+}
+
+TEST_F(CliTest, FigureOptionsAreCheckedBeforeRunning) {
+  expect_one_line(smarm("run --preset step --png " + path("f.jpg")), 2, "must end in .png");
+  expect_one_line(smarm("run --preset step --png " + path("no/dir/f.png")), 2, "no folder");
+  expect_one_line(smarm("run --preset step --png " + path("f.png") + " --size 12"), 2, "--size 12");
+  EXPECT_FALSE(fs::exists(path("f.png")));
+}
+
+TEST_F(CliTest, ReplayRendersAFigureFromASavedLog) {
+  ASSERT_EQ(smarm("run --preset step --duration 15 --csv " + path("run.csv")).status, 0);
+  const Result r = smarm("replay " + path("run.csv") + " --png " + path("replay.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(head(path("replay.png"), 4), "\x89PNG");
+  // Any CSV with t_s and theta_deg will do.
+  write("mine.csv", "# measured\nt_s,theta_deg,temperature_C\n0,0,25\n1,10,60\n2,20,90\n");
+  EXPECT_EQ(smarm("replay " + path("mine.csv") + " --svg " + path("mine.svg")).status, 0);
+  EXPECT_TRUE(fs::exists(path("mine.svg")));
+  write("bad.csv", "t_s,voltage_V\n0,1\n");
+  expect_one_line(smarm("replay " + path("bad.csv") + " --png " + path("x.png")), 2, "theta_deg");
+  write("worse.csv", "t_s,theta_deg\n0,1\n1,oops\n");
+  expect_one_line(smarm("replay " + path("worse.csv") + " --png " + path("x.png")), 2, "line 3");
+  expect_one_line(smarm("replay " + path("run.csv")), 2, "--png");
+}
+
 }  // namespace

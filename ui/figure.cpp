@@ -1,0 +1,139 @@
+#include "ui/figure.hpp"
+
+#include <qwt_plot.h>
+#include <qwt_plot_renderer.h>
+#include <QFileInfo>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSvgGenerator>
+#include <stdexcept>
+
+#include "ui/run_history.hpp"
+
+namespace smarm::ui {
+namespace {
+
+constexpr double kMmPerInch = 25.4;
+
+// Draws the title and the chosen plots into `target` (device pixels of the painter).
+void paint_figure(QPainter& p, const PlotPanel& panel, const QString& title, const QRectF& target,
+                  const FigureOptions& o) {
+  p.fillRect(target, Qt::white);
+  QFont f = p.font();
+  f.setPointSizeF(11.0);
+  f.setBold(true);
+  p.setFont(f);
+  const double title_h = title.isEmpty() ? 0.0 : 0.06 * target.height();
+  if (!title.isEmpty()) {
+    p.setPen(Qt::black);
+    p.drawText(
+        QRectF(target.left() + 0.03 * target.width(), target.top(), 0.94 * target.width(), title_h),
+        Qt::AlignCenter | Qt::TextWordWrap, title);
+  }
+  std::vector<PlotPanel::Plot> plots;
+  if (o.only) {
+    plots.push_back(*o.only);
+  } else {
+    plots = {PlotPanel::kAngle, PlotPanel::kVoltage, PlotPanel::kTemperature,
+             PlotPanel::kMartensite};
+  }
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, false);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasFrame, true);
+  const double h = (target.height() - title_h) / static_cast<double>(plots.size());
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    QwtPlot* plot = panel.plot(plots[i]);
+    // Every stacked plot shows its time axis in a figure, with its title on the last.
+    plot->enableAxis(QwtPlot::xBottom, true);
+    renderer.render(plot, &p,
+                    QRectF(target.left(), target.top() + title_h + h * i, target.width(), h));
+  }
+}
+
+QString default_title(const Scenario& s) {
+  QString t = QString::fromStdString(s.name);
+  if (!s.description.empty()) t += " — " + QString::fromStdString(s.description);
+  return t;
+}
+
+}  // namespace
+
+std::optional<std::pair<int, int>> parse_size(const QString& text) {
+  const QStringList parts = text.toLower().split('x');
+  if (parts.size() != 2) return std::nullopt;
+  bool ok_w = false;
+  bool ok_h = false;
+  const int w = parts[0].toInt(&ok_w);
+  const int h = parts[1].toInt(&ok_h);
+  if (!ok_w || !ok_h || w < 100 || h < 100 || w > 20000 || h > 20000) return std::nullopt;
+  return std::pair{w, h};
+}
+
+QImage render_panel_image(const PlotPanel& panel, const QString& title, const FigureOptions& o) {
+  QImage image(o.width_px, o.height_px, QImage::Format_ARGB32);
+  const int dpm = static_cast<int>(o.dpi / kMmPerInch * 1000.0);
+  image.setDotsPerMeterX(dpm);
+  image.setDotsPerMeterY(dpm);
+  image.fill(Qt::white);
+  QPainter p(&image);
+  p.setRenderHint(QPainter::Antialiasing);
+  paint_figure(p, panel, title, QRectF(0, 0, o.width_px, o.height_px), o);
+  return image;
+}
+
+void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
+                        const FigureOptions& o) {
+  const QString ext = QFileInfo(path).suffix().toLower();
+  const std::string where = path.toStdString();
+  if (ext == "png") {
+    if (!render_panel_image(panel, title, o).save(path, "PNG")) {
+      throw std::runtime_error(where + ": cannot write the PNG file");
+    }
+  } else if (ext == "svg") {
+    QSvgGenerator svg;
+    svg.setFileName(path);
+    svg.setSize(QSize(o.width_px, o.height_px));
+    svg.setViewBox(QRect(0, 0, o.width_px, o.height_px));
+    svg.setResolution(static_cast<int>(o.dpi));
+    svg.setTitle(title);
+    svg.setDescription("SMArm Workbench figure");
+    QPainter p;
+    if (!p.begin(&svg)) throw std::runtime_error(where + ": cannot write the SVG file");
+    paint_figure(p, panel, title, QRectF(0, 0, o.width_px, o.height_px), o);
+    p.end();
+  } else if (ext == "pdf") {
+    QPdfWriter pdf(path);
+    pdf.setResolution(static_cast<int>(o.dpi));
+    pdf.setPageSize(
+        QPageSize(QSizeF(o.width_px / o.dpi * kMmPerInch, o.height_px / o.dpi * kMmPerInch),
+                  QPageSize::Millimeter));
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setTitle(title);
+    pdf.setCreator("SMArm Workbench");
+    QPainter p;
+    if (!p.begin(&pdf)) throw std::runtime_error(where + ": cannot write the PDF file");
+    paint_figure(p, panel, title, QRectF(0, 0, pdf.width(), pdf.height()), o);
+    p.end();
+  } else {
+    throw std::runtime_error(where + ": unknown figure format '." + ext.toStdString() +
+                             "' (use .png, .svg or .pdf)");
+  }
+  if (!QFileInfo(path).exists() || QFileInfo(path).size() == 0) {
+    throw std::runtime_error(where + ": the figure could not be written");
+  }
+}
+
+void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
+                  const FigureOptions& o) {
+  RunHistory history;
+  history.append(samples);
+  PlotPanel panel(&history);
+  panel.resize(o.width_px, o.height_px);
+  panel.set_scenario(scenario);
+  panel.set_whole_run(true);
+  panel.refresh();
+  write_panel_figure(panel, o.title.isEmpty() ? default_title(scenario) : o.title, path, o);
+}
+
+}  // namespace smarm::ui
