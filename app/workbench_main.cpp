@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   Q_INIT_RESOURCE(resources);  // the icon, compiled into the static ui library
   QApplication::setApplicationName("smarm-workbench");
+  QApplication::setOrganizationName("SMArm");
   QApplication::setApplicationVersion(SMARM_VERSION);
   QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));
 

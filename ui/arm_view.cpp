@@ -187,7 +187,9 @@ void ArmView::build_scene() {
   root_->addChild(static_parts_);
   link_ = new osg::MatrixTransform;
   ghost_ = new osg::MatrixTransform;
+  overlay_ = new osg::MatrixTransform;
   root_->addChild(link_);
+  root_->addChild(overlay_);
   root_->addChild(ghost_);
 
   auto* wire_geode = new osg::Geode;
@@ -220,6 +222,7 @@ void ArmView::update_scene() {
     static_parts_->removeChildren(0, static_parts_->getNumChildren());
     link_->removeChildren(0, link_->getNumChildren());
     ghost_->removeChildren(0, ghost_->getNumChildren());
+    overlay_->removeChildren(0, overlay_->getNumChildren());
     const osg::Vec4 carbon(0.18f, 0.19f, 0.21f, 1.0f);
     const osg::Vec4 alu(0.72f, 0.74f, 0.78f, 1.0f);
     // Base: a wall plate with the winding wheel, then the fixed link to the joint.
@@ -270,12 +273,25 @@ void ArmView::update_scene() {
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
     ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     ghost_->addChild(ghost);
+    // A pinned run's arm: grey and translucent, behind the live one.
+    osg::Geode* pinned =
+        solid(new osg::Box(xz(0, -L / 2.0, 14.0), 8.0f, 8.0f, static_cast<float>(L)),
+              osg::Vec4(0.45f, 0.45f, 0.5f, 0.35f));
+    osg::StateSet* ps = pinned->getOrCreateStateSet();
+    ps->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ps->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ps->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+    ps->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    overlay_->addChild(pinned);
   }
 
   link_->setMatrix(rotation_of(state_.theta_deg));
   const bool has_ref = std::isfinite(state_.theta_ref_deg);
   ghost_->setNodeMask(has_ref ? ~0u : 0u);
   if (has_ref) ghost_->setMatrix(rotation_of(state_.theta_ref_deg));
+  const bool has_overlay = std::isfinite(state_.overlay_theta_deg);
+  overlay_->setNodeMask(has_overlay ? ~0u : 0u);
+  if (has_overlay) overlay_->setMatrix(rotation_of(state_.overlay_theta_deg));
 
   // The wire: from the winding wheel along the fixed link to the top of coupler 1, then
   // wrapped around it down to its anchor, which turns with the link (angle θ from +x).
@@ -355,6 +371,11 @@ void ArmView::draw_overlay() {
                                  .arg(state_.stress_MPa, 0, 'f', 0)
                                  .arg(state_.voltage_V, 0, 'f', 2));
   p.drawText(QPoint(12, 86), QString("t = %1 s").arg(state_.t_s, 0, 'f', 1));
+  if (std::isfinite(state_.overlay_theta_deg)) {
+    p.setPen(QColor(100, 100, 110));
+    p.drawText(QPoint(12, 104),
+               QString("pinned run: θ = %1°").arg(state_.overlay_theta_deg, 0, 'f', 1));
+  }
 
   // Colour bar with °C labels, right edge.
   const int bar_w = 14;

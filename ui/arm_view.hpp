@@ -5,6 +5,7 @@
 
 #include <QImage>
 #include <QOpenGLWidget>
+#include <limits>
 #include <osg/ref_ptr>
 
 #include "core/parameters.hpp"
@@ -32,6 +33,7 @@ struct ArmState {
   double stress_MPa = 0.0;
   double voltage_V = 0.0;
   double t_s = 0.0;
+  double overlay_theta_deg = std::numeric_limits<double>::quiet_NaN();  ///< A pinned run's θ.
 };
 
 /// Ambient blue to hot red, for the wire and the colour bar.
@@ -81,6 +83,7 @@ class ArmView : public QOpenGLWidget {
   osg::ref_ptr<osg::Group> static_parts_;
   osg::ref_ptr<osg::MatrixTransform> link_;
   osg::ref_ptr<osg::MatrixTransform> ghost_;
+  osg::ref_ptr<osg::MatrixTransform> overlay_;
   osg::ref_ptr<osg::Geometry> wire_;
   osg::ref_ptr<osg::Geometry> glow_;
   osg::ref_ptr<osg::Geometry> arc_;

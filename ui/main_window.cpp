@@ -3,24 +3,39 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
 #include <QSlider>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
 #include <QTimer>
 #include <QToolBar>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
+#include "core/csv.hpp"
 #include "core/presets.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
@@ -44,7 +59,7 @@ QString speed_text(double s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario) {
+    : QMainWindow(parent), scenario_(scenario), saved_scenario_(scenario) {
   worker_ = new SimulationWorker(scenario, &buffer_);
   worker_->moveToThread(&thread_);
   connect(worker_, &SimulationWorker::status, this, &MainWindow::on_status);
@@ -94,9 +109,46 @@ void MainWindow::build_layout() {
   left->addWidget(plots_->xy_widget());
   left->setStretchFactor(0, 3);
   left->setStretchFactor(1, 2);
+  // The plots with the history scrubber under them.
+  auto* right = new QWidget;
+  auto* rl = new QVBoxLayout(right);
+  rl->setContentsMargins(0, 0, 0, 0);
+  rl->setSpacing(2);
+  rl->addWidget(plots_, 1);
+  auto* scrub_row = new QHBoxLayout;
+  play_button_ = new QPushButton("▶ Play");
+  play_button_->setToolTip(
+      "Replay: play the log through the 3D view and the plots at the set speed");
+  play_button_->setCheckable(true);
+  play_button_->setVisible(false);
+  scrub_row->addWidget(play_button_);
+  scrub_row->addWidget(new QLabel("History"));
+  scrubber_ = new QSlider(Qt::Horizontal);
+  scrubber_->setRange(0, 10000);
+  scrubber_->setValue(10000);
+  scrubber_->setToolTip(
+      "Drag to look back through the run: the 3D view shows the arm then and the "
+      "plots mark the time");
+  scrub_row->addWidget(scrubber_, 1);
+  scrub_label_ = new QLabel("live");
+  scrub_label_->setMinimumWidth(90);
+  scrub_row->addWidget(scrub_label_);
+  live_button_ = new QPushButton("Back to live");
+  live_button_->setToolTip("Stop looking back: the view and plots follow the simulation again");
+  live_button_->setEnabled(false);
+  scrub_row->addWidget(live_button_);
+  rl->addLayout(scrub_row);
+  connect(scrubber_, &QSlider::sliderMoved, this, [this](int pos) {
+    const auto& s = history_.samples();
+    if (s.empty()) return;
+    scrub_to(s.front().t_s + (s.back().t_s - s.front().t_s) * pos / 10000.0);
+  });
+  connect(live_button_, &QPushButton::clicked, this, &MainWindow::resume_live);
+  connect(play_button_, &QPushButton::toggled, this, &MainWindow::set_replay_playing);
+
   auto* centre = new QSplitter(Qt::Horizontal);
   centre->addWidget(left);
-  centre->addWidget(plots_);
+  centre->addWidget(right);
   centre->setStretchFactor(0, 4);
   centre->setStretchFactor(1, 5);
   centre->setChildrenCollapsible(false);
@@ -224,6 +276,120 @@ void MainWindow::build_actions() {
 
   // Menus.
   QMenu* file = menuBar()->addMenu("&File");
+  QAction* open = file->addAction("&Open scenario…");
+  open->setShortcut(QKeySequence::Open);
+  connect(open, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, "Open scenario", QFileInfo(file_path_).path(), "Scenarios (*.json);;All files (*)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
+  });
+  recent_menu_ = file->addMenu("Open &recent");
+  rebuild_recent_menu();
+  QAction* save = file->addAction("&Save scenario");
+  save->setShortcut(QKeySequence::Save);
+  QAction* save_as = file->addAction("Save scenario &as…");
+  save_as->setShortcut(QKeySequence::SaveAs);
+  auto save_to = [this](bool ask) {
+    QString path = file_path_;
+    if (ask || path.isEmpty()) {
+      const QString suggestion =
+          path.isEmpty() ? QString::fromStdString(scenario_.name) + ".json" : path;
+      path = QFileDialog::getSaveFileName(this, "Save scenario", suggestion, "Scenarios (*.json)");
+      if (path.isEmpty()) return;
+      if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+    }
+    QString error;
+    if (!save_scenario(path, &error)) show_error("Cannot save the scenario", error);
+  };
+  connect(save, &QAction::triggered, this, [save_to] { save_to(false); });
+  connect(save_as, &QAction::triggered, this, [save_to] { save_to(true); });
+  file->addSeparator();
+  auto add_csv_export = [this, file](const QString& text, bool visible_only) {
+    QAction* a = file->addAction(text);
+    connect(a, &QAction::triggered, this, [this, visible_only] {
+      QString path = QFileDialog::getSaveFileName(
+          this, "Export CSV", QString::fromStdString(scenario_.name) + ".csv", "CSV (*.csv)");
+      if (path.isEmpty()) return;
+      if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
+      QString error;
+      if (!export_csv(path, visible_only, &error)) show_error("Cannot export the CSV log", error);
+    });
+    return a;
+  };
+  add_csv_export("Export CSV: &whole run…", false)->setShortcut(QKeySequence("Ctrl+E"));
+  add_csv_export("Export CSV: &visible range…", true);
+  QAction* figure = file->addAction("Export &figure (PNG, SVG, PDF)…");
+  figure->setShortcut(QKeySequence("Ctrl+Shift+E"));
+  connect(figure, &QAction::triggered, this, [this] {
+    QDialog dialog(this);
+    dialog.setWindowTitle("Export figure");
+    auto* form = new QFormLayout(&dialog);
+    auto* what = new QComboBox;
+    what->addItem("All four plots, stacked", -1);
+    what->addItem("Angle", PlotPanel::kAngle);
+    what->addItem("Voltage", PlotPanel::kVoltage);
+    what->addItem("Temperature", PlotPanel::kTemperature);
+    what->addItem("Martensite fraction", PlotPanel::kMartensite);
+    what->addItem("Hysteresis (X–Y)", PlotPanel::kXY);
+    auto* width = new QSpinBox;
+    width->setRange(200, 20000);
+    width->setValue(1600);
+    width->setSuffix(" px");
+    auto* height = new QSpinBox;
+    height->setRange(200, 20000);
+    height->setValue(1800);
+    height->setSuffix(" px");
+    auto* dpi = new QSpinBox;
+    dpi->setRange(50, 1200);
+    dpi->setValue(150);
+    dpi->setSuffix(" dpi");
+    form->addRow("Plot", what);
+    form->addRow("Width", width);
+    form->addRow("Height", height);
+    form->addRow("Resolution", dpi);
+    form->addRow(new QLabel("The figure shows the time range the plots show now."));
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted) return;
+    QString path = QFileDialog::getSaveFileName(
+        this, "Export figure", QString::fromStdString(scenario_.name) + ".png",
+        "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+    FigureOptions o;
+    o.width_px = width->value();
+    o.height_px = height->value();
+    o.dpi = dpi->value();
+    if (what->currentData().toInt() >= 0)
+      o.only = static_cast<PlotPanel::Plot>(what->currentData().toInt());
+    QString error;
+    if (!export_figure(path, o, &error)) show_error("Cannot export the figure", error);
+  });
+  QAction* copy = file->addAction("&Copy plots to clipboard");
+  copy->setShortcut(QKeySequence::Copy);
+  connect(copy, &QAction::triggered, this, [this] {
+    FigureOptions o;
+    o.width_px = std::max(400, plots_->width());
+    o.height_px = std::max(400, plots_->height());
+    o.dpi = 96;
+    QApplication::clipboard()->setImage(
+        render_panel_image(*plots_, QString::fromStdString(scenario_.name), o));
+    statusBar()->showMessage("Copied the plots as an image", 4000);
+  });
+  file->addSeparator();
+  QAction* replay = file->addAction("&Replay a CSV log…");
+  connect(replay, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Replay a CSV log", QString(),
+                                                      "CSV logs (*.csv);;All files (*)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!open_replay(path, &error)) show_error("Cannot replay the log", error);
+  });
+  file->addSeparator();
   QAction* quit = file->addAction("&Quit");
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -245,6 +411,14 @@ void MainWindow::build_actions() {
     connect(a, &QAction::triggered, this, [this, name] { load_preset(name); });
   }
   presets_menu->setToolTipsVisible(true);
+  QMenu* compare = menuBar()->addMenu("&Compare");
+  QAction* pin = compare->addAction("&Pin this run as an overlay");
+  pin->setShortcut(QKeySequence("Ctrl+P"));
+  pin->setToolTip(
+      "Keep the run so far as a faded trace (and a grey arm), then change gains and run again");
+  connect(pin, &QAction::triggered, this, &MainWindow::pin_overlay);
+  QAction* clear = compare->addAction("&Clear overlays");
+  connect(clear, &QAction::triggered, this, &MainWindow::clear_overlays);
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction(reset_view);
   view->addAction(live_);
@@ -263,6 +437,10 @@ void MainWindow::build_actions() {
 }
 
 void MainWindow::set_running(bool running) {
+  if (running && replay_) {
+    leave_replay();
+    reset_run();  // back to the simulation, from t = 0
+  }
   run_->blockSignals(true);
   run_->setChecked(running);
   run_->setText(running ? "Pause" : "Run");
@@ -311,8 +489,12 @@ void MainWindow::show_scenario(const Scenario& s) {
 }
 
 void MainWindow::update_title() {
-  setWindowTitle(QString("SMArm Workbench — %1").arg(QString::fromStdString(scenario_.name)));
+  QString title = QString::fromStdString(scenario_.name);
+  if (replay_) title = "replay of " + QFileInfo(file_path_).fileName();
+  setWindowTitle(QString("SMArm Workbench — %1%2").arg(title, modified() && !replay_ ? " *" : ""));
 }
+
+bool MainWindow::modified() const { return !(scenario_ == saved_scenario_); }
 
 void MainWindow::on_status(const WorkerStatus& st) {
   status_ = st;
@@ -327,6 +509,10 @@ void MainWindow::on_status(const WorkerStatus& st) {
 void MainWindow::on_restarted(const Scenario& s) {
   buffer_.clear();
   history_.clear();
+  ++restarts_;
+  leave_replay();
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
   scenario_ = s;
   show_scenario(s);
   plots_->set_scrolling_paused(false);
@@ -355,17 +541,297 @@ void MainWindow::on_rejected(const QString& message) {
 }
 
 void MainWindow::drain_samples() {
-  auto fresh = buffer_.take_all();
-  if (!fresh.empty()) history_.append(fresh);
-  if (!history_.empty()) {
-    const Sample& s = history_.latest();
-    arm_->set_state(
-        {s.theta_deg, s.theta_ref_deg, s.temperature_C, s.stress_MPa, s.voltage_V, s.t_s});
+  if (!replay_) {
+    auto fresh = buffer_.take_all();
+    if (!fresh.empty()) history_.append(fresh);
   }
+  update_arm();
   plots_->refresh();
+  update_scrubber();
+}
+
+void MainWindow::update_arm() {
+  if (history_.empty()) return;
+  const auto& samples = history_.samples();
+  std::size_t i = samples.size() - 1;
+  if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
+  const Sample& s = samples[i];
+  ArmState a{s.theta_deg, s.theta_ref_deg, s.temperature_C, s.stress_MPa, s.voltage_V, s.t_s};
+  if (!overlays_.empty() && !overlays_.back()->empty()) {
+    const RunHistory& o = *overlays_.back();
+    const std::size_t j = std::min(o.size() - 1, o.lower_index(s.t_s - 1e-9));
+    a.overlay_theta_deg = o.samples()[j].theta_deg;
+  }
+  arm_->set_state(a);
+}
+
+void MainWindow::update_scrubber() {
+  const auto& s = history_.samples();
+  if (scrubber_->isSliderDown()) return;
+  scrubber_->blockSignals(true);
+  if (s.empty() || !cursor_) {
+    scrubber_->setValue(10000);
+  } else {
+    const double span = std::max(1e-9, s.back().t_s - s.front().t_s);
+    scrubber_->setValue(static_cast<int>(std::lround((*cursor_ - s.front().t_s) / span * 10000.0)));
+  }
+  scrubber_->blockSignals(false);
+  scrub_label_->setText(cursor_ ? QString("t = %1 s").arg(*cursor_, 0, 'f', 2) : QString("live"));
+  live_button_->setEnabled(cursor_.has_value() && !replay_);
+}
+
+void MainWindow::scrub_to(double t_s) {
+  if (history_.empty()) return;
+  cursor_ = std::clamp(t_s, history_.samples().front().t_s, history_.samples().back().t_s);
+  plots_->set_cursor(cursor_);
+  update_arm();
+  update_scrubber();
+}
+
+void MainWindow::resume_live() {
+  if (replay_) return;
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
+  plots_->set_scrolling_paused(false);
+  update_arm();
+  update_scrubber();
+}
+
+void MainWindow::pin_overlay() {
+  if (history_.empty()) return;
+  auto run = std::make_shared<RunHistory>(history_);
+  const QString label = QString("pinned: K %1, α %2, Γ %3")
+                            .arg(scenario_.controller.gains.K, 0, 'g', 3)
+                            .arg(scenario_.controller.gains.alpha, 0, 'g', 3)
+                            .arg(scenario_.controller.gains.Gamma, 0, 'g', 3);
+  overlays_.push_back(run);
+  if (overlays_.size() > PlotPanel::kMaxOverlays) overlays_.erase(overlays_.begin());
+  plots_->add_overlay(run, label);
+  statusBar()->showMessage("Pinned the run as an overlay; Reset and run again to compare", 6000);
+  update_arm();
+}
+
+void MainWindow::clear_overlays() {
+  overlays_.clear();
+  plots_->clear_overlays();
+  update_arm();
+}
+
+bool MainWindow::open_scenario(const QString& path, QString* error) {
+  try {
+    const Scenario s = load_scenario_file(path.toStdString());
+    saved_scenario_ = s;
+    file_path_ = path;
+    post([s](SimulationWorker& w) { w.load_scenario(s); });
+    add_recent(path);
+    statusBar()->showMessage("Opened " + path, 5000);
+    return true;
+  } catch (const ScenarioError& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+bool MainWindow::save_scenario(const QString& path, QString* error) {
+  Scenario s = scenario_;
+  if (s.name.empty() || s.name == "untitled")
+    s.name = QFileInfo(path).completeBaseName().toStdString();
+  try {
+    AtomicFile out(path.toStdString());
+    out.stream() << scenario_to_json(s).dump(2) << '\n';
+    out.commit();
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  scenario_.name = s.name;
+  saved_scenario_ = scenario_;
+  file_path_ = path;
+  add_recent(path);
+  update_title();
+  statusBar()->showMessage("Saved " + path, 5000);
+  return true;
+}
+
+bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
+  const auto& all = history_.samples();
+  std::vector<Sample> chosen;
+  if (visible_only) {
+    const auto [t0, t1] = plots_->visible_range();
+    for (const Sample& s : all) {
+      if (s.t_s >= t0 && s.t_s <= t1) chosen.push_back(s);
+    }
+  } else {
+    chosen = all;
+  }
+  if (chosen.empty()) {
+    if (error) *error = path + ": there are no samples to export yet";
+    return false;
+  }
+  try {
+    std::filesystem::path sidecar(path.toStdString());
+    sidecar.replace_extension(".scenario.json");
+    AtomicFile csv(path.toStdString());
+    AtomicFile scenario(sidecar);
+    write_csv(csv.stream(), chosen);
+    scenario.stream() << scenario_to_json(scenario_).dump(2) << '\n';
+    csv.commit();
+    scenario.commit();
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage(
+      QString("Exported %1 samples to %2 (and its .scenario.json)").arg(chosen.size()).arg(path),
+      6000);
+  return true;
+}
+
+bool MainWindow::export_figure(const QString& path, const FigureOptions& options, QString* error) {
+  try {
+    QString title = QString::fromStdString(scenario_.name);
+    if (!scenario_.description.empty())
+      title += " — " + QString::fromStdString(scenario_.description);
+    write_panel_figure(*plots_, title, path, options);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage("Exported the figure to " + path, 5000);
+  return true;
+}
+
+bool MainWindow::open_replay(const QString& csv_path, QString* error) {
+  CsvLog log;
+  Scenario s;
+  try {
+    log = read_csv_log_file(csv_path.toStdString());
+    std::filesystem::path sidecar(csv_path.toStdString());
+    sidecar.replace_extension(".scenario.json");
+    if (std::filesystem::exists(sidecar)) {
+      s = load_scenario_file(sidecar);
+    } else {
+      s.name = QFileInfo(csv_path).completeBaseName().toStdString();
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  set_running(false);
+  replay_ = true;
+  file_path_ = csv_path;
+  buffer_.clear();
+  history_.clear();
+  history_.append(log.samples);
+  plots_->set_scenario(s);
+  arm_->set_plant(s.plant);
+  play_button_->setVisible(true);
+  scrub_to(log.samples.front().t_s);
+  update_title();
+  statusBar()->showMessage(
+      QString("Replaying %1 (%2 samples): press Play; Run goes back to the simulation")
+          .arg(csv_path)
+          .arg(log.samples.size()));
+  return true;
+}
+
+void MainWindow::set_replay_playing(bool playing) {
+  if (!replay_) return;
+  replay_playing_ = playing;
+  replay_clock_.restart();
+  play_button_->blockSignals(true);
+  play_button_->setChecked(playing);
+  play_button_->setText(playing ? "❚❚ Pause" : "▶ Play");
+  play_button_->blockSignals(false);
+}
+
+void MainWindow::leave_replay() {
+  if (!replay_) return;
+  replay_ = false;
+  replay_playing_ = false;
+  play_button_->setVisible(false);
+  play_button_->setChecked(false);
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
+  file_path_.clear();
+  plots_->set_scenario(scenario_);
+  arm_->set_plant(scenario_.plant);
+  update_title();
+}
+
+void MainWindow::add_recent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue("recentFiles", recent);
+  rebuild_recent_menu();
+}
+
+void MainWindow::rebuild_recent_menu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent) {
+    QAction* a = recent_menu_->addAction(QFileInfo(path).fileName());
+    a->setToolTip(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      QString error;
+      if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
+    });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::show_error(const QString& title, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setInformativeText("Nothing was changed.");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!modified() || replay_) {
+    e->accept();
+    return;
+  }
+  const auto answer = QMessageBox::question(
+      this, "Unsaved changes",
+      QString("The scenario “%1” has changes that are not saved. Save them first?")
+          .arg(QString::fromStdString(scenario_.name)),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Cancel) {
+    e->ignore();
+    return;
+  }
+  if (answer == QMessageBox::Save) {
+    QString path = file_path_;
+    if (path.isEmpty()) {
+      path = QFileDialog::getSaveFileName(this, "Save scenario",
+                                          QString::fromStdString(scenario_.name) + ".json",
+                                          "Scenarios (*.json)");
+    }
+    QString error;
+    if (path.isEmpty() || !save_scenario(path, &error)) {
+      if (!error.isEmpty()) show_error("Cannot save the scenario", error);
+      e->ignore();
+      return;
+    }
+  }
+  e->accept();
 }
 
 void MainWindow::on_frame() {
+  if (replay_ && replay_playing_ && cursor_ && !history_.empty()) {
+    const double dt = replay_clock_.restart() / 1000.0;
+    const double speed = speed_of(speed_->value());
+    const double end = history_.samples().back().t_s;
+    const double next = std::min(end, *cursor_ + dt * speed);
+    cursor_ = next;
+    plots_->set_cursor(cursor_);
+    if (next >= end) set_replay_playing(false);
+  }
   drain_samples();
   ++frames_;
   const double elapsed = fps_clock_.elapsed() / 1000.0;

@@ -6,8 +6,10 @@
 #include <QMainWindow>
 #include <QThread>
 #include <memory>
+#include <optional>
 
 #include "core/scenario.hpp"
+#include "ui/figure.hpp"
 #include "ui/plot_panel.hpp"
 #include "ui/run_history.hpp"
 #include "ui/sample_buffer.hpp"
@@ -19,6 +21,8 @@ class QSlider;
 class QTimer;
 class QDoubleSpinBox;
 class QCheckBox;
+class QMenu;
+class QPushButton;
 
 namespace smarm::ui {
 
@@ -59,6 +63,28 @@ class MainWindow : public QMainWindow {
   void set_plot_window(double seconds);
   /// Number of changes the simulation has applied since start (tests wait on it).
   int applied_changes() const { return applied_changes_; }
+  /// Number of times the simulation restarted (reset, opened scenario).
+  int restarts() const { return restarts_; }
+
+  // Files. Each returns false with the reason in `error` (and changes nothing) on failure.
+  bool open_scenario(const QString& path, QString* error = nullptr);
+  bool save_scenario(const QString& path, QString* error = nullptr);
+  /// The run (or only the visible time range) with the scenario beside it (OUT.scenario.json).
+  bool export_csv(const QString& path, bool visible_only, QString* error = nullptr);
+  bool export_figure(const QString& path, const FigureOptions& options, QString* error = nullptr);
+  /// The scenario differs from the one last opened or saved.
+  bool modified() const;
+  const QString& current_file() const { return file_path_; }
+
+  // History: scrub through the run so far, replay a log, pin runs as overlays.
+  void scrub_to(double t_s);
+  void resume_live();
+  std::optional<double> cursor() const { return cursor_; }
+  bool open_replay(const QString& csv_path, QString* error = nullptr);
+  void set_replay_playing(bool playing);
+  bool replaying() const { return replay_; }
+  void pin_overlay();
+  void clear_overlays();
 
  public slots:
   void set_running(bool running);
@@ -77,6 +103,13 @@ class MainWindow : public QMainWindow {
   void send_plant(const PlantParameters& p);
   void show_scenario(const Scenario& s);
   void update_title();
+  void update_arm();
+  void update_scrubber();
+  void leave_replay();
+  void add_recent(const QString& path);
+  void rebuild_recent_menu();
+  void show_error(const QString& title, const QString& message);
+  void closeEvent(QCloseEvent* e) override;
   template <typename F>
   void post(F&& f);
 
@@ -87,6 +120,14 @@ class MainWindow : public QMainWindow {
   SimulationWorker* worker_ = nullptr;
   WorkerStatus status_;
   int applied_changes_ = 0;
+  int restarts_ = 0;
+  Scenario saved_scenario_;
+  QString file_path_;
+  std::optional<double> cursor_;
+  bool replay_ = false;
+  bool replay_playing_ = false;
+  QElapsedTimer replay_clock_;
+  std::vector<std::shared_ptr<const RunHistory>> overlays_;
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
@@ -105,6 +146,11 @@ class MainWindow : public QMainWindow {
   QLabel* status_steps_ = nullptr;
   QLabel* status_fps_ = nullptr;
   QTimer* frame_timer_ = nullptr;
+  QSlider* scrubber_ = nullptr;
+  QLabel* scrub_label_ = nullptr;
+  QPushButton* live_button_ = nullptr;
+  QPushButton* play_button_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
   QElapsedTimer fps_clock_;
   int frames_ = 0;
   double fps_ = 0.0;

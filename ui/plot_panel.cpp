@@ -264,6 +264,15 @@ void PlotPanel::build_time_plots() {
   v_max_line_ = make_hline(plots_[kVoltage], QColor(110, 110, 110), "V_max");
   v_min_line_->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
   T_limit_line_ = make_hline(plots_[kTemperature], QColor(200, 0, 0), "safe limit");
+  for (int p = kAngle; p <= kMartensite; ++p) {
+    auto* m = new QwtPlotMarker;
+    m->setLineStyle(QwtPlotMarker::VLine);
+    m->setLinePen(QPen(QColor(0, 0, 0, 170), 1.5, Qt::SolidLine));
+    m->setZ(50);
+    m->setVisible(false);
+    m->attach(plots_[p]);
+    cursor_lines_[static_cast<std::size_t>(p)] = m;
+  }
 
   plots_[kAngle]->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
   plots_[kVoltage]->setAxisScale(QwtPlot::yLeft, -0.5, 10.5, 2.0);
@@ -415,6 +424,66 @@ void PlotPanel::set_scrolling_paused(bool paused) {
 
 std::size_t PlotPanel::plotted_points() const { return series_.front()->size(); }
 
+void PlotPanel::set_cursor(std::optional<double> t_s) {
+  cursor_ = t_s;
+  refresh();
+}
+
+std::pair<double, double> PlotPanel::visible_range() const {
+  const QwtInterval x = plots_[kAngle]->axisInterval(QwtPlot::xBottom);
+  return {x.minValue(), x.maxValue()};
+}
+
+void PlotPanel::add_overlay(std::shared_ptr<const RunHistory> run, const QString& label) {
+  if (overlays_.size() == kMaxOverlays) {
+    for (auto* c : overlays_.front().curves) {
+      c->detach();
+      delete c;
+    }
+    overlays_.erase(overlays_.begin());
+  }
+  overlays_.push_back({std::move(run), label, {}, {}});
+  rebuild_overlay_curves();
+  refresh();
+}
+
+void PlotPanel::clear_overlays() {
+  for (auto& o : overlays_) {
+    for (auto* c : o.curves) {
+      c->detach();
+      delete c;
+    }
+  }
+  overlays_.clear();
+  refresh();
+}
+
+void PlotPanel::rebuild_overlay_curves() {
+  Overlay& o = overlays_.back();
+  struct Spec {
+    Plot plot;
+    double Sample::*x;
+    double Sample::*y;
+    QColor colour;
+  };
+  const Spec specs[] = {{kAngle, &Sample::t_s, &Sample::theta_deg, QColor(20, 90, 200)},
+                        {kVoltage, &Sample::t_s, &Sample::voltage_V, QColor(20, 140, 60)},
+                        {kTemperature, &Sample::t_s, &Sample::temperature_C, QColor(200, 30, 30)},
+                        {kMartensite, &Sample::t_s, &Sample::martensite, QColor(120, 50, 160)}};
+  for (const Spec& sp : specs) {
+    QColor faded = sp.colour;
+    faded.setAlpha(85);
+    auto* c = make_curve(sp.plot == kAngle ? "θ, " + o.label : QString(), faded, Qt::SolidLine,
+                         plots_[sp.plot], 2.4);
+    c->setItemAttribute(QwtPlotItem::Legend, sp.plot == kAngle);
+    c->setZ(c->z() - 1);
+    auto* series = new HistorySeries(o.run.get(), sp.x, sp.y);
+    c->setData(series);
+    o.curves.push_back(c);
+    o.series.push_back(series);
+  }
+}
+
 void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
   const auto& s = history_->samples();
   const ControllerParameters& g = scenario_.controller.gains;
@@ -436,7 +505,7 @@ void PlotPanel::refresh() {
     t0 = x.minValue();
     t1 = x.maxValue();
   } else if (!s.empty()) {
-    const double t_end = s.back().t_s;
+    const double t_end = cursor_ ? *cursor_ : s.back().t_s;
     if (whole_run_) {
       t0 = s.front().t_s;
       t1 = std::max(t_end, t0 + 1.0);
@@ -488,8 +557,21 @@ void PlotPanel::refresh() {
   } else {
     xy->setAxisScale(QwtPlot::xBottom, 0.0, T_top);
   }
+  for (auto* m : cursor_lines_) {
+    m->setVisible(cursor_.has_value());
+    if (cursor_) m->setXValue(*cursor_);
+  }
+  // Overlays: the same time window of each pinned run.
+  for (auto& o : overlays_) {
+    const std::size_t j0 = o.run->lower_index(t0);
+    const std::size_t j1 = std::min(o.run->size(), o.run->lower_index(t1) + 1);
+    const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
+    for (auto* series : o.series) series->set_range(j0, j1, st);
+  }
   if (!s.empty()) {
-    const Sample& last = s.back();
+    std::size_t at = s.size() - 1;
+    if (cursor_) at = std::min(s.size() - 1, history_->lower_index(*cursor_));
+    const Sample& last = s[at];
     xy_now_->setValue(xy_mode_ == XYMode::theta_vs_voltage ? last.voltage_V : last.temperature_C,
                       xy_mode_ == XYMode::theta_vs_voltage ? last.theta_deg : last.martensite);
     xy_now_->setVisible(true);

@@ -4,6 +4,8 @@
 
 #include <QWidget>
 #include <array>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/scenario.hpp"
@@ -55,6 +57,19 @@ class PlotPanel : public QWidget {
   bool scrolling_paused() const { return paused_; }
   void set_xy_mode(XYMode mode);
 
+  /// A cursor at t_s (scrubbing, replay): the time axis ends there and every plot marks it.
+  /// nullopt: follow the live end.
+  void set_cursor(std::optional<double> t_s);
+  std::optional<double> cursor() const { return cursor_; }
+  /// The time range the plots show now, s.
+  std::pair<double, double> visible_range() const;
+
+  /// Pins a run as a faded overlay (at most kMaxOverlays; the oldest goes).
+  void add_overlay(std::shared_ptr<const RunHistory> run, const QString& label);
+  void clear_overlays();
+  std::size_t overlay_count() const { return overlays_.size(); }
+  static constexpr std::size_t kMaxOverlays = 3;
+
   QwtPlot* plot(Plot p) const { return plots_[p]; }
   /// The time plots' own widget, without the XY plot (which the window places elsewhere).
   QWidget* xy_widget() const { return xy_box_; }
@@ -69,6 +84,7 @@ class PlotPanel : public QWidget {
   void build_xy_plot();
   void update_zones(std::size_t i0, std::size_t i1);
   void align_axes();
+  void rebuild_overlay_curves();
 
   const RunHistory* history_;
   Scenario scenario_;
@@ -96,6 +112,15 @@ class PlotPanel : public QWidget {
   QWidget* xy_box_ = nullptr;
   QComboBox* xy_choice_ = nullptr;
   QLabel* band_label_ = nullptr;
+  std::optional<double> cursor_;
+  std::array<QwtPlotMarker*, 4> cursor_lines_{};
+  struct Overlay {
+    std::shared_ptr<const RunHistory> run;
+    QString label;
+    std::vector<QwtPlotCurve*> curves;
+    std::vector<HistorySeries*> series;
+  };
+  std::vector<Overlay> overlays_;
 };
 
 }  // namespace smarm::ui

@@ -9,7 +9,13 @@
 #include <cmath>
 #include <numbers>
 
+#include <QDir>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+
+#include "core/csv.hpp"
 #include "core/presets.hpp"
+#include "core/simulator.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/labeled_slider.hpp"
@@ -200,6 +206,202 @@ class WorkbenchTest : public QObject {
     QVERIFY2(cold_before > 100, qPrintable(QString("cold wire pixels: %1").arg(cold_before)));
     QVERIFY(count_near(hot, warm) > 100 + warm_before);
     QVERIFY(count_near(hot, cold) < cold_before / 4);
+  }
+
+  void savedScenarioLoadsBackToTheSameSimulation() {
+    QTemporaryDir dir;
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    // Change what a user would, then save.
+    w.control_dock()->K_slider()->set_value(6.0);
+    w.control_dock()->manual_box()->setChecked(true);
+    w.control_dock()->manual_slider()->set_value(40.0);
+    QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 40.0 &&
+                w.scenario().controller.gains.K == 6.0);
+    QVERIFY(w.modified());
+    QVERIFY(w.windowTitle().endsWith("*"));
+    const QString path = dir.filePath("mine.json");
+    QString error;
+    QVERIFY2(w.save_scenario(path, &error), qPrintable(error));
+    QVERIFY(!w.modified());
+    QVERIFY(!w.windowTitle().endsWith("*"));
+    const smarm::Scenario loaded = smarm::load_scenario_file(path.toStdString());
+    QVERIFY(loaded == w.scenario());
+    smarm::Scenario a = w.scenario();
+    smarm::Scenario b = loaded;
+    a.duration_s = b.duration_s = 30.0;
+    const auto ra = smarm::Simulator(a).run_to_end();
+    const auto rb = smarm::Simulator(b).run_to_end();
+    QCOMPARE(ra.size(), rb.size());
+    for (std::size_t i = 0; i < ra.size(); ++i) QCOMPARE(ra[i].theta_deg, rb[i].theta_deg);
+    // Opening it in a fresh window runs the same.
+    MainWindow w2(smarm::load_preset("step"), false);
+    QVERIFY(w2.open_scenario(path, &error));
+    QTRY_VERIFY(w2.scenario() == loaded);
+    QCOMPARE(w2.current_file(), path);
+  }
+
+  void openingABadFileKeepsTheSession() {
+    QTemporaryDir dir;
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(5.0);
+    const std::size_t samples = w.history().size();
+    QFile bad(dir.filePath("bad.json"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\n  \"controller\": {\"K\": \"ten\"}\n}\n");
+    bad.close();
+    QString error;
+    QVERIFY(!w.open_scenario(dir.filePath("bad.json"), &error));
+    QVERIFY2(error.contains("controller.K") && error.contains("bad.json"), qPrintable(error));
+    QVERIFY(!w.open_scenario(dir.filePath("absent.json"), &error));
+    QTest::qWait(100);
+    QCOMPARE(w.history().size(), samples);
+    QCOMPARE(QString::fromStdString(w.scenario().name), QString("paper-tracking"));
+  }
+
+  void csvExportOfTheVisibleRangeHasExactlyThoseSamples() {
+    QTemporaryDir dir;
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.plot_panel()->set_window_s(10.0);
+    w.run_until(30.0);
+    const auto [t0, t1] = w.plot_panel()->visible_range();
+    QCOMPARE(t0, 20.0);
+    QCOMPARE(t1, 30.0);
+    QString error;
+    const QString path = dir.filePath("visible.csv");
+    QVERIFY2(w.export_csv(path, true, &error), qPrintable(error));
+    const smarm::CsvLog log = smarm::read_csv_log_file(path.toStdString());
+    std::vector<Sample> expected;
+    for (const Sample& s : w.history().samples()) {
+      if (s.t_s >= t0 && s.t_s <= t1) expected.push_back(s);
+    }
+    QCOMPARE(log.samples.size(), expected.size());
+    QCOMPARE(log.samples.size(), std::size_t{1001});
+    QCOMPARE(log.samples.front().t_s, 20.0);
+    QCOMPARE(log.samples.back().t_s, 30.0);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      QVERIFY(std::abs(log.samples[i].theta_deg - expected[i].theta_deg) < 1e-7);
+    }
+    QCOMPARE(log.columns.front(), std::string("t_s"));
+    // The scenario that produced it, beside it, loads back.
+    const smarm::Scenario beside =
+        smarm::load_scenario_file(dir.filePath("visible.scenario.json").toStdString());
+    QVERIFY(beside == w.scenario());
+    // And the whole run.
+    QVERIFY(w.export_csv(dir.filePath("all.csv"), false, &error));
+    QCOMPARE(smarm::read_csv_log_file(dir.filePath("all.csv").toStdString()).samples.size(),
+             std::size_t{3001});
+    QVERIFY(!w.export_csv(dir.filePath("no/such/dir/x.csv"), false, &error));
+    QVERIFY(error.contains("x.csv"));
+  }
+
+  void exportedFiguresAreValidFiles() {
+    QTemporaryDir dir;
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(60.0);
+    smarm::ui::FigureOptions o;
+    o.width_px = 1000;
+    o.height_px = 1200;
+    QString error;
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      QVERIFY2(w.export_figure(dir.filePath(QString("fig.") + ext), o, &error), qPrintable(error));
+      QVERIFY(QFileInfo(dir.filePath(QString("fig.") + ext)).size() > 20000);
+    }
+    auto head = [&](const char* name, int n) {
+      QFile f(dir.filePath(name));
+      f.open(QIODevice::ReadOnly);
+      return f.read(n);
+    };
+    QCOMPARE(head("fig.png", 8), QByteArray("\x89PNG\r\n\x1a\n", 8));
+    QCOMPARE(head("fig.pdf", 5), QByteArray("%PDF-"));
+    // The SVG is well-formed XML and draws the curves (polylines or paths) and the labels.
+    QFile svg(dir.filePath("fig.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&svg);
+    int paths = 0;
+    QString text;
+    while (!xml.atEnd()) {
+      if (xml.readNext() == QXmlStreamReader::StartElement &&
+          (xml.name() == QLatin1String("path") || xml.name() == QLatin1String("polyline"))) {
+        ++paths;
+      }
+      if (xml.isCharacters()) text += xml.text();
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(paths >= 8);
+    QVERIFY(text.contains("temperature (°C)"));
+    QVERIFY(text.contains("time (s)"));
+    QVERIFY(text.contains("θ_d") && text.contains("(reference)"));  // the legend, word by word
+    // One plot only, at another size.
+    o.only = smarm::ui::PlotPanel::kXY;
+    QVERIFY(w.export_figure(dir.filePath("xy.png"), o, &error));
+    QCOMPARE(QImage(dir.filePath("xy.png")).size(), QSize(1000, 1200));
+    QVERIFY(!w.export_figure(dir.filePath("fig.bmp"), o, &error));
+    QVERIFY(error.contains(".bmp"));
+  }
+
+  void scrubbingShowsTheArmAtTheLoggedAngle() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(120.0);
+    for (double t : {10.0, 47.5, 99.99}) {
+      w.scrub_to(t);
+      const auto& s = w.history().samples()[w.history().lower_index(t - 1e-9)];
+      QCOMPARE(s.t_s, t);
+      QCOMPARE(w.arm_view()->state().theta_deg, s.theta_deg);
+      QCOMPARE(w.arm_view()->state().temperature_C, s.temperature_C);
+      QCOMPARE(*w.plot_panel()->cursor(), t);
+    }
+    w.resume_live();
+    QVERIFY(!w.cursor());
+    QCOMPARE(w.arm_view()->state().theta_deg, w.history().latest().theta_deg);
+  }
+
+  void replayPlaysALogThroughTheViewAndPlots() {
+    QTemporaryDir dir;
+    {
+      MainWindow w(smarm::load_preset("step"), false);
+      w.run_until(20.0);
+      QString error;
+      QVERIFY(w.export_csv(dir.filePath("run.csv"), false, &error));
+    }
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.set_speed(100.0);
+    QString error;
+    QVERIFY2(w.open_replay(dir.filePath("run.csv"), &error), qPrintable(error));
+    QVERIFY(w.replaying());
+    QCOMPARE(w.history().size(), std::size_t{2001});
+    QCOMPARE(*w.cursor(), 0.0);
+    w.set_replay_playing(true);
+    QTRY_VERIFY_WITH_TIMEOUT(*w.cursor() >= 20.0, 5000);  // 20 s at 100x
+    QCOMPARE(w.arm_view()->state().theta_deg, w.history().latest().theta_deg);
+    QVERIFY(!w.open_replay(dir.filePath("absent.csv"), &error));
+    // Run goes back to the simulation.
+    w.run_action()->trigger();
+    QTRY_VERIFY(!w.replaying());
+  }
+
+  void pinnedRunIsOverlaidWithAGhostArm() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(30.0);
+    const double theta_at_30 = w.history().latest().theta_deg;
+    w.pin_overlay();
+    QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{1});
+    w.reset_action()->trigger();
+    QTRY_VERIFY(w.history().empty());
+    w.control_dock()->K_slider()->set_value(3.0);
+    QTRY_VERIFY(w.scenario().controller.gains.K == 3.0);
+    w.run_until(30.0);
+    QCOMPARE(w.arm_view()->state().overlay_theta_deg, theta_at_30);
+    QVERIFY(w.arm_view()->state().theta_deg != theta_at_30);
+    w.clear_overlays();
+    QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{0});
+    QVERIFY(std::isnan(w.arm_view()->state().overlay_theta_deg));
   }
 };
 
