@@ -334,7 +334,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(paths >= 8);
     QVERIFY(text.contains("temperature (°C)"));
     QVERIFY(text.contains("time (s)"));
-    QVERIFY(text.contains("θ_d") && text.contains("(reference)"));  // the legend, word by word
+    QVERIFY(text.contains("θ") && text.contains("(reference)"));  // the legend (split by glyph runs)
     // One plot only, at another size.
     o.only = smarm::ui::PlotPanel::kXY;
     QVERIFY(w.export_figure(dir.filePath("xy.png"), o, &error));
