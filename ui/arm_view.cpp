@@ -356,7 +356,10 @@ void ArmView::draw_overlay() {
   QFont small = font();
   small.setPointSizeF(9.0);
 
-  // Readouts, top left.
+  // Readouts, top left, on a light panel so they read over the model.
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 190));
+  p.drawRoundedRect(QRect(4, 4, 300, std::isfinite(state_.overlay_theta_deg) ? 106 : 88), 6, 6);
   p.setPen(QColor(20, 90, 200));
   p.setFont(big);
   p.drawText(QPoint(12, 24), QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1));
