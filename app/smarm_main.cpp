@@ -191,6 +191,24 @@ void check_figures(const FigureRequest& f) {
 #endif
 }
 
+// The --csv file, opened before any work so that an unwritable path fails at once.
+std::unique_ptr<smarm::AtomicFile> open_output(const std::string& path) {
+  if (path.empty()) return nullptr;
+  try {
+    return std::make_unique<smarm::AtomicFile>(path);
+  } catch (const std::exception& e) {
+    bad_input(std::string("--csv ") + e.what());
+  }
+}
+
+void commit_output(smarm::AtomicFile& file) {
+  try {
+    file.commit();
+  } catch (const std::exception& e) {
+    bad_input(std::string("--csv ") + e.what());
+  }
+}
+
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 int run(const RunOptions& opt) {
@@ -200,14 +218,7 @@ int run(const RunOptions& opt) {
               ": must be within the run (0 … " + smarm::num(scenario.duration_s) + " s)");
   }
   check_figures(opt.figures);
-  std::unique_ptr<smarm::AtomicFile> csv;
-  if (!opt.csv.empty()) {
-    try {
-      csv = std::make_unique<smarm::AtomicFile>(opt.csv);
-    } catch (const std::exception& e) {
-      bad_input(std::string("--csv ") + e.what());
-    }
-  }
+  std::unique_ptr<smarm::AtomicFile> csv = open_output(opt.csv);
 
   const auto start = std::chrono::steady_clock::now();
   smarm::Simulator sim(scenario);
@@ -224,11 +235,7 @@ int run(const RunOptions& opt) {
 
   if (csv) {
     smarm::write_csv(csv->stream(), samples);
-    try {
-      csv->commit();
-    } catch (const std::exception& e) {
-      bad_input(std::string("--csv ") + e.what());
-    }
+    commit_output(*csv);
   }
 
 #ifdef SMARM_WITH_FIGURES
@@ -332,14 +339,7 @@ int sweep(const SweepOptions& opt) {
     }
   }
   if (!(opt.metrics_from_s >= 0.0)) bad_input("--metrics-from: must not be negative");
-  std::unique_ptr<smarm::AtomicFile> csv;
-  if (!opt.csv.empty()) {
-    try {
-      csv = std::make_unique<smarm::AtomicFile>(opt.csv);
-    } catch (const std::exception& e) {
-      bad_input(std::string("--csv ") + e.what());
-    }
-  }
+  std::unique_ptr<smarm::AtomicFile> csv = open_output(opt.csv);
   smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, opt.metrics_from_s);
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -373,11 +373,7 @@ int sweep(const SweepOptions& opt) {
   }
   if (csv) {
     smarm::write_sweep_csv(csv->stream(), sw, rows);
-    try {
-      csv->commit();
-    } catch (const std::exception& e) {
-      bad_input(std::string("--csv ") + e.what());
-    }
+    commit_output(*csv);
   } else {
     smarm::write_sweep_csv(std::cout, sw, rows);
   }

@@ -18,17 +18,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-QDoubleSpinBox* spin(double min, double max, int decimals, const QString& suffix,
-                     const QString& tip) {
-  auto* b = new QDoubleSpinBox;
-  b->setRange(min, max);
-  b->setDecimals(decimals);
-  b->setSuffix(suffix);
-  b->setKeyboardTracking(false);
-  b->setToolTip(tip);
-  return b;
-}
-
 }  // namespace
 
 ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
@@ -56,8 +45,8 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   cl->addWidget(Gamma_);
   auto* limits = new QFormLayout;
   limits->setVerticalSpacing(3);
-  v_min_ = spin(0.0, 30.0, 2, " V", "Lower voltage limit");
-  v_max_ = spin(0.0, 30.0, 2, " V", "Upper voltage limit (the paper uses 10 V)");
+  v_min_ = make_spin_box(0.0, 30.0, 2, " V", "Lower voltage limit");
+  v_max_ = make_spin_box(0.0, 30.0, 2, " V", "Upper voltage limit (the paper uses 10 V)");
   limits->addRow("V min", v_min_);
   limits->addRow("V max", v_max_);
   cl->addLayout(limits);
@@ -90,11 +79,12 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   auto* env = new QGroupBox("Plant and safety");
   auto* el = new QFormLayout(env);
   el->setVerticalSpacing(3);
-  ambient_ = spin(-40.0, 80.0, 1, " °C", "Ambient air temperature T_amb");
+  ambient_ = make_spin_box(-40.0, 80.0, 1, " °C", "Ambient air temperature T_amb");
   latent_ = new QCheckBox("Latent heat (eq. 3–6)");
-  safe_T_ = spin(30.0, 1000.0, 0, " °C", "The wire and the temperature plot warn above this");
-  safe_sigma_ =
-      spin(1.0, 5000.0, 0, " MPa", "The wire and the temperature plot warn above this stress");
+  safe_T_ =
+      make_spin_box(30.0, 1000.0, 0, " °C", "The wire and the temperature plot warn above this");
+  safe_sigma_ = make_spin_box(1.0, 5000.0, 0, " MPa",
+                              "The wire and the temperature plot warn above this stress");
   el->addRow("Ambient", ambient_);
   el->addRow(latent_);
   el->addRow("Safe T", safe_T_);

@@ -13,6 +13,17 @@ namespace {
 constexpr int kSteps = 1000;
 }
 
+QDoubleSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
+                              const QString& tooltip) {
+  auto* b = new QDoubleSpinBox;
+  b->setRange(min, max);
+  b->setDecimals(decimals);
+  b->setSuffix(suffix);
+  b->setKeyboardTracking(false);
+  b->setToolTip(tooltip);
+  return b;
+}
+
 LabeledSlider::LabeledSlider(const QString& label, const QString& unit, double min, double max,
                              int decimals, bool logarithmic, QWidget* parent)
     : QWidget(parent), min_(min), max_(max), log_(logarithmic && min > 0.0) {

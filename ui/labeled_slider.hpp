@@ -10,6 +10,10 @@ class QLabel;
 
 namespace smarm::ui {
 
+/// A spin box for a number with its unit, that reports only finished edits.
+QDoubleSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
+                              const QString& tooltip);
+
 class LabeledSlider : public QWidget {
   Q_OBJECT
 

@@ -285,27 +285,10 @@ void PlotPanel::build_time_plots() {
     add_legend(plot);
     auto* zoomer = new Zoomer(plot->canvas(), "t", "s", names[p], units[p]);
     zoomers_[static_cast<std::size_t>(p)] = zoomer;
-    connect(zoomer, &QwtPlotZoomer::zoomed, this, [this, plot](const QRectF&) {
-      // One time axis: a zoom in one plot sets the time range of all of them.
-      const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
-      for (int q = kAngle; q <= kMartensite; ++q) {
-        if (plots_[q] != plot)
-          plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
-      }
-      set_scrolling_paused(true);
-      refresh();
-    });
+    connect(zoomer, &QwtPlotZoomer::zoomed, this, [this, plot](const QRectF&) { inspect(plot); });
     auto* panner = new QwtPlotPanner(plot->canvas());
     panner->setMouseButton(Qt::MiddleButton);
-    connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) {
-      const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
-      for (int q = kAngle; q <= kMartensite; ++q) {
-        if (plots_[q] != plot)
-          plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
-      }
-      set_scrolling_paused(true);
-      refresh();
-    });
+    connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) { inspect(plot); });
     new Magnifier(plot->canvas(), [this] { set_scrolling_paused(true); });
     layout->addWidget(plot, p == kMartensite ? 5 : 4);
   }
@@ -313,6 +296,17 @@ void PlotPanel::build_time_plots() {
   band_label_->setStyleSheet("color: #555; font-size: 8pt;");
   layout->addWidget(band_label_);
   align_axes();
+}
+
+void PlotPanel::inspect(QwtPlot* source) {
+  // One time axis: a zoom or pan in one plot sets the time range of all of them, and stops
+  // the scrolling so the range stays put.
+  const QwtInterval x = source->axisInterval(QwtPlot::xBottom);
+  for (int q = kAngle; q <= kMartensite; ++q) {
+    if (plots_[q] != source) plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
+  }
+  set_scrolling_paused(true);
+  refresh();
 }
 
 void PlotPanel::build_xy_plot() {

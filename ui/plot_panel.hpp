@@ -84,6 +84,7 @@ class PlotPanel : public QWidget {
   void build_xy_plot();
   void update_zones(std::size_t i0, std::size_t i1);
   void align_axes();
+  void inspect(QwtPlot* source);
   void rebuild_overlay_curves();
 
   const RunHistory* history_;

@@ -1,5 +1,7 @@
 #include "ui/signal_editor.hpp"
 
+#include "ui/labeled_slider.hpp"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -8,17 +10,6 @@
 
 namespace smarm::ui {
 namespace {
-
-QDoubleSpinBox* number(double min, double max, int decimals, const QString& suffix,
-                       const QString& tip) {
-  auto* b = new QDoubleSpinBox;
-  b->setRange(min, max);
-  b->setDecimals(decimals);
-  b->setSuffix(suffix);
-  b->setKeyboardTracking(false);
-  b->setToolTip(tip);
-  return b;
-}
 
 QString type_label(SignalType t) {
   switch (t) {
@@ -52,16 +43,17 @@ SignalEditor::SignalEditor(const QString& unit, double value_min, double value_m
   form_->setVerticalSpacing(3);
   type_ = new QComboBox;
   for (SignalType t : kSignalTypes) type_->addItem(type_label(t), static_cast<int>(t));
-  offset_ =
-      number(value_min, value_max, 2, u, "The value the signal swings around (a step starts here)");
-  amplitude_ = number(-(value_max - value_min), value_max - value_min, 2, u,
-                      "Half the swing (a step: its height)");
-  period_ = number(0.5, 3600.0, 1, " s", "Period of sine, square and triangle");
-  start_ = number(0.0, 1e6, 1, " s", "When the signal starts (the step's time)");
-  rise_ = number(0.1, 3600.0, 1, " s", "Time the ramp takes from offset to offset + amplitude");
-  f0_ = number(0.0, 10.0, 3, " Hz", "Chirp frequency at the start");
-  f1_ = number(0.0, 10.0, 3, " Hz", "Chirp frequency at the end of the sweep");
-  sweep_ = number(1.0, 3600.0, 0, " s", "Chirp sweep duration");
+  offset_ = make_spin_box(value_min, value_max, 2, u,
+                          "The value the signal swings around (a step starts here)");
+  amplitude_ = make_spin_box(-(value_max - value_min), value_max - value_min, 2, u,
+                             "Half the swing (a step: its height)");
+  period_ = make_spin_box(0.5, 3600.0, 1, " s", "Period of sine, square and triangle");
+  start_ = make_spin_box(0.0, 1e6, 1, " s", "When the signal starts (the step's time)");
+  rise_ =
+      make_spin_box(0.1, 3600.0, 1, " s", "Time the ramp takes from offset to offset + amplitude");
+  f0_ = make_spin_box(0.0, 10.0, 3, " Hz", "Chirp frequency at the start");
+  f1_ = make_spin_box(0.0, 10.0, 3, " Hz", "Chirp frequency at the end of the sweep");
+  sweep_ = make_spin_box(1.0, 3600.0, 0, " s", "Chirp sweep duration");
   table_note_ = new QLabel("A table's points come from a scenario file.");
   table_note_->setWordWrap(true);
   form_->addRow("Type", type_);
