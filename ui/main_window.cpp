@@ -393,6 +393,13 @@ void MainWindow::build_actions() {
   QAction* quit = file->addAction("&Quit");
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  undo_ = edit->addAction("&Undo");
+  undo_->setShortcut(QKeySequence::Undo);
+  undo_->setEnabled(false);
+  undo_->setToolTip(
+      "Back to the settings before the last change (or before the last preset or file opened)");
+  connect(undo_, &QAction::triggered, this, &MainWindow::undo);
   QMenu* sim = menuBar()->addMenu("&Simulation");
   sim->addAction(run_);
   sim->addAction(step_);
@@ -510,6 +517,12 @@ void MainWindow::on_restarted(const Scenario& s) {
   buffer_.clear();
   history_.clear();
   ++restarts_;
+  if (undo_restart_pending_) {
+    undo_restart_pending_ = false;
+  } else if (!(s == scenario_)) {
+    undo_stack_.push_back({scenario_, true});  // an opened file or preset replaced these settings
+  }
+  undo_->setEnabled(!undo_stack_.empty());
   leave_replay();
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
@@ -520,6 +533,13 @@ void MainWindow::on_restarted(const Scenario& s) {
 }
 
 void MainWindow::on_applied(const Scenario& s) {
+  if (undo_applies_pending_ > 0) {
+    --undo_applies_pending_;
+  } else if (!(s == scenario_)) {
+    undo_stack_.push_back({scenario_, false});
+    if (undo_stack_.size() > 100) undo_stack_.erase(undo_stack_.begin());
+  }
+  undo_->setEnabled(!undo_stack_.empty());
   scenario_ = s;
   show_scenario(s);
   ++applied_changes_;
@@ -595,6 +615,33 @@ void MainWindow::resume_live() {
   plots_->set_scrolling_paused(false);
   update_arm();
   update_scrubber();
+}
+
+void MainWindow::undo() {
+  if (undo_stack_.empty()) return;
+  const UndoEntry e = undo_stack_.back();
+  undo_stack_.pop_back();
+  undo_->setEnabled(!undo_stack_.empty());
+  const Scenario& p = e.scenario;
+  if (e.restart) {
+    undo_restart_pending_ = true;
+    post([p](SimulationWorker& w) { w.load_scenario(p); });
+  } else {
+    // Live, from the current time, like any other change.
+    undo_applies_pending_ = p.reference ? 3 : 2;
+    post([p](SimulationWorker& w) {
+      // Gains alone keep β̂; a different controller type is switched bumplessly.
+      if (w.scenario().controller.type == p.controller.type &&
+          p.controller.type == ControllerType::adaptive) {
+        w.set_controller_parameters(p.controller.gains);
+      } else {
+        w.set_controller(p.controller);
+      }
+      w.set_plant_parameters(p.plant);
+      if (p.reference) w.set_reference(*p.reference);
+    });
+  }
+  statusBar()->showMessage("Undone", 3000);
 }
 
 void MainWindow::pin_overlay() {

@@ -86,6 +86,11 @@ class MainWindow : public QMainWindow {
   void pin_overlay();
   void clear_overlays();
 
+  /// Undoes the last change of settings (gains, reference, plant, controller) or the last
+  /// preset or scenario opened (which restarts the run on the settings before it).
+  void undo();
+  bool can_undo() const { return !undo_stack_.empty(); }
+
  public slots:
   void set_running(bool running);
   void reset_run();
@@ -128,6 +133,14 @@ class MainWindow : public QMainWindow {
   bool replay_playing_ = false;
   QElapsedTimer replay_clock_;
   std::vector<std::shared_ptr<const RunHistory>> overlays_;
+  struct UndoEntry {
+    Scenario scenario;
+    bool restart;  ///< Undoing it reloads the scenario (it undoes an open or a preset).
+  };
+  std::vector<UndoEntry> undo_stack_;
+  int undo_applies_pending_ = 0;  ///< Changes of an undo still to come back from the worker.
+  bool undo_restart_pending_ = false;
+  QAction* undo_ = nullptr;
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;

@@ -334,7 +334,8 @@ class WorkbenchTest : public QObject {
     QVERIFY(paths >= 8);
     QVERIFY(text.contains("temperature (°C)"));
     QVERIFY(text.contains("time (s)"));
-    QVERIFY(text.contains("θ") && text.contains("(reference)"));  // the legend (split by glyph runs)
+    QVERIFY(text.contains("θ") &&
+            text.contains("(reference)"));  // the legend (split by glyph runs)
     // One plot only, at another size.
     o.only = smarm::ui::PlotPanel::kXY;
     QVERIFY(w.export_figure(dir.filePath("xy.png"), o, &error));
@@ -383,6 +384,37 @@ class WorkbenchTest : public QObject {
     // Run goes back to the simulation.
     w.run_action()->trigger();
     QTRY_VERIFY(!w.replaying());
+  }
+
+  void undoRestoresTheSettingsBeforeAChange() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(20.0);
+    QVERIFY(!w.can_undo());
+    w.control_dock()->K_slider()->set_value(4.0);
+    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    {
+      auto* editor = w.parameter_editor();
+      editor->table()->item(editor->row_of("T_amb_C"), 1)->setText("35");
+      QTRY_VERIFY(w.scenario().plant.T_amb_C == 35.0);
+    }
+    QVERIFY(w.can_undo());
+    const double beta_before = w.history().latest().beta_hat;
+    w.undo();  // the ambient temperature
+    QTRY_VERIFY(w.scenario().plant.T_amb_C == 25.0);
+    QCOMPARE(w.scenario().controller.gains.K, 4.0);
+    w.undo();  // the gain
+    QTRY_VERIFY(w.scenario().controller.gains.K == 10.0);
+    QCOMPARE(w.control_dock()->K_slider()->value(), 10.0);
+    QVERIFY(!w.can_undo());
+    w.run_until(20.01);
+    QVERIFY(std::abs(w.history().latest().beta_hat - beta_before) < 0.05);  // β̂ kept, not reset
+    // Opening a preset can be undone too: the previous settings come back (on a new run).
+    w.load_preset("step");
+    QTRY_VERIFY(w.scenario().name == "step");
+    QVERIFY(w.can_undo());
+    w.undo();
+    QTRY_VERIFY(w.scenario().name == "paper-tracking");
   }
 
   void pinnedRunIsOverlaidWithAGhostArm() {
