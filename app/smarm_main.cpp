@@ -67,11 +67,39 @@ struct RunOptions {
   std::exit(kExitBadInput);
 }
 
-// The override (from --set) that a scenario error is about, if any.
+// Temporary files a run is writing, removed if the run is interrupted (Ctrl-C, kill), so
+// nothing half-written is left. Plain arrays: the handler may only make async-safe calls.
+char g_temp_files[4][4096];
+std::atomic<int> g_temp_count{0};
+
+extern "C" void remove_temp_files_and_exit(int sig) {
+  for (int i = 0; i < g_temp_count.load(); ++i) unlink(g_temp_files[i]);
+  _exit(128 + sig);
+}
+
+void guard_temp_file(const std::filesystem::path& p) {
+  const int i = g_temp_count.load();
+  if (i >= 4 || p.string().size() >= sizeof g_temp_files[0]) return;
+  std::snprintf(g_temp_files[i], sizeof g_temp_files[i], "%s", p.c_str());
+  g_temp_count.store(i + 1);
+  std::signal(SIGINT, remove_temp_files_and_exit);
+  std::signal(SIGTERM, remove_temp_files_and_exit);
+}
+
+// The override (from --set) that a scenario error is about, if any: one on the same key,
+// else one on a key beside it (v_min_V set too high is reported on v_max_V).
 const std::string* override_for(const std::vector<std::string>& overrides, const std::string& key) {
   for (const auto& o : overrides) {
     const std::string path = o.substr(0, o.find('='));
     if (key == path || key.starts_with(path + ".") || path.starts_with(key + ".")) return &o;
+  }
+  const std::string parent =
+      key.substr(0, key.rfind('.') == std::string::npos ? 0 : key.rfind('.'));
+  if (parent.empty()) return nullptr;
+  for (const auto& o : overrides) {
+    const std::string path = o.substr(0, o.find('='));
+    if (path.rfind('.') != std::string::npos && path.substr(0, path.rfind('.')) == parent)
+      return &o;
   }
   return nullptr;
 }
@@ -100,6 +128,10 @@ ScenarioDocument load_document(const std::string& file, const std::string& prese
     if (!found) smarm::load_preset(preset);  // throws the "unknown preset" error
     d.source = "preset " + preset;
   } else if (!file.empty()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec)) {
+      throw smarm::ScenarioError(file, "", "is a folder, not a scenario file");
+    }
     std::ifstream in(file, std::ios::binary);
     if (!in) throw smarm::ScenarioError(file, "", "cannot open the file for reading");
     std::stringstream ss;
@@ -133,7 +165,14 @@ smarm::Scenario parse_document(const ScenarioDocument& d,
 smarm::Scenario build_scenario(const RunOptions& opt) {
   ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
   if (!std::isnan(opt.duration_s)) d.doc["duration_s"] = opt.duration_s;
-  return parse_document(d, opt.overrides);
+  try {
+    return parse_document(d, opt.overrides);
+  } catch (const smarm::ScenarioError& e) {
+    if (!std::isnan(opt.duration_s) && e.key() == "duration_s") {
+      throw smarm::ScenarioError("--duration " + smarm::num(opt.duration_s), "", e.reason());
+    }
+    throw;
+  }
 }
 
 #ifdef SMARM_WITH_FIGURES
@@ -141,6 +180,8 @@ smarm::Scenario build_scenario(const RunOptions& opt) {
 void write_figures(const FigureRequest& f, const std::vector<smarm::Sample>& samples,
                    const smarm::Scenario& scenario) {
   qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Qt's own chatter (runtime folders, paint-engine notes) would break the one-line errors.
+  qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
   static int argc = 1;
   static char name[] = "smarm";
   static char* argv[] = {name, nullptr};
@@ -155,6 +196,7 @@ void write_figures(const FigureRequest& f, const std::vector<smarm::Sample>& sam
     const std::filesystem::path target(path);
     std::filesystem::path temp = target;
     temp.replace_filename("." + target.filename().string() + ".tmp" + target.extension().string());
+    guard_temp_file(temp);
     try {
       smarm::ui::write_figure(samples, scenario, QString::fromStdString(temp.string()), o);
       std::filesystem::rename(temp, target);
@@ -195,7 +237,9 @@ void check_figures(const FigureRequest& f) {
 std::unique_ptr<smarm::AtomicFile> open_output(const std::string& path) {
   if (path.empty()) return nullptr;
   try {
-    return std::make_unique<smarm::AtomicFile>(path);
+    auto file = std::make_unique<smarm::AtomicFile>(path);
+    if (file->temp_path() != file->target()) guard_temp_file(file->temp_path());
+    return file;
   } catch (const std::exception& e) {
     bad_input(std::string("--csv ") + e.what());
   }
@@ -233,14 +277,14 @@ int run(const RunOptions& opt) {
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
+  // Figures first: if one cannot be written, no CSV is left either.
+#ifdef SMARM_WITH_FIGURES
+  if (opt.figures.any()) write_figures(opt.figures, samples, scenario);
+#endif
   if (csv) {
     smarm::write_csv(csv->stream(), samples);
     commit_output(*csv);
   }
-
-#ifdef SMARM_WITH_FIGURES
-  if (opt.figures.any()) write_figures(opt.figures, samples, scenario);
-#endif
   const smarm::RunMetrics m = smarm::compute_metrics(samples, opt.metrics_from_s);
   const smarm::SolverStats stats = sim.stats();
   if (opt.json_summary) {
@@ -328,17 +372,43 @@ constexpr int kExitInterrupted = 130;
 
 int sweep(const SweepOptions& opt) {
   const ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
-  parse_document(d, opt.overrides);  // the base scenario must be valid itself
+  const smarm::Scenario base = parse_document(d, opt.overrides);  // valid on its own
   if (opt.grids.empty()) bad_input("give at least one --grid KEY=FROM:TO:N");
+  if (opt.jobs < 0)
+    bad_input("--jobs " + std::to_string(opt.jobs) + ": must be 0 (all cores) or more");
+  // Every gridded key must be a number of the scenario: a typo is bad input, not N failed rows.
+  const json full = smarm::scenario_to_json(base);
   std::vector<smarm::GridAxis> axes;
+  double total = 1.0;
+  bool duration_gridded = false;
   for (const auto& g : opt.grids) {
     axes.push_back(smarm::parse_grid(g));
+    const std::string& key = axes.back().key;
     for (std::size_t k = 0; k + 1 < axes.size(); ++k) {
-      if (axes[k].key == axes.back().key)
-        bad_input("--grid " + g + ": " + axes.back().key + " is gridded twice");
+      if (axes[k].key == key) bad_input("--grid " + g + ": " + key + " is gridded twice");
     }
+    const json* node = &full;
+    for (std::size_t begin = 0; node;) {
+      const auto dot = key.find('.', begin);
+      const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
+      node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
+      if (dot == std::string::npos) break;
+      begin = dot + 1;
+    }
+    if (!node || !node->is_number()) {
+      bad_input("--grid " + g + ": " + key +
+                " is not a numeric key of the scenario (see docs/model.md)");
+    }
+    duration_gridded = duration_gridded || key == "duration_s";
+    total *= static_cast<double>(axes.back().values.size());
   }
+  if (total > 1e6)
+    bad_input("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
   if (!(opt.metrics_from_s >= 0.0)) bad_input("--metrics-from: must not be negative");
+  if (!duration_gridded && opt.metrics_from_s > base.duration_s) {
+    bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) +
+              ": must be within the run (0 … " + smarm::num(base.duration_s) + " s)");
+  }
   std::unique_ptr<smarm::AtomicFile> csv = open_output(opt.csv);
   smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, opt.metrics_from_s);
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -408,7 +478,7 @@ int main(int argc, char** argv) {
   smarm run --preset step --set controller.K=5 --set controller.alpha=1 --set controller.Gamma=2
   smarm run --preset paper-tracking --set reference.period_s=20 --csv fast.csv
   smarm run my-scenario.json --duration 30 --csv out.csv
-  smarm sweep --preset paper-tracking --grid controller.K=2:20:4 --grid controller.Gamma=0.1:1:3 \\
+  smarm sweep --preset paper-tracking --grid controller.K=2:20:4 --grid controller.Gamma=0.1:1:3 \
               --metrics-from 120 --csv gains.csv
   smarm run --preset paper-hysteresis --png loop.png --svg loop.svg --size 1600x1200
   smarm replay run.csv --pdf run.pdf

@@ -11,7 +11,73 @@
 #include "core/scenario.hpp"
 #include "ui/main_window.hpp"
 
+namespace {
+
+// The command line, shared by the text-only path (--help, --version) and the window.
+struct Options {
+  QCommandLineOption preset{
+      {"p", "preset"}, "Open a built-in preset (default paper-tracking)", "NAME", "paper-tracking"};
+  QCommandLineOption screenshot{"screenshot", "Run to --at, save the window as a PNG and exit",
+                                "OUT.png"};
+  QCommandLineOption at{"at", "Simulated time for --screenshot, in seconds (default 60)", "SECONDS",
+                        "60"};
+  QCommandLineOption paused{"paused", "Open paused instead of running"};
+  QCommandLineOption speed{"speed", "Start at this speed factor, 0.1 … 100 (default 1)", "FACTOR",
+                           "1"};
+  QCommandLineOption quit_after{"quit-after",
+                                "Quit after this many wall-clock seconds and print the frame rate "
+                                "and the speed achieved (for scripted demos and measurements)",
+                                "SECONDS"};
+  QCommandLineOption plot_window{"plot-window", "Seconds of history the plots show (default 60)",
+                                 "SECONDS", "60"};
+
+  void add_to(QCommandLineParser& cli) const {
+    cli.setApplicationDescription(
+        "SMArm Workbench: simulate, teach and tune the adaptive control of an SMA-actuated arm.\n\n"
+        "Examples:\n"
+        "  smarm-workbench\n"
+        "  smarm-workbench --preset paper-hysteresis\n"
+        "  smarm-workbench my-scenario.json --speed 10\n"
+        "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90");
+    cli.addHelpOption();
+    cli.addVersionOption();
+    cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
+                              "[FILE]");
+    cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window});
+  }
+};
+
+bool asks_for_text_only(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QString a = QString::fromLocal8Bit(argv[i]);
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version")
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  const Options opts;
+  if (asks_for_text_only(argc, argv)) {
+    // Help and version need no display.
+    QCoreApplication core(argc, argv);
+    QCoreApplication::setApplicationName("smarm-workbench");
+    QCoreApplication::setApplicationVersion(SMARM_VERSION);
+    QCommandLineParser cli;
+    opts.add_to(cli);
+    cli.process(core);
+    return 0;
+  }
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+      qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    std::fprintf(
+        stderr,
+        "smarm-workbench: error: no display (DISPLAY is not set); on a machine without one, "
+        "run it under xvfb-run -a -s '-screen 0 1600x1000x24'\n");
+    return 2;
+  }
   // Debian's OpenSceneGraph is built for the compatibility profile: keep Qt's default format.
   QApplication app(argc, argv);
   Q_INIT_RESOURCE(resources);  // the icon, compiled into the static ui library
@@ -21,35 +87,9 @@ int main(int argc, char** argv) {
   QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));
 
   QCommandLineParser cli;
-  cli.setApplicationDescription(
-      "SMArm Workbench: simulate, teach and tune the adaptive control of an SMA-actuated arm.\n\n"
-      "Examples:\n"
-      "  smarm-workbench\n"
-      "  smarm-workbench --preset paper-hysteresis\n"
-      "  smarm-workbench my-scenario.json\n"
-      "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90");
-  cli.addHelpOption();
-  cli.addVersionOption();
-  cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
-                            "[FILE]");
-  QCommandLineOption preset({"p", "preset"}, "Open a built-in preset (default paper-tracking)",
-                            "NAME", "paper-tracking");
-  QCommandLineOption screenshot("screenshot", "Run to --at, save the window as a PNG and exit",
-                                "OUT.png");
-  QCommandLineOption at("at", "Simulated time for --screenshot, in seconds (default 60)", "SECONDS",
-                        "60");
-  QCommandLineOption paused("paused", "Open paused instead of running");
-  QCommandLineOption speed("speed", "Start at this speed factor, 0.1 … 100 (default 1)", "FACTOR",
-                           "1");
-  QCommandLineOption quit_after(
-      "quit-after",
-      "Quit after this many wall-clock seconds and print the frame rate and the "
-      "speed achieved (for scripted demos and measurements)",
-      "SECONDS");
-  QCommandLineOption plot_window("plot-window", "Seconds of history the plots show (default 60)",
-                                 "SECONDS", "60");
-  cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window});
+  opts.add_to(cli);
   cli.process(app);
+  const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window] = opts;
 
   smarm::Scenario scenario;
   try {

@@ -151,11 +151,27 @@ CsvLog read_csv_log_file(const std::filesystem::path& path) {
 
 AtomicFile::AtomicFile(std::filesystem::path target)
     : target_(std::move(target)), out_(std::make_unique<Stream>()) {
-  std::random_device rd;
-  temp_ = target_;
-  temp_ += ".tmp-" + std::to_string(rd() % 1000000);
-  if (std::filesystem::is_directory(target_)) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(target_, ec)) {
     throw std::runtime_error(target_.string() + ": is a directory");
+  }
+  // A link is followed: the data go beside the file it points to, not over the link. A
+  // device or a pipe (/dev/stdout) cannot be renamed over: the data go straight in.
+  std::filesystem::path real = target_;
+  for (int hops = 0; hops < 8 && std::filesystem::is_symlink(real, ec); ++hops) {
+    std::filesystem::path dest = std::filesystem::read_symlink(real, ec);
+    if (ec) break;
+    real = dest.is_relative() ? real.parent_path() / dest : dest;
+  }
+  const auto st = std::filesystem::status(target_, ec);
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    direct_ = true;
+    temp_ = target_;
+  } else {
+    std::random_device rd;
+    temp_ = real;
+    temp_ += ".tmp-" + std::to_string(rd() % 1000000);
+    rename_to_ = real;
   }
   out_->file.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_->file) {
@@ -165,7 +181,7 @@ AtomicFile::AtomicFile(std::filesystem::path target)
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
+  if (!committed_ && !direct_) {
     out_->file.close();
     std::error_code ec;
     std::filesystem::remove(temp_, ec);
@@ -181,10 +197,15 @@ void AtomicFile::commit() {
   if (!ok || out_->file.fail()) {
     throw std::runtime_error(target_.string() + ": writing failed (disk full?)");
   }
+  if (direct_) {
+    committed_ = true;
+    return;
+  }
   std::error_code ec;
-  std::filesystem::rename(temp_, target_, ec);
-  if (ec)
+  std::filesystem::rename(temp_, rename_to_, ec);
+  if (ec) {
     throw std::runtime_error(target_.string() + ": cannot replace the file (" + ec.message() + ")");
+  }
   committed_ = true;
 }
 

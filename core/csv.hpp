@@ -44,10 +44,14 @@ class AtomicFile {
   /// Flushes, closes and renames onto the target; throws std::runtime_error on failure.
   void commit();
   const std::filesystem::path& target() const { return target_; }
+  /// Where the data go until commit() (the target itself for a device or pipe).
+  const std::filesystem::path& temp_path() const { return temp_; }
 
  private:
   std::filesystem::path target_;
   std::filesystem::path temp_;
+  std::filesystem::path rename_to_;
+  bool direct_ = false;
   struct Stream;
   std::unique_ptr<Stream> out_;
   bool committed_ = false;

@@ -1,6 +1,7 @@
 #include "core/scenario.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -227,6 +228,11 @@ json parse_json_text(std::string_view text, const std::string& source) {
     if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
                         "malformed JSON: " + what);
+  } catch (const json::exception& e) {
+    // E.g. a number beyond the range of a double (1e400).
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw ScenarioError(source, "", "malformed JSON: " + what);
   }
 }
 
@@ -351,6 +357,9 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
 
 Scenario load_scenario_file(const std::filesystem::path& path) {
   const std::string source = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(source, "", "is a folder, not a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(source, "", "cannot open the file for reading");
   std::stringstream text;
@@ -409,6 +418,11 @@ void apply_override(json& doc, std::string_view assignment) {
                           "is not an object, cannot set '" + part + "' in it");
     }
     if (dot == std::string::npos) {
+      char* end = nullptr;
+      const double numeric = std::strtod(value.c_str(), &end);
+      if (!value.empty() && end == value.c_str() + value.size() && !std::isfinite(numeric)) {
+        throw ScenarioError("--set " + text, path, "number out of range");
+      }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
       (*node)[part] = parsed.is_discarded() ? json(value) : parsed;
       return;

@@ -384,6 +384,9 @@ std::vector<Sample> Simulator::run_to_end() {
                                                  impl_->scenario().output_rate_hz) +
                                2.0));
   impl_->advance_to(impl_->scenario().duration_s, out);
+  // The end of the run is always sampled, even off the output grid.
+  if (out.empty() || out.back().t_s < impl_->scenario().duration_s)
+    out.push_back(impl_->current_sample());
   return out;
 }
 

@@ -32,7 +32,8 @@ class Simulator {
   /// Integrates to t_s (not before the current time) and appends the samples with times
   /// k / output_rate_hz in (last emitted, t_s]. Throws SolverError.
   void advance_to(double t_s, std::vector<Sample>& out);
-  /// Runs from the current time to the scenario's duration and returns the new samples.
+  /// Runs from the current time to the scenario's duration and returns the new samples, the
+  /// last of them at the duration even when it is not on the output grid.
   std::vector<Sample> run_to_end();
 
   double time_s() const;

@@ -471,6 +471,9 @@ void MainWindow::reset_run() {
 void MainWindow::load_preset(const QString& name) {
   try {
     const Scenario s = smarm::load_preset(name.toStdString());
+    // A preset is not a file: Save asks where to put it.
+    file_path_.clear();
+    saved_scenario_ = s;
     post([s](SimulationWorker& w) { w.load_scenario(s); });
     statusBar()->showMessage(QString("Loaded preset %1").arg(name), 5000);
   } catch (const ScenarioError& e) {
@@ -497,7 +500,7 @@ void MainWindow::show_scenario(const Scenario& s) {
 
 void MainWindow::update_title() {
   QString title = QString::fromStdString(scenario_.name);
-  if (replay_) title = "replay of " + QFileInfo(file_path_).fileName();
+  if (replay_) title = "replay of " + QFileInfo(replay_path_).fileName();
   setWindowTitle(QString("SMArm Workbench — %1%2").arg(title, modified() && !replay_ ? " *" : ""));
 }
 
@@ -563,7 +566,17 @@ void MainWindow::on_rejected(const QString& message) {
 void MainWindow::drain_samples() {
   if (!replay_) {
     auto fresh = buffer_.take_all();
-    if (!fresh.empty()) history_.append(fresh);
+    if (!fresh.empty()) {
+      const bool was_trimmed = history_.trimmed();
+      history_.append(fresh);
+      if (history_.trimmed() && !was_trimmed) {
+        statusBar()->showMessage(
+            QString("The history keeps the last %1 samples; the oldest are dropped "
+                    "(export the run before, or Reset)")
+                .arg(history_.capacity()),
+            15000);
+      }
+    }
   }
   update_arm();
   plots_->refresh();
@@ -673,7 +686,7 @@ bool MainWindow::open_scenario(const QString& path, QString* error) {
     add_recent(path);
     statusBar()->showMessage("Opened " + path, 5000);
     return true;
-  } catch (const ScenarioError& e) {
+  } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
@@ -721,7 +734,11 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     AtomicFile csv(path.toStdString());
     AtomicFile scenario(sidecar);
     write_csv(csv.stream(), chosen);
-    scenario.stream() << scenario_to_json(scenario_).dump(2) << '\n';
+    // The settings at the time of export; changes made during the run are not recorded.
+    Scenario settings = scenario_;
+    settings.description = (settings.description.empty() ? "" : settings.description + "; ") +
+                           "settings when exported from the workbench";
+    scenario.stream() << scenario_to_json(settings).dump(2) << '\n';
     csv.commit();
     scenario.commit();
   } catch (const std::exception& e) {
@@ -766,7 +783,7 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   }
   set_running(false);
   replay_ = true;
-  file_path_ = csv_path;
+  replay_path_ = csv_path;
   buffer_.clear();
   history_.clear();
   history_.append(log.samples);
@@ -800,7 +817,7 @@ void MainWindow::leave_replay() {
   play_button_->setChecked(false);
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
-  file_path_.clear();
+  replay_path_.clear();
   plots_->set_scenario(scenario_);
   arm_->set_plant(scenario_.plant);
   update_title();

@@ -127,7 +127,8 @@ class MainWindow : public QMainWindow {
   int applied_changes_ = 0;
   int restarts_ = 0;
   Scenario saved_scenario_;
-  QString file_path_;
+  QString file_path_;    ///< The scenario file the settings came from or went to.
+  QString replay_path_;  ///< The CSV log being replayed.
   std::optional<double> cursor_;
   bool replay_ = false;
   bool replay_playing_ = false;

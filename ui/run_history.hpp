@@ -17,11 +17,19 @@ class RunHistory {
   void append(const std::vector<Sample>& samples) {
     samples_.insert(samples_.end(), samples.begin(), samples.end());
     if (samples_.size() > capacity_) {
-      samples_.erase(samples_.begin(),
-                     samples_.begin() + static_cast<std::ptrdiff_t>(samples_.size() - capacity_));
+      // Drop a tenth at once, so a full history does not shift every frame.
+      const std::size_t drop = samples_.size() - capacity_ + capacity_ / 10;
+      samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(drop));
+      trimmed_ = true;
     }
   }
-  void clear() { samples_.clear(); }
+  /// Whether the oldest samples were dropped (the run is longer than the capacity).
+  bool trimmed() const { return trimmed_; }
+  std::size_t capacity() const { return capacity_; }
+  void clear() {
+    samples_.clear();
+    trimmed_ = false;
+  }
 
   const std::vector<Sample>& samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
@@ -39,6 +47,7 @@ class RunHistory {
  private:
   std::size_t capacity_;
   std::vector<Sample> samples_;
+  bool trimmed_ = false;
 };
 
 }  // namespace smarm::ui

@@ -86,6 +86,9 @@ void SimulationWorker::advance(double target_s) {
     running_ = false;
     emit failed(QString("The solver failed at t = %1 s: %2")
                     .arg(QString::fromStdString(num(e.t_s())), QString::fromUtf8(e.what())));
+  } catch (const std::exception& e) {
+    running_ = false;
+    emit failed(QString::fromUtf8(e.what()));
   }
 }
 
@@ -109,7 +112,13 @@ void SimulationWorker::run_until(double t_s) {
 }
 
 void SimulationWorker::reset() {
-  sim_->reset();
+  try {
+    sim_->reset();
+  } catch (const std::exception& e) {
+    running_ = false;
+    emit failed(QString("Reset failed: %1").arg(QString::fromUtf8(e.what())));
+    return;
+  }
   buffer_->clear();
   achieved_ = 0.0;
   emit restarted(sim_->scenario());
@@ -121,6 +130,9 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
     auto sim = std::make_unique<Simulator>(scenario);
     sim_ = std::move(sim);
   } catch (const ScenarioError& e) {
+    emit rejected(QString::fromUtf8(e.what()));
+    return;
+  } catch (const std::exception& e) {
     emit rejected(QString::fromUtf8(e.what()));
     return;
   }
@@ -137,6 +149,14 @@ void SimulationWorker::apply(F&& change) {
   } catch (const ScenarioError& e) {
     emit rejected(QString::fromUtf8(e.what()));
     return;
+  } catch (const SolverError& e) {
+    // The restart at the change failed: pause, say why; the settings did change.
+    running_ = false;
+    emit failed(QString("The solver failed at t = %1 s: %2")
+                    .arg(QString::fromStdString(num(e.t_s())), QString::fromUtf8(e.what())));
+  } catch (const std::exception& e) {
+    running_ = false;
+    emit failed(QString::fromUtf8(e.what()));
   }
   emit applied(sim_->scenario());
 }

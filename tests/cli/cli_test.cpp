@@ -180,6 +180,13 @@ TEST_F(CliTest, BadInputGetsOneLineAndStatusTwo) {
   expect_one_line(smarm("run --preset step --metrics-from 100"), 2, "--metrics-from");
   expect_one_line(smarm("run"), 2, "--preset");
   expect_one_line(smarm("run --bogus"), 2, "bogus");
+  expect_one_line(smarm("run " + dir_.string()), 2, "is a folder");
+  write("huge.json", R"({"duration_s": 1e400})");
+  expect_one_line(smarm("run " + path("huge.json")), 2, "huge.json");
+  expect_one_line(smarm("run --preset step --set controller.K=1e999"), 2, "out of range");
+  expect_one_line(smarm("run --preset step --duration -1"), 2, "--duration -1");
+  expect_one_line(smarm("run --preset step --set controller.v_min_V=10"), 2,
+                  "--set controller.v_min_V=10");
   expect_one_line(smarm(""), 2, "subcommand");
 }
 
@@ -198,6 +205,23 @@ TEST_F(CliTest, SolverFailureReportsTheTimeWithStatusThreeAndWritesNoCsv) {
   for (const auto& entry : fs::directory_iterator(dir_)) {
     ADD_FAILURE() << "left behind: " << entry.path();
   }
+}
+
+TEST_F(CliTest, InterruptedRunLeavesNoHalfWrittenFile) {
+  const Result r = run_smarm_with_prefix(
+      "timeout --preserve-status -s INT 1 ",
+      "run --preset paper-tracking --duration 200000 --csv " + path("big.csv"), dir_);
+  EXPECT_EQ(r.status, 130) << r.err;
+  for (const auto& entry : fs::directory_iterator(dir_)) {
+    ADD_FAILURE() << "left behind: " << entry.path();
+  }
+}
+
+TEST_F(CliTest, CsvToALinkWritesTheFileItPointsTo) {
+  fs::create_symlink(path("real.csv"), path("link.csv"));
+  ASSERT_EQ(smarm("run --preset step --duration 1 --csv " + path("link.csv")).status, 0);
+  EXPECT_TRUE(fs::is_symlink(path("link.csv")));
+  EXPECT_EQ(read_csv(path("real.csv")).size(), 102u);
 }
 
 TEST_F(CliTest, ExistingCsvIsReplacedWhole) {

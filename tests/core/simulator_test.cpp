@@ -189,6 +189,51 @@ TEST_F(SimulatorTest, XiIsContinuousAtFineResolution) {
   EXPECT_LT(worst, 0.05);
 }
 
+TEST_F(SimulatorTest, DitheringTheWireInsideTheRangeDoesNotDriftXi) {
+  // The event-driven branch logic, not only the quasi-static one: at 2.3 V the wire settles
+  // mid-transformation (ξ ≈ 0.5), then a ±5 mV square wave dithers T by a few mK around it.
+  Scenario s;
+  s.duration_s = 400.0;
+  s.output_rate_hz = 20.0;
+  s.controller.type = ControllerType::open_loop;
+  s.controller.voltage.type = SignalType::square;
+  s.controller.voltage.offset = 2.3;
+  s.controller.voltage.amplitude = 0.005;
+  s.controller.voltage.period_s = 1.0;
+  s.reference.reset();
+  Simulator sim(s);
+  std::vector<Sample> out;
+  sim.advance_to(150.0, out);
+  const double xi_settled = out.back().martensite;
+  ASSERT_GT(xi_settled, 0.2);
+  ASSERT_LT(xi_settled, 0.8);
+  const long events_before = sim.stats().events;
+  sim.advance_to(400.0, out);
+  double T_lo = 1e9;
+  double T_hi = -1e9;
+  for (const Sample& x : out) {
+    if (x.t_s < 390.0) continue;
+    T_lo = std::min(T_lo, x.temperature_C);
+    T_hi = std::max(T_hi, x.temperature_C);
+  }
+  EXPECT_GT(T_hi - T_lo, 0.004);  // it does dither, past the 1 mK reversal threshold …
+  EXPECT_LT(T_hi - T_lo, 0.05);
+  EXPECT_GT(sim.stats().events - events_before, 400);  // … reversing about twice a cycle
+  EXPECT_LT(std::abs(out.back().martensite - xi_settled), 1e-3);  // 250 cycles, no drift
+  EXPECT_EQ(sim.stats().warnings, 0);
+}
+
+TEST_F(SimulatorTest, TheEndOfTheRunIsSampledOffTheGrid) {
+  Scenario s = load_preset("step");
+  s.duration_s = 10.05;
+  s.output_rate_hz = 10.0;
+  const auto samples = Simulator(s).run_to_end();
+  ASSERT_EQ(samples.size(), 102u);
+  EXPECT_DOUBLE_EQ(samples.back().t_s, 10.05);
+  // A state of its own, 50 ms after the last grid sample (the wire cools meanwhile).
+  EXPECT_NE(samples.back().temperature_C, samples[samples.size() - 2].temperature_C);
+}
+
 TEST_F(SimulatorTest, SteppingInChunksGivesTheSameSamples) {
   const Scenario s = load_preset("step");
   const auto whole = Simulator(s).run_to_end();

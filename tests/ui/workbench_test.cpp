@@ -4,6 +4,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QtTest/QtTest>
 #include <cmath>
@@ -156,6 +157,27 @@ class WorkbenchTest : public QObject {
     w.show();
     QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 5000);
     QVERIFY(w.run_action()->text() == "Run");
+    // The message says when and why, in the status bar (and a dialog).
+    QTRY_VERIFY(w.statusBar()->currentMessage().contains("solver failed at t ="));
+  }
+
+  void theArmMovesBetweenTwoSimulatedTimes() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.run_until(0.0);
+    QTest::qWait(100);
+    const QImage start = w.arm_view()->grabFramebuffer();
+    w.run_until(8.0);  // θ goes from 0° to about 38°
+    QTest::qWait(100);
+    const QImage later = w.arm_view()->grabFramebuffer();
+    QCOMPARE(start.size(), later.size());
+    int changed = 0;
+    for (int y = 0; y < start.height(); ++y) {
+      for (int x = 0; x < start.width(); ++x) changed += start.pixel(x, y) != later.pixel(x, y);
+    }
+    QVERIFY2(changed > 3000, qPrintable(QString("%1 pixels changed").arg(changed)));
+    QVERIFY(w.arm_view()->state().theta_deg > 30.0);
   }
 
   void armViewIsNotBlankMovesAndColoursTheWire() {
@@ -286,8 +308,10 @@ class WorkbenchTest : public QObject {
     }
     QCOMPARE(log.columns.front(), std::string("t_s"));
     // The scenario that produced it, beside it, loads back.
-    const smarm::Scenario beside =
+    smarm::Scenario beside =
         smarm::load_scenario_file(dir.filePath("visible.scenario.json").toStdString());
+    QVERIFY(QString::fromStdString(beside.description).contains("when exported"));
+    beside.description = w.scenario().description;
     QVERIFY(beside == w.scenario());
     // And the whole run.
     QVERIFY(w.export_csv(dir.filePath("all.csv"), false, &error));
