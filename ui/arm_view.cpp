@@ -393,6 +393,7 @@ void ArmView::draw_overlay() {
   }
   p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
   p.setPen(QColor(90, 90, 90));
+  p.setBrush(Qt::NoBrush);
   p.drawRect(QRect(x, top, bar_w, bottom - top));
   auto y_of = [&](double T) {
     return bottom - static_cast<int>((std::clamp(T, cold, kBarTop_C) - cold) / (kBarTop_C - cold) *
