@@ -195,6 +195,12 @@ class WorkbenchTest : public QObject {
       for (int x = 0; x < down.width(); x += 2) drawn += down.pixel(x, y) != background;
     }
     QVERIFY2(drawn > down.width() * down.height() / 4 / 20, "the 3D view is blank");
+    // The colour bar's cold end shows the ambient colour, not veiled by another layer.
+    const QColor bar = down.pixelColor(down.width() - 14 - 44 + 7, down.height() - 40 - 3);
+    const QColor ambient = smarm::ui::temperature_colour(25.0, 25.0, 200.0);
+    QVERIFY2(std::abs(bar.red() - ambient.red()) + std::abs(bar.green() - ambient.green()) +
+                     std::abs(bar.blue() - ambient.blue()) < 40,
+             qPrintable(bar.name()));
 
     view.set_state({60.0, std::nan(""), 25.0, 0.0, 0.0, 10.0});
     QTest::qWait(100);
