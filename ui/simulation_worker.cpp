@@ -82,12 +82,17 @@ void SimulationWorker::advance(double target_s) {
       buffer_->push(scratch_);
       if (chunk.nsecsElapsed() * 1e-9 > kMaxChunkWall_s) break;
     }
-  } catch (const SolverError& e) {
-    running_ = false;
-    emit failed(QString("The solver failed at t = %1 s: %2")
-                    .arg(QString::fromStdString(num(e.t_s())), QString::fromUtf8(e.what())));
   } catch (const std::exception& e) {
-    running_ = false;
+    pause_on(e);
+  }
+}
+
+void SimulationWorker::pause_on(const std::exception& e) {
+  running_ = false;
+  if (const auto* solver = dynamic_cast<const SolverError*>(&e)) {
+    emit failed(QString("The solver failed at t = %1 s: %2")
+                    .arg(QString::fromStdString(num(solver->t_s())), QString::fromUtf8(e.what())));
+  } else {
     emit failed(QString::fromUtf8(e.what()));
   }
 }
@@ -104,9 +109,8 @@ void SimulationWorker::run_until(double t_s) {
     scratch_.clear();
     sim_->advance_to(t_s, scratch_);
     buffer_->push(scratch_);
-  } catch (const SolverError& e) {
-    emit failed(QString("The solver failed at t = %1 s: %2")
-                    .arg(QString::fromStdString(num(e.t_s())), QString::fromUtf8(e.what())));
+  } catch (const std::exception& e) {
+    pause_on(e);
   }
   emit_status();
 }
@@ -129,10 +133,7 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
   try {
     auto sim = std::make_unique<Simulator>(scenario);
     sim_ = std::move(sim);
-  } catch (const ScenarioError& e) {
-    emit rejected(QString::fromUtf8(e.what()));
-    return;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // ScenarioError, or the first restart failing
     emit rejected(QString::fromUtf8(e.what()));
     return;
   }
@@ -149,14 +150,8 @@ void SimulationWorker::apply(F&& change) {
   } catch (const ScenarioError& e) {
     emit rejected(QString::fromUtf8(e.what()));
     return;
-  } catch (const SolverError& e) {
-    // The restart at the change failed: pause, say why; the settings did change.
-    running_ = false;
-    emit failed(QString("The solver failed at t = %1 s: %2")
-                    .arg(QString::fromStdString(num(e.t_s())), QString::fromUtf8(e.what())));
   } catch (const std::exception& e) {
-    running_ = false;
-    emit failed(QString::fromUtf8(e.what()));
+    pause_on(e);  // the restart at the change failed; the settings did change
   }
   emit applied(sim_->scenario());
 }

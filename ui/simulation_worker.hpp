@@ -64,6 +64,8 @@ class SimulationWorker : public QObject {
   void tick();
   void advance(double target_s);
   void emit_status();
+  /// Pauses and reports a failure (with the simulated time for a solver failure).
+  void pause_on(const std::exception& e);
   template <typename F>
   void apply(F&& change);
 
