@@ -16,6 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+#ifdef SMARM_CLI_HAS_FIGURES
+constexpr bool kHasFigures = true;
+#else
+constexpr bool kHasFigures = false;  // built with SMARM_BUILD_GUI=OFF
+#endif
+
 struct Result {
   int status = -1;
   std::string out;
@@ -285,6 +291,7 @@ std::string head(const std::string& file, std::size_t n) {
 }
 
 TEST_F(CliTest, RunRendersPngSvgAndPdfFigures) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
   const Result r = smarm("run --preset step --duration 20 --png " + path("f.png") + " --svg " +
                          path("f.svg") + " --pdf " + path("f.pdf") + " --size 900x1100");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -305,6 +312,7 @@ TEST_F(CliTest, RunRendersPngSvgAndPdfFigures) {
 }
 
 TEST_F(CliTest, FigureOptionsAreCheckedBeforeRunning) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
   expect_one_line(smarm("run --preset step --png " + path("f.jpg")), 2, "must end in .png");
   expect_one_line(smarm("run --preset step --png " + path("no/dir/f.png")), 2, "no folder");
   expect_one_line(smarm("run --preset step --png " + path("f.png") + " --size 12"), 2, "--size 12");
@@ -312,6 +320,7 @@ TEST_F(CliTest, FigureOptionsAreCheckedBeforeRunning) {
 }
 
 TEST_F(CliTest, ReplayRendersAFigureFromASavedLog) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
   ASSERT_EQ(smarm("run --preset step --duration 15 --csv " + path("run.csv")).status, 0);
   const Result r = smarm("replay " + path("run.csv") + " --png " + path("replay.png"));
   ASSERT_EQ(r.status, 0) << r.err;
