@@ -384,6 +384,7 @@ void PlotPanel::set_scenario(const Scenario& scenario) {
   // No reference (open loop without one): no θ_d curve, nor its legend entry.
   curves_[1]->setItemAttribute(QwtPlotItem::Legend, scenario.reference.has_value());
   curves_[1]->setVisible(scenario.reference.has_value());
+  plots_[kAngle]->updateLegend();
   set_safety_limits(safety_);
 }
 
