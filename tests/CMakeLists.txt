@@ -29,12 +29,13 @@ if(SMARM_BUILD_GUI)
   target_link_libraries(smarm_ui_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
   add_test(NAME ui.workbench
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_tests>)
-  set_tests_properties(ui.workbench PROPERTIES LABELS ui TIMEOUT 300)
+  # xvfb-run -a can pick the same display number when two start at once: one at a time.
+  set_tests_properties(ui.workbench PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-test.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
-  set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120)
+  set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120 RESOURCE_LOCK xvfb)
 endif()
