@@ -178,6 +178,22 @@ class WorkbenchTest : public QObject {
     }
     QVERIFY2(changed > 3000, qPrintable(QString("%1 pixels changed").arg(changed)));
     QVERIFY(w.arm_view()->state().theta_deg > 30.0);
+    // And the wire has left its ambient colour as the simulation heated it.
+    const QColor cold = smarm::ui::temperature_colour(25.0, 25.0, 200.0);
+    auto cold_pixels = [&](const QImage& img) {
+      int n = 0;
+      for (int y = 0; y < img.height(); ++y) {
+        for (int x = 0; x < img.width() - 80; ++x) {
+          const QColor p = img.pixelColor(x, y);
+          n += std::abs(p.red() - cold.red()) + std::abs(p.green() - cold.green()) +
+                   std::abs(p.blue() - cold.blue()) < 30;
+        }
+      }
+      return n;
+    };
+    QVERIFY(w.history().latest().temperature_C > 150.0);
+    QVERIFY(cold_pixels(start) > 100);
+    QVERIFY(cold_pixels(later) < cold_pixels(start) / 4);
   }
 
   void armViewIsNotBlankMovesAndColoursTheWire() {
