@@ -60,6 +60,20 @@ double shown(const PlantParameters& p, std::string_view key) {
 
 std::span<const PlantParameterInfo> plant_parameter_table() { return kPlantTable; }
 
+bool operator==(const PlantParameters& a, const PlantParameters& b) {
+  for (const auto& info : plant_parameter_table()) {
+    if (a.*info.member != b.*info.member) return false;
+  }
+  return a.latent_heat == b.latent_heat;
+}
+
+bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
+  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma && a.anti_windup == b.anti_windup &&
+         a.anti_windup_time_s == b.anti_windup_time_s && a.v_min_V == b.v_min_V &&
+         a.v_max_V == b.v_max_V;
+}
+
+
 std::vector<ParameterError> validate(const PlantParameters& p) {
   std::vector<ParameterError> errors;
   for (const auto& info : kPlantTable) {

@@ -78,6 +78,9 @@ struct ParameterError {
   std::string message;  ///< The rule, e.g. "must be greater than plant.A_s_C (88)".
 };
 
+bool operator==(const PlantParameters& a, const PlantParameters& b);
+bool operator==(const ControllerParameters& a, const ControllerParameters& b);
+
 /// Returns every rule the plant parameters break (empty when they are usable).
 std::vector<ParameterError> validate(const PlantParameters& p);
 /// Returns every rule the controller parameters break (empty when they are usable).

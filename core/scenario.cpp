@@ -187,19 +187,6 @@ std::string_view to_string(ControllerType t) {
   return t == ControllerType::adaptive ? "adaptive" : "open_loop";
 }
 
-bool operator==(const PlantParameters& a, const PlantParameters& b) {
-  for (const auto& info : plant_parameter_table()) {
-    if (a.*info.member != b.*info.member) return false;
-  }
-  return a.latent_heat == b.latent_heat;
-}
-
-bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
-  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma && a.anti_windup == b.anti_windup &&
-         a.anti_windup_time_s == b.anti_windup_time_s && a.v_min_V == b.v_min_V &&
-         a.v_max_V == b.v_max_V;
-}
-
 bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
          a.output_rate_hz == b.output_rate_hz && a.plant == b.plant &&

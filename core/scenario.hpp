@@ -59,8 +59,6 @@ struct Scenario {
   SolverSettings solver;
 };
 
-bool operator==(const PlantParameters& a, const PlantParameters& b);
-bool operator==(const ControllerParameters& a, const ControllerParameters& b);
 bool operator==(const Scenario& a, const Scenario& b);
 
 /// Parses JSON text; a syntax error becomes ScenarioError("source:line:column", "", …).
