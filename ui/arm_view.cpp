@@ -460,27 +460,29 @@ int osg_button(Qt::MouseButton b) {
 }
 }  // namespace
 
+// Mouse position in the framebuffer's pixels, as OSG's event queue wants it.
+static std::pair<float, float> device_point(const QMouseEvent* e, double dpr) {
+  return {static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr)};
+}
+
 void ArmView::mousePressEvent(QMouseEvent* e) {
   if (!window_) return;
-  const double dpr = devicePixelRatioF();
-  window_->getEventQueue()->mouseButtonPress(
-      static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr), osg_button(e->button()));
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseButtonPress(x, y, osg_button(e->button()));
   update();
 }
 
 void ArmView::mouseReleaseEvent(QMouseEvent* e) {
   if (!window_) return;
-  const double dpr = devicePixelRatioF();
-  window_->getEventQueue()->mouseButtonRelease(
-      static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr), osg_button(e->button()));
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseButtonRelease(x, y, osg_button(e->button()));
   update();
 }
 
 void ArmView::mouseMoveEvent(QMouseEvent* e) {
   if (!window_) return;
-  const double dpr = devicePixelRatioF();
-  window_->getEventQueue()->mouseMotion(static_cast<float>(e->x() * dpr),
-                                        static_cast<float>(e->y() * dpr));
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseMotion(x, y);
   update();
 }
 
