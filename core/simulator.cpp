@@ -341,6 +341,7 @@ class Simulator::Impl final : public OdeSystem {
     }
     store_plant_state(x);
 
+    const Saturation before = sat_;
     if (const int d = dirs[kRootVmax]; d > 0 && sat_ == Saturation::none)
       sat_ = Saturation::high;
     else if (d < 0 && sat_ == Saturation::high)
@@ -349,6 +350,15 @@ class Simulator::Impl final : public OdeSystem {
       sat_ = Saturation::low;
     else if (d > 0 && sat_ == Saturation::low)
       sat_ = Saturation::none;
+    if (sat_ != before) {
+      // The root is located to within CVODE's tolerance, so the applied voltage steps by
+      // that much here (u is a hair past the limit). Where the wire sits at a stationary
+      // temperature, that step alone can flip the sign of dT/dt with no crossing for the
+      // root finder to see (docs/model.md §6): settle every mode as at an input
+      // discontinuity.
+      plant_.settle_modes(x, applied_voltage(u));
+      store_plant_state(x);
+    }
 
     integrator_->reinit(t_, y_);
     ++restarts_;

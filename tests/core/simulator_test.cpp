@@ -9,6 +9,7 @@
 
 #include "core/metrics.hpp"
 #include "core/presets.hpp"
+#include "tests/core/phase_invariants.hpp"
 
 namespace smarm {
 namespace {
@@ -38,6 +39,7 @@ class SimulatorTest : public ::testing::Test {
       ASSERT_GE(x.voltage_V, s.controller.gains.v_min_V);
       ASSERT_LE(x.voltage_V, s.controller.gains.v_max_V);
     }
+    testing::expect_phase_invariants(s.plant, samples, s.name);
   }
 };
 
@@ -221,6 +223,36 @@ TEST_F(SimulatorTest, DitheringTheWireInsideTheRangeDoesNotDriftXi) {
   EXPECT_GT(sim.stats().events - events_before, 400);  // … reversing about twice a cycle
   EXPECT_LT(std::abs(out.back().martensite - xi_settled), 1e-3);  // 250 cycles, no drift
   EXPECT_EQ(sim.stats().warnings, 0);
+}
+
+// A saturated hold lets T settle at the 10 V steady state for minutes; the command then
+// leaves the limit continuously (no breakpoint, no settling) and the wire must cool back
+// into martensite. With and without anti-windup, for several hold lengths.
+TEST_F(SimulatorTest, ASaturatedHoldThenACoolDownTransformsBack) {
+  for (const bool anti_windup : {false, true}) {
+    for (const double hold_s : {20.0, 60.0, 200.0}) {
+      Scenario s = load_preset("step");
+      s.name = "hold " + std::to_string(hold_s) + " s, anti-windup " + (anti_windup ? "on" : "off");
+      s.controller.gains.anti_windup = anti_windup;
+      s.reference->type = SignalType::square;  // 40° (out of reach: saturates) then 0°
+      s.reference->offset = 20.0;
+      s.reference->amplitude = 20.0;
+      s.reference->period_s = 2.0 * hold_s;
+      s.reference->start_s = 0.0;
+      s.duration_s = 2.0 * hold_s;
+      s.output_rate_hz = 20.0;
+      const auto samples = run(s);
+      EXPECT_GT(testing::expect_phase_invariants(s.plant, samples, s.name), 0) << s.name;
+      // The hold did saturate and heat the wire to austenite, and the cool-down undid it.
+      const Sample& held = samples[samples.size() / 2 - 1];
+      EXPECT_TRUE(std::any_of(samples.begin(), samples.end(),
+                              [](const Sample& x) { return x.voltage_V == 10.0; }))
+          << s.name;
+      EXPECT_LT(held.martensite, 1e-6) << s.name;
+      EXPECT_GT(samples.back().martensite, 1.0 - 1e-6) << s.name;
+      EXPECT_LT(samples.back().theta_deg, 15.0) << s.name;
+    }
+  }
 }
 
 TEST_F(SimulatorTest, TheEndOfTheRunIsSampledOffTheGrid) {
