@@ -69,30 +69,36 @@ std::optional<std::string> check(const SignalSpec& s) {
                          {s.sweep_time_s, "sweep_time_s"}}) {
     if (!std::isfinite(v)) return std::string(name) + ": must be a finite number";
   }
+  const std::string floor = num(kMinSignalTime_s) + " s";
   switch (s.type) {
     case SignalType::sine:
     case SignalType::square:
     case SignalType::triangle:
-      if (s.period_s <= 0.0) return "period_s: must be positive (got " + num(s.period_s) + ")";
+      if (!(s.period_s >= kMinSignalTime_s))
+        return "period_s: must be at least " + floor + " (got " + num(s.period_s) + ")";
       break;
     case SignalType::ramp:
-      if (s.rise_time_s <= 0.0)
-        return "rise_time_s: must be positive (got " + num(s.rise_time_s) + ")";
+      if (!(s.rise_time_s >= kMinSignalTime_s))
+        return "rise_time_s: must be at least " + floor + " (got " + num(s.rise_time_s) + ")";
       break;
     case SignalType::chirp:
-      if (s.start_frequency_Hz < 0.0 || s.end_frequency_Hz < 0.0)
-        return "start_frequency_Hz/end_frequency_Hz: must not be negative";
-      if (s.sweep_time_s <= 0.0)
-        return "sweep_time_s: must be positive (got " + num(s.sweep_time_s) + ")";
+      for (auto [f, name] : {std::pair{s.start_frequency_Hz, "start_frequency_Hz"},
+                             {s.end_frequency_Hz, "end_frequency_Hz"}}) {
+        if (f < 0.0 || f > kMaxSignalFrequency_Hz)
+          return std::string(name) + ": must be in [0, " + num(kMaxSignalFrequency_Hz) +
+                 "] Hz (got " + num(f) + ")";
+      }
+      if (!(s.sweep_time_s >= kMinSignalTime_s))
+        return "sweep_time_s: must be at least " + floor + " (got " + num(s.sweep_time_s) + ")";
       break;
     case SignalType::table:
       if (s.points.empty()) return "points: a table needs at least one (time, value) point";
       for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!std::isfinite(s.points[i].first) || !std::isfinite(s.points[i].second))
           return "points[" + std::to_string(i) + "]: must be finite numbers";
-        if (i > 0 && s.points[i].first <= s.points[i - 1].first)
-          return "points[" + std::to_string(i) + "]: times must increase (" +
-                 num(s.points[i].first) + " s after " + num(s.points[i - 1].first) + " s)";
+        if (i > 0 && !(s.points[i].first - s.points[i - 1].first >= kMinSignalTime_s))
+          return "points[" + std::to_string(i) + "]: times must increase by at least " + floor +
+                 " (" + num(s.points[i].first) + " s after " + num(s.points[i - 1].first) + " s)";
       }
       break;
     case SignalType::constant:
@@ -242,19 +248,23 @@ std::optional<double> Signal::next_breakpoint(double t) const {
   const SignalSpec& s = spec_;
   if (s.type == SignalType::constant) return std::nullopt;
   if (t < s.start_s) return s.start_s;
+  // Every candidate is checked against t itself, not against τ = t − start_s: the sum
+  // start_s + τ need not round back to t, and a breakpoint must lie strictly after t.
   const double tau = t - s.start_s;
   switch (s.type) {
     case SignalType::square:
     case SignalType::triangle: {
       const double half = 0.5 * s.period_s;
-      double k = std::floor(tau / half) + 1.0;
+      double k = std::floor(tau / half);
       double next = s.start_s + k * half;
-      if (next <= t) next = s.start_s + (k + 1.0) * half;  // rounding at an exact breakpoint
+      while (next <= t) next = s.start_s + (++k) * half;
       return next;
     }
-    case SignalType::ramp:
-      if (tau < s.rise_time_s) return s.start_s + s.rise_time_s;
+    case SignalType::ramp: {
+      const double end = s.start_s + s.rise_time_s;
+      if (end > t) return end;
       return std::nullopt;
+    }
     case SignalType::table:
       for (const auto& pt : s.points) {
         if (s.start_s + pt.first > t) return s.start_s + pt.first;

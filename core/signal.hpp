@@ -42,6 +42,14 @@ struct SignalSpec {
   bool operator==(const SignalSpec&) const = default;
 };
 
+/// The shortest period, rise time, sweep time or table step a signal may have, s. The
+/// fastest motion the model represents is the end stop's (about 1 ms); a signal faster than
+/// that is nothing the arm could follow, and would only make the solver restart at every
+/// corner (docs/model.md §5).
+inline constexpr double kMinSignalTime_s = 1e-3;
+/// The highest chirp frequency, Hz (one period per kMinSignalTime_s).
+inline constexpr double kMaxSignalFrequency_Hz = 1.0 / kMinSignalTime_s;
+
 /// Returns what is wrong with the spec ("period_s: must be positive"), or nothing.
 std::optional<std::string> check(const SignalSpec& spec);
 

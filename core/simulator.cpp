@@ -36,6 +36,14 @@ constexpr int kNumRoots = Plant::kNumSwitches + 2;
 constexpr double kSameInstant_s = 1e-10;
 constexpr int kMaxEventsAtOneInstant = 500;
 
+// Two times this close are one instant: CVODE cannot integrate between them (it needs an
+// interval of a few rounding units of t), so a breakpoint, an output time or the target
+// within it of the present is merged with the present. 1e-12 relative is a thousand
+// rounding units, and far below any time the model resolves (docs/model.md §6).
+bool same_instant(double a, double b) {
+  return std::isfinite(a) && std::isfinite(b) && std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -55,6 +63,8 @@ IntegratorSettings integrator_settings(const SolverSettings& s) {
 
 class Simulator::Impl final : public OdeSystem {
  public:
+  const std::atomic<bool>* stop_ = nullptr;
+
   explicit Impl(const Scenario& s) : scenario_(s), plant_(s.plant) {
     validate(scenario_, scenario_.name);
     controller_ = make_controller(scenario_.controller);
@@ -95,14 +105,30 @@ class Simulator::Impl final : public OdeSystem {
   // --- stepping --------------------------------------------------------------------------
   void advance_to(double t_target, std::vector<Sample>& out) {
     while (true) {
+      if (stop_ && stop_->load(std::memory_order_relaxed)) throw Interrupted(t_);
       const double t_sample = static_cast<double>(next_sample_) / scenario_.output_rate_hz;
-      if (t_sample <= t_) {
-        out.push_back(sample_at(t_, y_));
-        last_emitted_s_ = t_;
+      if (same_instant(t_sample, t_) || t_sample < t_) {
+        // On the grid, exactly: a root found a rounding error before a sample time is
+        // that sample's time.
+        Sample s = sample_at(t_, y_);
+        s.t_s = t_sample;
+        out.push_back(s);
+        last_emitted_s_ = t_sample;
         ++next_sample_;
         continue;
       }
-      if (t_ >= t_target) return;
+      if (same_instant(segment_end_, t_)) {
+        // A breakpoint within rounding of now is now: CVODE cannot integrate the
+        // zero-length interval before it (docs/model.md §6).
+        t_ = std::max(t_, segment_end_);
+        update_segment_end();
+        settle_and_restart();
+        continue;
+      }
+      if (t_ >= t_target || same_instant(t_target, t_)) {
+        t_ = std::max(t_, t_target);
+        return;
+      }
       const double tout = std::min({t_sample, t_target, segment_end_});
       const double tstop = std::isfinite(segment_end_) ? segment_end_ : tout + 1e9;
       double t = t_;
@@ -394,8 +420,10 @@ std::vector<Sample> Simulator::run_to_end() {
                                                  impl_->scenario().output_rate_hz) +
                                2.0));
   impl_->advance_to(impl_->scenario().duration_s, out);
-  // The end of the run is always sampled, even off the output grid.
-  if (out.empty() || out.back().t_s < impl_->scenario().duration_s)
+  // The end of the run is always sampled, even off the output grid (but not twice when a
+  // grid time is within rounding of it).
+  const double end = impl_->scenario().duration_s;
+  if (out.empty() || (out.back().t_s < end && !same_instant(out.back().t_s, end)))
     out.push_back(impl_->current_sample());
   return out;
 }
@@ -405,6 +433,7 @@ Sample Simulator::current_sample() const { return impl_->current_sample(); }
 const Scenario& Simulator::scenario() const { return impl_->scenario(); }
 SolverStats Simulator::stats() const { return impl_->stats(); }
 void Simulator::reset() { impl_->reset(); }
+void Simulator::set_stop_flag(const std::atomic<bool>* stop) { impl_->stop_ = stop; }
 void Simulator::set_plant_parameters(const PlantParameters& p) { impl_->set_plant_parameters(p); }
 void Simulator::set_controller_parameters(const ControllerParameters& c) {
   impl_->set_controller_parameters(c);

@@ -4,7 +4,9 @@
 // changes made between calls take effect from the current simulated time on.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <vector>
 
@@ -21,6 +23,16 @@ struct SolverStats {
   long warnings = 0;   ///< CVODE warnings.
 };
 
+/// A run stopped on request (Simulator::set_stop_flag) before reaching its target.
+class Interrupted : public std::runtime_error {
+ public:
+  explicit Interrupted(double t_s) : std::runtime_error("interrupted"), t_s_(t_s) {}
+  double t_s() const { return t_s_; }
+
+ private:
+  double t_s_;
+};
+
 class Simulator {
  public:
   /// Validates the scenario (ScenarioError) and sets up the initial state at t = 0.
@@ -30,7 +42,8 @@ class Simulator {
   Simulator& operator=(const Simulator&) = delete;
 
   /// Integrates to t_s (not before the current time) and appends the samples with times
-  /// k / output_rate_hz in (last emitted, t_s]. Throws SolverError.
+  /// k / output_rate_hz in (last emitted, t_s]; time_s() is then t_s. Throws SolverError,
+  /// or Interrupted when the stop flag is raised.
   void advance_to(double t_s, std::vector<Sample>& out);
   /// Runs from the current time to the scenario's duration and returns the new samples, the
   /// last of them at the duration even when it is not on the output grid.
@@ -44,6 +57,9 @@ class Simulator {
 
   /// Back to t = 0 and the initial state, keeping the current settings.
   void reset();
+  /// A flag (owned by the caller, may be null) that advance_to() checks between solver
+  /// calls: when it is raised, advance_to() throws Interrupted at a consistent state.
+  void set_stop_flag(const std::atomic<bool>* stop);
 
   // Live changes, effective from time_s() on. Each validates first and throws ScenarioError
   // (naming the key) without changing anything when the new value is not usable.

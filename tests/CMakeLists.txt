@@ -6,6 +6,7 @@ add_executable(smarm_core_tests
   core/plant_test.cpp
   core/scenario_test.cpp
   core/signal_test.cpp
+  core/signal_corners_test.cpp
   core/simulator_test.cpp
   core/sweep_test.cpp
   core/thermal_test.cpp)

@@ -147,6 +147,38 @@ TEST(Signal, CheckRejectsUnusableSpecs) {
   EXPECT_THROW(Signal(spec(SignalType::square, 0, 1, -1.0)), std::invalid_argument);
 }
 
+// Faster than the arm's fastest motion is refused, at the floor's edge exactly.
+TEST(Signal, TimesBelowTheFloorAreRefused) {
+  EXPECT_NE(check(spec(SignalType::square, 0, 1, 1e-9))->find("at least 0.001 s"),
+            std::string::npos);
+  EXPECT_TRUE(check(spec(SignalType::triangle, 0, 1, std::nextafter(kMinSignalTime_s, 0.0))));
+  EXPECT_FALSE(check(spec(SignalType::triangle, 0, 1, kMinSignalTime_s)));
+  SignalSpec ramp = spec(SignalType::ramp, 0, 1);
+  ramp.rise_time_s = 1e-4;
+  EXPECT_NE(check(ramp)->find("rise_time_s"), std::string::npos);
+  SignalSpec chirp = spec(SignalType::chirp, 0, 1);
+  chirp.end_frequency_Hz = 1e6;
+  EXPECT_NE(check(chirp)->find("end_frequency_Hz"), std::string::npos);
+  SignalSpec table = spec(SignalType::table, 0, 0);
+  table.points = {{0.0, 0.0}, {1e-6, 1.0}};
+  EXPECT_NE(check(table)->find("at least"), std::string::npos);
+  table.points = {{0.0, 0.0}, {kMinSignalTime_s, 1.0}};
+  EXPECT_FALSE(check(table));
+}
+
+// A breakpoint lies strictly after the time asked about, even where start + τ rounds.
+TEST(Signal, NextBreakpointIsStrictlyLater) {
+  SignalSpec r = spec(SignalType::ramp, 0, 1, 10.0, 0.3);
+  r.rise_time_s = 0.6;
+  const Signal ramp(r);
+  const double end = *ramp.next_breakpoint(0.5);
+  EXPECT_FALSE(ramp.next_breakpoint(end));
+  const Signal sq(spec(SignalType::square, 0, 1, 0.3, 0.1));
+  for (double t = 0.0; t < 30.0; t = *sq.next_breakpoint(t)) {
+    ASSERT_GT(*sq.next_breakpoint(t), t);
+  }
+}
+
 TEST(Signal, TypeNamesRoundTrip) {
   for (SignalType t : kSignalTypes) EXPECT_EQ(signal_type_from_string(to_string(t)), t);
   EXPECT_FALSE(signal_type_from_string("sawtooth"));
