@@ -1,12 +1,13 @@
 // smarm: the headless command-line tool. Runs scenarios, prints metrics, writes CSV logs.
 #include <unistd.h>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <fstream>
+#include <cstdio>
 #include <iostream>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/csv.hpp"
+#include "core/file_io.hpp"
 #include "core/metrics.hpp"
 #include "core/ode_system.hpp"
 #include "core/presets.hpp"
@@ -35,6 +37,39 @@ using nlohmann::json;
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitSolverFailed = 3;
+constexpr int kExitInterrupted = 130;
+// More threads than this only share the same cores; thousands would exhaust the process.
+constexpr int kMaxJobs = 256;
+
+/// Bad input, or an output that cannot be written: one line on stderr, exit status 2. Thrown,
+/// never std::exit(), so every open output file removes its temporary on the way out.
+class BadInput : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Ctrl-C, kill, a closed terminal or pipe: remove the temporaries, then die of the signal.
+extern "C" void remove_temporaries_and_die(int sig) {
+  smarm::remove_temporaries_now();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void clean_up_on_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE})
+    std::signal(sig, remove_temporaries_and_die);
+}
+
+// A number option, read strictly: "0.1+0.2", "nan" or "10s" are refused by name.
+double parse_seconds(const std::string& option, const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(v)) {
+    throw BadInput(option + " " + text + ": expected a number of seconds");
+  }
+  return v;
+}
 
 struct FigureRequest {
   std::string png;
@@ -42,48 +77,106 @@ struct FigureRequest {
   std::string pdf;
   std::string size = "1200x1500";
   bool any() const { return !png.empty() || !svg.empty() || !pdf.empty(); }
-  std::vector<std::string> paths() const {
-    std::vector<std::string> p;
-    for (const auto* s : {&png, &svg, &pdf}) {
-      if (!s->empty()) p.push_back(*s);
-    }
-    return p;
+};
+
+// One output of a command, opened before any work so that a path that cannot be written
+// fails at once, and written whole at the end.
+struct Output {
+  std::string option;  ///< "--csv", "--png", …: what an error names.
+  std::string path;
+  std::unique_ptr<smarm::AtomicFile> file;
+};
+
+Output open_output(const std::string& option, const std::string& path) {
+  try {
+    return {option, path, std::make_unique<smarm::AtomicFile>(path)};
+  } catch (const smarm::FileError& e) {
+    throw BadInput(option + " " + e.what());
   }
-};
-
-struct RunOptions {
-  FigureRequest figures;
-  std::string file;
-  std::string preset;
-  std::vector<std::string> overrides;
-  double duration_s = std::nan("");
-  std::string csv;
-  bool json_summary = false;
-  double metrics_from_s = 0.0;
-};
-
-[[noreturn]] void bad_input(const std::string& message) {
-  std::cerr << "smarm: error: " << message << '\n';
-  std::exit(kExitBadInput);
 }
 
-// Temporary files a run is writing, removed if the run is interrupted (Ctrl-C, kill), so
-// nothing half-written is left. Plain arrays: the handler may only make async-safe calls.
-char g_temp_files[4][4096];
-std::atomic<int> g_temp_count{0};
-
-extern "C" void remove_temp_files_and_exit(int sig) {
-  for (int i = 0; i < g_temp_count.load(); ++i) unlink(g_temp_files[i]);
-  _exit(128 + sig);
+void commit(Output& o) {
+  try {
+    o.file->commit();
+  } catch (const smarm::FileError& e) {
+    throw BadInput(o.option + " " + e.what());
+  }
 }
 
-void guard_temp_file(const std::filesystem::path& p) {
-  const int i = g_temp_count.load();
-  if (i >= 4 || p.string().size() >= sizeof g_temp_files[0]) return;
-  std::snprintf(g_temp_files[i], sizeof g_temp_files[i], "%s", p.c_str());
-  g_temp_count.store(i + 1);
-  std::signal(SIGINT, remove_temp_files_and_exit);
-  std::signal(SIGTERM, remove_temp_files_and_exit);
+#ifdef SMARM_WITH_FIGURES
+struct OpenFigures {
+  std::vector<std::pair<Output, smarm::ui::FigureFormat>> outputs;
+  smarm::ui::FigureOptions options;
+};
+#else
+struct OpenFigures {};
+#endif
+
+// Checks the figure options and opens their files, before any work.
+OpenFigures open_figures(const FigureRequest& f) {
+  OpenFigures open;
+  if (!f.any()) return open;
+#ifndef SMARM_WITH_FIGURES
+  throw BadInput(
+      "--png/--svg/--pdf: this smarm was built without the workbench (SMARM_BUILD_GUI=OFF)");
+#else
+  const auto size = smarm::ui::parse_size(QString::fromStdString(f.size));
+  if (!size) {
+    throw BadInput("--size " + f.size +
+                   ": expected WIDTHxHEIGHT in pixels, e.g. 1600x1200 (100 … 20000)");
+  }
+  open.options.width_px = size->first;
+  open.options.height_px = size->second;
+  const std::tuple<const std::string*, const char*, const char*, smarm::ui::FigureFormat> wanted[] =
+      {{&f.png, "--png", ".png", smarm::ui::FigureFormat::png},
+       {&f.svg, "--svg", ".svg", smarm::ui::FigureFormat::svg},
+       {&f.pdf, "--pdf", ".pdf", smarm::ui::FigureFormat::pdf}};
+  for (const auto& [path, option, ext, format] : wanted) {
+    if (path->empty()) continue;
+    if (std::filesystem::path(*path).extension() != ext) {
+      throw BadInput(std::string(option) + " " + *path + ": the file name must end in " + ext);
+    }
+    open.outputs.emplace_back(open_output(option, *path), format);
+  }
+  return open;
+#endif
+}
+
+// Renders the figures into their open files. Figures need Qt; it runs on the offscreen
+// platform, so no display is needed.
+void write_figures([[maybe_unused]] OpenFigures& open,
+                   [[maybe_unused]] const std::vector<smarm::Sample>& samples,
+                   [[maybe_unused]] const smarm::Scenario& scenario) {
+#ifdef SMARM_WITH_FIGURES
+  if (open.outputs.empty()) return;
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  // Qt's own chatter (runtime folders, paint-engine notes) would break the one-line errors.
+  qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
+  static int argc = 1;
+  static char name[] = "smarm";
+  static char* argv[] = {name, nullptr};
+  static QApplication* app = new QApplication(argc, argv);
+  (void)app;
+  for (auto& [out, format] : open.outputs) {
+    QByteArray bytes;
+    try {
+      bytes = smarm::ui::render_figure(samples, scenario, format, open.options);
+    } catch (const std::exception& e) {
+      throw BadInput(out.option + " " + out.path + ": " + e.what());
+    }
+    out.file->write(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  }
+  // Committed together at the end, so a failure leaves no figure of this run behind.
+  for (auto& [out, format] : open.outputs) commit(out);
+#endif
+}
+
+std::vector<std::string> figure_paths([[maybe_unused]] const OpenFigures& open) {
+  std::vector<std::string> paths;
+#ifdef SMARM_WITH_FIGURES
+  for (const auto& [out, format] : open.outputs) paths.push_back(out.path);
+#endif
+  return paths;
 }
 
 // The override (from --set) that a scenario error is about, if any: one on the same key,
@@ -116,7 +209,7 @@ ScenarioDocument load_document(const std::string& file, const std::string& prese
   ScenarioDocument d;
   std::string text;
   if (!file.empty() && !preset.empty())
-    bad_input("give a scenario FILE or --preset NAME, not both");
+    throw BadInput("give a scenario FILE or --preset NAME, not both");
   if (!preset.empty()) {
     bool found = false;
     for (const auto& p : smarm::presets()) {
@@ -128,19 +221,11 @@ ScenarioDocument load_document(const std::string& file, const std::string& prese
     if (!found) smarm::load_preset(preset);  // throws the "unknown preset" error
     d.source = "preset " + preset;
   } else if (!file.empty()) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(file, ec)) {
-      throw smarm::ScenarioError(file, "", "is a folder, not a scenario file");
-    }
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw smarm::ScenarioError(file, "", "cannot open the file for reading");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
+    text = smarm::read_scenario_text(file);
     d.source = file;
     d.base_dir = std::filesystem::path(file).parent_path();
   } else {
-    bad_input("give a scenario FILE or --preset NAME (see 'smarm presets')");
+    throw BadInput("give a scenario FILE or --preset NAME (see 'smarm presets')");
   }
   d.doc = smarm::parse_json_text(text, d.source);
   if (!d.doc.is_object())
@@ -162,130 +247,100 @@ smarm::Scenario parse_document(const ScenarioDocument& d,
   }
 }
 
+struct RunOptions {
+  FigureRequest figures;
+  std::string file;
+  std::string preset;
+  std::vector<std::string> overrides;
+  std::string duration;
+  std::optional<std::string> csv;
+  bool json_summary = false;
+  std::string metrics_from = "0";
+};
+
 smarm::Scenario build_scenario(const RunOptions& opt) {
   ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
-  if (!std::isnan(opt.duration_s)) d.doc["duration_s"] = opt.duration_s;
+  if (!opt.duration.empty()) d.doc["duration_s"] = parse_seconds("--duration", opt.duration);
   try {
     return parse_document(d, opt.overrides);
   } catch (const smarm::ScenarioError& e) {
-    if (!std::isnan(opt.duration_s) && e.key() == "duration_s") {
-      throw smarm::ScenarioError("--duration " + smarm::num(opt.duration_s), "", e.reason());
+    if (!opt.duration.empty() && e.key() == "duration_s") {
+      throw smarm::ScenarioError("--duration " + opt.duration, "", e.reason());
     }
     throw;
   }
 }
 
-#ifdef SMARM_WITH_FIGURES
-// Figures need Qt; it runs on the offscreen platform, so no display is needed.
-void write_figures(const FigureRequest& f, const std::vector<smarm::Sample>& samples,
-                   const smarm::Scenario& scenario) {
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  // Qt's own chatter (runtime folders, paint-engine notes) would break the one-line errors.
-  qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
-  static int argc = 1;
-  static char name[] = "smarm";
-  static char* argv[] = {name, nullptr};
-  static QApplication* app = new QApplication(argc, argv);
-  (void)app;
-  const auto size = smarm::ui::parse_size(QString::fromStdString(f.size));
-  smarm::ui::FigureOptions o;
-  o.width_px = size->first;
-  o.height_px = size->second;
-  for (const std::string& path : f.paths()) {
-    // Whole or not at all: render beside the target, then rename over it.
-    const std::filesystem::path target(path);
-    std::filesystem::path temp = target;
-    temp.replace_filename("." + target.filename().string() + ".tmp" + target.extension().string());
-    guard_temp_file(temp);
-    try {
-      smarm::ui::write_figure(samples, scenario, QString::fromStdString(temp.string()), o);
-      std::filesystem::rename(temp, target);
-    } catch (const std::exception& e) {
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      bad_input(path + ": " + e.what());
-    }
-  }
-}
-#endif
-
-// Checks figure options before any work: formats, size, writable folders.
-void check_figures(const FigureRequest& f) {
-  if (!f.any()) return;
-#ifndef SMARM_WITH_FIGURES
-  bad_input("--png/--svg/--pdf: this smarm was built without the workbench (SMARM_BUILD_GUI=OFF)");
-#else
-  if (!smarm::ui::parse_size(QString::fromStdString(f.size))) {
-    bad_input("--size " + f.size +
-              ": expected WIDTHxHEIGHT in pixels, e.g. 1600x1200 (100 … 20000)");
-  }
-  const std::pair<const std::string*, const char*> wanted[] = {
-      {&f.png, ".png"}, {&f.svg, ".svg"}, {&f.pdf, ".pdf"}};
-  for (const auto& [path, ext] : wanted) {
-    if (path->empty()) continue;
-    const std::filesystem::path p(*path);
-    if (p.extension() != ext) bad_input(*path + ": the file name must end in " + std::string(ext));
-    const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) bad_input(*path + ": no folder " + dir.string());
-    if (access(dir.c_str(), W_OK) != 0) bad_input(*path + ": cannot write in " + dir.string());
-  }
-#endif
-}
-
-// The --csv file, opened before any work so that an unwritable path fails at once.
-std::unique_ptr<smarm::AtomicFile> open_output(const std::string& path) {
-  if (path.empty()) return nullptr;
-  try {
-    auto file = std::make_unique<smarm::AtomicFile>(path);
-    if (file->temp_path() != file->target()) guard_temp_file(file->temp_path());
-    return file;
-  } catch (const std::exception& e) {
-    bad_input(std::string("--csv ") + e.what());
-  }
-}
-
-void commit_output(smarm::AtomicFile& file) {
-  try {
-    file.commit();
-  } catch (const std::exception& e) {
-    bad_input(std::string("--csv ") + e.what());
-  }
-}
-
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+// Shows how far a long run has got: on a terminal a line that updates, otherwise a line
+// every 10 %. Quiet for runs that end within two seconds.
+class Progress {
+ public:
+  explicit Progress(double total_s)
+      : total_s_(total_s), start_(std::chrono::steady_clock::now()), tty_(isatty(2) != 0) {}
+  ~Progress() {
+    if (shown_ && tty_) std::fprintf(stderr, "\n");
+  }
+  void at(double t_s) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (wall < 2.0) return;
+    const int percent = static_cast<int>(100.0 * t_s / total_s_);
+    if (tty_) {
+      std::fprintf(stderr, "\rsmarm: t = %s of %s s (%d %%), %.0f s so far", smarm::num(t_s).c_str(),
+                   smarm::num(total_s_).c_str(), percent, wall);
+    } else if (percent >= last_percent_ + 10) {
+      std::fprintf(stderr, "smarm: t = %s of %s s (%d %%)\n", smarm::num(t_s).c_str(),
+                   smarm::num(total_s_).c_str(), percent);
+      last_percent_ = percent;
+    } else {
+      return;
+    }
+    shown_ = true;
+    std::fflush(stderr);
+  }
+
+ private:
+  double total_s_;
+  std::chrono::steady_clock::time_point start_;
+  bool tty_;
+  bool shown_ = false;
+  int last_percent_ = 0;
+};
 
 int run(const RunOptions& opt) {
   const smarm::Scenario scenario = build_scenario(opt);
-  if (!(opt.metrics_from_s >= 0.0) || opt.metrics_from_s > scenario.duration_s) {
-    bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) +
-              ": must be within the run (0 … " + smarm::num(scenario.duration_s) + " s)");
+  const double metrics_from_s = parse_seconds("--metrics-from", opt.metrics_from);
+  if (!(metrics_from_s >= 0.0) || metrics_from_s > scenario.duration_s) {
+    throw BadInput("--metrics-from " + opt.metrics_from + ": must be within the run (0 … " +
+                   smarm::num(scenario.duration_s) + " s)");
   }
-  check_figures(opt.figures);
-  std::unique_ptr<smarm::AtomicFile> csv = open_output(opt.csv);
+  // Every output is opened before the run: a path that cannot be written fails now.
+  OpenFigures figures = open_figures(opt.figures);
+  std::optional<Output> csv;
+  if (opt.csv) csv = open_output("--csv", *opt.csv);
+  // With the samples on standard output, the summary goes to standard error.
+  const bool csv_on_stdout = csv && csv->file->is_standard_output();
+  FILE* summary_out = csv_on_stdout ? stderr : stdout;
 
   const auto start = std::chrono::steady_clock::now();
   smarm::Simulator sim(scenario);
   std::vector<smarm::Sample> samples;
-  try {
-    samples = sim.run_to_end();
-  } catch (const smarm::SolverError& e) {
-    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what()
-              << '\n';
-    return kExitSolverFailed;
+  {
+    Progress progress(scenario.duration_s);
+    samples = sim.run_to_end([&](double t) { progress.at(t); });
   }
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   // Figures first: if one cannot be written, no CSV is left either.
-#ifdef SMARM_WITH_FIGURES
-  if (opt.figures.any()) write_figures(opt.figures, samples, scenario);
-#endif
+  write_figures(figures, samples, scenario);
   if (csv) {
-    smarm::write_csv(csv->stream(), samples);
-    commit_output(*csv);
+    smarm::write_csv(csv->file->stream(), samples);
+    commit(*csv);
   }
-  const smarm::RunMetrics m = smarm::compute_metrics(samples, opt.metrics_from_s);
+  const smarm::RunMetrics m = smarm::compute_metrics(samples, metrics_from_s);
   const smarm::SolverStats stats = sim.stats();
   if (opt.json_summary) {
     json out = {{"scenario", scenario.name},
@@ -300,16 +355,17 @@ int run(const RunOptions& opt) {
                 {"solver_events", stats.events},
                 {"wall_time_ms", wall_ms},
                 {"samples", samples.size()}};
-    if (csv) out["csv"] = opt.csv;
-    std::cout << out.dump() << '\n';
+    if (csv) out["csv"] = *opt.csv;
+    const std::string text = out.dump(-1, ' ', false, json::error_handler_t::replace);
+    std::fprintf(summary_out, "%s\n", text.c_str());
   } else {
-    auto line = [](const char* name, const std::string& value, const char* unit) {
-      std::printf("  %-20s %12s %s\n", name, value.c_str(), unit);
+    auto line = [&](const char* name, const std::string& value, const char* unit) {
+      std::fprintf(summary_out, "  %-20s %12s %s\n", name, value.c_str(), unit);
     };
-    std::printf(
-        "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n", scenario.name.c_str(),
-        std::string(smarm::to_string(scenario.controller.type)).c_str(),
-        smarm::num(scenario.duration_s).c_str(), samples.size(), smarm::num(m.from_s).c_str());
+    std::fprintf(summary_out, "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n",
+                 scenario.name.c_str(), std::string(smarm::to_string(scenario.controller.type)).c_str(),
+                 smarm::num(scenario.duration_s).c_str(), samples.size(),
+                 smarm::num(m.from_s).c_str());
     line("rms_error_deg", smarm::num(m.rms_error_deg), "deg");
     line("max_error_deg", smarm::num(m.max_error_deg), "deg");
     line("peak_temperature_C", smarm::num(m.peak_temperature_C), "°C");
@@ -317,8 +373,8 @@ int run(const RunOptions& opt) {
     line("saturated_fraction", smarm::num(m.saturated_fraction), "");
     line("solver_steps", std::to_string(stats.steps), "");
     line("wall_time_ms", smarm::num(wall_ms), "ms");
-    if (csv) std::printf("  wrote %s\n", opt.csv.c_str());
-    for (const auto& f : opt.figures.paths()) std::printf("  wrote %s\n", f.c_str());
+    if (csv && !csv_on_stdout) std::fprintf(summary_out, "  wrote %s\n", opt.csv->c_str());
+    for (const auto& f : figure_paths(figures)) std::fprintf(summary_out, "  wrote %s\n", f.c_str());
   }
   return 0;
 }
@@ -329,28 +385,26 @@ struct ReplayOptions {
 };
 
 int replay(const ReplayOptions& opt) {
-  if (!opt.figures.any()) bad_input("replay: give --png, --svg or --pdf (what to render)");
-  check_figures(opt.figures);
+  if (!opt.figures.any()) throw BadInput("replay: give --png, --svg or --pdf (what to render)");
+  OpenFigures figures = open_figures(opt.figures);
   smarm::CsvLog log;
   try {
     log = smarm::read_csv_log_file(opt.log);
   } catch (const std::exception& e) {
-    bad_input(e.what());
+    throw BadInput(e.what());
   }
   // The scenario saved beside the log (OUT.scenario.json), for limits and names, if any.
   smarm::Scenario scenario;
-  std::filesystem::path sidecar(opt.log);
-  sidecar.replace_extension(".scenario.json");
-  if (std::filesystem::exists(sidecar)) {
+  const std::filesystem::path sidecar = smarm::scenario_sidecar_path(opt.log);
+  std::error_code ec;
+  if (std::filesystem::exists(sidecar, ec)) {
     scenario = smarm::load_scenario_file(sidecar);
   } else {
     scenario.name = std::filesystem::path(opt.log).stem().string();
     scenario.description = "replay of " + opt.log;
   }
-#ifdef SMARM_WITH_FIGURES
-  write_figures(opt.figures, log.samples, scenario);
-#endif
-  for (const auto& f : opt.figures.paths()) std::printf("wrote %s\n", f.c_str());
+  write_figures(figures, log.samples, scenario);
+  for (const auto& f : figure_paths(figures)) std::printf("wrote %s\n", f.c_str());
   return 0;
 }
 
@@ -363,19 +417,33 @@ struct SweepOptions {
   std::string preset;
   std::vector<std::string> grids;
   std::vector<std::string> overrides;
-  int jobs = 0;
-  std::string csv;
-  double metrics_from_s = 0.0;
+  std::string jobs = "0";
+  std::optional<std::string> csv;
+  std::string metrics_from = "0";
 };
 
-constexpr int kExitInterrupted = 130;
+int parse_jobs(const std::string& text) {
+  long v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || v < 0) {
+    throw BadInput("--jobs " + text + ": expected 0 (all cores) or a number of threads");
+  }
+  if (v == 0) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (v > kMaxJobs) {
+    std::fprintf(stderr, "sweep: --jobs %s is more threads than can help; using %d\n",
+                 text.c_str(), kMaxJobs);
+    return kMaxJobs;
+  }
+  return static_cast<int>(v);
+}
 
 int sweep(const SweepOptions& opt) {
   const ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
   const smarm::Scenario base = parse_document(d, opt.overrides);  // valid on its own
-  if (opt.grids.empty()) bad_input("give at least one --grid KEY=FROM:TO:N");
-  if (opt.jobs < 0)
-    bad_input("--jobs " + std::to_string(opt.jobs) + ": must be 0 (all cores) or more");
+  if (opt.grids.empty()) throw BadInput("give at least one --grid KEY=FROM:TO:N");
+  const int jobs = parse_jobs(opt.jobs);
+  const double metrics_from_s = parse_seconds("--metrics-from", opt.metrics_from);
   // Every gridded key must be a number of the scenario: a typo is bad input, not N failed rows.
   const json full = smarm::scenario_to_json(base);
   std::vector<smarm::GridAxis> axes;
@@ -385,7 +453,7 @@ int sweep(const SweepOptions& opt) {
     axes.push_back(smarm::parse_grid(g));
     const std::string& key = axes.back().key;
     for (std::size_t k = 0; k + 1 < axes.size(); ++k) {
-      if (axes[k].key == key) bad_input("--grid " + g + ": " + key + " is gridded twice");
+      if (axes[k].key == key) throw BadInput("--grid " + g + ": " + key + " is gridded twice");
     }
     const json* node = &full;
     for (std::size_t begin = 0; node;) {
@@ -396,22 +464,21 @@ int sweep(const SweepOptions& opt) {
       begin = dot + 1;
     }
     if (!node || !node->is_number()) {
-      bad_input("--grid " + g + ": " + key +
-                " is not a numeric key of the scenario (see docs/model.md)");
+      throw BadInput("--grid " + g + ": " + key +
+                     " is not a numeric key of the scenario (see docs/model.md)");
     }
     duration_gridded = duration_gridded || key == "duration_s";
     total *= static_cast<double>(axes.back().values.size());
   }
   if (total > 1e6)
-    bad_input("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
-  if (!(opt.metrics_from_s >= 0.0)) bad_input("--metrics-from: must not be negative");
-  if (!duration_gridded && opt.metrics_from_s > base.duration_s) {
-    bad_input("--metrics-from " + smarm::num(opt.metrics_from_s) +
-              ": must be within the run (0 … " + smarm::num(base.duration_s) + " s)");
+    throw BadInput("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
+  if (!(metrics_from_s >= 0.0)) throw BadInput("--metrics-from: must not be negative");
+  if (!duration_gridded && metrics_from_s > base.duration_s) {
+    throw BadInput("--metrics-from " + opt.metrics_from + ": must be within the run (0 … " +
+                   smarm::num(base.duration_s) + " s)");
   }
-  std::unique_ptr<smarm::AtomicFile> csv = open_output(opt.csv);
-  smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, opt.metrics_from_s);
-  const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
+  Output csv = open_output("--csv", opt.csv.value_or("-"));
+  smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, metrics_from_s);
   const bool tty = isatty(fileno(stderr)) != 0;
   std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), jobs, jobs == 1 ? "" : "s");
   std::signal(SIGINT, on_interrupt);
@@ -434,27 +501,24 @@ int sweep(const SweepOptions& opt) {
         }
         std::fflush(stderr);
       });
-  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGINT, remove_temporaries_and_die);
   std::size_t finished = 0;
   std::size_t failed = 0;
   for (const auto& r : rows) {
     finished += r.finished;
     failed += r.finished && !r.error.empty();
   }
-  if (csv) {
-    smarm::write_sweep_csv(csv->stream(), sw, rows);
-    commit_output(*csv);
-  } else {
-    smarm::write_sweep_csv(std::cout, sw, rows);
-  }
+  smarm::write_sweep_csv(csv.file->stream(), sw, rows);
+  commit(csv);
+  const bool to_file = !csv.file->is_standard_output();
   if (g_stop.load()) {
     if (tty) std::fprintf(stderr, "\n");
     std::fprintf(stderr, "sweep: interrupted; kept the %zu of %zu runs that finished\n", finished,
                  rows.size());
     return kExitInterrupted;
   }
-  std::fprintf(stderr, "sweep: %zu runs, %zu failed%s%s\n", finished, failed, csv ? ", wrote " : "",
-               csv ? opt.csv.c_str() : "");
+  std::fprintf(stderr, "sweep: %zu runs, %zu failed%s%s\n", finished, failed,
+               to_file ? ", wrote " : "", to_file ? csv.path.c_str() : "");
   return 0;
 }
 
@@ -466,9 +530,16 @@ int list_presets() {
   return 0;
 }
 
+int report_solver_failure(const smarm::SolverError& e) {
+  std::fprintf(stderr, "smarm: solver failed at t = %s s: %s\n", smarm::num(e.t_s()).c_str(),
+               e.what());
+  return kExitSolverFailed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  clean_up_on_signals();
   CLI::App app{"smarm: simulate the SMA-actuated arm and its adaptive controller, headless"};
   app.set_version_flag("--version", std::string("smarm ") + SMARM_VERSION);
   app.require_subcommand(1);
@@ -478,15 +549,16 @@ int main(int argc, char** argv) {
   smarm run --preset step --set controller.K=5 --set controller.alpha=1 --set controller.Gamma=2
   smarm run --preset paper-tracking --set reference.period_s=20 --csv fast.csv
   smarm run my-scenario.json --duration 30 --csv out.csv
+  smarm run --preset step --csv - | head       (samples on standard output, summary on stderr)
   smarm sweep --preset paper-tracking --grid controller.K=2:20:4 --grid controller.Gamma=0.1:1:3 \
               --metrics-from 120 --csv gains.csv
   smarm run --preset paper-hysteresis --png loop.png --svg loop.svg --size 1600x1200
   smarm replay run.csv --pdf run.pdf
   smarm presets
 
-Exit status: 0 success, 2 bad input (the message names the file, key and reason),
-3 solver failure (the message gives the simulated time), 130 sweep interrupted (Ctrl-C;
-the rows finished so far are written).)");
+Exit status: 0 success, 2 bad input or an output that cannot be written (the message names
+the file, key and reason), 3 solver failure (the message gives the simulated time), 130
+interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no file).)");
 
   RunOptions opt;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario and print its metrics");
@@ -497,13 +569,13 @@ the rows finished so far are written).)");
                    "Override a scenario key, dotted path: controller.K=5, "
                    "reference.period_s=20, plant.latent_heat=true")
       ->type_name("KEY=VALUE");
-  run_cmd->add_option("--duration", opt.duration_s, "Simulated duration, s (overrides duration_s)")
+  run_cmd->add_option("--duration", opt.duration, "Simulated duration, s (overrides duration_s)")
       ->type_name("S");
-  run_cmd->add_option("--csv", opt.csv, "Write every sample to this CSV file")
+  run_cmd->add_option("--csv", opt.csv, "Write every sample to this CSV file (- for standard output)")
       ->type_name("OUT.csv");
   run_cmd->add_flag("--json", opt.json_summary, "Print the summary as one JSON object");
   run_cmd
-      ->add_option("--metrics-from", opt.metrics_from_s,
+      ->add_option("--metrics-from", opt.metrics_from,
                    "Compute metrics over t >= S only (default 0)")
       ->type_name("S");
   auto add_figure_options = [](CLI::App* cmd, FigureRequest& f) {
@@ -535,10 +607,11 @@ the rows finished so far are written).)");
       ->type_name("KEY=FROM:TO:N");
   sweep_cmd->add_option("--set", sweep_opt.overrides, "Override a scenario key for every run")
       ->type_name("KEY=VALUE");
-  sweep_cmd->add_option("--jobs", sweep_opt.jobs, "Threads (default: all cores)")->type_name("N");
-  sweep_cmd->add_option("--csv", sweep_opt.csv, "Write the rows here (default: standard output)")
+  sweep_cmd->add_option("--jobs", sweep_opt.jobs, "Threads (default 0: all cores; at most 256)")
+      ->type_name("N");
+  sweep_cmd->add_option("--csv", sweep_opt.csv, "Write the rows here (default -: standard output)")
       ->type_name("OUT.csv");
-  sweep_cmd->add_option("--metrics-from", sweep_opt.metrics_from_s, "Metrics over t >= S only")
+  sweep_cmd->add_option("--metrics-from", sweep_opt.metrics_from, "Metrics over t >= S only")
       ->type_name("S");
 
   try {
@@ -554,21 +627,25 @@ the rows finished so far are written).)");
     return kExitBadInput;
   }
 
+  int status = 0;
   try {
-    if (*presets_cmd) return list_presets();
-    if (*run_cmd) return run(opt);
-    if (*sweep_cmd) return sweep(sweep_opt);
-    if (*replay_cmd) return replay(replay_opt);
-  } catch (const smarm::ScenarioError& e) {
-    std::cerr << "smarm: error: " << e.what() << '\n';
-    return kExitBadInput;
+    if (*presets_cmd) status = list_presets();
+    if (*run_cmd) status = run(opt);
+    if (*sweep_cmd) status = sweep(sweep_opt);
+    if (*replay_cmd) status = replay(replay_opt);
+    // Rows or a summary lost on a full disk or a closed pipe are a failure, not a success.
+    smarm::check_standard_output();
   } catch (const smarm::SolverError& e) {
-    std::cerr << "smarm: solver failed at t = " << smarm::num(e.t_s()) << " s: " << e.what()
-              << '\n';
-    return kExitSolverFailed;
+    return report_solver_failure(e);
+  } catch (const smarm::Interrupted&) {
+    return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "smarm: error: out of memory (a shorter run or a lower output rate?)\n");
+    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "smarm: error: " << e.what() << '\n';
+    // ScenarioError, FileError, BadInput: their messages name the file, key and reason.
+    std::fprintf(stderr, "smarm: error: %s\n", e.what());
     return kExitBadInput;
   }
-  return 0;
+  return status;
 }

@@ -16,6 +16,7 @@ add_library(smarm_core STATIC
   adaptive_controller.cpp
   controller.cpp
   csv.cpp
+  file_io.cpp
   cvode_integrator.cpp
   metrics.cpp
   parameters.cpp

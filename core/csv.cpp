@@ -5,16 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
-#include <random>
 #include <system_error>
 
-namespace smarm {
+#include "core/file_io.hpp"
 
-struct AtomicFile::Stream {
-  std::ofstream file;
-};
+namespace smarm {
 
 void write_csv(std::ostream& out, std::span<const Sample> samples) {
   for (std::size_t i = 0; i < kSampleColumns.size(); ++i) {
@@ -24,14 +20,18 @@ void write_csv(std::ostream& out, std::span<const Sample> samples) {
   char buf[32];
   for (const Sample& s : samples) {
     const auto v = values(s);
-    for (std::size_t i = 0; i < v.size(); ++i) {
+    // Times exactly (the shortest text that reads back as the same double), so that two
+    // samples a rounding error apart stay two distinct, increasing times; values to 10
+    // significant digits.
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v[0]);
+    out.write(buf, ec == std::errc() ? end - buf : 0);
+    for (std::size_t i = 1; i < v.size(); ++i) {
       if (std::isnan(v[i])) {
-        out << (i ? ",nan" : "nan");
+        out << ",nan";
         continue;
       }
       std::snprintf(buf, sizeof buf, "%.10g", v[i]);
-      if (i) out << ',';
-      out << buf;
+      out << ',' << buf;
     }
     out << '\n';
   }
@@ -72,14 +72,35 @@ bool read_value(const std::string& cell, double& out) {
   return ec == std::errc() && ptr == cell.data() + cell.size();
 }
 
+// std::getline with a bound: a file with no line breaks (a sparse file, a binary) fails at
+// its first line instead of being read whole into one string.
+bool read_line(std::istream& in, std::string& line, long line_no) {
+  line.clear();
+  std::streambuf* buf = in.rdbuf();
+  while (true) {
+    const auto c = buf->sbumpc();
+    if (c == std::char_traits<char>::eof()) return !line.empty();
+    if (c == '\n') return true;
+    if (c == '\0') {
+      throw std::runtime_error("line " + std::to_string(line_no) +
+                               ": holds a NUL byte: not a CSV text file");
+    }
+    line.push_back(static_cast<char>(c));
+    if (line.size() > kMaxCsvLineBytes) {
+      throw std::runtime_error("line " + std::to_string(line_no) + " is longer than " +
+                               std::to_string(kMaxCsvLineBytes) + " bytes: not a CSV log");
+    }
+  }
+}
+
 }  // namespace
 
 CsvLog read_csv_log(std::istream& in) {
   CsvLog log;
   std::string line;
-  int line_no = 0;
+  long line_no = 0;
   std::vector<int> field;  // index into values(Sample) per column, or -1
-  while (std::getline(in, line)) {
+  while (read_line(in, line, line_no + 1)) {
     ++line_no;
     if (line.empty() || line == "\r" || line.front() == '#') continue;
     log.columns = split_csv_line(line);
@@ -100,7 +121,7 @@ CsvLog read_csv_log(std::istream& in) {
     }
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  while (std::getline(in, line)) {
+  while (read_line(in, line, line_no + 1)) {
     ++line_no;
     if (line.empty() || line == "\r" || line.front() == '#') continue;
     const auto cells = split_csv_line(line);
@@ -140,73 +161,12 @@ CsvLog read_csv_log(std::istream& in) {
 }
 
 CsvLog read_csv_log_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open the file for reading");
+  const auto in = open_input(path, kMaxLogBytes);
   try {
-    return read_csv_log(in);
+    return read_csv_log(*in);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
-}
-
-AtomicFile::AtomicFile(std::filesystem::path target)
-    : target_(std::move(target)), out_(std::make_unique<Stream>()) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(target_, ec)) {
-    throw std::runtime_error(target_.string() + ": is a directory");
-  }
-  // A link is followed: the data go beside the file it points to, not over the link. A
-  // device or a pipe (/dev/stdout) cannot be renamed over: the data go straight in.
-  std::filesystem::path real = target_;
-  for (int hops = 0; hops < 8 && std::filesystem::is_symlink(real, ec); ++hops) {
-    std::filesystem::path dest = std::filesystem::read_symlink(real, ec);
-    if (ec) break;
-    real = dest.is_relative() ? real.parent_path() / dest : dest;
-  }
-  const auto st = std::filesystem::status(target_, ec);
-  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    direct_ = true;
-    temp_ = target_;
-  } else {
-    std::random_device rd;
-    temp_ = real;
-    temp_ += ".tmp-" + std::to_string(rd() % 1000000);
-    rename_to_ = real;
-  }
-  out_->file.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_->file) {
-    throw std::runtime_error(target_.string() + ": cannot write here (" +
-                             std::error_code(errno, std::generic_category()).message() + ")");
-  }
-}
-
-AtomicFile::~AtomicFile() {
-  if (!committed_ && !direct_) {
-    out_->file.close();
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
-  }
-}
-
-std::ostream& AtomicFile::stream() { return out_->file; }
-
-void AtomicFile::commit() {
-  out_->file.flush();
-  const bool ok = static_cast<bool>(out_->file);
-  out_->file.close();
-  if (!ok || out_->file.fail()) {
-    throw std::runtime_error(target_.string() + ": writing failed (disk full?)");
-  }
-  if (direct_) {
-    committed_ = true;
-    return;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp_, rename_to_, ec);
-  if (ec) {
-    throw std::runtime_error(target_.string() + ": cannot replace the file (" + ec.message() + ")");
-  }
-  committed_ = true;
 }
 
 }  // namespace smarm

@@ -17,7 +17,11 @@ bool transforming_direction(Direction d, double shifted_rate) {
 
 Plant::Plant(const PlantParameters& p) : p_(p) { reset(); }
 
-PlantState Plant::initial_state() const { return {p_.T_amb_C, 0.0, 0.0, 0.0, 1.0}; }
+PlantState Plant::initial_state() const {
+  // Hanging straight down, or resting on a stop when θ = 0 is outside them.
+  const double theta0 = std::clamp(0.0, p_.theta_min_rad, p_.theta_max_rad);
+  return {p_.T_amb_C, 0.0, theta0, 0.0, 1.0};
+}
 
 void Plant::reset() {
   modes_ = {};
@@ -246,6 +250,15 @@ void Plant::settle_modes(PlantState& x, double voltage_V) {
     modes_.contact = Contact::upper;
   } else if (x.theta_rad > p_.theta_min_rad && x.theta_rad < p_.theta_max_rad) {
     modes_.contact = Contact::none;
+  } else {
+    // On a stop exactly (at rest on it at the start): in contact if the arm presses into it.
+    PlantModes free = modes_;
+    free.contact = Contact::none;
+    const PlantRates r = rates_in(free, x, voltage_V);
+    const bool at_lower = x.theta_rad == p_.theta_min_rad;
+    const double into = at_lower ? -(x.omega_rad_s != 0.0 ? x.omega_rad_s : r.domega_rad_per_s2)
+                                 : (x.omega_rad_s != 0.0 ? x.omega_rad_s : r.domega_rad_per_s2);
+    modes_.contact = into > 0.0 ? (at_lower ? Contact::lower : Contact::upper) : Contact::none;
   }
   // Phase and slack depend on each other through dσ/dt; two rounds reach a fixed point.
   for (int round = 0; round < 2; ++round) {

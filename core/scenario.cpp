@@ -2,12 +2,11 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/file_io.hpp"
 #include "core/text.hpp"
 
 namespace smarm {
@@ -54,10 +53,20 @@ class ObjectReader {
     }
   }
 
-  void integer(std::string_view key, long& out) {
+  void integer(std::string_view key, long& out, long lo, long hi) {
     if (const json* v = find(key)) {
-      if (!v->is_number_integer()) fail(key, "must be a whole number, got " + type_name(*v));
-      out = v->get<long>();
+      if (!v->is_number()) fail(key, "must be a whole number, got " + type_name(*v));
+      // 1e5 is a whole number too; 18446744073709551615 is not a long.
+      const double d = v->get<double>();
+      const std::string range = " from " + std::to_string(lo) + " to " + std::to_string(hi);
+      if (v->is_number_float() && d != std::floor(d)) {
+        fail(key, "must be a whole number" + range + " (got " + num(d) + ")");
+      }
+      if (v->is_number_unsigned() ? v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+                                  : !(d >= static_cast<double>(lo) && d <= static_cast<double>(hi))) {
+        fail(key, "must be a whole number" + range + " (got " + v->dump() + ")");
+      }
+      out = v->is_number_float() ? static_cast<long>(d) : v->get<long>();
     }
   }
 
@@ -72,6 +81,9 @@ class ObjectReader {
     if (const json* v = find(key)) {
       if (!v->is_string()) fail(key, "must be a string, got " + type_name(*v));
       out = v->get<std::string>();
+      if (const auto bad = invalid_utf8_at(out)) {
+        fail(key, "is not valid UTF-8 text (byte " + std::to_string(*bad + 1) + ")");
+      }
     }
   }
 
@@ -128,13 +140,12 @@ SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_v
         s.points.emplace_back(p[0].get<double>(), p[1].get<double>());
       }
     } else if (!s.file.empty()) {
+      // Relative to the scenario's folder; only a regular text file of bounded size.
       const std::filesystem::path path = base_dir / s.file;
-      std::ifstream in(path);
-      if (!in) r.fail("file", "cannot read '" + path.string() + "'");
-      std::stringstream text;
-      text << in.rdbuf();
       try {
-        s.points = parse_table_csv(text.str());
+        s.points = parse_table_csv(read_file(path, kMaxTableBytes));
+      } catch (const FileError& e) {
+        r.fail("file", e.what());
       } catch (const std::exception& e) {
         r.fail("file", path.string() + ": " + e.what());
       }
@@ -169,6 +180,32 @@ json signal_to_json(const SignalSpec& s, std::string_view unit) {
     j["points"] = pts;  // self-contained: the table travels with the scenario
   }
   return j;
+}
+
+// JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+bool looks_like_json_number(std::string_view v) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < v.size() && v[i] >= '0' && v[i] <= '9') ++i;
+    return i > start;
+  };
+  if (i < v.size() && v[i] == '-') ++i;
+  if (i < v.size() && v[i] == '0') {
+    ++i;
+  } else if (!digits()) {
+    return false;
+  }
+  if (i < v.size() && v[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < v.size() && (v[i] == 'e' || v[i] == 'E')) {
+    ++i;
+    if (i < v.size() && (v[i] == '+' || v[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == v.size();
 }
 
 void throw_first(const std::vector<ParameterError>& errors, const std::string& source) {
@@ -334,7 +371,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     r.number("rtol", s.solver.rtol);
     r.number("atol", s.solver.atol);
     r.number("max_step_s", s.solver.max_step_s);
-    r.integer("max_steps", s.solver.max_steps);
+    r.integer("max_steps", s.solver.max_steps, 1, 100'000'000);
     r.finish();
   }
   top.finish();
@@ -342,17 +379,22 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   return s;
 }
 
+std::string read_scenario_text(const std::filesystem::path& path) {
+  try {
+    return read_file(path, kMaxScenarioBytes);
+  } catch (const FileError& e) {
+    // "PATH: reason" → ScenarioError(PATH, "", reason), like every other scenario error.
+    const std::string what = e.what();
+    const std::string prefix = path.string() + ": ";
+    throw ScenarioError(path.string(), "",
+                        what.starts_with(prefix) ? what.substr(prefix.size()) : what);
+  }
+}
+
 Scenario load_scenario_file(const std::filesystem::path& path) {
   const std::string source = path.string();
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ScenarioError(source, "", "is a folder, not a scenario file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(source, "", "cannot open the file for reading");
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(source, "", "cannot read the file");
-  return scenario_from_json(parse_json_text(text.str(), source), source, path.parent_path());
+  return scenario_from_json(parse_json_text(read_scenario_text(path), source), source,
+                            path.parent_path());
 }
 
 json scenario_to_json(const Scenario& s) {
@@ -405,10 +447,13 @@ void apply_override(json& doc, std::string_view assignment) {
                           "is not an object, cannot set '" + part + "' in it");
     }
     if (dot == std::string::npos) {
-      char* end = nullptr;
-      const double numeric = std::strtod(value.c_str(), &end);
-      if (!value.empty() && end == value.c_str() + value.size() && !std::isfinite(numeric)) {
-        throw ScenarioError("--set " + text, path, "number out of range");
+      // A JSON number too large for a double (1e400) is an error, not the string "1e400";
+      // words that strtod() would read as numbers (nan, inf, 0x10) are strings.
+      if (looks_like_json_number(value)) {
+        const double numeric = std::strtod(value.c_str(), nullptr);
+        if (!std::isfinite(numeric)) {
+          throw ScenarioError("--set " + text, path, "number out of range");
+        }
       }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
       (*node)[part] = parsed.is_discarded() ? json(value) : parsed;

@@ -67,6 +67,9 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
 /// Builds and validates a scenario. `base_dir` resolves relative table files.
 Scenario scenario_from_json(const nlohmann::json& doc, const std::string& source,
                             const std::filesystem::path& base_dir = {});
+/// The text of a scenario file: a regular file of at most kMaxScenarioBytes (ScenarioError
+/// naming the file otherwise).
+std::string read_scenario_text(const std::filesystem::path& path);
 /// Reads a scenario file (errors name the file).
 Scenario load_scenario_file(const std::filesystem::path& path);
 /// Every key, explicitly: scenario_from_json(scenario_to_json(s)) == s.

@@ -128,9 +128,10 @@ std::vector<std::pair<double, double>> parse_table_csv(std::string_view text) {
         seen_data = true;
         continue;
       }
+      // The line itself is not quoted: the file may be one the scenario's author had no
+      // business showing (docs/model.md §5).
       throw std::runtime_error("line " + std::to_string(line_no) +
-                               ": expected 'time_s,value' with two numbers, got '" +
-                               std::string(line.substr(0, 60)) + "'");
+                               ": expected 'time_s,value' with two numbers");
     }
     seen_data = true;
     if (!points.empty() && t <= points.back().first) {

@@ -413,16 +413,23 @@ Simulator::~Simulator() = default;
 
 void Simulator::advance_to(double t_s, std::vector<Sample>& out) { impl_->advance_to(t_s, out); }
 
-std::vector<Sample> Simulator::run_to_end() {
+std::vector<Sample> Simulator::run_to_end(const std::function<void(double)>& progress) {
   std::vector<Sample> out;
-  out.reserve(
-      static_cast<std::size_t>(std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
-                                                 impl_->scenario().output_rate_hz) +
-                               2.0));
-  impl_->advance_to(impl_->scenario().duration_s, out);
+  const double end = impl_->scenario().duration_s;
+  out.reserve(static_cast<std::size_t>(
+      std::max(0.0, (end - impl_->time_s()) * impl_->scenario().output_rate_hz) + 2.0));
+  if (progress) {
+    // A hundred slices: the caller hears about the run as it goes.
+    const double slice = std::max(end / 100.0, 1e-9);
+    while (impl_->time_s() < end) {
+      impl_->advance_to(std::min(end, impl_->time_s() + slice), out);
+      progress(impl_->time_s());
+    }
+  } else {
+    impl_->advance_to(end, out);
+  }
   // The end of the run is always sampled, even off the output grid (but not twice when a
   // grid time is within rounding of it).
-  const double end = impl_->scenario().duration_s;
   if (out.empty() || (out.back().t_s < end && !same_instant(out.back().t_s, end)))
     out.push_back(impl_->current_sample());
   return out;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <optional>
@@ -46,8 +47,9 @@ class Simulator {
   /// or Interrupted when the stop flag is raised.
   void advance_to(double t_s, std::vector<Sample>& out);
   /// Runs from the current time to the scenario's duration and returns the new samples, the
-  /// last of them at the duration even when it is not on the output grid.
-  std::vector<Sample> run_to_end();
+  /// last of them at the duration even when it is not on the output grid. `progress`, if
+  /// given, hears the simulated time a hundred times along the way.
+  std::vector<Sample> run_to_end(const std::function<void(double t_s)>& progress = {});
 
   double time_s() const;
   /// The state now, as a sample (need not be on the output grid).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "core/ode_system.hpp"
@@ -107,15 +108,12 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
       throw ScenarioError(source_, "duration_s", "shorter than --metrics-from");
     }
     Simulator sim(scenario);
-    std::vector<Sample> samples;
-    // In slices, so that a stop request does not wait for a long run to end.
-    for (double t = 0.0; t < scenario.duration_s;) {
-      if (stop.load()) return;
-      t = std::min(scenario.duration_s, t + 10.0);
-      sim.advance_to(t, samples);
-    }
+    sim.set_stop_flag(&stop);  // a stop request does not wait for a long run to end
+    const std::vector<Sample> samples = sim.run_to_end();
     row.metrics = compute_metrics(samples, metrics_from_s_);
     row.solver_steps = sim.stats().steps;
+  } catch (const Interrupted&) {
+    return;  // not finished: the row is left out
   } catch (const ScenarioError& e) {
     row.error = e.what();
   } catch (const SolverError& e) {
@@ -149,7 +147,13 @@ const std::vector<SweepRow>& Sweep::run(
   };
   const int n = std::max(1, std::min<int>(jobs, static_cast<int>(rows_.size())));
   std::vector<std::thread> threads;
-  for (int j = 1; j < n; ++j) threads.emplace_back(worker);
+  for (int j = 1; j < n; ++j) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // the system gives no more threads: the ones running share the work
+    }
+  }
   worker();
   for (auto& t : threads) t.join();
   return rows_;

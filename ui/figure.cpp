@@ -2,12 +2,14 @@
 
 #include <qwt_plot.h>
 #include <qwt_plot_renderer.h>
+#include <QBuffer>
 #include <QFileInfo>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSvgGenerator>
 #include <stdexcept>
 
+#include "core/file_io.hpp"
 #include "ui/run_history.hpp"
 
 namespace smarm::ui {
@@ -82,50 +84,80 @@ QImage render_panel_image(const PlotPanel& panel, const QString& title, const Fi
   return image;
 }
 
-void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
-                        const FigureOptions& o) {
+std::optional<FigureFormat> figure_format_for(const QString& path) {
   const QString ext = QFileInfo(path).suffix().toLower();
-  const std::string where = path.toStdString();
-  if (ext == "png") {
-    if (!render_panel_image(panel, title, o).save(path, "PNG")) {
-      throw std::runtime_error(where + ": cannot write the PNG file");
-    }
-  } else if (ext == "svg") {
-    QSvgGenerator svg;
-    svg.setFileName(path);
-    svg.setSize(QSize(o.width_px, o.height_px));
-    svg.setViewBox(QRect(0, 0, o.width_px, o.height_px));
-    svg.setResolution(static_cast<int>(o.dpi));
-    svg.setTitle(title);
-    svg.setDescription("SMArm Workbench figure");
-    QPainter p;
-    if (!p.begin(&svg)) throw std::runtime_error(where + ": cannot write the SVG file");
-    paint_figure(p, panel, title, QRectF(0, 0, o.width_px, o.height_px), o);
-    p.end();
-  } else if (ext == "pdf") {
-    QPdfWriter pdf(path);
-    pdf.setResolution(static_cast<int>(o.dpi));
-    pdf.setPageSize(
-        QPageSize(QSizeF(o.width_px / o.dpi * kMmPerInch, o.height_px / o.dpi * kMmPerInch),
-                  QPageSize::Millimeter));
-    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    pdf.setTitle(title);
-    pdf.setCreator("SMArm Workbench");
-    QPainter p;
-    if (!p.begin(&pdf)) throw std::runtime_error(where + ": cannot write the PDF file");
-    paint_figure(p, panel, title, QRectF(0, 0, pdf.width(), pdf.height()), o);
-    p.end();
-  } else {
-    throw std::runtime_error(where + ": unknown figure format '." + ext.toStdString() +
-                             "' (use .png, .svg or .pdf)");
-  }
-  if (!QFileInfo(path).exists() || QFileInfo(path).size() == 0) {
-    throw std::runtime_error(where + ": the figure could not be written");
-  }
+  if (ext == "png") return FigureFormat::png;
+  if (ext == "svg") return FigureFormat::svg;
+  if (ext == "pdf") return FigureFormat::pdf;
+  return std::nullopt;
 }
 
-void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
-                  const FigureOptions& o) {
+QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,
+                               const FigureOptions& o) {
+  QByteArray bytes;
+  QBuffer out(&bytes);
+  out.open(QIODevice::WriteOnly);
+  switch (format) {
+    case FigureFormat::png:
+      if (!render_panel_image(panel, title, o).save(&out, "PNG")) {
+        throw std::runtime_error("cannot encode the PNG image");
+      }
+      break;
+    case FigureFormat::svg: {
+      QSvgGenerator svg;
+      svg.setOutputDevice(&out);
+      svg.setSize(QSize(o.width_px, o.height_px));
+      svg.setViewBox(QRect(0, 0, o.width_px, o.height_px));
+      svg.setResolution(static_cast<int>(o.dpi));
+      svg.setTitle(title);
+      svg.setDescription("SMArm Workbench figure");
+      QPainter p;
+      if (!p.begin(&svg)) throw std::runtime_error("cannot draw the SVG figure");
+      paint_figure(p, panel, title, QRectF(0, 0, o.width_px, o.height_px), o);
+      p.end();
+      break;
+    }
+    case FigureFormat::pdf: {
+      QPdfWriter pdf(&out);
+      pdf.setResolution(static_cast<int>(o.dpi));
+      pdf.setPageSize(
+          QPageSize(QSizeF(o.width_px / o.dpi * kMmPerInch, o.height_px / o.dpi * kMmPerInch),
+                    QPageSize::Millimeter));
+      pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+      pdf.setTitle(title);
+      pdf.setCreator("SMArm Workbench");
+      QPainter p;
+      if (!p.begin(&pdf)) throw std::runtime_error("cannot draw the PDF figure");
+      paint_figure(p, panel, title, QRectF(0, 0, pdf.width(), pdf.height()), o);
+      p.end();
+      break;
+    }
+  }
+  if (bytes.isEmpty()) throw std::runtime_error("the figure came out empty");
+  return bytes;
+}
+
+void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
+                        const FigureOptions& o) {
+  const auto format = figure_format_for(path);
+  const std::string where = path.toStdString();
+  if (!format) {
+    throw std::runtime_error(where + ": unknown figure format '." +
+                             QFileInfo(path).suffix().toStdString() + "' (use .png, .svg or .pdf)");
+  }
+  AtomicFile file(where);  // before the drawing: a path that cannot be written fails first
+  QByteArray bytes;
+  try {
+    bytes = render_panel_figure(panel, title, *format, o);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(where + ": " + e.what());
+  }
+  file.write(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  file.commit();
+}
+
+QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
+                         FigureFormat format, const FigureOptions& o) {
   RunHistory history;
   history.append(samples);
   PlotPanel panel(&history);
@@ -133,7 +165,8 @@ void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, 
   panel.set_scenario(scenario);
   panel.set_whole_run(true);
   panel.refresh();
-  write_panel_figure(panel, o.title.isEmpty() ? default_title(scenario) : o.title, path, o);
+  return render_panel_figure(panel, o.title.isEmpty() ? default_title(scenario) : o.title, format,
+                             o);
 }
 
 }  // namespace smarm::ui

@@ -1,8 +1,9 @@
 // The stacked figure of a run (angle, voltage, temperature, martensite fraction on one time
-// axis) or one of its plots, rendered with QwtPlotRenderer to PNG, SVG or PDF (chosen by the
-// file's extension). Needs a QApplication; the offscreen platform is enough.
+// axis) or one of its plots, rendered with QwtPlotRenderer to PNG, SVG or PDF in memory, and
+// written whole or not at all. Needs a QApplication; the offscreen platform is enough.
 #pragma once
 
+#include <QByteArray>
 #include <QImage>
 #include <QString>
 #include <optional>
@@ -23,12 +24,20 @@ struct FigureOptions {
   std::optional<PlotPanel::Plot> only;
 };
 
-/// Writes the figure of `samples` (the whole run) to `path`; throws std::runtime_error with
-/// the path and the reason when it cannot (unknown extension, unwritable file).
-void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
-                  const FigureOptions& options);
+enum class FigureFormat { png, svg, pdf };
+/// The format a file name asks for by its extension (.png, .svg, .pdf), if any.
+std::optional<FigureFormat> figure_format_for(const QString& path);
 
-/// Renders the plots of a panel as they are now (its time range, overlays) to `path`.
+/// The figure of `samples` (the whole run), encoded; throws std::runtime_error when it
+/// cannot be drawn.
+QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
+                         FigureFormat format, const FigureOptions& options);
+
+/// The plots of a panel as they are now (its time range, overlays), encoded.
+QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,
+                               const FigureOptions& options);
+/// The same written to `path` (format by extension) whole or not at all; throws
+/// std::runtime_error with the path and the reason.
 void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
                         const FigureOptions& options);
 

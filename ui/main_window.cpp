@@ -36,6 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/csv.hpp"
+#include "core/file_io.hpp"
 #include "core/presets.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
@@ -729,10 +730,8 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     return false;
   }
   try {
-    std::filesystem::path sidecar(path.toStdString());
-    sidecar.replace_extension(".scenario.json");
     AtomicFile csv(path.toStdString());
-    AtomicFile scenario(sidecar);
+    AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
     write_csv(csv.stream(), chosen);
     // The settings at the time of export; changes made during the run are not recorded.
     Scenario settings = scenario_;
@@ -770,8 +769,7 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   Scenario s;
   try {
     log = read_csv_log_file(csv_path.toStdString());
-    std::filesystem::path sidecar(csv_path.toStdString());
-    sidecar.replace_extension(".scenario.json");
+    const std::filesystem::path sidecar = scenario_sidecar_path(csv_path.toStdString());
     if (std::filesystem::exists(sidecar)) {
       s = load_scenario_file(sidecar);
     } else {

@@ -200,7 +200,7 @@ TEST_F(CliTest, UnwritableOutputIsRefusedBeforeRunningAndLeavesNothing) {
   const std::string target = path("no/such/dir/out.csv");
   expect_one_line(smarm("run --preset step --csv " + target), 2, "--csv");
   EXPECT_FALSE(fs::exists(target));
-  expect_one_line(smarm("run --preset step --csv " + dir_.string()), 2, "is a directory");
+  expect_one_line(smarm("run --preset step --csv " + dir_.string()), 2, "is a folder");
 }
 
 TEST_F(CliTest, SolverFailureReportsTheTimeWithStatusThreeAndWritesNoCsv) {
