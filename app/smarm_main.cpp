@@ -87,11 +87,12 @@ struct Output {
   std::unique_ptr<smarm::AtomicFile> file;
 };
 
+// `option` may be empty (the default standard output of a sweep).
 Output open_output(const std::string& option, const std::string& path) {
   try {
     return {option, path, std::make_unique<smarm::AtomicFile>(path)};
   } catch (const smarm::FileError& e) {
-    throw BadInput(option + " " + e.what());
+    throw BadInput(option.empty() ? e.what() : option + " " + e.what());
   }
 }
 
@@ -99,7 +100,7 @@ void commit(Output& o) {
   try {
     o.file->commit();
   } catch (const smarm::FileError& e) {
-    throw BadInput(o.option + " " + e.what());
+    throw BadInput(o.option.empty() ? e.what() : o.option + " " + e.what());
   }
 }
 
@@ -477,10 +478,12 @@ int sweep(const SweepOptions& opt) {
     throw BadInput("--metrics-from " + opt.metrics_from + ": must be within the run (0 … " +
                    smarm::num(base.duration_s) + " s)");
   }
-  Output csv = open_output("--csv", opt.csv.value_or("-"));
+  Output csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
   smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, metrics_from_s);
   const bool tty = isatty(fileno(stderr)) != 0;
-  std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), jobs, jobs == 1 ? "" : "s");
+  const int threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), sw.size()));
+  std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
+               threads == 1 ? "" : "s");
   std::signal(SIGINT, on_interrupt);
   std::size_t last_percent = 0;
   const auto& rows =

@@ -329,11 +329,13 @@ void remove_temporaries_now() noexcept {
 }
 
 void check_standard_output() {
-  std::cout.flush();
+  errno = 0;
+  std::cout.flush();  // with the default sync_with_stdio, this is fflush(stdout)
+  int err = errno;
   const bool cout_ok = static_cast<bool>(std::cout);
   errno = 0;
   const bool stdio_ok = std::fflush(stdout) == 0 && !std::ferror(stdout);
-  const int err = errno;
+  if (err == 0) err = errno;
   if (!cout_ok || !stdio_ok) {
     throw FileError("standard output: writing failed (" + reason(err ? err : EIO) + ")");
   }

@@ -251,7 +251,7 @@ json parse_json_text(std::string_view text, const std::string& source) {
     // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
     if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
     throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
-                        "malformed JSON: " + what);
+                        "malformed JSON: " + printable(what));
   } catch (const json::exception& e) {
     // E.g. a number beyond the range of a double (1e400).
     std::string what = e.what();

@@ -51,4 +51,30 @@ inline std::optional<std::size_t> invalid_utf8_at(std::string_view text) {
   return std::nullopt;
 }
 
+/// `text` safe to print in a one-line message: bytes that are not well-formed UTF-8, and
+/// control characters, become \xNN.
+inline std::string printable(std::string_view text) {
+  std::string out;
+  while (!text.empty()) {
+    const auto bad = invalid_utf8_at(text);
+    const std::size_t good = bad.value_or(text.size());
+    for (std::size_t i = 0; i < good; ++i) {
+      const unsigned char c = static_cast<unsigned char>(text[i]);
+      if (c < 0x20 || c == 0x7F) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\x%02X", c);
+        out += buf;
+      } else {
+        out += text[i];
+      }
+    }
+    if (!bad) break;
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "\\x%02X", static_cast<unsigned char>(text[good]));
+    out += buf;
+    text.remove_prefix(good + 1);
+  }
+  return out;
+}
+
 }  // namespace smarm
