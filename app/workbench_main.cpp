@@ -1,12 +1,15 @@
 // smarm-workbench: the desktop application. Everything but main() lives in ui/.
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 
+#include "core/file_io.hpp"
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
 #include "ui/main_window.hpp"
@@ -111,6 +114,14 @@ int main(int argc, char** argv) {
                    qPrintable(cli.value(at)));
       return 2;
     }
+    const QString out_path = cli.value(screenshot);
+    std::unique_ptr<smarm::AtomicFile> out;
+    try {
+      out = std::make_unique<smarm::AtomicFile>(out_path.toStdString());  // checked first
+    } catch (const smarm::FileError& e) {
+      std::fprintf(stderr, "smarm-workbench: error: --screenshot %s\n", e.what());
+      return 2;
+    }
     smarm::ui::MainWindow window(scenario, /*start_running=*/false);
     window.show();
     window.run_until(t);
@@ -118,10 +129,25 @@ int main(int argc, char** argv) {
     QElapsedTimer settle;
     settle.start();
     while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
-    const QImage image = window.render_window();
-    if (!image.save(cli.value(screenshot), "PNG")) {
-      std::fprintf(stderr, "smarm-workbench: error: --screenshot %s: cannot write the file\n",
-                   qPrintable(cli.value(screenshot)));
+    if (!window.last_failure().isEmpty()) {
+      // A picture of a failed run (empty plots) is not what was asked for.
+      std::fprintf(stderr, "smarm-workbench: error: --at %s: %s\n", qPrintable(cli.value(at)),
+                   qPrintable(window.last_failure()));
+      return 3;
+    }
+    QByteArray png;
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    if (!window.render_window().save(&buffer, "PNG")) {
+      std::fprintf(stderr, "smarm-workbench: error: --screenshot %s: cannot encode the image\n",
+                   qPrintable(out_path));
+      return 2;
+    }
+    try {
+      out->write(std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+      out->commit();
+    } catch (const smarm::FileError& e) {
+      std::fprintf(stderr, "smarm-workbench: error: --screenshot %s\n", e.what());
       return 2;
     }
     return 0;
@@ -148,8 +174,9 @@ int main(int argc, char** argv) {
   if (cli.isSet(quit_after)) {
     bool ok = false;
     const double seconds = cli.value(quit_after).toDouble(&ok);
-    if (!ok || !(seconds > 0.0)) {
-      std::fprintf(stderr, "smarm-workbench: error: --quit-after %s: expected seconds > 0\n",
+    if (!ok || !(seconds > 0.0 && seconds <= 1e6)) {
+      std::fprintf(stderr,
+                   "smarm-workbench: error: --quit-after %s: expected seconds in (0, 1e6]\n",
                    qPrintable(cli.value(quit_after)));
       return 2;
     }

@@ -518,8 +518,13 @@ void MainWindow::on_status(const WorkerStatus& st) {
 }
 
 void MainWindow::on_restarted(const Scenario& s) {
-  buffer_.clear();
-  history_.clear();
+  // The worker has started a new run in the buffer. Samples of it may already be in the
+  // history (drained before this signal arrived): clear only what belongs to the old run.
+  if (history_run_ != buffer_.run()) {
+    history_.clear();
+    history_run_ = buffer_.run();
+  }
+  failure_.clear();
   ++restarts_;
   if (undo_restart_pending_) {
     undo_restart_pending_ = false;
@@ -550,6 +555,7 @@ void MainWindow::on_applied(const Scenario& s) {
 }
 
 void MainWindow::on_failed(const QString& message) {
+  failure_ = message;
   set_running(false);
   statusBar()->showMessage(message);
   auto* box =
@@ -566,10 +572,14 @@ void MainWindow::on_rejected(const QString& message) {
 
 void MainWindow::drain_samples() {
   if (!replay_) {
-    auto fresh = buffer_.take_all();
-    if (!fresh.empty()) {
+    auto batch = buffer_.take_all();
+    if (batch.run != history_run_) {  // the first samples of a new run
+      history_.clear();
+      history_run_ = batch.run;
+    }
+    if (!batch.samples.empty()) {
       const bool was_trimmed = history_.trimmed();
-      history_.append(fresh);
+      history_.append(batch.samples);
       if (history_.trimmed() && !was_trimmed) {
         statusBar()->showMessage(
             QString("The history keeps the last %1 samples; the oldest are dropped "
@@ -782,7 +792,6 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   set_running(false);
   replay_ = true;
   replay_path_ = csv_path;
-  buffer_.clear();
   history_.clear();
   history_.append(log.samples);
   plots_->set_scenario(s);

@@ -58,6 +58,9 @@ class MainWindow : public QMainWindow {
   bool running() const { return status_.running; }
   const WorkerStatus& status() const { return status_; }
   double frames_per_second() const { return fps_; }
+  /// Why the simulation last paused on a failure (solver, memory); empty when it has not
+  /// since the run started.
+  const QString& last_failure() const { return failure_; }
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   void set_plot_window(double seconds);
@@ -120,6 +123,8 @@ class MainWindow : public QMainWindow {
 
   Scenario scenario_;
   SampleBuffer buffer_{200000};
+  std::uint64_t history_run_ = 0;  ///< The buffer's run that history_ holds.
+  QString failure_;                ///< The last failure of the running simulation, if any.
   RunHistory history_;
   QThread thread_;
   SimulationWorker* worker_ = nullptr;

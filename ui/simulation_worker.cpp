@@ -89,7 +89,10 @@ void SimulationWorker::advance(double target_s) {
 
 void SimulationWorker::pause_on(const std::exception& e) {
   running_ = false;
-  if (const auto* solver = dynamic_cast<const SolverError*>(&e)) {
+  if (dynamic_cast<const std::bad_alloc*>(&e)) {
+    emit failed(QString("Out of memory at t = %1 s: the run is paused (export it, or Reset)")
+                    .arg(QString::fromStdString(num(sim_->time_s()))));
+  } else if (const auto* solver = dynamic_cast<const SolverError*>(&e)) {
     emit failed(QString("The solver failed at t = %1 s: %2")
                     .arg(QString::fromStdString(num(solver->t_s())), QString::fromUtf8(e.what())));
   } else {
@@ -123,7 +126,7 @@ void SimulationWorker::reset() {
     emit failed(QString("Reset failed: %1").arg(QString::fromUtf8(e.what())));
     return;
   }
-  buffer_->clear();
+  buffer_->start_run();
   achieved_ = 0.0;
   emit restarted(sim_->scenario());
   emit_status();
@@ -137,7 +140,7 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
     emit rejected(QString::fromUtf8(e.what()));
     return;
   }
-  buffer_->clear();
+  buffer_->start_run();
   achieved_ = 0.0;
   emit restarted(sim_->scenario());
   emit_status();

@@ -463,6 +463,45 @@ class WorkbenchTest : public QObject {
     QTRY_VERIFY(w.scenario().name == "paper-tracking");
   }
 
+  // The worker's reset and the window's drain of the shared buffer run on two threads; in
+  // whatever order they interleave, the new run's history starts at t = 0.
+  void resetWhileRunningKeepsTheNewRunsFirstSamples() {
+    for (const double speed : {1.0, 100.0}) {
+      MainWindow w(smarm::load_preset("paper-tracking"), true);
+      w.set_speed(speed);
+      w.show();
+      for (int round = 0; round < 8; ++round) {
+        QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s > 0.3, 5000);
+        const int restarts = w.restarts();
+        w.reset_action()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(w.restarts() > restarts, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.history().size() > 20, 5000);
+        QVERIFY2(w.history().samples().front().t_s == 0.0,
+                 qPrintable(QString("speed %1, reset %2: the history starts at t = %3 s")
+                                .arg(speed)
+                                .arg(round)
+                                .arg(w.history().samples().front().t_s)));
+        // Whole, too: one sample every 10 ms from there.
+        const auto& h = w.history().samples();
+        for (std::size_t i = 1; i < h.size(); ++i) QVERIFY(std::abs(h[i].t_s - h[i - 1].t_s - 0.01) < 1e-9);
+        QTest::qWait(static_cast<int>(37 * round % 90));
+      }
+    }
+  }
+
+  // A run that fails before the picture is taken makes --screenshot fail; here the same
+  // failure reaches last_failure(), which the command line reads.
+  void aSolverFailureIsReported() {
+    smarm::Scenario s = smarm::load_preset("paper-tracking");
+    s.solver.max_steps = 3;
+    MainWindow w(s, false);
+    w.show();
+    w.run_until(10.0);
+    QTRY_VERIFY(!w.last_failure().isEmpty());
+    QVERIFY(w.last_failure().contains("t = "));
+    QVERIFY(!w.running());
+  }
+
   void pinnedRunIsOverlaidWithAGhostArm() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
