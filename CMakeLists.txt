@@ -16,6 +16,7 @@ option(SMARM_BUILD_TESTS "Build the test suite" ON)
 option(SMARM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(SMARM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 set(SMARM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
+option(SMARM_FUZZ "Build the libFuzzer targets (needs clang; implies address,undefined)" OFF)
 
 # Every target of ours gets the same warnings through this interface library.
 add_library(smarm_warnings INTERFACE)
@@ -23,8 +24,17 @@ target_compile_options(smarm_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SMARM_WARNINGS_AS_ERRORS)
   target_compile_options(smarm_warnings INTERFACE -Werror)
 endif()
+if(SMARM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SMARM_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  set(SMARM_SANITIZE "address,undefined")
+  target_compile_options(smarm_warnings INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(SMARM_SANITIZE)
-  target_compile_options(smarm_warnings INTERFACE -fsanitize=${SMARM_SANITIZE} -fno-omit-frame-pointer)
+  # A sanitizer report is a failure, not a line in a log.
+  target_compile_options(smarm_warnings INTERFACE -fsanitize=${SMARM_SANITIZE}
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(smarm_warnings INTERFACE -fsanitize=${SMARM_SANITIZE})
 endif()
 

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -10,8 +10,13 @@ add_executable(smarm_core_tests
   core/signal_corners_test.cpp
   core/simulator_test.cpp
   core/sweep_test.cpp
-  core/thermal_test.cpp)
+  core/thermal_test.cpp
+  core/fuzz_regressions_test.cpp
+  fuzz/fuzz_entries.cpp)
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
+target_compile_definitions(smarm_core_tests PRIVATE
+  SMARM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
+  SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
@@ -40,4 +45,13 @@ if(SMARM_BUILD_GUI)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-test.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
   set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120 RESOURCE_LOCK xvfb)
+endif()
+
+# libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.
+if(SMARM_FUZZ)
+  foreach(target scenario override csv_log)
+    add_executable(${target}_fuzz fuzz/${target}_fuzz.cpp fuzz/fuzz_entries.cpp)
+    target_link_libraries(${target}_fuzz PRIVATE smarm_core smarm_warnings)
+    target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -182,7 +182,9 @@ TEST_F(CliRobustness, StandardOutputAndEmptyNames) {
 
 TEST_F(CliRobustness, SpecialAndHugeFilesAreRefusedAtOnce) {
   expect_one_line(smarm("run /dev/zero"), 2, "not a regular file");
-  expect_one_line(smarm("replay /dev/zero --svg " + path("x.svg")), 2, "not a regular file");
+  if (kHasFigures) {  // replay renders figures only
+    expect_one_line(smarm("replay /dev/zero --svg " + path("x.svg")), 2, "not a regular file");
+  }
   expect_one_line(smarm("run --preset step --set reference.type=table --set reference.file=/dev/zero"),
                   2, "not a regular file");
   // Sparse files: no disk used, but gigabytes long.
@@ -193,10 +195,11 @@ TEST_F(CliRobustness, SpecialAndHugeFilesAreRefusedAtOnce) {
   sparse("huge.json", off_t{1} << 30);
   expect_one_line(smarm("run " + path("huge.json")), 2, "larger than 16 MiB");
   sparse("huge.csv", off_t{1} << 30);
-  const Result log = run_smarm_with_prefix("timeout 20 ",
-                                           "replay " + path("huge.csv") + " --svg " + path("x.svg"),
-                                           dir_);
-  expect_one_line(log, 2, "not a CSV");
+  if (kHasFigures) {
+    const Result log = run_smarm_with_prefix(
+        "timeout 20 ", "replay " + path("huge.csv") + " --svg " + path("x.svg"), dir_);
+    expect_one_line(log, 2, "not a CSV");
+  }
   write("s.json", R"({"reference": {"type": "table", "file": "big.csv"}})");
   sparse("big.csv", off_t{1} << 30);
   expect_one_line(smarm("run " + path("s.json")), 2, "larger than 64 MiB");
