@@ -145,7 +145,8 @@ CsvLog read_csv_log(std::istream& in) {
     double* out[] = {&s.t_s,           &s.theta_deg,  &s.theta_ref_deg, &s.voltage_V,
                      &s.temperature_C, &s.martensite, &s.stress_MPa,    &s.omega_deg_s,
                      &s.beta_hat,      &s.error_deg,  &s.energy_J,      &s.saturated_time_s,
-                     &s.command_V};
+                     &s.command_V,     &s.latent_heat_J};
+    static_assert(std::size(out) == kSampleColumns.size());
     for (std::size_t k = 0; k < v.size(); ++k) *out[k] = v[k];
     if (!std::isfinite(s.t_s) || !std::isfinite(s.theta_deg)) {
       throw std::runtime_error("line " + std::to_string(line_no) +

@@ -60,11 +60,28 @@ double shown(const PlantParameters& p, std::string_view key) {
 
 std::span<const PlantParameterInfo> plant_parameter_table() { return kPlantTable; }
 
+std::string_view to_string(BranchRule r) {
+  switch (r) {
+    case BranchRule::temperature:
+      return "temperature";
+    case BranchRule::shifted_temperature:
+      return "shifted_temperature";
+  }
+  return "temperature";
+}
+
+std::optional<BranchRule> branch_rule_from_string(std::string_view s) {
+  for (BranchRule r : {BranchRule::temperature, BranchRule::shifted_temperature}) {
+    if (to_string(r) == s) return r;
+  }
+  return std::nullopt;
+}
+
 bool operator==(const PlantParameters& a, const PlantParameters& b) {
   for (const auto& info : plant_parameter_table()) {
     if (a.*info.member != b.*info.member) return false;
   }
-  return a.latent_heat == b.latent_heat;
+  return a.latent_heat == b.latent_heat && a.branch_rule == b.branch_rule;
 }
 
 bool operator==(const ControllerParameters& a, const ControllerParameters& b) {

@@ -5,12 +5,20 @@
 #pragma once
 
 #include <numbers>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace smarm {
+
+/// What decides whether the wire is heating or cooling, for the phase model (docs/model.md
+/// §3.2): the paper's sign of dT/dt (`temperature`), or the stress-shifted temperature
+/// x = T − σ/C that physically drives the transformation (`shifted_temperature`).
+enum class BranchRule { temperature, shifted_temperature };
+std::string_view to_string(BranchRule r);
+std::optional<BranchRule> branch_rule_from_string(std::string_view s);
 
 /// Physical parameters of the wire, the joint and the link (model-spec §1).
 struct PlantParameters {
@@ -27,7 +35,10 @@ struct PlantParameters {
   double Theta_Pa_per_K = -0.055e6;         ///< Thermal coefficient Θ of eq. (9).
   double c_p_J_per_kgK = 320.0;             ///< Specific heat.
   double latent_heat_J_per_m3 = 0.06183e9;  ///< ΔH, volumetric (0.06183 J/mm³).
-  bool latent_heat = false;                 ///< Use eq. (3)–(6) (latent heat) instead of eq. (1).
+  /// Latent heat of the transformation in the heat balance, m c_p dT/dt = … + ΔH(σ) V_w dξ/dt
+  /// (docs/model.md §3.1); off gives the paper's eq. (1).
+  bool latent_heat = false;
+  BranchRule branch_rule = BranchRule::temperature;
 
   // Wire geometry and environment.
   double wire_area_m2 = 4.9e-8;                   ///< Cross-section A (also A in eq. 13).
@@ -96,7 +107,8 @@ struct PlantParameterInfo {
   double to_si;  ///< Scenario value × to_si = stored value (π/180 for degrees, else 1).
 };
 
-/// All numeric plant parameters, in documentation order. `latent_heat` (a bool) is apart.
+/// All numeric plant parameters, in documentation order. `latent_heat` (a bool) and
+/// `branch_rule` are apart.
 std::span<const PlantParameterInfo> plant_parameter_table();
 
 }  // namespace smarm

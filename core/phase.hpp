@@ -1,12 +1,16 @@
-// Phase transformation of the SMA wire (paper eq. 7–8) with branch memory (model-spec §2).
+// Phase transformation of the SMA wire (paper eq. 7–8) with branch memory (docs/model.md
+// §3.2).
 //
-// The martensite fraction ξ follows the heating branch (eq. 7) or the cooling branch (eq. 8)
-// only while that branch asks for a smaller ξ when heating, a larger ξ when cooling; otherwise
-// ξ holds. ξ_M and ξ_A (the branch scale factors) are reset at a reversal only when the phase
-// that just ended actually changed ξ. docs/model.md, "Phase transformation", derives why this
-// keeps ξ continuous, gives eq. (7)–(8) exactly for reversals outside the ranges and has
-// return-point memory.
+// ξ follows the heating branch (eq. 7) or the cooling branch (eq. 8) only while that branch
+// asks for a smaller ξ when heating, a larger ξ when cooling; otherwise ξ holds. A branch's
+// scale (ξ_M for heating, ξ_A for cooling) is reset to the present ξ when it takes over
+// after the *other* branch was the last to change ξ: the paper's "ξ when heating (cooling)
+// began", counted only over phases that moved ξ. This gives eq. (7)–(8) exactly for
+// reversals outside the ranges, keeps ξ continuous and in [0, 1], and has return-point
+// memory, without following the direction through phases in which nothing transforms.
 #pragma once
+
+#include <optional>
 
 #include "core/parameters.hpp"
 
@@ -29,77 +33,62 @@ BranchValue xi_heating(const PlantParameters& p, double xi_M, double T_C, double
 /// outside M_f + σ/C_M ≤ T ≤ M_s + σ/C_M (1 below, ξ_A above).
 BranchValue xi_cooling(const PlantParameters& p, double xi_A, double T_C, double sigma_Pa);
 
-/// Stress-shifted temperature x = T − σ/C of a branch: both formulas depend on T and σ only
-/// through it, and they are monotonic (decreasing) in it.
+/// Stress-shifted temperature x = T − σ/C of a branch (C_A heating, C_M cooling): both
+/// formulas depend on T and σ only through it, and decrease monotonically in it.
 double shifted_temperature_C(const PlantParameters& p, Direction d, double T_C, double sigma_Pa);
+
+/// The branch's value at (T, σ) for a given scale (ξ_M heating, ξ_A cooling).
+BranchValue branch_value(const PlantParameters& p, Direction d, double scale, double T_C,
+                         double sigma_Pa);
+
+/// The shifted temperature at which branch `d` with `scale` meets `xi`: heating follows once
+/// x ≥ it, cooling once x ≤ it. ±infinity when it never can (ξ already at the branch's end).
+double take_over_C(const PlantParameters& p, Direction d, double scale, double xi);
+
+/// Far end of a branch's range in shifted temperature (A_f heating, M_f cooling).
+double range_end_C(const PlantParameters& p, Direction d);
 
 /// The discrete memory of the phase model.
 struct PhaseMemory {
-  Direction direction = Direction::heating;
-  bool following = false;  ///< ξ follows the branch of `direction` (else it holds xi_hold).
-  double xi_hold = 1.0;    ///< ξ while holding.
-  double xi_M = 1.0;       ///< Scale of the heating branch (ξ when the current heating began).
-  double xi_A = 0.0;       ///< Scale of the cooling branch (ξ when the current cooling began).
-  double xi_phase_start = 1.0;  ///< ξ when the current phase (direction) began.
-  /// ξ relaxes towards its branch, which asks for a smaller (heating) or larger (cooling) ξ
-  /// than it has: the stress moved the shifted temperature past the take-over point while
-  /// the other branch was active. ξ is then a state of its own; see reconcile().
-  bool catching_up = false;
+  bool following = false;
+  Direction branch = Direction::heating;  ///< The branch ξ follows, while following.
+  double xi = 1.0;                        ///< ξ while holding (the held value).
+  double xi_M = 1.0;                      ///< Scale of the heating branch.
+  double xi_A = 0.0;                      ///< Scale of the cooling branch.
+  /// The branch that last changed ξ; none at the start.
+  std::optional<Direction> last_moved;
+
+  /// The scale branch `d` has if it takes over now: its own, or the present ξ when the other
+  /// branch moved last (the reset of the paper's ξ_M, ξ_A at the start of a phase).
+  double scale(Direction d) const;
+  /// Branch `d` starts to change ξ (follow or jump): its scale is fixed as scale(d).
+  void start(Direction d);
+  /// ξ holds at `xi_now` from here on.
+  void hold(double xi_now);
 };
 
-/// Time constant with which ξ catches up with its branch, s: fast against the arm (about
-/// 1 s) and the wire's heating (about 4 s), so the catch-up acts as the jump a fixed-step
-/// model would make, but ξ stays continuous and the stress follows through eq. (9).
-inline constexpr double kCatchUpTime_s = 0.01;
-/// The catch-up aims this far past the branch so that it ends in finite time.
-inline constexpr double kCatchUpOvershoot = 1e-4;
-
-/// ξ and its partials for the given memory: the branch while following, else the held value.
-/// (While catching up ξ is a state of its own; this returns the held value then.)
+/// ξ for the memory at (T, σ): the followed branch, or the held value.
 BranchValue martensite_fraction(const PlantParameters& p, const PhaseMemory& m, double T_C,
                                 double sigma_Pa);
-/// The value of the current direction's branch at (T, σ), whatever the mode.
-BranchValue branch_value(const PlantParameters& p, const PhaseMemory& m, double T_C,
-                         double sigma_Pa);
 
-/// Shifted temperature at which the holding branch takes over: heating follows once
-/// x ≥ threshold, cooling once x ≤ threshold. ±infinity when it never can (ξ already at the
-/// branch's end).
-double activation_threshold_C(const PlantParameters& p, const PhaseMemory& m);
-
-/// Far end of the current branch's range in shifted temperature (A_f heating, M_f cooling),
-/// where dξ/dT has a corner.
-double range_end_C(const PlantParameters& p, Direction d);
-
-/// Switches the memory to direction `d` at fraction `xi_now` (no-op if already there).
-void reverse(PhaseMemory& m, Direction d, double xi_now);
-
-/// Starts a catch-up when a holding branch finds the shifted temperature already past its
-/// take-over point (the stress moved x while the other branch was active, or the parameters
-/// changed): following the branch at once would make ξ jump.
-void reconcile(const PlantParameters& p, PhaseMemory& m, double T_C, double sigma_Pa);
-
-/// Rate of ξ while catching up, 1/s: towards the branch value, slightly beyond it.
-double catch_up_rate(const PlantParameters& p, const PhaseMemory& m, double xi, double T_C,
-                     double sigma_Pa);
+/// The take-over point of branch `d` for the memory as it holds now.
+double take_over_C(const PlantParameters& p, const PhaseMemory& m, Direction d);
 
 /// Drives a PhaseMemory through a sequence of (T, σ) points, as slowly as one likes: the
-/// quasi-static form of the same rules the simulator applies with root events (a catch-up
-/// is instantaneous here).
+/// quasi-static form of the rules the simulator applies with root events, under the
+/// temperature rule (the direction is the sign of the temperature change).
 class QuasiStaticPhase {
  public:
   QuasiStaticPhase(const PlantParameters& p, double T0_C, PhaseMemory m = {});
-  /// Moves to (T, σ) and returns ξ there. The direction is the sign of the temperature change
-  /// (unchanged when T does not change).
+  /// Moves to (T, σ) and returns ξ there.
   double step(double T_C, double sigma_Pa);
-  double xi() const { return xi_; }
+  double xi() const { return m_.xi; }
   const PhaseMemory& memory() const { return m_; }
 
  private:
   PlantParameters p_;
   PhaseMemory m_;
   double T_prev_C_;
-  double xi_;
 };
 
 }  // namespace smarm

@@ -1,11 +1,13 @@
-// The SMA-actuated arm as a hybrid dynamical system (model-spec §2).
+// The SMA-actuated arm as a hybrid dynamical system (docs/model.md §3).
 //
 // Continuous state: wire temperature, wire stress, joint angle and rate. Discrete state
 // (modes): the phase memory, whether the wire is slack, and end-stop contact. Inside a mode
 // the right-hand side is smooth; the simulator finds mode changes as roots of the switching
-// functions and calls on_switch() there (docs/model.md, "Events").
+// functions and calls on_events() there (docs/model.md §6). Every discrete decision is made
+// from quantities computed with ξ held, so a decision never depends on itself.
 #pragma once
 
+#include <array>
 #include <span>
 
 #include "core/parameters.hpp"
@@ -19,9 +21,8 @@ struct PlantState {
   double sigma_Pa = 0.0;
   double theta_rad = 0.0;
   double omega_rad_s = 0.0;
-  /// Martensite fraction as integrated. The plant's ξ is algebraic (eq. 7–8 or the held
-  /// value) except while catching up; Plant::sync() keeps this equal to it otherwise.
-  double xi = 1.0;
+  double xi = 1.0;         ///< Martensite fraction: algebraic, set by the plant's modes.
+  double latent_J = 0.0;   ///< Latent heat released so far, ∫ ΔH(σ) V_w dξ (negative: absorbed).
 };
 
 enum class Contact { none, lower, upper };
@@ -29,18 +30,15 @@ enum class Contact { none, lower, upper };
 /// Discrete plant state.
 struct PlantModes {
   PhaseMemory phase;
-  /// dT/dt has turned against phase.direction at turn_T_C; the reversal takes effect once T
-  /// has moved kReversalHysteresis_K past the turning point (docs/model.md, "Reversals").
-  bool reversal_pending = false;
-  double turn_T_C = 0.0;
+  /// Holding with the heating (cooling) branch past its take-over point while the wire is
+  /// not heating (cooling): it jumps there as soon as it is.
+  bool pending_heating = false;
+  bool pending_cooling = false;
   bool slack = false;  ///< σ is held at 0: a wire cannot push.
   Contact contact = Contact::none;
+  /// The direction (±1) in which each drive and rate switching function last crossed zero.
+  std::array<int, 11> last_crossing{};
 };
-
-/// How far T must move back past a turning point before the branch reverses, K. Far below
-/// any measurable temperature change, it keeps the closed loop from sliding along dT/dt = 0
-/// with a branch reversal at every rounding error.
-inline constexpr double kReversalHysteresis_K = 1e-3;
 
 /// Time derivatives and the quantities computed on the way to them.
 struct PlantRates {
@@ -50,18 +48,33 @@ struct PlantRates {
   double domega_rad_per_s2 = 0.0;
   double xi = 0.0;  ///< Martensite fraction.
   double dxi_per_s = 0.0;
-  double c_p_eff_J_per_kgK = 0.0;
+  double latent_W = 0.0;  ///< ΔH(σ) V_w dξ/dt: latent heat released (absorbed when < 0).
   double wire_torque_Nm = 0.0;
   double stop_torque_Nm = 0.0;
 };
 
+/// The switching functions, each a root the simulator locates (docs/model.md §6).
+enum class Switch {
+  heating_drive,      ///< The wire turns to heating / from it (by the branch rule).
+  cooling_drive,      ///< … to cooling / from it.
+  heating_rate,       ///< dx_A/dt: the heating branch turns back (release).
+  cooling_rate,       ///< dx_M/dt: the cooling branch turns back.
+  heating_take_over,  ///< x_A reaches the heating branch's take-over point while holding.
+  cooling_take_over,  ///< x_M reaches the cooling branch's take-over point while holding.
+  heating_end,        ///< x_A reaches A_f while following: ξ = 0.
+  cooling_end,        ///< x_M reaches M_f while following: ξ = 1.
+  slack,              ///< σ reaches 0 (taut) / the taut stress rate turns positive (slack).
+  lower_stop,         ///< θ − θ_min.
+  upper_stop,         ///< θ − θ_max.
+};
+inline constexpr int kNumSwitches = 11;
+
 class Plant {
  public:
-  /// Number of switching functions (see switching_functions()).
-  static constexpr int kNumSwitches = 7;
+  static constexpr int kNumSwitches = smarm::kNumSwitches;
 
-  /// Starts in the initial state of model-spec §2: T = T_amb, σ = 0, θ = 0, ω = 0, ξ = 1,
-  /// heating branch with ξ_M = 1, ξ_A = 0.
+  /// Starts in the initial state of docs/model.md §3: T = T_amb, σ = 0, θ = 0 (or on the
+  /// nearer stop), ω = 0, ξ = 1, holding with ξ_M = 1, ξ_A = 0.
   explicit Plant(const PlantParameters& p);
 
   const PlantParameters& parameters() const { return p_; }
@@ -70,34 +83,53 @@ class Plant {
   /// Back to the initial modes.
   void reset();
 
-  /// Replaces the parameters at state x under voltage V, keeping ξ continuous.
-  void set_parameters(const PlantParameters& p, const PlantState& x, double voltage_V);
+  /// Replaces the parameters at state x under voltage V. ξ holds where it is; where the new
+  /// parameters put a branch past its take-over point, ξ jumps there (x changes).
+  void set_parameters(const PlantParameters& p, PlantState& x, double voltage_V);
 
   double martensite_fraction(const PlantState& x) const;
   PlantRates rates(const PlantState& x, double voltage_V) const;
 
-  /// g[0] net heating power (dT/dt turning), g[1] branch take-over or release, g[2] the far
-  /// end of the branch's range, g[3] a pending reversal confirmed, g[4] slack/taut, g[5]
-  /// lower stop, g[6] upper stop.
+  /// The values of the switching functions (constant 1 where a function does not apply).
   void switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const;
-  /// Switch `index` crossed zero going up (direction > 0) or down (< 0). May project x
-  /// (σ onto 0 when the wire goes slack).
-  void on_switch(int index, int direction, PlantState& x, double voltage_V);
+  /// Some switching functions crossed zero: `crossed[i]` is +1 (upwards), −1 (downwards) or
+  /// 0 for each Switch. Updates every mode at x under V (the input after the event) and may
+  /// move x: σ onto 0 when the wire goes slack, (ξ, T, σ) to a branch when ξ jumps.
+  void on_events(std::span<const int> crossed, PlantState& x, double voltage_V);
   /// Chooses modes consistent with x and V from the current ones: at the start, after a
-  /// discontinuity of the input, after a parameter change. May project x as on_switch().
+  /// discontinuity of the input, after a parameter change. May move x as on_events().
   void settle_modes(PlantState& x, double voltage_V);
 
+  /// How far, relative to the terms it balances, a drive or branch rate that has crossed zero
+  /// must come back before it counts as crossing again (`solver.switch_hysteresis`).
+  void set_switch_hysteresis(double relative) { switch_hysteresis_ = relative; }
+
+  /// ΔH(σ) V_w: the latent heat of transforming the whole wire at stress σ, J (eq. 6).
+  double latent_heat_J(double sigma_Pa) const;
+
  private:
+  struct Signs;
+  /// A switching function's value and the size of the terms it is the balance of.
+  struct Level {
+    double value;
+    double scale;
+  };
+  double level(Switch s, const Level& l) const;
   PlantRates rates_in(const PlantModes& m, const PlantState& x, double voltage_V) const;
-  double shifted_rate(const PlantModes& m, const PlantState& x, double voltage_V) const;
-  void settle_phase(PlantState& x, double voltage_V);
-  void sync(PlantState& x) const;
-  void settle_slack(PlantState& x, double voltage_V);
-  void note_turning(double q_W, double T_C);
-  void stop_following(const PlantState& x);
+  /// dT/dt and dσ/dt with ξ held: what every discrete decision is made from.
+  std::pair<double, double> held_rates(const PlantState& x, double voltage_V) const;
+  Level drive(Direction d, const PlantState& x, double voltage_V) const;
+  Level branch_rate(Direction d, const PlantState& x, double voltage_V) const;
+  Signs signs(const PlantState& x, double voltage_V, std::span<const int> crossed) const;
+  void settle_phase(PlantState& x, double voltage_V, std::span<const int> crossed);
+  void jump(Direction d, PlantState& x);
+  void settle_slack(PlantState& x, double voltage_V, int crossed);
+  void settle_contact(const PlantState& x, double voltage_V, int lower_crossed,
+                      int upper_crossed);
 
   PlantParameters p_;
   PlantModes modes_;
+  double switch_hysteresis_ = 1e-11;
 };
 
 }  // namespace smarm

@@ -20,19 +20,20 @@ struct Sample {
   double energy_J = 0.0;          ///< ∫ V²/R_wire dt since t = 0.
   double saturated_time_s = 0.0;  ///< Time spent with the command beyond a voltage limit.
   double command_V = 0.0;         ///< Controller command before saturation.
+  double latent_heat_J = 0.0;     ///< Latent heat released since t = 0 (absorbed when < 0).
 };
 
 /// CSV column names, in order: the required ones of the CLI first, then extras.
-inline constexpr std::array<std::string_view, 13> kSampleColumns = {
+inline constexpr std::array<std::string_view, 14> kSampleColumns = {
     "t_s",        "theta_deg",        "theta_ref_deg", "voltage_V", "temperature_C",
     "martensite", "stress_MPa",       "omega_deg_s",   "beta_hat",  "error_deg",
-    "energy_J",   "saturated_time_s", "command_V"};
+    "energy_J",   "saturated_time_s", "command_V",     "latent_heat_J"};
 
 /// The sample's values in kSampleColumns order.
-inline std::array<double, 13> values(const Sample& s) {
+inline std::array<double, 14> values(const Sample& s) {
   return {s.t_s,        s.theta_deg,        s.theta_ref_deg, s.voltage_V, s.temperature_C,
           s.martensite, s.stress_MPa,       s.omega_deg_s,   s.beta_hat,  s.error_deg,
-          s.energy_J,   s.saturated_time_s, s.command_V};
+          s.energy_J,   s.saturated_time_s, s.command_V,     s.latent_heat_J};
 }
 
 }  // namespace smarm

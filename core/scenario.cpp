@@ -288,6 +288,10 @@ void validate(const Scenario& s, const std::string& source) {
     throw ScenarioError(source, "solver.max_step_s",
                         "must be positive (got " + num(s.solver.max_step_s) + ")");
   }
+  if (!(s.solver.switch_hysteresis >= 1e-15 && s.solver.switch_hysteresis <= 1e-3)) {
+    throw ScenarioError(source, "solver.switch_hysteresis",
+                        "must be in [1e-15, 1e-3] (got " + num(s.solver.switch_hysteresis) + ")");
+  }
   if (s.solver.max_steps < 1) {
     throw ScenarioError(source, "solver.max_steps",
                         "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
@@ -322,6 +326,14 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
       s.plant.*info.member = v * info.to_si;
     }
     r.boolean("latent_heat", s.plant.latent_heat);
+    std::string rule(to_string(s.plant.branch_rule));
+    r.string("branch_rule", rule);
+    if (const auto br = branch_rule_from_string(rule)) {
+      s.plant.branch_rule = *br;
+    } else {
+      r.fail("branch_rule", "unknown branch rule '" + rule +
+                                "' (known: temperature, shifted_temperature)");
+    }
     r.finish();
   }
 
@@ -372,6 +384,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     r.number("atol", s.solver.atol);
     r.number("max_step_s", s.solver.max_step_s);
     r.integer("max_steps", s.solver.max_steps, 1, 100'000'000);
+    r.number("switch_hysteresis", s.solver.switch_hysteresis);
     r.finish();
   }
   top.finish();
@@ -403,6 +416,7 @@ json scenario_to_json(const Scenario& s) {
     plant[std::string(info.key)] = s.plant.*info.member / info.to_si;
   }
   plant["latent_heat"] = s.plant.latent_heat;
+  plant["branch_rule"] = std::string(to_string(s.plant.branch_rule));
   const ControllerParameters& g = s.controller.gains;
   json controller = {{"type", std::string(to_string(s.controller.type))},
                      {"K", g.K},
@@ -424,7 +438,8 @@ json scenario_to_json(const Scenario& s) {
                {{"rtol", s.solver.rtol},
                 {"atol", s.solver.atol},
                 {"max_step_s", s.solver.max_step_s},
-                {"max_steps", s.solver.max_steps}}}};
+                {"max_steps", s.solver.max_steps},
+                {"switch_hysteresis", s.solver.switch_hysteresis}}}};
   return doc;
 }
 

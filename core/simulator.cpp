@@ -20,7 +20,7 @@ constexpr int kT = 0;
 constexpr int kSigma = 1;
 constexpr int kTheta = 2;
 constexpr int kOmega = 3;
-constexpr int kXi = 4;
+constexpr int kLatent = 4;
 constexpr int kEnergy = 5;
 constexpr int kSatTime = 6;
 constexpr int kController = 7;
@@ -67,6 +67,7 @@ class Simulator::Impl final : public OdeSystem {
 
   explicit Impl(const Scenario& s) : scenario_(s), plant_(s.plant) {
     validate(scenario_, scenario_.name);
+    plant_.set_switch_hysteresis(scenario_.solver.switch_hysteresis);
     controller_ = make_controller(scenario_.controller);
     build_reference();
     start_from_initial_state();
@@ -86,7 +87,7 @@ class Simulator::Impl final : public OdeSystem {
     ydot[kSigma] = r.dsigma_Pa_per_s / kPaPerMPa;
     ydot[kTheta] = r.dtheta_rad_per_s;
     ydot[kOmega] = r.domega_rad_per_s2;
-    ydot[kXi] = r.dxi_per_s;
+    ydot[kLatent] = r.latent_W;
     ydot[kEnergy] = V * V / plant_.parameters().wire_resistance_ohm();
     ydot[kSatTime] = sat_ == Saturation::none ? 0.0 : 1.0;
     controller_->derivatives(in, xc, u - V, ydot.subspan(kController));
@@ -163,6 +164,7 @@ class Simulator::Impl final : public OdeSystem {
     s.energy_J = y[kEnergy];
     s.saturated_time_s = y[kSatTime];
     s.command_V = u;
+    s.latent_heat_J = y[kLatent];
     return s;
   }
 
@@ -190,7 +192,9 @@ class Simulator::Impl final : public OdeSystem {
     if (const auto errors = validate(p); !errors.empty()) {
       throw ScenarioError("plant parameters", errors.front().field, errors.front().message);
     }
-    plant_.set_parameters(p, plant_state(y_), current_voltage());
+    PlantState x = plant_state(y_);
+    plant_.set_parameters(p, x, current_voltage());
+    store_plant_state(x);
     scenario_.plant = p;
     settle_and_restart();
   }
@@ -235,6 +239,7 @@ class Simulator::Impl final : public OdeSystem {
     trial.solver = s;
     validate(trial, "solver");
     scenario_.solver = s;
+    plant_.set_switch_hysteresis(s.switch_hysteresis);
     integrator_->set_settings(integrator_settings(s));
     settle_and_restart();
   }
@@ -252,7 +257,13 @@ class Simulator::Impl final : public OdeSystem {
 
  private:
   PlantState plant_state(std::span<const double> y) const {
-    return {y[kT], y[kSigma] * kPaPerMPa, y[kTheta], y[kOmega], y[kXi]};
+    PlantState x;
+    x.T_C = y[kT];
+    x.sigma_Pa = y[kSigma] * kPaPerMPa;
+    x.theta_rad = y[kTheta];
+    x.omega_rad_s = y[kOmega];
+    x.latent_J = y[kLatent];
+    return x;
   }
 
   void store_plant_state(const PlantState& x) {
@@ -260,7 +271,7 @@ class Simulator::Impl final : public OdeSystem {
     y_[kSigma] = x.sigma_Pa / kPaPerMPa;
     y_[kTheta] = x.theta_rad;
     y_[kOmega] = x.omega_rad_s;
-    y_[kXi] = x.xi;
+    y_[kLatent] = x.latent_J;
   }
 
   ControllerInput input(double t, std::span<const double> y) const {
@@ -358,15 +369,7 @@ class Simulator::Impl final : public OdeSystem {
     last_event_s_ = t_;
     ++events_;
 
-    const ControllerInput in = input(t_, y_);
-    const double u = controller_->command_V(in, std::span(y_).subspan(kController));
-    const double V = applied_voltage(u);
-    PlantState x = plant_state(y_);
-    for (int i = 0; i < Plant::kNumSwitches; ++i) {
-      if (dirs[static_cast<std::size_t>(i)] != 0) plant_.on_switch(i, dirs[i], x, V);
-    }
-    store_plant_state(x);
-
+    // The saturation first: the plant's modes are settled under the voltage after the event.
     const Saturation before = sat_;
     if (const int d = dirs[kRootVmax]; d > 0 && sat_ == Saturation::none)
       sat_ = Saturation::high;
@@ -376,15 +379,19 @@ class Simulator::Impl final : public OdeSystem {
       sat_ = Saturation::low;
     else if (d > 0 && sat_ == Saturation::low)
       sat_ = Saturation::none;
+    const ControllerInput in = input(t_, y_);
+    const double V = applied_voltage(controller_->command_V(in, std::span(y_).subspan(kController)));
+    PlantState x = plant_state(y_);
+    plant_.on_events(std::span(dirs).first(Plant::kNumSwitches), x, V);
     if (sat_ != before) {
       // The root is located to within CVODE's tolerance, so the applied voltage steps by
       // that much here (u is a hair past the limit). Where the wire sits at a stationary
-      // temperature, that step alone can flip the sign of dT/dt with no crossing for the
-      // root finder to see (docs/model.md §6): settle every mode as at an input
-      // discontinuity.
-      plant_.settle_modes(x, applied_voltage(u));
-      store_plant_state(x);
+      // temperature, that step alone can flip the sign of dT/dt, or of any other switching
+      // function, with no crossing for the root finder to see (docs/model.md §6): settle
+      // every mode as at an input discontinuity.
+      plant_.settle_modes(x, V);
     }
+    store_plant_state(x);
 
     integrator_->reinit(t_, y_);
     ++restarts_;

@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(smarm_core_tests
+  core/convergence_test.cpp
   core/file_io_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp

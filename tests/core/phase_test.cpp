@@ -72,15 +72,18 @@ TEST(Phase, PartialDerivativesMatchFiniteDifferences) {
   }
 }
 
-TEST(Phase, ActivationThresholdIsWhereTheBranchMeetsTheHeldValue) {
+TEST(Phase, TakeOverIsWhereTheBranchMeetsTheHeldValue) {
   const PlantParameters p;
-  PhaseMemory m;
-  m.xi_hold = 0.37;
-  m.xi_M = 0.9;
-  EXPECT_NEAR(xi_heating(p, m.xi_M, activation_threshold_C(p, m), 0.0).xi, 0.37, 1e-12);
-  m.direction = Direction::cooling;
-  m.xi_A = 0.1;
-  EXPECT_NEAR(xi_cooling(p, m.xi_A, activation_threshold_C(p, m), 0.0).xi, 0.37, 1e-12);
+  EXPECT_NEAR(xi_heating(p, 0.9, take_over_C(p, Direction::heating, 0.9, 0.37), 0.0).xi, 0.37,
+              1e-12);
+  EXPECT_NEAR(xi_cooling(p, 0.1, take_over_C(p, Direction::cooling, 0.1, 0.37), 0.0).xi, 0.37,
+              1e-12);
+  // At the branches' ends they never take over.
+  EXPECT_TRUE(std::isinf(take_over_C(p, Direction::heating, 0.9, 0.0)));
+  EXPECT_TRUE(std::isinf(take_over_C(p, Direction::cooling, 0.1, 1.0)));
+  // A branch whose scale is the held value takes over at the start of its range.
+  EXPECT_DOUBLE_EQ(take_over_C(p, Direction::heating, 0.5, 0.5), 88.0);
+  EXPECT_DOUBLE_EQ(take_over_C(p, Direction::cooling, 0.5, 0.5), 72.0);
 }
 
 // Sweeps T linearly from a to b in small steps, returning ξ at the end.
@@ -185,29 +188,20 @@ TEST(Phase, DitherInsideTheCoolingRangeDoesNotDrift) {
   EXPECT_NEAR(q.xi(), eq8(0.0, 66.99, 0.0), 1e-12);
 }
 
-TEST(Phase, ReversalResetsTheBranchScaleOnlyWhenThePhaseChangedXi) {
-  PhaseMemory m;                        // heating, ξ_M = 1, ξ_A = 0, ξ = 1
-  reverse(m, Direction::cooling, 1.0);  // heating never moved ξ
-  EXPECT_DOUBLE_EQ(m.xi_A, 0.0);
-  reverse(m, Direction::heating, 1.0);
-  m.xi_phase_start = 1.0;
-  reverse(m, Direction::cooling, 0.4);  // heating took ξ from 1 to 0.4
+// The paper's ξ_M and ξ_A ("ξ when heating/cooling began") counted over phases that moved ξ:
+// a branch starts from the present ξ only when the other branch moved it last.
+TEST(Phase, ABranchScaleResetsOnlyWhenTheOtherBranchMovedXiLast) {
+  PhaseMemory m;  // ξ = 1, ξ_M = 1, ξ_A = 0, nothing moved yet
+  EXPECT_DOUBLE_EQ(m.scale(Direction::heating), 1.0);
+  m.start(Direction::heating);  // heating takes ξ from 1 …
+  m.hold(0.4);                  // … to 0.4
+  EXPECT_DOUBLE_EQ(m.scale(Direction::heating), 1.0) << "heating resumes on its own branch";
+  EXPECT_DOUBLE_EQ(m.scale(Direction::cooling), 0.4) << "cooling starts from where heating left";
+  m.start(Direction::cooling);
   EXPECT_DOUBLE_EQ(m.xi_A, 0.4);
-  EXPECT_FALSE(m.following);
-  EXPECT_DOUBLE_EQ(m.xi_hold, 0.4);
-}
-
-TEST(Phase, ReconcileStartsACatchUpWhenStressMovedPastTheTakeOver) {
-  const PlantParameters p;
-  PhaseMemory m;
-  m.xi_hold = 0.5;  // take-over at x = 93 °C
-  reconcile(p, m, 90.0, 0.0);
-  EXPECT_FALSE(m.catching_up);
-  reconcile(p, m, 96.0, 0.0);  // x past 93: the branch asks for less than 0.5
-  EXPECT_TRUE(m.catching_up);
-  // The catch-up drives ξ down towards eq. (7), within its time constant.
-  EXPECT_NEAR(catch_up_rate(p, m, 0.5, 96.0, 0.0),
-              (eq7(1.0, 96.0, 0.0) - kCatchUpOvershoot - 0.5) / kCatchUpTime_s, 1e-9);
+  m.hold(0.7);
+  EXPECT_DOUBLE_EQ(m.scale(Direction::heating), 0.7);
+  EXPECT_DOUBLE_EQ(m.scale(Direction::cooling), 0.4);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ TEST(Plant, StressRateSolvesTheImplicitRateFormExactly) {
   const double V = 6.0;
   Plant plant = transforming_plant(x, V);
   ASSERT_TRUE(plant.modes().phase.following);
-  ASSERT_EQ(plant.modes().phase.direction, Direction::heating);
+  ASSERT_EQ(plant.modes().phase.branch, Direction::heating);
   const PlantRates r = plant.rates(x, V);
   const PlantParameters& p = plant.parameters();
 

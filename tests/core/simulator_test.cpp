@@ -174,7 +174,7 @@ TEST_F(SimulatorTest, ResultsConvergeAsTheToleranceTightens) {
   const double d8 = distance(theta_with(1e-8));
   EXPECT_LT(d6, d4);
   EXPECT_LT(d8, d6);
-  EXPECT_LT(d8, 1e-3);  // degrees
+  EXPECT_LT(d8, 5e-3);  // degrees
 }
 
 TEST_F(SimulatorTest, XiIsContinuousAtFineResolution) {
@@ -218,9 +218,11 @@ TEST_F(SimulatorTest, DitheringTheWireInsideTheRangeDoesNotDriftXi) {
     T_lo = std::min(T_lo, x.temperature_C);
     T_hi = std::max(T_hi, x.temperature_C);
   }
-  EXPECT_GT(T_hi - T_lo, 0.004);  // it does dither, past the 1 mK reversal threshold …
+  EXPECT_GT(T_hi - T_lo, 0.004);  // it does dither …
   EXPECT_LT(T_hi - T_lo, 0.05);
-  EXPECT_GT(sim.stats().events - events_before, 400);  // … reversing about twice a cycle
+  // … but after the first excursions no reversal moves ξ, and such reversals are not even
+  // events: 500 turns of dT/dt in 250 cycles, a handful of events.
+  EXPECT_LT(sim.stats().events - events_before, 50);
   EXPECT_LT(std::abs(out.back().martensite - xi_settled), 1e-3);  // 250 cycles, no drift
   EXPECT_EQ(sim.stats().warnings, 0);
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/simulator.hpp"
@@ -63,38 +64,101 @@ TEST(Thermal, SteadyTemperatureScalesWithVoltage) {
   }
 }
 
-TEST(Thermal, LatentHeatBellMatchesEquations4To6) {
-  PlantParameters p;
-  p.latent_heat = true;
-  PhaseMemory heating;
-  heating.following = true;
-  const double rho = 6.8e-4 / 4.9e-8;
-  const double dH = 0.06183e9 / rho;  // J/kg
-  const double ln100 = std::log(100.0);
-  // Centre of the heating range at zero stress: the bell's peak.
-  EXPECT_NEAR(effective_specific_heat_J_per_kgK(p, heating, 93.0, 0.0), 320.0 + dH * ln100 / 10.0,
-              1e-9);
-  // At the edge of the range exp(−η) = exp(−ln 100) = 1/100.
-  EXPECT_NEAR(effective_specific_heat_J_per_kgK(p, heating, 98.0, 0.0),
-              320.0 + dH * ln100 / 10.0 / 100.0, 1e-9);
-  // Outside the range, or while no branch transforms, plain c_p (eq. 1).
-  EXPECT_DOUBLE_EQ(effective_specific_heat_J_per_kgK(p, heating, 80.0, 0.0), 320.0);
-  PhaseMemory holding = heating;
-  holding.following = false;
-  EXPECT_DOUBLE_EQ(effective_specific_heat_J_per_kgK(p, holding, 93.0, 0.0), 320.0);
-  // Under stress the range shifts by σ/C_A and ΔH scales by T°(σ)/T° in kelvin (eq. 6).
-  const double sigma = 100e6;
+// The wire's constants, written out here (docs/model.md §2).
+constexpr double kMass_kg = 6.8e-4 * 0.37;
+constexpr double kVolume_m3 = 4.9e-8 * 0.37;
+constexpr double kDeltaH_J_per_m3 = 0.06183e9;
+
+// ΔH(σ) V_w from eq. (6), in kelvin.
+double latent_J(double sigma_Pa) {
   const double T0 = 0.5 * (72.0 + 88.0) + 273.15;
-  const double T0s = 0.5 * (72.0 + 10.0 + 88.0 + 10.0) + 273.15;
-  EXPECT_NEAR(effective_specific_heat_J_per_kgK(p, heating, 103.0, sigma),
-              320.0 + dH * T0s / T0 * ln100 / 10.0, 1e-9);
-  // Cooling uses the martensite range M_f … M_s.
-  PhaseMemory cooling = heating;
-  cooling.direction = Direction::cooling;
-  EXPECT_NEAR(effective_specific_heat_J_per_kgK(p, cooling, 67.0, 0.0), 320.0 + dH * ln100 / 10.0,
-              1e-9);
-  p.latent_heat = false;
-  EXPECT_DOUBLE_EQ(effective_specific_heat_J_per_kgK(p, heating, 93.0, 0.0), 320.0);
+  const double T0s = 0.5 * (72.0 + sigma_Pa / 10e6 + 88.0 + sigma_Pa / 10e6) + 273.15;
+  return kDeltaH_J_per_m3 * T0s / T0 * kVolume_m3;
+}
+
+// Heating at a constant 3 V with a wire that carries no stress (ε_L ≈ 0: the transformation
+// strains nothing, and Θ dT/dt < 0 keeps the wire slack), so the transformation happens at
+// the constant stress σ = 0 that eq. (4)–(6) describe.
+Scenario unstressed_heating() {
+  Scenario s = constant_voltage(3.0, 90.0);
+  s.plant.latent_heat = true;
+  s.plant.eps_L = 1e-12;
+  return s;
+}
+
+TEST(Thermal, LatentHeatOfAFullTransformationAtConstantStressMatchesEquations4To6) {
+  const auto samples = Simulator(unstressed_heating()).run_to_end();
+  for (const Sample& x : samples) ASSERT_EQ(x.stress_MPa, 0.0) << x.t_s;
+  ASSERT_LT(samples.back().martensite, 1e-12);
+  // dξ/dt form: the whole ΔH V_w is absorbed, exactly.
+  EXPECT_NEAR(samples.back().latent_heat_J, -latent_J(0.0), 1e-6 * latent_J(0.0));
+  // Eq. (4)–(6): m ∫ ΔH/ρ ln(100)/w e^(−η) dT over the range is (1 − 1/100) ΔH V_w.
+  const double bell_J = (1.0 - 0.01) * kDeltaH_J_per_m3 * kVolume_m3;
+  EXPECT_NEAR(-samples.back().latent_heat_J / bell_J, 1.0, 0.011);
+  // And the heating through the range takes as long as with the bell, to about 1 %: the bell
+  // model integrated here, m (c_p + c_bell(T)) dT/dt = V²/R − h A_w (T − T_amb).
+  auto bell_cp = [](double T) {
+    const double w = 10.0;
+    const double eta = 2.0 * std::log(100.0) / w * std::abs(T - 93.0);
+    const double rho = 6.8e-4 / 4.9e-8;
+    return T < 88.0 || T > 98.0 ? 0.0 : kDeltaH_J_per_m3 / rho * std::log(100.0) / w * std::exp(-eta);
+  };
+  auto q = [](double T) { return 9.0 / 7.4 - (20.0 + 0.001 * T * T) * 290.45e-6 * (T - 25.0); };
+  double T = 88.0;
+  double t_bell = 0.0;
+  const double dt = 1e-4;
+  while (T < 98.0) {
+    auto f = [&](double T_) { return q(T_) / (kMass_kg * (320.0 + bell_cp(T_))); };
+    const double k1 = f(T), k2 = f(T + dt / 2 * k1), k3 = f(T + dt / 2 * k2), k4 = f(T + dt * k3);
+    T += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    t_bell += dt;
+  }
+  auto time_at = [&](double T_) {
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      if (samples[i].temperature_C >= T_) {
+        const double f = (T_ - samples[i - 1].temperature_C) /
+                         (samples[i].temperature_C - samples[i - 1].temperature_C);
+        return samples[i - 1].t_s + f * (samples[i].t_s - samples[i - 1].t_s);
+      }
+    }
+    return 1e9;
+  };
+  EXPECT_NEAR((time_at(98.0) - time_at(88.0)) / t_bell, 1.0, 0.015);
+}
+
+// The heat balance closes over a closed-loop run with latent heat, in warm air (the hardest
+// regime the tests cover): m c_p ΔT = ∫ V²/R dt − ∫ h A_w (T − T_amb) dt + latent, and the
+// latent energy is ΔH(σ) V_w times the ξ travelled.
+TEST(Thermal, EnergyIsConservedWithLatentHeatInClosedLoop) {
+  Scenario s;
+  s.duration_s = 240.0;
+  s.plant.latent_heat = true;
+  s.plant.T_amb_C = 30.0;
+  s.reference->type = SignalType::sine;
+  s.reference->offset = 30.0;
+  s.reference->amplitude = 15.0;
+  s.reference->period_s = 60.0;
+  const auto x = Simulator(s).run_to_end();
+  double convected = 0.0;
+  double travelled = 0.0;
+  double latent_sum = 0.0;
+  double worst = 0.0;
+  for (std::size_t i = 1; i < x.size(); ++i) {
+    auto conv = [&](const Sample& y) {
+      return (20.0 + 0.001 * y.temperature_C * y.temperature_C) * 290.45e-6 *
+             (y.temperature_C - 30.0);
+    };
+    convected += 0.5 * (conv(x[i]) + conv(x[i - 1])) * (x[i].t_s - x[i - 1].t_s);
+    const double dxi = x[i].martensite - x[i - 1].martensite;
+    travelled += std::abs(dxi);
+    latent_sum += latent_J(0.5 * (x[i].stress_MPa + x[i - 1].stress_MPa) * 1e6) * dxi;
+    const double stored = kMass_kg * 320.0 * (x[i].temperature_C - x[0].temperature_C);
+    const double balance = x[i].energy_J - convected + x[i].latent_heat_J;
+    worst = std::max(worst, std::abs(stored - balance));
+  }
+  EXPECT_GT(travelled, 4.0) << "the run transforms back and forth";
+  EXPECT_LT(worst, 1e-3 * x.back().energy_J) << "J: heat balance";
+  EXPECT_NEAR(x.back().latent_heat_J, latent_sum, 0.01 * travelled * latent_J(0.0));
 }
 
 TEST(Thermal, LatentHeatSlowsHeatingThroughTheRangeOnly) {
