@@ -81,12 +81,25 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   el->setVerticalSpacing(3);
   ambient_ = make_spin_box(-40.0, 80.0, 1, " °C", "Ambient air temperature T_amb");
   latent_ = new QCheckBox("Latent heat (eq. 3–6)");
+  latent_->setToolTip(
+      "The transformation absorbs heat while austenite forms and releases it while martensite "
+      "forms: m c_p dT/dt gains ΔH V_w dξ/dt");
+  stress_rule_ = new QCheckBox("Branch by stress-shifted T");
+  stress_rule_->setToolTip(
+      "Off: the paper's rule, heating while dT/dt > 0. On: heating while T − σ/C rises, the "
+      "physical driving force; unloading at constant T then forms austenite");
+  auto* rule_note = new QLabel("Off: the paper's rule, the sign of dT/dt. The paper's "
+                               "tracking depends on this choice.");
+  rule_note->setWordWrap(true);
+  rule_note->setStyleSheet("color: #555555; font-size: 9pt;");
   safe_T_ =
       make_spin_box(30.0, 1000.0, 0, " °C", "The wire and the temperature plot warn above this");
   safe_sigma_ = make_spin_box(1.0, 5000.0, 0, " MPa",
                               "The wire and the temperature plot warn above this stress");
   el->addRow("Ambient", ambient_);
   el->addRow(latent_);
+  el->addRow(stress_rule_);
+  el->addRow(rule_note);
   el->addRow("Safe T", safe_T_);
   el->addRow("Safe σ", safe_sigma_);
   layout->addWidget(env);
@@ -119,6 +132,9 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   connect(ambient_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &ControlDock::ambient_changed);
   connect(latent_, &QCheckBox::toggled, this, &ControlDock::latent_heat_changed);
+  connect(stress_rule_, &QCheckBox::toggled, this, [this](bool on) {
+    emit branch_rule_changed(on ? BranchRule::shifted_temperature : BranchRule::temperature);
+  });
   auto send_safety = [this] {
     emit safety_changed(SafetyLimits{safe_T_->value(), safe_sigma_->value()});
   };
@@ -139,7 +155,8 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
   Gamma_->set_value_silently(g.Gamma);
   const QSignalBlocker blocks[] = {QSignalBlocker(v_min_),       QSignalBlocker(v_max_),
                                    QSignalBlocker(anti_windup_), QSignalBlocker(type_),
-                                   QSignalBlocker(ambient_),     QSignalBlocker(latent_)};
+                                   QSignalBlocker(ambient_),     QSignalBlocker(latent_),
+                                   QSignalBlocker(stress_rule_)};
   v_min_->setValue(g.v_min_V);
   v_max_->setValue(g.v_max_V);
   anti_windup_->setChecked(g.anti_windup);
@@ -148,6 +165,7 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
   program_->set_spec_silently(s.controller.voltage);
   ambient_->setValue(s.plant.T_amb_C);
   latent_->setChecked(s.plant.latent_heat);
+  stress_rule_->setChecked(s.plant.branch_rule == BranchRule::shifted_temperature);
   update_mode_visibility();
 }
 

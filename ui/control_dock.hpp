@@ -34,6 +34,7 @@ class ControlDock : public QWidget {
   LabeledSlider* Gamma_slider() const { return Gamma_; }
   LabeledSlider* manual_slider() const { return manual_value_; }
   QCheckBox* manual_box() const { return manual_; }
+  QCheckBox* stress_rule_box() const { return stress_rule_; }
   SignalEditor* reference_editor() const { return reference_; }
   QComboBox* controller_type_box() const { return type_; }
   QDoubleSpinBox* v_max_box() const { return v_max_; }
@@ -45,6 +46,7 @@ class ControlDock : public QWidget {
   void reference_changed(const smarm::SignalSpec& reference);
   void ambient_changed(double T_amb_C);
   void latent_heat_changed(bool on);
+  void branch_rule_changed(smarm::BranchRule rule);
   void safety_changed(const smarm::ui::SafetyLimits& limits);
 
  private:
@@ -70,6 +72,7 @@ class ControlDock : public QWidget {
   SignalEditor* program_;
   QDoubleSpinBox* ambient_;
   QCheckBox* latent_;
+  QCheckBox* stress_rule_;
   QDoubleSpinBox* safe_T_;
   QDoubleSpinBox* safe_sigma_;
   QLabel* message_;

@@ -189,6 +189,11 @@ void MainWindow::build_layout() {
     p.latent_heat = on;
     send_plant(p);
   });
+  connect(controls_, &ControlDock::branch_rule_changed, this, [this](BranchRule rule) {
+    PlantParameters p = scenario_.plant;
+    p.branch_rule = rule;
+    send_plant(p);
+  });
   connect(controls_, &ControlDock::safety_changed, this, [this](const SafetyLimits& l) {
     plots_->set_safety_limits(l);
     arm_->set_safety_limits(l.max_temperature_C, l.max_stress_MPa);

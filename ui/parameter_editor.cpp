@@ -80,7 +80,8 @@ ParameterEditor::ParameterEditor(QWidget* parent) : QWidget(parent) {
   });
   connect(all, &QPushButton::clicked, this, [this] {
     PlantParameters p;
-    p.latent_heat = params_.latent_heat;
+    p.latent_heat = params_.latent_heat;  // the switches of the Controls tab stay as they are
+    p.branch_rule = params_.branch_rule;
     try_apply(p);
   });
   show_values();

@@ -502,6 +502,24 @@ class WorkbenchTest : public QObject {
     QVERIFY(!w.running());
   }
 
+  // The branch-rule switch beside latent heat changes what the simulation runs, live, and a
+  // preset that names the rule sets the switch.
+  void theBranchRuleSwitchAppliesLive() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(20.0);
+    QCheckBox* box = w.control_dock()->stress_rule_box();
+    QVERIFY(!box->isChecked());
+    box->setChecked(true);
+    QTRY_VERIFY(w.scenario().plant.branch_rule == smarm::BranchRule::shifted_temperature);
+    w.load_preset("paper-tracking-stress-rule");
+    QTRY_VERIFY(w.scenario().name == "paper-tracking-stress-rule");
+    QVERIFY(box->isChecked());
+    w.load_preset("step");
+    QTRY_VERIFY(w.scenario().name == "step");
+    QVERIFY(!box->isChecked());
+  }
+
   void pinnedRunIsOverlaidWithAGhostArm() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
