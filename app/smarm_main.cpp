@@ -289,8 +289,8 @@ class Progress {
     if (wall < 2.0) return;
     const int percent = static_cast<int>(100.0 * t_s / total_s_);
     if (tty_) {
-      std::fprintf(stderr, "\rsmarm: t = %s of %s s (%d %%), %.0f s so far", smarm::num(t_s).c_str(),
-                   smarm::num(total_s_).c_str(), percent, wall);
+      std::fprintf(stderr, "\rsmarm: t = %s of %s s (%d %%), %.0f s so far",
+                   smarm::num(t_s).c_str(), smarm::num(total_s_).c_str(), percent, wall);
     } else if (percent >= last_percent_ + 10) {
       std::fprintf(stderr, "smarm: t = %s of %s s (%d %%)\n", smarm::num(t_s).c_str(),
                    smarm::num(total_s_).c_str(), percent);
@@ -363,10 +363,10 @@ int run(const RunOptions& opt) {
     auto line = [&](const char* name, const std::string& value, const char* unit) {
       std::fprintf(summary_out, "  %-20s %12s %s\n", name, value.c_str(), unit);
     };
-    std::fprintf(summary_out, "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n",
-                 scenario.name.c_str(), std::string(smarm::to_string(scenario.controller.type)).c_str(),
-                 smarm::num(scenario.duration_s).c_str(), samples.size(),
-                 smarm::num(m.from_s).c_str());
+    std::fprintf(
+        summary_out, "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n",
+        scenario.name.c_str(), std::string(smarm::to_string(scenario.controller.type)).c_str(),
+        smarm::num(scenario.duration_s).c_str(), samples.size(), smarm::num(m.from_s).c_str());
     line("rms_error_deg", smarm::num(m.rms_error_deg), "deg");
     line("max_error_deg", smarm::num(m.max_error_deg), "deg");
     line("peak_temperature_C", smarm::num(m.peak_temperature_C), "°C");
@@ -375,7 +375,8 @@ int run(const RunOptions& opt) {
     line("solver_steps", std::to_string(stats.steps), "");
     line("wall_time_ms", smarm::num(wall_ms), "ms");
     if (csv && !csv_on_stdout) std::fprintf(summary_out, "  wrote %s\n", opt.csv->c_str());
-    for (const auto& f : figure_paths(figures)) std::fprintf(summary_out, "  wrote %s\n", f.c_str());
+    for (const auto& f : figure_paths(figures))
+      std::fprintf(summary_out, "  wrote %s\n", f.c_str());
   }
   return 0;
 }
@@ -432,8 +433,8 @@ int parse_jobs(const std::string& text) {
   }
   if (v == 0) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (v > kMaxJobs) {
-    std::fprintf(stderr, "sweep: --jobs %s is more threads than can help; using %d\n",
-                 text.c_str(), kMaxJobs);
+    std::fprintf(stderr, "sweep: --jobs %s is more threads than can help; using %d\n", text.c_str(),
+                 kMaxJobs);
     return kMaxJobs;
   }
   return static_cast<int>(v);
@@ -481,7 +482,8 @@ int sweep(const SweepOptions& opt) {
   Output csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
   smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, metrics_from_s);
   const bool tty = isatty(fileno(stderr)) != 0;
-  const int threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), sw.size()));
+  const int threads =
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), sw.size()));
   std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
                threads == 1 ? "" : "s");
   std::signal(SIGINT, on_interrupt);
@@ -574,7 +576,8 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
       ->type_name("KEY=VALUE");
   run_cmd->add_option("--duration", opt.duration, "Simulated duration, s (overrides duration_s)")
       ->type_name("S");
-  run_cmd->add_option("--csv", opt.csv, "Write every sample to this CSV file (- for standard output)")
+  run_cmd
+      ->add_option("--csv", opt.csv, "Write every sample to this CSV file (- for standard output)")
       ->type_name("OUT.csv");
   run_cmd->add_flag("--json", opt.json_summary, "Print the summary as one JSON object");
   run_cmd

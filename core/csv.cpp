@@ -142,9 +142,9 @@ CsvLog read_csv_log(std::istream& in) {
       v[static_cast<std::size_t>(field[k])] = x;
     }
     Sample s;
-    double* out[] = {&s.t_s,           &s.theta_deg,  &s.theta_ref_deg, &s.voltage_V,
-                     &s.temperature_C, &s.martensite, &s.stress_MPa,    &s.omega_deg_s,
-                     &s.beta_hat,      &s.error_deg,  &s.energy_J,      &s.saturated_time_s,
+    double* out[] = {&s.t_s,           &s.theta_deg,    &s.theta_ref_deg, &s.voltage_V,
+                     &s.temperature_C, &s.martensite,   &s.stress_MPa,    &s.omega_deg_s,
+                     &s.beta_hat,      &s.error_deg,    &s.energy_J,      &s.saturated_time_s,
                      &s.command_V,     &s.latent_heat_J};
     static_assert(std::size(out) == kSampleColumns.size());
     for (std::size_t k = 0; k < v.size(); ++k) *out[k] = v[k];

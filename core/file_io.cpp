@@ -165,8 +165,7 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
   return text;
 }
 
-std::unique_ptr<std::istream> open_input(const std::filesystem::path& path,
-                                         std::size_t max_bytes) {
+std::unique_ptr<std::istream> open_input(const std::filesystem::path& path, std::size_t max_bytes) {
   return std::make_unique<BoundedInputStream>(open_regular(path, max_bytes), max_bytes);
 }
 

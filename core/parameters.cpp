@@ -90,7 +90,6 @@ bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
          a.v_max_V == b.v_max_V;
 }
 
-
 std::vector<ParameterError> validate(const PlantParameters& p) {
   std::vector<ParameterError> errors;
   for (const auto& info : kPlantTable) {

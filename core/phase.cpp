@@ -86,8 +86,7 @@ void PhaseMemory::hold(double xi_now) {
 BranchValue martensite_fraction(const PlantParameters& p, const PhaseMemory& m, double T_C,
                                 double sigma_Pa) {
   if (!m.following) return {m.xi, 0.0, 0.0};
-  return branch_value(p, m.branch, m.branch == Direction::heating ? m.xi_M : m.xi_A, T_C,
-                      sigma_Pa);
+  return branch_value(p, m.branch, m.branch == Direction::heating ? m.xi_M : m.xi_A, T_C, sigma_Pa);
 }
 
 double take_over_C(const PlantParameters& p, const PhaseMemory& m, Direction d) {

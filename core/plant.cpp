@@ -16,7 +16,6 @@ constexpr double kKelvin = 273.15;
 // well above rounding.
 constexpr double kAtTakeOver_K = 1e-6;
 
-
 int sign(double v) { return v > 0.0 ? 1 : v < 0.0 ? -1 : 0; }
 int index(Switch s) { return static_cast<int>(s); }
 
@@ -152,8 +151,8 @@ Plant::Level Plant::drive(Direction d, const PlantState& x, double voltage_V) co
 }
 
 double Plant::level(Switch sw, const Level& l) const {
-  return l.value + modes_.last_crossing[static_cast<std::size_t>(index(sw))] *
-                       switch_hysteresis_ * l.scale;
+  return l.value +
+         modes_.last_crossing[static_cast<std::size_t>(index(sw))] * switch_hysteresis_ * l.scale;
 }
 
 Plant::Signs Plant::signs(const PlantState& x, double voltage_V,
@@ -262,9 +261,10 @@ void Plant::jump(Direction d, PlantState& x) {
       const Point k2 = slope(xi + h / 2, add(pt, k1, h / 2));
       const Point k3 = slope(xi + h / 2, add(pt, k2, h / 2));
       const Point k4 = slope(xi + h, add(pt, k3, h));
-      pt = Point{pt.T + h / 6 * (k1.T + 2 * k2.T + 2 * k3.T + k4.T),
-                 std::max(0.0, pt.sigma + h / 6 * (k1.sigma + 2 * k2.sigma + 2 * k3.sigma + k4.sigma)),
-                 pt.latent + h / 6 * (k1.latent + 2 * k2.latent + 2 * k3.latent + k4.latent)};
+      pt = Point{
+          pt.T + h / 6 * (k1.T + 2 * k2.T + 2 * k3.T + k4.T),
+          std::max(0.0, pt.sigma + h / 6 * (k1.sigma + 2 * k2.sigma + 2 * k3.sigma + k4.sigma)),
+          pt.latent + h / 6 * (k1.latent + 2 * k2.latent + 2 * k3.latent + k4.latent)};
     }
     return pt;
   };
@@ -403,8 +403,8 @@ void Plant::on_events(std::span<const int> crossed, PlantState& x, double voltag
   }
   // A drive or a rate that crossed must cross back by switch_hysteresis_ of its terms before
   // that counts: at rounding level it is noise (docs/model.md §6, "Noise at zero").
-  for (Switch sw : {Switch::heating_drive, Switch::cooling_drive, Switch::heating_rate,
-                    Switch::cooling_rate}) {
+  for (Switch sw :
+       {Switch::heating_drive, Switch::cooling_drive, Switch::heating_rate, Switch::cooling_rate}) {
     if (c(sw) != 0) modes_.last_crossing[static_cast<std::size_t>(index(sw))] = c(sw);
   }
   const double sigma_before = x.sigma_Pa;

@@ -21,8 +21,8 @@ struct PlantState {
   double sigma_Pa = 0.0;
   double theta_rad = 0.0;
   double omega_rad_s = 0.0;
-  double xi = 1.0;         ///< Martensite fraction: algebraic, set by the plant's modes.
-  double latent_J = 0.0;   ///< Latent heat released so far, ∫ ΔH(σ) V_w dξ (negative: absorbed).
+  double xi = 1.0;        ///< Martensite fraction: algebraic, set by the plant's modes.
+  double latent_J = 0.0;  ///< Latent heat released so far, ∫ ΔH(σ) V_w dξ (negative: absorbed).
 };
 
 enum class Contact { none, lower, upper };
@@ -124,8 +124,7 @@ class Plant {
   void settle_phase(PlantState& x, double voltage_V, std::span<const int> crossed);
   void jump(Direction d, PlantState& x);
   void settle_slack(PlantState& x, double voltage_V, int crossed);
-  void settle_contact(const PlantState& x, double voltage_V, int lower_crossed,
-                      int upper_crossed);
+  void settle_contact(const PlantState& x, double voltage_V, int lower_crossed, int upper_crossed);
 
   PlantParameters p_;
   PlantModes modes_;

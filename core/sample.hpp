@@ -25,14 +25,14 @@ struct Sample {
 
 /// CSV column names, in order: the required ones of the CLI first, then extras.
 inline constexpr std::array<std::string_view, 14> kSampleColumns = {
-    "t_s",        "theta_deg",        "theta_ref_deg", "voltage_V", "temperature_C",
-    "martensite", "stress_MPa",       "omega_deg_s",   "beta_hat",  "error_deg",
+    "t_s",        "theta_deg",        "theta_ref_deg", "voltage_V",    "temperature_C",
+    "martensite", "stress_MPa",       "omega_deg_s",   "beta_hat",     "error_deg",
     "energy_J",   "saturated_time_s", "command_V",     "latent_heat_J"};
 
 /// The sample's values in kSampleColumns order.
 inline std::array<double, 14> values(const Sample& s) {
-  return {s.t_s,        s.theta_deg,        s.theta_ref_deg, s.voltage_V, s.temperature_C,
-          s.martensite, s.stress_MPa,       s.omega_deg_s,   s.beta_hat,  s.error_deg,
+  return {s.t_s,        s.theta_deg,        s.theta_ref_deg, s.voltage_V,    s.temperature_C,
+          s.martensite, s.stress_MPa,       s.omega_deg_s,   s.beta_hat,     s.error_deg,
           s.energy_J,   s.saturated_time_s, s.command_V,     s.latent_heat_J};
 }
 

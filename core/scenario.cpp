@@ -62,8 +62,9 @@ class ObjectReader {
       if (v->is_number_float() && d != std::floor(d)) {
         fail(key, "must be a whole number" + range + " (got " + num(d) + ")");
       }
-      if (v->is_number_unsigned() ? v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
-                                  : !(d >= static_cast<double>(lo) && d <= static_cast<double>(hi))) {
+      if (v->is_number_unsigned()
+              ? v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+              : !(d >= static_cast<double>(lo) && d <= static_cast<double>(hi))) {
         fail(key, "must be a whole number" + range + " (got " + v->dump() + ")");
       }
       out = v->is_number_float() ? static_cast<long>(d) : v->get<long>();
@@ -331,8 +332,8 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     if (const auto br = branch_rule_from_string(rule)) {
       s.plant.branch_rule = *br;
     } else {
-      r.fail("branch_rule", "unknown branch rule '" + rule +
-                                "' (known: temperature, shifted_temperature)");
+      r.fail("branch_rule",
+             "unknown branch rule '" + rule + "' (known: temperature, shifted_temperature)");
     }
     r.finish();
   }

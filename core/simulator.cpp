@@ -41,7 +41,8 @@ constexpr int kMaxEventsAtOneInstant = 500;
 // within it of the present is merged with the present. 1e-12 relative is a thousand
 // rounding units, and far below any time the model resolves (docs/model.md §6).
 bool same_instant(double a, double b) {
-  return std::isfinite(a) && std::isfinite(b) && std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
+  return std::isfinite(a) && std::isfinite(b) &&
+         std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -380,7 +381,8 @@ class Simulator::Impl final : public OdeSystem {
     else if (d > 0 && sat_ == Saturation::low)
       sat_ = Saturation::none;
     const ControllerInput in = input(t_, y_);
-    const double V = applied_voltage(controller_->command_V(in, std::span(y_).subspan(kController)));
+    const double V =
+        applied_voltage(controller_->command_V(in, std::span(y_).subspan(kController)));
     PlantState x = plant_state(y_);
     plant_.on_events(std::span(dirs).first(Plant::kNumSwitches), x, V);
     if (sat_ != before) {

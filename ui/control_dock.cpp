@@ -88,8 +88,9 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   stress_rule_->setToolTip(
       "Off: the paper's rule, heating while dT/dt > 0. On: heating while T − σ/C rises, the "
       "physical driving force; unloading at constant T then forms austenite");
-  auto* rule_note = new QLabel("Off: the paper's rule, the sign of dT/dt. The paper's "
-                               "tracking depends on this choice.");
+  auto* rule_note = new QLabel(
+      "Off: the paper's rule, the sign of dT/dt. The paper's "
+      "tracking depends on this choice.");
   rule_note->setWordWrap(true);
   rule_note->setStyleSheet("color: #555555; font-size: 9pt;");
   safe_T_ =

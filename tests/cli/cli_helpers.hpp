@@ -32,7 +32,7 @@ struct Result {
 // Runs smarm with the arguments (a shell-quoted string) and captures both streams; stderr
 // goes through a file in `scratch`. `prefix` goes before the command (e.g. "timeout ...").
 inline Result run_smarm_with_prefix(const std::string& prefix, const std::string& args,
-                             const fs::path& scratch) {
+                                    const fs::path& scratch) {
   const fs::path err_file = scratch / "stderr.txt";
   const std::string cmd = prefix + std::string(SMARM_CLI) + " " + args + " 2>" + err_file.string();
   Result r;

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <cstdlib>
 #include <unistd.h>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -94,9 +94,8 @@ TEST_F(CliRobustness, AFailedFigureOrCsvKeepsTheOldFileAndLeavesNoTemporary) {
   EXPECT_EQ(slurp(path("good.csv")), "precious\n");
   expect_only({"good.csv"});
   // A bad value found after the outputs were opened (a metrics window past the end).
-  EXPECT_EQ(smarm("run --preset step --duration 5 --metrics-from 9 --csv " + path("good.csv"))
-                .status,
-            2);
+  EXPECT_EQ(
+      smarm("run --preset step --duration 5 --metrics-from 9 --csv " + path("good.csv")).status, 2);
   expect_only({"good.csv"});
   if (kHasFigures) {
     // A figure path that is a folder is found before the run, not after it.
@@ -145,8 +144,7 @@ TEST_F(CliRobustness, ConcurrentRunsWritingOneFileDoNotFailEachOther) {
   for (std::size_t i = 0; i < status.size(); ++i) {
     fs::create_directory(dir_ / ("err" + std::to_string(i)));
     runs.emplace_back([&, i] {
-      status[i] = run_smarm("run --preset step --duration 5" + option + target +
-                                " > /dev/null",
+      status[i] = run_smarm("run --preset step --duration 5" + option + target + " > /dev/null",
                             dir_ / ("err" + std::to_string(i)))
                       .status;
     });
@@ -185,8 +183,9 @@ TEST_F(CliRobustness, SpecialAndHugeFilesAreRefusedAtOnce) {
   if (kHasFigures) {  // replay renders figures only
     expect_one_line(smarm("replay /dev/zero --svg " + path("x.svg")), 2, "not a regular file");
   }
-  expect_one_line(smarm("run --preset step --set reference.type=table --set reference.file=/dev/zero"),
-                  2, "not a regular file");
+  expect_one_line(
+      smarm("run --preset step --set reference.type=table --set reference.file=/dev/zero"), 2,
+      "not a regular file");
   // Sparse files: no disk used, but gigabytes long.
   auto sparse = [&](const std::string& name, off_t size) {
     write(name, "");
@@ -209,8 +208,7 @@ TEST_F(CliRobustness, SpecialAndHugeFilesAreRefusedAtOnce) {
 TEST_F(CliRobustness, ATableFileResolvesBesideItsScenarioAndIsNeverQuoted) {
   fs::create_directory(path("sub"));
   write("sub/points.csv", "time_s,deg\n0,0\n5,20\n");
-  write("sub/s.json",
-        R"({"duration_s": 6, "reference": {"type": "table", "file": "points.csv"}})");
+  write("sub/s.json", R"({"duration_s": 6, "reference": {"type": "table", "file": "points.csv"}})");
   // From another working folder: the table is found beside the scenario, not in the cwd.
   const Result ok = smarm("run " + path("sub/s.json") + " --json");
   ASSERT_EQ(ok.status, 0) << ok.err;
@@ -226,15 +224,18 @@ TEST_F(CliRobustness, AbsurdlyFastSignalsAreRefusedUpFront) {
   expect_one_line(
       smarm("run --preset step --set reference.type=square --set reference.period_s=1e-9"), 2,
       "reference.period_s: must be at least 0.001 s");
-  expect_one_line(smarm("run --preset step --set reference.type=ramp --set reference.rise_time_s=0"),
-                  2, "rise_time_s");
+  expect_one_line(
+      smarm("run --preset step --set reference.type=ramp --set reference.rise_time_s=0"), 2,
+      "rise_time_s");
   expect_one_line(smarm("run --preset paper-hysteresis --set controller.voltage.period_s=1e-5"), 2,
                   "controller.voltage.period_s");
 }
 
 TEST_F(CliRobustness, TensOfThousandsOfJobsAreCapped) {
-  const Result r = smarm("sweep --preset step --set duration_s=1 --grid controller.K=1:2:2 "
-                         "--jobs 50000 --csv " + path("s.csv"));
+  const Result r = smarm(
+      "sweep --preset step --set duration_s=1 --grid controller.K=1:2:2 "
+      "--jobs 50000 --csv " +
+      path("s.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("using 256"), std::string::npos) << r.err;
   EXPECT_EQ(read_csv(path("s.csv")).size(), 3u);
@@ -242,8 +243,8 @@ TEST_F(CliRobustness, TensOfThousandsOfJobsAreCapped) {
 }
 
 TEST_F(CliRobustness, ALowerStopAboveZeroStartsTheArmOnTheStop) {
-  const Result r = smarm("run --preset step --duration 5 --set plant.theta_min_deg=20 --csv " +
-                         path("s.csv"));
+  const Result r =
+      smarm("run --preset step --duration 5 --set plant.theta_min_deg=20 --csv " + path("s.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(path("s.csv"));
   double fastest = 0.0;

@@ -40,9 +40,9 @@ inline int expect_phase_invariants(const PlantParameters& p, std::span<const Sam
       if (x_M < p.M_f_C - kPastRangeEnd_K) {
         ++applied;
         if (s[i].martensite > 1.0 - 1e-6) continue;
-        ADD_FAILURE()
-            << what << ": cooling with T - sigma/C_M = " << x_M << " °C below M_f, yet xi = "
-            << s[i].martensite << " at t = " << s[i].t_s << " s";
+        ADD_FAILURE() << what << ": cooling with T - sigma/C_M = " << x_M
+                      << " °C below M_f, yet xi = " << s[i].martensite << " at t = " << s[i].t_s
+                      << " s";
         return applied;
       }
     } else {
@@ -50,9 +50,9 @@ inline int expect_phase_invariants(const PlantParameters& p, std::span<const Sam
       if (x_A > p.A_f_C + kPastRangeEnd_K) {
         ++applied;
         if (s[i].martensite < 1e-6) continue;
-        ADD_FAILURE()
-            << what << ": heating with T - sigma/C_A = " << x_A << " °C above A_f, yet xi = "
-            << s[i].martensite << " at t = " << s[i].t_s << " s";
+        ADD_FAILURE() << what << ": heating with T - sigma/C_A = " << x_A
+                      << " °C above A_f, yet xi = " << s[i].martensite << " at t = " << s[i].t_s
+                      << " s";
         return applied;  // one message, not thousands
       }
     }

@@ -34,7 +34,9 @@ class Draw {
   explicit Draw(std::uint64_t seed) : rng_(seed) {}
   double uniform(double lo, double hi) { return std::uniform_real_distribution(lo, hi)(rng_); }
   // A factor around 1, log-uniform within ±`spread` (0.3 → ×0.7 … ×1.3).
-  double factor(double spread) { return std::exp(uniform(std::log1p(-spread), std::log1p(spread))); }
+  double factor(double spread) {
+    return std::exp(uniform(std::log1p(-spread), std::log1p(spread)));
+  }
   int pick(int n) { return std::uniform_int_distribution(0, n - 1)(rng_); }
   bool coin() { return pick(2) == 1; }
 
@@ -44,12 +46,11 @@ class Draw {
 
 PlantParameters random_plant(Draw& d) {
   PlantParameters p;
-  for (double* v : {&p.E_M_Pa, &p.E_A_Pa, &p.eps_L,
-                    &p.c_p_J_per_kgK, &p.latent_heat_J_per_m3, &p.wire_area_m2,
-                    &p.wire_surface_m2, &p.wire_mass_per_length_kg_per_m,
-                    &p.wire_resistance_ohm_per_m, &p.wire_length_m, &p.h0_W_per_m2K,
-                    &p.h2_W_per_m2K3, &p.coupler_radius_m, &p.k_s_Nm_per_rad, &p.b_s_Nms_per_rad,
-                    &p.c_Nms_per_rad, &p.link_mass_kg, &p.link_length_m}) {
+  for (double* v :
+       {&p.E_M_Pa, &p.E_A_Pa, &p.eps_L, &p.c_p_J_per_kgK, &p.latent_heat_J_per_m3, &p.wire_area_m2,
+        &p.wire_surface_m2, &p.wire_mass_per_length_kg_per_m, &p.wire_resistance_ohm_per_m,
+        &p.wire_length_m, &p.h0_W_per_m2K, &p.h2_W_per_m2K3, &p.coupler_radius_m, &p.k_s_Nm_per_rad,
+        &p.b_s_Nms_per_rad, &p.c_Nms_per_rad, &p.link_mass_kg, &p.link_length_m}) {
     *v *= d.factor(0.3);
   }
   // The stress coefficients move together, as in the paper (C_A = C_M). Far apart, a stress
@@ -125,8 +126,8 @@ void check_properties(const Scenario& s, const std::vector<Sample>& samples,
                       const std::string& what) {
   ASSERT_FALSE(samples.empty()) << what;
   for (const Sample& x : samples) {
-    for (double v : {x.t_s, x.theta_deg, x.voltage_V, x.temperature_C, x.martensite,
-                     x.stress_MPa, x.omega_deg_s, x.energy_J, x.saturated_time_s, x.command_V}) {
+    for (double v : {x.t_s, x.theta_deg, x.voltage_V, x.temperature_C, x.martensite, x.stress_MPa,
+                     x.omega_deg_s, x.energy_J, x.saturated_time_s, x.command_V}) {
       ASSERT_TRUE(std::isfinite(v)) << what << ": not finite at t = " << x.t_s;
     }
     ASSERT_GE(x.martensite, -1e-9) << what << " at t = " << x.t_s;

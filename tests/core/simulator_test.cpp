@@ -247,9 +247,9 @@ TEST_F(SimulatorTest, ASaturatedHoldThenACoolDownTransformsBack) {
       EXPECT_GT(testing::expect_phase_invariants(s.plant, samples, s.name), 0) << s.name;
       // The hold did saturate and heat the wire to austenite, and the cool-down undid it.
       const Sample& held = samples[samples.size() / 2 - 1];
-      EXPECT_TRUE(std::any_of(samples.begin(), samples.end(),
-                              [](const Sample& x) { return x.voltage_V == 10.0; }))
-          << s.name;
+      EXPECT_TRUE(std::any_of(samples.begin(), samples.end(), [](const Sample& x) {
+        return x.voltage_V == 10.0;
+      })) << s.name;
       EXPECT_LT(held.martensite, 1e-6) << s.name;
       EXPECT_GT(samples.back().martensite, 1.0 - 1e-6) << s.name;
       EXPECT_LT(samples.back().theta_deg, 15.0) << s.name;

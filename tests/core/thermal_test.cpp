@@ -101,7 +101,8 @@ TEST(Thermal, LatentHeatOfAFullTransformationAtConstantStressMatchesEquations4To
     const double w = 10.0;
     const double eta = 2.0 * std::log(100.0) / w * std::abs(T - 93.0);
     const double rho = 6.8e-4 / 4.9e-8;
-    return T < 88.0 || T > 98.0 ? 0.0 : kDeltaH_J_per_m3 / rho * std::log(100.0) / w * std::exp(-eta);
+    return T < 88.0 || T > 98.0 ? 0.0
+                                : kDeltaH_J_per_m3 / rho * std::log(100.0) / w * std::exp(-eta);
   };
   auto q = [](double T) { return 9.0 / 7.4 - (20.0 + 0.001 * T * T) * 290.45e-6 * (T - 25.0); };
   double T = 88.0;

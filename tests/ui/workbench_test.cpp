@@ -186,7 +186,8 @@ class WorkbenchTest : public QObject {
         for (int x = 0; x < img.width() - 80; ++x) {
           const QColor p = img.pixelColor(x, y);
           n += std::abs(p.red() - cold.red()) + std::abs(p.green() - cold.green()) +
-                   std::abs(p.blue() - cold.blue()) < 30;
+                   std::abs(p.blue() - cold.blue()) <
+               30;
         }
       }
       return n;
@@ -215,7 +216,8 @@ class WorkbenchTest : public QObject {
     const QColor bar = down.pixelColor(down.width() - 14 - 44 + 7, down.height() - 40 - 3);
     const QColor ambient = smarm::ui::temperature_colour(25.0, 25.0, 200.0);
     QVERIFY2(std::abs(bar.red() - ambient.red()) + std::abs(bar.green() - ambient.green()) +
-                     std::abs(bar.blue() - ambient.blue()) < 40,
+                     std::abs(bar.blue() - ambient.blue()) <
+                 40,
              qPrintable(bar.name()));
 
     view.set_state({60.0, std::nan(""), 25.0, 0.0, 0.0, 10.0});
@@ -483,7 +485,8 @@ class WorkbenchTest : public QObject {
                                 .arg(w.history().samples().front().t_s)));
         // Whole, too: one sample every 10 ms from there.
         const auto& h = w.history().samples();
-        for (std::size_t i = 1; i < h.size(); ++i) QVERIFY(std::abs(h[i].t_s - h[i - 1].t_s - 0.01) < 1e-9);
+        for (std::size_t i = 1; i < h.size(); ++i)
+          QVERIFY(std::abs(h[i].t_s - h[i - 1].t_s - 0.01) < 1e-9);
         QTest::qWait(static_cast<int>(37 * round % 90));
       }
     }
