@@ -1,4 +1,4 @@
-// The paper's adaptive controller (§3, eq. 14–21; model-spec §3):
+// The paper's adaptive controller (§3, eq. 14–21; docs/model.md §4):
 //   e = θ_d − θ,  r = ė + α e,  u = β̂ + K r,  dβ̂/dt = Γ⁻¹ r.
 // With anti-windup on, β̂ is also pulled back by the saturation excess (back-calculation):
 //   dβ̂/dt = Γ⁻¹ r − (u − V) / T_t,  T_t = anti_windup_time_s.

@@ -1,4 +1,4 @@
-// Model parameters of the SMA-actuated arm (model-spec §1), as plain data with defaults.
+// Model parameters of the SMA-actuated arm (docs/model.md §2), as plain data with defaults.
 //
 // Everything is SI (m, kg, s, Pa, V, rad) except temperatures, which are in °C as in the
 // model specification. docs/model.md lists every field with its scenario key and unit.
@@ -20,7 +20,7 @@ enum class BranchRule { temperature, shifted_temperature };
 std::string_view to_string(BranchRule r);
 std::optional<BranchRule> branch_rule_from_string(std::string_view s);
 
-/// Physical parameters of the wire, the joint and the link (model-spec §1).
+/// Physical parameters of the wire, the joint and the link (docs/model.md §2).
 struct PlantParameters {
   // Wire material.
   double E_M_Pa = 28e9;        ///< Young's modulus, martensite.
@@ -72,7 +72,7 @@ struct PlantParameters {
   double inertia_kgm2() const { return link_mass_kg * link_length_m * link_length_m / 3.0; }
 };
 
-/// Gains and limits of the adaptive controller (model-spec §3), shared by all controllers.
+/// Gains and limits of the adaptive controller (docs/model.md §4), shared by all controllers.
 struct ControllerParameters {
   double K = 10.0;                  ///< Gain on the filtered error r, V s/rad.
   double alpha = 2.0;               ///< Filter gain α in r = ė + α e, 1/s.

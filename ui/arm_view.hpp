@@ -1,5 +1,6 @@
 // The live 3D view of the arm: OpenSceneGraph inside a QOpenGLWidget through
-// osgViewer::GraphicsWindowEmbedded (a thin adapter of our own; see stack-notes). Geometry
+// osgViewer::GraphicsWindowEmbedded (a thin adapter of our own: the default FBO id set on
+// every paint, a single-threaded viewer, the compatibility profile). Geometry
 // comes from the plant parameters; the state from the latest sample.
 #pragma once
 

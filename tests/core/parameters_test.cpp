@@ -1,4 +1,4 @@
-// Parameters: defaults against model-spec §1, and validate() against every rule it names.
+// Parameters: defaults against docs/model.md §2, and validate() against every rule it names.
 #include "core/parameters.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ TEST(Parameters, DefaultsAreTheSpecTable) {
   EXPECT_DOUBLE_EQ(p.theta_min_rad, 0.0);
   EXPECT_NEAR(p.theta_max_rad * 180.0 / std::numbers::pi, 85.0, 1e-12);
   EXPECT_FALSE(p.latent_heat);
-  // Derived, as model-spec §1 lumps them.
+  // Derived, as docs/model.md §2 lumps them.
   EXPECT_NEAR(p.wire_resistance_ohm(), 7.4, 1e-12);
   EXPECT_NEAR(p.wire_mass_kg(), 6.8e-4 * 0.37, 1e-15);
   EXPECT_NEAR(p.inertia_kgm2(), 0.015 * 0.15 * 0.15 / 3.0, 1e-15);

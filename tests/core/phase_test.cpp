@@ -1,5 +1,5 @@
-// Phase transformation: eq. (7)–(8) as the paper prints them (with model-spec's bounds), and
-// the three requirements of model-spec §2 on the branch memory.
+// Phase transformation: eq. (7)–(8) as the paper prints them (with the bounds of docs/model.md
+// §3.2), and the three requirements of docs/model.md §3 on the branch memory.
 #include "core/phase.hpp"
 
 #include <gtest/gtest.h>
@@ -156,7 +156,7 @@ TEST(Phase, XiStaysContinuousAndBoundedThroughRandomReversals) {
   }
 }
 
-// Dithering T by ±0.01 K around T0 for 1000 cycles must not drift ξ (model-spec §2).
+// Dithering T by ±0.01 K around T0 for 1000 cycles must not drift ξ (docs/model.md §3).
 void expect_no_dither_drift(QuasiStaticPhase& q, double T0) {
   q.step(T0 + 0.01, 0.0);
   q.step(T0 - 0.01, 0.0);

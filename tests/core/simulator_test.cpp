@@ -1,4 +1,4 @@
-// Whole runs against the paper and model-spec §4, and the stepping API the GUI relies on.
+// Whole runs against the paper and docs/model.md §9, and the stepping API the GUI relies on.
 #include "core/simulator.hpp"
 
 #include <gtest/gtest.h>
@@ -79,14 +79,14 @@ TEST_F(SimulatorTest, OpenLoopTriangleShowsAHysteresisLoop) {
   EXPECT_LT(T_rise, 135.0);
   EXPECT_GT(T_fall, 60.0);
   EXPECT_LT(T_fall, 95.0);
-  // The rate form does not close the first cycle: the arm ends it about 7° up (model-spec §2).
+  // The rate form does not close the first cycle: the arm ends it about 7° up (docs/model.md §3).
   EXPECT_NEAR(theta_at_voltage(s, 110.0, 120.0, 0.0), 7.0, 3.0);
 }
 
 TEST_F(SimulatorTest, PaperTrackingPresetTracksTheSine) {
   const auto s = run(load_preset("paper-tracking"));
   const RunMetrics m = compute_metrics(s, 120.0);
-  EXPECT_LT(m.rms_error_deg, 2.0);  // model-spec §4: about 1.0°
+  EXPECT_LT(m.rms_error_deg, 2.0);  // docs/model.md §9: about 1.0°
   EXPECT_LT(m.max_error_deg, 5.0);  // about 3.3°
   // After the start-up the wire stays within about 60–120 °C.
   EXPECT_LT(m.peak_temperature_C, 130.0);
@@ -112,7 +112,7 @@ TEST_F(SimulatorTest, PaperTrackingStartUpIsViolent) {
     peak_T = std::max(peak_T, x.temperature_C);
     peak_sigma = std::max(peak_sigma, x.stress_MPa);
   }
-  EXPECT_NEAR(peak_T, 350.0, 25.0);      // model-spec §4: about 350 °C
+  EXPECT_NEAR(peak_T, 350.0, 25.0);      // docs/model.md §9: about 350 °C
   EXPECT_NEAR(peak_sigma, 870.0, 80.0);  // and 870 MPa
 }
 

@@ -47,13 +47,13 @@ TEST(Thermal, ConvectionAndHeatBalance) {
 
 TEST(Thermal, SteadyTemperatureAtConstantVoltageIsTheHeatBalanceRoot) {
   const double expected = steady_temperature(3.0);
-  EXPECT_NEAR(expected, 134.6, 0.2);  // model-spec §4
+  EXPECT_NEAR(expected, 134.6, 0.2);  // docs/model.md §9
   Simulator sim(constant_voltage(3.0, 60.0));
   const auto samples = sim.run_to_end();
   const Sample& end = samples.back();
   EXPECT_NEAR(end.temperature_C, expected, 2e-3);
   EXPECT_NEAR(end.martensite, 0.0, 1e-9);             // far above A_f + σ/C_A
-  EXPECT_NEAR(end.theta_deg, 46.0, 2.0);              // model-spec §4: "about 46°"
+  EXPECT_NEAR(end.theta_deg, 46.0, 2.0);              // docs/model.md §9: "about 46°"
   EXPECT_NEAR(end.energy_J, 9.0 / 7.4 * 60.0, 1e-6);  // ∫ V²/R dt at constant V
 }
 
