@@ -9,12 +9,13 @@
 #include <system_error>
 
 #include "core/file_io.hpp"
+#include "core/text.hpp"
 
 namespace smarm {
 
 void write_csv(std::ostream& out, std::span<const Sample> samples) {
-  for (std::size_t i = 0; i < kSampleColumns.size(); ++i) {
-    out << (i ? "," : "") << kSampleColumns[i];
+  for (std::size_t i = 0; i < kNumSampleFields; ++i) {
+    out << (i ? "," : "") << kSampleFields[i].column;
   }
   out << '\n';
   char buf[32];
@@ -99,7 +100,7 @@ CsvLog read_csv_log(std::istream& in) {
   CsvLog log;
   std::string line;
   long line_no = 0;
-  std::vector<int> field;  // index into values(Sample) per column, or -1
+  std::vector<const SampleField*> field;  // per column: the field it fills, or none
   while (read_line(in, line, line_no + 1)) {
     ++line_no;
     if (line.empty() || line == "\r" || line.front() == '#') continue;
@@ -107,13 +108,7 @@ CsvLog read_csv_log(std::istream& in) {
     break;
   }
   if (log.columns.empty()) throw std::runtime_error("no header line");
-  for (const auto& c : log.columns) {
-    int index = -1;
-    for (std::size_t k = 0; k < kSampleColumns.size(); ++k) {
-      if (kSampleColumns[k] == c) index = static_cast<int>(k);
-    }
-    field.push_back(index);
-  }
+  for (const auto& c : log.columns) field.push_back(sample_field(c));
   for (const char* required : {"t_s", "theta_deg"}) {
     if (!log.has_column(required)) {
       throw std::runtime_error(std::string("line ") + std::to_string(line_no) + ": no '" +
@@ -130,24 +125,17 @@ CsvLog read_csv_log(std::istream& in) {
                                std::to_string(cells.size()) + " values for " +
                                std::to_string(log.columns.size()) + " columns");
     }
-    std::array<double, kSampleColumns.size()> v;
-    v.fill(nan);
+    Sample s;
+    for (const SampleField& f : kSampleFields) s.*f.member = nan;  // missing columns
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (field[k] < 0) continue;
+      if (!field[k]) continue;
       double x = 0.0;
       if (!read_value(cells[k], x)) {
         throw std::runtime_error("line " + std::to_string(line_no) + ", column " + log.columns[k] +
-                                 ": '" + cells[k].substr(0, 30) + "' is not a number");
+                                 ": '" + printable(cells[k].substr(0, 30)) + "' is not a number");
       }
-      v[static_cast<std::size_t>(field[k])] = x;
+      s.*field[k]->member = x;
     }
-    Sample s;
-    double* out[] = {&s.t_s,           &s.theta_deg,    &s.theta_ref_deg, &s.voltage_V,
-                     &s.temperature_C, &s.martensite,   &s.stress_MPa,    &s.omega_deg_s,
-                     &s.beta_hat,      &s.error_deg,    &s.energy_J,      &s.saturated_time_s,
-                     &s.command_V,     &s.latent_heat_J};
-    static_assert(std::size(out) == kSampleColumns.size());
-    for (std::size_t k = 0; k < v.size(); ++k) *out[k] = v[k];
     if (!std::isfinite(s.t_s) || !std::isfinite(s.theta_deg)) {
       throw std::runtime_error("line " + std::to_string(line_no) +
                                ": t_s and theta_deg must be numbers");

@@ -1,4 +1,4 @@
-// CSV logs of runs: the columns of kSampleColumns with a header row, one sample a row.
+// CSV logs of runs: the columns of kSampleFields with a header row, one sample a row.
 #pragma once
 
 #include <filesystem>
@@ -27,7 +27,7 @@ struct CsvLog {
 };
 
 /// Reads a log this project wrote, or any CSV with at least `t_s` and `theta_deg` columns
-/// (others of kSampleColumns are used when present, missing ones read as NaN; unknown ones
+/// (others of kSampleFields are used when present, missing ones read as NaN; unknown ones
 /// are ignored). '#' lines are comments. Times must increase. Throws std::runtime_error
 /// naming the line and column on bad input; a message never quotes more than 30 bytes of
 /// a cell, and no other content of the file.

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <cmath>
+#include <cstdlib>
 #include <type_traits>
 
 #include "core/text.hpp"
@@ -43,16 +44,17 @@ struct CvodeIntegrator::Callbacks {
   static void error(int code, const char* module, const char* function, char* msg, void* self_ptr);
 };
 
-namespace {
-
-void check(int flag, const char* what, const std::string& detail = {}) {
-  if (flag < 0) {
-    throw SolverError(0.0, std::string(what) + " failed (CVODE flag " + std::to_string(flag) + ")" +
-                               (detail.empty() ? "" : ": " + detail));
-  }
+void CvodeIntegrator::check(int flag, const char* what, const std::string& detail) const {
+  if (flag >= 0) return;
+  // The simulated time CVODE has reached (0 before the first step), and the flag's name.
+  double t = 0.0;
+  if (h_ && h_->mem) CVodeGetCurrentTime(h_->mem.get(), &t);
+  char* name = CVodeGetReturnFlagName(flag);
+  const std::string flag_name = name ? name : std::to_string(flag);
+  std::free(name);
+  throw SolverError(
+      t, std::string(what) + " failed (" + flag_name + ")" + (detail.empty() ? "" : ": " + detail));
 }
-
-}  // namespace
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& settings)
     : h_(std::make_unique<Handles>()), system_(system), settings_(settings) {
@@ -118,8 +120,10 @@ CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, doub
   if (flag < 0) {
     double tcur = tret;
     CVodeGetCurrentTime(mem, &tcur);
-    throw SolverError(
-        tcur, last_error_.empty() ? "CVODE failed with flag " + std::to_string(flag) : last_error_);
+    char* name = CVodeGetReturnFlagName(flag);
+    const std::string flag_name = name ? name : std::to_string(flag);
+    std::free(name);
+    throw SolverError(tcur, last_error_.empty() ? "CVODE failed (" + flag_name + ")" : last_error_);
   }
   const double* data = N_VGetArrayPointer(h_->y.get());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];

@@ -47,6 +47,9 @@ class CvodeIntegrator {
   struct Callbacks;  // the C callbacks, defined with SUNDIALS' types in the .cpp
   friend struct Callbacks;
   void count_before_restart();
+  /// Throws SolverError for a negative CVODE flag, with the simulated time reached and the
+  /// flag's name (CV_TOO_CLOSE, …).
+  void check(int flag, const char* what, const std::string& detail = {}) const;
 
   struct Handles;
   std::unique_ptr<Handles> h_;

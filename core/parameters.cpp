@@ -1,4 +1,5 @@
 #include "core/parameters.hpp"
+#include "core/units.hpp"
 
 #include <cmath>
 
@@ -7,7 +8,7 @@
 namespace smarm {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kDeg = units::kRadPerDeg;  // a scenario's degrees to the stored radians
 
 // clang-format off
 constexpr PlantParameterInfo kPlantTable[] = {

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/units.hpp"
+
 namespace smarm {
 
 /// What decides whether the wire is heating or cooling, for the phase model (docs/model.md
@@ -51,17 +53,17 @@ struct PlantParameters {
   double T_amb_C = 25.0;  ///< Ambient temperature.
 
   // Joint and link.
-  double coupler_radius_m = 7.5e-3;                           ///< r.
-  double k_s_Nm_per_rad = 0.0018 * 180.0 / std::numbers::pi;  ///< Torsional spring.
-  double b_s_Nms_per_rad = 0.5;                               ///< Spring friction.
-  double c_Nms_per_rad = 0.1;                                 ///< Joint viscous term C.
-  double link_mass_kg = 0.015;                                ///< Moving link mass.
-  double link_length_m = 0.150;                               ///< Moving link length L.
-  double fixed_link_length_m = 0.100;  ///< Fixed (base) link length; geometry only.
+  double coupler_radius_m = 7.5e-3;                    ///< r.
+  double k_s_Nm_per_rad = 0.0018 * units::kDegPerRad;  ///< Torsional spring.
+  double b_s_Nms_per_rad = 0.5;                        ///< Spring friction.
+  double c_Nms_per_rad = 0.1;                          ///< Joint viscous term C.
+  double link_mass_kg = 0.015;                         ///< Moving link mass.
+  double link_length_m = 0.150;                        ///< Moving link length L.
+  double fixed_link_length_m = 0.100;                  ///< Fixed (base) link length; geometry only.
   double gravity_m_per_s2 = 9.81;
-  double theta_min_rad = 0.0;                              ///< Lower end stop.
-  double theta_max_rad = 85.0 * std::numbers::pi / 180.0;  ///< Upper end stop.
-  double stop_stiffness_Nm_per_rad = 100.0;                ///< Stiffness of the end stops.
+  double theta_min_rad = 0.0;                       ///< Lower end stop.
+  double theta_max_rad = 85.0 * units::kRadPerDeg;  ///< Upper end stop.
+  double stop_stiffness_Nm_per_rad = 100.0;         ///< Stiffness of the end stops.
   double stop_damping_Nms_per_rad = 0.2;  ///< Damping of the end stops (while in contact).
 
   // Derived quantities.

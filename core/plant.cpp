@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "core/thermal.hpp"
+#include "core/units.hpp"
 
 namespace smarm {
 namespace {
 
-constexpr double kKelvin = 273.15;
+constexpr double kKelvin = units::kKelvinOffset;
 // Two shifted temperatures this close count as equal when deciding whether the state sits
 // at a branch's take-over point or past it. Either way ξ ends on the branch; what it decides
 // is whether ξ first jumps by at most slope × tolerance ≈ 1e-7 (docs/model.md §3.3). The

@@ -23,17 +23,51 @@ struct Sample {
   double latent_heat_J = 0.0;     ///< Latent heat released since t = 0 (absorbed when < 0).
 };
 
-/// CSV column names, in order: the required ones of the CLI first, then extras.
-inline constexpr std::array<std::string_view, 14> kSampleColumns = {
-    "t_s",        "theta_deg",        "theta_ref_deg", "voltage_V",    "temperature_C",
-    "martensite", "stress_MPa",       "omega_deg_s",   "beta_hat",     "error_deg",
-    "energy_J",   "saturated_time_s", "command_V",     "latent_heat_J"};
+/// One logged quantity: its CSV column (name and unit in one), the symbol and unit people
+/// read, what it is, and the member that holds it. The CSV header, writer and reader, the
+/// plots' curves and docs/model.md §8 all follow this table, in this order; a new logged
+/// quantity is a member of Sample and a row here.
+struct SampleField {
+  std::string_view column;  ///< "theta_deg"
+  std::string_view symbol;  ///< "θ"
+  std::string_view unit;    ///< "deg" (empty: a pure number)
+  std::string_view description;
+  double Sample::*member;
+};
 
-/// The sample's values in kSampleColumns order.
-inline std::array<double, 14> values(const Sample& s) {
-  return {s.t_s,        s.theta_deg,        s.theta_ref_deg, s.voltage_V,    s.temperature_C,
-          s.martensite, s.stress_MPa,       s.omega_deg_s,   s.beta_hat,     s.error_deg,
-          s.energy_J,   s.saturated_time_s, s.command_V,     s.latent_heat_J};
+inline constexpr auto kSampleFields = std::to_array<SampleField>({
+    {"t_s", "t", "s", "simulated time", &Sample::t_s},
+    {"theta_deg", "θ", "deg", "joint angle", &Sample::theta_deg},
+    {"theta_ref_deg", "θ_d", "deg", "reference angle (nan without one)", &Sample::theta_ref_deg},
+    {"voltage_V", "V", "V", "applied (saturated) voltage", &Sample::voltage_V},
+    {"temperature_C", "T", "°C", "wire temperature", &Sample::temperature_C},
+    {"martensite", "ξ", "", "martensite fraction", &Sample::martensite},
+    {"stress_MPa", "σ", "MPa", "wire stress", &Sample::stress_MPa},
+    {"omega_deg_s", "ω", "deg/s", "joint rate", &Sample::omega_deg_s},
+    {"beta_hat", "β̂", "V", "adaptive estimate (nan for other controllers)", &Sample::beta_hat},
+    {"error_deg", "e", "deg", "θ_d − θ (nan without a reference)", &Sample::error_deg},
+    {"energy_J", "E", "J", "∫ V²/R_wire dt since t = 0", &Sample::energy_J},
+    {"saturated_time_s", "t_sat", "s", "time with the command beyond a limit",
+     &Sample::saturated_time_s},
+    {"command_V", "u", "V", "controller command before saturation", &Sample::command_V},
+    {"latent_heat_J", "E_lat", "J", "latent heat released since t = 0 (absorbed: < 0)",
+     &Sample::latent_heat_J},
+});
+inline constexpr std::size_t kNumSampleFields = kSampleFields.size();
+
+/// The sample's values in kSampleFields order.
+inline std::array<double, kNumSampleFields> values(const Sample& s) {
+  std::array<double, kNumSampleFields> v{};
+  for (std::size_t i = 0; i < kNumSampleFields; ++i) v[i] = s.*kSampleFields[i].member;
+  return v;
+}
+
+/// The field of a CSV column name, if it is one.
+inline const SampleField* sample_field(std::string_view column) {
+  for (const SampleField& f : kSampleFields) {
+    if (f.column == column) return &f;
+  }
+  return nullptr;
 }
 
 }  // namespace smarm

@@ -10,6 +10,7 @@
 #include "core/open_loop_controller.hpp"
 #include "core/plant.hpp"
 #include "core/signal.hpp"
+#include "core/units.hpp"
 
 namespace smarm {
 namespace {
@@ -24,7 +25,7 @@ constexpr int kLatent = 4;
 constexpr int kEnergy = 5;
 constexpr int kSatTime = 6;
 constexpr int kController = 7;
-constexpr double kPaPerMPa = 1e6;
+constexpr double kPaPerMPa = units::kPaPerMPa;
 
 // Root functions after the plant's: the two voltage limits.
 constexpr int kRootVmax = Plant::kNumSwitches;
@@ -45,7 +46,7 @@ bool same_instant(double a, double b) {
          std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = units::kDegPerRad;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -308,7 +309,7 @@ class Simulator::Impl final : public OdeSystem {
 
   void build_reference() {
     reference_.reset();
-    if (scenario_.reference) reference_.emplace(*scenario_.reference, std::numbers::pi / 180.0);
+    if (scenario_.reference) reference_.emplace(*scenario_.reference, units::kRadPerDeg);
   }
 
   void update_segment_end() {

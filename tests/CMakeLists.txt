@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(smarm_core_tests
   core/convergence_test.cpp
+  core/csv_test.cpp
   core/file_io_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
@@ -18,7 +19,8 @@ add_executable(smarm_core_tests
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
-  SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
+  SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
+  SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)

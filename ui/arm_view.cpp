@@ -18,11 +18,13 @@
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 
+#include "core/units.hpp"
+
 namespace smarm::ui {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kRadPerDeg = units::kRadPerDeg;
 // The scene is in millimetres: the arm is 250 mm across.
 constexpr double kMm = 1000.0;
 constexpr double kBarTop_C = 200.0;
@@ -93,7 +95,7 @@ osg::Vec3 xz(double x, double z, double y = 0.0) {
 
 osg::Matrix rotation_of(double theta_deg) {
   // θ raises the hanging link towards +x: a rotation by −θ about +y.
-  return osg::Matrix::rotate(-theta_deg * kDeg, osg::Vec3(0, 1, 0));
+  return osg::Matrix::rotate(-theta_deg * kRadPerDeg, osg::Vec3(0, 1, 0));
 }
 
 }  // namespace
@@ -254,7 +256,7 @@ void ArmView::update_scene() {
     static_parts_->addChild(spring_geode);
     // End-stop marks at θ_min and θ_max.
     for (double th : {plant_.theta_min_rad, plant_.theta_max_rad}) {
-      auto* stop = new osg::MatrixTransform(rotation_of(th / kDeg));
+      auto* stop = new osg::MatrixTransform(rotation_of(th / kRadPerDeg));
       stop->addChild(solid(new osg::Box(xz(0, -r - 26.0, -14.0), 3.0f, 3.0f, 16.0f),
                            osg::Vec4(0.8f, 0.2f, 0.2f, 1.0f)));
       static_parts_->addChild(stop);
@@ -304,7 +306,7 @@ void ArmView::update_scene() {
     wire.push_back(xz(wheel_x + 12.5 * std::cos(a), wheel_z + 12.5 * std::sin(a), y));
   }
   wire.push_back(xz(0.0, r + 0.5, y));
-  const double anchor = state_.theta_deg * kDeg;  // from +x towards +z
+  const double anchor = state_.theta_deg * kRadPerDeg;  // from +x towards +z
   const int n = 24;
   for (int i = 1; i <= n; ++i) {
     const double a = kPi / 2 + (anchor - kPi / 2) * i / n;
@@ -332,7 +334,7 @@ void ArmView::update_scene() {
   arc.push_back(xz(0, 0, -14.0));
   const int m = std::max(2, static_cast<int>(std::abs(state_.theta_deg) / 2.0));
   for (int i = 0; i <= m; ++i) {
-    const double a = -kPi / 2 + state_.theta_deg * kDeg * i / m;
+    const double a = -kPi / 2 + state_.theta_deg * kRadPerDeg * i / m;
     arc.push_back(xz(R * std::cos(a), R * std::sin(a), -14.0));
   }
   set_points(arc_, arc);

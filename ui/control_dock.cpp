@@ -10,13 +10,14 @@
 #include <QVBoxLayout>
 #include <numbers>
 
+#include "core/units.hpp"
 #include "ui/labeled_slider.hpp"
 #include "ui/signal_editor.hpp"
 
 namespace smarm::ui {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = units::kDegPerRad;
 
 }  // namespace
 

@@ -24,6 +24,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/units.hpp"
+
 namespace smarm::ui {
 
 // A window onto the run history as (x, y) points, without copying the samples.
@@ -70,7 +72,7 @@ class HistorySeries : public QwtSeriesData<QPointF> {
 
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = units::kDegPerRad;
 constexpr std::size_t kMaxPointsPerCurve = 4000;
 
 // Reads values under the cursor with their units; zooms with a rubber band.
