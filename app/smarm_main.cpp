@@ -20,7 +20,9 @@
 #include "core/metrics.hpp"
 #include "core/ode_system.hpp"
 #include "core/presets.hpp"
+#include "core/run_summary.hpp"
 #include "core/scenario.hpp"
+#include "core/scenario_document.hpp"
 #include "core/simulator.hpp"
 #include "core/sweep.hpp"
 #include "core/text.hpp"
@@ -180,74 +182,6 @@ std::vector<std::string> figure_paths([[maybe_unused]] const OpenFigures& open) 
   return paths;
 }
 
-// The override (from --set) that a scenario error is about, if any: one on the same key,
-// else one on a key beside it (v_min_V set too high is reported on v_max_V).
-const std::string* override_for(const std::vector<std::string>& overrides, const std::string& key) {
-  for (const auto& o : overrides) {
-    const std::string path = o.substr(0, o.find('='));
-    if (key == path || key.starts_with(path + ".") || path.starts_with(key + ".")) return &o;
-  }
-  const std::string parent =
-      key.substr(0, key.rfind('.') == std::string::npos ? 0 : key.rfind('.'));
-  if (parent.empty()) return nullptr;
-  for (const auto& o : overrides) {
-    const std::string path = o.substr(0, o.find('='));
-    if (path.rfind('.') != std::string::npos && path.substr(0, path.rfind('.')) == parent)
-      return &o;
-  }
-  return nullptr;
-}
-
-struct ScenarioDocument {
-  json doc;
-  std::string source;
-  std::filesystem::path base_dir;
-};
-
-// The scenario JSON from a file or a preset, with --set overrides applied.
-ScenarioDocument load_document(const std::string& file, const std::string& preset,
-                               const std::vector<std::string>& overrides) {
-  ScenarioDocument d;
-  std::string text;
-  if (!file.empty() && !preset.empty())
-    throw BadInput("give a scenario FILE or --preset NAME, not both");
-  if (!preset.empty()) {
-    bool found = false;
-    for (const auto& p : smarm::presets()) {
-      if (p.name == preset) {
-        text = p.json;
-        found = true;
-      }
-    }
-    if (!found) smarm::load_preset(preset);  // throws the "unknown preset" error
-    d.source = "preset " + preset;
-  } else if (!file.empty()) {
-    text = smarm::read_scenario_text(file);
-    d.source = file;
-    d.base_dir = std::filesystem::path(file).parent_path();
-  } else {
-    throw BadInput("give a scenario FILE or --preset NAME (see 'smarm presets')");
-  }
-  d.doc = smarm::parse_json_text(text, d.source);
-  if (!d.doc.is_object())
-    throw smarm::ScenarioError(d.source, "", "a scenario must be a JSON object");
-  for (const auto& o : overrides) smarm::apply_override(d.doc, o);
-  return d;
-}
-
-// Parses a document, blaming the --set override an error is about, if any.
-smarm::Scenario parse_document(const ScenarioDocument& d,
-                               const std::vector<std::string>& overrides) {
-  try {
-    return smarm::scenario_from_json(d.doc, d.source, d.base_dir);
-  } catch (const smarm::ScenarioError& e) {
-    if (const std::string* o = override_for(overrides, e.key())) {
-      throw smarm::ScenarioError("--set " + *o, e.key(), e.reason());
-    }
-    throw;
-  }
-}
-
 struct RunOptions {
   FigureRequest figures;
   std::string file;
@@ -260,10 +194,10 @@ struct RunOptions {
 };
 
 smarm::Scenario build_scenario(const RunOptions& opt) {
-  ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
+  smarm::ScenarioDocument d = smarm::load_scenario_document(opt.file, opt.preset, opt.overrides);
   if (!opt.duration.empty()) d.doc["duration_s"] = parse_seconds("--duration", opt.duration);
   try {
-    return parse_document(d, opt.overrides);
+    return smarm::parse_scenario_document(d, opt.overrides);
   } catch (const smarm::ScenarioError& e) {
     if (!opt.duration.empty() && e.key() == "duration_s") {
       throw smarm::ScenarioError("--duration " + opt.duration, "", e.reason());
@@ -271,8 +205,6 @@ smarm::Scenario build_scenario(const RunOptions& opt) {
     throw;
   }
 }
-
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // Shows how far a long run has got: on a terminal a line that updates, otherwise a line
 // every 10 %. Quiet for runs that end within two seconds.
@@ -341,43 +273,15 @@ int run(const RunOptions& opt) {
     smarm::write_csv(csv->file->stream(), samples);
     commit(*csv);
   }
-  const smarm::RunMetrics m = smarm::compute_metrics(samples, metrics_from_s);
-  const smarm::SolverStats stats = sim.stats();
-  if (opt.json_summary) {
-    json out = {{"scenario", scenario.name},
-                {"duration_s", scenario.duration_s},
-                {"metrics_from_s", m.from_s},
-                {"rms_error_deg", number_or_null(m.rms_error_deg)},
-                {"max_error_deg", number_or_null(m.max_error_deg)},
-                {"peak_temperature_C", m.peak_temperature_C},
-                {"energy_J", m.energy_J},
-                {"saturated_fraction", m.saturated_fraction},
-                {"solver_steps", stats.steps},
-                {"solver_events", stats.events},
-                {"wall_time_ms", wall_ms},
-                {"samples", samples.size()}};
-    if (csv) out["csv"] = *opt.csv;
-    const std::string text = out.dump(-1, ' ', false, json::error_handler_t::replace);
-    std::fprintf(summary_out, "%s\n", text.c_str());
-  } else {
-    auto line = [&](const char* name, const std::string& value, const char* unit) {
-      std::fprintf(summary_out, "  %-20s %12s %s\n", name, value.c_str(), unit);
-    };
-    std::fprintf(
-        summary_out, "%s: %s controller, %s s, %zu samples (metrics over t >= %s s)\n",
-        scenario.name.c_str(), std::string(smarm::to_string(scenario.controller.type)).c_str(),
-        smarm::num(scenario.duration_s).c_str(), samples.size(), smarm::num(m.from_s).c_str());
-    line("rms_error_deg", smarm::num(m.rms_error_deg), "deg");
-    line("max_error_deg", smarm::num(m.max_error_deg), "deg");
-    line("peak_temperature_C", smarm::num(m.peak_temperature_C), "°C");
-    line("energy_J", smarm::num(m.energy_J), "J");
-    line("saturated_fraction", smarm::num(m.saturated_fraction), "");
-    line("solver_steps", std::to_string(stats.steps), "");
-    line("wall_time_ms", smarm::num(wall_ms), "ms");
-    if (csv && !csv_on_stdout) std::fprintf(summary_out, "  wrote %s\n", opt.csv->c_str());
-    for (const auto& f : figure_paths(figures))
-      std::fprintf(summary_out, "  wrote %s\n", f.c_str());
-  }
+  smarm::RunSummary summary =
+      smarm::summarize(scenario, samples, metrics_from_s, sim.stats(), wall_ms);
+  if (csv && !csv_on_stdout) summary.csv = *opt.csv;
+  summary.figures = figure_paths(figures);
+  const std::string text =
+      opt.json_summary
+          ? smarm::summary_json(summary).dump(-1, ' ', false, json::error_handler_t::replace) + "\n"
+          : smarm::summary_text(summary);
+  std::fputs(text.c_str(), summary_out);
   return 0;
 }
 
@@ -441,37 +345,21 @@ int parse_jobs(const std::string& text) {
 }
 
 int sweep(const SweepOptions& opt) {
-  const ScenarioDocument d = load_document(opt.file, opt.preset, opt.overrides);
-  const smarm::Scenario base = parse_document(d, opt.overrides);  // valid on its own
+  const smarm::ScenarioDocument d =
+      smarm::load_scenario_document(opt.file, opt.preset, opt.overrides);
+  const smarm::Scenario base = smarm::parse_scenario_document(d, opt.overrides);
   if (opt.grids.empty()) throw BadInput("give at least one --grid KEY=FROM:TO:N");
   const int jobs = parse_jobs(opt.jobs);
   const double metrics_from_s = parse_seconds("--metrics-from", opt.metrics_from);
-  // Every gridded key must be a number of the scenario: a typo is bad input, not N failed rows.
-  const json full = smarm::scenario_to_json(base);
   std::vector<smarm::GridAxis> axes;
   double total = 1.0;
   bool duration_gridded = false;
   for (const auto& g : opt.grids) {
     axes.push_back(smarm::parse_grid(g));
-    const std::string& key = axes.back().key;
-    for (std::size_t k = 0; k + 1 < axes.size(); ++k) {
-      if (axes[k].key == key) throw BadInput("--grid " + g + ": " + key + " is gridded twice");
-    }
-    const json* node = &full;
-    for (std::size_t begin = 0; node;) {
-      const auto dot = key.find('.', begin);
-      const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
-      node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
-      if (dot == std::string::npos) break;
-      begin = dot + 1;
-    }
-    if (!node || !node->is_number()) {
-      throw BadInput("--grid " + g + ": " + key +
-                     " is not a numeric key of the scenario (see docs/model.md)");
-    }
-    duration_gridded = duration_gridded || key == "duration_s";
+    duration_gridded = duration_gridded || axes.back().key == "duration_s";
     total *= static_cast<double>(axes.back().values.size());
   }
+  smarm::check_grid_keys(base, axes, opt.grids);
   if (total > 1e6)
     throw BadInput("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
   if (!(metrics_from_s >= 0.0)) throw BadInput("--metrics-from: must not be negative");

@@ -23,7 +23,9 @@ add_library(smarm_core STATIC
   phase.cpp
   plant.cpp
   presets.cpp
+  run_summary.cpp
   scenario.cpp
+  scenario_document.cpp
   signal.cpp
   simulator.cpp
   sweep.cpp

@@ -1,7 +1,12 @@
-// Summary figures of a run, over the samples with t ≥ from_s.
+// Summary figures of a run, over the samples with t ≥ from_s, as one table: the text and
+// JSON summaries of `smarm run` and the columns of a sweep all follow kMetrics, in order.
+// A new metric is a member of RunMetrics, a row of kMetrics, and its line in
+// compute_metrics() (or, for the solver's figures, where the run is made).
 #pragma once
 
+#include <array>
 #include <span>
+#include <string_view>
 
 #include "core/sample.hpp"
 
@@ -14,10 +19,43 @@ struct RunMetrics {
   double peak_temperature_C = 0.0;
   double energy_J = 0.0;            ///< ∫ V²/R_wire dt over the window.
   double saturated_fraction = 0.0;  ///< Share of the window with the command beyond a limit.
+  double solver_steps = 0.0;        ///< CVODE's internal steps over the whole run.
+  double solver_events = 0.0;       ///< Mode changes handled over the whole run.
+  double wall_time_ms = 0.0;        ///< Wall-clock time the run took.
   long samples = 0;                 ///< Samples in the window.
 };
 
-/// Throws std::invalid_argument when no sample lies in the window.
+/// One summary figure: its name (JSON key, sweep column), unit, how it is computed, where it
+/// lives, and whether a run that failed still has it.
+struct MetricInfo {
+  std::string_view name;
+  std::string_view unit;
+  std::string_view description;
+  double RunMetrics::*member;
+  bool known_when_failed = false;
+  bool whole_number = false;
+};
+
+inline constexpr auto kMetrics = std::to_array<MetricInfo>({
+    {"rms_error_deg", "deg", "RMS of θ_d − θ over the samples in the window",
+     &RunMetrics::rms_error_deg},
+    {"max_error_deg", "deg", "largest |θ_d − θ| over the samples in the window",
+     &RunMetrics::max_error_deg},
+    {"peak_temperature_C", "°C", "highest wire temperature sampled in the window",
+     &RunMetrics::peak_temperature_C},
+    {"energy_J", "J", "∫ V²/R_wire dt over the window (from the integrated state, exact)",
+     &RunMetrics::energy_J},
+    {"saturated_fraction", "", "share of the window with the command beyond a voltage limit",
+     &RunMetrics::saturated_fraction},
+    {"solver_steps", "", "CVODE's internal steps over the whole run", &RunMetrics::solver_steps,
+     false, true},
+    {"solver_events", "", "mode changes (root events) over the whole run",
+     &RunMetrics::solver_events, false, true},
+    {"wall_time_ms", "ms", "wall-clock time of the run", &RunMetrics::wall_time_ms, true},
+});
+
+/// The figures computed from the samples (not the solver's or the wall time's). Throws
+/// std::invalid_argument when no sample lies in the window.
 RunMetrics compute_metrics(std::span<const Sample> samples, double from_s);
 
 }  // namespace smarm

@@ -111,7 +111,8 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
     sim.set_stop_flag(&stop);  // a stop request does not wait for a long run to end
     const std::vector<Sample> samples = sim.run_to_end();
     row.metrics = compute_metrics(samples, metrics_from_s_);
-    row.solver_steps = sim.stats().steps;
+    row.metrics->solver_steps = static_cast<double>(sim.stats().steps);
+    row.metrics->solver_events = static_cast<double>(sim.stats().events);
   } catch (const Interrupted&) {
     return;  // not finished: the row is left out
   } catch (const ScenarioError& e) {
@@ -123,6 +124,7 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
   }
   row.wall_time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (row.metrics) row.metrics->wall_time_ms = row.wall_time_ms;
   row.finished = true;
 }
 
@@ -159,14 +161,9 @@ const std::vector<SweepRow>& Sweep::run(
   return rows_;
 }
 
-std::vector<std::string_view> sweep_metric_columns() {
-  return {"rms_error_deg",      "max_error_deg", "peak_temperature_C", "energy_J",
-          "saturated_fraction", "solver_steps",  "wall_time_ms"};
-}
-
 void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows) {
   for (const auto& a : sweep.axes()) out << a.key << ',';
-  for (auto c : sweep_metric_columns()) out << c << ',';
+  for (const MetricInfo& m : kMetrics) out << m.name << ',';
   out << "error\n";
   char buf[40];
   auto put = [&](double v) {
@@ -180,17 +177,15 @@ void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<Sw
   for (const SweepRow& r : rows) {
     if (!r.finished) continue;
     for (double v : r.grid_values) put(v);
-    if (r.metrics) {
-      const RunMetrics& m = *r.metrics;
-      for (double v : {m.rms_error_deg, m.max_error_deg, m.peak_temperature_C, m.energy_J,
-                       m.saturated_fraction}) {
-        put(v);
+    for (const MetricInfo& m : kMetrics) {
+      if (r.metrics) {
+        put((*r.metrics).*m.member);
+      } else if (m.known_when_failed) {
+        put(r.wall_time_ms);  // a failed run still took its time
+      } else {
+        out << ',';
       }
-      put(static_cast<double>(r.solver_steps));
-    } else {
-      out << ",,,,,,";
     }
-    put(r.wall_time_ms);
     out << csv_field(r.error) << '\n';
   }
 }

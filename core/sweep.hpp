@@ -28,11 +28,10 @@ struct GridAxis {
 GridAxis parse_grid(std::string_view spec);
 
 struct SweepRow {
-  std::vector<double> grid_values;  ///< One per axis, in axis order.
-  bool finished = false;            ///< Ran to the end (or failed); false if stopped first.
-  std::optional<RunMetrics> metrics;
-  long solver_steps = 0;
-  double wall_time_ms = 0.0;
+  std::vector<double> grid_values;    ///< One per axis, in axis order.
+  bool finished = false;              ///< Ran to the end (or failed); false if stopped first.
+  std::optional<RunMetrics> metrics;  ///< With the solver's figures and the wall time.
+  double wall_time_ms = 0.0;          ///< Also for a run that failed.
   std::string error;  ///< Non-empty when the run failed (bad value or solver failure).
 };
 
@@ -63,10 +62,7 @@ class Sweep {
   std::vector<SweepRow> rows_;
 };
 
-/// The metric columns of a sweep row (and of `smarm run`'s summary), in order.
-std::vector<std::string_view> sweep_metric_columns();
-
-/// Writes a header (grid keys, metric columns, "error") and the finished rows.
+/// Writes a header (grid keys, the metrics of kMetrics, "error") and the finished rows.
 void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows);
 
 }  // namespace smarm

@@ -67,7 +67,7 @@ TEST(Sweep, OneJobAndTwoJobsGiveTheSameNumbers) {
   for (std::size_t i = 0; i < ra.size(); ++i) {
     EXPECT_EQ(ra[i].metrics->rms_error_deg, rb[i].metrics->rms_error_deg);
     EXPECT_EQ(ra[i].metrics->energy_J, rb[i].metrics->energy_J);
-    EXPECT_EQ(ra[i].solver_steps, rb[i].solver_steps);
+    EXPECT_EQ(ra[i].metrics->solver_steps, rb[i].metrics->solver_steps);
   }
 }
 
@@ -88,7 +88,7 @@ TEST(Sweep, AFailingRunKeepsItsRowAndTheOthersGoOn) {
   std::getline(in, header);
   EXPECT_EQ(header,
             "controller.Gamma,rms_error_deg,max_error_deg,peak_temperature_C,energy_J,"
-            "saturated_fraction,solver_steps,wall_time_ms,error");
+            "saturated_fraction,solver_steps,solver_events,wall_time_ms,error");
   std::string line;
   int n = 0;
   while (std::getline(in, line)) ++n;

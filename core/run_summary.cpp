@@ -1,0 +1,61 @@
+#include "core/run_summary.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "core/text.hpp"
+
+namespace smarm {
+
+RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
+                     double metrics_from_s, const SolverStats& stats, double wall_time_ms) {
+  RunSummary s;
+  s.scenario = scenario.name;
+  s.controller = std::string(to_string(scenario.controller.type));
+  s.duration_s = scenario.duration_s;
+  s.samples = samples.size();
+  s.metrics = compute_metrics(samples, metrics_from_s);
+  s.metrics.solver_steps = static_cast<double>(stats.steps);
+  s.metrics.solver_events = static_cast<double>(stats.events);
+  s.metrics.wall_time_ms = wall_time_ms;
+  return s;
+}
+
+std::string summary_text(const RunSummary& s) {
+  std::string out = s.scenario + ": " + s.controller + " controller, " + num(s.duration_s) +
+                    " s, " + std::to_string(s.samples) +
+                    " samples (metrics over t >= " + num(s.metrics.from_s) + " s)\n";
+  char line[160];
+  for (const MetricInfo& m : kMetrics) {
+    const double v = s.metrics.*m.member;
+    const std::string value = m.whole_number ? std::to_string(static_cast<long long>(v)) : num(v);
+    std::snprintf(line, sizeof line, "  %-20s %12s %s\n", std::string(m.name).c_str(),
+                  value.c_str(), std::string(m.unit).c_str());
+    out += line;
+  }
+  if (s.csv) out += "  wrote " + *s.csv + "\n";
+  for (const auto& f : s.figures) out += "  wrote " + f + "\n";
+  return out;
+}
+
+nlohmann::json summary_json(const RunSummary& s) {
+  nlohmann::json out = {
+      {"scenario", s.scenario}, {"duration_s", s.duration_s}, {"metrics_from_s", s.metrics.from_s}};
+  for (const MetricInfo& m : kMetrics) {
+    const double v = s.metrics.*m.member;
+    if (!std::isfinite(v)) {
+      out[std::string(m.name)] = nullptr;
+    } else if (m.whole_number) {
+      out[std::string(m.name)] = static_cast<long long>(v);
+    } else {
+      out[std::string(m.name)] = v;
+    }
+  }
+  out["samples"] = s.samples;
+  if (s.csv) out["csv"] = *s.csv;
+  return out;
+}
+
+}  // namespace smarm

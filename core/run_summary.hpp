@@ -1,0 +1,39 @@
+// What `smarm run` reports about a run, as text and as JSON, from the metric table
+// (core/metrics.hpp): one place for the summary's keys, units and order.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/metrics.hpp"
+#include "core/sample.hpp"
+#include "core/scenario.hpp"
+#include "core/simulator.hpp"
+
+namespace smarm {
+
+struct RunSummary {
+  std::string scenario;
+  std::string controller;
+  double duration_s = 0.0;
+  std::size_t samples = 0;
+  RunMetrics metrics;
+  std::optional<std::string> csv;    ///< Where the samples went, if a file.
+  std::vector<std::string> figures;  ///< Figures written.
+};
+
+/// The metrics of the samples over t ≥ from_s with the solver's figures and the wall time.
+RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
+                     double metrics_from_s, const SolverStats& stats, double wall_time_ms);
+
+/// A header line, one line per metric (name, value, unit), then the files written.
+std::string summary_text(const RunSummary& s);
+/// One JSON object: scenario, duration_s, metrics_from_s, every metric (null where NaN),
+/// samples, and csv when a file was written.
+nlohmann::json summary_json(const RunSummary& s);
+
+}  // namespace smarm
