@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/csv.hpp"
+#include "core/figure_plugin.hpp"
 #include "core/file_io.hpp"
 #include "core/metrics.hpp"
 #include "core/ode_system.hpp"
@@ -26,12 +27,6 @@
 #include "core/simulator.hpp"
 #include "core/sweep.hpp"
 #include "core/text.hpp"
-
-#ifdef SMARM_WITH_FIGURES
-#include <QApplication>
-
-#include "ui/figure.hpp"
-#endif
 
 namespace {
 
@@ -106,79 +101,61 @@ void commit(Output& o) {
   }
 }
 
-#ifdef SMARM_WITH_FIGURES
 struct OpenFigures {
-  std::vector<std::pair<Output, smarm::ui::FigureFormat>> outputs;
-  smarm::ui::FigureOptions options;
+  std::vector<std::pair<Output, smarm::FigureRequest>> outputs;
 };
-#else
-struct OpenFigures {};
-#endif
 
 // Checks the figure options and opens their files, before any work.
 OpenFigures open_figures(const FigureRequest& f) {
   OpenFigures open;
   if (!f.any()) return open;
-#ifndef SMARM_WITH_FIGURES
-  throw BadInput(
-      "--png/--svg/--pdf: this smarm was built without the workbench (SMARM_BUILD_GUI=OFF)");
-#else
-  const auto size = smarm::ui::parse_size(QString::fromStdString(f.size));
+  const auto size = smarm::parse_figure_size(f.size);
   if (!size) {
     throw BadInput("--size " + f.size +
                    ": expected WIDTHxHEIGHT in pixels, e.g. 1600x1200 (100 … 20000)");
   }
-  open.options.width_px = size->first;
-  open.options.height_px = size->second;
-  const std::tuple<const std::string*, const char*, const char*, smarm::ui::FigureFormat> wanted[] =
-      {{&f.png, "--png", ".png", smarm::ui::FigureFormat::png},
-       {&f.svg, "--svg", ".svg", smarm::ui::FigureFormat::svg},
-       {&f.pdf, "--pdf", ".pdf", smarm::ui::FigureFormat::pdf}};
+  const std::tuple<const std::string*, const char*, const char*, smarm::FigureFormat> wanted[] = {
+      {&f.png, "--png", ".png", smarm::FigureFormat::png},
+      {&f.svg, "--svg", ".svg", smarm::FigureFormat::svg},
+      {&f.pdf, "--pdf", ".pdf", smarm::FigureFormat::pdf}};
   for (const auto& [path, option, ext, format] : wanted) {
     if (path->empty()) continue;
-    if (std::filesystem::path(*path).extension() != ext) {
+    if (smarm::figure_format_for(*path) != format) {
       throw BadInput(std::string(option) + " " + *path + ": the file name must end in " + ext);
     }
-    open.outputs.emplace_back(open_output(option, *path), format);
+    open.outputs.emplace_back(open_output(option, *path),
+                              smarm::FigureRequest{format, size->first, size->second});
+  }
+  // The plotting plug-in, loaded now so that a missing one fails before the run.
+  try {
+    smarm::load_figure_renderer();
+  } catch (const smarm::FileError& e) {
+    throw BadInput(std::string("--png/--svg/--pdf: ") + e.what());
   }
   return open;
-#endif
 }
 
-// Renders the figures into their open files. Figures need Qt; it runs on the offscreen
-// platform, so no display is needed.
-void write_figures([[maybe_unused]] OpenFigures& open,
-                   [[maybe_unused]] const std::vector<smarm::Sample>& samples,
-                   [[maybe_unused]] const smarm::Scenario& scenario) {
-#ifdef SMARM_WITH_FIGURES
+// Renders the figures into their open files and commits them together at the end, so a
+// failure leaves no figure of this run behind.
+void write_figures(OpenFigures& open, const std::vector<smarm::Sample>& samples,
+                   const smarm::Scenario& scenario) {
   if (open.outputs.empty()) return;
-  qputenv("QT_QPA_PLATFORM", "offscreen");
-  // Qt's own chatter (runtime folders, paint-engine notes) would break the one-line errors.
-  qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {});
-  static int argc = 1;
-  static char name[] = "smarm";
-  static char* argv[] = {name, nullptr};
-  static QApplication* app = new QApplication(argc, argv);
-  (void)app;
-  for (auto& [out, format] : open.outputs) {
-    QByteArray bytes;
-    try {
-      bytes = smarm::ui::render_figure(samples, scenario, format, open.options);
-    } catch (const std::exception& e) {
-      throw BadInput(out.option + " " + out.path + ": " + e.what());
-    }
-    out.file->write(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  std::vector<smarm::FigureRequest> requests;
+  for (const auto& [out, request] : open.outputs) requests.push_back(request);
+  std::vector<std::string> files;
+  try {
+    files = smarm::load_figure_renderer()(samples, scenario, requests);
+  } catch (const std::exception& e) {
+    throw BadInput(open.outputs.front().first.option + " " + open.outputs.front().first.path +
+                   ": " + e.what());
   }
-  // Committed together at the end, so a failure leaves no figure of this run behind.
-  for (auto& [out, format] : open.outputs) commit(out);
-#endif
+  for (std::size_t i = 0; i < files.size(); ++i) open.outputs[i].first.file->write(files[i]);
+  for (auto& [out, request] : open.outputs) commit(out);
 }
 
-std::vector<std::string> figure_paths([[maybe_unused]] const OpenFigures& open) {
+std::vector<std::string> figure_paths(const OpenFigures& open) {
   std::vector<std::string> paths;
-#ifdef SMARM_WITH_FIGURES
-  for (const auto& [out, format] : open.outputs) paths.push_back(out.path);
-#endif
+  for (const auto& [out, request] : open.outputs) paths.push_back(out.path);
   return paths;
 }
 

@@ -16,6 +16,7 @@ add_library(smarm_core STATIC
   adaptive_controller.cpp
   controller.cpp
   csv.cpp
+  figure_plugin.cpp
   file_io.cpp
   cvode_integrator.cpp
   metrics.cpp
@@ -32,8 +33,10 @@ add_library(smarm_core STATIC
   thermal.cpp
   ${SMARM_PRESETS_CPP})
 target_include_directories(smarm_core PUBLIC ${PROJECT_SOURCE_DIR})
+# Linked into the figure plug-in (a shared module) as well as into the programs.
+set_target_properties(smarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(smarm_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE smarm_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense)
+          SUNDIALS::sunlinsoldense ${CMAKE_DL_LIBS})
 target_compile_definitions(smarm_core PUBLIC SMARM_VERSION="${PROJECT_VERSION}")

@@ -61,17 +61,6 @@ QString default_title(const Scenario& s) {
 
 }  // namespace
 
-std::optional<std::pair<int, int>> parse_size(const QString& text) {
-  const QStringList parts = text.toLower().split('x');
-  if (parts.size() != 2) return std::nullopt;
-  bool ok_w = false;
-  bool ok_h = false;
-  const int w = parts[0].toInt(&ok_w);
-  const int h = parts[1].toInt(&ok_h);
-  if (!ok_w || !ok_h || w < 100 || h < 100 || w > 20000 || h > 20000) return std::nullopt;
-  return std::pair{w, h};
-}
-
 QImage render_panel_image(const PlotPanel& panel, const QString& title, const FigureOptions& o) {
   QImage image(o.width_px, o.height_px, QImage::Format_ARGB32);
   const int dpm = static_cast<int>(o.dpi / kMmPerInch * 1000.0);
@@ -82,14 +71,6 @@ QImage render_panel_image(const PlotPanel& panel, const QString& title, const Fi
   p.setRenderHint(QPainter::Antialiasing);
   paint_figure(p, panel, title, QRectF(0, 0, o.width_px, o.height_px), o);
   return image;
-}
-
-std::optional<FigureFormat> figure_format_for(const QString& path) {
-  const QString ext = QFileInfo(path).suffix().toLower();
-  if (ext == "png") return FigureFormat::png;
-  if (ext == "svg") return FigureFormat::svg;
-  if (ext == "pdf") return FigureFormat::pdf;
-  return std::nullopt;
 }
 
 QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,
@@ -139,7 +120,7 @@ QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, Fig
 
 void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
                         const FigureOptions& o) {
-  const auto format = figure_format_for(path);
+  const auto format = figure_format_for(path.toStdString());
   const std::string where = path.toStdString();
   if (!format) {
     throw std::runtime_error(where + ": unknown figure format '." +

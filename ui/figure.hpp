@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/figure_plugin.hpp"
 #include "core/sample.hpp"
 #include "core/scenario.hpp"
 #include "ui/plot_panel.hpp"
@@ -23,10 +24,6 @@ struct FigureOptions {
   /// One plot only (PlotPanel::kAngle …, or kXY); empty: the four stacked time plots.
   std::optional<PlotPanel::Plot> only;
 };
-
-enum class FigureFormat { png, svg, pdf };
-/// The format a file name asks for by its extension (.png, .svg, .pdf), if any.
-std::optional<FigureFormat> figure_format_for(const QString& path);
 
 /// The figure of `samples` (the whole run), encoded; throws std::runtime_error when it
 /// cannot be drawn.
@@ -44,8 +41,5 @@ void write_panel_figure(const PlotPanel& panel, const QString& title, const QStr
 /// The same as an image (for the clipboard).
 QImage render_panel_image(const PlotPanel& panel, const QString& title,
                           const FigureOptions& options);
-
-/// Parses "WxH" (pixels), e.g. "1600x1200".
-std::optional<std::pair<int, int>> parse_size(const QString& text);
 
 }  // namespace smarm::ui

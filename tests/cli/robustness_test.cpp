@@ -7,6 +7,8 @@
 #include <unistd.h>
 #include <cstdlib>
 
+#include <array>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -296,6 +298,32 @@ TEST_F(CliRobustness, EveryBadValueIsNamed) {
   expect_one_line(file, 2, "bad.json:1:");
   EXPECT_NE(file.err.find("\\xFF"), std::string::npos) << "the byte is shown, escaped";
   expect_only({"bad.json"});
+}
+
+}  // namespace
+
+namespace {
+
+using namespace smarm::cli_testing;
+
+// smarm links no Qt, no OpenSceneGraph and no OpenGL: it runs where they are not installed,
+// and loads the plotting plug-in only when a figure is asked for (core/figure_plugin.hpp).
+TEST_F(CliTest, TheHeadlessToolLoadsNoGraphicsLibraries) {
+  FILE* pipe = popen(("ldd " + std::string(SMARM_CLI)).c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string libs;
+  std::array<char, 512> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) libs += buf.data();
+  pclose(pipe);
+  ASSERT_FALSE(libs.empty());
+  for (const char* lib : {"libosg", "libGL", "libOpenGL", "libQt5", "libqwt"}) {
+    EXPECT_EQ(libs.find(lib), std::string::npos) << lib << " in:\n" << libs;
+  }
+  // Without the plug-in, a figure is refused before the run, with the reason.
+  const Result r = run_smarm_with_prefix("SMARM_FIGURE_PLUGIN=" + path("none.so") + " ",
+                                         "run --preset step --png " + path("f.png"), dir_);
+  expect_one_line(r, 2, "plotting plug-in");
+  EXPECT_FALSE(fs::exists(path("f.png")));
 }
 
 }  // namespace

@@ -1,0 +1,46 @@
+// Figures without linking the plotting code: `smarm` draws its PNG/SVG/PDF figures through a
+// plug-in (libsmarm_figures.so, built with the workbench from its plots, Qt and Qwt) that it
+// loads only when a figure is asked for. A run without figures loads no Qt, no
+// OpenSceneGraph and no OpenGL, so it works on a cluster node without them.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/sample.hpp"
+#include "core/scenario.hpp"
+
+namespace smarm {
+
+enum class FigureFormat { png, svg, pdf };
+
+/// The format a file name asks for by its extension (.png, .svg, .pdf), if any.
+std::optional<FigureFormat> figure_format_for(std::string_view path);
+
+/// "WxH" in pixels, each 100 … 20000, e.g. "1600x1200".
+std::optional<std::pair<int, int>> parse_figure_size(std::string_view text);
+
+struct FigureRequest {
+  FigureFormat format = FigureFormat::png;
+  int width_px = 1200;
+  int height_px = 1500;
+};
+
+/// Draws the stacked figure of a run once per request and returns the encoded files, in
+/// order. Throws std::runtime_error when it cannot draw.
+using FigureRenderer = std::vector<std::string> (*)(const std::vector<Sample>& samples,
+                                                    const Scenario& scenario,
+                                                    const std::vector<FigureRequest>& requests);
+
+/// The name of the plug-in's entry point: `extern "C" FigureRenderer smarm_figure_renderer()`.
+inline constexpr const char* kFigurePluginEntry = "smarm_figure_renderer";
+inline constexpr const char* kFigurePluginFile = "libsmarm_figures.so";
+
+/// Loads the plug-in (once): from $SMARM_FIGURE_PLUGIN, else beside the executable, else in
+/// ../lib/smarm/ from it. Throws FileError saying where it looked and why it failed.
+FigureRenderer load_figure_renderer();
+
+}  // namespace smarm
