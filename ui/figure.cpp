@@ -32,12 +32,11 @@ void paint_figure(QPainter& p, const PlotPanel& panel, const QString& title, con
         QRectF(target.left() + 0.03 * target.width(), target.top(), 0.94 * target.width(), title_h),
         Qt::AlignCenter | Qt::TextWordWrap, title);
   }
-  std::vector<PlotPanel::Plot> plots;
+  std::vector<int> plots;
   if (o.only) {
     plots.push_back(*o.only);
   } else {
-    plots = {PlotPanel::kAngle, PlotPanel::kVoltage, PlotPanel::kTemperature,
-             PlotPanel::kMartensite};
+    for (std::size_t i = 0; i < panel.time_plot_count(); ++i) plots.push_back(static_cast<int>(i));
   }
   QwtPlotRenderer renderer;
   renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);

@@ -21,8 +21,9 @@ struct FigureOptions {
   int height_px = 1500;
   double dpi = 150.0;
   QString title;  ///< Above the plots; empty: the scenario's name and description.
-  /// One plot only (PlotPanel::kAngle …, or kXY); empty: the four stacked time plots.
-  std::optional<PlotPanel::Plot> only;
+  /// One plot only: the index of a time plot (time_plot_specs()), or PlotPanel::kXYPlot;
+  /// empty: all the time plots, stacked.
+  std::optional<int> only;
 };
 
 /// The figure of `samples` (the whole run), encoded; throws std::runtime_error when it

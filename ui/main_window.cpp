@@ -333,12 +333,13 @@ void MainWindow::build_actions() {
     dialog.setWindowTitle("Export figure");
     auto* form = new QFormLayout(&dialog);
     auto* what = new QComboBox;
-    what->addItem("All four plots, stacked", -1);
-    what->addItem("Angle", PlotPanel::kAngle);
-    what->addItem("Voltage", PlotPanel::kVoltage);
-    what->addItem("Temperature", PlotPanel::kTemperature);
-    what->addItem("Martensite fraction", PlotPanel::kMartensite);
-    what->addItem("Hysteresis (X–Y)", PlotPanel::kXY);
+    constexpr int kStacked = -2;
+    what->addItem("All the time plots, stacked", kStacked);
+    const auto& specs = time_plot_specs();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      what->addItem(specs[i].name, static_cast<int>(i));
+    }
+    what->addItem("Hysteresis (X–Y)", PlotPanel::kXYPlot);
     auto* width = new QSpinBox;
     width->setRange(200, 20000);
     width->setValue(1600);
@@ -370,8 +371,7 @@ void MainWindow::build_actions() {
     o.width_px = width->value();
     o.height_px = height->value();
     o.dpi = dpi->value();
-    if (what->currentData().toInt() >= 0)
-      o.only = static_cast<PlotPanel::Plot>(what->currentData().toInt());
+    if (what->currentData().toInt() != kStacked) o.only = what->currentData().toInt();
     QString error;
     if (!export_figure(path, o, &error)) show_error("Cannot export the figure", error);
   });

@@ -235,77 +235,71 @@ void PlotPanel::build_time_plots() {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
-
-  plots_[kAngle] = make_plot("angle (deg)", this);
-  plots_[kVoltage] = make_plot("voltage (V)", this);
-  plots_[kTemperature] = make_plot("temperature (°C)", this);
-  plots_[kMartensite] = make_plot("martensite ξ (–)", this);
-  set_axis_title(plots_[kMartensite], QwtPlot::xBottom, "time (s)");
-
-  auto add = [&](Plot p, const QString& title, QColor color, Qt::PenStyle style,
-                 double Sample::*y) {
-    auto* curve = make_curve(title, color, style, plots_[p]);
-    auto* series = new HistorySeries(history_, &Sample::t_s, y);
-    curve->setData(series);
-    curves_.push_back(curve);
-    series_.push_back(series);
-  };
-  // Bands first, so the curves are drawn over them.
-  austenite_band_ = make_band(plots_[kTemperature], QColor(255, 140, 40, 90), Qt::Horizontal);
-  martensite_band_ = make_band(plots_[kTemperature], QColor(60, 120, 255, 80), Qt::Horizontal);
-  austenite_band_->setTitle("A_s…A_f");
-  martensite_band_->setTitle("M_f…M_s");
-
-  add(kAngle, "θ", QColor(20, 90, 200), Qt::SolidLine, &Sample::theta_deg);
-  add(kAngle, "θ_d (reference)", QColor(240, 120, 0), Qt::DashLine, &Sample::theta_ref_deg);
-  add(kVoltage, "V", QColor(20, 140, 60), Qt::SolidLine, &Sample::voltage_V);
-  add(kTemperature, "T", QColor(200, 30, 30), Qt::SolidLine, &Sample::temperature_C);
-  add(kMartensite, "ξ", QColor(120, 50, 160), Qt::SolidLine, &Sample::martensite);
-
-  v_min_line_ = make_hline(plots_[kVoltage], QColor(110, 110, 110), "V_min");
-  v_max_line_ = make_hline(plots_[kVoltage], QColor(110, 110, 110), "V_max");
-  v_min_line_->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
-  T_limit_line_ = make_hline(plots_[kTemperature], QColor(200, 0, 0), "safe limit");
-  for (int p = kAngle; p <= kMartensite; ++p) {
+  const auto& specs = time_plot_specs();
+  decorations_.resize(specs.size());
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const PlotSpec& spec = specs[i];
+    QwtPlot* plot = make_plot(spec.y_title, this);
+    plots_.push_back(plot);
+    Decorations& d = decorations_[i];
+    // Bands first, so the curves are drawn over them.
+    if (spec.has(Decoration::transformation_bands)) {
+      d.austenite_band = make_band(plot, QColor(255, 140, 40, 90), Qt::Horizontal);
+      d.martensite_band = make_band(plot, QColor(60, 120, 255, 80), Qt::Horizontal);
+      d.austenite_band->setTitle("A_s…A_f");
+      d.martensite_band->setTitle("M_f…M_s");
+    }
+    for (const CurveSpec& c : spec.curves) {
+      auto* curve = make_curve(c.legend, c.colour, c.style, plot);
+      auto* series = new HistorySeries(history_, &Sample::t_s, curve_member(c));
+      curve->setData(series);
+      curves_.push_back({i, &c, curve, series});
+    }
+    if (spec.has(Decoration::voltage_limit_lines)) {
+      d.v_min_line = make_hline(plot, QColor(110, 110, 110), "V_min");
+      d.v_max_line = make_hline(plot, QColor(110, 110, 110), "V_max");
+      d.v_min_line->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    }
+    if (spec.has(Decoration::safe_temperature_line)) {
+      d.T_limit_line = make_hline(plot, QColor(200, 0, 0), "safe limit");
+    }
     auto* m = new QwtPlotMarker;
     m->setLineStyle(QwtPlotMarker::VLine);
     m->setLinePen(QPen(QColor(0, 0, 0, 170), 1.5, Qt::SolidLine));
     m->setZ(50);
     m->setVisible(false);
-    m->attach(plots_[p]);
-    cursor_lines_[static_cast<std::size_t>(p)] = m;
-  }
-
-  plots_[kAngle]->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
-  plots_[kVoltage]->setAxisScale(QwtPlot::yLeft, -0.5, 10.5, 2.0);
-  plots_[kMartensite]->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
-
-  const QString names[] = {"θ", "V", "T", "ξ"};
-  const QString units[] = {"°", "V", "°C", ""};
-  for (int p = kAngle; p <= kMartensite; ++p) {
-    QwtPlot* plot = plots_[p];
+    m->attach(plot);
+    cursor_lines_.push_back(m);
+    if (spec.y_range == YRange::fixed) {
+      plot->setAxisScale(QwtPlot::yLeft, spec.y_min, spec.y_max, spec.y_step);
+    }
     add_legend(plot);
-    auto* zoomer = new Zoomer(plot->canvas(), "t", "s", names[p], units[p]);
-    zoomers_[static_cast<std::size_t>(p)] = zoomer;
+    auto* zoomer = new Zoomer(plot->canvas(), "t", "s", spec.cursor_name, spec.cursor_unit);
+    zoomers_.push_back(zoomer);
     connect(zoomer, &QwtPlotZoomer::zoomed, this, [this, plot](const QRectF&) { inspect(plot); });
     auto* panner = new QwtPlotPanner(plot->canvas());
     panner->setMouseButton(Qt::MiddleButton);
     connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) { inspect(plot); });
     new Magnifier(plot->canvas(), [this] { set_scrolling_paused(true); });
-    layout->addWidget(plot, p == kMartensite ? 5 : 4);
+    layout->addWidget(plot, spec.stretch);
   }
+  set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
   band_label_ = new QLabel(this);
   band_label_->setStyleSheet("color: #555; font-size: 8pt;");
   layout->addWidget(band_label_);
   align_axes();
 }
 
+QwtPlot* PlotPanel::plot(int index) const {
+  return index == kXYPlot ? xy_plot_ : plots_.at(static_cast<std::size_t>(index));
+}
+
 void PlotPanel::inspect(QwtPlot* source) {
   // One time axis: a zoom or pan in one plot sets the time range of all of them, and stops
   // the scrolling so the range stays put.
   const QwtInterval x = source->axisInterval(QwtPlot::xBottom);
-  for (int q = kAngle; q <= kMartensite; ++q) {
-    if (plots_[q] != source) plots_[q]->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
+  for (QwtPlot* q : plots_) {
+    if (q != source) q->setAxisScale(QwtPlot::xBottom, x.minValue(), x.maxValue());
   }
   set_scrolling_paused(true);
   refresh();
@@ -324,17 +318,17 @@ void PlotPanel::build_xy_plot() {
   xy_choice_->setToolTip("What the X–Y plot shows over the visible time range");
   row->addWidget(xy_choice_, 1);
   v->addLayout(row);
-  plots_[kXY] = make_plot("angle θ (deg)", xy_box_);
-  plots_[kXY]->setMinimumHeight(160);
-  v->addWidget(plots_[kXY], 1);
-  xy_curve_ = make_curve("", QColor(20, 90, 200), Qt::SolidLine, plots_[kXY], 1.3);
+  xy_plot_ = make_plot("angle θ (deg)", xy_box_);
+  xy_plot_->setMinimumHeight(160);
+  v->addWidget(xy_plot_, 1);
+  xy_curve_ = make_curve("", QColor(20, 90, 200), Qt::SolidLine, xy_plot_, 1.3);
   xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
   xy_curve_->setData(xy_series_);
   xy_now_ = new QwtPlotMarker;
   xy_now_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(230, 40, 40)),
                                    QPen(Qt::black, 1), QSize(9, 9)));
-  xy_now_->attach(plots_[kXY]);
-  new Zoomer(plots_[kXY]->canvas(), "x", "", "y", "");
+  xy_now_->attach(xy_plot_);
+  new Zoomer(xy_plot_->canvas(), "x", "", "y", "");
   connect(xy_choice_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
     set_xy_mode(i == 0 ? XYMode::theta_vs_voltage : XYMode::xi_vs_temperature);
   });
@@ -346,7 +340,7 @@ void PlotPanel::set_xy_mode(XYMode mode) {
   xy_choice_->blockSignals(true);
   xy_choice_->setCurrentIndex(mode == XYMode::theta_vs_voltage ? 0 : 1);
   xy_choice_->blockSignals(false);
-  QwtPlot* p = plots_[kXY];
+  QwtPlot* p = xy_plot_;
   if (mode == XYMode::theta_vs_voltage) {
     xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
     set_axis_title(p, QwtPlot::xBottom, "voltage V (V)");
@@ -364,38 +358,63 @@ void PlotPanel::set_xy_mode(XYMode mode) {
 
 void PlotPanel::align_axes() {
   int extent = 0;
-  for (int p = kAngle; p <= kMartensite; ++p) {
-    QwtScaleWidget* w = plots_[p]->axisWidget(QwtPlot::yLeft);
+  for (QwtPlot* p : plots_) {
+    QwtScaleWidget* w = p->axisWidget(QwtPlot::yLeft);
     extent = std::max(extent, static_cast<int>(w->scaleDraw()->extent(w->font())));
   }
-  for (int p = kAngle; p <= kMartensite; ++p) {
-    plots_[p]->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
-  }
+  for (QwtPlot* p : plots_)
+    p->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
 }
 
 void PlotPanel::set_scenario(const Scenario& scenario) {
   scenario_ = scenario;
   const ControllerParameters& g = scenario.controller.gains;
-  v_min_line_->setYValue(g.v_min_V);
-  v_max_line_->setYValue(g.v_max_V);
-  plots_[kVoltage]->setAxisScale(QwtPlot::yLeft, g.v_min_V - 0.05 * (g.v_max_V - g.v_min_V),
-                                 g.v_max_V + 0.05 * (g.v_max_V - g.v_min_V));
-  const double lo = scenario.plant.theta_min_rad * kDeg;
-  const double hi = scenario.plant.theta_max_rad * kDeg;
-  plots_[kAngle]->setAxisScale(QwtPlot::yLeft, lo - 5.0, hi + 5.0, 15.0);
+  for (Decorations& d : decorations_) {
+    if (d.v_min_line) d.v_min_line->setYValue(g.v_min_V);
+    if (d.v_max_line) d.v_max_line->setYValue(g.v_max_V);
+  }
   // No reference (open loop without one): no θ_d curve, nor its legend entry.
-  curves_[1]->setItemAttribute(QwtPlotItem::Legend, scenario.reference.has_value());
-  curves_[1]->setVisible(scenario.reference.has_value());
-  plots_[kAngle]->updateLegend();
+  for (const TimeCurve& c : curves_) {
+    if (!c.spec->needs_reference) continue;
+    c.curve->setItemAttribute(QwtPlotItem::Legend, scenario.reference.has_value());
+    c.curve->setVisible(scenario.reference.has_value());
+    plots_[c.plot]->updateLegend();
+  }
   set_safety_limits(safety_);
+}
+
+void PlotPanel::apply_y_ranges(double T_top) {
+  const auto& specs = time_plot_specs();
+  const ControllerParameters& g = scenario_.controller.gains;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    switch (specs[i].y_range) {
+      case YRange::fixed:
+        break;
+      case YRange::stops:
+        plots_[i]->setAxisScale(QwtPlot::yLeft, scenario_.plant.theta_min_rad * kDeg - 5.0,
+                                scenario_.plant.theta_max_rad * kDeg + 5.0, specs[i].y_step);
+        break;
+      case YRange::voltage_limits: {
+        const double margin = 0.05 * (g.v_max_V - g.v_min_V);
+        plots_[i]->setAxisScale(QwtPlot::yLeft, g.v_min_V - margin, g.v_max_V + margin);
+        break;
+      }
+      case YRange::temperature:
+        plots_[i]->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
+        break;
+    }
+  }
 }
 
 void PlotPanel::set_safety_limits(const SafetyLimits& limits) {
   safety_ = limits;
-  T_limit_line_->setYValue(limits.max_temperature_C);
-  QwtText label = T_limit_line_->label();
-  label.setText(QString("safe limit %1 °C").arg(limits.max_temperature_C));
-  T_limit_line_->setLabel(label);
+  for (Decorations& d : decorations_) {
+    if (!d.T_limit_line) continue;
+    d.T_limit_line->setYValue(limits.max_temperature_C);
+    QwtText label = d.T_limit_line->label();
+    label.setText(QString("safe limit %1 °C").arg(limits.max_temperature_C));
+    d.T_limit_line->setLabel(label);
+  }
   refresh();
 }
 
@@ -419,7 +438,7 @@ void PlotPanel::set_scrolling_paused(bool paused) {
   refresh();
 }
 
-std::size_t PlotPanel::plotted_points() const { return series_.front()->size(); }
+std::size_t PlotPanel::plotted_points() const { return curves_.front().series->size(); }
 
 void PlotPanel::set_cursor(std::optional<double> t_s) {
   cursor_ = t_s;
@@ -427,7 +446,7 @@ void PlotPanel::set_cursor(std::optional<double> t_s) {
 }
 
 std::pair<double, double> PlotPanel::visible_range() const {
-  const QwtInterval x = plots_[kAngle]->axisInterval(QwtPlot::xBottom);
+  const QwtInterval x = plots_.front()->axisInterval(QwtPlot::xBottom);
   return {x.minValue(), x.maxValue()};
 }
 
@@ -456,27 +475,20 @@ void PlotPanel::clear_overlays() {
 }
 
 void PlotPanel::rebuild_overlay_curves() {
+  // Each time plot's first curve, faded; the legend entry on the top plot only.
   Overlay& o = overlays_.back();
-  struct Spec {
-    Plot plot;
-    double Sample::*x;
-    double Sample::*y;
-    QColor colour;
-  };
-  const Spec specs[] = {{kAngle, &Sample::t_s, &Sample::theta_deg, QColor(20, 90, 200)},
-                        {kVoltage, &Sample::t_s, &Sample::voltage_V, QColor(20, 140, 60)},
-                        {kTemperature, &Sample::t_s, &Sample::temperature_C, QColor(200, 30, 30)},
-                        {kMartensite, &Sample::t_s, &Sample::martensite, QColor(120, 50, 160)}};
-  for (const Spec& sp : specs) {
-    QColor faded = sp.colour;
+  const auto& specs = time_plot_specs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const CurveSpec& c = specs[i].curves.front();
+    QColor faded = c.colour;
     faded.setAlpha(85);
-    auto* c = make_curve(sp.plot == kAngle ? "θ, " + o.label : QString(), faded, Qt::SolidLine,
-                         plots_[sp.plot], 2.4);
-    c->setItemAttribute(QwtPlotItem::Legend, sp.plot == kAngle);
-    c->setZ(c->z() - 1);
-    auto* series = new HistorySeries(o.run.get(), sp.x, sp.y);
-    c->setData(series);
-    o.curves.push_back(c);
+    auto* curve = make_curve(i == 0 ? c.legend + ", " + o.label : QString(), faded, Qt::SolidLine,
+                             plots_[i], 2.4);
+    curve->setItemAttribute(QwtPlotItem::Legend, i == 0);
+    curve->setZ(curve->z() - 1);
+    auto* series = new HistorySeries(o.run.get(), &Sample::t_s, curve_member(c));
+    curve->setData(series);
+    o.curves.push_back(curve);
     o.series.push_back(series);
   }
 }
@@ -484,13 +496,23 @@ void PlotPanel::rebuild_overlay_curves() {
 void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
   const auto& s = history_->samples();
   const ControllerParameters& g = scenario_.controller.gains;
-  mark_intervals(
-      saturation_zones_, plots_[kVoltage], QColor(230, 60, 60, 45), s, i0, i1,
-      [&](const Sample& x) { return x.command_V > g.v_max_V || x.command_V < g.v_min_V; });
-  mark_intervals(hot_zones_, plots_[kTemperature], QColor(255, 0, 0, 40), s, i0, i1,
-                 [&](const Sample& x) { return x.temperature_C > safety_.max_temperature_C; });
-  mark_intervals(stress_zones_, plots_[kTemperature], QColor(150, 0, 200, 35), s, i0, i1,
-                 [&](const Sample& x) { return x.stress_MPa > safety_.max_stress_MPa; });
+  const auto& specs = time_plot_specs();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    Decorations& d = decorations_[i];
+    if (specs[i].has(Decoration::saturation_zones)) {
+      mark_intervals(
+          d.saturation_zones, plots_[i], QColor(230, 60, 60, 45), s, i0, i1,
+          [&](const Sample& x) { return x.command_V > g.v_max_V || x.command_V < g.v_min_V; });
+    }
+    if (specs[i].has(Decoration::hot_zones)) {
+      mark_intervals(d.hot_zones, plots_[i], QColor(255, 0, 0, 40), s, i0, i1,
+                     [&](const Sample& x) { return x.temperature_C > safety_.max_temperature_C; });
+    }
+    if (specs[i].has(Decoration::stress_zones)) {
+      mark_intervals(d.stress_zones, plots_[i], QColor(150, 0, 200, 35), s, i0, i1,
+                     [&](const Sample& x) { return x.stress_MPa > safety_.max_stress_MPa; });
+    }
+  }
 }
 
 void PlotPanel::refresh() {
@@ -498,7 +520,7 @@ void PlotPanel::refresh() {
   double t0 = 0.0;
   double t1 = window_s_;
   if (paused_) {
-    const QwtInterval x = plots_[kAngle]->axisInterval(QwtPlot::xBottom);
+    const QwtInterval x = plots_.front()->axisInterval(QwtPlot::xBottom);
     t0 = x.minValue();
     t1 = x.maxValue();
   } else if (!s.empty()) {
@@ -512,27 +534,32 @@ void PlotPanel::refresh() {
     }
   }
   if (!paused_) {
-    for (int p = kAngle; p <= kMartensite; ++p) plots_[p]->setAxisScale(QwtPlot::xBottom, t0, t1);
+    for (QwtPlot* p : plots_) p->setAxisScale(QwtPlot::xBottom, t0, t1);
   }
   const std::size_t i0 = history_->lower_index(t0);
   const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
   const std::size_t stride = (i1 > i0 ? i1 - i0 : 0) / kMaxPointsPerCurve + 1;
-  for (auto* series : series_) series->set_range(i0, i1, stride);
+  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, stride);
   xy_series_->set_range(i0, i1, stride);
 
   // Temperature: room for the start-up overshoot, but a steady scale otherwise.
   double T_top = std::max(200.0, std::ceil((safety_.max_temperature_C + 30.0) / 50.0) * 50.0);
-  for (auto* series : series_) {
-    if (series == series_[3])
-      T_top = std::max(T_top, std::ceil(series->max_y() * 1.05 / 50.0) * 50.0);
+  for (const TimeCurve& c : curves_) {
+    if (time_plot_specs()[c.plot].y_range == YRange::temperature)
+      T_top = std::max(T_top, std::ceil(c.series->max_y() * 1.05 / 50.0) * 50.0);
   }
-  plots_[kTemperature]->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
+  apply_y_ranges(T_top);
 
   // Transformation bands, shifted by the current stress.
   const double sigma = s.empty() ? 0.0 : std::max(0.0, s.back().stress_MPa) * 1e6;
   const PlantParameters& p = scenario_.plant;
-  austenite_band_->setInterval(p.A_s_C + sigma / p.C_A_Pa_per_K, p.A_f_C + sigma / p.C_A_Pa_per_K);
-  martensite_band_->setInterval(p.M_f_C + sigma / p.C_M_Pa_per_K, p.M_s_C + sigma / p.C_M_Pa_per_K);
+  for (Decorations& d : decorations_) {
+    if (!d.austenite_band) continue;
+    d.austenite_band->setInterval(p.A_s_C + sigma / p.C_A_Pa_per_K,
+                                  p.A_f_C + sigma / p.C_A_Pa_per_K);
+    d.martensite_band->setInterval(p.M_f_C + sigma / p.C_M_Pa_per_K,
+                                   p.M_s_C + sigma / p.C_M_Pa_per_K);
+  }
   band_label_->setText(
       QString(
           "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 MPa. "
@@ -547,7 +574,7 @@ void PlotPanel::refresh() {
   band_label_->setWordWrap(true);
   update_zones(i0, i1);
 
-  QwtPlot* xy = plots_[kXY];
+  QwtPlot* xy = xy_plot_;
   if (xy_mode_ == XYMode::theta_vs_voltage) {
     const ControllerParameters& g = scenario_.controller.gains;
     xy->setAxisScale(QwtPlot::xBottom, g.v_min_V, g.v_max_V);
@@ -576,6 +603,7 @@ void PlotPanel::refresh() {
     xy_now_->setVisible(false);
   }
   for (auto* plot : plots_) plot->replot();
+  xy_plot_->replot();
 }
 
 }  // namespace smarm::ui

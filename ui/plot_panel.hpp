@@ -1,5 +1,6 @@
-// The live plots: angle, voltage, temperature and martensite fraction stacked on one time
-// axis, and an X–Y plot of the hysteresis (θ against V, or ξ against T).
+// The live plots: the stacked time plots of time_plot_specs() (angle, voltage, temperature,
+// martensite fraction) on one time axis, and an X–Y plot of the hysteresis (θ against V, or
+// ξ against T).
 #pragma once
 
 #include <QWidget>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/scenario.hpp"
+#include "ui/plot_specs.hpp"
 #include "ui/run_history.hpp"
 
 class QwtPlot;
@@ -36,7 +38,8 @@ class PlotPanel : public QWidget {
   Q_OBJECT
 
  public:
-  enum Plot { kAngle = 0, kVoltage, kTemperature, kMartensite, kXY, kPlotCount };
+  /// plot(kXYPlot) is the X–Y plot; plot(i) for i ≥ 0 the i-th time plot.
+  static constexpr int kXYPlot = -1;
   enum class XYMode { theta_vs_voltage, xi_vs_temperature };
 
   PlotPanel(const RunHistory* history, QWidget* parent = nullptr);
@@ -70,7 +73,8 @@ class PlotPanel : public QWidget {
   std::size_t overlay_count() const { return overlays_.size(); }
   static constexpr std::size_t kMaxOverlays = 3;
 
-  QwtPlot* plot(Plot p) const { return plots_[p]; }
+  QwtPlot* plot(int index) const;
+  std::size_t time_plot_count() const { return plots_.size(); }
   /// The time plots' own widget, without the XY plot (which the window places elsewhere).
   QWidget* xy_widget() const { return xy_box_; }
   /// Points in the angle plot's θ curve now (for tests).
@@ -83,6 +87,7 @@ class PlotPanel : public QWidget {
   void build_time_plots();
   void build_xy_plot();
   void update_zones(std::size_t i0, std::size_t i1);
+  void apply_y_ranges(double T_top);
   void align_axes();
   void inspect(QwtPlot* source);
   void rebuild_overlay_curves();
@@ -95,26 +100,35 @@ class PlotPanel : public QWidget {
   bool paused_ = false;
   XYMode xy_mode_ = XYMode::theta_vs_voltage;
 
-  std::array<QwtPlot*, kPlotCount> plots_{};
-  std::vector<QwtPlotCurve*> curves_;
-  std::vector<HistorySeries*> series_;
+  std::vector<QwtPlot*> plots_;  ///< The time plots, in spec order.
+  QwtPlot* xy_plot_ = nullptr;
+  struct TimeCurve {
+    std::size_t plot;
+    const CurveSpec* spec;
+    QwtPlotCurve* curve;
+    HistorySeries* series;
+  };
+  std::vector<TimeCurve> curves_;
   QwtPlotCurve* xy_curve_ = nullptr;
   HistorySeries* xy_series_ = nullptr;
   QwtPlotMarker* xy_now_ = nullptr;
-  QwtPlotMarker* v_min_line_ = nullptr;
-  QwtPlotMarker* v_max_line_ = nullptr;
-  QwtPlotMarker* T_limit_line_ = nullptr;
-  QwtPlotZoneItem* austenite_band_ = nullptr;
-  QwtPlotZoneItem* martensite_band_ = nullptr;
-  std::vector<QwtPlotZoneItem*> saturation_zones_;
-  std::vector<QwtPlotZoneItem*> hot_zones_;
-  std::vector<QwtPlotZoneItem*> stress_zones_;
-  std::array<QwtPlotZoomer*, 4> zoomers_{};
+  struct Decorations {  // per time plot, where its spec asks for them
+    QwtPlotMarker* v_min_line = nullptr;
+    QwtPlotMarker* v_max_line = nullptr;
+    QwtPlotMarker* T_limit_line = nullptr;
+    QwtPlotZoneItem* austenite_band = nullptr;
+    QwtPlotZoneItem* martensite_band = nullptr;
+    std::vector<QwtPlotZoneItem*> saturation_zones;
+    std::vector<QwtPlotZoneItem*> hot_zones;
+    std::vector<QwtPlotZoneItem*> stress_zones;
+  };
+  std::vector<Decorations> decorations_;
+  std::vector<QwtPlotZoomer*> zoomers_;
   QWidget* xy_box_ = nullptr;
   QComboBox* xy_choice_ = nullptr;
   QLabel* band_label_ = nullptr;
   std::optional<double> cursor_;
-  std::array<QwtPlotMarker*, 4> cursor_lines_{};
+  std::vector<QwtPlotMarker*> cursor_lines_;
   struct Overlay {
     std::shared_ptr<const RunHistory> run;
     QString label;

@@ -385,7 +385,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(text.contains("θ") &&
             text.contains("(reference)"));  // the legend (split by glyph runs)
     // One plot only, at another size.
-    o.only = smarm::ui::PlotPanel::kXY;
+    o.only = smarm::ui::PlotPanel::kXYPlot;
     QVERIFY(w.export_figure(dir.filePath("xy.png"), o, &error));
     QCOMPARE(QImage(dir.filePath("xy.png")).size(), QSize(1000, 1200));
     QVERIFY(!w.export_figure(dir.filePath("fig.bmp"), o, &error));
