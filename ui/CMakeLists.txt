@@ -24,9 +24,14 @@ set_target_properties(smarm_figures PROPERTIES
 add_library(smarm_ui STATIC
   arm_view.cpp
   control_dock.cpp
+  export_dialog.cpp
   labeled_slider.cpp
   main_window.cpp
   parameter_editor.cpp
+  pinned_runs.cpp
+  replay.cpp
+  scenario_file.cpp
+  settings_undo.cpp
   signal_editor.cpp
   simulation_worker.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc)

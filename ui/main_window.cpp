@@ -40,6 +40,7 @@
 #include "core/presets.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
+#include "ui/export_dialog.hpp"
 #include "ui/parameter_editor.hpp"
 
 namespace smarm::ui {
@@ -60,7 +61,17 @@ QString speed_text(double s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario), saved_scenario_(scenario) {
+    : QMainWindow(parent), scenario_(scenario) {
+  file_ = new ScenarioFile(scenario, this);
+  undo_ = new SettingsUndo(
+      [this](const Scenario& s, bool restart) {
+        if (restart) {
+          post([s](SimulationWorker& w) { w.load_scenario(s); });
+        } else {
+          post([s](SimulationWorker& w) { w.apply_settings(s); });
+        }
+      },
+      this);
   worker_ = new SimulationWorker(scenario, &buffer_);
   worker_->moveToThread(&thread_);
   connect(worker_, &SimulationWorker::status, this, &MainWindow::on_status);
@@ -285,20 +296,22 @@ void MainWindow::build_actions() {
   QAction* open = file->addAction("&Open scenario…");
   open->setShortcut(QKeySequence::Open);
   connect(open, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(
-        this, "Open scenario", QFileInfo(file_path_).path(), "Scenarios (*.json);;All files (*)");
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Open scenario", QFileInfo(file_->path()).path(),
+                                     "Scenarios (*.json);;All files (*)");
     if (path.isEmpty()) return;
     QString error;
     if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
   });
   recent_menu_ = file->addMenu("Open &recent");
   rebuild_recent_menu();
+  connect(file_, &ScenarioFile::recent_changed, this, &MainWindow::rebuild_recent_menu);
   QAction* save = file->addAction("&Save scenario");
   save->setShortcut(QKeySequence::Save);
   QAction* save_as = file->addAction("Save scenario &as…");
   save_as->setShortcut(QKeySequence::SaveAs);
   auto save_to = [this](bool ask) {
-    QString path = file_path_;
+    QString path = file_->path();
     if (ask || path.isEmpty()) {
       const QString suggestion =
           path.isEmpty() ? QString::fromStdString(scenario_.name) + ".json" : path;
@@ -329,51 +342,10 @@ void MainWindow::build_actions() {
   QAction* figure = file->addAction("Export &figure (PNG, SVG, PDF)…");
   figure->setShortcut(QKeySequence("Ctrl+Shift+E"));
   connect(figure, &QAction::triggered, this, [this] {
-    QDialog dialog(this);
-    dialog.setWindowTitle("Export figure");
-    auto* form = new QFormLayout(&dialog);
-    auto* what = new QComboBox;
-    constexpr int kStacked = -2;
-    what->addItem("All the time plots, stacked", kStacked);
-    const auto& specs = time_plot_specs();
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-      what->addItem(specs[i].name, static_cast<int>(i));
-    }
-    what->addItem("Hysteresis (X–Y)", PlotPanel::kXYPlot);
-    auto* width = new QSpinBox;
-    width->setRange(200, 20000);
-    width->setValue(1600);
-    width->setSuffix(" px");
-    auto* height = new QSpinBox;
-    height->setRange(200, 20000);
-    height->setValue(1800);
-    height->setSuffix(" px");
-    auto* dpi = new QSpinBox;
-    dpi->setRange(50, 1200);
-    dpi->setValue(150);
-    dpi->setSuffix(" dpi");
-    form->addRow("Plot", what);
-    form->addRow("Width", width);
-    form->addRow("Height", height);
-    form->addRow("Resolution", dpi);
-    form->addRow(new QLabel("The figure shows the time range the plots show now."));
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    if (dialog.exec() != QDialog::Accepted) return;
-    QString path = QFileDialog::getSaveFileName(
-        this, "Export figure", QString::fromStdString(scenario_.name) + ".png",
-        "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
-    if (path.isEmpty()) return;
-    if (QFileInfo(path).suffix().isEmpty()) path += ".png";
-    FigureOptions o;
-    o.width_px = width->value();
-    o.height_px = height->value();
-    o.dpi = dpi->value();
-    if (what->currentData().toInt() != kStacked) o.only = what->currentData().toInt();
+    const auto e = ask_figure_export(this, QString::fromStdString(scenario_.name) + ".png");
+    if (!e) return;
     QString error;
-    if (!export_figure(path, o, &error)) show_error("Cannot export the figure", error);
+    if (!export_figure(e->path, e->options, &error)) show_error("Cannot export the figure", error);
   });
   QAction* copy = file->addAction("&Copy plots to clipboard");
   copy->setShortcut(QKeySequence::Copy);
@@ -400,12 +372,14 @@ void MainWindow::build_actions() {
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu("&Edit");
-  undo_ = edit->addAction("&Undo");
-  undo_->setShortcut(QKeySequence::Undo);
-  undo_->setEnabled(false);
-  undo_->setToolTip(
+  QAction* undo = undo_->stack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setToolTip(
       "Back to the settings before the last change (or before the last preset or file opened)");
-  connect(undo_, &QAction::triggered, this, &MainWindow::undo);
+  edit->addAction(undo);
+  QAction* redo = undo_->stack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(redo);
   QMenu* sim = menuBar()->addMenu("&Simulation");
   sim->addAction(run_);
   sim->addAction(step_);
@@ -450,7 +424,7 @@ void MainWindow::build_actions() {
 }
 
 void MainWindow::set_running(bool running) {
-  if (running && replay_) {
+  if (running && replaying()) {
     leave_replay();
     reset_run();  // back to the simulation, from t = 0
   }
@@ -477,9 +451,7 @@ void MainWindow::reset_run() {
 void MainWindow::load_preset(const QString& name) {
   try {
     const Scenario s = smarm::load_preset(name.toStdString());
-    // A preset is not a file: Save asks where to put it.
-    file_path_.clear();
-    saved_scenario_ = s;
+    file_->opened_preset(s);  // a preset is not a file: Save asks where to put it
     post([s](SimulationWorker& w) { w.load_scenario(s); });
     statusBar()->showMessage(QString("Loaded preset %1").arg(name), 5000);
   } catch (const ScenarioError& e) {
@@ -506,11 +478,13 @@ void MainWindow::show_scenario(const Scenario& s) {
 
 void MainWindow::update_title() {
   QString title = QString::fromStdString(scenario_.name);
-  if (replay_) title = "replay of " + QFileInfo(replay_path_).fileName();
+  if (replay_) title = "replay of " + QFileInfo(replay_->path).fileName();
   setWindowTitle(QString("SMArm Workbench — %1%2").arg(title, modified() && !replay_ ? " *" : ""));
 }
 
-bool MainWindow::modified() const { return !(scenario_ == saved_scenario_); }
+bool MainWindow::modified() const { return file_->modified(scenario_); }
+
+const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_status(const WorkerStatus& st) {
   status_ = st;
@@ -531,12 +505,7 @@ void MainWindow::on_restarted(const Scenario& s) {
   }
   failure_.clear();
   ++restarts_;
-  if (undo_restart_pending_) {
-    undo_restart_pending_ = false;
-  } else if (!(s == scenario_)) {
-    undo_stack_.push_back({scenario_, true});  // an opened file or preset replaced these settings
-  }
-  undo_->setEnabled(!undo_stack_.empty());
+  undo_->restarted(scenario_, s);  // an opened file or preset replaced these settings
   leave_replay();
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
@@ -547,13 +516,7 @@ void MainWindow::on_restarted(const Scenario& s) {
 }
 
 void MainWindow::on_applied(const Scenario& s) {
-  if (undo_applies_pending_ > 0) {
-    --undo_applies_pending_;
-  } else if (!(s == scenario_)) {
-    undo_stack_.push_back({scenario_, false});
-    if (undo_stack_.size() > 100) undo_stack_.erase(undo_stack_.begin());
-  }
-  undo_->setEnabled(!undo_stack_.empty());
+  undo_->applied(scenario_, s);
   scenario_ = s;
   show_scenario(s);
   ++applied_changes_;
@@ -606,11 +569,7 @@ void MainWindow::update_arm() {
   if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
   const Sample& s = samples[i];
   ArmState a{s.theta_deg, s.theta_ref_deg, s.temperature_C, s.stress_MPa, s.voltage_V, s.t_s};
-  if (!overlays_.empty() && !overlays_.back()->empty()) {
-    const RunHistory& o = *overlays_.back();
-    const std::size_t j = std::min(o.size() - 1, o.lower_index(s.t_s - 1e-9));
-    a.overlay_theta_deg = o.samples()[j].theta_deg;
-  }
+  a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
   arm_->set_state(a);
 }
 
@@ -647,59 +606,38 @@ void MainWindow::resume_live() {
 }
 
 void MainWindow::undo() {
-  if (undo_stack_.empty()) return;
-  const UndoEntry e = undo_stack_.back();
-  undo_stack_.pop_back();
-  undo_->setEnabled(!undo_stack_.empty());
-  const Scenario& p = e.scenario;
-  if (e.restart) {
-    undo_restart_pending_ = true;
-    post([p](SimulationWorker& w) { w.load_scenario(p); });
-  } else {
-    // Live, from the current time, like any other change.
-    undo_applies_pending_ = p.reference ? 3 : 2;
-    post([p](SimulationWorker& w) {
-      // Gains alone keep β̂; a different controller type is switched bumplessly.
-      if (w.scenario().controller.type == p.controller.type &&
-          p.controller.type == ControllerType::adaptive) {
-        w.set_controller_parameters(p.controller.gains);
-      } else {
-        w.set_controller(p.controller);
-      }
-      w.set_plant_parameters(p.plant);
-      if (p.reference) w.set_reference(*p.reference);
-    });
-  }
+  if (!undo_->can_undo()) return;
+  undo_->undo();
   statusBar()->showMessage("Undone", 3000);
 }
 
+void MainWindow::redo() {
+  if (!undo_->can_redo()) return;
+  undo_->redo();
+  statusBar()->showMessage("Redone", 3000);
+}
+
+bool MainWindow::can_undo() const { return undo_->can_undo(); }
+
 void MainWindow::pin_overlay() {
   if (history_.empty()) return;
-  auto run = std::make_shared<RunHistory>(history_);
-  const QString label = QString("pinned: K %1, α %2, Γ %3")
-                            .arg(scenario_.controller.gains.K, 0, 'g', 3)
-                            .arg(scenario_.controller.gains.alpha, 0, 'g', 3)
-                            .arg(scenario_.controller.gains.Gamma, 0, 'g', 3);
-  overlays_.push_back(run);
-  if (overlays_.size() > PlotPanel::kMaxOverlays) overlays_.erase(overlays_.begin());
-  plots_->add_overlay(run, label);
-  statusBar()->showMessage("Pinned the run as an overlay; Reset and run again to compare", 6000);
+  const QString label = pinned_.pin(history_, scenario_);
+  plots_->add_overlay(pinned_.latest(), label);
+  statusBar()->showMessage("Pinned " + label + " as an overlay; Reset and run again to compare",
+                           6000);
   update_arm();
 }
 
 void MainWindow::clear_overlays() {
-  overlays_.clear();
+  pinned_.clear();
   plots_->clear_overlays();
   update_arm();
 }
 
 bool MainWindow::open_scenario(const QString& path, QString* error) {
   try {
-    const Scenario s = load_scenario_file(path.toStdString());
-    saved_scenario_ = s;
-    file_path_ = path;
+    const Scenario s = file_->open(path);
     post([s](SimulationWorker& w) { w.load_scenario(s); });
-    add_recent(path);
     statusBar()->showMessage("Opened " + path, 5000);
     return true;
   } catch (const std::exception& e) {
@@ -709,21 +647,12 @@ bool MainWindow::open_scenario(const QString& path, QString* error) {
 }
 
 bool MainWindow::save_scenario(const QString& path, QString* error) {
-  Scenario s = scenario_;
-  if (s.name.empty() || s.name == "untitled")
-    s.name = QFileInfo(path).completeBaseName().toStdString();
   try {
-    AtomicFile out(path.toStdString());
-    out.stream() << scenario_to_json(s).dump(2) << '\n';
-    out.commit();
+    scenario_ = file_->save(path, scenario_);
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
-  scenario_.name = s.name;
-  saved_scenario_ = scenario_;
-  file_path_ = path;
-  add_recent(path);
   update_title();
   statusBar()->showMessage("Saved " + path, 5000);
   return true;
@@ -780,41 +709,34 @@ bool MainWindow::export_figure(const QString& path, const FigureOptions& options
 }
 
 bool MainWindow::open_replay(const QString& csv_path, QString* error) {
-  CsvLog log;
-  Scenario s;
+  ReplayLog log;
   try {
-    log = read_csv_log_file(csv_path.toStdString());
-    const std::filesystem::path sidecar = scenario_sidecar_path(csv_path.toStdString());
-    if (std::filesystem::exists(sidecar)) {
-      s = load_scenario_file(sidecar);
-    } else {
-      s.name = QFileInfo(csv_path).completeBaseName().toStdString();
-    }
+    log = load_replay(csv_path);
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
   set_running(false);
-  replay_ = true;
-  replay_path_ = csv_path;
   history_.clear();
   history_.append(log.samples);
-  plots_->set_scenario(s);
-  arm_->set_plant(s.plant);
+  plots_->set_scenario(log.scenario);
+  arm_->set_plant(log.scenario.plant);
   play_button_->setVisible(true);
-  scrub_to(log.samples.front().t_s);
+  const std::size_t n = log.samples.size();
+  const double start = log.samples.front().t_s;
+  replay_ = std::move(log);
+  scrub_to(start);
   update_title();
   statusBar()->showMessage(
       QString("Replaying %1 (%2 samples): press Play; Run goes back to the simulation")
           .arg(csv_path)
-          .arg(log.samples.size()));
+          .arg(n));
   return true;
 }
 
 void MainWindow::set_replay_playing(bool playing) {
   if (!replay_) return;
-  replay_playing_ = playing;
-  replay_clock_.restart();
+  replay_clock_.set_playing(playing);
   play_button_->blockSignals(true);
   play_button_->setChecked(playing);
   play_button_->setText(playing ? "❚❚ Pause" : "▶ Play");
@@ -823,31 +745,20 @@ void MainWindow::set_replay_playing(bool playing) {
 
 void MainWindow::leave_replay() {
   if (!replay_) return;
-  replay_ = false;
-  replay_playing_ = false;
+  replay_.reset();
+  replay_clock_.set_playing(false);
   play_button_->setVisible(false);
   play_button_->setChecked(false);
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
-  replay_path_.clear();
   plots_->set_scenario(scenario_);
   arm_->set_plant(scenario_.plant);
   update_title();
 }
 
-void MainWindow::add_recent(const QString& path) {
-  QSettings settings;
-  QStringList recent = settings.value("recentFiles").toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > 8) recent.removeLast();
-  settings.setValue("recentFiles", recent);
-  rebuild_recent_menu();
-}
-
 void MainWindow::rebuild_recent_menu() {
   recent_menu_->clear();
-  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  const QStringList recent = file_->recent();
   for (const QString& path : recent) {
     QAction* a = recent_menu_->addAction(QFileInfo(path).fileName());
     a->setToolTip(path);
@@ -882,7 +793,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     return;
   }
   if (answer == QMessageBox::Save) {
-    QString path = file_path_;
+    QString path = file_->path();
     if (path.isEmpty()) {
       path = QFileDialog::getSaveFileName(this, "Save scenario",
                                           QString::fromStdString(scenario_.name) + ".json",
@@ -899,14 +810,11 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::on_frame() {
-  if (replay_ && replay_playing_ && cursor_ && !history_.empty()) {
-    const double dt = replay_clock_.restart() / 1000.0;
-    const double speed = speed_of(speed_->value());
-    const double end = history_.samples().back().t_s;
-    const double next = std::min(end, *cursor_ + dt * speed);
-    cursor_ = next;
+  if (replay_ && replay_clock_.playing() && cursor_ && !history_.empty()) {
+    cursor_ =
+        replay_clock_.advance(*cursor_, history_.samples().back().t_s, speed_of(speed_->value()));
     plots_->set_cursor(cursor_);
-    if (next >= end) set_replay_playing(false);
+    if (!replay_clock_.playing()) set_replay_playing(false);
   }
   drain_samples();
   ++frames_;

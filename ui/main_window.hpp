@@ -10,9 +10,13 @@
 
 #include "core/scenario.hpp"
 #include "ui/figure.hpp"
+#include "ui/pinned_runs.hpp"
 #include "ui/plot_panel.hpp"
+#include "ui/replay.hpp"
 #include "ui/run_history.hpp"
 #include "ui/sample_buffer.hpp"
+#include "ui/scenario_file.hpp"
+#include "ui/settings_undo.hpp"
 #include "ui/simulation_worker.hpp"
 
 class QAction;
@@ -77,7 +81,7 @@ class MainWindow : public QMainWindow {
   bool export_figure(const QString& path, const FigureOptions& options, QString* error = nullptr);
   /// The scenario differs from the one last opened or saved.
   bool modified() const;
-  const QString& current_file() const { return file_path_; }
+  const QString& current_file() const;
 
   // History: scrub through the run so far, replay a log, pin runs as overlays.
   void scrub_to(double t_s);
@@ -85,14 +89,15 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor() const { return cursor_; }
   bool open_replay(const QString& csv_path, QString* error = nullptr);
   void set_replay_playing(bool playing);
-  bool replaying() const { return replay_; }
+  bool replaying() const { return replay_.has_value(); }
   void pin_overlay();
   void clear_overlays();
 
   /// Undoes the last change of settings (gains, reference, plant, controller) or the last
   /// preset or scenario opened (which restarts the run on the settings before it).
   void undo();
-  bool can_undo() const { return !undo_stack_.empty(); }
+  void redo();
+  bool can_undo() const;
 
  public slots:
   void set_running(bool running);
@@ -114,7 +119,6 @@ class MainWindow : public QMainWindow {
   void update_arm();
   void update_scrubber();
   void leave_replay();
-  void add_recent(const QString& path);
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
   void closeEvent(QCloseEvent* e) override;
@@ -131,22 +135,12 @@ class MainWindow : public QMainWindow {
   WorkerStatus status_;
   int applied_changes_ = 0;
   int restarts_ = 0;
-  Scenario saved_scenario_;
-  QString file_path_;    ///< The scenario file the settings came from or went to.
-  QString replay_path_;  ///< The CSV log being replayed.
+  ScenarioFile* file_ = nullptr;     ///< Where the settings came from or went to.
+  SettingsUndo* undo_ = nullptr;     ///< Undo and redo of applied changes.
+  std::optional<ReplayLog> replay_;  ///< The CSV log being replayed, if any.
+  ReplayClock replay_clock_;
+  PinnedRuns pinned_;
   std::optional<double> cursor_;
-  bool replay_ = false;
-  bool replay_playing_ = false;
-  QElapsedTimer replay_clock_;
-  std::vector<std::shared_ptr<const RunHistory>> overlays_;
-  struct UndoEntry {
-    Scenario scenario;
-    bool restart;  ///< Undoing it reloads the scenario (it undoes an open or a preset).
-  };
-  std::vector<UndoEntry> undo_stack_;
-  int undo_applies_pending_ = 0;  ///< Changes of an undo still to come back from the worker.
-  bool undo_restart_pending_ = false;
-  QAction* undo_ = nullptr;
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;

@@ -175,6 +175,21 @@ void SimulationWorker::set_controller(const ControllerSettings& c) {
   apply([&](Simulator& s) { s.set_controller(c); });
 }
 
+void SimulationWorker::apply_settings(const Scenario& p) {
+  apply([&](Simulator& sim) {
+    // Gains alone keep β̂; a different controller type is switched bumplessly.
+    if (sim.scenario().controller.type == p.controller.type &&
+        p.controller.type == ControllerType::adaptive &&
+        sim.scenario().controller.voltage == p.controller.voltage) {
+      sim.set_controller_parameters(p.controller.gains);
+    } else {
+      sim.set_controller(p.controller);
+    }
+    sim.set_plant_parameters(p.plant);
+    sim.set_reference(p.reference);
+  });
+}
+
 void SimulationWorker::emit_status() {
   WorkerStatus st;
   st.sim_time_s = sim_->time_s();

@@ -48,6 +48,9 @@ class SimulationWorker : public QObject {
   void set_plant_parameters(const smarm::PlantParameters& p);
   void set_reference(const smarm::SignalSpec& reference);
   void set_controller(const smarm::ControllerSettings& c);
+  /// Applies the settings of `s` (controller, plant, reference) live, from the current time,
+  /// as one change: one `applied` signal (an undo or redo of the window).
+  void apply_settings(const smarm::Scenario& s);
 
  signals:
   void status(const smarm::ui::WorkerStatus& status);

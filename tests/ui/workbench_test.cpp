@@ -523,6 +523,35 @@ class WorkbenchTest : public QObject {
     QVERIFY(!box->isChecked());
   }
 
+  // A change the simulation refuses is no undo step; redo puts an undone change back; the
+  // Edit menu names the change.
+  void aRefusedChangeDoesNotShiftTheUndoStackAndRedoWorks() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(10.0);
+    w.control_dock()->K_slider()->set_value(4.0);
+    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    auto* editor = w.parameter_editor();
+    editor->table()->item(editor->row_of("A_f_C"), 1)->setText("50");  // below A_s: refused
+    QTRY_VERIFY(!editor->message().isEmpty());
+    QCOMPARE(w.scenario().plant.A_f_C, 98.0);
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+      if (a->text().startsWith("&Undo")) undo = a;
+      if (a->text().startsWith("&Redo")) redo = a;
+    }
+    QVERIFY(undo && redo);
+    QVERIFY2(undo->text().contains("K 10 → 4"), qPrintable(undo->text()));
+    w.undo();  // the gain, not the refused A_f
+    QTRY_VERIFY(w.scenario().controller.gains.K == 10.0);
+    QVERIFY(!w.can_undo());
+    QVERIFY(redo->isEnabled());
+    w.redo();
+    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    QVERIFY(w.can_undo());
+  }
+
   void pinnedRunIsOverlaidWithAGhostArm() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();

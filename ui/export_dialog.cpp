@@ -1,0 +1,61 @@
+#include "ui/export_dialog.hpp"
+
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QSpinBox>
+
+#include "ui/plot_panel.hpp"
+#include "ui/plot_specs.hpp"
+
+namespace smarm::ui {
+
+std::optional<FigureExport> ask_figure_export(QWidget* parent, const QString& suggested_name) {
+  QDialog dialog(parent);
+  dialog.setWindowTitle("Export figure");
+  auto* form = new QFormLayout(&dialog);
+  auto* what = new QComboBox;
+  constexpr int kStacked = -2;
+  what->addItem("All the time plots, stacked", kStacked);
+  const auto& specs = time_plot_specs();
+  for (std::size_t i = 0; i < specs.size(); ++i) what->addItem(specs[i].name, static_cast<int>(i));
+  what->addItem("Hysteresis (X–Y)", PlotPanel::kXYPlot);
+  auto spin = [](int lo, int hi, int value, const QString& suffix) {
+    auto* s = new QSpinBox;
+    s->setRange(lo, hi);
+    s->setValue(value);
+    s->setSuffix(suffix);
+    return s;
+  };
+  auto* width = spin(200, 20000, 1600, " px");
+  auto* height = spin(200, 20000, 1800, " px");
+  auto* dpi = spin(50, 1200, 150, " dpi");
+  form->addRow("Plot", what);
+  form->addRow("Width", width);
+  form->addRow("Height", height);
+  form->addRow("Resolution", dpi);
+  form->addRow(new QLabel("The figure shows the time range the plots show now."));
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  form->addRow(buttons);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+  QString path =
+      QFileDialog::getSaveFileName(parent, "Export figure", suggested_name,
+                                   "PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
+  if (path.isEmpty()) return std::nullopt;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+  FigureExport e;
+  e.path = path;
+  e.options.width_px = width->value();
+  e.options.height_px = height->value();
+  e.options.dpi = dpi->value();
+  if (what->currentData().toInt() != kStacked) e.options.only = what->currentData().toInt();
+  return e;
+}
+
+}  // namespace smarm::ui

@@ -1,0 +1,27 @@
+#include "ui/pinned_runs.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace smarm::ui {
+
+QString PinnedRuns::pin(const RunHistory& run, const Scenario& s) {
+  runs_.push_back(std::make_shared<RunHistory>(run));
+  if (runs_.size() > kMax) runs_.erase(runs_.begin());
+  const ControllerParameters& g = s.controller.gains;
+  QString what = s.controller.type == ControllerType::open_loop ? QString("open loop")
+                                                                : QString("K %1, α %2, Γ %3")
+                                                                      .arg(g.K, 0, 'g', 3)
+                                                                      .arg(g.alpha, 0, 'g', 3)
+                                                                      .arg(g.Gamma, 0, 'g', 3);
+  return QString("run %1: %2").arg(++pinned_).arg(what);
+}
+
+double PinnedRuns::latest_theta_at(double t_s) const {
+  if (runs_.empty() || runs_.back()->empty()) return std::numeric_limits<double>::quiet_NaN();
+  const RunHistory& o = *runs_.back();
+  const std::size_t j = std::min(o.size() - 1, o.lower_index(t_s - 1e-9));
+  return o.samples()[j].theta_deg;
+}
+
+}  // namespace smarm::ui

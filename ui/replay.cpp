@@ -1,0 +1,39 @@
+#include "ui/replay.hpp"
+
+#include <QFileInfo>
+#include <algorithm>
+#include <filesystem>
+
+#include "core/csv.hpp"
+#include "core/file_io.hpp"
+
+namespace smarm::ui {
+
+ReplayLog load_replay(const QString& csv_path) {
+  ReplayLog log;
+  log.path = csv_path;
+  log.samples = read_csv_log_file(csv_path.toStdString()).samples;
+  const std::filesystem::path sidecar = scenario_sidecar_path(csv_path.toStdString());
+  std::error_code ec;
+  if (std::filesystem::exists(sidecar, ec)) {
+    log.scenario = load_scenario_file(sidecar);
+  } else {
+    log.scenario.name = QFileInfo(csv_path).completeBaseName().toStdString();
+  }
+  return log;
+}
+
+void ReplayClock::set_playing(bool playing) {
+  playing_ = playing;
+  clock_.restart();
+}
+
+double ReplayClock::advance(double cursor, double end, double speed) {
+  const double dt = clock_.isValid() ? clock_.restart() / 1000.0 : 0.0;
+  if (!playing_) return cursor;
+  const double next = std::min(end, cursor + dt * speed);
+  if (next >= end) playing_ = false;
+  return next;
+}
+
+}  // namespace smarm::ui

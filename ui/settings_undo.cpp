@@ -1,0 +1,112 @@
+#include "ui/settings_undo.hpp"
+
+#include <QUndoCommand>
+
+#include "core/text.hpp"
+
+namespace smarm::ui {
+namespace {
+
+// The settings a live change can touch.
+bool same_settings(const Scenario& a, const Scenario& b) {
+  return a.controller == b.controller && a.plant == b.plant && a.reference == b.reference;
+}
+
+QString number(double v) { return QString::fromStdString(num(v)); }
+
+}  // namespace
+
+QString describe_change(const Scenario& before, const Scenario& after) {
+  if (before.name != after.name) return "open " + QString::fromStdString(after.name);
+  QStringList parts;
+  const ControllerParameters& a = before.controller.gains;
+  const ControllerParameters& b = after.controller.gains;
+  if (before.controller.type != after.controller.type) {
+    parts << QString("controller %1 → %2")
+                 .arg(QString::fromUtf8(to_string(before.controller.type).data()),
+                      QString::fromUtf8(to_string(after.controller.type).data()));
+  }
+  const std::pair<const char*, double ControllerParameters::*> gains[] = {
+      {"K", &ControllerParameters::K},
+      {"α", &ControllerParameters::alpha},
+      {"Γ", &ControllerParameters::Gamma},
+      {"V_min", &ControllerParameters::v_min_V},
+      {"V_max", &ControllerParameters::v_max_V}};
+  for (const auto& [name, member] : gains) {
+    if (a.*member != b.*member) {
+      parts << QString("%1 %2 → %3")
+                   .arg(QString::fromUtf8(name), number(a.*member), number(b.*member));
+    }
+  }
+  if (a.anti_windup != b.anti_windup)
+    parts << (b.anti_windup ? "anti-windup on" : "anti-windup off");
+  if (before.controller.voltage != after.controller.voltage) parts << "voltage program";
+  if (before.reference != after.reference) parts << "reference";
+  if (!(before.plant == after.plant)) {
+    if (before.plant.T_amb_C != after.plant.T_amb_C) {
+      parts << QString("T_amb %1 → %2 °C")
+                   .arg(number(before.plant.T_amb_C), number(after.plant.T_amb_C));
+    } else if (before.plant.latent_heat != after.plant.latent_heat) {
+      parts << (after.plant.latent_heat ? "latent heat on" : "latent heat off");
+    } else if (before.plant.branch_rule != after.plant.branch_rule) {
+      parts << QString("branch rule %1")
+                   .arg(QString::fromUtf8(to_string(after.plant.branch_rule).data()));
+    } else {
+      parts << "plant parameters";
+    }
+  }
+  return parts.isEmpty() ? QString("settings") : parts.join(", ");
+}
+
+class SettingsUndo::Change : public QUndoCommand {
+ public:
+  Change(SettingsUndo* owner, Scenario before, Scenario after, bool restart)
+      : QUndoCommand(describe_change(before, after)),
+        owner_(owner),
+        before_(std::move(before)),
+        after_(std::move(after)),
+        restart_(restart) {}
+  void undo() override { owner_->send(before_, restart_); }
+  void redo() override {
+    if (first_) {  // pushed after the simulation applied it: nothing to do yet
+      first_ = false;
+      return;
+    }
+    owner_->send(after_, restart_);
+  }
+
+ private:
+  SettingsUndo* owner_;
+  Scenario before_;
+  Scenario after_;
+  bool restart_;
+  bool first_ = true;
+};
+
+SettingsUndo::SettingsUndo(std::function<void(const Scenario&, bool)> send, QObject* parent)
+    : QObject(parent), send_(std::move(send)) {
+  stack_.setUndoLimit(100);
+}
+
+void SettingsUndo::send(const Scenario& s, bool restart) {
+  expected_ = s;
+  send_(s, restart);
+}
+
+bool SettingsUndo::is_echo(const Scenario& s) {
+  if (!expected_ || !same_settings(*expected_, s)) return false;
+  expected_.reset();
+  return true;
+}
+
+void SettingsUndo::applied(const Scenario& before, const Scenario& after) {
+  if (is_echo(after) || same_settings(before, after)) return;
+  stack_.push(new Change(this, before, after, false));
+}
+
+void SettingsUndo::restarted(const Scenario& before, const Scenario& after) {
+  if (is_echo(after) || (before == after)) return;
+  stack_.push(new Change(this, before, after, true));
+}
+
+}  // namespace smarm::ui
