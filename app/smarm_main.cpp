@@ -20,6 +20,7 @@
 #include "core/file_io.hpp"
 #include "core/metrics.hpp"
 #include "core/ode_system.hpp"
+#include "core/paper.hpp"
 #include "core/presets.hpp"
 #include "core/run_summary.hpp"
 #include "core/scenario.hpp"
@@ -73,6 +74,7 @@ struct FigureRequest {
   std::string svg;
   std::string pdf;
   std::string size = "1200x1500";
+  std::string layout;  ///< Empty: the scenario's figure_layout.
   bool any() const { return !png.empty() || !svg.empty() || !pdf.empty(); }
 };
 
@@ -106,9 +108,15 @@ struct OpenFigures {
 };
 
 // Checks the figure options and opens their files, before any work.
-OpenFigures open_figures(const FigureRequest& f) {
+OpenFigures open_figures(const FigureRequest& f, smarm::FigureLayout default_layout) {
   OpenFigures open;
   if (!f.any()) return open;
+  smarm::FigureLayout layout = default_layout;
+  if (!f.layout.empty()) {
+    const auto l = smarm::figure_layout_from_string(f.layout);
+    if (!l) throw BadInput("--layout " + f.layout + ": expected stacked, xy or both");
+    layout = *l;
+  }
   const auto size = smarm::parse_figure_size(f.size);
   if (!size) {
     throw BadInput("--size " + f.size +
@@ -123,8 +131,12 @@ OpenFigures open_figures(const FigureRequest& f) {
     if (smarm::figure_format_for(*path) != format) {
       throw BadInput(std::string(option) + " " + *path + ": the file name must end in " + ext);
     }
-    open.outputs.emplace_back(open_output(option, *path),
-                              smarm::FigureRequest{format, size->first, size->second});
+    smarm::FigureRequest request;
+    request.format = format;
+    request.width_px = size->first;
+    request.height_px = size->second;
+    request.layout = layout;
+    open.outputs.emplace_back(open_output(option, *path), request);
   }
   // The plotting plug-in, loaded now so that a missing one fails before the run.
   try {
@@ -227,7 +239,7 @@ int run(const RunOptions& opt) {
                    smarm::num(scenario.duration_s) + " s)");
   }
   // Every output is opened before the run: a path that cannot be written fails now.
-  OpenFigures figures = open_figures(opt.figures);
+  OpenFigures figures = open_figures(opt.figures, scenario.figure_layout);
   std::optional<Output> csv;
   if (opt.csv) csv = open_output("--csv", *opt.csv);
   // With the samples on standard output, the summary goes to standard error.
@@ -269,14 +281,7 @@ struct ReplayOptions {
 
 int replay(const ReplayOptions& opt) {
   if (!opt.figures.any()) throw BadInput("replay: give --png, --svg or --pdf (what to render)");
-  OpenFigures figures = open_figures(opt.figures);
-  smarm::CsvLog log;
-  try {
-    log = smarm::read_csv_log_file(opt.log);
-  } catch (const std::exception& e) {
-    throw BadInput(e.what());
-  }
-  // The scenario saved beside the log (OUT.scenario.json), for limits and names, if any.
+  // The scenario saved beside the log (OUT.scenario.json), for limits, names and the layout.
   smarm::Scenario scenario;
   const std::filesystem::path sidecar = smarm::scenario_sidecar_path(opt.log);
   std::error_code ec;
@@ -285,6 +290,13 @@ int replay(const ReplayOptions& opt) {
   } else {
     scenario.name = std::filesystem::path(opt.log).stem().string();
     scenario.description = "replay of " + opt.log;
+  }
+  OpenFigures figures = open_figures(opt.figures, scenario.figure_layout);
+  smarm::CsvLog log;
+  try {
+    log = smarm::read_csv_log_file(opt.log);
+  } catch (const std::exception& e) {
+    throw BadInput(e.what());
   }
   write_figures(figures, log.samples, scenario);
   for (const auto& f : figure_paths(figures)) std::printf("wrote %s\n", f.c_str());
@@ -392,6 +404,128 @@ int sweep(const SweepOptions& opt) {
   return 0;
 }
 
+struct PaperOptions {
+  std::string dir;
+  std::string formats = "png";
+  std::string size = "1200x800";
+};
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+// `smarm paper OUTDIR`: the paper's experiments, one file per figure of the paper, titled and
+// captioned with what the paper shows and what this model gives, and summary.json.
+int paper(const PaperOptions& opt) {
+  namespace fs = std::filesystem;
+  const auto size = smarm::parse_figure_size(opt.size);
+  if (!size)
+    throw BadInput("--size " + opt.size + ": expected WIDTHxHEIGHT in pixels (100 … 20000)");
+  std::vector<std::pair<std::string, smarm::FigureFormat>> formats;
+  for (std::size_t begin = 0; begin <= opt.formats.size();) {
+    const auto comma = opt.formats.find(',', begin);
+    const std::string f =
+        opt.formats.substr(begin, comma == std::string::npos ? comma : comma - begin);
+    const auto format = smarm::figure_format_for("x." + f);
+    if (!format) throw BadInput("--format " + opt.formats + ": '" + f + "' is not png, svg or pdf");
+    formats.emplace_back(f, *format);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  std::error_code ec;
+  if (fs::exists(opt.dir, ec) && !fs::is_directory(opt.dir, ec)) {
+    throw BadInput(opt.dir + ": is not a folder");
+  }
+  fs::create_directories(opt.dir, ec);
+  if (ec) throw BadInput(opt.dir + ": cannot create the folder (" + ec.message() + ")");
+  try {
+    smarm::load_figure_renderer();
+  } catch (const smarm::FileError& e) {
+    throw BadInput(std::string("smarm paper: ") + e.what());
+  }
+  // Every file opened before the runs.
+  const char* names[] = {"fig4-hysteresis", "fig5-tracking", "fig6-voltage"};
+  std::vector<Output> files;
+  for (const char* name : names) {
+    for (const auto& [ext, format] : formats) {
+      files.push_back(
+          open_output("", (fs::path(opt.dir) / (std::string(name) + "." + ext)).string()));
+    }
+  }
+  Output summary_file = open_output("", (fs::path(opt.dir) / "summary.json").string());
+
+  const smarm::Scenario hys = smarm::load_preset("paper-hysteresis");
+  const smarm::Scenario trk = smarm::load_preset("paper-tracking");
+  const auto hys_samples = smarm::Simulator(hys).run_to_end();
+  const auto trk_samples = smarm::Simulator(trk).run_to_end();
+  const smarm::HysteresisFigures h = smarm::measure_hysteresis(hys_samples, hys);
+  const smarm::TrackingFigures t = smarm::measure_tracking(trk_samples, trk);
+
+  smarm::FigureRequest fig4;
+  fig4.layout = smarm::FigureLayout::xy;
+  fig4.title = "Fig. 4: open-loop hysteresis of the arm (preset paper-hysteresis)";
+  fig4.caption =
+      "Paper: the arm's open-loop input-output behaviour is a hysteresis loop. This model, V a "
+      "triangle " +
+      fixed(h.voltage_min_V, 1) + " -> " + fixed(h.voltage_max_V, 1) + " V, " +
+      std::to_string(h.cycles) +
+      " cycles (light to dark): theta passes 30 deg at T = " + fixed(h.rise_temperature_C, 0) +
+      " °C heating and " + fixed(h.fall_temperature_C, 0) + " °C cooling; at " +
+      fixed(h.at_voltage_V, 1) + " V the cooling branch is " + fixed(h.loop_width_deg, 1) +
+      " deg above the heating one (third cycle). The rate form of "
+      "eq. (9) leaves the first cycle " +
+      fixed(h.first_cycle_offset_deg, 1) + " deg up; the last cycle closes to within " +
+      fixed(h.last_cycle_closure_deg, 2) + " deg.";
+  smarm::FigureRequest fig5;
+  fig5.only_time_plot = 0;
+  fig5.title =
+      "Fig. 5: joint angle tracking (preset paper-tracking, K = 10, alpha = 2, Gamma = 0.2)";
+  fig5.caption =
+      "Paper: the adaptive controller compensates the unknown hysteresis and tracks the sine "
+      "30 + 15 sin(2 pi t / 60 s) deg satisfactorily. This model: RMS error " +
+      fixed(t.rms_error_deg, 2) + " deg, peak " + fixed(t.max_error_deg, 2) +
+      " deg over t >= " + fixed(t.from_s, 0) +
+      " s (reference implementation: about 1.0 and 3.3 deg). The start-up "
+      "is violent: V sits at its limit for " +
+      fixed(t.startup_saturated_s, 2) + " s and the wire reaches " +
+      fixed(t.peak_temperature_C, 0) + " °C.";
+  smarm::FigureRequest fig6;
+  fig6.only_time_plot = 1;
+  fig6.title = "Fig. 6: control input (preset paper-tracking)";
+  fig6.caption =
+      "Paper: the control voltage is restricted to 0-10 V to avoid overheating the wire, which "
+      "adds a saturation nonlinearity. This model: V from " +
+      fixed(t.voltage_min_V, 2) + " to " + fixed(t.voltage_max_V, 2) + " V, at a limit " +
+      fixed(100.0 * t.saturated_fraction, 1) + " % of the run (red spans).";
+  std::size_t k = 0;
+  for (auto [request, samples, scenario] :
+       {std::tuple{fig4, &hys_samples, &hys}, std::tuple{fig5, &trk_samples, &trk},
+        std::tuple{fig6, &trk_samples, &trk}}) {
+    std::vector<smarm::FigureRequest> requests;
+    for (const auto& [ext, format] : formats) {
+      smarm::FigureRequest r = request;
+      r.format = format;
+      r.width_px = size->first;
+      r.height_px = size->second;
+      requests.push_back(r);
+    }
+    const auto encoded = smarm::load_figure_renderer()(*samples, *scenario, requests);
+    for (const std::string& bytes : encoded) files[k++].file->write(bytes);
+  }
+  json summary = {{"smarm_version", SMARM_VERSION},
+                  {"fig4-hysteresis", smarm::to_json(h)},
+                  {"fig5-tracking", smarm::to_json(t)},
+                  {"fig6-voltage", smarm::to_json(t)}};
+  summary_file.file->stream() << summary.dump(2) << '\n';
+  for (auto& f : files) commit(f);
+  commit(summary_file);
+  for (const auto& f : files) std::printf("wrote %s\n", f.path.c_str());
+  std::printf("wrote %s\n", summary_file.path.c_str());
+  return 0;
+}
+
 int list_presets() {
   for (const auto& p : smarm::presets()) {
     const smarm::Scenario s = smarm::load_preset(p.name);
@@ -424,6 +558,7 @@ int main(int argc, char** argv) {
               --metrics-from 120 --csv gains.csv
   smarm run --preset paper-hysteresis --png loop.png --svg loop.svg --size 1600x1200
   smarm replay run.csv --pdf run.pdf
+  smarm paper figures/ --format png,pdf       (the paper's Figs 4-6 and summary.json)
   smarm presets
 
 Exit status: 0 success, 2 bad input or an output that cannot be written (the message names
@@ -456,9 +591,24 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
     cmd->add_option("--pdf", f.pdf, "... to a PDF file")->type_name("OUT.pdf");
     cmd->add_option("--size", f.size, "Figure size in pixels (default 1200x1500)")
         ->type_name("WxH");
+    cmd->add_option("--layout", f.layout,
+                    "stacked (the time plots), xy (the hysteresis loops of the whole run) or "
+                    "both; default: the scenario's figure_layout")
+        ->type_name("LAYOUT");
   };
   add_figure_options(run_cmd, opt.figures);
   CLI::App* presets_cmd = app.add_subcommand("presets", "List the built-in presets");
+
+  PaperOptions paper_opt;
+  CLI::App* paper_cmd = app.add_subcommand(
+      "paper", "Run the paper's experiments and write its figures (Figs 4-6) and summary.json");
+  paper_cmd->add_option("dir", paper_opt.dir, "Folder for the figures (created if missing)")
+      ->required();
+  paper_cmd
+      ->add_option("--format", paper_opt.formats, "png, svg, pdf or a list: png,svg (default png)")
+      ->type_name("LIST");
+  paper_cmd->add_option("--size", paper_opt.size, "Figure size in pixels (default 1200x800)")
+      ->type_name("WxH");
 
   ReplayOptions replay_opt;
   CLI::App* replay_cmd = app.add_subcommand("replay", "Render the figure of a saved CSV log");
@@ -501,6 +651,7 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
   int status = 0;
   try {
     if (*presets_cmd) status = list_presets();
+    if (*paper_cmd) status = paper(paper_opt);
     if (*run_cmd) status = run(opt);
     if (*sweep_cmd) status = sweep(sweep_opt);
     if (*replay_cmd) status = replay(replay_opt);

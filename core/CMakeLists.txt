@@ -20,6 +20,7 @@ add_library(smarm_core STATIC
   file_io.cpp
   cvode_integrator.cpp
   metrics.cpp
+  paper.cpp
   parameters.cpp
   phase.cpp
   plant.cpp

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/figure_layout.hpp"
 #include "core/sample.hpp"
 #include "core/scenario.hpp"
 
@@ -27,6 +28,11 @@ struct FigureRequest {
   FigureFormat format = FigureFormat::png;
   int width_px = 1200;
   int height_px = 1500;
+  FigureLayout layout = FigureLayout::stacked;
+  /// One time plot only (an index into the workbench's time plots), instead of the layout.
+  std::optional<int> only_time_plot;
+  std::string title;    ///< Empty: the scenario's name and description.
+  std::string caption;  ///< Text under the plots (may hold several lines).
 };
 
 /// Draws the stacked figure of a run once per request and returns the encoded files, in

@@ -227,7 +227,8 @@ std::string_view to_string(ControllerType t) {
 
 bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
-         a.output_rate_hz == b.output_rate_hz && a.plant == b.plant &&
+         a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
+         a.plant == b.plant &&
          a.controller == b.controller && a.reference == b.reference && a.solver == b.solver;
 }
 
@@ -318,6 +319,13 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   top.string("description", s.description);
   top.number("duration_s", s.duration_s);
   top.number("output_rate_hz", s.output_rate_hz);
+  std::string layout(to_string(s.figure_layout));
+  top.string("figure_layout", layout);
+  if (const auto l = figure_layout_from_string(layout)) {
+    s.figure_layout = *l;
+  } else {
+    top.fail("figure_layout", "unknown layout '" + layout + "' (known: stacked, xy, both)");
+  }
 
   if (const json* plant = top.find("plant")) {
     ObjectReader r(*plant, "plant", source);
@@ -432,6 +440,7 @@ json scenario_to_json(const Scenario& s) {
               {"description", s.description},
               {"duration_s", s.duration_s},
               {"output_rate_hz", s.output_rate_hz},
+              {"figure_layout", std::string(to_string(s.figure_layout))},
               {"plant", plant},
               {"controller", controller},
               {"reference", s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr)},

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/figure_layout.hpp"
 #include "core/parameters.hpp"
 #include "core/signal.hpp"
 
@@ -59,6 +60,8 @@ struct Scenario {
   std::string description;
   double duration_s = 60.0;
   double output_rate_hz = 100.0;
+  /// What `smarm run --png/--svg/--pdf` draws unless --layout says otherwise.
+  FigureLayout figure_layout = FigureLayout::stacked;
   PlantParameters plant;
   ControllerSettings controller;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.

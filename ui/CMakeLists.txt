@@ -6,6 +6,7 @@
 # it sits beside the executables so that they find it in the build tree as when installed.
 add_library(smarm_plots STATIC
   figure.cpp
+  hysteresis_figure.cpp
   plot_panel.cpp
   plot_specs.cpp)
 set_target_properties(smarm_plots PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)

@@ -20,10 +20,19 @@ std::optional<FigureExport> ask_figure_export(QWidget* parent, const QString& su
   auto* form = new QFormLayout(&dialog);
   auto* what = new QComboBox;
   constexpr int kStacked = -2;
-  what->addItem("All the time plots, stacked", kStacked);
+  // Whole-run layouts, coded below kStacked.
+  constexpr int kWholeStacked = -10;
+  constexpr int kWholeXY = -11;
+  constexpr int kWholeBoth = -12;
+  what->addItem("As shown: all the time plots, stacked", kStacked);
   const auto& specs = time_plot_specs();
-  for (std::size_t i = 0; i < specs.size(); ++i) what->addItem(specs[i].name, static_cast<int>(i));
-  what->addItem("Hysteresis (X–Y)", PlotPanel::kXYPlot);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    what->addItem("As shown: " + specs[i].name, static_cast<int>(i));
+  }
+  what->addItem("As shown: hysteresis (X–Y)", PlotPanel::kXYPlot);
+  what->addItem("Whole run: the time plots (as smarm --layout stacked)", kWholeStacked);
+  what->addItem("Whole run: the hysteresis loops (--layout xy)", kWholeXY);
+  what->addItem("Whole run: both (--layout both)", kWholeBoth);
   auto spin = [](int lo, int hi, int value, const QString& suffix) {
     auto* s = new QSpinBox;
     s->setRange(lo, hi);
@@ -54,7 +63,15 @@ std::optional<FigureExport> ask_figure_export(QWidget* parent, const QString& su
   e.options.width_px = width->value();
   e.options.height_px = height->value();
   e.options.dpi = dpi->value();
-  if (what->currentData().toInt() != kStacked) e.options.only = what->currentData().toInt();
+  const int choice = what->currentData().toInt();
+  if (choice <= kWholeStacked) {
+    e.whole_run = true;
+    e.options.layout = choice == kWholeXY     ? FigureLayout::xy
+                       : choice == kWholeBoth ? FigureLayout::both
+                                              : FigureLayout::stacked;
+  } else if (choice != kStacked) {
+    e.options.only = choice;
+  }
   return e;
 }
 

@@ -1,6 +1,7 @@
-// The stacked figure of a run (angle, voltage, temperature, martensite fraction on one time
-// axis) or one of its plots, rendered with QwtPlotRenderer to PNG, SVG or PDF in memory, and
-// written whole or not at all. Needs a QApplication; the offscreen platform is enough.
+// Figures of a run: the stacked time plots (angle, voltage, temperature, martensite fraction
+// on one time axis), the hysteresis loops of the whole run, or both; or one plot. Rendered
+// with QwtPlotRenderer to PNG, SVG or PDF in memory, with a title and a caption, and written
+// whole or not at all. Needs a QApplication; the offscreen platform is enough.
 #pragma once
 
 #include <QByteArray>
@@ -22,14 +23,24 @@ struct FigureOptions {
   double dpi = 150.0;
   QString title;  ///< Above the plots; empty: the scenario's name and description.
   /// One plot only: the index of a time plot (time_plot_specs()), or PlotPanel::kXYPlot;
-  /// empty: all the time plots, stacked.
+  /// empty: what `layout` says.
   std::optional<int> only;
+  /// For a whole run (render_figure): the stacked time plots, the loops, or both.
+  FigureLayout layout = FigureLayout::stacked;
+  QString caption;  ///< Under the plots; empty: none.
 };
+
+/// The scenario's name and description, as a figure's title.
+QString default_title(const Scenario& s);
 
 /// The figure of `samples` (the whole run), encoded; throws std::runtime_error when it
 /// cannot be drawn.
 QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
                          FigureFormat format, const FigureOptions& options);
+
+/// The same written to `path` (format by extension) whole or not at all.
+void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
+                  const FigureOptions& options);
 
 /// The plots of a panel as they are now (its time range, overlays), encoded.
 QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,

@@ -25,6 +25,10 @@ std::vector<std::string> render(const std::vector<smarm::Sample>& samples,
     smarm::ui::FigureOptions o;
     o.width_px = r.width_px;
     o.height_px = r.height_px;
+    o.layout = r.layout;
+    o.only = r.only_time_plot;
+    o.title = QString::fromStdString(r.title);
+    o.caption = QString::fromStdString(r.caption);
     const QByteArray bytes = smarm::ui::render_figure(samples, scenario, r.format, o);
     out.emplace_back(bytes.constData(), static_cast<std::size_t>(bytes.size()));
   }

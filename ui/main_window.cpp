@@ -345,7 +345,9 @@ void MainWindow::build_actions() {
     const auto e = ask_figure_export(this, QString::fromStdString(scenario_.name) + ".png");
     if (!e) return;
     QString error;
-    if (!export_figure(e->path, e->options, &error)) show_error("Cannot export the figure", error);
+    const bool ok = e->whole_run ? export_run_figure(e->path, e->options, &error)
+                                 : export_figure(e->path, e->options, &error);
+    if (!ok) show_error("Cannot export the figure", error);
   });
   QAction* copy = file->addAction("&Copy plots to clipboard");
   copy->setShortcut(QKeySequence::Copy);
@@ -705,6 +707,23 @@ bool MainWindow::export_figure(const QString& path, const FigureOptions& options
     return false;
   }
   statusBar()->showMessage("Exported the figure to " + path, 5000);
+  return true;
+}
+
+bool MainWindow::export_run_figure(const QString& path, const FigureOptions& options,
+                                   QString* error) {
+  if (history_.empty()) {
+    if (error) *error = path + ": there are no samples to draw yet";
+    return false;
+  }
+  try {
+    // The scenario of the run drawn: the replayed log's, or the simulation's.
+    write_figure(history_.samples(), replay_ ? replay_->scenario : scenario_, path, options);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage("Exported the figure of the whole run to " + path, 5000);
   return true;
 }
 

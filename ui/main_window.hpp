@@ -79,6 +79,9 @@ class MainWindow : public QMainWindow {
   /// The run (or only the visible time range) with the scenario beside it (OUT.scenario.json).
   bool export_csv(const QString& path, bool visible_only, QString* error = nullptr);
   bool export_figure(const QString& path, const FigureOptions& options, QString* error = nullptr);
+  /// The whole run in options.layout: the same pixels as `smarm run --layout … --size …`.
+  bool export_run_figure(const QString& path, const FigureOptions& options,
+                         QString* error = nullptr);
   /// The scenario differs from the one last opened or saved.
   bool modified() const;
   const QString& current_file() const;

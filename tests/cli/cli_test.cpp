@@ -249,3 +249,72 @@ TEST_F(CliTest, ReplayRendersAFigureFromASavedLog) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace smarm::cli_testing;
+
+// The PNG's width and height from its IHDR chunk.
+std::pair<unsigned, unsigned> png_size(const std::string& file) {
+  const std::string h = head(file, 24);
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned>(static_cast<unsigned char>(h[at])) << 24) |
+           (static_cast<unsigned>(static_cast<unsigned char>(h[at + 1])) << 16) |
+           (static_cast<unsigned>(static_cast<unsigned char>(h[at + 2])) << 8) |
+           static_cast<unsigned>(static_cast<unsigned char>(h[at + 3]));
+  };
+  return {be32(16), be32(20)};
+}
+
+TEST_F(CliTest, PaperWritesEveryFigureOfThePaperAndASummaryThatMatchesTheRuns) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
+  const Result r = smarm("paper " + path("figs") + " --format png,svg,pdf --size 900x600");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* fig : {"fig4-hysteresis", "fig5-tracking", "fig6-voltage"}) {
+    const std::string base = path("figs/") + fig;
+    EXPECT_EQ(png_size(base + ".png"), (std::pair<unsigned, unsigned>{900, 600})) << fig;
+    EXPECT_NE(head(base + ".svg", 400).find("<svg"), std::string::npos) << fig;
+    EXPECT_EQ(head(base + ".pdf", 5), "%PDF-") << fig;
+  }
+  std::ifstream in(path("figs/summary.json"));
+  const auto summary = nlohmann::json::parse(in);
+  // The tracking figures are `smarm run`'s over the second half, to the last digit.
+  const auto run =
+      nlohmann::json::parse(smarm("run --preset paper-tracking --metrics-from 120 --json").out);
+  EXPECT_EQ(summary["fig5-tracking"]["rms_error_deg"], run["rms_error_deg"]);
+  EXPECT_EQ(summary["fig5-tracking"]["max_error_deg"], run["max_error_deg"]);
+  // The loop spans the run's voltage range …
+  ASSERT_EQ(smarm("run --preset paper-hysteresis --csv " + path("h.csv")).status, 0);
+  double v_lo = 1e9;
+  double v_hi = -1e9;
+  const auto rows = read_csv(path("h.csv"));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    v_lo = std::min(v_lo, std::stod(rows[i][3]));
+    v_hi = std::max(v_hi, std::stod(rows[i][3]));
+  }
+  const auto& h = summary["fig4-hysteresis"];
+  EXPECT_DOUBLE_EQ(h["voltage_min_V"].get<double>(), v_lo);
+  EXPECT_DOUBLE_EQ(h["voltage_max_V"].get<double>(), v_hi);
+  // … and closes as the model predicts: the first cycle is left about 7° up by the rate
+  // form of eq. (9) (docs/model.md §3.4); the later ones repeat a closed loop.
+  EXPECT_NEAR(h["first_cycle_offset_deg"].get<double>(), 7.0, 1.5);
+  EXPECT_LT(h["last_cycle_closure_deg"].get<double>(), 0.1);
+  EXPECT_GT(h["loop_width_deg"].get<double>(), 20.0);  // a loop, not a line
+  expect_one_line(smarm("paper " + path("x") + " --format gif"), 2, "--format gif");
+}
+
+TEST_F(CliTest, FiguresTakeALayout) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
+  for (const char* layout : {"stacked", "xy", "both"}) {
+    const std::string file = path(std::string(layout) + ".png");
+    const Result r = smarm("run --preset paper-hysteresis --duration 240 --layout " +
+                           std::string(layout) + " --png " + file + " --size 800x900");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(png_size(file), (std::pair<unsigned, unsigned>{800, 900}));
+  }
+  EXPECT_NE(fs::file_size(path("xy.png")), fs::file_size(path("stacked.png")));
+  expect_one_line(smarm("run --preset step --layout diagonal --png " + path("d.png")), 2,
+                  "--layout diagonal");
+}
+
+}  // namespace

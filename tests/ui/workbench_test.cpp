@@ -19,6 +19,7 @@
 #include "core/simulator.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
+#include "ui/figure.hpp"
 #include "ui/labeled_slider.hpp"
 #include "ui/main_window.hpp"
 #include "ui/parameter_editor.hpp"
@@ -550,6 +551,30 @@ class WorkbenchTest : public QObject {
     w.redo();
     QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
     QVERIFY(w.can_undo());
+  }
+
+  // File ▸ Export figure, whole run in a layout, gives the pixels `smarm run --layout` gives
+  // for the same size: the same samples through the same renderer.
+  void aWholeRunExportIsTheHeadlessFigure() {
+    const smarm::Scenario s = smarm::load_preset("paper-hysteresis");
+    MainWindow w(s, false);
+    w.show();
+    w.run_until(s.duration_s);
+    QTemporaryDir dir;
+    smarm::ui::FigureOptions o;
+    o.width_px = 900;
+    o.height_px = 1000;
+    o.layout = smarm::FigureLayout::both;
+    const QString path = dir.filePath("both.png");
+    QString error;
+    QVERIFY2(w.export_run_figure(path, o, &error), qPrintable(error));
+    const auto samples = smarm::Simulator(s).run_to_end();
+    QCOMPARE(w.history().size(), samples.size());
+    const QByteArray headless = smarm::ui::render_figure(samples, s, smarm::FigureFormat::png, o);
+    QImage a(path);
+    QImage b = QImage::fromData(headless, "PNG");
+    QCOMPARE(a.size(), QSize(900, 1000));
+    QVERIFY(a == b);
   }
 
   void pinnedRunIsOverlaidWithAGhostArm() {

@@ -1,0 +1,31 @@
+// What a figure shows (docs/model.md §8): the stacked time plots, the hysteresis loops (θ
+// against V and ξ against T over the whole run), or both. A scenario names its default.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace smarm {
+
+enum class FigureLayout { stacked, xy, both };
+
+inline std::string_view to_string(FigureLayout l) {
+  switch (l) {
+    case FigureLayout::stacked:
+      return "stacked";
+    case FigureLayout::xy:
+      return "xy";
+    case FigureLayout::both:
+      return "both";
+  }
+  return "stacked";
+}
+
+inline std::optional<FigureLayout> figure_layout_from_string(std::string_view s) {
+  for (FigureLayout l : {FigureLayout::stacked, FigureLayout::xy, FigureLayout::both}) {
+    if (to_string(l) == s) return l;
+  }
+  return std::nullopt;
+}
+
+}  // namespace smarm
