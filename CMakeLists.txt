@@ -38,6 +38,14 @@ if(SMARM_SANITIZE)
   target_link_options(smarm_warnings INTERFACE -fsanitize=${SMARM_SANITIZE})
 endif()
 
+# Where the figure plug-in is installed: a private folder in the multiarch library folder,
+# as Debian keeps private libraries (and where ldconfig does not look).
+include(GNUInstallDirs)
+set(SMARM_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/smarm)
+if(CMAKE_LIBRARY_ARCHITECTURE AND NOT CMAKE_INSTALL_LIBDIR MATCHES "${CMAKE_LIBRARY_ARCHITECTURE}")
+  set(SMARM_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/${CMAKE_LIBRARY_ARCHITECTURE}/smarm)
+endif()
+
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
@@ -54,6 +62,7 @@ if(SMARM_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(SMARM_BUILD_TESTS)
   enable_testing()

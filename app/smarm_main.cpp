@@ -28,6 +28,7 @@
 #include "core/simulator.hpp"
 #include "core/sweep.hpp"
 #include "core/text.hpp"
+#include "smarm_version.hpp"
 
 namespace {
 
@@ -514,7 +515,7 @@ int paper(const PaperOptions& opt) {
     const auto encoded = smarm::load_figure_renderer()(*samples, *scenario, requests);
     for (const std::string& bytes : encoded) files[k++].file->write(bytes);
   }
-  json summary = {{"smarm_version", SMARM_VERSION},
+  json summary = {{"smarm_version", smarm::kVersionString},
                   {"fig4-hysteresis", smarm::to_json(h)},
                   {"fig5-tracking", smarm::to_json(t)},
                   {"fig6-voltage", smarm::to_json(t)}};
@@ -545,7 +546,7 @@ int report_solver_failure(const smarm::SolverError& e) {
 int main(int argc, char** argv) {
   clean_up_on_signals();
   CLI::App app{"smarm: simulate the SMA-actuated arm and its adaptive controller, headless"};
-  app.set_version_flag("--version", std::string("smarm ") + SMARM_VERSION);
+  app.set_version_flag("--version", std::string("smarm ") + smarm::kVersionString);
   app.require_subcommand(1);
   app.footer(R"(Examples:
   smarm run --preset paper-tracking

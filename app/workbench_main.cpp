@@ -12,6 +12,7 @@
 #include "core/file_io.hpp"
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
+#include "smarm_version.hpp"
 #include "ui/main_window.hpp"
 
 namespace {
@@ -67,7 +68,7 @@ int main(int argc, char** argv) {
     // Help and version need no display.
     QCoreApplication core(argc, argv);
     QCoreApplication::setApplicationName("smarm-workbench");
-    QCoreApplication::setApplicationVersion(SMARM_VERSION);
+    QCoreApplication::setApplicationVersion(smarm::kVersionString);
     QCommandLineParser cli;
     opts.add_to(cli);
     cli.process(core);
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
   Q_INIT_RESOURCE(resources);  // the icon, compiled into the static ui library
   QApplication::setApplicationName("smarm-workbench");
   QApplication::setOrganizationName("SMArm");
-  QApplication::setApplicationVersion(SMARM_VERSION);
+  QApplication::setApplicationVersion(smarm::kVersionString);
   QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));
 
   QCommandLineParser cli;

@@ -40,4 +40,18 @@ target_link_libraries(smarm_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE smarm_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
           SUNDIALS::sunlinsoldense ${CMAKE_DL_LIBS})
-target_compile_definitions(smarm_core PUBLIC SMARM_VERSION="${PROJECT_VERSION}")
+# The version and the git revision, as a header regenerated at every build (smarm_version.hpp).
+set(SMARM_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/smarm_version.hpp)
+add_custom_target(smarm_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SMARM_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/VersionHeader.cmake
+  BYPRODUCTS ${SMARM_VERSION_HEADER}
+  COMMENT "Version header"
+  VERBATIM)
+add_dependencies(smarm_core smarm_version_header)
+# Where an installed smarm finds its figure plug-in, relative to itself.
+file(RELATIVE_PATH SMARM_PLUGIN_RELDIR /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${SMARM_PLUGIN_INSTALL_DIR})
+set_property(SOURCE figure_plugin.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SMARM_PLUGIN_RELDIR="${SMARM_PLUGIN_RELDIR}")
+target_include_directories(smarm_core PUBLIC ${PROJECT_BINARY_DIR}/generated)

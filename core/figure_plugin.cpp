@@ -45,8 +45,9 @@ FigureRenderer load_figure_renderer() {
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-      candidates.push_back(exe.parent_path() / kFigurePluginFile);
-      candidates.push_back(exe.parent_path().parent_path() / "lib" / "smarm" / kFigurePluginFile);
+      candidates.push_back(exe.parent_path() / kFigurePluginFile);  // the build tree
+      candidates.push_back((exe.parent_path() / SMARM_PLUGIN_RELDIR / kFigurePluginFile)
+                               .lexically_normal());  // installed
     }
   }
   std::string why;

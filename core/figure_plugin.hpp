@@ -45,8 +45,8 @@ using FigureRenderer = std::vector<std::string> (*)(const std::vector<Sample>& s
 inline constexpr const char* kFigurePluginEntry = "smarm_figure_renderer";
 inline constexpr const char* kFigurePluginFile = "libsmarm_figures.so";
 
-/// Loads the plug-in (once): from $SMARM_FIGURE_PLUGIN, else beside the executable, else in
-/// ../lib/smarm/ from it. Throws FileError saying where it looked and why it failed.
+/// Loads the plug-in (once): from $SMARM_FIGURE_PLUGIN, else beside the executable (the build
+/// tree), else where it is installed relative to it (bin/../lib/smarm/). Throws FileError saying where it looked and why it failed.
 FigureRenderer load_figure_renderer();
 
 }  // namespace smarm

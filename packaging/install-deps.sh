@@ -10,6 +10,7 @@ packages=(
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
   clang-14 libclang-rt-14-dev
+  lintian appstream desktop-file-utils
 )
 
 missing=()

@@ -50,6 +50,15 @@ if(SMARM_BUILD_GUI)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-test.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
   set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120 RESOURCE_LOCK xvfb)
+
+  # The Debian package: built, unpacked and run; installed with apt, run and purged.
+  foreach(mode unpack apt)
+    add_test(NAME packaging.deb_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR}
+                     ${mode} ${XVFB_RUN})
+    set_tests_properties(packaging.deb_${mode} PROPERTIES LABELS packaging TIMEOUT 300
+                         SKIP_RETURN_CODE 77 RESOURCE_LOCK "xvfb;dpkg")
+  endforeach()
 endif()
 
 # libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.

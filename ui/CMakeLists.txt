@@ -21,6 +21,7 @@ set_target_properties(smarm_figures PROPERTIES
   PREFIX "lib" OUTPUT_NAME smarm_figures
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app
   CXX_VISIBILITY_PRESET hidden)
+install(TARGETS smarm_figures LIBRARY DESTINATION ${SMARM_PLUGIN_INSTALL_DIR})
 
 add_library(smarm_ui STATIC
   arm_view.cpp

@@ -1,5 +1,7 @@
 #include "ui/main_window.hpp"
 
+#include <qwt_global.h>
+#include <sundials/sundials_config.h>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -34,10 +36,12 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <osg/Version>
 
 #include "core/csv.hpp"
 #include "core/file_io.hpp"
 #include "core/presets.hpp"
+#include "smarm_version.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/export_dialog.hpp"
@@ -413,16 +417,36 @@ void MainWindow::build_actions() {
   view->addAction(live_);
   QMenu* help = menuBar()->addMenu("&Help");
   QAction* about = help->addAction("&About SMArm Workbench");
-  connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(this, "About SMArm Workbench",
-                       QString("<b>SMArm Workbench %1</b><p>A one-joint arm pulled by a "
-                               "shape-memory-alloy wire, and the adaptive controller of "
-                               "“Adaptive Control of Robotic arm with Hysteretic Joint”.</p>"
-                               "<p>3D view: left drag orbits, right drag zooms, middle drag pans, "
-                               "double-click resets. Plots: drag a box to zoom, right-click to "
-                               "zoom out, middle drag pans, the wheel zooms.</p>")
-                           .arg(SMARM_VERSION));
-  });
+  connect(about, &QAction::triggered, this,
+          [this] { QMessageBox::about(this, "About SMArm Workbench", about_text()); });
+}
+
+QString about_text() {
+  return QString(
+             "<b>SMArm Workbench %1</b>"
+             "<p>A one-joint arm pulled by a shape-memory-alloy wire, and the adaptive controller "
+             "of the paper it implements:<br><i>Adaptive Control of Robotic arm with Hysteretic "
+             "Joint</i> (a one-degree-of-freedom arm with an SMA-actuated joint, its model after "
+             "Table 1, and an adaptive law with Lyapunov stability analysis). The model and its "
+             "conventions are in docs/model.md, installed in /usr/share/doc/smarm.</p>"
+             "<p>3D view: left drag orbits, right drag zooms, middle drag pans, double-click "
+             "resets. Plots: drag a box to zoom, right-click to zoom out, middle drag pans, the "
+             "wheel zooms.</p>"
+             "<p>SMArm Workbench is free software under the MIT licence. It uses:</p><ul>"
+             "<li>Qt %2 (LGPL-3.0), the Qt Company and contributors</li>"
+             "<li>Qwt %3 (Qwt License 1.0: LGPL-2.1 with exceptions), Uwe Rathmann</li>"
+             "<li>OpenSceneGraph %4 (OpenSceneGraph Public License: LGPL-2.1 with exceptions)</li>"
+             "<li>SUNDIALS %5, CVODE (BSD-3-Clause), Lawrence Livermore National Security</li>"
+             "<li>nlohmann/json %6 (MIT), Niels Lohmann</li>"
+             "<li>CLI11 (BSD-3-Clause), in the command-line tool smarm</li></ul>"
+             "<p>Eigen, named in the design, is not linked by this version.</p>")
+      .arg(QString::fromUtf8(smarm::kVersionString), QString::fromUtf8(qVersion()),
+           QString::fromUtf8(QWT_VERSION_STR), QString::fromUtf8(osgGetVersion()),
+           QString::fromUtf8(SUNDIALS_VERSION),
+           QString("%1.%2.%3")
+               .arg(NLOHMANN_JSON_VERSION_MAJOR)
+               .arg(NLOHMANN_JSON_VERSION_MINOR)
+               .arg(NLOHMANN_JSON_VERSION_PATCH));
 }
 
 void MainWindow::set_running(bool running) {

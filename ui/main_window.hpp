@@ -34,6 +34,10 @@ class ArmView;
 class ControlDock;
 class ParameterEditor;
 
+/// Help ▸ About: the version and git revision (as `smarm --version`), the paper, and the
+/// libraries with their licences.
+QString about_text();
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
 

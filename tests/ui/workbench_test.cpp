@@ -17,6 +17,7 @@
 #include "core/csv.hpp"
 #include "core/presets.hpp"
 #include "core/simulator.hpp"
+#include "smarm_version.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/figure.hpp"
@@ -575,6 +576,18 @@ class WorkbenchTest : public QObject {
     QImage b = QImage::fromData(headless, "PNG");
     QCOMPARE(a.size(), QSize(900, 1000));
     QVERIFY(a == b);
+  }
+
+  // Help ▸ About shows what `smarm --version` prints, the paper, and every library linked with
+  // its licence.
+  void theAboutBoxNamesTheVersionThePaperAndTheLicences() {
+    const QString text = smarm::ui::about_text();
+    QVERIFY(text.contains(QString::fromUtf8(smarm::kVersionString)));
+    QVERIFY(text.contains("Adaptive Control of Robotic arm with Hysteretic"));
+    for (const char* name : {"Qt", "Qwt", "OpenSceneGraph", "SUNDIALS", "nlohmann/json", "CLI11",
+                             "LGPL-3.0", "BSD-3-Clause", "MIT"}) {
+      QVERIFY2(text.contains(name), name);
+    }
   }
 
   void pinnedRunIsOverlaidWithAGhostArm() {

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The Debian package, end to end (ctest label `packaging`):
+#   deb_test.sh BUILD_DIR unpack XVFB_RUN   build it, unpack it with dpkg-deb -x, run from there,
+#                                           and validate it (lintian, desktop file, metainfo)
+#   deb_test.sh BUILD_DIR apt XVFB_RUN      install it with apt-get, run it, purge it, and check
+#                                           nothing is left (root only; skipped otherwise)
+set -euo pipefail
+build="$1"
+mode="$2"
+xvfb="${3:-xvfb-run}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "deb_test: $*" >&2; exit 1; }
+
+if [ "$mode" = apt ] && [ "$(id -u)" -ne 0 ]; then
+  echo "deb_test: installing a package needs root; skipped"
+  exit 77
+fi
+
+(cd "$build" && cpack -G DEB -B "$work/pkg" > "$work/cpack.log" 2>&1) || { cat "$work/cpack.log"; fail "cpack failed"; }
+deb="$(ls "$work"/pkg/smarm_*.deb)"
+echo "deb_test: built $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB)"
+
+is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$1 is not a PNG"; }
+
+# The programs, run from where the package put them.
+check_programs() {
+  local bin="$1"
+  "$bin/smarm" --version | grep -q '^smarm [0-9]' || fail "smarm --version"
+  "$bin/smarm" presets | grep -q paper-tracking || fail "smarm presets"
+  "$bin/smarm" run --preset step --json > "$work/run.json" || fail "smarm run --preset step"
+  grep -q '"rms_error_deg"' "$work/run.json" || fail "smarm run printed no summary"
+  "$bin/smarm" run --preset step --duration 5 --png "$work/figure.png" > /dev/null ||
+    fail "smarm run --png: the figure plug-in was not found beside the installed smarm"
+  is_png "$work/figure.png"
+  "$xvfb" -a -s "-screen 0 1600x1000x24" "$bin/smarm-workbench" --preset step \
+    --screenshot "$work/window.png" --at 5 2> "$work/workbench.err" ||
+    { cat "$work/workbench.err"; fail "smarm-workbench --screenshot"; }
+  is_png "$work/window.png"
+  [ "$(stat -c %s "$work/window.png")" -gt 30000 ] || fail "the screenshot looks empty"
+}
+
+case "$mode" in
+  unpack)
+    dpkg-deb -x "$deb" "$work/root"
+    check_programs "$work/root/usr/bin"
+    for f in usr/share/applications/org.smarm.Workbench.desktop \
+             usr/share/metainfo/org.smarm.Workbench.metainfo.xml \
+             usr/share/icons/hicolor/scalable/apps/org.smarm.Workbench.svg \
+             usr/share/icons/hicolor/48x48/apps/org.smarm.Workbench.png \
+             usr/share/man/man1/smarm.1.gz usr/share/man/man1/smarm-workbench.1.gz \
+             usr/share/doc/smarm/copyright usr/share/doc/smarm/model.md \
+             usr/share/smarm/presets/paper-tracking.json; do
+      [ -f "$work/root/$f" ] || fail "the package lacks $f"
+    done
+    desktop-file-validate "$work/root/usr/share/applications/org.smarm.Workbench.desktop"
+    appstreamcli validate --no-net "$work/root/usr/share/metainfo/org.smarm.Workbench.metainfo.xml"
+    lintian --tag-display-limit 0 "$deb" > "$work/lintian.txt" 2>&1 || true
+    if grep -q '^E:' "$work/lintian.txt"; then cat "$work/lintian.txt"; fail "lintian reports errors"; fi
+    echo "deb_test: lintian: $(grep -c '^W:' "$work/lintian.txt" || true) warnings, no errors"
+    ;;
+  apt)
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get install -y -qq "$deb" > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; fail "apt-get install"; }
+    check_programs /usr/bin
+    man -w smarm > /dev/null 2>&1 || echo "deb_test: (man is not installed here; the pages are in the package)"
+    apt-get purge -y -qq smarm > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; fail "apt-get purge"; }
+    for p in /usr/bin/smarm /usr/bin/smarm-workbench /usr/share/smarm /usr/share/doc/smarm \
+             /usr/share/applications/org.smarm.Workbench.desktop /usr/lib/*/smarm; do
+      [ ! -e "$p" ] || fail "$p is left after apt-get purge"
+    done
+    if dpkg -s smarm > /dev/null 2>&1; then fail "dpkg still knows smarm after the purge"; fi
+    ;;
+  *) fail "unknown mode $mode" ;;
+esac
+echo "deb_test: $mode ok"
