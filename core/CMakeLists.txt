@@ -15,6 +15,7 @@ add_custom_command(
 add_library(smarm_core STATIC
   adaptive_controller.cpp
   controller.cpp
+  controller_registry.cpp
   csv.cpp
   figure_plugin.cpp
   file_io.cpp
@@ -30,6 +31,7 @@ add_library(smarm_core STATIC
   scenario_document.cpp
   signal.cpp
   simulator.cpp
+  sliding_mode_controller.cpp
   sweep.cpp
   thermal.cpp
   ${SMARM_PRESETS_CPP})

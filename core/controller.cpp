@@ -1,11 +1,21 @@
 #include "core/controller.hpp"
 
-#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace smarm {
 
-double Controller::beta_hat(std::span<const double> /*x*/) const {
-  return std::numeric_limits<double>::quiet_NaN();
+void Controller::bumpless(const ControllerInput& /*in*/, double /*V_now*/,
+                          std::span<double> x) const {
+  initial_state(x);
+}
+
+double ControllerSettings::operator[](std::string_view key) const {
+  const auto it = params.find(key);
+  if (it == params.end()) {
+    throw std::out_of_range("controller " + type + " has no parameter " + std::string(key));
+  }
+  return it->second;
 }
 
 }  // namespace smarm

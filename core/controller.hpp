@@ -1,14 +1,13 @@
 // The controller interface: a block from (time, measured θ, ω, reference) to a voltage
-// command, with its own continuous state. The simulator saturates the command to
-// [v_min_V, v_max_V] and tells the controller by how much (for anti-windup).
+// command, with its own continuous state and, where its law has corners or modes, its own
+// switching functions. The simulator saturates the command to the actuator's limits and
+// tells the controller by how much (for anti-windup). docs/model.md §4.
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <span>
-#include <string_view>
 
-#include "core/parameters.hpp"
+#include "core/controller_settings.hpp"
 
 namespace smarm {
 
@@ -26,30 +25,38 @@ class Controller {
  public:
   virtual ~Controller() = default;
 
-  virtual std::string_view name() const = 0;
-  /// Number of continuous states (β̂ for the adaptive controller).
+  /// Number of continuous states (their names are the kind's `states`).
   virtual int state_size() const = 0;
   virtual void initial_state(std::span<double> x) const = 0;
   /// Voltage command before saturation, V.
   virtual double command_V(const ControllerInput& in, std::span<const double> x) const = 0;
-  /// State derivatives. `excess_V` is the command minus the applied voltage: zero unless
-  /// the command is beyond a limit.
+  /// State derivatives. `excess_V` is the command minus the applied voltage: zero unless the
+  /// command is beyond a limit.
   virtual void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                            std::span<double> dx) const = 0;
   /// Next time after t_s at which the command itself (not through θ) is discontinuous.
   virtual std::optional<double> next_breakpoint(double /*t_s*/) const { return std::nullopt; }
-  /// Value reported as β̂ in samples (NaN when the controller has no such state).
-  virtual double beta_hat(std::span<const double> /*x*/) const;
 
-  const ControllerParameters& parameters() const { return params_; }
-  /// Gains and limits, effective from the next evaluation (validated by the caller).
-  void set_parameters(const ControllerParameters& p) { params_ = p; }
+  /// Sets the state so that the command at `in` is `V_now`: a bumpless switch to this
+  /// controller. A controller without state cannot, and starts from its law.
+  virtual void bumpless(const ControllerInput& in, double V_now, std::span<double> x) const;
 
- protected:
-  explicit Controller(const ControllerParameters& p) : params_(p) {}
+  /// Switching functions of the law itself (its corners and modes), which the simulator
+  /// locates like the plant's (docs/model.md §6).
+  virtual int num_roots() const { return 0; }
+  virtual void roots(const ControllerInput& /*in*/, std::span<const double> /*x*/,
+                     double /*excess_V*/, std::span<double> /*g*/) const {}
+  /// Some crossed (+1 up, −1 down, 0 not): updates the law's modes.
+  virtual void on_roots(std::span<const int> /*crossed*/, const ControllerInput& /*in*/,
+                        std::span<const double> /*x*/, double /*excess_V*/) {}
+  /// Chooses the law's modes from the state and the saturation (at the start, after a
+  /// restart or a change of saturation).
+  virtual void settle(const ControllerInput& /*in*/, std::span<const double> /*x*/,
+                      double /*excess_V*/) {}
 
- private:
-  ControllerParameters params_;
+  /// New parameters of the same kind and actuator, from the next evaluation on (checked by
+  /// the caller).
+  virtual void set_parameters(const ControllerSettings& c, const ActuatorSettings& a) = 0;
 };
 
 }  // namespace smarm

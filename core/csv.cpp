@@ -6,19 +6,57 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 #include <system_error>
 
+#include "core/controller_registry.hpp"
 #include "core/file_io.hpp"
 #include "core/text.hpp"
 
 namespace smarm {
 
+std::vector<std::string_view> controller_state_columns(std::span<const Sample> samples) {
+  std::vector<std::string_view> columns;
+  std::vector<bool> seen(controller_kinds().size(), false);
+  for (const Sample& s : samples) {
+    if (s.controller_kind < 0 || seen[static_cast<std::size_t>(s.controller_kind)]) continue;
+    seen[static_cast<std::size_t>(s.controller_kind)] = true;
+    for (const auto name : controller_kinds()[static_cast<std::size_t>(s.controller_kind)].states) {
+      if (std::find(columns.begin(), columns.end(), name) == columns.end()) {
+        columns.push_back(name);
+      }
+    }
+  }
+  return columns;
+}
+
 void write_csv(std::ostream& out, std::span<const Sample> samples) {
+  const auto states = controller_state_columns(samples);
+  // Per kind, per state column: which of its states fills it (−1: none).
+  std::vector<std::vector<int>> slot(controller_kinds().size(),
+                                     std::vector<int>(states.size(), -1));
+  for (std::size_t k = 0; k < controller_kinds().size(); ++k) {
+    const auto& names = controller_kinds()[k].states;
+    for (std::size_t c = 0; c < states.size(); ++c) {
+      const auto it = std::find(names.begin(), names.end(), states[c]);
+      if (it != names.end()) slot[k][c] = static_cast<int>(it - names.begin());
+    }
+  }
   for (std::size_t i = 0; i < kNumSampleFields; ++i) {
     out << (i ? "," : "") << kSampleFields[i].column;
   }
+  for (const auto name : states) out << ',' << name;
   out << '\n';
   char buf[32];
+  auto value = [&](double x) {
+    if (std::isnan(x)) {
+      out << ",nan";
+      return;
+    }
+    std::snprintf(buf, sizeof buf, "%.10g", x);
+    out << ',' << buf;
+  };
   for (const Sample& s : samples) {
     const auto v = values(s);
     // Times exactly (the shortest text that reads back as the same double), so that two
@@ -26,13 +64,12 @@ void write_csv(std::ostream& out, std::span<const Sample> samples) {
     // significant digits.
     const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v[0]);
     out.write(buf, ec == std::errc() ? end - buf : 0);
-    for (std::size_t i = 1; i < v.size(); ++i) {
-      if (std::isnan(v[i])) {
-        out << ",nan";
-        continue;
-      }
-      std::snprintf(buf, sizeof buf, "%.10g", v[i]);
-      out << ',' << buf;
+    for (std::size_t i = 1; i < v.size(); ++i) value(v[i]);
+    for (std::size_t c = 0; c < states.size(); ++c) {
+      const int j =
+          s.controller_kind < 0 ? -1 : slot[static_cast<std::size_t>(s.controller_kind)][c];
+      value(j < 0 ? std::numeric_limits<double>::quiet_NaN()
+                  : s.controller_state[static_cast<std::size_t>(j)]);
     }
     out << '\n';
   }
@@ -108,7 +145,28 @@ CsvLog read_csv_log(std::istream& in) {
     break;
   }
   if (log.columns.empty()) throw std::runtime_error("no header line");
-  for (const auto& c : log.columns) field.push_back(sample_field(c));
+  std::vector<bool> is_state;
+  for (const auto& c : log.columns) {
+    field.push_back(sample_field(c));
+    is_state.push_back(!field.back() && is_controller_state_name(c) &&
+                       std::find(log.state_columns.begin(), log.state_columns.end(), c) ==
+                           log.state_columns.end());
+    if (is_state.back()) log.state_columns.push_back(c);
+  }
+  // Per kind whose every state has a column: the columns, in the order of its states.
+  std::vector<std::pair<int, std::vector<std::size_t>>> kinds;
+  for (std::size_t k = 0; k < controller_kinds().size(); ++k) {
+    const auto& names = controller_kinds()[k].states;
+    if (names.empty()) continue;
+    std::vector<std::size_t> cols;
+    for (const auto name : names) {
+      for (std::size_t c = 0; c < log.columns.size(); ++c) {
+        if (is_state[c] && log.columns[c] == name) cols.push_back(c);
+      }
+    }
+    if (cols.size() == names.size()) kinds.emplace_back(static_cast<int>(k), cols);
+  }
+  std::vector<double> row_state(log.columns.size());
   for (const char* required : {"t_s", "theta_deg"}) {
     if (!log.has_column(required)) {
       throw std::runtime_error(std::string("line ") + std::to_string(line_no) + ": no '" +
@@ -128,13 +186,25 @@ CsvLog read_csv_log(std::istream& in) {
     Sample s;
     for (const SampleField& f : kSampleFields) s.*f.member = nan;  // missing columns
     for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (!field[k]) continue;
+      if (!field[k] && !is_state[k]) continue;
       double x = 0.0;
       if (!read_value(cells[k], x)) {
         throw std::runtime_error("line " + std::to_string(line_no) + ", column " + log.columns[k] +
                                  ": '" + printable(cells[k].substr(0, 30)) + "' is not a number");
       }
-      s.*field[k]->member = x;
+      if (field[k]) {
+        s.*field[k]->member = x;
+      } else {
+        row_state[k] = x;
+      }
+    }
+    for (const auto& [kind, cols] : kinds) {
+      if (std::all_of(cols.begin(), cols.end(),
+                      [&](std::size_t c) { return !std::isnan(row_state[c]); })) {
+        s.controller_kind = kind;
+        for (std::size_t j = 0; j < cols.size(); ++j) s.controller_state[j] = row_state[cols[j]];
+        break;
+      }
     }
     if (!std::isfinite(s.t_s) || !std::isfinite(s.theta_deg)) {
       throw std::runtime_error("line " + std::to_string(line_no) +

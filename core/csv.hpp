@@ -1,4 +1,5 @@
-// CSV logs of runs: the columns of kSampleFields with a header row, one sample a row.
+// CSV logs of runs: the columns of kSampleFields and the controller's states, with a header
+// row, one sample a row.
 #pragma once
 
 #include <filesystem>
@@ -16,13 +17,22 @@ namespace smarm {
 /// The longest line a CSV log may have, bytes (a row of every column takes about 200).
 inline constexpr std::size_t kMaxCsvLineBytes = 4096;
 
-/// Writes the header and the samples.
+/// Writes the header and the samples: the columns of kSampleFields, then one column per
+/// state of the controllers that ran (named by their kinds: beta_hat for the adaptive law),
+/// in the order they first ran; a row leaves the columns of a law that was not running then
+/// as nan. A run under one law has its states' columns only.
 void write_csv(std::ostream& out, std::span<const Sample> samples);
+
+/// The controller-state columns write_csv() gives these samples.
+std::vector<std::string_view> controller_state_columns(std::span<const Sample> samples);
 
 /// A run read back from a CSV log.
 struct CsvLog {
   std::vector<Sample> samples;
   std::vector<std::string> columns;  ///< The header as written.
+  /// The controller-state columns found (names some kind's `states` has). A row is given
+  /// the first kind all of whose states it has numbers for.
+  std::vector<std::string> state_columns;
   bool has_column(std::string_view name) const;
 };
 

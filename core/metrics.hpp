@@ -17,12 +17,19 @@ struct RunMetrics {
   double rms_error_deg = 0.0;  ///< NaN without a reference.
   double max_error_deg = 0.0;  ///< Largest |θ_d − θ|; NaN without a reference.
   double peak_temperature_C = 0.0;
-  double energy_J = 0.0;            ///< ∫ V²/R_wire dt over the window.
+  double energy_J = 0.0;  ///< ∫ V²/R_wire dt over the window.
+  double peak_stress_MPa = 0.0;
   double saturated_fraction = 0.0;  ///< Share of the window with the command beyond a limit.
-  double solver_steps = 0.0;        ///< CVODE's internal steps over the whole run.
-  double solver_events = 0.0;       ///< Mode changes handled over the whole run.
-  double wall_time_ms = 0.0;        ///< Wall-clock time the run took.
-  long samples = 0;                 ///< Samples in the window.
+  double saturated_time_s = 0.0;    ///< Time in the window with the command beyond a limit.
+  double voltage_reversals = 0.0;   ///< Turns of the applied voltage by more than 10 mV.
+  // For a step reference (θ_d takes two values, one jump), measured from the jump:
+  double overshoot_deg = 0.0;    ///< Furthest θ went past the final θ_d; NaN if no step.
+  double rise_time_s = 0.0;      ///< From 10 % to 90 % of the step; NaN if no step or never.
+  double settling_time_s = 0.0;  ///< After the jump, until |e| ≤ 2° for good; NaN if never.
+  double solver_steps = 0.0;     ///< CVODE's internal steps over the whole run.
+  double solver_events = 0.0;    ///< Mode changes handled over the whole run.
+  double wall_time_ms = 0.0;     ///< Wall-clock time the run took.
+  long samples = 0;              ///< Samples in the window.
 };
 
 /// One summary figure: its name (JSON key, sweep column), unit, how it is computed, where it
@@ -47,12 +54,34 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
      &RunMetrics::energy_J},
     {"saturated_fraction", "", "share of the window with the command beyond a voltage limit",
      &RunMetrics::saturated_fraction},
+    {"peak_stress_MPa", "MPa", "highest wire stress sampled in the window",
+     &RunMetrics::peak_stress_MPa},
+    {"saturated_time_s", "s", "time in the window with the command beyond a voltage limit",
+     &RunMetrics::saturated_time_s},
+    {"voltage_reversals", "",
+     "turns of the applied voltage in the window, each a move of more than 10 mV against "
+     "the last one (chattering)",
+     &RunMetrics::voltage_reversals, false, true},
+    {"overshoot_deg", "deg",
+     "step reference: how far θ went past the final θ_d after the jump (nan without a step)",
+     &RunMetrics::overshoot_deg},
+    {"rise_time_s", "s", "step reference: from 10 % to 90 % of the step (nan without one)",
+     &RunMetrics::rise_time_s},
+    {"settling_time_s", "s",
+     "step reference: from the jump until |θ_d − θ| stays within 2° to the end (nan if it "
+     "does not)",
+     &RunMetrics::settling_time_s},
     {"solver_steps", "", "CVODE's internal steps over the whole run", &RunMetrics::solver_steps,
      false, true},
     {"solver_events", "", "mode changes (root events) over the whole run",
      &RunMetrics::solver_events, false, true},
     {"wall_time_ms", "ms", "wall-clock time of the run", &RunMetrics::wall_time_ms, true},
 });
+
+/// The band a step's settling time is measured to, deg.
+inline constexpr double kSettlingBand_deg = 2.0;
+/// The smallest move of the applied voltage that counts for a reversal, V.
+inline constexpr double kReversalThreshold_V = 0.01;
 
 /// The figures computed from the samples (not the solver's or the wall time's). Throws
 /// std::invalid_argument when no sample lies in the window.

@@ -9,10 +9,9 @@ namespace smarm {
 
 class OpenLoopController final : public Controller {
  public:
-  OpenLoopController(const ControllerParameters& p, const SignalSpec& voltage)
-      : Controller(p), program_(voltage) {}
+  OpenLoopController(const ControllerSettings& c, const ActuatorSettings& /*a*/)
+      : program_(c.voltage) {}
 
-  std::string_view name() const override { return "open_loop"; }
   int state_size() const override { return 0; }
   void initial_state(std::span<double> /*x*/) const override {}
   double command_V(const ControllerInput& in, std::span<const double> /*x*/) const override {
@@ -22,6 +21,9 @@ class OpenLoopController final : public Controller {
                    std::span<double>) const override {}
   std::optional<double> next_breakpoint(double t_s) const override {
     return program_.next_breakpoint(t_s);
+  }
+  void set_parameters(const ControllerSettings& c, const ActuatorSettings& /*a*/) override {
+    program_ = Signal(c.voltage);
   }
 
  private:

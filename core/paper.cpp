@@ -49,7 +49,7 @@ nlohmann::json number(double v) {
 
 HysteresisFigures measure_hysteresis(std::span<const Sample> s, const Scenario& sc) {
   const SignalSpec& v = sc.controller.voltage;
-  if (sc.controller.type != ControllerType::open_loop || s.empty() ||
+  if (!find_controller_kind(sc.controller.type)->has_program || s.empty() ||
       !(v.type == SignalType::triangle || v.type == SignalType::sine)) {
     throw std::invalid_argument("the hysteresis figures need an open-loop periodic program");
   }
@@ -89,7 +89,7 @@ TrackingFigures measure_tracking(std::span<const Sample> s, const Scenario& sc) 
   for (const Sample& x : s) {
     t.voltage_min_V = std::min(t.voltage_min_V, x.voltage_V);
     t.voltage_max_V = std::max(t.voltage_max_V, x.voltage_V);
-    if (startup && x.voltage_V >= sc.controller.gains.v_max_V) {
+    if (startup && x.voltage_V >= sc.actuator.v_max_V) {
       t.startup_saturated_s = x.t_s;
     } else if (x.t_s > 0.0) {
       startup = false;

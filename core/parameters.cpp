@@ -85,12 +85,6 @@ bool operator==(const PlantParameters& a, const PlantParameters& b) {
   return a.latent_heat == b.latent_heat && a.branch_rule == b.branch_rule;
 }
 
-bool operator==(const ControllerParameters& a, const ControllerParameters& b) {
-  return a.K == b.K && a.alpha == b.alpha && a.Gamma == b.Gamma && a.anti_windup == b.anti_windup &&
-         a.anti_windup_time_s == b.anti_windup_time_s && a.v_min_V == b.v_min_V &&
-         a.v_max_V == b.v_max_V;
-}
-
 std::vector<ParameterError> validate(const PlantParameters& p) {
   std::vector<ParameterError> errors;
   for (const auto& info : kPlantTable) {
@@ -141,39 +135,6 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
               "°, got " + num(shown(p, "theta_max_deg")) + "°)");
   require(p.theta_min_rad >= -std::numbers::pi && p.theta_max_rad <= std::numbers::pi,
           "theta_max_deg", "the end stops must lie within -180° … 180°");
-  return errors;
-}
-
-std::vector<ParameterError> validate(const ControllerParameters& c) {
-  std::vector<ParameterError> errors;
-  auto check = [&](double v, std::string_view key, bool strictly_positive) {
-    if (!std::isfinite(v)) {
-      errors.push_back({"controller." + std::string(key), "must be a finite number"});
-    } else if (strictly_positive ? v <= 0.0 : v < 0.0) {
-      errors.push_back(
-          {"controller." + std::string(key),
-           std::string(strictly_positive ? "must be positive" : "must not be negative") + " (got " +
-               num(v) + ")"});
-    }
-  };
-  check(c.K, "K", false);
-  check(c.alpha, "alpha", false);
-  check(c.Gamma, "Gamma", true);  // the update law divides by Γ
-  check(c.anti_windup_time_s, "anti_windup_time_s", true);
-  if (!std::isfinite(c.v_min_V))
-    errors.push_back({"controller.v_min_V", "must be a finite number"});
-  if (!std::isfinite(c.v_max_V))
-    errors.push_back({"controller.v_max_V", "must be a finite number"});
-  if (std::isfinite(c.v_min_V) && std::isfinite(c.v_max_V) && c.v_min_V >= c.v_max_V) {
-    errors.push_back({"controller.v_max_V", "must be greater than controller.v_min_V (" +
-                                                num(c.v_min_V) + " V, got " + num(c.v_max_V) +
-                                                " V)"});
-  }
-  if (std::isfinite(c.v_min_V) && c.v_min_V < 0.0) {
-    errors.push_back({"controller.v_min_V",
-                      "must not be negative: the wire heats the same with either polarity (got " +
-                          num(c.v_min_V) + " V)"});
-  }
   return errors;
 }
 

@@ -74,17 +74,6 @@ struct PlantParameters {
   double inertia_kgm2() const { return link_mass_kg * link_length_m * link_length_m / 3.0; }
 };
 
-/// Gains and limits of the adaptive controller (docs/model.md §4), shared by all controllers.
-struct ControllerParameters {
-  double K = 10.0;                  ///< Gain on the filtered error r, V s/rad.
-  double alpha = 2.0;               ///< Filter gain α in r = ė + α e, 1/s.
-  double Gamma = 0.2;               ///< Adaptation gain Γ in dβ̂/dt = Γ⁻¹ r, rad/V.
-  bool anti_windup = false;         ///< Back-calculation: bleed the saturation excess out of β̂.
-  double anti_windup_time_s = 0.1;  ///< Tracking time constant T_t of the back-calculation.
-  double v_min_V = 0.0;             ///< Lower voltage saturation.
-  double v_max_V = 10.0;            ///< Upper voltage saturation.
-};
-
 /// One broken rule: the scenario key of the offending field and what is wrong with it.
 struct ParameterError {
   std::string field;    ///< Dotted scenario key, e.g. "plant.A_f_C".
@@ -92,12 +81,9 @@ struct ParameterError {
 };
 
 bool operator==(const PlantParameters& a, const PlantParameters& b);
-bool operator==(const ControllerParameters& a, const ControllerParameters& b);
 
 /// Returns every rule the plant parameters break (empty when they are usable).
 std::vector<ParameterError> validate(const PlantParameters& p);
-/// Returns every rule the controller parameters break (empty when they are usable).
-std::vector<ParameterError> validate(const ControllerParameters& c);
 
 /// Descriptor of one numeric plant parameter, for scenario I/O and parameter editors.
 struct PlantParameterInfo {

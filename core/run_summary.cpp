@@ -13,7 +13,7 @@ RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
                      double metrics_from_s, const SolverStats& stats, double wall_time_ms) {
   RunSummary s;
   s.scenario = scenario.name;
-  s.controller = std::string(to_string(scenario.controller.type));
+  s.controller = scenario.controller.type;
   s.duration_s = scenario.duration_s;
   s.samples = samples.size();
   s.metrics = compute_metrics(samples, metrics_from_s);

@@ -2,9 +2,13 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string_view>
 
 namespace smarm {
+
+/// The most states a controller may have (each is logged; core/controller_registry.hpp).
+inline constexpr std::size_t kMaxControllerStates = 4;
 
 struct Sample {
   double t_s = 0.0;
@@ -15,18 +19,30 @@ struct Sample {
   double martensite = 0.0;  ///< ξ in [0, 1].
   double stress_MPa = 0.0;
   double omega_deg_s = 0.0;
-  double beta_hat = 0.0;          ///< β̂ of the adaptive controller, V (NaN for others).
   double error_deg = 0.0;         ///< θ_d − θ (NaN without reference).
   double energy_J = 0.0;          ///< ∫ V²/R_wire dt since t = 0.
   double saturated_time_s = 0.0;  ///< Time spent with the command beyond a voltage limit.
   double command_V = 0.0;         ///< Controller command before saturation.
   double latent_heat_J = 0.0;     ///< Latent heat released since t = 0 (absorbed when < 0).
+  /// The law that ran: its index in controller_kinds() (core/controller_registry.hpp), or −1
+  /// when not known (a log from elsewhere).
+  int controller_kind = -1;
+  /// That law's states, in the order of its kind's `states`; NaN beyond them.
+  std::array<double, kMaxControllerStates> controller_state = nan_states();
+
+ private:
+  static constexpr std::array<double, kMaxControllerStates> nan_states() {
+    std::array<double, kMaxControllerStates> a{};
+    for (double& v : a) v = std::numeric_limits<double>::quiet_NaN();
+    return a;
+  }
 };
 
 /// One logged quantity: its CSV column (name and unit in one), the symbol and unit people
 /// read, what it is, and the member that holds it. The CSV header, writer and reader, the
 /// plots' curves and docs/model.md §8 all follow this table, in this order; a new logged
-/// quantity is a member of Sample and a row here.
+/// quantity is a member of Sample and a row here. The controller's states follow these
+/// columns, named by its kind.
 struct SampleField {
   std::string_view column;  ///< "theta_deg"
   std::string_view symbol;  ///< "θ"
@@ -44,7 +60,6 @@ inline constexpr auto kSampleFields = std::to_array<SampleField>({
     {"martensite", "ξ", "", "martensite fraction", &Sample::martensite},
     {"stress_MPa", "σ", "MPa", "wire stress", &Sample::stress_MPa},
     {"omega_deg_s", "ω", "deg/s", "joint rate", &Sample::omega_deg_s},
-    {"beta_hat", "β̂", "V", "adaptive estimate (nan for other controllers)", &Sample::beta_hat},
     {"error_deg", "e", "deg", "θ_d − θ (nan without a reference)", &Sample::error_deg},
     {"energy_J", "E", "J", "∫ V²/R_wire dt since t = 0", &Sample::energy_J},
     {"saturated_time_s", "t_sat", "s", "time with the command beyond a limit",

@@ -1,5 +1,6 @@
 #include "core/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
@@ -88,6 +89,7 @@ class ObjectReader {
     }
   }
 
+  bool seen(std::string_view key) const { return seen_.contains(key); }
   const std::string& prefix() const { return prefix_; }
   const std::string& source() const { return source_; }
 
@@ -209,8 +211,42 @@ bool looks_like_json_number(std::string_view v) {
   return i == v.size();
 }
 
+json controller_to_json(const ControllerSettings& c) {
+  json j = {{"type", c.type}};
+  const ControllerKind* kind = find_controller_kind(c.type);
+  for (const ControllerParam& p : kind->params) {
+    const double v = c[p.key];
+    switch (p.kind) {
+      case ParamKind::number:
+        j[std::string(p.key)] = v;
+        break;
+      case ParamKind::flag:
+        j[std::string(p.key)] = v != 0.0;
+        break;
+      case ParamKind::choice:
+        j[std::string(p.key)] = std::string(p.choices.at(static_cast<std::size_t>(v)));
+        break;
+    }
+  }
+  j["voltage"] = signal_to_json(c.voltage, "V");
+  return j;
+}
+
 void throw_first(const std::vector<ParameterError>& errors, const std::string& source) {
   if (!errors.empty()) throw ScenarioError(source, errors.front().field, errors.front().message);
+}
+
+// Another type of controller does not take the old one's parameters: they go, and the new
+// kind starts from its defaults. The rest (the voltage program, the actuator) stays.
+void drop_other_kinds_parameters(json& controller, const json& new_type) {
+  const std::string old_type = controller.contains("type") && controller["type"].is_string()
+                                   ? controller["type"].get<std::string>()
+                                   : std::string("adaptive");
+  if (!new_type.is_string() || new_type.get<std::string>() == old_type) return;
+  const ControllerKind* old_kind = find_controller_kind(old_type);
+  const ControllerKind* new_kind = find_controller_kind(new_type.get<std::string>());
+  if (!old_kind || !new_kind) return;  // reading will name the unknown type
+  for (const ControllerParam& p : old_kind->params) controller.erase(std::string(p.key));
 }
 
 }  // namespace
@@ -221,15 +257,11 @@ ScenarioError::ScenarioError(std::string where, std::string key, std::string rea
       key_(std::move(key)),
       reason_(std::move(reason)) {}
 
-std::string_view to_string(ControllerType t) {
-  return t == ControllerType::adaptive ? "adaptive" : "open_loop";
-}
-
 bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
          a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
-         a.plant == b.plant &&
-         a.controller == b.controller && a.reference == b.reference && a.solver == b.solver;
+         a.plant == b.plant && a.controller == b.controller && a.actuator == b.actuator &&
+         a.reference == b.reference && a.solver == b.solver;
 }
 
 json parse_json_text(std::string_view text, const std::string& source) {
@@ -277,7 +309,12 @@ void validate(const Scenario& s, const std::string& source) {
         "duration_s × output_rate_hz is over 20 million samples; lower one of them");
   }
   throw_first(smarm::validate(s.plant), source);
-  throw_first(smarm::validate(s.controller.gains), source);
+  if (const auto err = check(s.controller)) {
+    throw ScenarioError(source, "controller." + err->key, err->message);
+  }
+  if (const auto err = check(s.actuator)) {
+    throw ScenarioError(source, "actuator." + err->key, err->message);
+  }
   if (!(s.solver.rtol >= 1e-12 && s.solver.rtol <= 0.1)) {
     throw ScenarioError(source, "solver.rtol",
                         "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
@@ -298,8 +335,9 @@ void validate(const Scenario& s, const std::string& source) {
     throw ScenarioError(source, "solver.max_steps",
                         "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
   }
-  if (s.controller.type == ControllerType::adaptive && !s.reference) {
-    throw ScenarioError(source, "reference", "the adaptive controller needs a reference");
+  if (find_controller_kind(s.controller.type)->needs_reference && !s.reference) {
+    throw ScenarioError(source, "reference",
+                        "the " + s.controller.type + " controller needs a reference");
   }
   auto check_signal = [&](const SignalSpec& sig, const std::string& key) {
     if (auto err = check(sig)) {
@@ -347,34 +385,86 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   }
 
   bool has_voltage = false;
+  const ControllerKind* kind = find_controller_kind(s.controller.type);
+  // Old files kept the actuator's limits under "controller"; they are read from there too.
+  std::optional<ActuatorSettings> legacy_actuator;
+  std::string legacy_key;
   if (const json* ctrl = top.find("controller")) {
     ObjectReader r(*ctrl, "controller", source);
-    std::string type = "adaptive";
+    std::string type = s.controller.type;
     r.string("type", type);
-    if (type == "adaptive") {
-      s.controller.type = ControllerType::adaptive;
-    } else if (type == "open_loop") {
-      s.controller.type = ControllerType::open_loop;
-    } else {
-      r.fail("type", "unknown controller type '" + type + "' (known: adaptive, open_loop)");
+    kind = find_controller_kind(type);
+    if (!kind) {
+      r.fail("type",
+             "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
     }
-    ControllerParameters& g = s.controller.gains;
-    r.number("K", g.K);
-    r.number("alpha", g.alpha);
-    r.number("Gamma", g.Gamma);
-    r.boolean("anti_windup", g.anti_windup);
-    r.number("anti_windup_time_s", g.anti_windup_time_s);
-    r.number("v_min_V", g.v_min_V);
-    r.number("v_max_V", g.v_max_V);
+    s.controller = default_controller_settings(type);
+    for (const ControllerParam& p : kind->params) {
+      double& value = s.controller.params[std::string(p.key)];
+      switch (p.kind) {
+        case ParamKind::number:
+          r.number(p.key, value);
+          break;
+        case ParamKind::flag: {
+          bool b = value != 0.0;
+          r.boolean(p.key, b);
+          value = b ? 1.0 : 0.0;
+          break;
+        }
+        case ParamKind::choice: {
+          std::string name(p.choices[static_cast<std::size_t>(value)]);
+          r.string(p.key, name);
+          const auto it = std::find(p.choices.begin(), p.choices.end(), name);
+          if (it == p.choices.end()) {
+            std::string known;
+            for (auto c : p.choices) known += (known.empty() ? "" : ", ") + std::string(c);
+            r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
+          }
+          value = static_cast<double>(it - p.choices.begin());
+          break;
+        }
+      }
+    }
+    for (const char* key : {"v_min_V", "v_max_V", "anti_windup_time_s"}) {
+      if (r.find(key) && !legacy_actuator) {
+        legacy_actuator = s.actuator;
+        legacy_key = key;
+      }
+    }
+    if (legacy_actuator) {
+      r.number("v_min_V", legacy_actuator->v_min_V);
+      r.number("v_max_V", legacy_actuator->v_max_V);
+      r.number("anti_windup_time_s", legacy_actuator->anti_windup_time_s);
+    }
     if (const json* v = r.find("voltage")) {
       s.controller.voltage = read_signal(*v, "controller.voltage", "V", source, base_dir);
       has_voltage = true;
     }
-    r.finish();
+    for (const auto& [key, value] : ctrl->items()) {
+      if (!r.seen(key)) {
+        r.fail(key, "unknown parameter of the " + type + " controller (it takes " +
+                        kind->param_list() + ")");
+      }
+    }
   }
-  if (s.controller.type == ControllerType::open_loop && !has_voltage) {
-    throw ScenarioError(source, "controller.voltage",
-                        "required when controller.type is open_loop (the voltage program)");
+  if (kind->has_program && !has_voltage) {
+    throw ScenarioError(
+        source, "controller.voltage",
+        "required when controller.type is " + std::string(kind->type) + " (the voltage program)");
+  }
+  if (const json* act = top.find("actuator")) {
+    if (legacy_actuator) {
+      throw ScenarioError(source, "controller." + legacy_key,
+                          "belongs to the actuator: set actuator." + legacy_key +
+                              " (this scenario has an actuator object)");
+    }
+    ObjectReader r(*act, "actuator", source);
+    r.number("v_min_V", s.actuator.v_min_V);
+    r.number("v_max_V", s.actuator.v_max_V);
+    r.number("anti_windup_time_s", s.actuator.anti_windup_time_s);
+    r.finish();
+  } else if (legacy_actuator) {
+    s.actuator = *legacy_actuator;
   }
 
   if (const json* ref = top.find("reference")) {
@@ -383,7 +473,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     } else {
       s.reference = read_signal(*ref, "reference", "deg", source, base_dir);
     }
-  } else if (s.controller.type == ControllerType::open_loop) {
+  } else if (!kind->needs_reference) {
     s.reference.reset();  // an open-loop run has no target unless one is given
   }
 
@@ -426,16 +516,10 @@ json scenario_to_json(const Scenario& s) {
   }
   plant["latent_heat"] = s.plant.latent_heat;
   plant["branch_rule"] = std::string(to_string(s.plant.branch_rule));
-  const ControllerParameters& g = s.controller.gains;
-  json controller = {{"type", std::string(to_string(s.controller.type))},
-                     {"K", g.K},
-                     {"alpha", g.alpha},
-                     {"Gamma", g.Gamma},
-                     {"anti_windup", g.anti_windup},
-                     {"anti_windup_time_s", g.anti_windup_time_s},
-                     {"v_min_V", g.v_min_V},
-                     {"v_max_V", g.v_max_V},
-                     {"voltage", signal_to_json(s.controller.voltage, "V")}};
+  json controller = controller_to_json(s.controller);
+  json actuator = {{"v_min_V", s.actuator.v_min_V},
+                   {"v_max_V", s.actuator.v_max_V},
+                   {"anti_windup_time_s", s.actuator.anti_windup_time_s}};
   json doc = {{"name", s.name},
               {"description", s.description},
               {"duration_s", s.duration_s},
@@ -443,6 +527,7 @@ json scenario_to_json(const Scenario& s) {
               {"figure_layout", std::string(to_string(s.figure_layout))},
               {"plant", plant},
               {"controller", controller},
+              {"actuator", actuator},
               {"reference", s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr)},
               {"solver",
                {{"rtol", s.solver.rtol},
@@ -481,7 +566,9 @@ void apply_override(json& doc, std::string_view assignment) {
         }
       }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
-      (*node)[part] = parsed.is_discarded() ? json(value) : parsed;
+      if (parsed.is_discarded()) parsed = json(value);
+      if (path == "controller.type") drop_other_kinds_parameters(*node, parsed);
+      (*node)[part] = parsed;
       return;
     }
     node = &(*node)[part];

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/controller_registry.hpp"
+#include "core/controller_settings.hpp"
 #include "core/figure_layout.hpp"
 #include "core/parameters.hpp"
 #include "core/signal.hpp"
@@ -45,16 +47,6 @@ struct SolverSettings {
   bool operator==(const SolverSettings&) const = default;
 };
 
-enum class ControllerType { adaptive, open_loop };
-std::string_view to_string(ControllerType t);
-
-struct ControllerSettings {
-  ControllerType type = ControllerType::adaptive;
-  ControllerParameters gains;
-  SignalSpec voltage;  ///< The open-loop program, V (used when type is open_loop).
-  bool operator==(const ControllerSettings&) const = default;
-};
-
 struct Scenario {
   std::string name = "untitled";
   std::string description;
@@ -63,7 +55,10 @@ struct Scenario {
   /// What `smarm run --png/--svg/--pdf` draws unless --layout says otherwise.
   FigureLayout figure_layout = FigureLayout::stacked;
   PlantParameters plant;
-  ControllerSettings controller;
+  /// The controller's type and parameters (defaults of the adaptive law; see
+  /// core/controller_registry.hpp).
+  ControllerSettings controller = default_controller_settings("adaptive");
+  ActuatorSettings actuator;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
   SolverSettings solver;
 };
@@ -86,7 +81,9 @@ nlohmann::json scenario_to_json(const Scenario& s);
 
 /// Applies "a.b.c=VALUE" to a scenario document: VALUE is read as JSON when it parses
 /// (numbers, true/false, quoted strings, objects), else taken as a string. Missing objects
-/// on the path are created. Throws ScenarioError("--set", …) on a malformed assignment.
+/// on the path are created. Setting controller.type to another kind drops the old kind's
+/// parameters from the controller object (the new kind starts from its defaults). Throws
+/// ScenarioError("--set", …) on a malformed assignment.
 void apply_override(nlohmann::json& doc, std::string_view assignment);
 
 /// Throws ScenarioError if the scenario is not runnable (also used by the GUI before applying).

@@ -5,11 +5,11 @@
 #include <limits>
 #include <numbers>
 
-#include "core/adaptive_controller.hpp"
+#include "core/controller_registry.hpp"
 #include "core/cvode_integrator.hpp"
-#include "core/open_loop_controller.hpp"
 #include "core/plant.hpp"
 #include "core/signal.hpp"
+#include "core/text.hpp"
 #include "core/units.hpp"
 
 namespace smarm {
@@ -27,15 +27,22 @@ constexpr int kSatTime = 6;
 constexpr int kController = 7;
 constexpr double kPaPerMPa = units::kPaPerMPa;
 
-// Root functions after the plant's: the two voltage limits.
+// Root functions after the plant's: the two voltage limits, then the controller's own.
 constexpr int kRootVmax = Plant::kNumSwitches;
 constexpr int kRootVmin = Plant::kNumSwitches + 1;
-constexpr int kNumRoots = Plant::kNumSwitches + 2;
+constexpr int kRootController = Plant::kNumSwitches + 2;
 
 // Events closer together than this count as happening at the same instant; this many of
 // them in a row means the modes chatter and time cannot advance.
 constexpr double kSameInstant_s = 1e-10;
 constexpr int kMaxEventsAtOneInstant = 500;
+// This many events within this much simulated time means the modes chatter faster than the
+// model resolves (a loop gain so high that the solver's own error flips the wire between
+// heating and cooling): time advances by nanoseconds an event, and the run would crawl for
+// hours. A wire going slack against a stop takes some ten thousand events in a millisecond
+// and must pass.
+constexpr int kMaxEventsInWindow = 50000;
+constexpr double kEventWindow_s = 10e-3;
 
 // Two times this close are one instant: CVODE cannot integrate between them (it needs an
 // interval of a few rounding units of t), so a breakpoint, an output time or the target
@@ -50,11 +57,8 @@ constexpr double kDeg = units::kDegPerRad;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::unique_ptr<Controller> make_controller(const ControllerSettings& c) {
-  if (c.type == ControllerType::open_loop) {
-    return std::make_unique<OpenLoopController>(c.gains, c.voltage);
-  }
-  return std::make_unique<AdaptiveController>(c.gains);
+int kind_index(std::string_view type) {
+  return static_cast<int>(find_controller_kind(type) - controller_kinds().data());
 }
 
 IntegratorSettings integrator_settings(const SolverSettings& s) {
@@ -70,14 +74,15 @@ class Simulator::Impl final : public OdeSystem {
   explicit Impl(const Scenario& s) : scenario_(s), plant_(s.plant) {
     validate(scenario_, scenario_.name);
     plant_.set_switch_hysteresis(scenario_.solver.switch_hysteresis);
-    controller_ = make_controller(scenario_.controller);
+    controller_ = make_controller(scenario_.controller, scenario_.actuator);
+    kind_index_ = kind_index(scenario_.controller.type);
     build_reference();
     start_from_initial_state();
   }
 
   // --- OdeSystem -------------------------------------------------------------------------
   int size() const override { return kController + controller_->state_size(); }
-  int num_roots() const override { return kNumRoots; }
+  int num_roots() const override { return kRootController + controller_->num_roots(); }
 
   void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
     const ControllerInput in = input(t, y);
@@ -99,10 +104,11 @@ class Simulator::Impl final : public OdeSystem {
     const ControllerInput in = input(t, y);
     const auto xc = y.subspan(kController);
     const double u = controller_->command_V(in, xc);
-    plant_.switching_functions(plant_state(y), applied_voltage(u), g.first(Plant::kNumSwitches));
-    const ControllerParameters& c = controller_->parameters();
-    g[kRootVmax] = u - c.v_max_V;
-    g[kRootVmin] = u - c.v_min_V;
+    const double V = applied_voltage(u);
+    plant_.switching_functions(plant_state(y), V, g.first(Plant::kNumSwitches));
+    g[kRootVmax] = u - scenario_.actuator.v_max_V;
+    g[kRootVmin] = u - scenario_.actuator.v_min_V;
+    controller_->roots(in, xc, u - V, g.subspan(kRootController));
   }
 
   // --- stepping --------------------------------------------------------------------------
@@ -161,7 +167,9 @@ class Simulator::Impl final : public OdeSystem {
     s.martensite = plant_.martensite_fraction(plant_state(y));
     s.stress_MPa = y[kSigma];
     s.omega_deg_s = y[kOmega] * kDeg;
-    s.beta_hat = controller_->beta_hat(xc);
+    s.controller_kind = kind_index_;
+    s.controller_state.fill(kNaN);
+    std::copy(xc.begin(), xc.end(), s.controller_state.begin());
     s.error_deg = s.theta_ref_deg - s.theta_deg;
     s.energy_J = y[kEnergy];
     s.saturated_time_s = y[kSatTime];
@@ -201,28 +209,37 @@ class Simulator::Impl final : public OdeSystem {
     settle_and_restart();
   }
 
-  void set_controller_parameters(const ControllerParameters& c) {
-    if (const auto errors = validate(c); !errors.empty()) {
-      throw ScenarioError("controller", errors.front().field, errors.front().message);
-    }
-    controller_->set_parameters(c);
-    scenario_.controller.gains = c;
-    settle_and_restart();
-  }
-
   void set_controller(const ControllerSettings& c) {
     Scenario trial = scenario_;
     trial.controller = c;
     validate(trial, "controller");
+    if (c.type == scenario_.controller.type) {
+      // The same law with new gains: its state carries on.
+      controller_->set_parameters(c, scenario_.actuator);
+      scenario_.controller = c;
+      update_segment_end();
+      settle_and_restart();
+      return;
+    }
+    const ControllerInput in = input(t_, y_);
     const double V_now = current_voltage();
-    auto controller = make_controller(c);
+    auto controller = make_controller(c, scenario_.actuator);
     scenario_.controller = c;
     controller_ = std::move(controller);
+    kind_index_ = kind_index(c.type);
     y_.resize(static_cast<std::size_t>(size()));
-    controller_->initial_state(std::span<double>(y_).subspan(kController));
-    if (c.type == ControllerType::adaptive) y_[kController] = V_now;  // bumpless: u = β̂ at r = 0
+    controller_->bumpless(in, V_now, std::span<double>(y_).subspan(kController));
     new_integrator();
     update_segment_end();
+    settle_and_restart();
+  }
+
+  void set_actuator(const ActuatorSettings& a) {
+    Scenario trial = scenario_;
+    trial.actuator = a;
+    validate(trial, "actuator");
+    scenario_.actuator = a;
+    controller_->set_parameters(scenario_.controller, a);
     settle_and_restart();
   }
 
@@ -289,17 +306,17 @@ class Simulator::Impl final : public OdeSystem {
   }
 
   double applied_voltage(double u) const {
-    const ControllerParameters& c = controller_->parameters();
+    const ActuatorSettings& a = scenario_.actuator;
     switch (sat_) {
       case Saturation::high:
-        return c.v_max_V;
+        return a.v_max_V;
       case Saturation::low:
-        return c.v_min_V;
+        return a.v_min_V;
       case Saturation::none:
         break;
     }
     // Inside the limits by the mode; the clamp only guards a crossing the root finder missed.
-    return std::clamp(u, c.v_min_V, c.v_max_V);
+    return std::clamp(u, a.v_min_V, a.v_max_V);
   }
 
   double current_voltage() const {
@@ -335,6 +352,10 @@ class Simulator::Impl final : public OdeSystem {
     events_ = 0;
     restarts_ = 0;
     retired_ = {};
+    last_event_s_ = -1.0;
+    events_at_instant_ = 0;
+    window_start_s_ = -1.0;
+    events_in_window_ = 0;
     integrator_.reset();
     y_.assign(static_cast<std::size_t>(size()), 0.0);
     store_plant_state(plant_.initial_state());
@@ -348,11 +369,14 @@ class Simulator::Impl final : public OdeSystem {
   // Chooses every mode from the state and inputs at t_ (just after a discontinuity).
   void settle_and_restart() {
     const ControllerInput in = input(t_, y_);
-    const double u = controller_->command_V(in, std::span(y_).subspan(kController));
-    const ControllerParameters& c = controller_->parameters();
-    sat_ = u > c.v_max_V ? Saturation::high : u < c.v_min_V ? Saturation::low : Saturation::none;
+    const auto xc = std::span<const double>(y_).subspan(kController);
+    const double u = controller_->command_V(in, xc);
+    const ActuatorSettings& a = scenario_.actuator;
+    sat_ = u > a.v_max_V ? Saturation::high : u < a.v_min_V ? Saturation::low : Saturation::none;
+    const double V = applied_voltage(u);
+    controller_->settle(in, xc, u - V);
     PlantState x = plant_state(y_);
-    plant_.settle_modes(x, applied_voltage(u));
+    plant_.settle_modes(x, V);
     store_plant_state(x);
     integrator_->reinit(t_, y_);
     ++restarts_;
@@ -370,6 +394,16 @@ class Simulator::Impl final : public OdeSystem {
     }
     last_event_s_ = t_;
     ++events_;
+    if (t_ - window_start_s_ > kEventWindow_s) {
+      window_start_s_ = t_;
+      events_in_window_ = 0;
+    } else if (++events_in_window_ > kMaxEventsInWindow) {
+      throw SolverError(t_, "the model's modes chatter: more than " +
+                                std::to_string(kMaxEventsInWindow) + " events within " +
+                                num(kEventWindow_s * 1e3) +
+                                " ms (a loop gain too high for the model to resolve, e.g. a "
+                                "sliding-mode boundary layer too thin)");
+    }
 
     // The saturation first: the plant's modes are settled under the voltage after the event.
     const Saturation before = sat_;
@@ -382,8 +416,14 @@ class Simulator::Impl final : public OdeSystem {
     else if (d > 0 && sat_ == Saturation::low)
       sat_ = Saturation::none;
     const ControllerInput in = input(t_, y_);
-    const double V =
-        applied_voltage(controller_->command_V(in, std::span(y_).subspan(kController)));
+    const auto xc = std::span<const double>(y_).subspan(kController);
+    const double u = controller_->command_V(in, xc);
+    const double V = applied_voltage(u);
+    if (sat_ != before) {
+      controller_->settle(in, xc, u - V);  // its modes may hang on the saturation
+    } else {
+      controller_->on_roots(std::span(dirs).subspan(kRootController), in, xc, u - V);
+    }
     PlantState x = plant_state(y_);
     plant_.on_events(std::span(dirs).first(Plant::kNumSwitches), x, V);
     if (sat_ != before) {
@@ -403,6 +443,7 @@ class Simulator::Impl final : public OdeSystem {
   Scenario scenario_;
   Plant plant_;
   std::unique_ptr<Controller> controller_;
+  int kind_index_ = -1;  ///< of the controller in controller_kinds()
   std::optional<Signal> reference_;
   std::unique_ptr<CvodeIntegrator> integrator_;
   std::vector<double> y_;
@@ -416,6 +457,8 @@ class Simulator::Impl final : public OdeSystem {
   long restarts_ = 0;
   double last_event_s_ = -1.0;
   int events_at_instant_ = 0;
+  double window_start_s_ = -1.0;
+  int events_in_window_ = 0;
 };
 
 Simulator::Simulator(const Scenario& scenario) : impl_(std::make_unique<Impl>(scenario)) {}
@@ -452,9 +495,7 @@ SolverStats Simulator::stats() const { return impl_->stats(); }
 void Simulator::reset() { impl_->reset(); }
 void Simulator::set_stop_flag(const std::atomic<bool>* stop) { impl_->stop_ = stop; }
 void Simulator::set_plant_parameters(const PlantParameters& p) { impl_->set_plant_parameters(p); }
-void Simulator::set_controller_parameters(const ControllerParameters& c) {
-  impl_->set_controller_parameters(c);
-}
+void Simulator::set_actuator(const ActuatorSettings& a) { impl_->set_actuator(a); }
 void Simulator::set_controller(const ControllerSettings& c) { impl_->set_controller(c); }
 void Simulator::set_reference(const std::optional<SignalSpec>& r) { impl_->set_reference(r); }
 void Simulator::set_solver(const SolverSettings& s) { impl_->set_solver(s); }

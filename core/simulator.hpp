@@ -66,10 +66,12 @@ class Simulator {
   // Live changes, effective from time_s() on. Each validates first and throws ScenarioError
   // (naming the key) without changing anything when the new value is not usable.
   void set_plant_parameters(const PlantParameters& p);
-  void set_controller_parameters(const ControllerParameters& c);
-  /// Switches the controller (type, gains, program). β̂ starts at the voltage applied now,
-  /// so the switch is bumpless.
+  /// New controller settings. The same type keeps its state and takes the new parameters;
+  /// another type starts from a state that makes its first command the voltage applied now
+  /// (a bumpless switch; a law without state starts from its law).
   void set_controller(const ControllerSettings& c);
+  /// New voltage limits or anti-windup time for the actuator.
+  void set_actuator(const ActuatorSettings& a);
   void set_reference(const std::optional<SignalSpec>& reference);
   void set_solver(const SolverSettings& s);
   void set_output_rate(double output_rate_hz);

@@ -26,6 +26,7 @@ install(TARGETS smarm_figures LIBRARY DESTINATION ${SMARM_PLUGIN_INSTALL_DIR})
 add_library(smarm_ui STATIC
   arm_view.cpp
   control_dock.cpp
+  controller_editor.cpp
   export_dialog.cpp
   labeled_slider.cpp
   main_window.cpp

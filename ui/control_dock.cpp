@@ -8,19 +8,12 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
-#include <numbers>
 
-#include "core/units.hpp"
+#include "ui/controller_editor.hpp"
 #include "ui/labeled_slider.hpp"
 #include "ui/signal_editor.hpp"
 
 namespace smarm::ui {
-namespace {
-
-constexpr double kDeg = units::kDegPerRad;
-
-}  // namespace
-
 ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -30,30 +23,22 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   auto* ctrl = new QGroupBox("Controller");
   auto* cl = new QVBoxLayout(ctrl);
   cl->setSpacing(3);
-  type_ = new QComboBox;
-  type_->addItem("Adaptive (paper §3)", static_cast<int>(ControllerType::adaptive));
-  type_->addItem("Open loop (voltage program)", static_cast<int>(ControllerType::open_loop));
-  type_->setToolTip("Switching keeps the voltage continuous (β̂ starts at the present V)");
-  cl->addWidget(type_);
-  K_ = new LabeledSlider("K", "V s/rad", 0.1, 100.0, 2, true);
-  K_->setToolTip("Gain on the filtered error r = ė + α e (u = β̂ + K r)");
-  alpha_ = new LabeledSlider("α", "1/s", 0.05, 20.0, 2, true);
-  alpha_->setToolTip("Filter gain in r = ė + α e");
-  Gamma_ = new LabeledSlider("Γ", "rad/V", 0.01, 10.0, 3, true);
-  Gamma_->setToolTip("Adaptation gain: dβ̂/dt = r / Γ (smaller Γ adapts faster)");
-  cl->addWidget(K_);
-  cl->addWidget(alpha_);
-  cl->addWidget(Gamma_);
+  controller_ = new ControllerEditor;
+  cl->addWidget(controller_);
   auto* limits = new QFormLayout;
   limits->setVerticalSpacing(3);
-  v_min_ = make_spin_box(0.0, 30.0, 2, " V", "Lower voltage limit");
-  v_max_ = make_spin_box(0.0, 30.0, 2, " V", "Upper voltage limit (the paper uses 10 V)");
+  v_min_ =
+      make_spin_box(0.0, 30.0, 2, " V", "Lower voltage limit of the actuator (actuator.v_min_V)");
+  v_max_ =
+      make_spin_box(0.0, 30.0, 2, " V",
+                    "Upper voltage limit of the actuator (actuator.v_max_V; the paper uses 10 V)");
+  anti_windup_time_ = make_spin_box(0.001, 100.0, 3, " s",
+                                    "Tracking time T_t of a back-calculation anti-windup "
+                                    "(actuator.anti_windup_time_s)");
   limits->addRow("V min", v_min_);
   limits->addRow("V max", v_max_);
+  limits->addRow("Anti-windup T_t", anti_windup_time_);
   cl->addLayout(limits);
-  anti_windup_ = new QCheckBox("Anti-windup (back-calculation)");
-  anti_windup_->setToolTip("Bleeds the saturation excess out of β̂; off in the paper");
-  cl->addWidget(anti_windup_);
   layout->addWidget(ctrl);
 
   // Reference.
@@ -113,12 +98,14 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   layout->addWidget(message_);
   layout->addStretch(1);
 
-  connect(K_, &LabeledSlider::valueChanged, this, &ControlDock::send_gains);
-  connect(alpha_, &LabeledSlider::valueChanged, this, &ControlDock::send_gains);
-  connect(Gamma_, &LabeledSlider::valueChanged, this, &ControlDock::send_gains);
-  connect(v_min_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ControlDock::send_gains);
-  connect(v_max_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ControlDock::send_gains);
-  connect(anti_windup_, &QCheckBox::toggled, this, &ControlDock::send_gains);
+  connect(controller_, &ControllerEditor::changed, this,
+          [this](const ControllerSettings& c) { send_controller(c); });
+  connect(controller_, &ControllerEditor::refused, this,
+          [this](const QString& m) { show_message(m + " — not applied"); });
+  for (QDoubleSpinBox* box : {v_min_, v_max_, anti_windup_time_}) {
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ControlDock::send_actuator);
+  }
   connect(reference_, &SignalEditor::changed, this, &ControlDock::send_reference);
   connect(manual_, &QCheckBox::toggled, this, [this](bool on) {
     manual_value_->setEnabled(on);
@@ -128,9 +115,7 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
     send_reference();
   });
   connect(manual_value_, &LabeledSlider::valueChanged, this, &ControlDock::send_reference);
-  connect(type_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          &ControlDock::send_controller_type);
-  connect(program_, &SignalEditor::changed, this, &ControlDock::send_controller_type);
+  connect(program_, &SignalEditor::changed, this, &ControlDock::send_program);
   connect(ambient_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &ControlDock::ambient_changed);
   connect(latent_, &QCheckBox::toggled, this, &ControlDock::latent_heat_changed);
@@ -149,20 +134,21 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   set_scenario_silently(scenario_);
 }
 
+LabeledSlider* ControlDock::gain_slider(std::string_view key) const {
+  return controller_->slider(key);
+}
+
+QComboBox* ControlDock::controller_type_box() const { return controller_->type_box(); }
+
 void ControlDock::set_scenario_silently(const Scenario& s) {
   scenario_ = s;
-  const ControllerParameters& g = s.controller.gains;
-  K_->set_value_silently(g.K);
-  alpha_->set_value_silently(g.alpha);
-  Gamma_->set_value_silently(g.Gamma);
-  const QSignalBlocker blocks[] = {QSignalBlocker(v_min_),       QSignalBlocker(v_max_),
-                                   QSignalBlocker(anti_windup_), QSignalBlocker(type_),
-                                   QSignalBlocker(ambient_),     QSignalBlocker(latent_),
-                                   QSignalBlocker(stress_rule_)};
-  v_min_->setValue(g.v_min_V);
-  v_max_->setValue(g.v_max_V);
-  anti_windup_->setChecked(g.anti_windup);
-  type_->setCurrentIndex(type_->findData(static_cast<int>(s.controller.type)));
+  controller_->set_settings_silently(s.controller);
+  const QSignalBlocker blocks[] = {
+      QSignalBlocker(v_min_),   QSignalBlocker(v_max_),  QSignalBlocker(anti_windup_time_),
+      QSignalBlocker(ambient_), QSignalBlocker(latent_), QSignalBlocker(stress_rule_)};
+  v_min_->setValue(s.actuator.v_min_V);
+  v_max_->setValue(s.actuator.v_max_V);
+  anti_windup_time_->setValue(s.actuator.anti_windup_time_s);
   if (s.reference && !manual_->isChecked()) reference_->set_spec_silently(*s.reference);
   program_->set_spec_silently(s.controller.voltage);
   ambient_->setValue(s.plant.T_amb_C);
@@ -172,14 +158,14 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
 }
 
 void ControlDock::update_mode_visibility() {
-  const bool open_loop = scenario_.controller.type == ControllerType::open_loop;
-  program_box_->setVisible(open_loop);
-  K_->setEnabled(!open_loop);
-  alpha_->setEnabled(!open_loop);
-  Gamma_->setEnabled(!open_loop);
-  anti_windup_->setEnabled(!open_loop);
-  reference_box_->setTitle(open_loop ? "Reference θ_d (shown only: open loop ignores it)"
-                                     : "Reference θ_d");
+  const ControllerKind* kind = find_controller_kind(scenario_.controller.type);
+  program_box_->setVisible(kind->has_program);
+  reference_box_->setTitle(
+      kind->needs_reference
+          ? "Reference θ_d"
+          : "Reference θ_d (shown only: " +
+                QString::fromUtf8(kind->label.data(), int(kind->label.size())).toLower() +
+                " ignores it)");
 }
 
 void ControlDock::show_message(const QString& text) {
@@ -187,22 +173,19 @@ void ControlDock::show_message(const QString& text) {
   message_->setVisible(!text.isEmpty());
 }
 
-void ControlDock::send_gains() {
-  ControllerParameters g = scenario_.controller.gains;
-  g.K = K_->value();
-  g.alpha = alpha_->value();
-  g.Gamma = Gamma_->value();
-  g.v_min_V = v_min_->value();
-  g.v_max_V = v_max_->value();
-  g.anti_windup = anti_windup_->isChecked();
-  if (const auto errors = validate(g); !errors.empty()) {
-    show_message(QString::fromStdString(errors.front().field + ": " + errors.front().message +
-                                        " — not applied"));
+void ControlDock::send_actuator() {
+  ActuatorSettings a = scenario_.actuator;
+  a.v_min_V = v_min_->value();
+  a.v_max_V = v_max_->value();
+  a.anti_windup_time_s = anti_windup_time_->value();
+  if (const auto err = check(a)) {
+    show_message(
+        QString::fromStdString("actuator." + err->key + ": " + err->message + " — not applied"));
     return;
   }
   show_message({});
-  scenario_.controller.gains = g;
-  emit gains_changed(g);
+  scenario_.actuator = a;
+  emit actuator_changed(a);
 }
 
 void ControlDock::send_reference() {
@@ -222,9 +205,16 @@ void ControlDock::send_reference() {
   emit reference_changed(r);
 }
 
-void ControlDock::send_controller_type() {
+void ControlDock::send_controller(ControllerSettings c) {
+  c.voltage = scenario_.controller.voltage;
+  show_message({});
+  scenario_.controller = c;
+  update_mode_visibility();
+  emit controller_changed(c);
+}
+
+void ControlDock::send_program() {
   ControllerSettings c = scenario_.controller;
-  c.type = static_cast<ControllerType>(type_->currentData().toInt());
   c.voltage = program_->spec();
   if (auto err = check(c.voltage)) {
     show_message("controller.voltage." + QString::fromStdString(*err) + " — not applied");
@@ -232,7 +222,6 @@ void ControlDock::send_controller_type() {
   }
   show_message({});
   scenario_.controller = c;
-  update_mode_visibility();
   emit controller_changed(c);
 }
 

@@ -1,4 +1,5 @@
-// The controls a teacher changes while the arm moves: controller gains and limits, the
+// The controls a teacher changes while the arm moves: the controller and its gains (from
+// the registry, through a ControllerEditor), the actuator's limits, the
 // reference (or the open-loop voltage program), a manual reference slider, ambient
 // temperature, latent heat, and the safety limits. Each change is validated by the core
 // and sent at once; a refused one shows why and is not sent.
@@ -17,6 +18,7 @@ class QGroupBox;
 
 namespace smarm::ui {
 
+class ControllerEditor;
 class LabeledSlider;
 class SignalEditor;
 
@@ -29,20 +31,22 @@ class ControlDock : public QWidget {
   /// Shows what the simulation runs, without sending anything back.
   void set_scenario_silently(const Scenario& s);
 
-  LabeledSlider* K_slider() const { return K_; }
-  LabeledSlider* alpha_slider() const { return alpha_; }
-  LabeledSlider* Gamma_slider() const { return Gamma_; }
+  ControllerEditor* controller_editor() const { return controller_; }
+  /// The slider of a numeric parameter of the shown controller ("K", "lambda", …), or nullptr.
+  LabeledSlider* gain_slider(std::string_view key) const;
   LabeledSlider* manual_slider() const { return manual_value_; }
   QCheckBox* manual_box() const { return manual_; }
   QCheckBox* stress_rule_box() const { return stress_rule_; }
   SignalEditor* reference_editor() const { return reference_; }
-  QComboBox* controller_type_box() const { return type_; }
+  QComboBox* controller_type_box() const;
   QDoubleSpinBox* v_max_box() const { return v_max_; }
+  QDoubleSpinBox* anti_windup_time_box() const { return anti_windup_time_; }
   QLabel* message_label() const { return message_; }
 
  signals:
-  void gains_changed(const smarm::ControllerParameters& gains);
+  /// The kind, a gain or the voltage program changed (checked).
   void controller_changed(const smarm::ControllerSettings& controller);
+  void actuator_changed(const smarm::ActuatorSettings& actuator);
   void reference_changed(const smarm::SignalSpec& reference);
   void ambient_changed(double T_amb_C);
   void latent_heat_changed(bool on);
@@ -50,20 +54,18 @@ class ControlDock : public QWidget {
   void safety_changed(const smarm::ui::SafetyLimits& limits);
 
  private:
-  void send_gains();
+  void send_actuator();
   void send_reference();
-  void send_controller_type();
+  void send_controller(ControllerSettings c);
+  void send_program();
   void show_message(const QString& text);
   void update_mode_visibility();
 
   Scenario scenario_;
-  QComboBox* type_;
-  LabeledSlider* K_;
-  LabeledSlider* alpha_;
-  LabeledSlider* Gamma_;
-  QCheckBox* anti_windup_;
+  ControllerEditor* controller_;
   QDoubleSpinBox* v_min_;
   QDoubleSpinBox* v_max_;
+  QDoubleSpinBox* anti_windup_time_;
   QGroupBox* reference_box_;
   SignalEditor* reference_;
   QCheckBox* manual_;

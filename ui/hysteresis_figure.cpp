@@ -20,7 +20,7 @@ constexpr int kArrowsPerCycle = 4;
 // The period whose cycles the run repeats, if its input is periodic.
 std::optional<std::pair<double, double>> cycle_of(const Scenario& s) {
   const SignalSpec* sig = nullptr;
-  if (s.controller.type == ControllerType::open_loop) {
+  if (find_controller_kind(s.controller.type)->has_program) {
     sig = &s.controller.voltage;
   } else if (s.reference) {
     sig = &*s.reference;

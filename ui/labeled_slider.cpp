@@ -89,4 +89,9 @@ void LabeledSlider::set_value_silently(double v) {
 
 void LabeledSlider::set_value(double v) { spin_->setValue(v); }
 
+void LabeledSlider::set_entry_range(double min, double max) {
+  const QSignalBlocker block(spin_);
+  spin_->setRange(std::min(min, min_), std::max(max, max_));
+}
+
 }  // namespace smarm::ui

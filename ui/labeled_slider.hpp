@@ -25,6 +25,9 @@ class LabeledSlider : public QWidget {
   /// Sets without emitting valueChanged (for showing what the simulation has).
   void set_value_silently(double v);
   void set_value(double v);  ///< Emits valueChanged, as a user would.
+  /// Lets the spin box take values in [min, max], beyond the slider's span (the slider then
+  /// sits at its end).
+  void set_entry_range(double min, double max);
   QSlider* slider() const { return slider_; }
   QDoubleSpinBox* spin_box() const { return spin_; }
 

@@ -186,8 +186,8 @@ void MainWindow::build_layout() {
   dock->setMinimumWidth(330);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
-  connect(controls_, &ControlDock::gains_changed, this, [this](const ControllerParameters& g) {
-    post([g](SimulationWorker& w) { w.set_controller_parameters(g); });
+  connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
+    post([a](SimulationWorker& w) { w.set_actuator(a); });
   });
   connect(controls_, &ControlDock::controller_changed, this, [this](const ControllerSettings& c) {
     post([c](SimulationWorker& w) { w.set_controller(c); });

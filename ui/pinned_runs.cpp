@@ -8,12 +8,7 @@ namespace smarm::ui {
 QString PinnedRuns::pin(const RunHistory& run, const Scenario& s) {
   runs_.push_back(std::make_shared<RunHistory>(run));
   if (runs_.size() > kMax) runs_.erase(runs_.begin());
-  const ControllerParameters& g = s.controller.gains;
-  QString what = s.controller.type == ControllerType::open_loop ? QString("open loop")
-                                                                : QString("K %1, α %2, Γ %3")
-                                                                      .arg(g.K, 0, 'g', 3)
-                                                                      .arg(g.alpha, 0, 'g', 3)
-                                                                      .arg(g.Gamma, 0, 'g', 3);
+  const QString what = QString::fromStdString(summary(s.controller));
   return QString("run %1: %2").arg(++pinned_).arg(what);
 }
 

@@ -368,7 +368,7 @@ void PlotPanel::align_axes() {
 
 void PlotPanel::set_scenario(const Scenario& scenario) {
   scenario_ = scenario;
-  const ControllerParameters& g = scenario.controller.gains;
+  const ActuatorSettings& g = scenario.actuator;
   for (Decorations& d : decorations_) {
     if (d.v_min_line) d.v_min_line->setYValue(g.v_min_V);
     if (d.v_max_line) d.v_max_line->setYValue(g.v_max_V);
@@ -385,7 +385,7 @@ void PlotPanel::set_scenario(const Scenario& scenario) {
 
 void PlotPanel::apply_y_ranges(double T_top) {
   const auto& specs = time_plot_specs();
-  const ControllerParameters& g = scenario_.controller.gains;
+  const ActuatorSettings& g = scenario_.actuator;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     switch (specs[i].y_range) {
       case YRange::fixed:
@@ -495,7 +495,7 @@ void PlotPanel::rebuild_overlay_curves() {
 
 void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
   const auto& s = history_->samples();
-  const ControllerParameters& g = scenario_.controller.gains;
+  const ActuatorSettings& g = scenario_.actuator;
   const auto& specs = time_plot_specs();
   for (std::size_t i = 0; i < specs.size(); ++i) {
     Decorations& d = decorations_[i];
@@ -576,7 +576,7 @@ void PlotPanel::refresh() {
 
   QwtPlot* xy = xy_plot_;
   if (xy_mode_ == XYMode::theta_vs_voltage) {
-    const ControllerParameters& g = scenario_.controller.gains;
+    const ActuatorSettings& g = scenario_.actuator;
     xy->setAxisScale(QwtPlot::xBottom, g.v_min_V, g.v_max_V);
   } else {
     xy->setAxisScale(QwtPlot::xBottom, 0.0, T_top);

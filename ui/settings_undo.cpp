@@ -9,7 +9,8 @@ namespace {
 
 // The settings a live change can touch.
 bool same_settings(const Scenario& a, const Scenario& b) {
-  return a.controller == b.controller && a.plant == b.plant && a.reference == b.reference;
+  return a.controller == b.controller && a.actuator == b.actuator && a.plant == b.plant &&
+         a.reference == b.reference;
 }
 
 QString number(double v) { return QString::fromStdString(num(v)); }
@@ -19,27 +20,45 @@ QString number(double v) { return QString::fromStdString(num(v)); }
 QString describe_change(const Scenario& before, const Scenario& after) {
   if (before.name != after.name) return "open " + QString::fromStdString(after.name);
   QStringList parts;
-  const ControllerParameters& a = before.controller.gains;
-  const ControllerParameters& b = after.controller.gains;
-  if (before.controller.type != after.controller.type) {
+  const ControllerSettings& a = before.controller;
+  const ControllerSettings& b = after.controller;
+  if (a.type != b.type) {
     parts << QString("controller %1 → %2")
-                 .arg(QString::fromUtf8(to_string(before.controller.type).data()),
-                      QString::fromUtf8(to_string(after.controller.type).data()));
-  }
-  const std::pair<const char*, double ControllerParameters::*> gains[] = {
-      {"K", &ControllerParameters::K},
-      {"α", &ControllerParameters::alpha},
-      {"Γ", &ControllerParameters::Gamma},
-      {"V_min", &ControllerParameters::v_min_V},
-      {"V_max", &ControllerParameters::v_max_V}};
-  for (const auto& [name, member] : gains) {
-    if (a.*member != b.*member) {
-      parts << QString("%1 %2 → %3")
-                   .arg(QString::fromUtf8(name), number(a.*member), number(b.*member));
+                 .arg(QString::fromStdString(a.type), QString::fromStdString(b.type));
+  } else {
+    // Every parameter of the kind, as its table row names it.
+    for (const ControllerParam& p : find_controller_kind(b.type)->params) {
+      const double x = a[p.key];
+      const double y = b[p.key];
+      if (x == y) continue;
+      const QString symbol = QString::fromUtf8(p.symbol.data(), static_cast<int>(p.symbol.size()));
+      switch (p.kind) {
+        case ParamKind::number:
+          parts << QString("%1 %2 → %3").arg(symbol, number(x), number(y));
+          break;
+        case ParamKind::flag:
+          parts << symbol + (y != 0.0 ? " on" : " off");
+          break;
+        case ParamKind::choice: {
+          const auto c = p.choices.at(static_cast<std::size_t>(y));
+          parts << symbol + ": " + QString::fromUtf8(c.data(), static_cast<int>(c.size()));
+          break;
+        }
+      }
     }
   }
-  if (a.anti_windup != b.anti_windup)
-    parts << (b.anti_windup ? "anti-windup on" : "anti-windup off");
+  const ActuatorSettings& u = before.actuator;
+  const ActuatorSettings& v = after.actuator;
+  const std::pair<const char*, double ActuatorSettings::*> limits[] = {
+      {"V_min", &ActuatorSettings::v_min_V},
+      {"V_max", &ActuatorSettings::v_max_V},
+      {"T_t", &ActuatorSettings::anti_windup_time_s}};
+  for (const auto& [name, member] : limits) {
+    if (u.*member != v.*member) {
+      parts << QString("%1 %2 → %3")
+                   .arg(QString::fromUtf8(name), number(u.*member), number(v.*member));
+    }
+  }
   if (before.controller.voltage != after.controller.voltage) parts << "voltage program";
   if (before.reference != after.reference) parts << "reference";
   if (!(before.plant == after.plant)) {

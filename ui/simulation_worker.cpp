@@ -21,7 +21,7 @@ SimulationWorker::SimulationWorker(const Scenario& scenario, SampleBuffer* buffe
   static const bool registered = [] {
     qRegisterMetaType<WorkerStatus>();
     qRegisterMetaType<Scenario>();
-    qRegisterMetaType<ControllerParameters>();
+    qRegisterMetaType<ActuatorSettings>();
     qRegisterMetaType<PlantParameters>();
     qRegisterMetaType<SignalSpec>();
     qRegisterMetaType<ControllerSettings>();
@@ -159,8 +159,8 @@ void SimulationWorker::apply(F&& change) {
   emit applied(sim_->scenario());
 }
 
-void SimulationWorker::set_controller_parameters(const ControllerParameters& c) {
-  apply([&](Simulator& s) { s.set_controller_parameters(c); });
+void SimulationWorker::set_actuator(const ActuatorSettings& a) {
+  apply([&](Simulator& s) { s.set_actuator(a); });
 }
 
 void SimulationWorker::set_plant_parameters(const PlantParameters& p) {
@@ -177,14 +177,9 @@ void SimulationWorker::set_controller(const ControllerSettings& c) {
 
 void SimulationWorker::apply_settings(const Scenario& p) {
   apply([&](Simulator& sim) {
-    // Gains alone keep β̂; a different controller type is switched bumplessly.
-    if (sim.scenario().controller.type == p.controller.type &&
-        p.controller.type == ControllerType::adaptive &&
-        sim.scenario().controller.voltage == p.controller.voltage) {
-      sim.set_controller_parameters(p.controller.gains);
-    } else {
-      sim.set_controller(p.controller);
-    }
+    // Gains alone keep the controller's state; a different type is switched bumplessly.
+    if (!(sim.scenario().actuator == p.actuator)) sim.set_actuator(p.actuator);
+    if (!(sim.scenario().controller == p.controller)) sim.set_controller(p.controller);
     sim.set_plant_parameters(p.plant);
     sim.set_reference(p.reference);
   });

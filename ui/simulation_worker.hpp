@@ -44,12 +44,13 @@ class SimulationWorker : public QObject {
   void reset();
   void run_until(double t_s);  ///< As fast as it can, then pauses (screenshots, tests).
   void load_scenario(const smarm::Scenario& scenario);
-  void set_controller_parameters(const smarm::ControllerParameters& c);
   void set_plant_parameters(const smarm::PlantParameters& p);
   void set_reference(const smarm::SignalSpec& reference);
+  /// Same type: new gains, the state carries on; another type: a bumpless switch.
   void set_controller(const smarm::ControllerSettings& c);
-  /// Applies the settings of `s` (controller, plant, reference) live, from the current time,
-  /// as one change: one `applied` signal (an undo or redo of the window).
+  void set_actuator(const smarm::ActuatorSettings& a);
+  /// Applies the settings of `s` (controller, actuator, plant, reference) live, from the current
+  /// time, as one change: one `applied` signal (an undo or redo of the window).
   void apply_settings(const smarm::Scenario& s);
 
  signals:
@@ -87,7 +88,7 @@ class SimulationWorker : public QObject {
 
 Q_DECLARE_METATYPE(smarm::ui::WorkerStatus)
 Q_DECLARE_METATYPE(smarm::Scenario)
-Q_DECLARE_METATYPE(smarm::ControllerParameters)
+Q_DECLARE_METATYPE(smarm::ActuatorSettings)
 Q_DECLARE_METATYPE(smarm::PlantParameters)
 Q_DECLARE_METATYPE(smarm::SignalSpec)
 Q_DECLARE_METATYPE(smarm::ControllerSettings)

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/controller_registry.hpp"
 #include "tests/cli/cli_helpers.hpp"
 
 namespace {
@@ -19,11 +20,19 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
   const auto summary = nlohmann::json::parse(r.out);
   const auto rows = read_csv(path("out.csv"));
   ASSERT_EQ(rows.size(), 6002u);  // header + 60 s at 100 Hz, both ends
-  const std::vector<std::string> first = {
-      "t_s",        "theta_deg",  "theta_ref_deg", "voltage_V", "temperature_C",
-      "martensite", "stress_MPa", "omega_deg_s",   "beta_hat",  "error_deg"};
+  const std::vector<std::string> first = {"t_s",        "theta_deg",     "theta_ref_deg",
+                                          "voltage_V",  "temperature_C", "martensite",
+                                          "stress_MPa", "omega_deg_s",   "error_deg"};
   ASSERT_GE(rows[0].size(), first.size());
   EXPECT_TRUE(std::equal(first.begin(), first.end(), rows[0].begin()));
+  // The adaptive law's one state closes the row; no other controller's columns.
+  EXPECT_EQ(rows[0].back(), "beta_hat");
+  for (const auto& kind : smarm::controller_kinds()) {
+    if (kind.type == "adaptive") continue;
+    for (const auto state : kind.states) {
+      EXPECT_EQ(std::count(rows[0].begin(), rows[0].end(), std::string(state)), 0) << state;
+    }
+  }
   // Recompute the metrics from the CSV columns.
   double sum_sq = 0.0;
   double max_err = 0.0;
@@ -35,7 +44,7 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
     if (t < 20.0) continue;
     const double theta = std::stod(rows[i][1]);
     const double ref = std::stod(rows[i][2]);
-    const double err = std::stod(rows[i][9]);
+    const double err = std::stod(rows[i][8]);
     EXPECT_NEAR(err, ref - theta, 1e-6);
     sum_sq += err * err;
     max_err = std::max(max_err, std::abs(err));
@@ -99,7 +108,8 @@ TEST_F(CliTest, BadInputGetsOneLineAndStatusTwo) {
   expect_one_line(smarm("run " + path("absent.json")), 2, "absent.json");
   expect_one_line(smarm("run --preset nope"), 2, "unknown preset");
   expect_one_line(smarm("run --preset step --set controller.KK=1"), 2,
-                  "--set controller.KK=1: controller.KK: unknown key");
+                  "--set controller.KK=1: controller.KK: unknown parameter of the adaptive "
+                  "controller (it takes K, alpha, Gamma, anti_windup, projection)");
   expect_one_line(smarm("run --preset step --set reference.period_s=-3 --set reference.type=sine"),
                   2, "reference.period_s");
   expect_one_line(smarm("run --preset step --set nonsense"), 2, "KEY=VALUE");

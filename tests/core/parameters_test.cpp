@@ -1,5 +1,6 @@
 // Parameters: defaults against docs/model.md §2, and validate() against every rule it names.
 #include "core/parameters.hpp"
+#include "core/controller_registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -57,18 +58,24 @@ TEST(Parameters, DefaultsAreTheSpecTable) {
   EXPECT_NEAR(p.inertia_kgm2(), 0.015 * 0.15 * 0.15 / 3.0, 1e-15);
   EXPECT_NEAR(p.wire_surface_m2, std::numbers::pi * 0.25e-3 * 0.37, 1e-6);  // = π d l0
 
-  const ControllerParameters c;
-  EXPECT_DOUBLE_EQ(c.K, 10.0);
-  EXPECT_DOUBLE_EQ(c.alpha, 2.0);
-  EXPECT_DOUBLE_EQ(c.Gamma, 0.2);
-  EXPECT_FALSE(c.anti_windup);
-  EXPECT_DOUBLE_EQ(c.v_min_V, 0.0);
-  EXPECT_DOUBLE_EQ(c.v_max_V, 10.0);
+  // The paper's gains (§4) and the actuator's 0–10 V.
+  const ControllerSettings c = default_controller_settings("adaptive");
+  EXPECT_DOUBLE_EQ(c["K"], 10.0);
+  EXPECT_DOUBLE_EQ(c["alpha"], 2.0);
+  EXPECT_DOUBLE_EQ(c["Gamma"], 0.2);
+  EXPECT_FALSE(c.flag("anti_windup"));
+  EXPECT_FALSE(c.flag("projection"));
+  const ActuatorSettings a;
+  EXPECT_DOUBLE_EQ(a.v_min_V, 0.0);
+  EXPECT_DOUBLE_EQ(a.v_max_V, 10.0);
 }
 
 TEST(Parameters, DefaultsAreValid) {
   EXPECT_TRUE(validate(PlantParameters{}).empty());
-  EXPECT_TRUE(validate(ControllerParameters{}).empty());
+  for (const auto& kind : controller_kinds()) {
+    EXPECT_FALSE(check(default_controller_settings(kind.type))) << kind.type;
+  }
+  EXPECT_FALSE(check(ActuatorSettings{}));
 }
 
 TEST(Parameters, RejectsTransformationTemperaturesOutOfOrder) {
@@ -105,31 +112,44 @@ TEST(Parameters, RejectsNaNInEveryField) {
     const auto errors = validate(p);
     EXPECT_TRUE(names(errors, "plant." + std::string(info.key))) << info.key;
   }
-  ControllerParameters c;
-  c.alpha = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_TRUE(names(validate(c), "controller.alpha"));
+  for (const auto& kind : controller_kinds()) {
+    for (const auto& param : kind.params) {
+      ControllerSettings c = default_controller_settings(kind.type);
+      c.set(param.key, std::numeric_limits<double>::quiet_NaN());
+      const auto err = check(c);
+      ASSERT_TRUE(err) << kind.type << "." << param.key;
+      EXPECT_EQ(err->key, param.key);
+    }
+  }
 }
 
 TEST(Parameters, RejectsNegativeGainsAndZeroGamma) {
-  ControllerParameters c;
-  c.K = -1.0;
-  EXPECT_TRUE(names(validate(c), "controller.K"));
-  c = {};
-  c.alpha = -0.5;
-  EXPECT_TRUE(names(validate(c), "controller.alpha"));
-  c = {};
-  c.Gamma = 0.0;  // dβ̂/dt = Γ⁻¹ r
-  EXPECT_TRUE(names(validate(c), "controller.Gamma"));
+  auto refused = [](std::string_view type, std::string_view key, double v) {
+    ControllerSettings c = default_controller_settings(type);
+    c.set(key, v);
+    const auto err = check(c);
+    return err && err->key == key;
+  };
+  EXPECT_TRUE(refused("adaptive", "K", -1.0));
+  EXPECT_TRUE(refused("adaptive", "alpha", -0.5));
+  EXPECT_TRUE(refused("adaptive", "Gamma", 0.0));  // dβ̂/dt = Γ⁻¹ r
+  EXPECT_TRUE(refused("sliding_mode", "k_V", -1.0));
+  EXPECT_TRUE(refused("sliding_mode", "phi", 0.0));      // sat(s/φ)
+  EXPECT_TRUE(refused("adaptive", "anti_windup", 0.5));  // a flag is 0 or 1
 }
 
 TEST(Parameters, RejectsVoltageLimitsOutOfOrder) {
-  ControllerParameters c;
-  c.v_min_V = 10.0;
-  c.v_max_V = 10.0;
-  EXPECT_TRUE(names(validate(c), "controller.v_max_V"));
-  c.v_min_V = 5.0;
-  c.v_max_V = 2.0;
-  EXPECT_TRUE(names(validate(c), "controller.v_max_V"));
+  ActuatorSettings a;
+  a.v_min_V = 10.0;
+  a.v_max_V = 10.0;
+  ASSERT_TRUE(check(a));
+  EXPECT_EQ(check(a)->key, "v_max_V");
+  a.v_min_V = 5.0;
+  a.v_max_V = 2.0;
+  EXPECT_EQ(check(a)->key, "v_max_V");
+  a = {};
+  a.anti_windup_time_s = 0.0;
+  EXPECT_EQ(check(a)->key, "anti_windup_time_s");
 }
 
 TEST(Parameters, TableCoversEveryNumericFieldOnce) {

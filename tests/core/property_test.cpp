@@ -136,8 +136,8 @@ void check_properties(const Scenario& s, const std::vector<Sample>& samples,
     // The stops are stiff, not rigid: the arm may press into one by a little.
     ASSERT_GE(x.theta_deg, s.plant.theta_min_rad * kDeg - 2.0) << what << " at t = " << x.t_s;
     ASSERT_LE(x.theta_deg, s.plant.theta_max_rad * kDeg + 2.0) << what << " at t = " << x.t_s;
-    ASSERT_GE(x.voltage_V, s.controller.gains.v_min_V) << what;
-    ASSERT_LE(x.voltage_V, s.controller.gains.v_max_V) << what;
+    ASSERT_GE(x.voltage_V, s.actuator.v_min_V) << what;
+    ASSERT_LE(x.voltage_V, s.actuator.v_max_V) << what;
     ASSERT_GE(x.temperature_C, s.plant.T_amb_C - 1e-6) << what << ": colder than the air";
   }
   testing::expect_phase_invariants(s.plant, samples, what);
@@ -165,12 +165,12 @@ TEST(Properties, ClosedLoopOnRandomPlantsAndReferences) {
     s.duration_s = d.uniform(20.0, 60.0);
     s.plant = random_plant(d);
     s.reference = random_signal(d, 0.0, 60.0);
-    ControllerParameters& g = s.controller.gains;
-    g.K = 10.0 * d.factor(0.8);
-    g.alpha = 2.0 * d.factor(0.8);
-    g.Gamma = 0.2 * d.factor(0.9);
-    g.anti_windup = d.coin();
-    g.v_max_V = d.uniform(3.0, 12.0);
+    ControllerSettings& g = s.controller;
+    g.set("K", 10.0 * d.factor(0.8));
+    g.set("alpha", 2.0 * d.factor(0.8));
+    g.set("Gamma", 0.2 * d.factor(0.9));
+    g.set("anti_windup", d.coin() ? 1.0 : 0.0);
+    s.actuator.v_max_V = d.uniform(3.0, 12.0);
     const int failures_before = parts_so_far();
     const auto samples = run_bounded(s, s.name);
     check_properties(s, samples, s.name);

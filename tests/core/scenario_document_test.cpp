@@ -12,7 +12,7 @@ namespace smarm {
 namespace {
 
 TEST(ScenarioDocument, AnErrorIsBlamedOnTheOverrideItIsAbout) {
-  const std::vector<std::string> set = {"controller.K=2", "controller.v_min_V=10"};
+  const std::vector<std::string> set = {"controller.K=2", "actuator.v_min_V=10"};
   const ScenarioDocument d = load_scenario_document("", "step", set);
   EXPECT_EQ(d.source, "preset step");
   try {
@@ -20,7 +20,7 @@ TEST(ScenarioDocument, AnErrorIsBlamedOnTheOverrideItIsAbout) {
     FAIL();
   } catch (const ScenarioError& e) {
     // v_min ≥ v_max is reported on a key beside the one set.
-    EXPECT_EQ(e.where(), "--set controller.v_min_V=10") << e.what();
+    EXPECT_EQ(e.where(), "--set actuator.v_min_V=10") << e.what();
   }
   EXPECT_THROW(load_scenario_document("", "", {}), ScenarioError);
   EXPECT_THROW(load_scenario_document("x.json", "step", {}), ScenarioError);

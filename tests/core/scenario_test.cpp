@@ -40,10 +40,10 @@ TEST(Scenario, PresetsAreThePapersRuns) {
 
   const Scenario t = load_preset("paper-tracking");
   EXPECT_EQ(t.duration_s, 240.0);
-  EXPECT_EQ(t.controller.type, ControllerType::adaptive);
-  EXPECT_EQ(t.controller.gains.K, 10.0);
-  EXPECT_EQ(t.controller.gains.alpha, 2.0);
-  EXPECT_EQ(t.controller.gains.Gamma, 0.2);
+  EXPECT_EQ(t.controller.type, "adaptive");
+  EXPECT_EQ(t.controller["K"], 10.0);
+  EXPECT_EQ(t.controller["alpha"], 2.0);
+  EXPECT_EQ(t.controller["Gamma"], 0.2);
   ASSERT_TRUE(t.reference);
   EXPECT_EQ(t.reference->type, SignalType::sine);
   EXPECT_EQ(t.reference->offset, 30.0);
@@ -52,7 +52,7 @@ TEST(Scenario, PresetsAreThePapersRuns) {
 
   const Scenario h = load_preset("paper-hysteresis");
   EXPECT_EQ(h.duration_s, 480.0);
-  EXPECT_EQ(h.controller.type, ControllerType::open_loop);
+  EXPECT_EQ(h.controller.type, "open_loop");
   EXPECT_EQ(h.controller.voltage.type, SignalType::triangle);
   const Signal v(h.controller.voltage);
   EXPECT_NEAR(v.value(0.0), 0.0, 1e-12);
@@ -77,7 +77,8 @@ TEST(Scenario, PresetsAreThePapersRuns) {
 TEST(Scenario, EmptyObjectGivesTheSpecDefaults) {
   const Scenario s = scenario_from_json(json::object(), "empty");
   EXPECT_EQ(s.plant, PlantParameters{});
-  EXPECT_EQ(s.controller.gains, ControllerParameters{});
+  EXPECT_EQ(s.controller, default_controller_settings("adaptive"));
+  EXPECT_EQ(s.actuator, ActuatorSettings{});
   EXPECT_EQ(s.solver, SolverSettings{});
 }
 
@@ -152,15 +153,25 @@ TEST(Scenario, OutOfRangeValuesAreErrors) {
   EXPECT_EQ(parse_error(R"({"plant": {"A_f_C": 80}})").key(), "plant.A_f_C");
   EXPECT_EQ(parse_error(R"({"plant": {"wire_length_m": 0}})").key(), "plant.wire_length_m");
   EXPECT_EQ(parse_error(R"({"controller": {"Gamma": 0}})").key(), "controller.Gamma");
-  EXPECT_EQ(parse_error(R"({"controller": {"v_min_V": 5, "v_max_V": 1}})").key(),
-            "controller.v_max_V");
+  EXPECT_EQ(parse_error(R"({"actuator": {"v_min_V": 5, "v_max_V": 1}})").key(), "actuator.v_max_V");
+  EXPECT_EQ(parse_error(R"({"actuator": {"anti_windup_time_s": 0}})").key(),
+            "actuator.anti_windup_time_s");
+  EXPECT_EQ(parse_error(R"({"controller": {"type": "sliding_mode", "phi": 0}})").key(),
+            "controller.phi");
   EXPECT_EQ(parse_error(R"({"reference": {"type": "sine", "period_s": 0}})").key(),
             "reference.period_s");
 }
 
 TEST(Scenario, UnknownTypesAndMissingPiecesAreErrors) {
   EXPECT_EQ(parse_error(R"({"reference": {"type": "sawtooth"}})").key(), "reference.type");
-  EXPECT_EQ(parse_error(R"({"controller": {"type": "pid"}})").key(), "controller.type");
+  const ScenarioError unknown = parse_error(R"({"controller": {"type": "pif"}})");
+  EXPECT_EQ(unknown.key(), "controller.type");
+  // The message lists the valid types.
+  for (const auto& kind : controller_kinds()) {
+    EXPECT_NE(unknown.reason().find(kind.type), std::string::npos) << unknown.reason();
+  }
+  EXPECT_EQ(parse_error(R"({"controller": {"anti_windup": "sometimes"}})").key(),
+            "controller.anti_windup");  // a flag is true or false
   EXPECT_EQ(parse_error(R"({"controller": {"type": "open_loop"}})").key(), "controller.voltage");
   EXPECT_EQ(parse_error(R"({"reference": null})").key(), "reference");  // adaptive needs one
   EXPECT_EQ(parse_error(R"({"reference": {"type": "table"}})").key(), "reference.points");
@@ -204,7 +215,7 @@ TEST(Scenario, OverridesFollowDottedPaths) {
   apply_override(doc, "reference.period_s=20");
   apply_override(doc, "plant.latent_heat=true");
   const Scenario s = scenario_from_json(doc, "t");
-  EXPECT_EQ(s.controller.gains.K, 5.0);
+  EXPECT_EQ(s.controller["K"], 5.0);
   EXPECT_EQ(s.reference->type, SignalType::square);
   EXPECT_EQ(s.reference->period_s, 20.0);
   EXPECT_TRUE(s.plant.latent_heat);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -13,6 +15,9 @@
 
 namespace smarm {
 namespace {
+
+// The adaptive law's one state, β̂ (V).
+double beta_hat(const Sample& x) { return x.controller_state[0]; }
 
 constexpr double kPi = std::numbers::pi;
 
@@ -36,8 +41,8 @@ class SimulatorTest : public ::testing::Test {
       ASSERT_LE(x.martensite, 1.0 + 1e-9);
       ASSERT_GE(x.theta_deg, s.plant.theta_min_rad * deg - 1.0) << "through the lower stop";
       ASSERT_LE(x.theta_deg, s.plant.theta_max_rad * deg + 1.0) << "through the upper stop";
-      ASSERT_GE(x.voltage_V, s.controller.gains.v_min_V);
-      ASSERT_LE(x.voltage_V, s.controller.gains.v_max_V);
+      ASSERT_GE(x.voltage_V, s.actuator.v_min_V);
+      ASSERT_LE(x.voltage_V, s.actuator.v_max_V);
     }
     testing::expect_phase_invariants(s.plant, samples, s.name);
   }
@@ -127,9 +132,9 @@ TEST_F(SimulatorTest, FasterReferenceTracksClearlyWorse) {
 
 TEST_F(SimulatorTest, StepWithGentlerGainsSettles) {
   Scenario s = load_preset("step");
-  s.controller.gains.K = 5.0;
-  s.controller.gains.alpha = 1.0;
-  s.controller.gains.Gamma = 2.0;
+  s.controller.set("K", 5.0);
+  s.controller.set("alpha", 1.0);
+  s.controller.set("Gamma", 2.0);
   const auto samples = run(s);
   for (const Sample& x : samples) {
     if (x.t_s >= 50.0) {
@@ -197,7 +202,7 @@ TEST_F(SimulatorTest, DitheringTheWireInsideTheRangeDoesNotDriftXi) {
   Scenario s;
   s.duration_s = 400.0;
   s.output_rate_hz = 20.0;
-  s.controller.type = ControllerType::open_loop;
+  s.controller = default_controller_settings("open_loop");
   s.controller.voltage.type = SignalType::square;
   s.controller.voltage.offset = 2.3;
   s.controller.voltage.amplitude = 0.005;
@@ -235,7 +240,7 @@ TEST_F(SimulatorTest, ASaturatedHoldThenACoolDownTransformsBack) {
     for (const double hold_s : {20.0, 60.0, 200.0}) {
       Scenario s = load_preset("step");
       s.name = "hold " + std::to_string(hold_s) + " s, anti-windup " + (anti_windup ? "on" : "off");
-      s.controller.gains.anti_windup = anti_windup;
+      s.controller.set("anti_windup", anti_windup ? 1.0 : 0.0);
       s.reference->type = SignalType::square;  // 40° (out of reach: saturates) then 0°
       s.reference->offset = 20.0;
       s.reference->amplitude = 20.0;
@@ -298,9 +303,9 @@ TEST_F(SimulatorTest, GainChangeTakesEffectFromTheCurrentTime) {
   Simulator sim(s);
   std::vector<Sample> out;
   sim.advance_to(100.0, out);
-  ControllerParameters c = s.controller.gains;
-  c.K = 3.0;
-  sim.set_controller_parameters(c);
+  ControllerSettings c = s.controller;
+  c.set("K", 3.0);
+  sim.set_controller(c);
   sim.advance_to(140.0, out);
   // Before the change: the same run.
   for (std::size_t i = 0; i <= 10000; ++i) ASSERT_EQ(out[i].theta_deg, baseline[i].theta_deg);
@@ -311,7 +316,7 @@ TEST_F(SimulatorTest, GainChangeTakesEffectFromTheCurrentTime) {
     if (x.t_s <= 100.0 || x.voltage_V <= 0.0 || x.voltage_V >= 10.0) continue;
     const double ref_rate = 15.0 * 2 * kPi / 60.0 * std::cos(2 * kPi * x.t_s / 60.0);  // deg/s
     const double r = (ref_rate - x.omega_deg_s) * deg + 2.0 * x.error_deg * deg;
-    ASSERT_NEAR(x.voltage_V, x.beta_hat + 3.0 * r, 1e-6) << x.t_s;
+    ASSERT_NEAR(x.voltage_V, beta_hat(x) + 3.0 * r, 1e-6) << x.t_s;
     ++checked;
   }
   EXPECT_GT(checked, 100);
@@ -324,9 +329,15 @@ TEST_F(SimulatorTest, InvalidLiveChangeIsRefusedAndChangesNothing) {
   Simulator sim(s);
   std::vector<Sample> out;
   sim.advance_to(10.0, out);
-  ControllerParameters bad = s.controller.gains;
-  bad.Gamma = -1.0;
-  EXPECT_THROW(sim.set_controller_parameters(bad), ScenarioError);
+  ControllerSettings bad = s.controller;
+  bad.set("Gamma", -1.0);
+  EXPECT_THROW(sim.set_controller(bad), ScenarioError);
+  bad = default_controller_settings("sliding_mode");
+  bad.set("phi", 0.0);
+  EXPECT_THROW(sim.set_controller(bad), ScenarioError);
+  ActuatorSettings bad_limits = s.actuator;
+  bad_limits.v_max_V = -1.0;
+  EXPECT_THROW(sim.set_actuator(bad_limits), ScenarioError);
   PlantParameters bad_plant = s.plant;
   bad_plant.A_f_C = 80.0;
   try {
@@ -351,7 +362,7 @@ TEST_F(SimulatorTest, ResetRestoresTheInitialState) {
   EXPECT_DOUBLE_EQ(x.temperature_C, s.plant.T_amb_C);
   EXPECT_DOUBLE_EQ(x.theta_deg, 0.0);
   EXPECT_DOUBLE_EQ(x.martensite, 1.0);
-  EXPECT_DOUBLE_EQ(x.beta_hat, 0.0);
+  EXPECT_DOUBLE_EQ(beta_hat(x), 0.0);
   std::vector<Sample> second;
   sim.advance_to(20.0, second);
   ASSERT_EQ(second.size(), first.size());
@@ -387,15 +398,16 @@ TEST_F(SimulatorTest, SwitchingToOpenLoopIsBumpless) {
   Simulator sim(load_preset("paper-tracking"));
   std::vector<Sample> out;
   sim.advance_to(130.0, out);
-  ControllerSettings ol;
-  ol.type = ControllerType::open_loop;
+  ControllerSettings ol = default_controller_settings("open_loop");
   ol.voltage.type = SignalType::constant;
   ol.voltage.offset = 2.0;
   sim.set_controller(ol);
   EXPECT_DOUBLE_EQ(sim.current_sample().voltage_V, 2.0);
   ControllerSettings back = load_preset("paper-tracking").controller;
   sim.set_controller(back);
-  EXPECT_NEAR(sim.current_sample().beta_hat, 2.0, 1e-12);
+  // β̂ starts where u = β̂ + K r is the 2 V applied a moment ago.
+  EXPECT_NEAR(sim.current_sample().voltage_V, 2.0, 1e-12);
+  EXPECT_NEAR(sim.current_sample().command_V, 2.0, 1e-12);
   sim.advance_to(160.0, out);
   EXPECT_EQ(out.back().t_s, 160.0);
 }
@@ -404,17 +416,17 @@ TEST_F(SimulatorTest, AntiWindupBleedsTheSaturationExcessOutOfBetaHat) {
   Scenario s = load_preset("paper-tracking");
   s.duration_s = 60.0;
   Scenario aw = s;
-  aw.controller.gains.anti_windup = true;
+  aw.controller.set("anti_windup", true ? 1.0 : 0.0);
   const auto plain = run(s);
   const auto limited = run(aw);
-  auto max_of = [](const std::vector<Sample>& v, double Sample::*f) {
+  auto max_of = [](const std::vector<Sample>& v, auto f) {
     double m = -1e9;
-    for (const auto& x : v) m = std::max(m, x.*f);
+    for (const auto& x : v) m = std::max(m, std::invoke(f, x));
     return m;
   };
   // Without it β̂ winds up far past the 10 V limit (to about 18 V); with it, it stays near.
-  EXPECT_GT(max_of(plain, &Sample::beta_hat), 15.0);
-  EXPECT_LT(max_of(limited, &Sample::beta_hat), 10.5);
+  EXPECT_GT(max_of(plain, beta_hat), 15.0);
+  EXPECT_LT(max_of(limited, beta_hat), 10.5);
   EXPECT_LT(max_of(limited, &Sample::temperature_C), max_of(plain, &Sample::temperature_C));
   // dβ̂/dt = r/Γ − (u − V)/T_t, checked by central differences on the log.
   const double deg = kPi / 180.0;
@@ -429,7 +441,7 @@ TEST_F(SimulatorTest, AntiWindupBleedsTheSaturationExcessOutOfBetaHat) {
     const double ref_rate = 15.0 * 2 * kPi / 60.0 * std::cos(2 * kPi * x.t_s / 60.0);
     const double r = (ref_rate - x.omega_deg_s) * deg + 2.0 * x.error_deg * deg;
     const double expected = r / 0.2 - (x.command_V - x.voltage_V) / 0.1;
-    const double rate = (limited[i + 1].beta_hat - limited[i - 1].beta_hat) / (2 * h);
+    const double rate = (beta_hat(limited[i + 1]) - beta_hat(limited[i - 1])) / (2 * h);
     EXPECT_NEAR(rate, expected, 0.05 * std::abs(expected) + 0.05) << x.t_s;
     ++checked;
   }

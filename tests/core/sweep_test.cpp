@@ -86,9 +86,13 @@ TEST(Sweep, AFailingRunKeepsItsRowAndTheOthersGoOn) {
   std::istringstream in(csv.str());
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header,
-            "controller.Gamma,rms_error_deg,max_error_deg,peak_temperature_C,energy_J,"
-            "saturated_fraction,solver_steps,solver_events,wall_time_ms,error");
+  // The gridded key, every metric of the table in its order, then the error.
+  std::ostringstream expected;
+  expected << "controller.Gamma";
+  for (const MetricInfo& m : kMetrics) expected << ',' << m.name;
+  expected << ",error";
+  EXPECT_EQ(header, expected.str());
+  EXPECT_TRUE(header.starts_with("controller.Gamma,rms_error_deg,max_error_deg,"));
   std::string line;
   int n = 0;
   while (std::getline(in, line)) ++n;

@@ -29,7 +29,7 @@ double steady_temperature(double V) {
 Scenario constant_voltage(double V, double duration_s) {
   Scenario s;
   s.duration_s = duration_s;
-  s.controller.type = ControllerType::open_loop;
+  s.controller = default_controller_settings("open_loop");
   s.controller.voltage.type = SignalType::constant;
   s.controller.voltage.offset = V;
   s.reference.reset();

@@ -60,19 +60,20 @@ class WorkbenchTest : public QObject {
     w.show();
     w.run_until(100.0);
     const int before = w.applied_changes();
-    smarm::ui::LabeledSlider* K = w.control_dock()->K_slider();
+    smarm::ui::LabeledSlider* K = w.control_dock()->gain_slider("K");
     K->slider()->setValue(K->slider()->value() - 150);  // drag it left
     const double new_K = K->value();
     QVERIFY(std::abs(new_K - 10.0) > 1.0);
     QTRY_VERIFY(w.applied_changes() > before);
-    QCOMPARE(w.scenario().controller.gains.K, new_K);
+    QCOMPARE(w.scenario().controller["K"], new_K);
     w.run_until(130.0);
     int checked = 0;
     for (const Sample& s : w.history().samples()) {
       if (s.t_s <= 100.0 || s.voltage_V <= 0.0 || s.voltage_V >= 10.0) continue;
       // The command the running simulation applies is β̂ + K_new r.
-      QVERIFY2(std::abs(s.voltage_V - (s.beta_hat + new_K * filtered_error(s, 2.0))) < 1e-6,
-               qPrintable(QString("t = %1").arg(s.t_s)));
+      QVERIFY2(
+          std::abs(s.voltage_V - (s.controller_state[0] + new_K * filtered_error(s, 2.0))) < 1e-6,
+          qPrintable(QString("t = %1").arg(s.t_s)));
       ++checked;
     }
     QVERIFY(checked > 100);
@@ -92,7 +93,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(s.theta_deg, 0.0);
     QCOMPARE(s.temperature_C, 25.0);
     QCOMPARE(s.martensite, 1.0);
-    QCOMPARE(s.beta_hat, 0.0);
+    QCOMPARE(s.controller_state[0], 0.0);
   }
 
   void plotsReceiveSamples() {
@@ -135,10 +136,10 @@ class WorkbenchTest : public QObject {
     const int before = w.applied_changes();
     w.control_dock()->v_max_box()->setValue(0.0);  // V_max ≤ V_min = 0
     QVERIFY(!w.control_dock()->message_label()->isHidden());
-    QVERIFY(w.control_dock()->message_label()->text().contains("controller.v_max_V"));
+    QVERIFY(w.control_dock()->message_label()->text().contains("actuator.v_max_V"));
     QTest::qWait(100);
     QCOMPARE(w.applied_changes(), before);
-    QCOMPARE(w.scenario().controller.gains.v_max_V, 10.0);
+    QCOMPARE(w.scenario().actuator.v_max_V, 10.0);
   }
 
   void manualModeMakesTheReferenceFollowTheSlider() {
@@ -261,11 +262,11 @@ class WorkbenchTest : public QObject {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
     // Change what a user would, then save.
-    w.control_dock()->K_slider()->set_value(6.0);
+    w.control_dock()->gain_slider("K")->set_value(6.0);
     w.control_dock()->manual_box()->setChecked(true);
     w.control_dock()->manual_slider()->set_value(40.0);
     QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 40.0 &&
-                w.scenario().controller.gains.K == 6.0);
+                w.scenario().controller["K"] == 6.0);
     QVERIFY(w.modified());
     QVERIFY(w.windowTitle().endsWith("*"));
     const QString path = dir.filePath("mine.json");
@@ -441,24 +442,25 @@ class WorkbenchTest : public QObject {
     w.show();
     w.run_until(20.0);
     QVERIFY(!w.can_undo());
-    w.control_dock()->K_slider()->set_value(4.0);
-    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    w.control_dock()->gain_slider("K")->set_value(4.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 4.0);
     {
       auto* editor = w.parameter_editor();
       editor->table()->item(editor->row_of("T_amb_C"), 1)->setText("35");
       QTRY_VERIFY(w.scenario().plant.T_amb_C == 35.0);
     }
     QVERIFY(w.can_undo());
-    const double beta_before = w.history().latest().beta_hat;
+    const double beta_before = w.history().latest().controller_state[0];
     w.undo();  // the ambient temperature
     QTRY_VERIFY(w.scenario().plant.T_amb_C == 25.0);
-    QCOMPARE(w.scenario().controller.gains.K, 4.0);
+    QCOMPARE(w.scenario().controller["K"], 4.0);
     w.undo();  // the gain
-    QTRY_VERIFY(w.scenario().controller.gains.K == 10.0);
-    QCOMPARE(w.control_dock()->K_slider()->value(), 10.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 10.0);
+    QCOMPARE(w.control_dock()->gain_slider("K")->value(), 10.0);
     QVERIFY(!w.can_undo());
     w.run_until(20.01);
-    QVERIFY(std::abs(w.history().latest().beta_hat - beta_before) < 0.05);  // β̂ kept, not reset
+    QVERIFY(std::abs(w.history().latest().controller_state[0] - beta_before) <
+            0.05);  // β̂ kept, not reset
     // Opening a preset can be undone too: the previous settings come back (on a new run).
     w.load_preset("step");
     QTRY_VERIFY(w.scenario().name == "step");
@@ -531,8 +533,8 @@ class WorkbenchTest : public QObject {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
     w.run_until(10.0);
-    w.control_dock()->K_slider()->set_value(4.0);
-    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    w.control_dock()->gain_slider("K")->set_value(4.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 4.0);
     auto* editor = w.parameter_editor();
     editor->table()->item(editor->row_of("A_f_C"), 1)->setText("50");  // below A_s: refused
     QTRY_VERIFY(!editor->message().isEmpty());
@@ -546,11 +548,11 @@ class WorkbenchTest : public QObject {
     QVERIFY(undo && redo);
     QVERIFY2(undo->text().contains("K 10 → 4"), qPrintable(undo->text()));
     w.undo();  // the gain, not the refused A_f
-    QTRY_VERIFY(w.scenario().controller.gains.K == 10.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 10.0);
     QVERIFY(!w.can_undo());
     QVERIFY(redo->isEnabled());
     w.redo();
-    QTRY_VERIFY(w.scenario().controller.gains.K == 4.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 4.0);
     QVERIFY(w.can_undo());
   }
 
@@ -599,8 +601,8 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{1});
     w.reset_action()->trigger();
     QTRY_VERIFY(w.history().empty());
-    w.control_dock()->K_slider()->set_value(3.0);
-    QTRY_VERIFY(w.scenario().controller.gains.K == 3.0);
+    w.control_dock()->gain_slider("K")->set_value(3.0);
+    QTRY_VERIFY(w.scenario().controller["K"] == 3.0);
     w.run_until(30.0);
     QCOMPARE(w.arm_view()->state().overlay_theta_deg, theta_at_30);
     QVERIFY(w.arm_view()->state().theta_deg != theta_at_30);
