@@ -24,6 +24,7 @@ add_library(smarm_core STATIC
   paper.cpp
   parameters.cpp
   phase.cpp
+  pid_controller.cpp
   plant.cpp
   presets.cpp
   run_summary.cpp

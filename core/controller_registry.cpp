@@ -5,6 +5,7 @@
 
 #include "core/adaptive_controller.hpp"
 #include "core/open_loop_controller.hpp"
+#include "core/pid_controller.hpp"
 #include "core/sample.hpp"
 #include "core/sliding_mode_controller.hpp"
 #include "core/text.hpp"
@@ -85,6 +86,27 @@ std::vector<ControllerKind> build_kinds() {
        {"beta_hat"},
        {"V"},
        &make<AdaptiveController>});
+  kinds.push_back(
+      {"pid",
+       "PID",
+       true,
+       false,
+       {number("Kp", "K_p", "V/rad", "Proportional gain on e = θ_d − θ", 20.0, 0.0, 1e4, 0.1, 200.0,
+               true, 2),
+        number("Ki", "K_i", "V/(rad s)", "Integral gain", 4.0, 0.0, 1e4, 0.01, 100.0, true, 3),
+        number("Kd", "K_d", "V s/rad", "Derivative gain (filtered)", 12.0, 0.0, 1e3, 0.001, 20.0,
+               true, 3),
+        number("Tf_s", "T_f", "s", "Time constant of the derivative's filter", 0.05, 1e-3, 10.0,
+               0.001, 1.0, true, 3),
+        flag("derivative_on_measurement", "Derivative on the measurement",
+             "On −θ instead of e: a step of the reference gives no kick", true),
+        choice("anti_windup", "Anti-windup",
+               "Back-calculation: the integral bleeds the saturation excess with T_t; clamping: it "
+               "holds from a saturation with e pushing further until e turns back",
+               {"none", "back_calculation", "clamping"}, 1)},
+       {"integral_V", "filter_rad"},
+       {"V", "rad"},
+       &make<PidController>});
   kinds.push_back(
       {"sliding_mode",
        "Sliding mode",

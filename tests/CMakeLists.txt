@@ -7,6 +7,7 @@ add_executable(smarm_core_tests
   core/file_io_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
+  core/pid_controller_test.cpp
   core/plant_test.cpp
   core/property_test.cpp
   core/scenario_document_test.cpp
