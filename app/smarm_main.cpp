@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/compare.hpp"
 #include "core/csv.hpp"
 #include "core/figure_plugin.hpp"
 #include "core/file_io.hpp"
@@ -275,6 +276,88 @@ int run(const RunOptions& opt) {
   return 0;
 }
 
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_interrupt(int) { g_stop.store(true); }
+
+struct CompareOptions {
+  RunOptions run;
+  std::vector<std::string> controllers;  ///< TYPE[:KEY=VALUE,…]
+};
+
+int compare(const CompareOptions& opt) {
+  const smarm::Scenario base = build_scenario(opt.run);
+  const double metrics_from_s = parse_seconds("--metrics-from", opt.run.metrics_from);
+  if (!(metrics_from_s >= 0.0) || metrics_from_s > base.duration_s) {
+    throw BadInput("--metrics-from " + opt.run.metrics_from + ": must be within the run (0 … " +
+                   smarm::num(base.duration_s) + " s)");
+  }
+  std::vector<smarm::ControllerSettings> controllers;
+  for (const auto& spec : opt.controllers) {
+    controllers.push_back(smarm::parse_controller_spec(spec, base));
+  }
+  if (controllers.empty()) controllers = base.compare;
+  smarm::check_comparison(base, controllers);
+  // Every output is opened before the runs: a path that cannot be written fails now.
+  OpenFigures figures = open_figures(opt.run.figures, smarm::FigureLayout::stacked);
+  if (!figures.outputs.empty()) {
+    try {
+      smarm::load_comparison_renderer();
+    } catch (const smarm::FileError& e) {
+      throw BadInput(std::string("--png/--svg/--pdf: ") + e.what());
+    }
+  }
+  std::optional<Output> csv;
+  if (opt.run.csv) csv = open_output("--csv", *opt.run.csv);
+  const bool csv_on_stdout = csv && csv->file->is_standard_output();
+  FILE* summary_out = csv_on_stdout ? stderr : stdout;
+
+  const auto runs = smarm::run_comparison(base, controllers, metrics_from_s, &g_stop);
+  if (g_stop.load()) throw smarm::Interrupted(0.0);
+  if (!figures.outputs.empty()) {
+    std::vector<std::vector<smarm::Sample>> samples;
+    std::vector<std::string> labels;
+    for (const auto& r : runs) {
+      samples.push_back(r.samples);
+      labels.push_back(r.label);
+    }
+    std::vector<smarm::FigureRequest> requests;
+    for (const auto& [out, request] : figures.outputs) requests.push_back(request);
+    std::vector<std::string> files;
+    try {
+      files = smarm::load_comparison_renderer()(samples, labels, base, requests);
+    } catch (const std::exception& e) {
+      throw BadInput(figures.outputs.front().first.option + " " +
+                     figures.outputs.front().first.path + ": " + e.what());
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) figures.outputs[i].first.file->write(files[i]);
+    for (auto& [out, request] : figures.outputs) commit(out);
+  }
+  if (csv) {
+    smarm::write_comparison_csv(csv->file->stream(), runs);
+    commit(*csv);
+  }
+  std::string text;
+  if (opt.run.json_summary) {
+    json j = smarm::comparison_json(base, runs, metrics_from_s);
+    if (csv && !csv_on_stdout) j["csv"] = *opt.run.csv;
+    j["figures"] = figure_paths(figures);
+    text = j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+  } else {
+    text = smarm::comparison_table(base, runs, metrics_from_s);
+    if (csv && !csv_on_stdout) text += "  wrote " + *opt.run.csv + "\n";
+    for (const auto& f : figure_paths(figures)) text += "  wrote " + f + "\n";
+  }
+  std::fputs(text.c_str(), summary_out);
+  for (const auto& r : runs) {
+    if (!r.error.empty()) {
+      std::fprintf(stderr, "smarm: %s failed: %s\n", r.label.c_str(), r.error.c_str());
+      return kExitSolverFailed;
+    }
+  }
+  return 0;
+}
+
 struct ReplayOptions {
   std::string log;
   FigureRequest figures;
@@ -303,10 +386,6 @@ int replay(const ReplayOptions& opt) {
   for (const auto& f : figure_paths(figures)) std::printf("wrote %s\n", f.c_str());
   return 0;
 }
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_interrupt(int) { g_stop.store(true); }
 
 struct SweepOptions {
   std::string file;
@@ -560,6 +639,9 @@ int main(int argc, char** argv) {
   smarm run --preset paper-hysteresis --png loop.png --svg loop.svg --size 1600x1200
   smarm replay run.csv --pdf run.pdf
   smarm paper figures/ --format png,pdf       (the paper's Figs 4-6 and summary.json)
+  smarm compare --preset compare-step --png step.png
+  smarm compare --preset paper-tracking --controller adaptive --controller pid:Kp=40,Ki=16 \
+                --controller sliding_mode --metrics-from 120 --csv compare.csv
   smarm presets
 
 Exit status: 0 success, 2 bad input or an output that cannot be written (the message names
@@ -611,6 +693,42 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
   paper_cmd->add_option("--size", paper_opt.size, "Figure size in pixels (default 1200x800)")
       ->type_name("WxH");
 
+  CompareOptions compare_opt;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Run 2 to 4 controllers on the same plant and reference; print their metrics");
+  compare_cmd->add_option("file", compare_opt.run.file, "Scenario JSON file");
+  compare_cmd->add_option("--preset", compare_opt.run.preset,
+                          "Start from a built-in preset (compare-step, compare-tracking, …)");
+  compare_cmd
+      ->add_option("--controller", compare_opt.controllers,
+                   "A controller to compare: TYPE or TYPE:KEY=VALUE,… (e.g. pid:Kp=2,Ki=0.5); "
+                   "repeat for each; default: the scenario's compare list")
+      ->type_name("SPEC");
+  compare_cmd->add_option("--set", compare_opt.run.overrides, "Override a scenario key")
+      ->type_name("KEY=VALUE");
+  compare_cmd->add_option("--duration", compare_opt.run.duration, "Simulated duration, s")
+      ->type_name("S");
+  compare_cmd
+      ->add_option("--csv", compare_opt.run.csv,
+                   "Write the samples, a column group per controller (- for standard output)")
+      ->type_name("OUT.csv");
+  compare_cmd->add_flag("--json", compare_opt.run.json_summary, "Print the table as JSON");
+  compare_cmd
+      ->add_option("--metrics-from", compare_opt.run.metrics_from,
+                   "Compute metrics over t >= S only (default 0)")
+      ->type_name("S");
+  compare_cmd
+      ->add_option("--png", compare_opt.run.figures.png, "Render the overlaid figure to a PNG file")
+      ->type_name("OUT.png");
+  compare_cmd->add_option("--svg", compare_opt.run.figures.svg, "... to an SVG file")
+      ->type_name("OUT.svg");
+  compare_cmd->add_option("--pdf", compare_opt.run.figures.pdf, "... to a PDF file")
+      ->type_name("OUT.pdf");
+  compare_cmd
+      ->add_option("--size", compare_opt.run.figures.size,
+                   "Figure size in pixels (default 1200x1500)")
+      ->type_name("WxH");
+
   ReplayOptions replay_opt;
   CLI::App* replay_cmd = app.add_subcommand("replay", "Render the figure of a saved CSV log");
   replay_cmd->add_option("log", replay_opt.log, "CSV log (smarm's, or any with t_s and theta_deg)")
@@ -656,6 +774,7 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
     if (*run_cmd) status = run(opt);
     if (*sweep_cmd) status = sweep(sweep_opt);
     if (*replay_cmd) status = replay(replay_opt);
+    if (*compare_cmd) status = compare(compare_opt);
     // Rows or a summary lost on a full disk or a closed pipe are a failure, not a success.
     smarm::check_standard_output();
   } catch (const smarm::SolverError& e) {

@@ -15,6 +15,7 @@ add_custom_command(
 add_library(smarm_core STATIC
   adaptive_controller.cpp
   controller.cpp
+  compare.cpp
   controller_registry.cpp
   csv.cpp
   figure_plugin.cpp

@@ -33,11 +33,17 @@ std::optional<std::pair<int, int>> parse_figure_size(std::string_view text) {
   return std::pair{w, h};
 }
 
+namespace {
+
+std::mutex g_plugin_mutex;
+void* g_plugin = nullptr;  // stays loaded for the life of the process
+FigureRenderer g_renderer = nullptr;
+
+}  // namespace
+
 FigureRenderer load_figure_renderer() {
-  static std::mutex once;
-  static FigureRenderer renderer = nullptr;
-  std::lock_guard lock(once);
-  if (renderer) return renderer;
+  std::lock_guard lock(g_plugin_mutex);
+  if (g_renderer) return g_renderer;
   std::vector<std::filesystem::path> candidates;
   if (const char* env = std::getenv("SMARM_FIGURE_PLUGIN"); env && *env) {
     candidates.emplace_back(env);
@@ -69,12 +75,25 @@ FigureRenderer load_figure_renderer() {
       why += (why.empty() ? "" : "; ") + path.string() + " has no " + kFigurePluginEntry;
       continue;
     }
-    renderer = entry();  // the plug-in stays loaded for the life of the process
-    return renderer;
+    g_plugin = handle;
+    g_renderer = entry();
+    return g_renderer;
   }
   throw FileError("figures need the plotting plug-in " + std::string(kFigurePluginFile) +
                   ", built with the workbench (SMARM_BUILD_GUI=ON): " +
                   (why.empty() ? "nowhere to look" : why));
+}
+
+ComparisonFigureRenderer load_comparison_renderer() {
+  load_figure_renderer();  // throws saying where it looked
+  std::lock_guard lock(g_plugin_mutex);
+  using Entry = ComparisonFigureRenderer (*)();
+  auto entry = reinterpret_cast<Entry>(dlsym(g_plugin, kComparisonPluginEntry));
+  if (!entry) {
+    throw FileError("the plotting plug-in " + std::string(kFigurePluginFile) + " has no " +
+                    kComparisonPluginEntry + " (an older build?)");
+  }
+  return entry();
 }
 
 }  // namespace smarm

@@ -41,12 +41,22 @@ using FigureRenderer = std::vector<std::string> (*)(const std::vector<Sample>& s
                                                     const Scenario& scenario,
                                                     const std::vector<FigureRequest>& requests);
 
+/// Draws the stacked figure of a comparison (every run overlaid, labelled) once per request.
+using ComparisonFigureRenderer = std::vector<std::string> (*)(
+    const std::vector<std::vector<Sample>>& runs, const std::vector<std::string>& labels,
+    const Scenario& scenario, const std::vector<FigureRequest>& requests);
+
 /// The name of the plug-in's entry point: `extern "C" FigureRenderer smarm_figure_renderer()`.
 inline constexpr const char* kFigurePluginEntry = "smarm_figure_renderer";
 inline constexpr const char* kFigurePluginFile = "libsmarm_figures.so";
+/// The comparison's: `extern "C" ComparisonFigureRenderer smarm_comparison_renderer()`.
+inline constexpr const char* kComparisonPluginEntry = "smarm_comparison_renderer";
 
 /// Loads the plug-in (once): from $SMARM_FIGURE_PLUGIN, else beside the executable (the build
-/// tree), else where it is installed relative to it (bin/../lib/smarm/). Throws FileError saying where it looked and why it failed.
+/// tree), else where it is installed relative to it (bin/../lib/smarm/). Throws FileError saying
+/// where it looked and why it failed.
 FigureRenderer load_figure_renderer();
+/// The comparison's renderer from the same plug-in.
+ComparisonFigureRenderer load_comparison_renderer();
 
 }  // namespace smarm

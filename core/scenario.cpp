@@ -211,6 +211,82 @@ bool looks_like_json_number(std::string_view v) {
   return i == v.size();
 }
 
+// Where an old file's actuator keys under "controller" go (only the scenario's controller
+// may have them).
+struct LegacyLimits {
+  std::optional<ActuatorSettings>* limits;
+  std::string* first_key;
+  ActuatorSettings defaults;
+};
+
+// One controller object: its type, that kind's parameters by the registry, and its voltage
+// program; every other key is refused, naming the parameters the kind takes.
+ControllerSettings read_controller(const json& obj, const std::string& prefix,
+                                   const std::string& source, const std::filesystem::path& base_dir,
+                                   const SignalSpec& voltage, bool* has_voltage,
+                                   LegacyLimits* legacy) {
+  ObjectReader r(obj, prefix, source);
+  std::string type = "adaptive";
+  r.string("type", type);
+  const ControllerKind* kind = find_controller_kind(type);
+  if (!kind) {
+    r.fail("type",
+           "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
+  }
+  ControllerSettings c = default_controller_settings(type);
+  c.voltage = voltage;
+  for (const ControllerParam& p : kind->params) {
+    double& value = c.params[std::string(p.key)];
+    switch (p.kind) {
+      case ParamKind::number:
+        r.number(p.key, value);
+        break;
+      case ParamKind::flag: {
+        bool b = value != 0.0;
+        r.boolean(p.key, b);
+        value = b ? 1.0 : 0.0;
+        break;
+      }
+      case ParamKind::choice: {
+        std::string name(p.choices[static_cast<std::size_t>(value)]);
+        r.string(p.key, name);
+        const auto it = std::find(p.choices.begin(), p.choices.end(), name);
+        if (it == p.choices.end()) {
+          std::string known;
+          for (auto choice : p.choices) known += (known.empty() ? "" : ", ") + std::string(choice);
+          r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
+        }
+        value = static_cast<double>(it - p.choices.begin());
+        break;
+      }
+    }
+  }
+  if (legacy) {
+    for (const char* key : {"v_min_V", "v_max_V", "anti_windup_time_s"}) {
+      if (r.find(key) && !*legacy->limits) {
+        *legacy->limits = legacy->defaults;
+        *legacy->first_key = key;
+      }
+    }
+    if (*legacy->limits) {
+      r.number("v_min_V", (*legacy->limits)->v_min_V);
+      r.number("v_max_V", (*legacy->limits)->v_max_V);
+      r.number("anti_windup_time_s", (*legacy->limits)->anti_windup_time_s);
+    }
+  }
+  if (const json* v = r.find("voltage")) {
+    c.voltage = read_signal(*v, prefix + ".voltage", "V", source, base_dir);
+    *has_voltage = true;
+  }
+  for (const auto& [key, value] : obj.items()) {
+    if (!r.seen(key)) {
+      r.fail(key, "unknown parameter of the " + type + " controller (it takes " +
+                      kind->param_list() + ")");
+    }
+  }
+  return c;
+}
+
 json controller_to_json(const ControllerSettings& c) {
   json j = {{"type", c.type}};
   const ControllerKind* kind = find_controller_kind(c.type);
@@ -261,7 +337,7 @@ bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
          a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
          a.plant == b.plant && a.controller == b.controller && a.actuator == b.actuator &&
-         a.reference == b.reference && a.solver == b.solver;
+         a.compare == b.compare && a.reference == b.reference && a.solver == b.solver;
 }
 
 json parse_json_text(std::string_view text, const std::string& source) {
@@ -345,6 +421,21 @@ void validate(const Scenario& s, const std::string& source) {
       throw ScenarioError(source, key + "." + err->substr(0, colon), err->substr(colon + 2));
     }
   };
+  if (!s.compare.empty() && (s.compare.size() < 2 || s.compare.size() > 4)) {
+    throw ScenarioError(
+        source, "compare",
+        "lists 2 to 4 controllers to compare (got " + std::to_string(s.compare.size()) + ")");
+  }
+  for (std::size_t i = 0; i < s.compare.size(); ++i) {
+    const std::string key = "compare[" + std::to_string(i) + "]";
+    if (const auto err = check(s.compare[i])) {
+      throw ScenarioError(source, key + "." + err->key, err->message);
+    }
+    if (find_controller_kind(s.compare[i].type)->needs_reference && !s.reference) {
+      throw ScenarioError(source, key,
+                          "the " + s.compare[i].type + " controller needs a reference");
+    }
+  }
   if (s.reference) check_signal(*s.reference, "reference");
   check_signal(s.controller.voltage, "controller.voltage");
 }
@@ -390,62 +481,10 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   std::optional<ActuatorSettings> legacy_actuator;
   std::string legacy_key;
   if (const json* ctrl = top.find("controller")) {
-    ObjectReader r(*ctrl, "controller", source);
-    std::string type = s.controller.type;
-    r.string("type", type);
-    kind = find_controller_kind(type);
-    if (!kind) {
-      r.fail("type",
-             "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
-    }
-    s.controller = default_controller_settings(type);
-    for (const ControllerParam& p : kind->params) {
-      double& value = s.controller.params[std::string(p.key)];
-      switch (p.kind) {
-        case ParamKind::number:
-          r.number(p.key, value);
-          break;
-        case ParamKind::flag: {
-          bool b = value != 0.0;
-          r.boolean(p.key, b);
-          value = b ? 1.0 : 0.0;
-          break;
-        }
-        case ParamKind::choice: {
-          std::string name(p.choices[static_cast<std::size_t>(value)]);
-          r.string(p.key, name);
-          const auto it = std::find(p.choices.begin(), p.choices.end(), name);
-          if (it == p.choices.end()) {
-            std::string known;
-            for (auto c : p.choices) known += (known.empty() ? "" : ", ") + std::string(c);
-            r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
-          }
-          value = static_cast<double>(it - p.choices.begin());
-          break;
-        }
-      }
-    }
-    for (const char* key : {"v_min_V", "v_max_V", "anti_windup_time_s"}) {
-      if (r.find(key) && !legacy_actuator) {
-        legacy_actuator = s.actuator;
-        legacy_key = key;
-      }
-    }
-    if (legacy_actuator) {
-      r.number("v_min_V", legacy_actuator->v_min_V);
-      r.number("v_max_V", legacy_actuator->v_max_V);
-      r.number("anti_windup_time_s", legacy_actuator->anti_windup_time_s);
-    }
-    if (const json* v = r.find("voltage")) {
-      s.controller.voltage = read_signal(*v, "controller.voltage", "V", source, base_dir);
-      has_voltage = true;
-    }
-    for (const auto& [key, value] : ctrl->items()) {
-      if (!r.seen(key)) {
-        r.fail(key, "unknown parameter of the " + type + " controller (it takes " +
-                        kind->param_list() + ")");
-      }
-    }
+    LegacyLimits legacy{&legacy_actuator, &legacy_key, s.actuator};
+    s.controller = read_controller(*ctrl, "controller", source, base_dir, s.controller.voltage,
+                                   &has_voltage, &legacy);
+    kind = find_controller_kind(s.controller.type);
   }
   if (kind->has_program && !has_voltage) {
     throw ScenarioError(
@@ -475,6 +514,20 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     }
   } else if (!kind->needs_reference) {
     s.reference.reset();  // an open-loop run has no target unless one is given
+  }
+
+  if (const json* list = top.find("compare")) {
+    if (!list->is_array()) {
+      throw ScenarioError(source, "compare",
+                          "must be an array of controllers, got " + type_name(*list));
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string prefix = "compare[" + std::to_string(i) + "]";
+      bool program = false;
+      ControllerSettings c = read_controller((*list)[i], prefix, source, base_dir,
+                                             s.controller.voltage, &program, nullptr);
+      s.compare.push_back(std::move(c));
+    }
   }
 
   if (const json* solver = top.find("solver")) {
@@ -520,6 +573,12 @@ json scenario_to_json(const Scenario& s) {
   json actuator = {{"v_min_V", s.actuator.v_min_V},
                    {"v_max_V", s.actuator.v_max_V},
                    {"anti_windup_time_s", s.actuator.anti_windup_time_s}};
+  json compare = json::array();
+  for (const ControllerSettings& c : s.compare) {
+    json j = controller_to_json(c);
+    if (!find_controller_kind(c.type)->has_program) j.erase("voltage");
+    compare.push_back(j);
+  }
   json doc = {{"name", s.name},
               {"description", s.description},
               {"duration_s", s.duration_s},
@@ -535,6 +594,7 @@ json scenario_to_json(const Scenario& s) {
                 {"max_step_s", s.solver.max_step_s},
                 {"max_steps", s.solver.max_steps},
                 {"switch_hysteresis", s.solver.switch_hysteresis}}}};
+  if (!s.compare.empty()) doc["compare"] = compare;
   return doc;
 }
 

@@ -59,6 +59,9 @@ struct Scenario {
   /// core/controller_registry.hpp).
   ControllerSettings controller = default_controller_settings("adaptive");
   ActuatorSettings actuator;
+  /// The controllers a comparison runs (2 to 4; empty: none named), each on this plant with
+  /// this reference: `smarm compare` and the workbench's Compare mode start from them.
+  std::vector<ControllerSettings> compare;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
   SolverSettings solver;
 };

@@ -6,12 +6,15 @@
 #include <QFileInfo>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QStringList>
 #include <QSvgGenerator>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 
 #include "core/file_io.hpp"
 #include "ui/hysteresis_figure.hpp"
+#include "ui/plot_specs.hpp"
 #include "ui/run_history.hpp"
 
 namespace smarm::ui {
@@ -249,6 +252,42 @@ QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& sce
     paint_loops(p, loops,
                 QRectF(body.left(), body.top() + split, body.width(), body.height() - split));
   });
+}
+
+QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                                    const std::vector<QString>& labels, const Scenario& scenario,
+                                    FigureFormat format, const FigureOptions& o) {
+  if (runs.empty() || runs.size() != labels.size()) {
+    throw std::runtime_error("a comparison figure needs a label for each run");
+  }
+  std::vector<std::shared_ptr<RunHistory>> histories;
+  for (const auto& r : runs) {
+    auto h = std::make_shared<RunHistory>();
+    h->append(r);
+    histories.push_back(h);
+  }
+  PlotPanel panel(histories.front().get());
+  panel.resize(o.width_px, o.height_px);
+  panel.set_scenario(scenario);
+  panel.set_whole_run(true);
+  std::vector<PlotPanel::ComparedTrace> others;
+  for (std::size_t i = 1; i < runs.size(); ++i) {
+    others.push_back({histories[i], labels[i], comparison_colour(i)});
+  }
+  panel.set_compared(labels.front(), comparison_colour(0), others);
+  QString caption = o.caption;
+  if (caption.isEmpty()) {
+    QStringList parts;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      parts << labels[i] + " " + comparison_colour_name(i);
+    }
+    caption = "The same plant and reference; each controller in its colour: " + parts.join(", ") +
+              ". θ_d dashed orange.";
+  }
+  FigureOptions with = o;
+  with.caption = caption;
+  const QString title = o.title.isEmpty() ? default_title(scenario) : o.title;
+  return render_panel_figure(panel, title, format, with);
 }
 
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,

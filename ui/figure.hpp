@@ -38,6 +38,12 @@ QString default_title(const Scenario& s);
 QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
                          FigureFormat format, const FigureOptions& options);
 
+/// The stacked time plots of a comparison: every run on the same axes, each in its colour
+/// (comparison_colour), labelled in the legend; the caption names the colours.
+QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                                    const std::vector<QString>& labels, const Scenario& scenario,
+                                    FigureFormat format, const FigureOptions& options);
+
 /// The same written to `path` (format by extension) whole or not at all.
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
                   const FigureOptions& options);

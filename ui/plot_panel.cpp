@@ -353,6 +353,14 @@ void PlotPanel::set_xy_mode(XYMode mode) {
     p->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
   }
   xy_curve_->setData(xy_series_);  // the curve owns and deletes the previous series
+  for (auto& c : compared_) {
+    auto* series = new HistorySeries(
+        c.trace.run.get(),
+        mode == XYMode::theta_vs_voltage ? &Sample::voltage_V : &Sample::temperature_C,
+        mode == XYMode::theta_vs_voltage ? &Sample::theta_deg : &Sample::martensite);
+    c.curves.back()->setData(series);
+    c.series.back() = series;
+  }
   refresh();
 }
 
@@ -493,8 +501,69 @@ void PlotPanel::rebuild_overlay_curves() {
   }
 }
 
+void PlotPanel::set_compared(const QString& primary_label, const QColor& primary_colour,
+                             std::vector<ComparedTrace> others) {
+  for (auto& c : compared_) {
+    for (auto* curve : c.curves) {
+      curve->detach();
+      delete curve;  // owns its series
+    }
+  }
+  compared_.clear();
+  const bool comparing = !others.empty();
+  const auto& specs = time_plot_specs();
+  // The panel's own run: its first curves in the primary colour, the rest but θ_d hidden.
+  for (const TimeCurve& c : curves_) {
+    const bool first = c.spec == &specs[c.plot].curves.front();
+    if (first) {
+      c.curve->setPen(
+          QPen(comparing ? primary_colour : c.spec->colour, comparing ? 2.0 : 1.6, c.spec->style));
+      c.curve->setTitle(comparing && c.plot == 0 ? c.spec->legend + ", " + primary_label
+                                                 : c.spec->legend);
+      if (c.plot > 0) {  // the angle plot's legend names the runs for every plot
+        c.curve->detach();
+        c.curve->setItemAttribute(QwtPlotItem::Legend, !comparing);
+        c.curve->attach(plots_[c.plot]);
+      }
+    } else if (!c.spec->needs_reference) {
+      c.curve->detach();
+      c.curve->setVisible(!comparing);
+      c.curve->setItemAttribute(QwtPlotItem::Legend, !comparing);
+      c.curve->attach(plots_[c.plot]);
+    }
+  }
+  xy_curve_->setPen(QPen(comparing ? primary_colour : QColor(20, 90, 200), 1.3));
+  for (auto& trace : others) {
+    Compared c{std::move(trace), {}, {}};
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const CurveSpec& spec = specs[i].curves.front();
+      auto* curve = make_curve(i == 0 ? spec.legend + ", " + c.trace.label : QString(),
+                               c.trace.colour, Qt::SolidLine, plots_[i], 2.0);
+      // Out of the legend before it is attached, or the legend keeps an empty entry.
+      curve->detach();
+      curve->setItemAttribute(QwtPlotItem::Legend, i == 0);
+      curve->attach(plots_[i]);
+      auto* series = new HistorySeries(c.trace.run.get(), &Sample::t_s, curve_member(spec));
+      curve->setData(series);
+      c.curves.push_back(curve);
+      c.series.push_back(series);
+    }
+    auto* xy = make_curve("", c.trace.colour, Qt::SolidLine, xy_plot_, 1.3);
+    auto* xy_series = new HistorySeries(
+        c.trace.run.get(),
+        xy_mode_ == XYMode::theta_vs_voltage ? &Sample::voltage_V : &Sample::temperature_C,
+        xy_mode_ == XYMode::theta_vs_voltage ? &Sample::theta_deg : &Sample::martensite);
+    xy->setData(xy_series);
+    c.curves.push_back(xy);
+    c.series.push_back(xy_series);
+    compared_.push_back(std::move(c));
+  }
+  refresh();
+}
+
 void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
   const auto& s = history_->samples();
+  if (!compared_.empty()) i1 = i0;  // one run's zones would be read as every run's
   const ActuatorSettings& g = scenario_.actuator;
   const auto& specs = time_plot_specs();
   for (std::size_t i = 0; i < specs.size(); ++i) {
@@ -591,6 +660,13 @@ void PlotPanel::refresh() {
     const std::size_t j1 = std::min(o.run->size(), o.run->lower_index(t1) + 1);
     const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
     for (auto* series : o.series) series->set_range(j0, j1, st);
+  }
+  // Compared runs: the same time window of each.
+  for (auto& c : compared_) {
+    const std::size_t j0 = c.trace.run->lower_index(t0);
+    const std::size_t j1 = std::min(c.trace.run->size(), c.trace.run->lower_index(t1) + 1);
+    const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
+    for (auto* series : c.series) series->set_range(j0, j1, st);
   }
   if (!s.empty()) {
     std::size_t at = s.size() - 1;

@@ -3,6 +3,8 @@
 // ξ against T).
 #pragma once
 
+#include <QColor>
+#include <QString>
 #include <QWidget>
 #include <array>
 #include <memory>
@@ -73,6 +75,19 @@ class PlotPanel : public QWidget {
   std::size_t overlay_count() const { return overlays_.size(); }
   static constexpr std::size_t kMaxOverlays = 3;
 
+  /// One run of a comparison: drawn in its own colour (the first curve of every time plot,
+  /// and on the X–Y plot), live as its history grows.
+  struct ComparedTrace {
+    std::shared_ptr<const RunHistory> run;
+    QString label;
+    QColor colour;
+  };
+  /// Compare mode: the panel's own run is drawn in `primary_colour` under `primary_label`
+  /// (its other curves but θ_d hidden), `others` beside it. Empty `others`: back to one run.
+  void set_compared(const QString& primary_label, const QColor& primary_colour,
+                    std::vector<ComparedTrace> others);
+  std::size_t compared_count() const { return compared_.size(); }
+
   QwtPlot* plot(int index) const;
   std::size_t time_plot_count() const { return plots_.size(); }
   /// The time plots' own widget, without the XY plot (which the window places elsewhere).
@@ -136,6 +151,12 @@ class PlotPanel : public QWidget {
     std::vector<HistorySeries*> series;
   };
   std::vector<Overlay> overlays_;
+  struct Compared {
+    ComparedTrace trace;
+    std::vector<QwtPlotCurve*> curves;  ///< One per time plot, then the X–Y plot's.
+    std::vector<HistorySeries*> series;
+  };
+  std::vector<Compared> compared_;
 };
 
 }  // namespace smarm::ui

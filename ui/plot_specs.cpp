@@ -67,4 +67,21 @@ double Sample::*curve_member(const CurveSpec& c) {
   return f->member;
 }
 
+namespace {
+struct NamedColour {
+  QColor colour;
+  const char* name;
+};
+const NamedColour kComparison[] = {{QColor(20, 90, 200), "blue"},
+                                   {QColor(210, 40, 40), "red"},
+                                   {QColor(30, 150, 70), "green"},
+                                   {QColor(140, 70, 190), "purple"}};
+}  // namespace
+
+QColor comparison_colour(std::size_t i) { return kComparison[i % std::size(kComparison)].colour; }
+
+QString comparison_colour_name(std::size_t i) {
+  return kComparison[i % std::size(kComparison)].name;
+}
+
 }  // namespace smarm::ui

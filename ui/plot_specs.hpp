@@ -58,6 +58,12 @@ struct PlotSpec {
 /// Angle, voltage, temperature, martensite fraction: the stacked plots, top to bottom.
 const std::vector<PlotSpec>& time_plot_specs();
 
+/// The colour of the i-th run of a comparison (i < 4), in every plot and the 3D view; none is
+/// the reference's orange.
+QColor comparison_colour(std::size_t i);
+/// Its name, for captions: "blue", "red", …
+QString comparison_colour_name(std::size_t i);
+
 /// The member a curve plots (its field must be in kSampleFields).
 double Sample::*curve_member(const CurveSpec& c);
 

@@ -328,3 +328,80 @@ TEST_F(CliTest, FiguresTakeALayout) {
 }
 
 }  // namespace
+
+namespace smarm::cli_testing {
+namespace {
+
+TEST_F(CliTest, CompareRunsThePresetsControllersAndPrintsATable) {
+  const Result r = smarm("compare --preset compare-step");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // A column per controller, a row per metric.
+  EXPECT_NE(r.out.find("adaptive            pid   sliding_mode"), std::string::npos) << r.out;
+  for (const char* row :
+       {"rms_error_deg", "overshoot_deg", "settling_time_s", "rise_time_s", "energy_J",
+        "peak_temperature_C", "peak_stress_MPa", "saturated_time_s", "voltage_reversals"}) {
+    EXPECT_NE(r.out.find(row), std::string::npos) << row;
+  }
+}
+
+TEST_F(CliTest, CompareJsonCsvAndInlineGains) {
+  const Result r = smarm(
+      "compare --preset step --controller adaptive --controller pid:Kp=2,Ki=0.5 "
+      "--controller pid --json --csv " +
+      path("c.csv") + " --duration 10");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["controllers"].size(), 3u);
+  EXPECT_EQ(j["controllers"][0]["label"], "adaptive");
+  EXPECT_EQ(j["controllers"][1]["label"], "pid_1");
+  EXPECT_EQ(j["controllers"][1]["controller"]["Kp"], 2.0);
+  EXPECT_EQ(j["controllers"][1]["controller"]["Ki"], 0.5);
+  EXPECT_EQ(j["controllers"][2]["controller"]["Kp"], 20.0);  // the default
+  // The weak PI overshoots less and rises slower than the default PID: they differ.
+  EXPECT_NE(j["controllers"][1]["rms_error_deg"], j["controllers"][2]["rms_error_deg"]);
+  const auto rows = read_csv(path("c.csv"));
+  ASSERT_EQ(rows.size(), 1002u);  // header + 10 s at 100 Hz, both ends
+  const auto& h = rows[0];
+  EXPECT_EQ(h[0], "t_s");
+  EXPECT_EQ(h[1], "theta_ref_deg");
+  for (const char* c : {"adaptive.theta_deg", "adaptive.beta_hat", "pid_1.theta_deg",
+                        "pid_1.integral_V", "pid_2.voltage_V", "pid_2.filter_rad"}) {
+    EXPECT_EQ(std::count(h.begin(), h.end(), c), 1) << c;
+  }
+  // The same run alone gives the same angles (as written, 10 digits).
+  const Result alone = smarm(
+      "run --preset step --set controller.type=pid --set controller.Kp=2 "
+      "--set controller.Ki=0.5 --duration 10 --csv " +
+      path("alone.csv"));
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const auto solo = read_csv(path("alone.csv"));
+  const auto col = std::find(h.begin(), h.end(), "pid_1.theta_deg") - h.begin();
+  for (std::size_t i = 1; i < rows.size(); i += 97) {
+    EXPECT_EQ(rows[i][static_cast<std::size_t>(col)], solo[i][1]) << i;
+  }
+}
+
+TEST_F(CliTest, CompareRefusesBadControllersWithOneLine) {
+  expect_one_line(smarm("compare --preset step --controller pid"), 2, "2 to 4 controllers");
+  expect_one_line(smarm("compare --preset step"), 2, "--preset compare-step");
+  expect_one_line(smarm("compare --preset step --controller pif --controller pid"), 2,
+                  "--controller pif: controller.type: unknown controller type 'pif'");
+  expect_one_line(smarm("compare --preset step --controller pid:Kq=1 --controller adaptive"), 2,
+                  "--controller pid:Kq=1: controller.Kq: unknown parameter of the pid controller");
+  expect_one_line(smarm("compare --preset compare-step --controller open_loop --controller pid"), 2,
+                  "controller.voltage");
+}
+
+#ifdef SMARM_CLI_HAS_FIGURES
+TEST_F(CliTest, CompareDrawsTheOverlaidFigure) {
+  const Result r = smarm("compare --preset compare-step --duration 20 --png " + path("c.png") +
+                         " --size 800x1000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(head(path("c.png"), 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(fs::file_size(path("c.png")), 20000u);
+  expect_one_line(smarm("compare --preset compare-step --png " + path("c.jpg")), 2, ".png");
+}
+#endif
+
+}  // namespace
+}  // namespace smarm::cli_testing

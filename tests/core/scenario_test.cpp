@@ -28,8 +28,9 @@ ScenarioError parse_error(const std::string& text) {
 TEST(Scenario, PresetsAreThePapersRuns) {
   std::vector<std::string> names;
   for (const auto& p : presets()) names.emplace_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper-hysteresis", "paper-tracking-stress-rule",
-                                             "paper-tracking", "step"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"compare-step", "compare-tracking", "paper-hysteresis",
+                                      "paper-tracking-stress-rule", "paper-tracking", "step"}));
   // The stress-rule variant is the paper's run with only the branch rule changed.
   Scenario stress = load_preset("paper-tracking-stress-rule");
   EXPECT_EQ(stress.plant.branch_rule, BranchRule::shifted_temperature);

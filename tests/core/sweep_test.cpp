@@ -12,7 +12,7 @@ namespace smarm {
 namespace {
 
 nlohmann::json step_doc(double duration_s) {
-  nlohmann::json doc = parse_json_text(presets()[2].json, "step");
+  nlohmann::json doc = scenario_to_json(load_preset("step"));
   doc["duration_s"] = duration_s;
   return doc;
 }
