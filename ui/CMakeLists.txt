@@ -25,6 +25,7 @@ install(TARGETS smarm_figures LIBRARY DESTINATION ${SMARM_PLUGIN_INSTALL_DIR})
 
 add_library(smarm_ui STATIC
   arm_view.cpp
+  compare_dock.cpp
   control_dock.cpp
   controller_editor.cpp
   export_dialog.cpp

@@ -193,6 +193,8 @@ void ArmView::build_scene() {
   root_->addChild(link_);
   root_->addChild(overlay_);
   root_->addChild(ghost_);
+  compared_ = new osg::Group;
+  root_->addChild(compared_);
 
   auto* wire_geode = new osg::Geode;
   glow_ = dynamic_lines(15.0f, osg::Vec4(1.0f, 0.85f, 0.1f, 0.55f));
@@ -221,6 +223,7 @@ void ArmView::update_scene() {
   const double L0 = plant_.fixed_link_length_m * kMm;
   if (geometry_dirty_) {
     geometry_dirty_ = false;
+    geometry_dirty_compared_ = true;
     static_parts_->removeChildren(0, static_parts_->getNumChildren());
     link_->removeChildren(0, link_->getNumChildren());
     ghost_->removeChildren(0, ghost_->getNumChildren());
@@ -291,6 +294,36 @@ void ArmView::update_scene() {
   const bool has_ref = std::isfinite(state_.theta_ref_deg);
   ghost_->setNodeMask(has_ref ? ~0u : 0u);
   if (has_ref) ghost_->setMatrix(rotation_of(state_.theta_ref_deg));
+  // Compared arms: rebuilt when their number or colours change, turned every frame.
+  std::vector<QColor> colours;
+  for (const ComparedArm& c : state_.compared) colours.push_back(c.colour);
+  if (colours != compared_colours_ || geometry_dirty_compared_) {
+    geometry_dirty_compared_ = false;
+    compared_colours_ = colours;
+    compared_->removeChildren(0, compared_->getNumChildren());
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+      auto* t = new osg::MatrixTransform;
+      osg::Vec4 c = rgba(colours[i]);
+      c.a() = 0.45f;
+      // Each a little behind the live arm, so they do not fight for the same pixels.
+      osg::Geode* arm = solid(new osg::Box(xz(0, -L / 2.0, 12.0 + 6.0 * static_cast<double>(i)),
+                                           7.0f, 7.0f, static_cast<float>(L)),
+                              c);
+      osg::StateSet* st = arm->getOrCreateStateSet();
+      st->setMode(GL_BLEND, osg::StateAttribute::ON);
+      st->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+      st->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+      st->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+      t->addChild(arm);
+      compared_->addChild(t);
+    }
+  }
+  for (std::size_t i = 0; i < state_.compared.size(); ++i) {
+    auto* t = static_cast<osg::MatrixTransform*>(compared_->getChild(static_cast<unsigned>(i)));
+    const double theta = state_.compared[i].theta_deg;
+    t->setNodeMask(std::isfinite(theta) ? ~0u : 0u);
+    if (std::isfinite(theta)) t->setMatrix(rotation_of(theta));
+  }
   const bool has_overlay = std::isfinite(state_.overlay_theta_deg);
   overlay_->setNodeMask(has_overlay ? ~0u : 0u);
   if (has_overlay) overlay_->setMatrix(rotation_of(state_.overlay_theta_deg));
@@ -361,10 +394,16 @@ void ArmView::draw_overlay() {
   // Readouts, top left, on a light panel so they read over the model.
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 190));
-  p.drawRoundedRect(QRect(4, 4, 300, std::isfinite(state_.overlay_theta_deg) ? 106 : 88), 6, 6);
-  p.setPen(QColor(20, 90, 200));
+  const int compared_lines = static_cast<int>(state_.compared.size());
+  p.drawRoundedRect(
+      QRect(4, 4, 300, (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
+      6, 6);
+  p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
   p.setFont(big);
-  p.drawText(QPoint(12, 24), QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1));
+  p.drawText(QPoint(12, 24),
+             state_.own_label.isEmpty()
+                 ? QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1)
+                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_label));
   if (std::isfinite(state_.theta_ref_deg)) {
     p.setPen(QColor(215, 105, 0));
     p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
@@ -380,6 +419,16 @@ void ArmView::draw_overlay() {
     p.setPen(QColor(100, 100, 110));
     p.drawText(QPoint(12, 104),
                QString("pinned run: θ = %1°").arg(state_.overlay_theta_deg, 0, 'f', 1));
+  }
+  // The compared runs' angles, each in its colour, under the rest.
+  int y = std::isfinite(state_.overlay_theta_deg) ? 122 : 104;
+  QFont mid = big;
+  mid.setPointSizeF(10.5);
+  p.setFont(mid);
+  for (const ComparedArm& c : state_.compared) {
+    p.setPen(c.colour.darker(115));
+    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.label));
+    y += 18;
   }
 
   // Colour bar with °C labels, right edge.

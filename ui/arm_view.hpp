@@ -4,10 +4,13 @@
 // comes from the plant parameters; the state from the latest sample.
 #pragma once
 
+#include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>
 #include <limits>
 #include <osg/ref_ptr>
+#include <utility>
+#include <vector>
 
 #include "core/parameters.hpp"
 
@@ -27,6 +30,13 @@ class Viewer;
 namespace smarm::ui {
 
 /// What the view shows of one instant.
+/// Compare mode: another controller's arm, drawn translucent in its colour.
+struct ComparedArm {
+  double theta_deg = 0.0;
+  QColor colour;
+  QString label;  ///< For the readout: "pid".
+};
+
 struct ArmState {
   double theta_deg = 0.0;
   double theta_ref_deg = 0.0;  ///< NaN: no reference, no ghost.
@@ -35,6 +45,10 @@ struct ArmState {
   double voltage_V = 0.0;
   double t_s = 0.0;
   double overlay_theta_deg = std::numeric_limits<double>::quiet_NaN();  ///< A pinned run's θ.
+  /// Compare mode: the other controllers' arms, each a translucent link in its colour.
+  std::vector<ComparedArm> compared{};
+  QColor own_colour{};  ///< Compare mode: this run's colour and label in the readout.
+  QString own_label{};
 };
 
 /// Ambient blue to hot red, for the wire and the colour bar.
@@ -76,6 +90,7 @@ class ArmView : public QOpenGLWidget {
   double max_temperature_C_ = 150.0;
   double max_stress_MPa_ = 200.0;
   bool geometry_dirty_ = true;
+  bool geometry_dirty_compared_ = true;
 
   osg::ref_ptr<osgViewer::Viewer> viewer_;
   osg::ref_ptr<osgViewer::GraphicsWindowEmbedded> window_;
@@ -85,6 +100,8 @@ class ArmView : public QOpenGLWidget {
   osg::ref_ptr<osg::MatrixTransform> link_;
   osg::ref_ptr<osg::MatrixTransform> ghost_;
   osg::ref_ptr<osg::MatrixTransform> overlay_;
+  osg::ref_ptr<osg::Group> compared_;     ///< One transform per compared arm.
+  std::vector<QColor> compared_colours_;  ///< What compared_ was built for.
   osg::ref_ptr<osg::Geometry> wire_;
   osg::ref_ptr<osg::Geometry> glow_;
   osg::ref_ptr<osg::Geometry> arc_;

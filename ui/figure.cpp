@@ -290,6 +290,13 @@ QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs
   return render_panel_figure(panel, title, format, with);
 }
 
+void write_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                             const std::vector<QString>& labels, const Scenario& scenario,
+                             const QString& path, const FigureOptions& o) {
+  write_encoded(
+      path, [&](FigureFormat f) { return render_comparison_figure(runs, labels, scenario, f, o); });
+}
+
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
                   const FigureOptions& o) {
   write_encoded(path, [&](FigureFormat f) { return render_figure(samples, scenario, f, o); });

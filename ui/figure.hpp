@@ -45,6 +45,11 @@ QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs
                                     FigureFormat format, const FigureOptions& options);
 
 /// The same written to `path` (format by extension) whole or not at all.
+void write_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                             const std::vector<QString>& labels, const Scenario& scenario,
+                             const QString& path, const FigureOptions& options);
+
+/// render_figure() written to `path` (format by extension) whole or not at all.
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
                   const FigureOptions& options);
 

@@ -38,11 +38,13 @@
 #include <nlohmann/json.hpp>
 #include <osg/Version>
 
+#include "core/compare.hpp"
 #include "core/csv.hpp"
 #include "core/file_io.hpp"
 #include "core/presets.hpp"
 #include "smarm_version.hpp"
 #include "ui/arm_view.hpp"
+#include "ui/compare_dock.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/parameter_editor.hpp"
@@ -77,6 +79,13 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
       },
       this);
   worker_ = new SimulationWorker(scenario, &buffer_);
+  std::vector<SampleBuffer*> companion_buffers;
+  for (std::size_t i = 0; i < kCompanions; ++i) {
+    compare_buffers_[i] = std::make_unique<SampleBuffer>(200000);
+    compare_histories_[i] = std::make_shared<RunHistory>();
+    companion_buffers.push_back(compare_buffers_[i].get());
+  }
+  worker_->set_comparison_buffers(std::move(companion_buffers));
   worker_->moveToThread(&thread_);
   connect(worker_, &SimulationWorker::status, this, &MainWindow::on_status);
   connect(worker_, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
@@ -86,6 +95,10 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   thread_.setObjectName("simulation");
   thread_.start();
   post([](SimulationWorker& w) { w.start_timer(); });
+  // A scenario with a compare list opens in Compare mode.
+  if (!scenario.compare.empty())
+    post([scenario](SimulationWorker& w) { w.load_scenario(scenario); });
+  metrics_clock_.start();
 
   build_layout();
   build_actions();
@@ -176,9 +189,17 @@ void MainWindow::build_layout() {
   scroll->setWidget(controls_);
   scroll->setWidgetResizable(true);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  compare_ = new CompareDock;
+  auto* compare_scroll = new QScrollArea;
+  compare_scroll->setWidget(compare_);
+  compare_scroll->setWidgetResizable(true);
+  compare_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* tabs = new QTabWidget;
+  settings_tabs_ = tabs;
   tabs->addTab(scroll, "Controls");
   tabs->addTab(parameters_, "Plant parameters");
+  tabs->addTab(compare_scroll, "Compare");
+  tabs->setTabToolTip(2, "Two to four controllers side by side, with their metrics");
   auto* dock = new QDockWidget("Settings", this);
   dock->setObjectName("settings");
   dock->setWidget(tabs);
@@ -214,6 +235,17 @@ void MainWindow::build_layout() {
     arm_->set_safety_limits(l.max_temperature_C, l.max_stress_MPa);
   });
   connect(parameters_, &ParameterEditor::parameters_changed, this, &MainWindow::send_plant);
+  connect(compare_, &CompareDock::controller_changed, this,
+          [this](int index, const ControllerSettings& c) {
+            if (index == 0) {
+              post([c](SimulationWorker& w) { w.set_controller(c); });
+            } else {
+              post([index, c](SimulationWorker& w) { w.set_compared_controller(index - 1, c); });
+            }
+          });
+  connect(compare_, &CompareDock::comparison_requested, this, &MainWindow::set_comparison);
+  connect(compare_, &CompareDock::metrics_from_changed, this, [this] { update_compare_metrics(); });
+  connect(compare_, &CompareDock::refused, this, &MainWindow::on_rejected);
 
   status_time_ = new QLabel;
   status_factor_ = new QLabel;
@@ -412,6 +444,21 @@ void MainWindow::build_actions() {
   connect(pin, &QAction::triggered, this, &MainWindow::pin_overlay);
   QAction* clear = compare->addAction("&Clear overlays");
   connect(clear, &QAction::triggered, this, &MainWindow::clear_overlays);
+  compare->addSeparator();
+  compare_action_ = compare->addAction("Compare &controllers");
+  compare_action_->setCheckable(true);
+  compare_action_->setShortcut(QKeySequence("Ctrl+K"));
+  compare_action_->setToolTip(
+      "Run up to four controllers side by side on identical plants with the same reference, "
+      "from t = 0 (the Compare tab edits them and shows their metrics)");
+  connect(compare_action_, &QAction::triggered, this, [this](bool on) {
+    // The check mark follows what runs (show_scenario), not the click.
+    compare_action_->setChecked(comparing());
+    if (on == comparing()) return;
+    set_comparison(
+        on ? std::vector<ControllerSettings>{CompareDock::next_controller({scenario_.controller})}
+           : std::vector<ControllerSettings>{});
+  });
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction(reset_view);
   view->addAction(live_);
@@ -494,12 +541,59 @@ void MainWindow::send_plant(const PlantParameters& p) {
   post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+  if (replay_) {
+    on_rejected("leave the replay first (Run goes back to the simulation)");
+    return;
+  }
+  post([others](SimulationWorker& w) { w.set_comparison(others); });
+}
+
 void MainWindow::show_scenario(const Scenario& s) {
   controls_->set_scenario_silently(s);
+  compare_->set_comparison_silently(
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+  if (compare_action_) compare_action_->setChecked(s.compare.size() >= kMinCompared);
   parameters_->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
+  update_compared_plots();
   update_title();
+}
+
+void MainWindow::update_compared_plots(bool force) {
+  const std::vector<std::string> labels =
+      comparing() && !replay_ ? comparison_labels(scenario_.compare) : std::vector<std::string>{};
+  if (labels == plotted_labels_ && !force) return;
+  // Entering Compare mode shows its tab: the controllers and their metrics.
+  if (plotted_labels_.empty() && !labels.empty()) settings_tabs_->setCurrentIndex(2);
+  plotted_labels_ = labels;
+  std::vector<PlotPanel::ComparedTrace> others;
+  for (std::size_t i = 1; i < labels.size(); ++i) {
+    others.push_back(
+        {compare_histories_[i - 1], QString::fromStdString(labels[i]), comparison_colour(i)});
+  }
+  plots_->set_compared(labels.empty() ? QString() : QString::fromStdString(labels.front()),
+                       comparison_colour(0), std::move(others));
+  update_compare_metrics();
+}
+
+void MainWindow::update_compare_metrics() {
+  metrics_clock_.restart();
+  if (!comparing()) return;
+  const double from = compare_->metrics_from_s();
+  auto metrics_of = [from](const RunHistory& h) -> std::optional<RunMetrics> {
+    try {
+      return compute_metrics(h.samples(), from);
+    } catch (const std::invalid_argument&) {  // no sample in the window yet
+      return std::nullopt;
+    }
+  };
+  std::vector<std::optional<RunMetrics>> m{metrics_of(history_)};
+  for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) {
+    m.push_back(metrics_of(*compare_histories_[i]));
+  }
+  compare_->set_metrics(m);
 }
 
 void MainWindow::update_title() {
@@ -528,6 +622,12 @@ void MainWindow::on_restarted(const Scenario& s) {
   if (history_run_ != buffer_.run()) {
     history_.clear();
     history_run_ = buffer_.run();
+  }
+  for (std::size_t i = 0; i < kCompanions; ++i) {
+    if (compare_runs_[i] != compare_buffers_[i]->run()) {
+      compare_histories_[i]->clear();
+      compare_runs_[i] = compare_buffers_[i]->run();
+    }
   }
   failure_.clear();
   ++restarts_;
@@ -582,6 +682,15 @@ void MainWindow::drain_samples() {
             15000);
       }
     }
+    for (std::size_t i = 0; i < kCompanions; ++i) {
+      auto companion = compare_buffers_[i]->take_all();
+      if (companion.run != compare_runs_[i]) {
+        compare_histories_[i]->clear();
+        compare_runs_[i] = companion.run;
+      }
+      compare_histories_[i]->append(companion.samples);
+    }
+    if (comparing() && metrics_clock_.elapsed() > 500) update_compare_metrics();
   }
   update_arm();
   plots_->refresh();
@@ -594,8 +703,26 @@ void MainWindow::update_arm() {
   std::size_t i = samples.size() - 1;
   if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
   const Sample& s = samples[i];
-  ArmState a{s.theta_deg, s.theta_ref_deg, s.temperature_C, s.stress_MPa, s.voltage_V, s.t_s};
+  ArmState a;
+  a.theta_deg = s.theta_deg;
+  a.theta_ref_deg = s.theta_ref_deg;
+  a.temperature_C = s.temperature_C;
+  a.stress_MPa = s.stress_MPa;
+  a.voltage_V = s.voltage_V;
+  a.t_s = s.t_s;
   a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
+  if (comparing() && !replay_ && plotted_labels_.size() == scenario_.compare.size()) {
+    a.own_colour = comparison_colour(0);
+    a.own_label = QString::fromStdString(plotted_labels_.front());
+    // Each compared arm where its run was at the same time (or its last, if it is behind).
+    for (std::size_t k = 0; k + 1 < scenario_.compare.size(); ++k) {
+      const RunHistory& h = *compare_histories_[k];
+      if (h.empty()) continue;
+      const std::size_t j = std::min(h.size() - 1, h.lower_index(s.t_s - 1e-9));
+      a.compared.push_back({h.samples()[j].theta_deg, comparison_colour(k + 1),
+                            QString::fromStdString(plotted_labels_.at(k + 1))});
+    }
+  }
   arm_->set_state(a);
 }
 
@@ -684,17 +811,33 @@ bool MainWindow::save_scenario(const QString& path, QString* error) {
   return true;
 }
 
-bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
-  const auto& all = history_.samples();
-  std::vector<Sample> chosen;
-  if (visible_only) {
-    const auto [t0, t1] = plots_->visible_range();
-    for (const Sample& s : all) {
-      if (s.t_s >= t0 && s.t_s <= t1) chosen.push_back(s);
+std::vector<ComparedRun> MainWindow::compared_runs(
+    std::optional<std::pair<double, double>> range) const {
+  auto chosen = [&](const RunHistory& h) {
+    std::vector<Sample> out;
+    for (const Sample& s : h.samples()) {
+      if (!range || (s.t_s >= range->first && s.t_s <= range->second)) out.push_back(s);
     }
-  } else {
-    chosen = all;
+    return out;
+  };
+  std::vector<ComparedRun> runs;
+  const bool with_others = comparing() && !replay_;
+  const std::vector<std::string> labels =
+      with_others ? comparison_labels(scenario_.compare) : std::vector<std::string>{""};
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    ComparedRun r;
+    r.label = labels[i];
+    r.controller = with_others ? scenario_.compare[i] : scenario_.controller;
+    r.samples = chosen(i == 0 ? history_ : *compare_histories_[i - 1]);
+    runs.push_back(std::move(r));
   }
+  return runs;
+}
+
+bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
+  const std::vector<ComparedRun> runs =
+      compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt);
+  const std::vector<Sample>& chosen = runs.front().samples;
   if (chosen.empty()) {
     if (error) *error = path + ": there are no samples to export yet";
     return false;
@@ -702,7 +845,12 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
   try {
     AtomicFile csv(path.toStdString());
     AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
-    write_csv(csv.stream(), chosen);
+    // Compare mode: the layout of `smarm compare --csv`, a column group per controller.
+    if (runs.size() > 1) {
+      write_comparison_csv(csv.stream(), runs);
+    } else {
+      write_csv(csv.stream(), chosen);
+    }
     // The settings at the time of export; changes made during the run are not recorded.
     Scenario settings = scenario_;
     settings.description = (settings.description.empty() ? "" : settings.description + "; ") +
@@ -715,7 +863,14 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     return false;
   }
   statusBar()->showMessage(
-      QString("Exported %1 samples to %2 (and its .scenario.json)").arg(chosen.size()).arg(path),
+      runs.size() > 1
+          ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json)")
+                .arg(chosen.size())
+                .arg(runs.size())
+                .arg(path)
+          : QString("Exported %1 samples to %2 (and its .scenario.json)")
+                .arg(chosen.size())
+                .arg(path),
       6000);
   return true;
 }
@@ -742,7 +897,17 @@ bool MainWindow::export_run_figure(const QString& path, const FigureOptions& opt
   }
   try {
     // The scenario of the run drawn: the replayed log's, or the simulation's.
-    write_figure(history_.samples(), replay_ ? replay_->scenario : scenario_, path, options);
+    if (comparing() && !replay_) {
+      std::vector<std::vector<Sample>> samples;
+      std::vector<QString> labels;
+      for (ComparedRun& r : compared_runs(std::nullopt)) {
+        samples.push_back(std::move(r.samples));
+        labels.push_back(QString::fromStdString(r.label));
+      }
+      write_comparison_figure(samples, labels, scenario_, path, options);
+    } else {
+      write_figure(history_.samples(), replay_ ? replay_->scenario : scenario_, path, options);
+    }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
@@ -768,6 +933,7 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   const std::size_t n = log.samples.size();
   const double start = log.samples.front().t_s;
   replay_ = std::move(log);
+  update_compared_plots();  // a log is one run: the compared ones step aside
   scrub_to(start);
   update_title();
   statusBar()->showMessage(
@@ -796,6 +962,7 @@ void MainWindow::leave_replay() {
   plots_->set_cursor(std::nullopt);
   plots_->set_scenario(scenario_);
   arm_->set_plant(scenario_.plant);
+  update_compared_plots();
   update_title();
 }
 

@@ -5,9 +5,11 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QThread>
+#include <array>
 #include <memory>
 #include <optional>
 
+#include "core/compare.hpp"
 #include "core/scenario.hpp"
 #include "ui/figure.hpp"
 #include "ui/pinned_runs.hpp"
@@ -27,10 +29,12 @@ class QDoubleSpinBox;
 class QCheckBox;
 class QMenu;
 class QPushButton;
+class QTabWidget;
 
 namespace smarm::ui {
 
 class ArmView;
+class CompareDock;
 class ControlDock;
 class ParameterEditor;
 
@@ -58,6 +62,8 @@ class MainWindow : public QMainWindow {
   const Scenario& scenario() const { return scenario_; }
   const RunHistory& history() const { return history_; }
   ControlDock* control_dock() const { return controls_; }
+  CompareDock* compare_dock() const { return compare_; }
+  QAction* compare_action() const { return compare_action_; }
   ParameterEditor* parameter_editor() const { return parameters_; }
   PlotPanel* plot_panel() const { return plots_; }
   ArmView* arm_view() const { return arm_; }
@@ -100,6 +106,15 @@ class MainWindow : public QMainWindow {
   void pin_overlay();
   void clear_overlays();
 
+  // Compare mode (docs/model.md §4.5): the scenario's controller and up to three others in
+  // lock step, each on its own identical plant; adding, removing, starting or stopping
+  // restarts every run at t = 0.
+  bool comparing() const { return scenario_.compare.size() >= kMinCompared; }
+  /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
+  void set_comparison(const std::vector<ControllerSettings>& others);
+  /// The run of controller i + 2 of the comparison (i < compare list size − 1).
+  const RunHistory& compared_history(std::size_t i) const { return *compare_histories_.at(i); }
+
   /// Undoes the last change of settings (gains, reference, plant, controller) or the last
   /// preset or scenario opened (which restarts the run on the settings before it).
   void undo();
@@ -125,6 +140,11 @@ class MainWindow : public QMainWindow {
   void update_title();
   void update_arm();
   void update_scrubber();
+  /// The plots draw the runs of the compare list (a change of its kinds or size only).
+  void update_compared_plots(bool force = false);
+  void update_compare_metrics();
+  /// The runs to export: the scenario's, and in Compare mode the others (in `range` only).
+  std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range) const;
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
@@ -149,9 +169,21 @@ class MainWindow : public QMainWindow {
   PinnedRuns pinned_;
   std::optional<double> cursor_;
 
+  // Compare mode: a sample buffer and a history per companion run (their order: the compare
+  // list's after the first), and the runs the histories hold.
+  static constexpr std::size_t kCompanions = kMaxCompared - 1;
+  std::array<std::unique_ptr<SampleBuffer>, kCompanions> compare_buffers_;
+  std::array<std::shared_ptr<RunHistory>, kCompanions> compare_histories_;
+  std::array<std::uint64_t, kCompanions> compare_runs_{};
+  std::vector<std::string> plotted_labels_;  ///< The compare list the plots draw.
+  QElapsedTimer metrics_clock_;
+
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
   ControlDock* controls_ = nullptr;
+  CompareDock* compare_ = nullptr;
+  QTabWidget* settings_tabs_ = nullptr;
+  QAction* compare_action_ = nullptr;
   ParameterEditor* parameters_ = nullptr;
   QAction* run_ = nullptr;
   QAction* step_ = nullptr;

@@ -10,10 +10,35 @@ namespace {
 // The settings a live change can touch.
 bool same_settings(const Scenario& a, const Scenario& b) {
   return a.controller == b.controller && a.actuator == b.actuator && a.plant == b.plant &&
-         a.reference == b.reference;
+         a.reference == b.reference && a.compare == b.compare;
 }
 
 QString number(double v) { return QString::fromStdString(num(v)); }
+
+// Every parameter of the kind that differs, as its table row names it: "K 10 → 5".
+QStringList parameter_changes(const ControllerSettings& a, const ControllerSettings& b) {
+  QStringList parts;
+  for (const ControllerParam& p : find_controller_kind(b.type)->params) {
+    const double x = a[p.key];
+    const double y = b[p.key];
+    if (x == y) continue;
+    const QString symbol = QString::fromUtf8(p.symbol.data(), static_cast<int>(p.symbol.size()));
+    switch (p.kind) {
+      case ParamKind::number:
+        parts << QString("%1 %2 → %3").arg(symbol, number(x), number(y));
+        break;
+      case ParamKind::flag:
+        parts << symbol + (y != 0.0 ? " on" : " off");
+        break;
+      case ParamKind::choice: {
+        const auto c = p.choices.at(static_cast<std::size_t>(y));
+        parts << symbol + ": " + QString::fromUtf8(c.data(), static_cast<int>(c.size()));
+        break;
+      }
+    }
+  }
+  return parts;
+}
 
 }  // namespace
 
@@ -26,23 +51,29 @@ QString describe_change(const Scenario& before, const Scenario& after) {
     parts << QString("controller %1 → %2")
                  .arg(QString::fromStdString(a.type), QString::fromStdString(b.type));
   } else {
-    // Every parameter of the kind, as its table row names it.
-    for (const ControllerParam& p : find_controller_kind(b.type)->params) {
-      const double x = a[p.key];
-      const double y = b[p.key];
-      if (x == y) continue;
-      const QString symbol = QString::fromUtf8(p.symbol.data(), static_cast<int>(p.symbol.size()));
-      switch (p.kind) {
-        case ParamKind::number:
-          parts << QString("%1 %2 → %3").arg(symbol, number(x), number(y));
-          break;
-        case ParamKind::flag:
-          parts << symbol + (y != 0.0 ? " on" : " off");
-          break;
-        case ParamKind::choice: {
-          const auto c = p.choices.at(static_cast<std::size_t>(y));
-          parts << symbol + ": " + QString::fromUtf8(c.data(), static_cast<int>(c.size()));
-          break;
+    parts << parameter_changes(a, b);
+  }
+  // Compare mode: started, ended, another list, or a compared controller's gains.
+  if (before.compare != after.compare) {
+    if (before.compare.empty()) {
+      parts << QString("compare %1 controllers").arg(after.compare.size());
+    } else if (after.compare.empty()) {
+      parts << "stop comparing";
+    } else if (before.compare.size() != after.compare.size()) {
+      parts << QString("compare %1 → %2 controllers")
+                   .arg(before.compare.size())
+                   .arg(after.compare.size());
+    } else {
+      for (std::size_t i = 1; i < after.compare.size(); ++i) {
+        const ControllerSettings& x = before.compare[i];
+        const ControllerSettings& y = after.compare[i];
+        if (x == y) continue;
+        const QString which = QString("controller %1").arg(i + 1);
+        if (x.type != y.type) {
+          parts << QString("%1: %2 → %3")
+                       .arg(which, QString::fromStdString(x.type), QString::fromStdString(y.type));
+        } else {
+          for (const QString& p : parameter_changes(x, y)) parts << which + ": " + p;
         }
       }
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/compare.hpp"
 #include "core/ode_system.hpp"
 #include "core/text.hpp"
 
@@ -25,6 +26,7 @@ SimulationWorker::SimulationWorker(const Scenario& scenario, SampleBuffer* buffe
     qRegisterMetaType<PlantParameters>();
     qRegisterMetaType<SignalSpec>();
     qRegisterMetaType<ControllerSettings>();
+    qRegisterMetaType<std::vector<ControllerSettings>>();
     return true;
   }();
   (void)registered;
@@ -33,6 +35,106 @@ SimulationWorker::SimulationWorker(const Scenario& scenario, SampleBuffer* buffe
 SimulationWorker::~SimulationWorker() = default;
 
 const Scenario& SimulationWorker::scenario() const { return sim_->scenario(); }
+
+void SimulationWorker::set_comparison_buffers(std::vector<SampleBuffer*> buffers) {
+  compare_buffers_ = std::move(buffers);
+}
+
+Scenario SimulationWorker::current() const {
+  Scenario s = sim_->scenario();
+  s.compare.clear();
+  if (!companions_.empty()) {
+    s.compare.push_back(s.controller);
+    for (const auto& c : companions_) s.compare.push_back(c->scenario().controller);
+  }
+  return s;
+}
+
+bool SimulationWorker::comparison_accepts(const Scenario& candidate) {
+  if (companions_.empty()) return true;
+  try {
+    check_comparison(candidate, candidate.compare);
+  } catch (const ScenarioError& e) {
+    emit rejected(QString::fromUtf8(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool SimulationWorker::build_companions(const Scenario& base,
+                                        const std::vector<ControllerSettings>& others) {
+  if (others.size() > compare_buffers_.size()) {
+    emit rejected(
+        QString("A comparison runs at most %1 controllers").arg(compare_buffers_.size() + 1));
+    return false;
+  }
+  std::vector<std::unique_ptr<Simulator>> companions;
+  try {
+    if (!others.empty()) {
+      std::vector<ControllerSettings> all{base.controller};
+      all.insert(all.end(), others.begin(), others.end());
+      check_comparison(base, all);
+    }
+    for (const ControllerSettings& c : others) {
+      companions.push_back(std::make_unique<Simulator>(compared_scenario(base, c)));
+    }
+  } catch (const std::exception& e) {
+    emit rejected(QString::fromUtf8(e.what()));
+    return false;
+  }
+  companions_ = std::move(companions);
+  return true;
+}
+
+void SimulationWorker::set_comparison(const std::vector<ControllerSettings>& others) {
+  if (!build_companions(sim_->scenario(), others)) return;
+  // A comparison starts together: the scenario's own run restarts with the others.
+  reset();
+}
+
+void SimulationWorker::set_compared_controller(int index, const ControllerSettings& c) {
+  if (index < 0 || index >= static_cast<int>(companions_.size())) return;
+  Scenario candidate = current();
+  candidate.compare[static_cast<std::size_t>(index) + 1] = c;
+  if (!comparison_accepts(candidate)) return;
+  try {
+    companions_[static_cast<std::size_t>(index)]->set_controller(c);
+  } catch (const ScenarioError& e) {
+    emit rejected(QString::fromUtf8(e.what()));
+    return;
+  } catch (const std::exception& e) {
+    pause_on(e);
+  }
+  emit applied(current());
+}
+
+void SimulationWorker::advance_companions() {
+  for (std::size_t i = 0; i < companions_.size(); ++i) {
+    Simulator& c = *companions_[i];
+    if (c.time_s() >= sim_->time_s()) continue;
+    scratch_.clear();
+    try {
+      c.advance_to(sim_->time_s(), scratch_);
+    } catch (const SolverError& e) {
+      compare_buffers_[i]->push(scratch_);
+      throw SolverError(e.t_s(), "compared controller " + std::to_string(i + 2) + " (" +
+                                     c.scenario().controller.type + "): " + e.what());
+    }
+    compare_buffers_[i]->push(scratch_);
+  }
+}
+
+void SimulationWorker::restart_companions() {
+  for (std::size_t i = 0; i < companions_.size(); ++i) {
+    companions_[i]->reset();
+    compare_buffers_[i]->start_run();
+  }
+}
+
+template <typename F>
+void SimulationWorker::on_companions(F&& change) {
+  for (auto& c : companions_) change(*c);
+}
 
 void SimulationWorker::start_timer() {
   if (timer_) return;
@@ -80,6 +182,7 @@ void SimulationWorker::advance(double target_s) {
       scratch_.clear();
       sim_->advance_to(std::min(target_s, sim_->time_s() + slice), scratch_);
       buffer_->push(scratch_);
+      advance_companions();
       if (chunk.nsecsElapsed() * 1e-9 > kMaxChunkWall_s) break;
     }
   } catch (const std::exception& e) {
@@ -112,6 +215,7 @@ void SimulationWorker::run_until(double t_s) {
     scratch_.clear();
     sim_->advance_to(t_s, scratch_);
     buffer_->push(scratch_);
+    advance_companions();
   } catch (const std::exception& e) {
     pause_on(e);
   }
@@ -121,6 +225,7 @@ void SimulationWorker::run_until(double t_s) {
 void SimulationWorker::reset() {
   try {
     sim_->reset();
+    restart_companions();
   } catch (const std::exception& e) {
     running_ = false;
     emit failed(QString("Reset failed: %1").arg(QString::fromUtf8(e.what())));
@@ -128,21 +233,33 @@ void SimulationWorker::reset() {
   }
   buffer_->start_run();
   achieved_ = 0.0;
-  emit restarted(sim_->scenario());
+  emit restarted(current());
   emit_status();
 }
 
 void SimulationWorker::load_scenario(const Scenario& scenario) {
+  // A compare list makes its first controller the scenario's own and runs the others beside
+  // it; a scenario without one ends a comparison.
+  Scenario own =
+      scenario.compare.empty() ? scenario : compared_scenario(scenario, scenario.compare.front());
+  own.compare.clear();
+  std::unique_ptr<Simulator> sim;
   try {
-    auto sim = std::make_unique<Simulator>(scenario);
-    sim_ = std::move(sim);
+    sim = std::make_unique<Simulator>(own);
   } catch (const std::exception& e) {  // ScenarioError, or the first restart failing
     emit rejected(QString::fromUtf8(e.what()));
     return;
   }
+  const std::vector<ControllerSettings> others =
+      scenario.compare.empty()
+          ? std::vector<ControllerSettings>{}
+          : std::vector<ControllerSettings>(scenario.compare.begin() + 1, scenario.compare.end());
+  if (!build_companions(own, others)) return;
+  sim_ = std::move(sim);
+  restart_companions();
   buffer_->start_run();
   achieved_ = 0.0;
-  emit restarted(sim_->scenario());
+  emit restarted(current());
   emit_status();
 }
 
@@ -156,32 +273,74 @@ void SimulationWorker::apply(F&& change) {
   } catch (const std::exception& e) {
     pause_on(e);  // the restart at the change failed; the settings did change
   }
-  emit applied(sim_->scenario());
+  emit applied(current());
 }
 
 void SimulationWorker::set_actuator(const ActuatorSettings& a) {
-  apply([&](Simulator& s) { s.set_actuator(a); });
+  Scenario candidate = current();
+  candidate.actuator = a;
+  if (!comparison_accepts(candidate)) return;
+  apply([&](Simulator& s) {
+    s.set_actuator(a);
+    on_companions([&](Simulator& c) { c.set_actuator(a); });
+  });
 }
 
 void SimulationWorker::set_plant_parameters(const PlantParameters& p) {
-  apply([&](Simulator& s) { s.set_plant_parameters(p); });
+  apply([&](Simulator& s) {
+    s.set_plant_parameters(p);
+    on_companions([&](Simulator& c) { c.set_plant_parameters(p); });
+  });
 }
 
 void SimulationWorker::set_reference(const SignalSpec& reference) {
-  apply([&](Simulator& s) { s.set_reference(reference); });
+  Scenario candidate = current();
+  candidate.reference = reference;
+  if (!comparison_accepts(candidate)) return;
+  apply([&](Simulator& s) {
+    s.set_reference(reference);
+    on_companions([&](Simulator& c) { c.set_reference(reference); });
+  });
 }
 
 void SimulationWorker::set_controller(const ControllerSettings& c) {
+  Scenario candidate = current();
+  candidate.controller = c;
+  if (!candidate.compare.empty()) candidate.compare.front() = c;
+  if (!comparison_accepts(candidate)) return;
   apply([&](Simulator& s) { s.set_controller(c); });
 }
 
 void SimulationWorker::apply_settings(const Scenario& p) {
+  // The compared controllers' gains come back with an undo when the comparison is the same
+  // one (a comparison started or ended is a restart, not a live change).
+  Scenario candidate = current();
+  const bool same_comparison = p.compare.size() == candidate.compare.size();
+  candidate.actuator = p.actuator;
+  candidate.controller = p.controller;
+  candidate.plant = p.plant;
+  candidate.reference = p.reference;
+  if (same_comparison) {
+    candidate.compare = p.compare;
+  } else if (!candidate.compare.empty()) {
+    candidate.compare.front() = p.controller;
+  }
+  if (!comparison_accepts(candidate)) return;
   apply([&](Simulator& sim) {
     // Gains alone keep the controller's state; a different type is switched bumplessly.
     if (!(sim.scenario().actuator == p.actuator)) sim.set_actuator(p.actuator);
     if (!(sim.scenario().controller == p.controller)) sim.set_controller(p.controller);
     sim.set_plant_parameters(p.plant);
     sim.set_reference(p.reference);
+    for (std::size_t i = 0; i < companions_.size(); ++i) {
+      Simulator& c = *companions_[i];
+      if (!(c.scenario().actuator == p.actuator)) c.set_actuator(p.actuator);
+      if (same_comparison && !(c.scenario().controller == p.compare[i + 1])) {
+        c.set_controller(p.compare[i + 1]);
+      }
+      c.set_plant_parameters(p.plant);
+      c.set_reference(p.reference);
+    }
   });
 }
 

@@ -35,6 +35,9 @@ class SimulationWorker : public QObject {
 
   /// The scenario as the simulator has it now (call on the worker thread, or when stopped).
   const Scenario& scenario() const;
+  /// Where the compared controllers' samples go (Compare mode): one buffer each, at most
+  /// kMaxCompared − 1, owned by the caller. Call before the thread starts.
+  void set_comparison_buffers(std::vector<SampleBuffer*> buffers);
 
  public slots:
   void start_timer();  ///< Call once on the worker thread.
@@ -52,6 +55,12 @@ class SimulationWorker : public QObject {
   /// Applies the settings of `s` (controller, actuator, plant, reference) live, from the current
   /// time, as one change: one `applied` signal (an undo or redo of the window).
   void apply_settings(const smarm::Scenario& s);
+  /// Compare mode: these controllers run beside the scenario's own, each on an identical
+  /// plant with the identical reference, in lock step; all restart at t = 0. Empty: back to
+  /// one run (the scenario's goes on).
+  void set_comparison(const std::vector<smarm::ControllerSettings>& others);
+  /// A compared controller's settings, live (index into the list of set_comparison()).
+  void set_compared_controller(int index, const smarm::ControllerSettings& c);
 
  signals:
   void status(const smarm::ui::WorkerStatus& status);
@@ -73,8 +82,24 @@ class SimulationWorker : public QObject {
   template <typename F>
   void apply(F&& change);
 
+  /// The settings now run, with the compare list (the scenario's own controller first) in
+  /// Compare mode: what `restarted` and `applied` report.
+  Scenario current() const;
+  /// Whether the comparison stays valid with `candidate`'s settings; emits `rejected` if not.
+  bool comparison_accepts(const Scenario& candidate);
+  /// Replaces the companions by `others` on `base` (nothing changes on failure, `rejected`).
+  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others);
+  /// Runs the companions up to the main simulator's time, in lock step.
+  void advance_companions();
+  void restart_companions();
+  /// The same change on every companion (plant, reference, actuator: the shared parts).
+  template <typename F>
+  void on_companions(F&& change);
+
   std::unique_ptr<Simulator> sim_;
   SampleBuffer* buffer_;
+  std::vector<SampleBuffer*> compare_buffers_;
+  std::vector<std::unique_ptr<Simulator>> companions_;
   QTimer* timer_ = nullptr;
   QElapsedTimer wall_;
   double last_wall_s_ = 0.0;
@@ -92,3 +117,4 @@ Q_DECLARE_METATYPE(smarm::ActuatorSettings)
 Q_DECLARE_METATYPE(smarm::PlantParameters)
 Q_DECLARE_METATYPE(smarm::SignalSpec)
 Q_DECLARE_METATYPE(smarm::ControllerSettings)
+Q_DECLARE_METATYPE(std::vector<smarm::ControllerSettings>)
