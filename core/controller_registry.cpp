@@ -120,9 +120,13 @@ std::vector<ControllerKind> build_kinds() {
                "Boundary layer: sat is linear inside |s| ≤ φ; small φ is the discontinuous law "
                "and chatters",
                0.1, 1e-3, 100.0, 0.001, 10.0, true, 3),
-        number("u_eq_V", "u_eq", "V", "Holding voltage", 2.5, -100.0, 100.0, 0.0, 10.0, false, 2)},
-       {},
-       {},
+        number("u_eq_V", "u_eq", "V", "Holding voltage", 2.5, -100.0, 100.0, 0.0, 10.0, false, 2),
+        number("transfer_s", "T_b", "s",
+               "Bumpless transfer: after a switch into this law, the difference to the voltage "
+               "applied then fades with this time constant (no effect from rest)",
+               2.0, 1e-3, 1e3, 0.01, 100.0, true, 2)},
+       {"transfer_V"},
+       {"V"},
        &make<SlidingModeController>});
   kinds.push_back({"open_loop",
                    "Open loop (voltage program)",

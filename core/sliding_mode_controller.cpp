@@ -15,6 +15,7 @@ void SlidingModeController::set_parameters(const ControllerSettings& c,
   k_ = c["k_V"];
   phi_ = c["phi"];
   u_eq_ = c["u_eq_V"];
+  transfer_s_ = c["transfer_s"];
 }
 
 double SlidingModeController::surface(const ControllerInput& in) const {
@@ -23,8 +24,19 @@ double SlidingModeController::surface(const ControllerInput& in) const {
 }
 
 double SlidingModeController::command_V(const ControllerInput& in,
-                                        std::span<const double> /*x*/) const {
-  return u_eq_ + k_ * std::clamp(surface(in) / phi_, -1.0, 1.0);
+                                        std::span<const double> x) const {
+  return u_eq_ + k_ * std::clamp(surface(in) / phi_, -1.0, 1.0) + x[0];
+}
+
+void SlidingModeController::derivatives(const ControllerInput& /*in*/, std::span<const double> x,
+                                        double /*excess_V*/, std::span<double> dx) const {
+  dx[0] = -x[0] / transfer_s_;
+}
+
+void SlidingModeController::bumpless(const ControllerInput& in, double V_now,
+                                     std::span<double> x) const {
+  x[0] = 0.0;
+  x[0] = V_now - command_V(in, x);
 }
 
 void SlidingModeController::roots(const ControllerInput& in, std::span<const double> /*x*/,

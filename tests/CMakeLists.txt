@@ -9,6 +9,7 @@ add_executable(smarm_core_tests
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
+  core/sliding_mode_controller_test.cpp
   core/plant_test.cpp
   core/property_test.cpp
   core/scenario_document_test.cpp

@@ -136,7 +136,7 @@ TEST(ControllerRegistry, AnUnknownParameterNamesTheValidOnes) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
               "t.json: controller.K: unknown parameter of the sliding_mode controller (it takes "
-              "lambda, k_V, phi, u_eq_V)");
+              "lambda, k_V, phi, u_eq_V, transfer_s)");
   }
 }
 
@@ -197,6 +197,33 @@ TEST(ControllerRegistry, TheSimulatorRefusesAnUncheckedController) {
 TEST(ControllerRegistry, SummaryNamesTheGainsBySymbol) {
   EXPECT_EQ(summary(default_controller_settings("adaptive")), "adaptive: K 10, α 2, Γ 0.2");
   EXPECT_EQ(summary(default_controller_settings("open_loop")), "open_loop");
+}
+
+// Between any two feedback laws, a switch mid-run keeps the applied voltage: the new law's
+// state starts where its first command is the voltage applied now (docs/model.md §4).
+TEST(ControllerRegistry, SwitchingBetweenAnyTwoLawsIsBumpless) {
+  int pairs = 0;
+  for (const ControllerKind& from : controller_kinds()) {
+    if (from.has_program) continue;
+    for (const ControllerKind& to : controller_kinds()) {
+      if (to.has_program || to.type == from.type) continue;
+      Scenario s = load_preset("paper-tracking");
+      s.controller = default_controller_settings(from.type);
+      Simulator sim(s);
+      std::vector<Sample> out;
+      sim.advance_to(100.0, out);
+      const double V = sim.current_sample().voltage_V;
+      ASSERT_GT(V, 0.05) << from.type;  // inside the limits, where a jump would show
+      ASSERT_LT(V, 9.95) << from.type;
+      sim.set_controller(default_controller_settings(to.type));
+      EXPECT_NEAR(sim.current_sample().voltage_V, V, 1e-9) << from.type << " → " << to.type;
+      ++pairs;
+    }
+  }
+  const auto laws = std::count_if(controller_kinds().begin(), controller_kinds().end(),
+                                  [](const ControllerKind& k) { return !k.has_program; });
+  EXPECT_GE(laws, 3);  // adaptive, pid, sliding_mode at least
+  EXPECT_EQ(pairs, laws * (laws - 1));
 }
 
 }  // namespace
