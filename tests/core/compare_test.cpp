@@ -74,6 +74,24 @@ TEST(Compare, TheBoundaryLayerCutsTheSlidingModesVoltageReversals) {
   EXPECT_EQ(runs[1].label, "sliding_mode_2");
 }
 
+// The tracking preset's figures are answers, not solver noise: each law's RMS error over the
+// paper's window moves by less than 2 % when the solver is made 100 times stricter. (A
+// thinner boundary layer, φ = 0.1 with k = 10, fails this: 0.163° against 0.172°.)
+TEST(Compare, TheTrackingPresetsErrorsAreConverged) {
+  const Scenario s = load_preset("compare-tracking");
+  Scenario strict = s;
+  strict.solver.rtol /= 100.0;
+  const auto runs = run_comparison(s, s.compare, 120.0);
+  const auto strict_runs = run_comparison(strict, s.compare, 120.0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    ASSERT_TRUE(runs[i].metrics && strict_runs[i].metrics) << runs[i].label;
+    const double a = runs[i].metrics->rms_error_deg;
+    const double b = strict_runs[i].metrics->rms_error_deg;
+    EXPECT_NEAR(a, b, 0.02 * b) << runs[i].label;
+    EXPECT_LT(a, 1.0) << runs[i].label;  // each tracks the sine within the paper's 1°
+  }
+}
+
 // Bit for bit: the comparison runs each controller in a simulator of its own.
 TEST(Compare, AComparedRunIsExactlyTheRunAlone) {
   Scenario s = load_preset("compare-tracking");

@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
@@ -224,6 +227,56 @@ TEST(ControllerRegistry, SwitchingBetweenAnyTwoLawsIsBumpless) {
                                   [](const ControllerKind& k) { return !k.has_program; });
   EXPECT_GE(laws, 3);  // adaptive, pid, sliding_mode at least
   EXPECT_EQ(pairs, laws * (laws - 1));
+}
+
+// docs/model.md §4 has a table per kind, a row per parameter: its key, symbol, unit and
+// default as the registry has them (a flag's unit is "flag", a choice's its choices).
+TEST(ControllerRegistry, TheModelPageListsEveryParameterAsTheTableHasIt) {
+  std::ifstream in(SMARM_DOCS_DIR "/model.md");
+  ASSERT_TRUE(in) << "cannot read docs/model.md";
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::size_t chapter = doc.find("\n## 4. Controllers");
+  const std::size_t end = doc.find("\n## 5.", chapter);
+  ASSERT_NE(chapter, std::string::npos);
+  for (const ControllerKind& k : controller_kinds()) {
+    const std::size_t at = doc.find("`" + std::string(k.type) + "`", doc.find("\n### 4.", chapter));
+    ASSERT_LT(at, end) << "no section of §4 names " << k.type;
+    const std::size_t section_end = std::min(doc.find("\n### ", at), end);
+    const std::string section = doc.substr(at, section_end - at);
+    for (const ControllerParam& p : k.params) {
+      std::string default_text;
+      std::string unit;
+      switch (p.kind) {
+        case ParamKind::number:
+          default_text = num(p.default_value);
+          unit = std::string(p.unit);
+          break;
+        case ParamKind::flag:
+          default_text = p.default_value != 0.0 ? "true" : "false";
+          unit = "flag";
+          break;
+        case ParamKind::choice:
+          default_text =
+              "`" + std::string(p.choices.at(static_cast<std::size_t>(p.default_value))) + "`";
+          for (const auto c : p.choices)
+            unit += (unit.empty() ? "`" : " \\| `") + std::string(c) + "`";
+          break;
+      }
+      const std::string symbol = p.kind == ParamKind::number ? std::string(p.symbol) : "";
+      const std::string row = "| `" + std::string(p.key) + "` |" +
+                              (symbol.empty() ? "" : " " + symbol) + " | " + unit + " | " +
+                              default_text + " |";
+      EXPECT_NE(section.find(row), std::string::npos)
+          << "docs/model.md §4, " << k.type << ": no row beginning\n"
+          << row;
+    }
+    for (const auto state : k.states) {
+      EXPECT_NE(section.find("`" + std::string(state) + "`"), std::string::npos)
+          << "docs/model.md §4, " << k.type << " does not name its state " << state;
+    }
+  }
 }
 
 }  // namespace
