@@ -71,6 +71,26 @@ double parse_seconds(const std::string& option, const std::string& text) {
   return v;
 }
 
+/// --metrics-from, or without it the scenario's metrics_from_s; within the run (when
+/// `duration_s` is known: a sweep over the duration checks each run instead).
+double metrics_from(const std::string& option, const smarm::Scenario& s,
+                    bool check_duration = true) {
+  if (option.empty()) {
+    if (check_duration && s.metrics_from_s > s.duration_s) {
+      throw BadInput("metrics_from_s: " + smarm::num(s.metrics_from_s) +
+                     " s is beyond the run (0 … " + smarm::num(s.duration_s) +
+                     " s); give --metrics-from");
+    }
+    return s.metrics_from_s;
+  }
+  const double v = parse_seconds("--metrics-from", option);
+  if (!(v >= 0.0) || (check_duration && v > s.duration_s)) {
+    throw BadInput("--metrics-from " + option + ": must be within the run (0 … " +
+                   smarm::num(s.duration_s) + " s)");
+  }
+  return v;
+}
+
 struct FigureRequest {
   std::string png;
   std::string svg;
@@ -181,7 +201,7 @@ struct RunOptions {
   std::string duration;
   std::optional<std::string> csv;
   bool json_summary = false;
-  std::string metrics_from = "0";
+  std::string metrics_from;  ///< Empty: the scenario's metrics_from_s.
 };
 
 smarm::Scenario build_scenario(const RunOptions& opt) {
@@ -235,11 +255,7 @@ class Progress {
 
 int run(const RunOptions& opt) {
   const smarm::Scenario scenario = build_scenario(opt);
-  const double metrics_from_s = parse_seconds("--metrics-from", opt.metrics_from);
-  if (!(metrics_from_s >= 0.0) || metrics_from_s > scenario.duration_s) {
-    throw BadInput("--metrics-from " + opt.metrics_from + ": must be within the run (0 … " +
-                   smarm::num(scenario.duration_s) + " s)");
-  }
+  const double metrics_from_s = metrics_from(opt.metrics_from, scenario);
   // Every output is opened before the run: a path that cannot be written fails now.
   OpenFigures figures = open_figures(opt.figures, scenario.figure_layout);
   std::optional<Output> csv;
@@ -287,11 +303,7 @@ struct CompareOptions {
 
 int compare(const CompareOptions& opt) {
   const smarm::Scenario base = build_scenario(opt.run);
-  const double metrics_from_s = parse_seconds("--metrics-from", opt.run.metrics_from);
-  if (!(metrics_from_s >= 0.0) || metrics_from_s > base.duration_s) {
-    throw BadInput("--metrics-from " + opt.run.metrics_from + ": must be within the run (0 … " +
-                   smarm::num(base.duration_s) + " s)");
-  }
+  const double metrics_from_s = metrics_from(opt.run.metrics_from, base);
   std::vector<smarm::ControllerSettings> controllers;
   for (const auto& spec : opt.controllers) {
     controllers.push_back(smarm::parse_controller_spec(spec, base));
@@ -394,7 +406,7 @@ struct SweepOptions {
   std::vector<std::string> overrides;
   std::string jobs = "0";
   std::optional<std::string> csv;
-  std::string metrics_from = "0";
+  std::string metrics_from;  ///< Empty: the scenario's metrics_from_s.
 };
 
 int parse_jobs(const std::string& text) {
@@ -419,7 +431,6 @@ int sweep(const SweepOptions& opt) {
   const smarm::Scenario base = smarm::parse_scenario_document(d, opt.overrides);
   if (opt.grids.empty()) throw BadInput("give at least one --grid KEY=FROM:TO:N");
   const int jobs = parse_jobs(opt.jobs);
-  const double metrics_from_s = parse_seconds("--metrics-from", opt.metrics_from);
   std::vector<smarm::GridAxis> axes;
   double total = 1.0;
   bool duration_gridded = false;
@@ -431,11 +442,10 @@ int sweep(const SweepOptions& opt) {
   smarm::check_grid_keys(base, axes, opt.grids);
   if (total > 1e6)
     throw BadInput("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
-  if (!(metrics_from_s >= 0.0)) throw BadInput("--metrics-from: must not be negative");
-  if (!duration_gridded && metrics_from_s > base.duration_s) {
-    throw BadInput("--metrics-from " + opt.metrics_from + ": must be within the run (0 … " +
-                   smarm::num(base.duration_s) + " s)");
+  if (!opt.metrics_from.empty() && !(parse_seconds("--metrics-from", opt.metrics_from) >= 0.0)) {
+    throw BadInput("--metrics-from: must not be negative");
   }
+  const double metrics_from_s = metrics_from(opt.metrics_from, base, !duration_gridded);
   Output csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
   smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, metrics_from_s);
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -665,7 +675,7 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
   run_cmd->add_flag("--json", opt.json_summary, "Print the summary as one JSON object");
   run_cmd
       ->add_option("--metrics-from", opt.metrics_from,
-                   "Compute metrics over t >= S only (default 0)")
+                   "Compute metrics over t >= S only (default: the scenario's metrics_from_s, 0)")
       ->type_name("S");
   auto add_figure_options = [](CLI::App* cmd, FigureRequest& f) {
     cmd->add_option("--png", f.png, "Render the stacked figure to a PNG file")
@@ -715,7 +725,7 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
   compare_cmd->add_flag("--json", compare_opt.run.json_summary, "Print the table as JSON");
   compare_cmd
       ->add_option("--metrics-from", compare_opt.run.metrics_from,
-                   "Compute metrics over t >= S only (default 0)")
+                   "Compute metrics over t >= S only (default: the scenario's metrics_from_s, 0)")
       ->type_name("S");
   compare_cmd
       ->add_option("--png", compare_opt.run.figures.png, "Render the overlaid figure to a PNG file")
@@ -751,7 +761,9 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
       ->type_name("N");
   sweep_cmd->add_option("--csv", sweep_opt.csv, "Write the rows here (default -: standard output)")
       ->type_name("OUT.csv");
-  sweep_cmd->add_option("--metrics-from", sweep_opt.metrics_from, "Metrics over t >= S only")
+  sweep_cmd
+      ->add_option("--metrics-from", sweep_opt.metrics_from,
+                   "Metrics over t >= S only (default: the scenario's metrics_from_s, 0)")
       ->type_name("S");
 
   try {

@@ -336,8 +336,9 @@ ScenarioError::ScenarioError(std::string where, std::string key, std::string rea
 bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
          a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
-         a.plant == b.plant && a.controller == b.controller && a.actuator == b.actuator &&
-         a.compare == b.compare && a.reference == b.reference && a.solver == b.solver;
+         a.metrics_from_s == b.metrics_from_s && a.plant == b.plant &&
+         a.controller == b.controller && a.actuator == b.actuator && a.compare == b.compare &&
+         a.reference == b.reference && a.solver == b.solver;
 }
 
 json parse_json_text(std::string_view text, const std::string& source) {
@@ -374,6 +375,10 @@ void validate(const Scenario& s, const std::string& source) {
   if (!(s.duration_s > 0.0) || s.duration_s > 1e6) {
     throw ScenarioError(source, "duration_s",
                         "must be in (0, 1e6] s (got " + num(s.duration_s) + ")");
+  }
+  if (!(s.metrics_from_s >= 0.0) || !std::isfinite(s.metrics_from_s)) {
+    throw ScenarioError(source, "metrics_from_s",
+                        "must be 0 or more seconds (got " + num(s.metrics_from_s) + ")");
   }
   if (!(s.output_rate_hz > 0.0) || s.output_rate_hz > 10000.0) {
     throw ScenarioError(source, "output_rate_hz",
@@ -448,6 +453,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   top.string("description", s.description);
   top.number("duration_s", s.duration_s);
   top.number("output_rate_hz", s.output_rate_hz);
+  top.number("metrics_from_s", s.metrics_from_s);
   std::string layout(to_string(s.figure_layout));
   top.string("figure_layout", layout);
   if (const auto l = figure_layout_from_string(layout)) {
@@ -583,6 +589,7 @@ json scenario_to_json(const Scenario& s) {
               {"description", s.description},
               {"duration_s", s.duration_s},
               {"output_rate_hz", s.output_rate_hz},
+              {"metrics_from_s", s.metrics_from_s},
               {"figure_layout", std::string(to_string(s.figure_layout))},
               {"plant", plant},
               {"controller", controller},

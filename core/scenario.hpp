@@ -54,6 +54,8 @@ struct Scenario {
   double output_rate_hz = 100.0;
   /// What `smarm run --png/--svg/--pdf` draws unless --layout says otherwise.
   FigureLayout figure_layout = FigureLayout::stacked;
+  /// Where the metrics start unless --metrics-from says (the Compare tab's "From t"), s.
+  double metrics_from_s = 0.0;
   PlantParameters plant;
   /// The controller's type and parameters (defaults of the adaptive law; see
   /// core/controller_registry.hpp).

@@ -7,6 +7,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -83,7 +84,8 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
   from_->setKeyboardTracking(false);
   from_->setToolTip(
       "The metrics cover t ≥ this (the paper's tracking error: from 120 s, past the "
-      "transient); step metrics are measured from the jump");
+      "transient); step metrics are measured from the jump. A scenario opens with its "
+      "metrics_from_s");
   from_row->addRow("From t =", from_);
   ml->addLayout(from_row);
   connect(from_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
@@ -135,6 +137,11 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
 }
 
 double CompareDock::metrics_from_s() const { return from_->value(); }
+
+void CompareDock::set_metrics_from_silently(double t_s) {
+  const QSignalBlocker block(from_);
+  from_->setValue(t_s);
+}
 
 ControllerSettings CompareDock::next_controller(const std::vector<ControllerSettings>& all) {
   for (const ControllerKind& k : controller_kinds()) {

@@ -33,6 +33,8 @@ class CompareDock : public QWidget {
   /// The metrics of each controller's run so far (nullopt: no sample in the window yet).
   void set_metrics(const std::vector<std::optional<RunMetrics>>& metrics);
   double metrics_from_s() const;
+  /// Starts the metrics at t_s (a scenario's metrics_from_s) without emitting anything.
+  void set_metrics_from_silently(double t_s);
 
   // For tests.
   std::size_t entries() const { return editors_.size(); }

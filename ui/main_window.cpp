@@ -102,6 +102,7 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
 
   build_layout();
   build_actions();
+  compare_->set_metrics_from_silently(scenario_.metrics_from_s);
   show_scenario(scenario_);
   resize(1440, 880);
 
@@ -636,6 +637,7 @@ void MainWindow::on_restarted(const Scenario& s) {
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   scenario_ = s;
+  compare_->set_metrics_from_silently(s.metrics_from_s);
   show_scenario(s);
   plots_->set_scrolling_paused(false);
   plots_->refresh();

@@ -381,6 +381,24 @@ TEST_F(CliTest, CompareJsonCsvAndInlineGains) {
   }
 }
 
+// The scenario's metrics_from_s is where the metrics start unless --metrics-from says.
+TEST_F(CliTest, TheScenarioSaysWhereTheMetricsStart) {
+  const Result r = smarm("compare --preset compare-tracking --duration 130 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["metrics_from_s"], 120.0);
+  const Result given =
+      smarm("compare --preset compare-tracking --duration 130 --json --metrics-from 0");
+  ASSERT_EQ(given.status, 0) << given.err;
+  EXPECT_EQ(nlohmann::json::parse(given.out)["metrics_from_s"], 0.0);
+  // Over the start-up transient, the error is far larger than over the paper's window.
+  EXPECT_GT(nlohmann::json::parse(given.out)["controllers"][0]["rms_error_deg"].get<double>(),
+            3.0 * nlohmann::json::parse(r.out)["controllers"][0]["rms_error_deg"].get<double>());
+  expect_one_line(smarm("compare --preset compare-tracking --duration 60"), 2,
+                  "metrics_from_s: 120 s is beyond the run (0 … 60 s); give --metrics-from");
+  expect_one_line(smarm("run --preset step --set metrics_from_s=-1"), 2,
+                  "metrics_from_s: must be 0 or more seconds (got -1)");
+}
+
 TEST_F(CliTest, CompareRefusesBadControllersWithOneLine) {
   expect_one_line(smarm("compare --preset step --controller pid"), 2, "2 to 4 controllers");
   expect_one_line(smarm("compare --preset step"), 2, "--preset compare-step");

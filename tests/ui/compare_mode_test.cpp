@@ -183,6 +183,17 @@ class CompareModeTest : public QObject {
     QTRY_VERIFY(w.comparing());
   }
 
+  void theTableStartsWhereTheScenarioSays() {
+    MainWindow w(smarm::load_preset("compare-tracking"), false);
+    w.show();
+    QTRY_VERIFY(w.comparing());
+    QCOMPARE(w.compare_dock()->metrics_from_s(), 120.0);
+    w.run_until(60.0);
+    w.drain_samples();
+    // No sample in the window yet: every cell says so.
+    QCOMPARE(w.compare_dock()->metrics_table()->item(0, 0)->text(), QString("—"));
+  }
+
   void aComparisonThatCannotRunIsRefusedWithAReason() {
     // The open-loop preset has no reference: a tracking controller cannot join it.
     MainWindow w(smarm::load_preset("paper-hysteresis"), false);
