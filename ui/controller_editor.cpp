@@ -2,10 +2,12 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/labeled_slider.hpp"
@@ -130,6 +132,16 @@ void ControllerEditor::rebuild() {
         break;
       }
     }
+  }
+  // One width for the kind's spin boxes, so the sliders line up.
+  int spin_width = 0;
+  for (const auto& [key, w] : widgets_) {
+    if (auto* s = qobject_cast<LabeledSlider*>(w)) {
+      spin_width = std::max(spin_width, s->spin_box()->sizeHint().width());
+    }
+  }
+  for (const auto& [key, w] : widgets_) {
+    if (auto* s = qobject_cast<LabeledSlider*>(w)) s->spin_box()->setFixedWidth(spin_width);
   }
   if (kind->params.empty()) {
     auto* none =
