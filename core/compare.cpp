@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/controller_registry.hpp"
+#include "core/csv.hpp"
 #include "core/text.hpp"
 
 namespace smarm {
@@ -222,20 +223,10 @@ void write_comparison_csv(std::ostream& out, const std::vector<ComparedRun>& run
     for (const auto name : states.back()) out << ',' << r.label << '.' << name;
   }
   out << '\n';
-  char buf[32];
-  auto value = [&](double x) {
-    if (std::isnan(x)) {
-      out << ",nan";
-      return;
-    }
-    std::snprintf(buf, sizeof buf, "%.10g", x);
-    out << ',' << buf;
-  };
   for (std::size_t i = 0; i < rows; ++i) {
     const Sample& t = longest->samples[i];
-    std::snprintf(buf, sizeof buf, "%.17g", t.t_s);
-    out << buf;
-    value(t.theta_ref_deg);
+    write_csv_time(out, t.t_s);
+    write_csv_cell(out, t.theta_ref_deg);
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto& s = runs[k].samples;
       const std::size_t cells = kSampleFields.size() - 2 + states[k].size();
@@ -245,9 +236,11 @@ void write_comparison_csv(std::ostream& out, const std::vector<ComparedRun>& run
       }
       for (const SampleField& f : kSampleFields) {
         if (f.column == "t_s" || f.column == "theta_ref_deg") continue;
-        value(s[i].*f.member);
+        write_csv_cell(out, s[i].*f.member);
       }
-      for (std::size_t j = 0; j < states[k].size(); ++j) value(s[i].controller_state[j]);
+      for (std::size_t j = 0; j < states[k].size(); ++j) {
+        write_csv_cell(out, s[i].controller_state[j]);
+      }
     }
     out << '\n';
   }

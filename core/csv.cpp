@@ -48,31 +48,34 @@ void write_csv(std::ostream& out, std::span<const Sample> samples) {
   }
   for (const auto name : states) out << ',' << name;
   out << '\n';
-  char buf[32];
-  auto value = [&](double x) {
-    if (std::isnan(x)) {
-      out << ",nan";
-      return;
-    }
-    std::snprintf(buf, sizeof buf, "%.10g", x);
-    out << ',' << buf;
-  };
   for (const Sample& s : samples) {
     const auto v = values(s);
-    // Times exactly (the shortest text that reads back as the same double), so that two
-    // samples a rounding error apart stay two distinct, increasing times; values to 10
-    // significant digits.
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v[0]);
-    out.write(buf, ec == std::errc() ? end - buf : 0);
-    for (std::size_t i = 1; i < v.size(); ++i) value(v[i]);
+    write_csv_time(out, v[0]);
+    for (std::size_t i = 1; i < v.size(); ++i) write_csv_cell(out, v[i]);
     for (std::size_t c = 0; c < states.size(); ++c) {
       const int j =
           s.controller_kind < 0 ? -1 : slot[static_cast<std::size_t>(s.controller_kind)][c];
-      value(j < 0 ? std::numeric_limits<double>::quiet_NaN()
-                  : s.controller_state[static_cast<std::size_t>(j)]);
+      write_csv_cell(out, j < 0 ? std::numeric_limits<double>::quiet_NaN()
+                                : s.controller_state[static_cast<std::size_t>(j)]);
     }
     out << '\n';
   }
+}
+
+void write_csv_time(std::ostream& out, double t_s) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, t_s);
+  out.write(buf, ec == std::errc() ? end - buf : 0);
+}
+
+void write_csv_cell(std::ostream& out, double value) {
+  if (std::isnan(value)) {
+    out << ",nan";
+    return;
+  }
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", value);
+  out << ',' << buf;
 }
 
 bool CsvLog::has_column(std::string_view name) const {

@@ -23,6 +23,12 @@ inline constexpr std::size_t kMaxCsvLineBytes = 4096;
 /// as nan. A run under one law has its states' columns only.
 void write_csv(std::ostream& out, std::span<const Sample> samples);
 
+/// A row's cells as write_csv() writes them: the time exactly (the shortest text that reads
+/// back as the same double, so two samples a rounding error apart stay two distinct,
+/// increasing times), then ",VALUE" to 10 significant digits, or ",nan".
+void write_csv_time(std::ostream& out, double t_s);
+void write_csv_cell(std::ostream& out, double value);
+
 /// The controller-state columns write_csv() gives these samples.
 std::vector<std::string_view> controller_state_columns(std::span<const Sample> samples);
 

@@ -108,6 +108,16 @@ void paint_loops(QPainter& p, const HysteresisFigure& loops, const QRectF& r) {
 
 using Painter = std::function<void(QPainter&, const QRectF&)>;
 
+// A white picture of the options' size, with their resolution recorded.
+QImage blank_image(const FigureOptions& o) {
+  QImage image(o.width_px, o.height_px, QImage::Format_ARGB32);
+  const int dpm = static_cast<int>(o.dpi / kMmPerInch * 1000.0);
+  image.setDotsPerMeterX(dpm);
+  image.setDotsPerMeterY(dpm);
+  image.fill(Qt::white);
+  return image;
+}
+
 QByteArray encode(FigureFormat format, const FigureOptions& o, const QString& title,
                   const Painter& paint) {
   QByteArray bytes;
@@ -115,11 +125,7 @@ QByteArray encode(FigureFormat format, const FigureOptions& o, const QString& ti
   out.open(QIODevice::WriteOnly);
   switch (format) {
     case FigureFormat::png: {
-      QImage image(o.width_px, o.height_px, QImage::Format_ARGB32);
-      const int dpm = static_cast<int>(o.dpi / kMmPerInch * 1000.0);
-      image.setDotsPerMeterX(dpm);
-      image.setDotsPerMeterY(dpm);
-      image.fill(Qt::white);
+      QImage image = blank_image(o);
       {
         QPainter p(&image);
         p.setRenderHint(QPainter::Antialiasing);
@@ -171,11 +177,7 @@ QString default_title(const Scenario& s) {
 }
 
 QImage render_panel_image(const PlotPanel& panel, const QString& title, const FigureOptions& o) {
-  QImage image(o.width_px, o.height_px, QImage::Format_ARGB32);
-  const int dpm = static_cast<int>(o.dpi / kMmPerInch * 1000.0);
-  image.setDotsPerMeterX(dpm);
-  image.setDotsPerMeterY(dpm);
-  image.fill(Qt::white);
+  QImage image = blank_image(o);
   QPainter p(&image);
   p.setRenderHint(QPainter::Antialiasing);
   const QRectF body = paint_frame(p, QRectF(0, 0, o.width_px, o.height_px), title, o.caption);
