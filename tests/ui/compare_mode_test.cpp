@@ -21,6 +21,7 @@
 #include "core/simulator.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/compare_dock.hpp"
+#include "ui/control_dock.hpp"
 #include "ui/controller_editor.hpp"
 #include "ui/labeled_slider.hpp"
 #include "ui/main_window.hpp"
@@ -169,6 +170,24 @@ class CompareModeTest : public QObject {
     w.compare_dock()->editor(0)->slider("K")->set_value(4.0);
     QTRY_COMPARE(w.scenario().controller["K"], 4.0);
     QCOMPARE(w.scenario().compare[0]["K"], 4.0);
+  }
+
+  void theReferenceAndThePlantApplyToEveryRun() {
+    MainWindow w(smarm::load_preset("compare-step"), false);
+    w.show();
+    QTRY_VERIFY(w.comparing());
+    w.run_until(10.0);
+    w.control_dock()->manual_box()->setChecked(true);
+    w.control_dock()->manual_slider()->set_value(50.0);
+    QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 50.0);
+    w.run_until(40.0);
+    // Every run now has θ_d = 50° and is heading there (the step alone would hold 30°).
+    for (const smarm::ui::RunHistory* h :
+         {&w.history(), &w.compared_history(0), &w.compared_history(1)}) {
+      QCOMPARE(h->latest().theta_ref_deg, 50.0);
+      QVERIFY2(h->latest().theta_deg > 40.0, qPrintable(QString::number(h->latest().theta_deg)));
+    }
+    QCOMPARE(w.compared_history(0).size(), w.history().size());
   }
 
   void undoOfStartingAComparisonIsOneRunAgain() {
