@@ -55,6 +55,13 @@ if(SMARM_BUILD_GUI)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_compare_tests>)
   set_tests_properties(ui.compare_mode PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
 
+  add_executable(smarm_ui_controls_tests ui/controls_truth_test.cpp)
+  set_target_properties(smarm_ui_controls_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(smarm_ui_controls_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
+  add_test(NAME ui.controls_truth
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_controls_tests>)
+  set_tests_properties(ui.controls_truth PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}

@@ -7,7 +7,9 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "ui/controller_editor.hpp"
 #include "ui/labeled_slider.hpp"
@@ -107,11 +109,30 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
             &ControlDock::send_actuator);
   }
   connect(reference_, &SignalEditor::changed, this, &ControlDock::send_reference);
+  // A number typed outside a box's range is refused with the range, not silently dropped.
+  const std::pair<RangeSpinBox*, QString> boxes[] = {
+      {v_min_, "V min"},     {v_max_, "V max"},   {anti_windup_time_, "Anti-windup T_t"},
+      {ambient_, "Ambient"}, {safe_T_, "Safe T"}, {safe_sigma_, "Safe σ"}};
+  for (const auto& [box, name] : boxes) {
+    connect(box, &RangeSpinBox::refused, this, [this, name = name](const QString& r) {
+      show_message(name + ": " + r + " — not applied");
+    });
+  }
+  for (SignalEditor* e : {reference_, program_}) {
+    connect(e, &SignalEditor::refused, this,
+            [this](const QString& r) { show_message(r + " — not applied"); });
+  }
+  connect(manual_value_, &LabeledSlider::refused, this,
+          [this](const QString& r) { show_message(r + " — not applied"); });
   connect(manual_, &QCheckBox::toggled, this, [this](bool on) {
     manual_value_->setEnabled(on);
     reference_->setEnabled(!on);
-    if (on)
-      manual_value_->set_value_silently(scenario_.reference ? scenario_.reference->offset : 30.0);
+    // From θ_d as it is now, so that ticking Manual moves nothing.
+    if (on) {
+      manual_value_->set_value_silently(std::isfinite(live_reference_deg_) ? live_reference_deg_
+                                        : scenario_.reference ? scenario_.reference->offset
+                                                              : 30.0);
+    }
     send_reference();
   });
   connect(manual_value_, &LabeledSlider::valueChanged, this, &ControlDock::send_reference);
@@ -149,7 +170,24 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
   v_min_->setValue(s.actuator.v_min_V);
   v_max_->setValue(s.actuator.v_max_V);
   anti_windup_time_->setValue(s.actuator.anti_windup_time_s);
-  if (s.reference && !manual_->isChecked()) reference_->set_spec_silently(*s.reference);
+  // Manual θ_d is a constant reference: it stays ticked while the simulation runs one (its
+  // own echo, or an undo to another value, which the slider then shows).
+  const bool manual =
+      manual_->isChecked() && s.reference && s.reference->type == SignalType::constant;
+  {
+    const QSignalBlocker block_manual(manual_);
+    manual_->setChecked(manual);
+  }
+  manual_value_->setEnabled(manual);
+  reference_->setEnabled(!manual);
+  if (manual) {
+    // Not under the user's hand: an echo of an earlier position would pull it back.
+    if (!manual_value_->slider()->isSliderDown()) {
+      manual_value_->set_value_silently(s.reference->offset);
+    }
+  } else if (s.reference) {
+    reference_->set_spec_silently(*s.reference);
+  }
   program_->set_spec_silently(s.controller.voltage);
   ambient_->setValue(s.plant.T_amb_C);
   latent_->setChecked(s.plant.latent_heat);

@@ -6,8 +6,10 @@
 #pragma once
 
 #include <QWidget>
+#include <limits>
 
 #include "core/scenario.hpp"
+#include "ui/labeled_slider.hpp"
 #include "ui/plot_panel.hpp"
 
 class QCheckBox;
@@ -21,6 +23,7 @@ namespace smarm::ui {
 class ControllerEditor;
 class LabeledSlider;
 class SignalEditor;
+class RangeSpinBox;
 
 class ControlDock : public QWidget {
   Q_OBJECT
@@ -28,8 +31,12 @@ class ControlDock : public QWidget {
  public:
   explicit ControlDock(QWidget* parent = nullptr);
 
-  /// Shows what the simulation runs, without sending anything back.
+  /// Shows what the simulation runs, without sending anything back. Manual θ_d stays ticked
+  /// only while the reference is a constant (its slider then shows it); any other reference
+  /// unticks it and shows in the reference editor.
   void set_scenario_silently(const Scenario& s);
+  /// θ_d now, deg (NaN without one): where ticking Manual starts the slider.
+  void set_live_reference(double theta_ref_deg) { live_reference_deg_ = theta_ref_deg; }
 
   ControllerEditor* controller_editor() const { return controller_; }
   /// The slider of a numeric parameter of the shown controller ("K", "lambda", …), or nullptr.
@@ -62,21 +69,22 @@ class ControlDock : public QWidget {
   void update_mode_visibility();
 
   Scenario scenario_;
+  double live_reference_deg_ = std::numeric_limits<double>::quiet_NaN();
   ControllerEditor* controller_;
-  QDoubleSpinBox* v_min_;
-  QDoubleSpinBox* v_max_;
-  QDoubleSpinBox* anti_windup_time_;
+  RangeSpinBox* v_min_;
+  RangeSpinBox* v_max_;
+  RangeSpinBox* anti_windup_time_;
   QGroupBox* reference_box_;
   SignalEditor* reference_;
   QCheckBox* manual_;
   LabeledSlider* manual_value_;
   QGroupBox* program_box_;
   SignalEditor* program_;
-  QDoubleSpinBox* ambient_;
+  RangeSpinBox* ambient_;
   QCheckBox* latent_;
   QCheckBox* stress_rule_;
-  QDoubleSpinBox* safe_T_;
-  QDoubleSpinBox* safe_sigma_;
+  RangeSpinBox* safe_T_;
+  RangeSpinBox* safe_sigma_;
   QLabel* message_;
 };
 

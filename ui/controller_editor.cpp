@@ -99,6 +99,7 @@ void ControllerEditor::rebuild() {
         s->setToolTip(tip);
         s->set_value_silently(value);
         connect(s, &LabeledSlider::valueChanged, this, [this, k](double v) { on_param(k, v); });
+        connect(s, &LabeledSlider::refused, this, &ControllerEditor::refused);
         pl->addWidget(s);
         widgets_[k] = s;
         break;

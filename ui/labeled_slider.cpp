@@ -13,9 +13,28 @@ namespace {
 constexpr int kSteps = 1000;
 }
 
-QDoubleSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
-                              const QString& tooltip) {
-  auto* b = new QDoubleSpinBox;
+QValidator::State RangeSpinBox::validate(QString& text, int& pos) const {
+  const QValidator::State state = QDoubleSpinBox::validate(text, pos);
+  if (state != QValidator::Invalid) return state;
+  // A number, but outside the range? Then say so (a stray letter needs no explanation).
+  QString number = text;
+  if (!prefix().isEmpty() && number.startsWith(prefix())) number.remove(0, prefix().size());
+  if (!suffix().isEmpty() && number.endsWith(suffix())) number.chop(suffix().size());
+  bool ok = false;
+  const double v = locale().toDouble(number.trimmed(), &ok);
+  if (ok && (v < minimum() || v > maximum())) {
+    const QString unit = suffix().trimmed();
+    emit refused(QString("%1%2 is beyond %3 … %4%2")
+                     .arg(number.trimmed(), unit.isEmpty() ? QString() : " " + unit)
+                     .arg(locale().toString(minimum(), 'g', 6))
+                     .arg(locale().toString(maximum(), 'g', 6)));
+  }
+  return state;
+}
+
+RangeSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
+                            const QString& tooltip) {
+  auto* b = new RangeSpinBox;
   b->setRange(min, max);
   b->setDecimals(decimals);
   b->setSuffix(suffix);
@@ -37,7 +56,7 @@ LabeledSlider::LabeledSlider(const QString& label, const QString& unit, double m
   slider_->setRange(0, kSteps);
   slider_->setToolTip(log_ ? QString("%1 … %2 %3, logarithmic").arg(min).arg(max).arg(unit)
                            : QString("%1 … %2 %3").arg(min).arg(max).arg(unit));
-  spin_ = new QDoubleSpinBox;
+  spin_ = new RangeSpinBox;
   spin_->setRange(min, max);
   spin_->setDecimals(decimals);
   spin_->setSingleStep(log_ ? std::pow(10.0, std::floor(std::log10(min)) + 1) / 10.0
@@ -58,6 +77,8 @@ LabeledSlider::LabeledSlider(const QString& label, const QString& unit, double m
     }
     emit valueChanged(spin_->value());
   });
+  connect(spin_, &RangeSpinBox::refused, this,
+          [this, label](const QString& reason) { emit refused(label + ": " + reason); });
   connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double v) {
     {
       QSignalBlocker block(slider_);

@@ -2,17 +2,30 @@
 // for ranges that span decades.
 #pragma once
 
+#include <QDoubleSpinBox>
 #include <QWidget>
 
 class QSlider;
-class QDoubleSpinBox;
 class QLabel;
 
 namespace smarm::ui {
 
+/// A spin box that says why it refuses a number typed outside its range (Qt's own box just
+/// ignores the keystroke): `refused("1000 V is beyond 0 … 30 V")`.
+class RangeSpinBox : public QDoubleSpinBox {
+  Q_OBJECT
+
+ public:
+  using QDoubleSpinBox::QDoubleSpinBox;
+  QValidator::State validate(QString& text, int& pos) const override;
+
+ signals:
+  void refused(const QString& reason) const;
+};
+
 /// A spin box for a number with its unit, that reports only finished edits.
-QDoubleSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
-                              const QString& tooltip);
+RangeSpinBox* make_spin_box(double min, double max, int decimals, const QString& suffix,
+                            const QString& tooltip);
 
 class LabeledSlider : public QWidget {
   Q_OBJECT
@@ -33,13 +46,15 @@ class LabeledSlider : public QWidget {
 
  signals:
   void valueChanged(double value);
+  /// A typed value was refused: "K: 1e5 V s/rad is beyond 0 … 1e4 V s/rad".
+  void refused(const QString& reason);
 
  private:
   int to_slider(double v) const;
   double from_slider(int pos) const;
 
   QSlider* slider_;
-  QDoubleSpinBox* spin_;
+  RangeSpinBox* spin_;
   double min_;
   double max_;
   bool log_;

@@ -333,6 +333,7 @@ void MainWindow::build_actions() {
   QAction* open = file->addAction("&Open scenario…");
   open->setShortcut(QKeySequence::Open);
   connect(open, &QAction::triggered, this, [this] {
+    if (!settle_unsaved("opening another")) return;
     const QString path =
         QFileDialog::getOpenFileName(this, "Open scenario", QFileInfo(file_->path()).path(),
                                      "Scenarios (*.json);;All files (*)");
@@ -434,7 +435,9 @@ void MainWindow::build_actions() {
     QAction* a = presets_menu->addAction(name);
     a->setToolTip(description);
     a->setStatusTip(description);
-    connect(a, &QAction::triggered, this, [this, name] { load_preset(name); });
+    connect(a, &QAction::triggered, this, [this, name] {
+      if (settle_unsaved("loading the preset " + name)) load_preset(name);
+    });
   }
   presets_menu->setToolTipsVisible(true);
   QMenu* compare = menuBar()->addMenu("&Compare");
@@ -498,10 +501,7 @@ QString about_text() {
 }
 
 void MainWindow::set_running(bool running) {
-  if (running && replaying()) {
-    leave_replay();
-    reset_run();  // back to the simulation, from t = 0
-  }
+  if (running && replaying()) leave_replay();  // back to the run the replay interrupted
   run_->blockSignals(true);
   run_->setChecked(running);
   run_->setText(running ? "Pause" : "Run");
@@ -618,6 +618,7 @@ void MainWindow::on_status(const WorkerStatus& st) {
 }
 
 void MainWindow::on_restarted(const Scenario& s) {
+  leave_replay();  // first: the run it brings back is the one to replace
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
   if (history_run_ != buffer_.run()) {
@@ -633,12 +634,21 @@ void MainWindow::on_restarted(const Scenario& s) {
   failure_.clear();
   ++restarts_;
   undo_->restarted(scenario_, s);  // an opened file or preset replaced these settings
-  leave_replay();
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   scenario_ = s;
   compare_->set_metrics_from_silently(s.metrics_from_s);
   show_scenario(s);
+  if (history_.empty()) {
+    // Paused at t = 0: the arm, its readouts and its banners show the new run's start, not
+    // the old run's end.
+    try {
+      Scenario own = s;
+      own.compare.clear();
+      arm_->set_state(arm_state_of(Simulator(own).current_sample()));
+    } catch (const std::exception&) {  // the worker accepted it: this does not happen
+    }
+  }
   plots_->set_scrolling_paused(false);
   plots_->refresh();
 }
@@ -694,9 +704,21 @@ void MainWindow::drain_samples() {
     }
     if (comparing() && metrics_clock_.elapsed() > 500) update_compare_metrics();
   }
+  if (!history_.empty()) controls_->set_live_reference(history_.latest().theta_ref_deg);
   update_arm();
   plots_->refresh();
   update_scrubber();
+}
+
+ArmState MainWindow::arm_state_of(const Sample& s) {
+  ArmState a;
+  a.theta_deg = s.theta_deg;
+  a.theta_ref_deg = s.theta_ref_deg;
+  a.temperature_C = s.temperature_C;
+  a.stress_MPa = s.stress_MPa;
+  a.voltage_V = s.voltage_V;
+  a.t_s = s.t_s;
+  return a;
 }
 
 void MainWindow::update_arm() {
@@ -705,13 +727,7 @@ void MainWindow::update_arm() {
   std::size_t i = samples.size() - 1;
   if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
   const Sample& s = samples[i];
-  ArmState a;
-  a.theta_deg = s.theta_deg;
-  a.theta_ref_deg = s.theta_ref_deg;
-  a.temperature_C = s.temperature_C;
-  a.stress_MPa = s.stress_MPa;
-  a.voltage_V = s.voltage_V;
-  a.t_s = s.t_s;
+  ArmState a = arm_state_of(s);
   a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
   if (comparing() && !replay_ && plotted_labels_.size() == scenario_.compare.size()) {
     a.own_colour = comparison_colour(0);
@@ -927,7 +943,9 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
     return false;
   }
   set_running(false);
-  history_.clear();
+  // The run goes aside while the log plays, and comes back when the replay ends.
+  if (!replay_) interrupted_ = std::move(history_);
+  history_ = RunHistory();
   history_.append(log.samples);
   plots_->set_scenario(log.scenario);
   arm_->set_plant(log.scenario.plant);
@@ -957,6 +975,8 @@ void MainWindow::set_replay_playing(bool playing) {
 void MainWindow::leave_replay() {
   if (!replay_) return;
   replay_.reset();
+  history_ = interrupted_ ? std::move(*interrupted_) : RunHistory();
+  interrupted_.reset();
   replay_clock_.set_playing(false);
   play_button_->setVisible(false);
   play_button_->setChecked(false);
@@ -975,6 +995,7 @@ void MainWindow::rebuild_recent_menu() {
     QAction* a = recent_menu_->addAction(QFileInfo(path).fileName());
     a->setToolTip(path);
     connect(a, &QAction::triggered, this, [this, path] {
+      if (!settle_unsaved("opening another")) return;
       QString error;
       if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
     });
@@ -990,20 +1011,16 @@ void MainWindow::show_error(const QString& title, const QString& message) {
   box->open();
 }
 
-void MainWindow::closeEvent(QCloseEvent* e) {
-  if (!modified() || replay_) {
-    e->accept();
-    return;
-  }
-  const auto answer = QMessageBox::question(
-      this, "Unsaved changes",
-      QString("The scenario “%1” has changes that are not saved. Save them first?")
-          .arg(QString::fromStdString(scenario_.name)),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Cancel) {
-    e->ignore();
-    return;
-  }
+bool MainWindow::settle_unsaved(const QString& what) {
+  if (!modified() || replay_) return true;
+  QMessageBox box(QMessageBox::Question, "Unsaved changes",
+                  QString("The scenario “%1” has changes that are not saved. Save them before %2?")
+                      .arg(QString::fromStdString(scenario_.name), what),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsaved_changes");
+  box.setDefaultButton(QMessageBox::Save);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
     QString path = file_->path();
     if (path.isEmpty()) {
@@ -1014,11 +1031,18 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     QString error;
     if (path.isEmpty() || !save_scenario(path, &error)) {
       if (!error.isEmpty()) show_error("Cannot save the scenario", error);
-      e->ignore();
-      return;
+      return false;
     }
   }
-  e->accept();
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (settle_unsaved("closing")) {
+    e->accept();
+  } else {
+    e->ignore();
+  }
 }
 
 void MainWindow::on_frame() {

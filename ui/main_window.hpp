@@ -34,6 +34,7 @@ class QTabWidget;
 namespace smarm::ui {
 
 class ArmView;
+struct ArmState;
 class CompareDock;
 class ControlDock;
 class ParameterEditor;
@@ -139,6 +140,7 @@ class MainWindow : public QMainWindow {
   void show_scenario(const Scenario& s);
   void update_title();
   void update_arm();
+  static ArmState arm_state_of(const Sample& s);
   void update_scrubber();
   /// The plots draw the runs of the compare list (a change of its kinds or size only).
   void update_compared_plots(bool force = false);
@@ -148,6 +150,9 @@ class MainWindow : public QMainWindow {
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
+  /// Unsaved changes (title `*`) ask first: Save (true once saved), Discard (true) or
+  /// Cancel (false). `what` ends the question: "Save them before closing?".
+  bool settle_unsaved(const QString& what);
   void closeEvent(QCloseEvent* e) override;
   template <typename F>
   void post(F&& f);
@@ -162,9 +167,10 @@ class MainWindow : public QMainWindow {
   WorkerStatus status_;
   int applied_changes_ = 0;
   int restarts_ = 0;
-  ScenarioFile* file_ = nullptr;     ///< Where the settings came from or went to.
-  SettingsUndo* undo_ = nullptr;     ///< Undo and redo of applied changes.
-  std::optional<ReplayLog> replay_;  ///< The CSV log being replayed, if any.
+  ScenarioFile* file_ = nullptr;           ///< Where the settings came from or went to.
+  SettingsUndo* undo_ = nullptr;           ///< Undo and redo of applied changes.
+  std::optional<ReplayLog> replay_;        ///< The CSV log being replayed, if any.
+  std::optional<RunHistory> interrupted_;  ///< The run a replay put aside.
   ReplayClock replay_clock_;
   PinnedRuns pinned_;
   std::optional<double> cursor_;

@@ -1,6 +1,7 @@
 #include "ui/settings_undo.hpp"
 
 #include <QUndoCommand>
+#include <chrono>
 
 #include "core/text.hpp"
 
@@ -39,6 +40,46 @@ QStringList parameter_changes(const ControllerSettings& a, const ControllerSetti
   }
   return parts;
 }
+
+// What a change touched, by name without values: consecutive changes of the same things (a
+// slider's drag, typing into one box) are one step of the undo stack.
+QStringList changed_fields(const Scenario& a, const Scenario& b) {
+  QStringList out;
+  auto controller_fields = [&out](const QString& prefix, const ControllerSettings& x,
+                                  const ControllerSettings& y) {
+    if (x.type != y.type) {
+      out << prefix + "type";
+      return;
+    }
+    for (const ControllerParam& p : find_controller_kind(y.type)->params) {
+      if (x[p.key] != y[p.key]) out << prefix + QString::fromUtf8(p.key.data(), int(p.key.size()));
+    }
+    if (x.voltage != y.voltage) out << prefix + "voltage";
+  };
+  controller_fields("controller.", a.controller, b.controller);
+  if (!(a.actuator == b.actuator)) out << "actuator";
+  // A change of the reference's type (ticking Manual θ_d) is not merged with moving it.
+  if (a.reference != b.reference) {
+    auto type = [](const std::optional<SignalSpec>& r) {
+      if (!r) return QString("none");
+      const std::string_view t = to_string(r->type);
+      return QString::fromUtf8(t.data(), static_cast<int>(t.size()));
+    };
+    out << "reference " + type(a.reference) + ">" + type(b.reference);
+  }
+  if (!(a.plant == b.plant)) out << "plant";
+  if (a.compare.size() != b.compare.size()) {
+    out << "compare";
+  } else {
+    for (std::size_t i = 0; i < a.compare.size(); ++i) {
+      controller_fields(QString("compare[%1].").arg(i), a.compare[i], b.compare[i]);
+    }
+  }
+  return out;
+}
+
+// Changes of the same fields this close together are one step.
+constexpr std::chrono::milliseconds kMergeWindow{1500};
 
 }  // namespace
 
@@ -117,6 +158,18 @@ class SettingsUndo::Change : public QUndoCommand {
         after_(std::move(after)),
         restart_(restart) {}
   void undo() override { owner_->send(before_, restart_); }
+  int id() const override { return restart_ ? -1 : 1; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const Change*>(other);
+    if (o->restart_ || o->at_ - at_ > kMergeWindow) return false;
+    const QStringList fields = changed_fields(before_, after_);
+    if (fields.isEmpty() || fields != changed_fields(o->before_, o->after_)) return false;
+    after_ = o->after_;
+    at_ = o->at_;
+    setText(describe_change(before_, after_));
+    setObsolete(same_settings(before_, after_));  // dragged back to where it started
+    return true;
+  }
   void redo() override {
     if (first_) {  // pushed after the simulation applied it: nothing to do yet
       first_ = false;
@@ -131,6 +184,7 @@ class SettingsUndo::Change : public QUndoCommand {
   Scenario after_;
   bool restart_;
   bool first_ = true;
+  std::chrono::steady_clock::time_point at_ = std::chrono::steady_clock::now();
 };
 
 SettingsUndo::SettingsUndo(std::function<void(const Scenario&, bool)> send, QObject* parent)

@@ -73,6 +73,11 @@ SignalEditor::SignalEditor(const QString& unit, double value_min, double value_m
   });
   for (QDoubleSpinBox* b : {offset_, amplitude_, period_, start_, rise_, f0_, f1_, sweep_}) {
     connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { emit_changed(); });
+    const auto* label = qobject_cast<QLabel*>(form_->labelForField(b));
+    connect(static_cast<RangeSpinBox*>(b), &RangeSpinBox::refused, this,
+            [this, label](const QString& reason) {
+              emit refused((label ? label->text() + ": " : QString()) + reason);
+            });
   }
   set_spec_silently(spec_);
 }

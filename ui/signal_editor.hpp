@@ -27,6 +27,8 @@ class SignalEditor : public QWidget {
 
  signals:
   void changed(const smarm::SignalSpec& spec);
+  /// A typed value was refused: "Period: 5000 s is beyond 0.5 … 3600 s".
+  void refused(const QString& reason);
 
  private:
   void update_visibility();

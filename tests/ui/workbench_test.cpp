@@ -422,6 +422,8 @@ class WorkbenchTest : public QObject {
     }
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
+    w.run_until(7.0);  // the run a replay interrupts
+    const std::size_t run_samples = w.history().size();
     w.set_speed(100.0);
     QString error;
     QVERIFY2(w.open_replay(dir.filePath("run.csv"), &error), qPrintable(error));
@@ -432,9 +434,13 @@ class WorkbenchTest : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(*w.cursor() >= 20.0, 5000);  // 20 s at 100x
     QCOMPARE(w.arm_view()->state().theta_deg, w.history().latest().theta_deg);
     QVERIFY(!w.open_replay(dir.filePath("absent.csv"), &error));
-    // Run goes back to the simulation.
+    // Run goes back to the simulation: the run it interrupted, where it was.
     w.run_action()->trigger();
     QTRY_VERIFY(!w.replaying());
+    QVERIFY(w.history().size() >= run_samples);
+    QCOMPARE(w.history().samples().front().t_s, 0.0);
+    QCOMPARE(w.history().samples()[run_samples - 1].t_s, 7.0);
+    QCOMPARE(w.restarts(), 0);
   }
 
   void undoRestoresTheSettingsBeforeAChange() {

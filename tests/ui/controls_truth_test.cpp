@@ -1,0 +1,182 @@
+// The controls always show what is simulated (the lecture-hall issue, part 1), under Xvfb:
+// a load sets every control, Manual θ_d starts where θ_d is and follows undo, one drag is one
+// undo step, unsaved changes ask before a preset replaces them, a paused load shows the new
+// start, and a number typed outside a box's range says why it is refused.
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSlider>
+#include <QTimer>
+#include <QtTest/QtTest>
+#include <cmath>
+#include <numbers>
+
+#include "core/presets.hpp"
+#include "core/scenario.hpp"
+#include "ui/arm_view.hpp"
+#include "ui/control_dock.hpp"
+#include "ui/labeled_slider.hpp"
+#include "ui/main_window.hpp"
+#include "ui/signal_editor.hpp"
+
+using smarm::ui::MainWindow;
+
+namespace {
+
+QAction* preset_action(MainWindow& w, const QString& name) {
+  for (QAction* menu : w.menuBar()->actions()) {
+    if (menu->text() != "&Presets") continue;
+    for (QAction* a : menu->menu()->actions()) {
+      if (a->text() == name) return a;
+    }
+  }
+  return nullptr;
+}
+
+// Answers the "unsaved changes" question, when it comes, with `button`.
+void answer_unsaved(QMessageBox::StandardButton button, bool* asked) {
+  QTimer::singleShot(50, [button, asked] {
+    for (QWidget* top : QApplication::topLevelWidgets()) {
+      auto* box = qobject_cast<QMessageBox*>(top);
+      if (box && box->objectName() == "unsaved_changes" && box->isVisible()) {
+        *asked = true;
+        box->button(button)->click();
+        return;
+      }
+    }
+  });
+}
+
+}  // namespace
+
+class ControlsTruthTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void aPresetLoadedWhileManualShowsItsOwnReference() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.control_dock()->manual_box()->setChecked(true);
+    QTRY_VERIFY(w.scenario().reference->type == smarm::SignalType::constant);
+    w.load_preset("step");
+    QTRY_COMPARE(QString::fromStdString(w.scenario().name), QString("step"));
+    QVERIFY(!w.control_dock()->manual_box()->isChecked());
+    QVERIFY(w.control_dock()->reference_editor()->isEnabled());
+    // The editor shows the step the simulation runs, so unticking nothing applies stale values.
+    QCOMPARE(w.control_dock()->reference_editor()->spec(), *w.scenario().reference);
+    QCOMPARE(w.scenario().reference->type, smarm::SignalType::step);
+  }
+
+  void manualStartsAtTheCurrentReference() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(15.0);  // θ_d = 30° + 15° sin(2π 15/60) = 45°
+    const double now = 30.0 + 15.0 * std::sin(2.0 * std::numbers::pi * 15.0 / 60.0);
+    QCOMPARE(w.history().latest().theta_ref_deg, now);
+    const int before = w.applied_changes();
+    w.control_dock()->manual_box()->setChecked(true);
+    QTRY_VERIFY(w.applied_changes() > before);
+    QCOMPARE(w.control_dock()->manual_slider()->value(), std::round(now * 10.0) / 10.0);
+    QCOMPARE(w.scenario().reference->offset, std::round(now * 10.0) / 10.0);
+  }
+
+  void oneDragIsOneUndoStepAndTheSliderFollowsUndo() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.control_dock()->manual_box()->setChecked(true);
+    QTRY_VERIFY(w.scenario().reference->type == smarm::SignalType::constant);
+    const double start = w.scenario().reference->offset;
+    QSlider* slider = w.control_dock()->manual_slider()->slider();
+    // A drag: the slider moves through many positions, each applied live.
+    slider->setSliderDown(true);
+    for (int k = 1; k <= 10; ++k) {
+      slider->setValue(slider->value() + 30);
+      QTest::qWait(20);
+    }
+    slider->setSliderDown(false);
+    const double end = w.control_dock()->manual_slider()->value();
+    QVERIFY(end > start + 10.0);
+    QTRY_COMPARE(w.scenario().reference->offset, end);
+    w.undo();  // the whole drag
+    QTRY_COMPARE(w.scenario().reference->offset, start);
+    QCOMPARE(w.control_dock()->manual_slider()->value(), start);
+    QVERIFY(w.control_dock()->manual_box()->isChecked());
+    w.undo();  // ticking Manual: back to the sine, shown in the editor
+    QTRY_VERIFY(w.scenario().reference->type == smarm::SignalType::sine);
+    QVERIFY(!w.control_dock()->manual_box()->isChecked());
+    QCOMPARE(w.control_dock()->reference_editor()->spec(), *w.scenario().reference);
+    w.redo();
+    w.redo();
+    QTRY_COMPARE(w.scenario().reference->offset, end);
+    QCOMPARE(w.scenario().reference->type, smarm::SignalType::constant);
+  }
+
+  void aPresetOverUnsavedChangesAsksFirst() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.control_dock()->gain_slider("K")->set_value(4.0);
+    QTRY_VERIFY(w.modified());
+    QAction* step = preset_action(w, "step");
+    QVERIFY(step);
+    bool asked = false;
+    answer_unsaved(QMessageBox::Cancel, &asked);
+    step->trigger();
+    QVERIFY(asked);
+    QTest::qWait(100);
+    QCOMPARE(QString::fromStdString(w.scenario().name), QString("paper-tracking"));
+    QCOMPARE(w.scenario().controller["K"], 4.0);
+    asked = false;
+    answer_unsaved(QMessageBox::Discard, &asked);
+    step->trigger();
+    QVERIFY(asked);
+    QTRY_COMPARE(QString::fromStdString(w.scenario().name), QString("step"));
+    // Without changes it does not ask.
+    asked = false;
+    preset_action(w, "paper-tracking")->trigger();
+    QTRY_COMPARE(QString::fromStdString(w.scenario().name), QString("paper-tracking"));
+    QVERIFY(!asked);
+  }
+
+  void aLoadWhilePausedShowsTheNewStart() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(20.0);
+    QVERIFY(w.arm_view()->state().temperature_C > 100.0);  // hot at the start-up
+    w.load_preset("paper-hysteresis");
+    QTRY_COMPARE(QString::fromStdString(w.scenario().name), QString("paper-hysteresis"));
+    const smarm::ui::ArmState& a = w.arm_view()->state();
+    QCOMPARE(a.t_s, 0.0);
+    QCOMPARE(a.temperature_C, w.scenario().plant.T_amb_C);  // the wire at ambient
+    QCOMPARE(a.theta_deg, 0.0);                             // hanging at rest
+    QVERIFY(std::isnan(a.theta_ref_deg));                   // open loop: no ghost
+  }
+
+  void aNumberOutsideABoxSaysWhyItIsRefused() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    QDoubleSpinBox* v_max = w.control_dock()->v_max_box();
+    v_max->setFocus();
+    v_max->selectAll();
+    QTest::keyClicks(v_max, "100");
+    QLabel* message = w.control_dock()->message_label();
+    QVERIFY(!message->isHidden());
+    QVERIFY2(message->text().startsWith("V max: 100 V is beyond 0 … 30 V"),
+             qPrintable(message->text()));
+    QCOMPARE(w.scenario().actuator.v_max_V, 10.0);
+    // A gain's box too, from the registry's range.
+    QDoubleSpinBox* K = w.control_dock()->gain_slider("K")->spin_box();
+    K->setFocus();
+    K->selectAll();
+    QTest::keyClicks(K, "100000");
+    QVERIFY2(message->text().startsWith("K: 100000 V s/rad is beyond"),
+             qPrintable(message->text()));
+  }
+};
+
+QTEST_MAIN(ControlsTruthTest)
+#include "controls_truth_test.moc"
