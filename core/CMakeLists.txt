@@ -17,6 +17,7 @@ add_library(smarm_core STATIC
   controller.cpp
   compare.cpp
   controller_registry.cpp
+  changes.cpp
   csv.cpp
   figure_plugin.cpp
   file_io.cpp

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(smarm_core_tests
   core/convergence_test.cpp
+  core/changes_test.cpp
   core/compare_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp

@@ -231,6 +231,7 @@ QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& sce
   PlotPanel panel(&history);
   panel.resize(o.width_px, o.height_px);
   panel.set_scenario(scenario);
+  panel.set_markers(o.markers);
   panel.set_whole_run(true);
   panel.refresh();
   const QString title = o.title.isEmpty() ? default_title(scenario) : o.title;
@@ -271,6 +272,7 @@ QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs
   PlotPanel panel(histories.front().get());
   panel.resize(o.width_px, o.height_px);
   panel.set_scenario(scenario);
+  panel.set_markers(o.markers);
   panel.set_whole_run(true);
   std::vector<PlotPanel::ComparedTrace> others;
   for (std::size_t i = 1; i < runs.size(); ++i) {

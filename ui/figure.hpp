@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/changes.hpp"
 #include "core/figure_plugin.hpp"
 #include "core/sample.hpp"
 #include "core/scenario.hpp"
@@ -28,6 +29,8 @@ struct FigureOptions {
   /// For a whole run (render_figure): the stacked time plots, the loops, or both.
   FigureLayout layout = FigureLayout::stacked;
   QString caption;  ///< Under the plots; empty: none.
+  /// For a whole run: its live changes, marked as on the workbench's plots.
+  std::vector<ChangeMarker> markers;
 };
 
 /// The scenario's name and description, as a figure's title.

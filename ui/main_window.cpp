@@ -632,6 +632,9 @@ void MainWindow::on_restarted(const Scenario& s) {
     }
   }
   failure_.clear();
+  markers_.clear();
+  marker_fields_.clear();
+  plots_->set_markers({});
   ++restarts_;
   undo_->restarted(scenario_, s);  // an opened file or preset replaced these settings
   cursor_.reset();
@@ -653,7 +656,25 @@ void MainWindow::on_restarted(const Scenario& s) {
   plots_->refresh();
 }
 
-void MainWindow::on_applied(const Scenario& s) {
+void MainWindow::on_applied(const Scenario& s, double t_s) {
+  const QStringList fields = changed_fields(scenario_, s);
+  if (!fields.isEmpty()) {
+    if (!markers_.empty() && fields == marker_fields_ && marker_clock_.isValid() &&
+        marker_clock_.elapsed() < 1500) {
+      // The same fields again (a drag): one marker, from where it started to where it is.
+      if (same_settings(marker_before_, s)) {
+        markers_.pop_back();
+      } else {
+        markers_.back().label = describe_change(marker_before_, s).toStdString();
+      }
+    } else {
+      markers_.push_back({t_s, describe_change(scenario_, s).toStdString()});
+      marker_before_ = scenario_;
+      marker_fields_ = fields;
+    }
+    marker_clock_.start();
+    if (!replay_) plots_->set_markers(markers_);
+  }
   undo_->applied(scenario_, s);
   scenario_ = s;
   show_scenario(s);
@@ -863,6 +884,13 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
   try {
     AtomicFile csv(path.toStdString());
     AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
+    // The live changes beside it (those in the range exported), for a replay to mark again.
+    AtomicFile changes(changes_sidecar_path(path.toStdString()));
+    std::vector<ChangeMarker> in_range;
+    for (const ChangeMarker& m : replay_ ? replay_->markers : markers_) {
+      if (m.t_s >= chosen.front().t_s && m.t_s <= chosen.back().t_s) in_range.push_back(m);
+    }
+    write_changes_csv(changes.stream(), in_range);
     // Compare mode: the layout of `smarm compare --csv`, a column group per controller.
     if (runs.size() > 1) {
       write_comparison_csv(csv.stream(), runs);
@@ -876,17 +904,19 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     scenario.stream() << scenario_to_json(settings).dump(2) << '\n';
     csv.commit();
     scenario.commit();
+    changes.commit();
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
   statusBar()->showMessage(
       runs.size() > 1
-          ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json)")
+          ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json, "
+                    ".changes.csv)")
                 .arg(chosen.size())
                 .arg(runs.size())
                 .arg(path)
-          : QString("Exported %1 samples to %2 (and its .scenario.json)")
+          : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
                 .arg(chosen.size())
                 .arg(path),
       6000);
@@ -907,8 +937,10 @@ bool MainWindow::export_figure(const QString& path, const FigureOptions& options
   return true;
 }
 
-bool MainWindow::export_run_figure(const QString& path, const FigureOptions& options,
+bool MainWindow::export_run_figure(const QString& path, const FigureOptions& given,
                                    QString* error) {
+  FigureOptions options = given;
+  options.markers = replay_ ? replay_->markers : markers_;
   if (history_.empty()) {
     if (error) *error = path + ": there are no samples to draw yet";
     return false;
@@ -953,6 +985,7 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   const std::size_t n = log.samples.size();
   const double start = log.samples.front().t_s;
   replay_ = std::move(log);
+  plots_->set_markers(replay_->markers);
   update_compared_plots();  // a log is one run: the compared ones step aside
   scrub_to(start);
   update_title();
@@ -983,6 +1016,7 @@ void MainWindow::leave_replay() {
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   plots_->set_scenario(scenario_);
+  plots_->set_markers(markers_);
   arm_->set_plant(scenario_.plant);
   update_compared_plots();
   update_title();

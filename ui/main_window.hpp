@@ -79,6 +79,8 @@ class MainWindow : public QMainWindow {
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   void set_plot_window(double seconds);
+  /// The run's live changes as marked on the plots ("K 10 → 5" at t).
+  const std::vector<ChangeMarker>& change_markers() const { return markers_; }
   /// Number of changes the simulation has applied since start (tests wait on it).
   int applied_changes() const { return applied_changes_; }
   /// Number of times the simulation restarted (reset, opened scenario).
@@ -133,7 +135,7 @@ class MainWindow : public QMainWindow {
   void on_frame();
   void on_status(const WorkerStatus& st);
   void on_restarted(const Scenario& s);
-  void on_applied(const Scenario& s);
+  void on_applied(const Scenario& s, double t_s);
   void on_failed(const QString& message);
   void on_rejected(const QString& message);
   void send_plant(const PlantParameters& p);
@@ -174,6 +176,12 @@ class MainWindow : public QMainWindow {
   ReplayClock replay_clock_;
   PinnedRuns pinned_;
   std::optional<double> cursor_;
+  // The run's live changes, marked on the plots; the last one grows while the same fields
+  // keep changing (a drag) within the merge window.
+  std::vector<ChangeMarker> markers_;
+  Scenario marker_before_;
+  QStringList marker_fields_;
+  QElapsedTimer marker_clock_;
 
   // Compare mode: a sample buffer and a history per companion run (their order: the compare
   // list's after the first), and the runs the histories hold.

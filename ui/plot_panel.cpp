@@ -501,6 +501,39 @@ void PlotPanel::rebuild_overlay_curves() {
   }
 }
 
+void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
+  if (markers == markers_) return;
+  for (QwtPlotMarker* m : marker_lines_) {
+    m->detach();
+    delete m;
+  }
+  marker_lines_.clear();
+  markers_ = markers;
+  for (std::size_t p = 0; p < plots_.size(); ++p) {
+    for (const ChangeMarker& c : markers_) {
+      auto* m = new QwtPlotMarker;
+      m->setLineStyle(QwtPlotMarker::VLine);
+      m->setLinePen(QPen(QColor(90, 60, 140, 200), 1.2, Qt::DashLine));
+      m->setXValue(c.t_s);
+      m->setZ(40);
+      if (p == 0) {  // the label once, on the angle plot, reading upwards beside the line
+        QwtText text(QString::fromStdString(c.label));
+        text.setColor(QColor(90, 60, 140));
+        QFont f = text.font();
+        f.setPointSizeF(8.0);
+        text.setFont(f);
+        text.setBackgroundBrush(QColor(255, 255, 255, 200));
+        m->setLabel(text);
+        m->setLabelOrientation(Qt::Vertical);
+        m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+      }
+      m->attach(plots_[p]);
+      marker_lines_.push_back(m);
+    }
+  }
+  refresh();
+}
+
 void PlotPanel::set_compared(const QString& primary_label, const QColor& primary_colour,
                              std::vector<ComparedTrace> others) {
   for (auto& c : compared_) {

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/changes.hpp"
 #include "core/scenario.hpp"
 #include "ui/plot_specs.hpp"
 #include "ui/run_history.hpp"
@@ -68,6 +69,11 @@ class PlotPanel : public QWidget {
   std::optional<double> cursor() const { return cursor_; }
   /// The time range the plots show now, s.
   std::pair<double, double> visible_range() const;
+
+  /// The run's live changes: a dashed vertical line on every time plot, labelled ("K 10 → 5")
+  /// on the angle plot.
+  void set_markers(const std::vector<ChangeMarker>& markers);
+  const std::vector<ChangeMarker>& markers() const { return markers_; }
 
   /// Pins a run as a faded overlay (at most kMaxOverlays; the oldest goes).
   void add_overlay(std::shared_ptr<const RunHistory> run, const QString& label);
@@ -144,6 +150,8 @@ class PlotPanel : public QWidget {
   QLabel* band_label_ = nullptr;
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;
+  std::vector<ChangeMarker> markers_;
+  std::vector<QwtPlotMarker*> marker_lines_;
   struct Overlay {
     std::shared_ptr<const RunHistory> run;
     QString label;

@@ -3,6 +3,8 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 #include "core/csv.hpp"
 #include "core/file_io.hpp"
@@ -19,6 +21,12 @@ ReplayLog load_replay(const QString& csv_path) {
     log.scenario = load_scenario_file(sidecar);
   } else {
     log.scenario.name = QFileInfo(csv_path).completeBaseName().toStdString();
+  }
+  const std::filesystem::path changes = changes_sidecar_path(csv_path.toStdString());
+  if (std::filesystem::exists(changes, ec)) {
+    std::ifstream in(changes);
+    if (!in) throw std::runtime_error(changes.string() + ": cannot be read");
+    log.markers = read_changes_csv(in, changes.string());
   }
   return log;
 }

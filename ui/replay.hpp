@@ -6,6 +6,7 @@
 #include <QString>
 #include <vector>
 
+#include "core/changes.hpp"
 #include "core/sample.hpp"
 #include "core/scenario.hpp"
 
@@ -15,6 +16,7 @@ struct ReplayLog {
   QString path;
   std::vector<Sample> samples;
   Scenario scenario;  ///< From LOG.scenario.json when present, else the defaults named after it.
+  std::vector<ChangeMarker> markers;  ///< From LOG.changes.csv when present.
 };
 
 /// Reads a log (and its sidecar); throws std::exception with the reason.

@@ -6,13 +6,13 @@
 #include "core/text.hpp"
 
 namespace smarm::ui {
-namespace {
 
-// The settings a live change can touch.
 bool same_settings(const Scenario& a, const Scenario& b) {
   return a.controller == b.controller && a.actuator == b.actuator && a.plant == b.plant &&
          a.reference == b.reference && a.compare == b.compare;
 }
+
+namespace {
 
 QString number(double v) { return QString::fromStdString(num(v)); }
 
@@ -41,8 +41,8 @@ QStringList parameter_changes(const ControllerSettings& a, const ControllerSetti
   return parts;
 }
 
-// What a change touched, by name without values: consecutive changes of the same things (a
-// slider's drag, typing into one box) are one step of the undo stack.
+}  // namespace
+
 QStringList changed_fields(const Scenario& a, const Scenario& b) {
   QStringList out;
   auto controller_fields = [&out](const QString& prefix, const ControllerSettings& x,
@@ -77,6 +77,8 @@ QStringList changed_fields(const Scenario& a, const Scenario& b) {
   }
   return out;
 }
+
+namespace {
 
 // Changes of the same fields this close together are one step.
 constexpr std::chrono::milliseconds kMergeWindow{1500};
@@ -132,7 +134,31 @@ QString describe_change(const Scenario& before, const Scenario& after) {
     }
   }
   if (before.controller.voltage != after.controller.voltage) parts << "voltage program";
-  if (before.reference != after.reference) parts << "reference";
+  if (before.reference != after.reference) {
+    const auto& x = before.reference;
+    const auto& y = after.reference;
+    auto type = [](const std::optional<SignalSpec>& r) {
+      if (!r) return QString("none");
+      const std::string_view t = to_string(r->type);
+      return QString::fromUtf8(t.data(), static_cast<int>(t.size()));
+    };
+    if (x && y && x->type == y->type) {
+      QStringList r;
+      const std::pair<const char*, std::pair<double, double>> fields[] = {
+          {"offset %1 → %2°", {x->offset, y->offset}},
+          {"amplitude %1 → %2°", {x->amplitude, y->amplitude}},
+          {"period %1 → %2 s", {x->period_s, y->period_s}},
+          {"start %1 → %2 s", {x->start_s, y->start_s}}};
+      for (const auto& [text, values] : fields) {
+        if (values.first != values.second) {
+          r << QString(text).arg(number(values.first), number(values.second));
+        }
+      }
+      parts << "θ_d " + (r.isEmpty() ? QString("shape") : r.join(", "));
+    } else {
+      parts << QString("θ_d %1 → %2").arg(type(x), type(y));
+    }
+  }
   if (!(before.plant == after.plant)) {
     if (before.plant.T_amb_C != after.plant.T_amb_C) {
       parts << QString("T_amb %1 → %2 °C")

@@ -15,6 +15,13 @@ namespace smarm::ui {
 
 /// What a change did, for the Edit menu and markers: "K 10 → 5", "reference", "preset step".
 QString describe_change(const Scenario& before, const Scenario& after);
+/// Whether a live change could tell the two apart (controller, actuator, plant, reference,
+/// compare list).
+bool same_settings(const Scenario& a, const Scenario& b);
+/// What a change touched, by name without values ("controller.K", "reference sine>constant"):
+/// consecutive changes of the same fields (a slider's drag, typing into one box) are one
+/// undo step and one marker.
+QStringList changed_fields(const Scenario& before, const Scenario& after);
 
 class SettingsUndo : public QObject {
   Q_OBJECT

@@ -105,7 +105,7 @@ void SimulationWorker::set_compared_controller(int index, const ControllerSettin
   } catch (const std::exception& e) {
     pause_on(e);
   }
-  emit applied(current());
+  emit applied(current(), sim_->time_s());
 }
 
 void SimulationWorker::advance_companions() {
@@ -273,7 +273,7 @@ void SimulationWorker::apply(F&& change) {
   } catch (const std::exception& e) {
     pause_on(e);  // the restart at the change failed; the settings did change
   }
-  emit applied(current());
+  emit applied(current(), sim_->time_s());
 }
 
 void SimulationWorker::set_actuator(const ActuatorSettings& a) {

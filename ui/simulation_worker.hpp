@@ -71,7 +71,7 @@ class SimulationWorker : public QObject {
   /// The simulator was rebuilt or reset: the GUI should forget the samples it has.
   void restarted(const smarm::Scenario& scenario);
   /// A change was applied (gains, parameters, reference): what the simulator now runs.
-  void applied(const smarm::Scenario& scenario);
+  void applied(const smarm::Scenario& scenario, double t_s);
 
  private:
   void tick();

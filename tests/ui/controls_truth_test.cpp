@@ -11,17 +11,21 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest/QtTest>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
+#include "core/changes.hpp"
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/labeled_slider.hpp"
 #include "ui/main_window.hpp"
+#include "ui/plot_panel.hpp"
 #include "ui/signal_editor.hpp"
 
 using smarm::ui::MainWindow;
@@ -154,6 +158,54 @@ class ControlsTruthTest : public QObject {
     QCOMPARE(a.temperature_C, w.scenario().plant.T_amb_C);  // the wire at ambient
     QCOMPARE(a.theta_deg, 0.0);                             // hanging at rest
     QVERIFY(std::isnan(a.theta_ref_deg));                   // open loop: no ghost
+  }
+
+  void everyLiveChangeIsMarkedKeptAndExported() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("run.csv");
+    {
+      MainWindow w(smarm::load_preset("step"), false);
+      w.show();
+      w.run_until(10.0);
+      w.control_dock()->gain_slider("K")->set_value(5.0);
+      QTRY_COMPARE(w.change_markers().size(), std::size_t{1});
+      QCOMPARE(w.change_markers()[0].t_s, 10.0);
+      QCOMPARE(QString::fromStdString(w.change_markers()[0].label), QString("K 10 → 5"));
+      QCOMPARE(w.plot_panel()->markers(), w.change_markers());
+      w.run_until(20.0);
+      // A drag of the manual θ_d: one marker from where it started to where it ended.
+      w.control_dock()->manual_box()->setChecked(true);
+      QTRY_COMPARE(w.change_markers().size(), std::size_t{2});
+      w.run_until(30.0);
+      QSlider* slider = w.control_dock()->manual_slider()->slider();
+      slider->setSliderDown(true);
+      for (int k = 0; k < 5; ++k) {
+        slider->setValue(slider->value() + 40);
+        QTest::qWait(20);
+      }
+      slider->setSliderDown(false);
+      QTRY_COMPARE(w.scenario().reference->offset, w.control_dock()->manual_slider()->value());
+      QCOMPARE(w.change_markers().size(), std::size_t{3});
+      QCOMPARE(w.change_markers()[2].t_s, 30.0);
+      QVERIFY2(QString::fromStdString(w.change_markers()[2].label).startsWith("θ_d offset 30 → "),
+               w.change_markers()[2].label.c_str());
+      w.run_until(40.0);
+      QString error;
+      QVERIFY2(w.export_csv(csv, false, &error), qPrintable(error));
+      // A reset starts a run without changes.
+      w.reset_run();
+      QTRY_VERIFY(w.change_markers().empty());
+      QVERIFY(w.plot_panel()->markers().empty());
+    }
+    std::ifstream in(dir.filePath("run.changes.csv").toStdString());
+    const auto read = smarm::read_changes_csv(in, "run.changes.csv");
+    QCOMPARE(read.size(), std::size_t{3});
+    QCOMPARE(read[0].label, std::string("K 10 → 5"));
+    // A replay of the log marks them again.
+    MainWindow w(smarm::load_preset("step"), false);
+    QString error;
+    QVERIFY2(w.open_replay(csv, &error), qPrintable(error));
+    QCOMPARE(w.plot_panel()->markers(), read);
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
