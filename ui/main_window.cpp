@@ -92,6 +92,14 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   connect(worker_, &SimulationWorker::applied, this, &MainWindow::on_applied);
   connect(worker_, &SimulationWorker::failed, this, &MainWindow::on_failed);
   connect(worker_, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
+  connect(worker_, &SimulationWorker::reached_end, this, [this](double t_s) {
+    set_running(false);
+    statusBar()->showMessage(
+        QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
+                "Simulation ▸ Run past the end")
+            .arg(t_s, 0, 'g', 6),
+        10000);
+  });
   thread_.setObjectName("simulation");
   thread_.start();
   post([](SimulationWorker& w) { w.start_timer(); });
@@ -424,6 +432,17 @@ void MainWindow::build_actions() {
   sim->addAction(run_);
   sim->addAction(step_);
   sim->addAction(reset_);
+  sim->addSeparator();
+  run_past_end_ = sim->addAction("Run past the &end");
+  run_past_end_->setCheckable(true);
+  run_past_end_->setToolTip(
+      "Off: the run pauses at the scenario's duration (duration_s). On: it goes on until "
+      "paused");
+  connect(run_past_end_, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("run_past_end", on);
+    post([on](SimulationWorker& w) { w.set_run_past_end(on); });
+  });
+  run_past_end_->setChecked(QSettings().value("run_past_end", false).toBool());
   QMenu* presets_menu = menuBar()->addMenu("&Presets");
   for (const Preset& p : presets()) {
     const QString name = QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size()));

@@ -70,6 +70,7 @@ class MainWindow : public QMainWindow {
   ArmView* arm_view() const { return arm_; }
   QAction* run_action() const { return run_; }
   QAction* reset_action() const { return reset_; }
+  QAction* run_past_end_action() const { return run_past_end_; }
   bool running() const { return status_.running; }
   const WorkerStatus& status() const { return status_; }
   double frames_per_second() const { return fps_; }
@@ -202,6 +203,7 @@ class MainWindow : public QMainWindow {
   QAction* run_ = nullptr;
   QAction* step_ = nullptr;
   QAction* reset_ = nullptr;
+  QAction* run_past_end_ = nullptr;
   QSlider* speed_ = nullptr;
   QLabel* speed_label_ = nullptr;
   QDoubleSpinBox* window_s_ = nullptr;

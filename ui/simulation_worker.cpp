@@ -163,9 +163,18 @@ void SimulationWorker::tick() {
   last_wall_s_ = now;
   if (!running_) return;
   const double t0 = sim_->time_s();
+  const double end = sim_->scenario().duration_s;
+  if (!run_past_end_ && t0 >= end * (1.0 - 1e-12)) {
+    running_ = false;
+    emit reached_end(t0);
+    emit_status();
+    return;
+  }
   // Never try to catch up more than a few ticks: a stalled machine slows the run, it does
   // not make it jump.
-  advance(t0 + speed_ * std::min(dt_wall, 0.1));
+  double target = t0 + speed_ * std::min(dt_wall, 0.1);
+  if (!run_past_end_) target = std::min(target, end);
+  advance(target);
   const double done = sim_->time_s() - t0;
   const double factor = dt_wall > 0.0 ? done / dt_wall : 0.0;
   achieved_ = achieved_ == 0.0 ? factor : 0.9 * achieved_ + 0.1 * factor;

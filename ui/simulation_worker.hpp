@@ -43,7 +43,9 @@ class SimulationWorker : public QObject {
   void start_timer();  ///< Call once on the worker thread.
   void set_running(bool running);
   void set_speed(double factor);  ///< 0.1× … 100× real time.
-  void step_once(double dt_s);    ///< Advances by dt_s while paused.
+  /// Off (the default): running stops at the scenario's duration_s, with `reached_end`.
+  void set_run_past_end(bool on) { run_past_end_ = on; }
+  void step_once(double dt_s);  ///< Advances by dt_s while paused.
   void reset();
   void run_until(double t_s);  ///< As fast as it can, then pauses (screenshots, tests).
   void load_scenario(const smarm::Scenario& scenario);
@@ -70,6 +72,8 @@ class SimulationWorker : public QObject {
   void rejected(const QString& message);
   /// The simulator was rebuilt or reset: the GUI should forget the samples it has.
   void restarted(const smarm::Scenario& scenario);
+  /// Running reached the scenario's duration and stopped there.
+  void reached_end(double t_s);
   /// A change was applied (gains, parameters, reference): what the simulator now runs.
   void applied(const smarm::Scenario& scenario, double t_s);
 
@@ -97,6 +101,7 @@ class SimulationWorker : public QObject {
   void on_companions(F&& change);
 
   std::unique_ptr<Simulator> sim_;
+  bool run_past_end_ = false;
   SampleBuffer* buffer_;
   std::vector<SampleBuffer*> compare_buffers_;
   std::vector<std::unique_ptr<Simulator>> companions_;

@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest/QtTest>
@@ -206,6 +207,28 @@ class ControlsTruthTest : public QObject {
     QString error;
     QVERIFY2(w.open_replay(csv, &error), qPrintable(error));
     QCOMPARE(w.plot_panel()->markers(), read);
+  }
+
+  void theRunPausesAtTheScenariosDurationUnlessToldToGoOn() {
+    smarm::Scenario s = smarm::load_preset("step");
+    s.duration_s = 2.0;
+    MainWindow w(s, false);
+    w.show();
+    QVERIFY(!w.run_past_end_action()->isChecked());  // the default
+    w.set_speed(10.0);
+    w.set_running(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 5000);
+    QTRY_COMPARE(w.history().latest().t_s, 2.0);  // exactly the end, not a tick beyond
+    QVERIFY2(w.statusBar()->currentMessage().contains("reached its duration, 2 s"),
+             qPrintable(w.statusBar()->currentMessage()));
+    QVERIFY(!w.run_action()->isChecked());
+    // Run past the end: it goes on.
+    w.run_past_end_action()->setChecked(true);
+    w.set_running(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s > 2.5, 5000);
+    QVERIFY(w.running());
+    w.set_running(false);
+    w.run_past_end_action()->setChecked(false);  // the setting persists: leave it as found
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
