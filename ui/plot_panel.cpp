@@ -15,6 +15,7 @@
 #include <qwt_scale_widget.h>
 #include <qwt_series_data.h>
 #include <qwt_symbol.h>
+#include <qwt_text.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -315,8 +316,16 @@ void PlotPanel::build_xy_plot() {
   xy_choice_ = new QComboBox;
   xy_choice_->addItem("θ against V");
   xy_choice_->addItem("ξ against T");
-  xy_choice_->setToolTip("What the X–Y plot shows over the visible time range");
+  xy_choice_->setToolTip("What the X–Y plot shows");
   row->addWidget(xy_choice_, 1);
+  xy_span_ = new QComboBox;
+  xy_span_->addItem("whole run");
+  xy_span_->addItem("visible time");
+  xy_span_->setToolTip(
+      "Over the whole run (every cycle of the loop) or over the time plots' visible range");
+  row->addWidget(xy_span_);
+  connect(xy_span_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this](int i) { set_xy_whole_run(i == 0); });
   v->addLayout(row);
   xy_plot_ = make_plot("angle θ (deg)", xy_box_);
   xy_plot_->setMinimumHeight(160);
@@ -328,6 +337,21 @@ void PlotPanel::build_xy_plot() {
   xy_now_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(230, 40, 40)),
                                    QPen(Qt::black, 1), QSize(9, 9)));
   xy_now_->attach(xy_plot_);
+  // The transformation temperatures on ξ–T, shifted by the present stress.
+  const char* names[] = {"A_s", "A_f", "M_s", "M_f"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    auto* m = new QwtPlotMarker;
+    m->setLineStyle(QwtPlotMarker::VLine);
+    const QColor c = i < 2 ? QColor(220, 110, 0) : QColor(40, 100, 210);
+    m->setLinePen(QPen(c, 1.0, Qt::DotLine));
+    QwtText label(names[i]);
+    label.setColor(c);
+    m->setLabel(label);
+    m->setLabelAlignment((i % 2 == 0 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignTop);
+    m->setVisible(false);
+    m->attach(xy_plot_);
+    xy_transition_lines_[i] = m;
+  }
   new Zoomer(xy_plot_->canvas(), "x", "", "y", "");
   connect(xy_choice_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
     set_xy_mode(i == 0 ? XYMode::theta_vs_voltage : XYMode::xi_vs_temperature);
@@ -361,6 +385,14 @@ void PlotPanel::set_xy_mode(XYMode mode) {
     c.curves.back()->setData(series);
     c.series.back() = series;
   }
+  refresh();
+}
+
+void PlotPanel::set_xy_whole_run(bool whole) {
+  xy_whole_run_ = whole;
+  xy_span_->blockSignals(true);
+  xy_span_->setCurrentIndex(whole ? 0 : 1);
+  xy_span_->blockSignals(false);
   refresh();
 }
 
@@ -642,7 +674,11 @@ void PlotPanel::refresh() {
   const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
   const std::size_t stride = (i1 > i0 ? i1 - i0 : 0) / kMaxPointsPerCurve + 1;
   for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, stride);
-  xy_series_->set_range(i0, i1, stride);
+  if (xy_whole_run_) {
+    xy_series_->set_range(0, s.size(), s.size() / kMaxPointsPerCurve + 1);
+  } else {
+    xy_series_->set_range(i0, i1, stride);
+  }
 
   // Temperature: room for the start-up overshoot, but a steady scale otherwise.
   double T_top = std::max(200.0, std::ceil((safety_.max_temperature_C + 30.0) / 50.0) * 50.0);
@@ -676,12 +712,14 @@ void PlotPanel::refresh() {
   band_label_->setWordWrap(true);
   update_zones(i0, i1);
 
-  QwtPlot* xy = xy_plot_;
-  if (xy_mode_ == XYMode::theta_vs_voltage) {
-    const ActuatorSettings& g = scenario_.actuator;
-    xy->setAxisScale(QwtPlot::xBottom, g.v_min_V, g.v_max_V);
-  } else {
-    xy->setAxisScale(QwtPlot::xBottom, 0.0, T_top);
+  const bool theta_v = xy_mode_ == XYMode::theta_vs_voltage;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const double T = k == 0   ? p.A_s_C + sigma / p.C_A_Pa_per_K
+                     : k == 1 ? p.A_f_C + sigma / p.C_A_Pa_per_K
+                     : k == 2 ? p.M_s_C + sigma / p.C_M_Pa_per_K
+                              : p.M_f_C + sigma / p.C_M_Pa_per_K;
+    xy_transition_lines_[k]->setXValue(T);
+    xy_transition_lines_[k]->setVisible(!theta_v);
   }
   for (auto* m : cursor_lines_) {
     m->setVisible(cursor_.has_value());
@@ -694,12 +732,37 @@ void PlotPanel::refresh() {
     const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
     for (auto* series : o.series) series->set_range(j0, j1, st);
   }
-  // Compared runs: the same time window of each.
+  // Compared runs: the same time window of each (and the X–Y over the whole run if so).
+  QRectF xy_data = xy_series_->boundingRect();
   for (auto& c : compared_) {
     const std::size_t j0 = c.trace.run->lower_index(t0);
     const std::size_t j1 = std::min(c.trace.run->size(), c.trace.run->lower_index(t1) + 1);
     const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
     for (auto* series : c.series) series->set_range(j0, j1, st);
+    if (xy_whole_run_) {
+      const std::size_t n = c.trace.run->size();
+      c.series.back()->set_range(0, n, n / kMaxPointsPerCurve + 1);
+    }
+    const QRectF r = c.series.back()->boundingRect();
+    if (r.isValid()) xy_data = xy_data.isValid() ? xy_data.united(r) : r;
+  }
+  // The X–Y axes fit the data (a 0–3.2 V loop fills the plot), with a margin.
+  if (xy_data.isValid()) {
+    auto fit = [](double lo, double hi, double least) {
+      const double pad = std::max(0.05 * (hi - lo), least / 2.0);
+      return std::pair{lo - pad, hi + pad};
+    };
+    const auto [x0, x1] = fit(xy_data.left(), xy_data.right(), theta_v ? 0.5 : 10.0);
+    xy_plot_->setAxisScale(QwtPlot::xBottom, x0, x1);
+    if (theta_v) {
+      const auto [y0, y1] = fit(xy_data.top(), xy_data.bottom(), 5.0);
+      xy_plot_->setAxisScale(QwtPlot::yLeft, y0, y1);
+    }
+  } else if (theta_v) {
+    const ActuatorSettings& g = scenario_.actuator;
+    xy_plot_->setAxisScale(QwtPlot::xBottom, g.v_min_V, g.v_max_V);
+  } else {
+    xy_plot_->setAxisScale(QwtPlot::xBottom, 0.0, T_top);
   }
   if (!s.empty()) {
     std::size_t at = s.size() - 1;

@@ -62,6 +62,10 @@ class PlotPanel : public QWidget {
   void set_scrolling_paused(bool paused);
   bool scrolling_paused() const { return paused_; }
   void set_xy_mode(XYMode mode);
+  /// The X–Y plot over the whole run (the default: every cycle of a loop), or over the
+  /// time plots' visible range.
+  void set_xy_whole_run(bool whole);
+  bool xy_whole_run() const { return xy_whole_run_; }
 
   /// A cursor at t_s (scrubbing, replay): the time axis ends there and every plot marks it.
   /// nullopt: follow the live end.
@@ -120,6 +124,8 @@ class PlotPanel : public QWidget {
   bool whole_run_ = false;
   bool paused_ = false;
   XYMode xy_mode_ = XYMode::theta_vs_voltage;
+  bool xy_whole_run_ = true;  ///< The X–Y plot over the whole run, else the visible range.
+  std::array<QwtPlotMarker*, 4> xy_transition_lines_{};  ///< A_s, A_f, M_s, M_f on ξ–T.
 
   std::vector<QwtPlot*> plots_;  ///< The time plots, in spec order.
   QwtPlot* xy_plot_ = nullptr;
@@ -147,6 +153,7 @@ class PlotPanel : public QWidget {
   std::vector<QwtPlotZoomer*> zoomers_;
   QWidget* xy_box_ = nullptr;
   QComboBox* xy_choice_ = nullptr;
+  QComboBox* xy_span_ = nullptr;
   QLabel* band_label_ = nullptr;
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;

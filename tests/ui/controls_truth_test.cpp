@@ -2,6 +2,7 @@
 // a load sets every control, Manual θ_d starts where θ_d is and follows undo, one drag is one
 // undo step, unsaved changes ask before a preset replaces them, a paused load shows the new
 // start, and a number typed outside a box's range says why it is refused.
+#include <qwt_plot.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -229,6 +230,27 @@ class ControlsTruthTest : public QObject {
     QVERIFY(w.running());
     w.set_running(false);
     w.run_past_end_action()->setChecked(false);  // the setting persists: leave it as found
+  }
+
+  void theHysteresisPlotShowsWholeLoopsFittedToTheData() {
+    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
+    w.show();
+    w.run_until(300.0);  // the third rise: the plots' 60 s window shows only part of it
+    w.drain_samples();
+    smarm::ui::PlotPanel* panel = w.plot_panel();
+    QVERIFY(panel->xy_whole_run());
+    QwtPlot* xy = panel->plot(smarm::ui::PlotPanel::kXYPlot);
+    const QwtInterval x = xy->axisInterval(QwtPlot::xBottom);
+    // The program spans 0 … 3.2 V: the axis fits it (not the actuator's 0 … 10 V).
+    QVERIFY2(x.minValue() < 0.0 && x.minValue() > -0.5, qPrintable(QString::number(x.minValue())));
+    QVERIFY2(x.maxValue() > 3.2 && x.maxValue() < 3.7, qPrintable(QString::number(x.maxValue())));
+    // Every cycle so far is drawn: the falling branch of the first cycle (t = 60 … 120 s) too.
+    const QwtInterval y = xy->axisInterval(QwtPlot::yLeft);
+    double top = 0.0;
+    for (const smarm::Sample& s : w.history().samples()) top = std::max(top, s.theta_deg);
+    QVERIFY(y.maxValue() >= top);
+    panel->set_xy_whole_run(false);
+    QVERIFY(xy->axisInterval(QwtPlot::xBottom).maxValue() < 3.7);
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
