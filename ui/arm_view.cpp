@@ -100,6 +100,10 @@ osg::Matrix rotation_of(double theta_deg) {
 
 }  // namespace
 
+double ArmView::bar_top() const {
+  return std::max(kBarTop_C, std::ceil(state_.bar_top_C / 50.0) * 50.0);
+}
+
 QColor temperature_colour(double T_C, double cold_C, double hot_C) {
   const double f = std::clamp((T_C - cold_C) / std::max(1.0, hot_C - cold_C), 0.0, 1.0);
   // Blue → violet → red, at constant-ish lightness so that every step reads.
@@ -350,7 +354,8 @@ void ArmView::update_scene() {
   const bool overstressed = state_.stress_MPa > max_stress_MPa_;
   // The wire keeps its temperature's colour; over the safe temperature it glows yellow,
   // over the safe stress it is drawn dashed.
-  set_colour(wire_, rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, kBarTop_C)));
+  set_colour(wire_,
+             rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, bar_top())));
   osg::StateSet* wire_state = wire_->getOrCreateStateSet();
   if (overstressed) {
     wire_state->setAttributeAndModes(new osg::LineStipple(3, 0x3F3F), osg::StateAttribute::ON);
@@ -437,22 +442,26 @@ void ArmView::draw_overlay() {
   const int bottom = height() - 40;
   const int x = width() - bar_w - 44;
   const double cold = plant_.T_amb_C;
+  const double hot = bar_top();
   QLinearGradient grad(0, bottom, 0, top);
   for (int i = 0; i <= 10; ++i) {
     grad.setColorAt(i / 10.0,
-                    temperature_colour(cold + (kBarTop_C - cold) * i / 10.0, cold, kBarTop_C));
+                    temperature_colour(cold + (hot - cold) * i / 10.0, cold, hot));
   }
   p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
   p.setPen(QColor(90, 90, 90));
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRect(x, top, bar_w, bottom - top));
   auto y_of = [&](double T) {
-    return bottom - static_cast<int>((std::clamp(T, cold, kBarTop_C) - cold) / (kBarTop_C - cold) *
+    return bottom - static_cast<int>((std::clamp(T, cold, hot) - cold) / (hot - cold) *
                                      (bottom - top));
   };
   p.setFont(small);
-  for (double T : {cold, 50.0, 100.0, 150.0, 200.0}) {
-    if (T < cold || (T != cold && T - cold < 12.0)) continue;
+  std::vector<double> ticks{cold};
+  const double step = hot > 300.0 ? 100.0 : 50.0;
+  for (double T = step; T <= hot + 1e-9; T += step) ticks.push_back(T);
+  for (double T : ticks) {
+    if (T < cold || (T != cold && T - cold < 0.06 * (hot - cold))) continue;
     const int y = y_of(T);
     p.drawLine(x + bar_w, y, x + bar_w + 4, y);
     p.drawText(QPoint(x + bar_w + 6, y + 4), QString("%1").arg(T, 0, 'f', 0));

@@ -44,6 +44,9 @@ struct ArmState {
   double stress_MPa = 0.0;
   double voltage_V = 0.0;
   double t_s = 0.0;
+  /// The colour bar's top, °C: at least 200, the run's peak rounded up (so that a 350 °C
+  /// start-up is on the scale, not clipped).
+  double bar_top_C = 200.0;
   double overlay_theta_deg = std::numeric_limits<double>::quiet_NaN();  ///< A pinned run's θ.
   /// Compare mode: the other controllers' arms, each a translucent link in its colour.
   std::vector<ComparedArm> compared{};
@@ -66,6 +69,8 @@ class ArmView : public QOpenGLWidget {
   /// Temperatures above this colour the wire as a warning, stresses above the other too.
   void set_safety_limits(double max_temperature_C, double max_stress_MPa);
   const ArmState& state() const { return state_; }
+  /// The colour bar's top now, °C (from the state's bar_top_C).
+  double bar_top() const;
 
  public slots:
   void reset_view();

@@ -644,6 +644,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     history_.clear();
     history_run_ = buffer_.run();
   }
+  recompute_peak();
   for (std::size_t i = 0; i < kCompanions; ++i) {
     if (compare_runs_[i] != compare_buffers_[i]->run()) {
       compare_histories_[i]->clear();
@@ -724,6 +725,7 @@ void MainWindow::drain_samples() {
       history_run_ = batch.run;
     }
     if (!batch.samples.empty()) {
+      for (const Sample& x : batch.samples) peak_T_ = std::max(peak_T_, x.temperature_C);
       const bool was_trimmed = history_.trimmed();
       history_.append(batch.samples);
       if (history_.trimmed() && !was_trimmed) {
@@ -750,6 +752,11 @@ void MainWindow::drain_samples() {
   update_scrubber();
 }
 
+void MainWindow::recompute_peak() {
+  peak_T_ = 0.0;
+  for (const Sample& x : history_.samples()) peak_T_ = std::max(peak_T_, x.temperature_C);
+}
+
 ArmState MainWindow::arm_state_of(const Sample& s) {
   ArmState a;
   a.theta_deg = s.theta_deg;
@@ -768,6 +775,7 @@ void MainWindow::update_arm() {
   if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
   const Sample& s = samples[i];
   ArmState a = arm_state_of(s);
+  a.bar_top_C = peak_T_;
   a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
   if (comparing() && !replay_ && plotted_labels_.size() == scenario_.compare.size()) {
     a.own_colour = comparison_colour(0);
@@ -1004,6 +1012,7 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   const std::size_t n = log.samples.size();
   const double start = log.samples.front().t_s;
   replay_ = std::move(log);
+  recompute_peak();
   plots_->set_markers(replay_->markers);
   update_compared_plots();  // a log is one run: the compared ones step aside
   scrub_to(start);
@@ -1029,6 +1038,7 @@ void MainWindow::leave_replay() {
   replay_.reset();
   history_ = interrupted_ ? std::move(*interrupted_) : RunHistory();
   interrupted_.reset();
+  recompute_peak();
   replay_clock_.set_playing(false);
   play_button_->setVisible(false);
   play_button_->setChecked(false);

@@ -144,6 +144,8 @@ class MainWindow : public QMainWindow {
   void update_title();
   void update_arm();
   static ArmState arm_state_of(const Sample& s);
+  /// The peak wire temperature of the history shown (the 3D view's colour bar reaches it).
+  void recompute_peak();
   void update_scrubber();
   /// The plots draw the runs of the compare list (a change of its kinds or size only).
   void update_compared_plots(bool force = false);
@@ -177,6 +179,7 @@ class MainWindow : public QMainWindow {
   ReplayClock replay_clock_;
   PinnedRuns pinned_;
   std::optional<double> cursor_;
+  double peak_T_ = 0.0;
   // The run's live changes, marked on the plots; the last one grows while the same fields
   // keep changing (a drag) within the merge window.
   std::vector<ChangeMarker> markers_;

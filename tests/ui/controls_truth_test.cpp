@@ -253,6 +253,21 @@ class ControlsTruthTest : public QObject {
     QVERIFY(xy->axisInterval(QwtPlot::xBottom).maxValue() < 3.7);
   }
 
+  void theColourBarReachesTheRunsPeak() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(2.0);
+    QCOMPARE(w.arm_view()->bar_top(), 200.0);  // the scale a cool wire keeps
+    w.run_until(20.0);                         // the start-up reaches about 350 °C
+    double peak = 0.0;
+    for (const smarm::Sample& s : w.history().samples()) peak = std::max(peak, s.temperature_C);
+    QVERIFY(peak > 300.0);
+    QVERIFY(w.arm_view()->bar_top() >= peak);
+    QCOMPARE(w.arm_view()->bar_top(), std::ceil(peak / 50.0) * 50.0);
+    w.reset_run();  // a new run, a new scale
+    QTRY_COMPARE(w.arm_view()->bar_top(), 200.0);
+  }
+
   void aNumberOutsideABoxSaysWhyItIsRefused() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
