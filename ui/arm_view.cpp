@@ -354,8 +354,7 @@ void ArmView::update_scene() {
   const bool overstressed = state_.stress_MPa > max_stress_MPa_;
   // The wire keeps its temperature's colour; over the safe temperature it glows yellow,
   // over the safe stress it is drawn dashed.
-  set_colour(wire_,
-             rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, bar_top())));
+  set_colour(wire_, rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, bar_top())));
   osg::StateSet* wire_state = wire_->getOrCreateStateSet();
   if (overstressed) {
     wire_state->setAttributeAndModes(new osg::LineStipple(3, 0x3F3F), osg::StateAttribute::ON);
@@ -445,16 +444,15 @@ void ArmView::draw_overlay() {
   const double hot = bar_top();
   QLinearGradient grad(0, bottom, 0, top);
   for (int i = 0; i <= 10; ++i) {
-    grad.setColorAt(i / 10.0,
-                    temperature_colour(cold + (hot - cold) * i / 10.0, cold, hot));
+    grad.setColorAt(i / 10.0, temperature_colour(cold + (hot - cold) * i / 10.0, cold, hot));
   }
   p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
   p.setPen(QColor(90, 90, 90));
   p.setBrush(Qt::NoBrush);
   p.drawRect(QRect(x, top, bar_w, bottom - top));
   auto y_of = [&](double T) {
-    return bottom - static_cast<int>((std::clamp(T, cold, hot) - cold) / (hot - cold) *
-                                     (bottom - top));
+    return bottom -
+           static_cast<int>((std::clamp(T, cold, hot) - cold) / (hot - cold) * (bottom - top));
   };
   p.setFont(small);
   std::vector<double> ticks{cold};

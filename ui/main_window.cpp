@@ -15,12 +15,14 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
@@ -112,7 +114,8 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   build_actions();
   compare_->set_metrics_from_silently(scenario_.metrics_from_s);
   show_scenario(scenario_);
-  resize(1440, 880);
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
 
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
@@ -213,7 +216,10 @@ void MainWindow::build_layout() {
   dock->setObjectName("settings");
   dock->setWidget(tabs);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  dock->setMinimumWidth(330);
+  // Never narrower than its controls: a spin box is never clipped (the tabs scroll down).
+  const int scrollbar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  dock->setMinimumWidth(std::max({330, controls_->minimumSizeHint().width() + scrollbar + 8,
+                                  compare_->minimumSizeHint().width() + scrollbar + 8}));
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
@@ -517,6 +523,19 @@ QString about_text() {
                .arg(NLOHMANN_JSON_VERSION_MAJOR)
                .arg(NLOHMANN_JSON_VERSION_MINOR)
                .arg(NLOHMANN_JSON_VERSION_PATCH));
+}
+
+void MainWindow::fit_to(const QRect& available) {
+  // 1440×880 where there is room; else the screen's available area, on it, with room for the
+  // window manager's frame and title bar (not known before the window is shown).
+  const QSize frame(16, 40);
+  const QSize size(std::min(1440, available.width() - frame.width()),
+                   std::min(880, available.height() - frame.height()));
+  setMinimumSize(std::min(minimumSizeHint().width(), size.width()),
+                 std::min(minimumSizeHint().height(), size.height()));
+  resize(size);
+  move(available.topLeft() +
+       QPoint((available.width() - size.width()) / 2, (available.height() - size.height()) / 2));
 }
 
 void MainWindow::set_running(bool running) {

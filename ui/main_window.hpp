@@ -77,6 +77,8 @@ class MainWindow : public QMainWindow {
   /// Why the simulation last paused on a failure (solver, memory); empty when it has not
   /// since the run started.
   const QString& last_failure() const { return failure_; }
+  /// Sizes and places the window inside `available` (a screen's available geometry).
+  void fit_to(const QRect& available);
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   void set_plot_window(double seconds);

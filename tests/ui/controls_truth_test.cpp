@@ -268,6 +268,27 @@ class ControlsTruthTest : public QObject {
     QTRY_COMPARE(w.arm_view()->bar_top(), 200.0);
   }
 
+  void theWindowFitsTheScreenItOpensOn() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    for (const QRect screen :
+         {QRect(0, 0, 1280, 720), QRect(1920, 0, 1024, 700), QRect(0, 0, 1920, 1080)}) {
+      w.fit_to(screen);
+      w.show();
+      QTest::qWait(50);
+      QVERIFY2(screen.contains(w.frameGeometry()), qPrintable(QString("%1x%2+%3+%4 in %5x%6+%7+%8")
+                                                                  .arg(w.frameGeometry().width())
+                                                                  .arg(w.frameGeometry().height())
+                                                                  .arg(w.frameGeometry().x())
+                                                                  .arg(w.frameGeometry().y())
+                                                                  .arg(screen.width())
+                                                                  .arg(screen.height())
+                                                                  .arg(screen.x())
+                                                                  .arg(screen.y())));
+      QCOMPARE(w.size(),
+               QSize(std::min(1440, screen.width() - 16), std::min(880, screen.height() - 40)));
+    }
+  }
+
   void aNumberOutsideABoxSaysWhyItIsRefused() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
