@@ -2,6 +2,7 @@
 
 #include <qwt_global.h>
 #include <sundials/sundials_config.h>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
@@ -12,11 +13,13 @@
 #include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGuiApplication>
 #include <QHBoxLayout>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -25,12 +28,14 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -51,8 +56,17 @@
 #include "ui/export_dialog.hpp"
 #include "ui/parameter_editor.hpp"
 
+// The help and the icon are compiled into this static library: a program linking it (the
+// workbench, a test) must register them once.
+static void init_resources_once() { Q_INIT_RESOURCE(resources); }
+
 namespace smarm::ui {
 namespace {
+
+void init_resources() {
+  static const bool done = (init_resources_once(), true);
+  (void)done;
+}
 
 constexpr int kFrameInterval_ms = 16;  // redraw at up to 60 fps
 constexpr double kStep_s = 0.1;        // what Step advances while paused
@@ -117,6 +131,7 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   const QScreen* screen = QGuiApplication::primaryScreen();
   fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
 
+  qApp->installEventFilter(this);
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
   frame_timer_->start(kFrameInterval_ms);
@@ -492,9 +507,90 @@ void MainWindow::build_actions() {
   view->addAction(reset_view);
   view->addAction(live_);
   QMenu* help = menuBar()->addMenu("&Help");
+  QAction* quick = help->addAction("&Quick start");
+  quick->setShortcut(QKeySequence::HelpContents);
+  connect(quick, &QAction::triggered, this,
+          [this] { show_help_text("Quick start", quick_start_text()); });
+  QAction* keys = help->addAction("&Keyboard shortcuts");
+  connect(keys, &QAction::triggered, this,
+          [this] { show_help_text("Keyboard shortcuts", shortcuts_text()); });
+  help->addSeparator();
   QAction* about = help->addAction("&About SMArm Workbench");
   connect(about, &QAction::triggered, this,
           [this] { QMessageBox::about(this, "About SMArm Workbench", about_text()); });
+}
+
+QString quick_start_text() {
+  init_resources();
+  QFile f(":/help/quickstart.html");
+  if (!f.open(QIODevice::ReadOnly)) return "The quick start is missing from this build.";
+  return QString::fromUtf8(f.readAll());
+}
+
+QString MainWindow::shortcuts_text() const {
+  // Every action with a shortcut, from the menus themselves: the list cannot go stale.
+  QString rows;
+  for (QAction* menu : menuBar()->actions()) {
+    if (!menu->menu()) continue;
+    for (QAction* a : menu->menu()->actions()) {
+      if (a->shortcut().isEmpty()) continue;
+      rows += QString("<tr><td><b>%1</b></td><td>%2 ▸ %3</td></tr>")
+                  .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                       menu->text().remove('&'), a->text().remove('&').toHtmlEscaped());
+    }
+  }
+  return "<h3>Keyboard shortcuts</h3><table cellspacing=6>" + rows +
+         "<tr><td><b>Space</b></td><td>Run or pause, also while a number box has the "
+         "focus</td></tr>"
+         "<tr><td><b>Esc</b></td><td>Leave a number box without applying what was "
+         "typed</td></tr>"
+         "<tr><td><b>Double-click</b></td><td>3D view: back to the front view</td></tr>"
+         "</table>";
+}
+
+void MainWindow::show_help_text(const QString& title, const QString& html) {
+  auto* box = new QDialog(this);
+  box->setObjectName("help");
+  box->setWindowTitle(title);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  auto* layout = new QVBoxLayout(box);
+  auto* text = new QTextBrowser;
+  text->setHtml(html);
+  text->setOpenExternalLinks(false);
+  layout->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+  connect(buttons, &QDialogButtonBox::rejected, box, &QDialog::close);
+  layout->addWidget(buttons);
+  box->resize(640, 620);
+  box->show();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+  // Space runs and pauses even while a number box has the focus (a number never has a
+  // space); Esc leaves the box, dropping what was typed.
+  if (e->type() == QEvent::KeyPress) {
+    auto* key = static_cast<QKeyEvent*>(e);
+    QWidget* focus = QApplication::focusWidget();
+    QAbstractSpinBox* box = nullptr;
+    for (QWidget* w = focus; w && !box; w = w->parentWidget()) {
+      box = qobject_cast<QAbstractSpinBox*>(w);
+    }
+    if (box && isAncestorOf(box) && key->modifiers() == Qt::NoModifier) {
+      if (key->key() == Qt::Key_Space) {
+        run_->toggle();
+        return true;
+      }
+      if (key->key() == Qt::Key_Escape) {
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(box)) {
+          const QSignalBlocker block(d);
+          d->setValue(d->value());  // the text back to the value it has
+        }
+        box->clearFocus();
+        return true;
+      }
+    }
+  }
+  return QMainWindow::eventFilter(watched, e);
 }
 
 QString about_text() {

@@ -42,6 +42,8 @@ class ParameterEditor;
 /// Help ▸ About: the version and git revision (as `smarm --version`), the paper, and the
 /// libraries with their licences.
 QString about_text();
+/// Help ▸ Quick start: what each area shows and four demos (bundled, offline).
+QString quick_start_text();
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -121,6 +123,9 @@ class MainWindow : public QMainWindow {
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
   const RunHistory& compared_history(std::size_t i) const { return *compare_histories_.at(i); }
 
+  /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
+  QString shortcuts_text() const;
+
   /// Undoes the last change of settings (gains, reference, plant, controller) or the last
   /// preset or scenario opened (which restarts the run on the settings before it).
   void undo();
@@ -157,6 +162,8 @@ class MainWindow : public QMainWindow {
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
+  void show_help_text(const QString& title, const QString& html);
+  bool eventFilter(QObject* watched, QEvent* e) override;
   /// Unsaved changes (title `*`) ask first: Save (true once saved), Discard (true) or
   /// Cancel (false). `what` ends the question: "Save them before closing?".
   bool settle_unsaved(const QString& what);

@@ -289,6 +289,39 @@ class ControlsTruthTest : public QObject {
     }
   }
 
+  void spaceRunsEvenFromANumberBoxAndEscLeavesIt() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QDoubleSpinBox* v_max = w.control_dock()->v_max_box();
+    v_max->setFocus();
+    QTRY_VERIFY(v_max->hasFocus());
+    QTest::keyClick(v_max, Qt::Key_Space);
+    QVERIFY(w.running());
+    QTest::keyClick(v_max, Qt::Key_Space);
+    QVERIFY(!w.running());
+    // Typed but not applied, then Esc: the box shows its value again and lets go.
+    v_max->selectAll();
+    QTest::keyClicks(v_max, "8");
+    QCOMPARE(v_max->text(), QString("8 V"));
+    QTest::keyClick(v_max, Qt::Key_Escape);
+    QVERIFY(!v_max->hasFocus());
+    QCOMPARE(v_max->text(), QString("10.00 V"));
+    QCOMPARE(w.scenario().actuator.v_max_V, 10.0);
+  }
+
+  void helpIsBundledAndListsTheShortcuts() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    const QString quick = smarm::ui::quick_start_text();
+    QVERIFY(quick.contains("Four demos"));
+    QVERIFY(quick.contains("paper-hysteresis") && quick.contains("compare-step"));
+    const QString keys = w.shortcuts_text();
+    for (const char* k : {"Space", "Ctrl+R", "Ctrl+Z", "Ctrl+K", "Ctrl+P", "Esc"}) {
+      QVERIFY2(keys.contains(k), k);
+    }
+    QVERIFY(keys.contains("Compare ▸ Compare controllers"));
+  }
+
   void aNumberOutsideABoxSaysWhyItIsRefused() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
