@@ -475,14 +475,10 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.drawPolygon(tri);
 
-  // Safety warnings, bottom left.
-  QStringList warnings;
-  if (state_.temperature_C > max_temperature_C_) {
-    warnings << QString("Wire above %1 °C (glowing)").arg(max_temperature_C_, 0, 'f', 0);
-  }
-  if (state_.stress_MPa > max_stress_MPa_) {
-    warnings << QString("Wire stress above %1 MPa (dashed)").arg(max_stress_MPa_, 0, 'f', 0);
-  }
+  if (labels_) draw_part_labels(p);
+
+  // Warnings, bottom left.
+  const QStringList warnings = this->warnings();
   // One line per warning, stacked from the bottom, each as wide as its text.
   QFont wf = font();
   wf.setBold(true);
@@ -500,6 +496,83 @@ void ArmView::draw_overlay() {
     p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
                p.fontMetrics().elidedText(text, Qt::ElideRight, box.width() - 10));
     y_box -= 30;
+  }
+}
+
+QStringList ArmView::warnings() const {
+  QStringList out;
+  const double lo = plant_.theta_min_rad / kRadPerDeg;
+  const double hi = plant_.theta_max_rad / kRadPerDeg;
+  if (std::isfinite(state_.theta_ref_deg) &&
+      (state_.theta_ref_deg > hi || state_.theta_ref_deg < lo)) {
+    out << QString("θ_d %1° is beyond the end stop at %2°: the arm cannot reach it")
+               .arg(state_.theta_ref_deg, 0, 'f', 0)
+               .arg(state_.theta_ref_deg > hi ? hi : lo, 0, 'f', 0);
+  }
+  if (state_.theta_deg > hi + 0.5 || state_.theta_deg < lo - 0.5) {
+    out << QString("θ = %1° is through an end stop: the parameters are not physical")
+               .arg(state_.theta_deg, 0, 'f', 0);
+  }
+  if (state_.temperature_C > max_temperature_C_) {
+    out << QString("Wire above %1 °C (glowing)").arg(max_temperature_C_, 0, 'f', 0);
+  }
+  if (state_.stress_MPa > max_stress_MPa_) {
+    out << QString("Wire stress above %1 MPa (dashed)").arg(max_stress_MPa_, 0, 'f', 0);
+  }
+  return out;
+}
+
+void ArmView::set_part_labels(bool on) {
+  labels_ = on;
+  update();
+}
+
+std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
+  const osg::Camera* cam = viewer_ ? viewer_->getCamera() : nullptr;
+  if (!cam || !cam->getViewport()) return std::nullopt;
+  const osg::Vec3d eye = world * cam->getViewMatrix();
+  if (eye.z() >= 0.0) return std::nullopt;  // behind the camera
+  const osg::Vec3d w = world * (cam->getViewMatrix() * cam->getProjectionMatrix() *
+                                cam->getViewport()->computeWindowMatrix());
+  const double dpr = devicePixelRatioF();
+  return QPointF(w.x() / dpr, height() - w.y() / dpr);
+}
+
+void ArmView::draw_part_labels(QPainter& p) {
+  const double r = plant_.coupler_radius_m * kMm;
+  const double L = plant_.link_length_m * kMm;
+  const double L0 = plant_.fixed_link_length_m * kMm;
+  auto turned = [](const osg::Vec3& v, double theta_deg) { return v * rotation_of(theta_deg); };
+  struct Label {
+    osg::Vec3 at;
+    QString text;
+    QPointF offset;  ///< From the point to the text, px.
+  };
+  std::vector<Label> labels = {
+      {xz(-L0 * 0.45, r + 0.5, -11.0), "SMA wire", {-20, -16}},
+      {xz(0, 0, 0), "torsion spring, couplers", {14, 30}},
+      {turned(xz(0, -r - 26.0, -14.0), plant_.theta_max_rad / kRadPerDeg), "end stop", {10, 4}},
+      {turned(xz(0, -L * 0.75, 2.0), state_.theta_deg), "moving link (θ)", {12, 0}},
+  };
+  if (std::isfinite(state_.theta_ref_deg)) {
+    labels.push_back({turned(xz(0, -L, 14.0), state_.theta_ref_deg), "θ_d (target)", {10, 14}});
+  }
+  QFont f = font();
+  f.setPointSizeF(8.5);
+  p.setFont(f);
+  for (const Label& l : labels) {
+    const auto at = project(l.at);
+    if (!at) continue;
+    const QPointF text_at = *at + l.offset;
+    p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
+    p.drawLine(*at, text_at);
+    const QRectF box =
+        p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(text_at.toPoint());
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 200));
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(QColor(40, 40, 50));
+    p.drawText(text_at, l.text);
   }
 }
 

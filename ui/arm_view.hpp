@@ -7,7 +7,10 @@
 #include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QStringList>
 #include <limits>
+#include <optional>
+#include <osg/Vec3>
 #include <osg/ref_ptr>
 #include <utility>
 #include <vector>
@@ -71,6 +74,12 @@ class ArmView : public QOpenGLWidget {
   const ArmState& state() const { return state_; }
   /// The colour bar's top now, °C (from the state's bar_top_C).
   double bar_top() const;
+  /// Names the parts in the view (the wire, the spring, the couplers, the end stops, the θ_d
+  /// ghost), each beside where it is drawn.
+  void set_part_labels(bool on);
+  bool part_labels() const { return labels_; }
+  /// The warnings shown now, top to bottom ("θ_d 95° is beyond the end stop at 85°", …).
+  QStringList warnings() const;
 
  public slots:
   void reset_view();
@@ -89,6 +98,10 @@ class ArmView : public QOpenGLWidget {
   void build_scene();
   void update_scene();
   void draw_overlay();
+  void draw_part_labels(QPainter& p);
+  /// Where a point of the scene (mm) is in the widget, or nothing when behind the camera.
+  std::optional<QPointF> project(const osg::Vec3& world) const;
+  bool labels_ = true;
 
   PlantParameters plant_;
   ArmState state_;

@@ -506,6 +506,16 @@ void MainWindow::build_actions() {
   QMenu* view = menuBar()->addMenu("&View");
   view->addAction(reset_view);
   view->addAction(live_);
+  QAction* labels = view->addAction("&Label the parts");
+  labels->setCheckable(true);
+  labels->setToolTip(
+      "Name the wire, the spring, the couplers, the end stop and θ_d in the 3D view");
+  connect(labels, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("part_labels", on);
+    arm_->set_part_labels(on);
+  });
+  labels->setChecked(QSettings().value("part_labels", true).toBool());
+  arm_->set_part_labels(labels->isChecked());
   QMenu* help = menuBar()->addMenu("&Help");
   QAction* quick = help->addAction("&Quick start");
   quick->setShortcut(QKeySequence::HelpContents);
@@ -570,9 +580,8 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
   // space); Esc leaves the box, dropping what was typed.
   if (e->type() == QEvent::KeyPress) {
     auto* key = static_cast<QKeyEvent*>(e);
-    QWidget* focus = QApplication::focusWidget();
-    QAbstractSpinBox* box = nullptr;
-    for (QWidget* w = focus; w && !box; w = w->parentWidget()) {
+    QAbstractSpinBox* box = nullptr;  // the key's receiver (the focus widget) or its box
+    for (QWidget* w = qobject_cast<QWidget*>(watched); w && !box; w = w->parentWidget()) {
       box = qobject_cast<QAbstractSpinBox*>(w);
     }
     if (box && isAncestorOf(box) && key->modifiers() == Qt::NoModifier) {

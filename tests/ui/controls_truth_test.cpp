@@ -218,8 +218,11 @@ class ControlsTruthTest : public QObject {
     QVERIFY(!w.run_past_end_action()->isChecked());  // the default
     w.set_speed(10.0);
     w.set_running(true);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 5000);
-    QTRY_COMPARE(w.history().latest().t_s, 2.0);  // exactly the end, not a tick beyond
+    // Exactly the end, not a tick beyond, and paused there.
+    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s == 2.0, 5000);
+    QTRY_VERIFY(!w.running());
+    QTest::qWait(200);
+    QCOMPARE(w.history().latest().t_s, 2.0);
     QVERIFY2(w.statusBar()->currentMessage().contains("reached its duration, 2 s"),
              qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(!w.run_action()->isChecked());
@@ -294,8 +297,7 @@ class ControlsTruthTest : public QObject {
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QDoubleSpinBox* v_max = w.control_dock()->v_max_box();
-    v_max->setFocus();
-    QTRY_VERIFY(v_max->hasFocus());
+    v_max->setFocus();  // (a window manager may not give it: the keys go to the box anyway)
     QTest::keyClick(v_max, Qt::Key_Space);
     QVERIFY(w.running());
     QTest::keyClick(v_max, Qt::Key_Space);
@@ -320,6 +322,29 @@ class ControlsTruthTest : public QObject {
       QVERIFY2(keys.contains(k), k);
     }
     QVERIFY(keys.contains("Compare ▸ Compare controllers"));
+  }
+
+  void theViewWarnsOfATargetItCannotReach() {
+    smarm::ui::ArmView view;
+    view.resize(480, 400);
+    view.set_plant(smarm::PlantParameters{});
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    smarm::ui::ArmState a;
+    a.theta_deg = 40.0;
+    a.theta_ref_deg = 40.0;
+    view.set_state(a);
+    QVERIFY(view.warnings().isEmpty());
+    a.theta_ref_deg = 95.0;  // past the 85° stop
+    view.set_state(a);
+    QCOMPARE(view.warnings().size(), 1);
+    QVERIFY2(view.warnings().front().startsWith("θ_d 95° is beyond the end stop at 85°"),
+             qPrintable(view.warnings().front()));
+    a.theta_ref_deg = 40.0;
+    a.theta_deg = 236.0;  // never shown as normal
+    view.set_state(a);
+    QVERIFY(view.warnings().front().contains("through an end stop"));
+    QVERIFY(view.part_labels());
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
