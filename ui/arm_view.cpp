@@ -479,18 +479,27 @@ void ArmView::draw_overlay() {
 
   // Warnings, bottom left.
   const QStringList warnings = this->warnings();
+  // A note, not a warning: the actuator saturates (the paper's start-up sits at 10 V).
+  QStringList notes;
+  if (std::isfinite(state_.command_V) && std::abs(state_.command_V - state_.voltage_V) > 1e-3) {
+    notes << QString("Saturated at %1 V: the controller asks %2 V")
+                 .arg(state_.voltage_V, 0, 'f', 1)
+                 .arg(state_.command_V, 0, 'f', 1);
+  }
   // One line per warning, stacked from the bottom, each as wide as its text.
   QFont wf = font();
   wf.setBold(true);
   wf.setPointSizeF(10.0);
   p.setFont(wf);
   int y_box = height() - 34;
-  for (const QString& w : warnings) {
-    const QString text = "⚠ " + w;
+  std::vector<std::pair<QString, QColor>> lines;
+  for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
+  for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
+  for (const auto& [text, colour] : lines) {
     const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
     const QRect box(8, y_box, std::min(width() - 70, text_w), 26);
     p.setPen(Qt::NoPen);
-    p.setBrush(QColor(200, 20, 20, 225));
+    p.setBrush(colour);
     p.drawRoundedRect(box, 5, 5);
     p.setPen(Qt::white);
     p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
@@ -563,9 +572,14 @@ void ArmView::draw_part_labels(QPainter& p) {
   for (const Label& l : labels) {
     const auto at = project(l.at);
     if (!at) continue;
-    const QPointF text_at = *at + l.offset;
+    QPointF text_at = *at + l.offset;
+    const int text_w = p.fontMetrics().horizontalAdvance(l.text);
+    // Clear of the colour bar on the right: such a label goes to the left of its part.
+    if (text_at.x() + text_w > width() - 70) {
+      text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
+    }
     p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
-    p.drawLine(*at, text_at);
+    p.drawLine(*at, text_at + QPointF(text_at.x() < at->x() ? text_w : 0, 0));
     const QRectF box =
         p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(text_at.toPoint());
     p.setPen(Qt::NoPen);

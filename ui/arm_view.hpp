@@ -46,6 +46,7 @@ struct ArmState {
   double temperature_C = 25.0;
   double stress_MPa = 0.0;
   double voltage_V = 0.0;
+  double command_V = 0.0;  ///< What the controller asks; beyond a limit, a note says so.
   double t_s = 0.0;
   /// The colour bar's top, °C: at least 200, the run's peak rounded up (so that a 350 °C
   /// start-up is on the scale, not clipped).

@@ -888,6 +888,7 @@ ArmState MainWindow::arm_state_of(const Sample& s) {
   a.temperature_C = s.temperature_C;
   a.stress_MPa = s.stress_MPa;
   a.voltage_V = s.voltage_V;
+  a.command_V = s.command_V;
   a.t_s = s.t_s;
   return a;
 }
