@@ -389,6 +389,11 @@ void ArmView::paintGL() {
 void ArmView::draw_overlay() {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
+  // Presentation: the readouts, the bar and the notes all larger, laid out in a widget
+  // `text_scale_` times smaller.
+  p.scale(text_scale_, text_scale_);
+  const int W = static_cast<int>(width() / text_scale_);
+  const int H = static_cast<int>(height() / text_scale_);
   QFont big = font();
   big.setPointSizeF(12.5);
   big.setBold(true);
@@ -438,8 +443,8 @@ void ArmView::draw_overlay() {
   // Colour bar with °C labels, right edge.
   const int bar_w = 14;
   const int top = 30;
-  const int bottom = height() - 40;
-  const int x = width() - bar_w - 44;
+  const int bottom = H - 40;
+  const int x = W - bar_w - 44;
   const double cold = plant_.T_amb_C;
   const double hot = bar_top();
   QLinearGradient grad(0, bottom, 0, top);
@@ -475,7 +480,7 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.drawPolygon(tri);
 
-  if (labels_) draw_part_labels(p);
+  if (labels_) draw_part_labels(p, W);
 
   // Warnings, bottom left.
   const QStringList warnings = this->warnings();
@@ -491,13 +496,13 @@ void ArmView::draw_overlay() {
   wf.setBold(true);
   wf.setPointSizeF(10.0);
   p.setFont(wf);
-  int y_box = height() - 34;
+  int y_box = H - 34;
   std::vector<std::pair<QString, QColor>> lines;
   for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
   for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
   for (const auto& [text, colour] : lines) {
     const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
-    const QRect box(8, y_box, std::min(width() - 70, text_w), 26);
+    const QRect box(8, y_box, std::min(W - 70, text_w), 26);
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
     p.drawRoundedRect(box, 5, 5);
@@ -531,6 +536,11 @@ QStringList ArmView::warnings() const {
   return out;
 }
 
+void ArmView::set_text_scale(double scale) {
+  text_scale_ = std::clamp(scale, 1.0, 2.5);
+  update();
+}
+
 void ArmView::set_part_labels(bool on) {
   labels_ = on;
   update();
@@ -547,7 +557,7 @@ std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
   return QPointF(w.x() / dpr, height() - w.y() / dpr);
 }
 
-void ArmView::draw_part_labels(QPainter& p) {
+void ArmView::draw_part_labels(QPainter& p, int W) {
   const double r = plant_.coupler_radius_m * kMm;
   const double L = plant_.link_length_m * kMm;
   const double L0 = plant_.fixed_link_length_m * kMm;
@@ -570,12 +580,13 @@ void ArmView::draw_part_labels(QPainter& p) {
   f.setPointSizeF(8.5);
   p.setFont(f);
   for (const Label& l : labels) {
-    const auto at = project(l.at);
+    auto at = project(l.at);
     if (!at) continue;
+    *at /= text_scale_;  // the painter is scaled
     QPointF text_at = *at + l.offset;
     const int text_w = p.fontMetrics().horizontalAdvance(l.text);
     // Clear of the colour bar on the right: such a label goes to the left of its part.
-    if (text_at.x() + text_w > width() - 70) {
+    if (text_at.x() + text_w > W - 70) {
       text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
     }
     p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));

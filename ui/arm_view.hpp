@@ -78,6 +78,10 @@ class ArmView : public QOpenGLWidget {
   /// Names the parts in the view (the wire, the spring, the couplers, the end stops, the θ_d
   /// ghost), each beside where it is drawn.
   void set_part_labels(bool on);
+  /// Presentation: the readouts, the colour bar, the notes and the labels this much larger
+  /// (1 … 2.5).
+  void set_text_scale(double scale);
+  double text_scale() const { return text_scale_; }
   bool part_labels() const { return labels_; }
   /// The warnings shown now, top to bottom ("θ_d 95° is beyond the end stop at 85°", …).
   QStringList warnings() const;
@@ -99,10 +103,11 @@ class ArmView : public QOpenGLWidget {
   void build_scene();
   void update_scene();
   void draw_overlay();
-  void draw_part_labels(QPainter& p);
+  void draw_part_labels(QPainter& p, int logical_width);
   /// Where a point of the scene (mm) is in the widget, or nothing when behind the camera.
   std::optional<QPointF> project(const osg::Vec3& world) const;
   bool labels_ = true;
+  double text_scale_ = 1.0;
 
   PlantParameters plant_;
   ArmState state_;

@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QSignalBlocker>
@@ -74,6 +75,26 @@ void ControllerEditor::set_settings_silently(const ControllerSettings& c) {
   }
 }
 
+void ControllerEditor::fit_spin_widths() {
+  // One width for the kind's spin boxes, so the sliders line up.
+  int spin_width = 0;
+  for (const auto& [key, w] : widgets_) {
+    if (auto* s = qobject_cast<LabeledSlider*>(w)) {
+      s->spin_box()->setMinimumWidth(0);
+      s->spin_box()->setMaximumWidth(QWIDGETSIZE_MAX);
+      spin_width = std::max(spin_width, s->spin_box()->sizeHint().width());
+    }
+  }
+  for (const auto& [key, w] : widgets_) {
+    if (auto* s = qobject_cast<LabeledSlider*>(w)) s->spin_box()->setFixedWidth(spin_width);
+  }
+}
+
+void ControllerEditor::changeEvent(QEvent* e) {
+  QWidget::changeEvent(e);
+  if (e->type() == QEvent::FontChange) fit_spin_widths();  // presentation's larger text
+}
+
 void ControllerEditor::rebuild() {
   widgets_.clear();
   delete params_;
@@ -134,16 +155,7 @@ void ControllerEditor::rebuild() {
       }
     }
   }
-  // One width for the kind's spin boxes, so the sliders line up.
-  int spin_width = 0;
-  for (const auto& [key, w] : widgets_) {
-    if (auto* s = qobject_cast<LabeledSlider*>(w)) {
-      spin_width = std::max(spin_width, s->spin_box()->sizeHint().width());
-    }
-  }
-  for (const auto& [key, w] : widgets_) {
-    if (auto* s = qobject_cast<LabeledSlider*>(w)) s->spin_box()->setFixedWidth(spin_width);
-  }
+  fit_spin_widths();
   if (kind->params.empty()) {
     auto* none =
         new QLabel(kind->has_program ? "No gains: the voltage follows its program" : "No gains");

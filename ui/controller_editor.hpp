@@ -43,8 +43,12 @@ class ControllerEditor : public QWidget {
   /// A change was refused: the message names the parameter and why.
   void refused(const QString& message);
 
+ protected:
+  void changeEvent(QEvent* e) override;
+
  private:
   void rebuild();
+  void fit_spin_widths();
   void on_type_chosen();
   void on_param(std::string_view key, double value);
 

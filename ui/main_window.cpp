@@ -4,6 +4,7 @@
 #include <sundials/sundials_config.h>
 #include <QAbstractSpinBox>
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
 #include <QClipboard>
@@ -84,6 +85,7 @@ QString speed_text(double s) {
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
     : QMainWindow(parent), scenario_(scenario) {
+  base_point_size_ = QApplication::font().pointSizeF();
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
@@ -161,12 +163,14 @@ void MainWindow::build_layout() {
   arm_ = new ArmView;
   plots_ = new PlotPanel(&history_);
   auto* left = new QSplitter(Qt::Vertical);
+  scene_side_ = left;
   left->addWidget(arm_);
   left->addWidget(plots_->xy_widget());
   left->setStretchFactor(0, 3);
   left->setStretchFactor(1, 2);
   // The plots with the history scrubber under them.
   auto* right = new QWidget;
+  plot_side_ = right;
   auto* rl = new QVBoxLayout(right);
   rl->setContentsMargins(0, 0, 0, 0);
   rl->setSpacing(2);
@@ -231,10 +235,8 @@ void MainWindow::build_layout() {
   dock->setObjectName("settings");
   dock->setWidget(tabs);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  // Never narrower than its controls: a spin box is never clipped (the tabs scroll down).
-  const int scrollbar = scroll->style()->pixelMetric(QStyle::PM_ScrollBarExtent);
-  dock->setMinimumWidth(std::max({330, controls_->minimumSizeHint().width() + scrollbar + 8,
-                                  compare_->minimumSizeHint().width() + scrollbar + 8}));
+  settings_dock_ = dock;
+  fit_dock_width();
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
@@ -516,6 +518,37 @@ void MainWindow::build_actions() {
   });
   labels->setChecked(QSettings().value("part_labels", true).toBool());
   arm_->set_part_labels(labels->isChecked());
+  // Presentation: for the back of a lecture hall.
+  view->addSeparator();
+  QAction* full = view->addAction("&Full screen");
+  full->setCheckable(true);
+  full->setShortcut(QKeySequence(Qt::Key_F11));
+  connect(full, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+  QMenu* show = view->addMenu("&Show");
+  auto* shown = new QActionGroup(this);
+  for (const auto& [text, key] :
+       {std::pair{"Plots and 3D view", "both"}, std::pair{"Plots only", "plots"},
+        std::pair{"3D view only", "scene"}}) {
+    QAction* a = show->addAction(text);
+    a->setCheckable(true);
+    a->setData(QString(key));
+    shown->addAction(a);
+  }
+  connect(shown, &QActionGroup::triggered, this,
+          [this](QAction* a) { set_presentation(a->data().toString(), text_scale()); });
+  QMenu* sizes = view->addMenu("&Text size");
+  auto* sized = new QActionGroup(this);
+  for (const double f : {1.0, 1.5, 2.0, 2.5}) {
+    QAction* a = sizes->addAction(QString("%1 %").arg(f * 100.0, 0, 'f', 0));
+    a->setCheckable(true);
+    a->setData(f);
+    sized->addAction(a);
+  }
+  connect(sized, &QActionGroup::triggered, this,
+          [this](QAction* a) { set_presentation(shown_parts_, a->data().toDouble()); });
+  presentation_actions_ = {shown, sized};
+  set_presentation(QSettings().value("presentation/show", "both").toString(),
+                   QSettings().value("presentation/text_scale", 1.0).toDouble());
   QMenu* help = menuBar()->addMenu("&Help");
   QAction* quick = help->addAction("&Quick start");
   quick->setShortcut(QKeySequence::HelpContents);
@@ -642,6 +675,38 @@ void MainWindow::fit_to(const QRect& available) {
   move(available.topLeft() +
        QPoint((available.width() - size.width()) / 2, (available.height() - size.height()) / 2));
 }
+
+void MainWindow::fit_dock_width() {
+  // Never narrower than its controls: a spin box is never clipped (the tabs scroll down).
+  const int scrollbar = style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  settings_dock_->setMinimumWidth(
+      std::max({330, controls_->minimumSizeHint().width() + scrollbar + 8,
+                compare_->minimumSizeHint().width() + scrollbar + 8}));
+}
+
+void MainWindow::set_presentation(const QString& parts, double text_scale) {
+  shown_parts_ = parts == "plots" || parts == "scene" ? parts : QString("both");
+  const double scale = std::clamp(text_scale, 1.0, 2.5);
+  scene_side_->setVisible(shown_parts_ != "plots");
+  plot_side_->setVisible(shown_parts_ != "scene");
+  arm_->set_text_scale(scale);
+  plots_->set_text_scale(scale);
+  // The menus and the dock too: the base font of the window, scaled.
+  QFont f = QApplication::font();
+  f.setPointSizeF(base_point_size_ * scale);
+  setFont(f);
+  fit_dock_width();
+  QSettings().setValue("presentation/show", shown_parts_);
+  QSettings().setValue("presentation/text_scale", scale);
+  for (QActionGroup* g : presentation_actions_) {
+    for (QAction* a : g->actions()) {
+      a->setChecked(a->data().type() == QVariant::String ? a->data().toString() == shown_parts_
+                                                         : a->data().toDouble() == scale);
+    }
+  }
+}
+
+double MainWindow::text_scale() const { return arm_->text_scale(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
@@ -1264,10 +1329,12 @@ QImage MainWindow::render_window() {
   QApplication::processEvents();
   QImage image = grab().toImage();
   // QWidget::grab() drops what paintGL() paints with QPainter; the framebuffer has it.
-  const QImage gl = arm_->grabFramebuffer();
-  QPainter p(&image);
-  const QPoint at = arm_->mapTo(this, QPoint(0, 0));
-  p.drawImage(QRect(at, arm_->size()), gl);
+  if (arm_->isVisible()) {
+    const QImage gl = arm_->grabFramebuffer();
+    QPainter p(&image);
+    const QPoint at = arm_->mapTo(this, QPoint(0, 0));
+    p.drawImage(QRect(at, arm_->size()), gl);
+  }
   return image;
 }
 

@@ -22,6 +22,8 @@
 #include "ui/simulation_worker.hpp"
 
 class QAction;
+class QDockWidget;
+class QActionGroup;
 class QLabel;
 class QSlider;
 class QTimer;
@@ -81,6 +83,11 @@ class MainWindow : public QMainWindow {
   const QString& last_failure() const { return failure_; }
   /// Sizes and places the window inside `available` (a screen's available geometry).
   void fit_to(const QRect& available);
+  /// View ▸ Show and Text size: "both", "plots" or "scene", and a text scale 1 … 2.5
+  /// (remembered).
+  void set_presentation(const QString& parts, double text_scale);
+  const QString& shown_parts() const { return shown_parts_; }
+  double text_scale() const;
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   void set_plot_window(double seconds);
@@ -157,6 +164,7 @@ class MainWindow : public QMainWindow {
   /// The plots draw the runs of the compare list (a change of its kinds or size only).
   void update_compared_plots(bool force = false);
   void update_compare_metrics();
+  void fit_dock_width();
   /// The runs to export: the scenario's, and in Compare mode the others (in `range` only).
   std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range) const;
   void leave_replay();
@@ -216,6 +224,12 @@ class MainWindow : public QMainWindow {
   QAction* step_ = nullptr;
   QAction* reset_ = nullptr;
   QAction* run_past_end_ = nullptr;
+  QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
+  QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
+  QString shown_parts_ = "both";
+  QDockWidget* settings_dock_ = nullptr;
+  double base_point_size_ = 9.0;
+  std::vector<QActionGroup*> presentation_actions_;
   QSlider* speed_ = nullptr;
   QLabel* speed_label_ = nullptr;
   QDoubleSpinBox* window_s_ = nullptr;

@@ -533,6 +533,45 @@ void PlotPanel::rebuild_overlay_curves() {
   }
 }
 
+void PlotPanel::set_text_scale(double scale) {
+  text_scale_ = std::clamp(scale, 1.0, 2.5);
+  // Large text: the time plots' short titles ("T (°C)"), which fit along their axes.
+  const auto& specs = time_plot_specs();
+  for (std::size_t i = 0; i < plots_.size() && i < specs.size(); ++i) {
+    const PlotSpec& spec = specs[i];
+    const QString short_title = spec.cursor_unit.isEmpty()
+                                    ? spec.cursor_name
+                                    : QString("%1 (%2)").arg(spec.cursor_name, spec.cursor_unit);
+    set_axis_title(plots_[i], QwtPlot::yLeft, text_scale_ >= 1.5 ? short_title : spec.y_title);
+  }
+  std::vector<QwtPlot*> all = plots_;
+  all.push_back(xy_plot_);
+  for (QwtPlot* plot : all) {
+    for (int axis : {static_cast<int>(QwtPlot::yLeft), static_cast<int>(QwtPlot::xBottom)}) {
+      QFont f = plot->axisFont(axis);
+      f.setPointSizeF(8.5 * text_scale_);
+      plot->setAxisFont(axis, f);
+      QwtText title = plot->axisTitle(axis);
+      QFont tf = title.font();
+      tf.setPointSizeF(9.0 * text_scale_);
+      title.setFont(tf);
+      plot->setAxisTitle(axis, title);
+    }
+    for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotLegend)) {
+      auto* legend = static_cast<QwtPlotLegendItem*>(item);
+      QFont f = legend->font();
+      f.setPointSizeF(8.0 * text_scale_);
+      legend->setFont(f);
+    }
+  }
+  QFont f = band_label_->font();
+  f.setPointSizeF(8.0 * text_scale_);
+  band_label_->setFont(f);
+  band_label_->setStyleSheet("color: #555;");
+  align_axes();
+  refresh();
+}
+
 void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
   if (markers == markers_) return;
   for (QwtPlotMarker* m : marker_lines_) {

@@ -77,6 +77,10 @@ class PlotPanel : public QWidget {
   /// The run's live changes: a dashed vertical line on every time plot, labelled ("K 10 → 5")
   /// on the angle plot.
   void set_markers(const std::vector<ChangeMarker>& markers);
+  /// Presentation: the axes' numbers and titles, the legends and the notes this much larger
+  /// (1 … 2.5).
+  void set_text_scale(double scale);
+  double text_scale() const { return text_scale_; }
   const std::vector<ChangeMarker>& markers() const { return markers_; }
 
   /// Pins a run as a faded overlay (at most kMaxOverlays; the oldest goes).
@@ -158,6 +162,7 @@ class PlotPanel : public QWidget {
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
+  double text_scale_ = 1.0;
   std::vector<QwtPlotMarker*> marker_lines_;
   struct Overlay {
     std::shared_ptr<const RunHistory> run;

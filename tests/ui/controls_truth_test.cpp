@@ -347,6 +347,40 @@ class ControlsTruthTest : public QObject {
     QVERIFY(view.part_labels());
   }
 
+  void presentationScalesTheTextAndShowsWhatIsAsked() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(30.0);
+    const double base = w.font().pointSizeF();
+    w.set_presentation("plots", 2.0);
+    QVERIFY(!w.arm_view()->isVisible());
+    QVERIFY(w.plot_panel()->isVisible());
+    QCOMPARE(w.plot_panel()->text_scale(), 2.0);
+    QCOMPARE(w.arm_view()->text_scale(), 2.0);
+    QCOMPARE(w.font().pointSizeF(), 2.0 * base);
+    QCOMPARE(w.plot_panel()->plot(0)->axisFont(QwtPlot::yLeft).pointSizeF(), 17.0);
+    w.set_presentation("scene", 2.5);
+    QVERIFY(w.arm_view()->isVisible());
+    QVERIFY(!w.plot_panel()->isVisible());
+    QCOMPARE(w.arm_view()->text_scale(), 2.5);
+    w.set_presentation("both", 9.0);  // clamped
+    QCOMPARE(w.arm_view()->text_scale(), 2.5);
+    // Full screen with F11, back with F11.
+    QAction* full = nullptr;
+    for (QAction* menu : w.menuBar()->actions()) {
+      if (menu->text() != "&View") continue;
+      for (QAction* a : menu->menu()->actions()) {
+        if (a->shortcut() == QKeySequence(Qt::Key_F11)) full = a;
+      }
+    }
+    QVERIFY(full);
+    full->trigger();
+    QTRY_VERIFY(w.windowState() & Qt::WindowFullScreen);
+    full->trigger();
+    QTRY_VERIFY(!(w.windowState() & Qt::WindowFullScreen));
+    w.set_presentation("both", 1.0);  // the settings persist: leave them as found
+  }
+
   void aNumberOutsideABoxSaysWhyItIsRefused() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
