@@ -19,6 +19,7 @@ add_library(smarm_core STATIC
   controller_registry.cpp
   changes.cpp
   csv.cpp
+  lesson.cpp
   figure_plugin.cpp
   file_io.cpp
   cvode_integrator.cpp

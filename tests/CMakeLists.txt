@@ -4,6 +4,7 @@ add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
   core/compare_test.cpp
+  core/lesson_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
   core/file_io_test.cpp
@@ -26,7 +27,8 @@ target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::
 target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
-  SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+  SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
+  SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
