@@ -47,8 +47,9 @@ Lesson lesson_from_json(const json& doc, const std::string& source) {
     for (const auto& [key, value] : s.items()) {
       if (key != "text" && key != "preset" && key != "scenario" && key != "set" &&
           key != "run_to_s" && key != "highlight") {
-        fail(at + "." + key, "unknown key (a step takes text, preset, scenario, set, run_to_s, "
-                             "highlight)");
+        fail(at + "." + key,
+             "unknown key (a step takes text, preset, scenario, set, run_to_s, "
+             "highlight)");
       }
     }
     LessonStep step;

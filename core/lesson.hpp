@@ -16,12 +16,12 @@
 namespace smarm {
 
 struct LessonStep {
-  std::string text;                     ///< HTML.
-  std::optional<std::string> preset;    ///< Loads this preset (a new run) …
-  std::optional<Scenario> scenario;     ///< … or this scenario.
-  std::vector<std::string> set;         ///< "KEY=VALUE" assignments, applied live, in order.
-  std::optional<double> run_to_s;       ///< Runs (at the chosen speed) to this time, pauses.
-  std::optional<std::string> highlight; ///< A scenario key whose control is marked.
+  std::string text;                      ///< HTML.
+  std::optional<std::string> preset;     ///< Loads this preset (a new run) …
+  std::optional<Scenario> scenario;      ///< … or this scenario.
+  std::vector<std::string> set;          ///< "KEY=VALUE" assignments, applied live, in order.
+  std::optional<double> run_to_s;        ///< Runs (at the chosen speed) to this time, pauses.
+  std::optional<std::string> highlight;  ///< A scenario key whose control is marked.
 };
 
 struct Lesson {

@@ -30,6 +30,7 @@ add_library(smarm_ui STATIC
   controller_editor.cpp
   export_dialog.cpp
   labeled_slider.cpp
+  lesson_panel.cpp
   main_window.cpp
   parameter_editor.cpp
   pinned_runs.cpp

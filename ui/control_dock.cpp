@@ -195,6 +195,36 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
   update_mode_visibility();
 }
 
+QWidget* ControlDock::highlight(const std::string& key) {
+  if (highlighted_) highlighted_->setStyleSheet({});
+  highlighted_ = nullptr;
+  if (key.rfind("controller.", 0) == 0) {
+    highlighted_ = controller_->slider(key.substr(11));
+    if (!highlighted_) highlighted_ = controller_->flag_box(key.substr(11));
+    if (!highlighted_) highlighted_ = controller_->choice_box(key.substr(11));
+  } else if (key == "actuator.v_max_V") {
+    highlighted_ = v_max_;
+  } else if (key == "actuator.v_min_V") {
+    highlighted_ = v_min_;
+  } else if (key == "plant.T_amb_C") {
+    highlighted_ = ambient_;
+  } else if (key == "plant.latent_heat") {
+    highlighted_ = latent_;
+  } else if (key == "reference" || key.rfind("reference.", 0) == 0) {
+    highlighted_ = reference_box_;
+  }
+  if (highlighted_) {
+    highlighted_->setAttribute(Qt::WA_StyledBackground, true);
+    highlighted_->setStyleSheet(
+        QString("#%1 { border: 3px solid #f0a000; border-radius: 4px; "
+                "background: #fff4d0; }")
+            .arg(highlighted_->objectName().isEmpty()
+                     ? (highlighted_->setObjectName("highlighted"), QString("highlighted"))
+                     : highlighted_->objectName()));
+  }
+  return highlighted_;
+}
+
 void ControlDock::update_mode_visibility() {
   const ControllerKind* kind = find_controller_kind(scenario_.controller.type);
   program_box_->setVisible(kind->has_program);

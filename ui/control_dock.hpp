@@ -49,6 +49,11 @@ class ControlDock : public QWidget {
   QDoubleSpinBox* v_max_box() const { return v_max_; }
   QDoubleSpinBox* anti_windup_time_box() const { return anti_windup_time_; }
   QLabel* message_label() const { return message_; }
+  /// Marks the control of a scenario key ("controller.K", "actuator.v_max_V",
+  /// "plant.T_amb_C", "plant.latent_heat", "reference") with a frame; empty: none. Returns
+  /// the control marked (nullptr when the key has none here).
+  QWidget* highlight(const std::string& key);
+  QWidget* highlighted() const { return highlighted_; }
 
  signals:
   /// The kind, a gain or the voltage program changed (checked).
@@ -86,6 +91,7 @@ class ControlDock : public QWidget {
   RangeSpinBox* safe_T_;
   RangeSpinBox* safe_sigma_;
   QLabel* message_;
+  QWidget* highlighted_ = nullptr;
 };
 
 }  // namespace smarm::ui

@@ -12,6 +12,7 @@
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -55,6 +56,7 @@
 #include "ui/compare_dock.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/export_dialog.hpp"
+#include "ui/lesson_panel.hpp"
 #include "ui/parameter_editor.hpp"
 
 // The help and the icon are compiled into this static library: a program linking it (the
@@ -110,6 +112,11 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   connect(worker_, &SimulationWorker::applied, this, &MainWindow::on_applied);
   connect(worker_, &SimulationWorker::failed, this, &MainWindow::on_failed);
   connect(worker_, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
+  connect(worker_, &SimulationWorker::stopped_at, this, [this](double t_s) {
+    set_running(false);
+    statusBar()->showMessage(
+        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
+  });
   connect(worker_, &SimulationWorker::reached_end, this, [this](double t_s) {
     set_running(false);
     statusBar()->showMessage(
@@ -237,6 +244,18 @@ void MainWindow::build_layout() {
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   settings_dock_ = dock;
   fit_dock_width();
+
+  lesson_panel_ = new LessonPanel;
+  lesson_dock_ = new QDockWidget("Lesson", this);
+  lesson_dock_->setObjectName("lesson");
+  lesson_dock_->setWidget(lesson_panel_);
+  lesson_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                            QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
+  lesson_dock_->hide();
+  connect(lesson_panel_, &LessonPanel::next_requested, this, &MainWindow::lesson_next);
+  connect(lesson_panel_, &LessonPanel::back_requested, this, &MainWindow::lesson_back);
+  connect(lesson_panel_, &LessonPanel::close_requested, this, &MainWindow::close_lesson);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
@@ -557,6 +576,28 @@ void MainWindow::build_actions() {
   QAction* keys = help->addAction("&Keyboard shortcuts");
   connect(keys, &QAction::triggered, this,
           [this] { show_help_text("Keyboard shortcuts", shortcuts_text()); });
+  QMenu* lessons = help->addMenu("&Lessons");
+  for (const Lesson& l : builtin_lessons()) {
+    QAction* a = lessons->addAction(QString::fromStdString(l.title));
+    a->setToolTip(QString::fromStdString(l.summary));
+    connect(a, &QAction::triggered, this, [this, l] {
+      if (settle_unsaved("starting the lesson")) open_lesson(l);
+    });
+  }
+  lessons->setToolTipsVisible(true);
+  lessons->addSeparator();
+  QAction* lesson_file = lessons->addAction("Open a lesson &file…");
+  connect(lesson_file, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a lesson", QString(),
+                                                      "Lessons (*.json);;All files (*)");
+    if (path.isEmpty()) return;
+    try {
+      const Lesson l = load_lesson_file(path.toStdString());
+      if (settle_unsaved("starting the lesson")) open_lesson(l);
+    } catch (const std::exception& e) {
+      show_error("Cannot open the lesson", QString::fromUtf8(e.what()));
+    }
+  });
   help->addSeparator();
   QAction* about = help->addAction("&About SMArm Workbench");
   connect(about, &QAction::triggered, this,
@@ -633,6 +674,95 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
     }
   }
   return QMainWindow::eventFilter(watched, e);
+}
+
+std::vector<Lesson> MainWindow::builtin_lessons() {
+  init_resources();
+  std::vector<Lesson> out;
+  for (const QString& name : QDir(":/lessons").entryList({"*.json"}, QDir::Files, QDir::Name)) {
+    QFile f(":/lessons/" + name);
+    if (!f.open(QIODevice::ReadOnly)) continue;
+    try {
+      out.push_back(
+          lesson_from_json(nlohmann::json::parse(f.readAll().toStdString()), name.toStdString()));
+    } catch (const std::exception&) {  // a test reads every built-in lesson
+    }
+  }
+  return out;
+}
+
+void MainWindow::open_lesson(const Lesson& lesson) {
+  lesson_ = lesson;
+  lesson_dock_->show();
+  lesson_dock_->raise();
+  enter_lesson_step(0, true);
+}
+
+void MainWindow::lesson_next() {
+  if (lesson_ && lesson_step_ + 1 < lesson_->steps.size())
+    enter_lesson_step(lesson_step_ + 1, true);
+}
+
+void MainWindow::lesson_back() {
+  if (lesson_ && lesson_step_ > 0) enter_lesson_step(lesson_step_ - 1, false);
+}
+
+void MainWindow::close_lesson() {
+  lesson_.reset();
+  lesson_step_ = 0;
+  controls_->highlight({});
+  lesson_panel_->show_step(nullptr, 0);
+  lesson_dock_->hide();
+  post([](SimulationWorker& w) { w.set_stop_at(std::numeric_limits<double>::quiet_NaN()); });
+}
+
+void MainWindow::enter_lesson_step(std::size_t i, bool live) {
+  const auto& steps = lesson_->steps;
+  lesson_step_ = i;
+  lesson_panel_->show_step(&*lesson_, i);
+  set_running(false);
+  // The run a step belongs to starts at the last step at or before it that loads one.
+  std::size_t first = i;
+  while (!steps[first].preset && !steps[first].scenario) --first;
+  try {
+    auto base_of = [&](const LessonStep& st) {
+      return st.preset ? smarm::load_preset(*st.preset) : *st.scenario;
+    };
+    if (live) {
+      const LessonStep& st = steps[i];
+      if (st.preset || st.scenario) {
+        const Scenario s = apply_assignments(base_of(st), st.set, "lesson");
+        post([s](SimulationWorker& w) { w.load_scenario(s); });
+      } else if (!st.set.empty()) {
+        const Scenario s = apply_assignments(scenario_, st.set, "lesson");
+        post([s](SimulationWorker& w) { w.apply_settings(s); });
+      }
+    } else {
+      // Back: the step's end rebuilt, as fast as it runs, from its run's start.
+      Scenario s = apply_assignments(base_of(steps[first]), steps[first].set, "lesson");
+      post([s](SimulationWorker& w) { w.load_scenario(s); });
+      for (std::size_t k = first; k <= i; ++k) {
+        if (k > first && !steps[k].set.empty()) {
+          s = apply_assignments(s, steps[k].set, "lesson");
+          post([s](SimulationWorker& w) { w.apply_settings(s); });
+        }
+        if (steps[k].run_to_s) {
+          const double t = *steps[k].run_to_s;
+          post([t](SimulationWorker& w) { w.run_until(t); });
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    on_rejected(QString::fromUtf8(e.what()));
+    return;
+  }
+  controls_->highlight(steps[i].highlight.value_or(""));
+  if (steps[i].highlight) settings_tabs_->setCurrentIndex(0);
+  if (live && steps[i].run_to_s) {
+    const double t = *steps[i].run_to_s;
+    post([t](SimulationWorker& w) { w.set_stop_at(t); });
+    set_running(true);
+  }
 }
 
 QString about_text() {

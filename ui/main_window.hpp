@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/compare.hpp"
+#include "core/lesson.hpp"
 #include "core/scenario.hpp"
 #include "ui/figure.hpp"
 #include "ui/pinned_runs.hpp"
@@ -36,6 +37,7 @@ class QTabWidget;
 namespace smarm::ui {
 
 class ArmView;
+class LessonPanel;
 struct ArmState;
 class CompareDock;
 class ControlDock;
@@ -133,6 +135,17 @@ class MainWindow : public QMainWindow {
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
 
+  // Lessons (docs/lessons.md): Help ▸ Lessons, a step at a time.
+  void open_lesson(const Lesson& lesson);
+  void lesson_next();
+  void lesson_back();
+  void close_lesson();
+  const std::optional<Lesson>& lesson() const { return lesson_; }
+  std::size_t lesson_step() const { return lesson_step_; }
+  LessonPanel* lesson_panel() const { return lesson_panel_; }
+  /// The built-in lessons, from the program's resources.
+  static std::vector<Lesson> builtin_lessons();
+
   /// Undoes the last change of settings (gains, reference, plant, controller) or the last
   /// preset or scenario opened (which restarts the run on the settings before it).
   void undo();
@@ -227,6 +240,12 @@ class MainWindow : public QMainWindow {
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
   QString shown_parts_ = "both";
+  std::optional<Lesson> lesson_;
+  std::size_t lesson_step_ = 0;
+  LessonPanel* lesson_panel_ = nullptr;
+  QDockWidget* lesson_dock_ = nullptr;
+  /// Carries out step i: from the current state when `live`, else rebuilt from its run's start.
+  void enter_lesson_step(std::size_t i, bool live);
   QDockWidget* settings_dock_ = nullptr;
   double base_point_size_ = 9.0;
   std::vector<QActionGroup*> presentation_actions_;

@@ -163,6 +163,13 @@ void SimulationWorker::tick() {
   last_wall_s_ = now;
   if (!running_) return;
   const double t0 = sim_->time_s();
+  if (std::isfinite(stop_at_s_) && t0 >= stop_at_s_ * (1.0 - 1e-12)) {
+    running_ = false;
+    stop_at_s_ = std::numeric_limits<double>::quiet_NaN();
+    emit stopped_at(t0);
+    emit_status();
+    return;
+  }
   const double end = sim_->scenario().duration_s;
   if (!run_past_end_ && t0 >= end * (1.0 - 1e-12)) {
     running_ = false;
@@ -174,6 +181,7 @@ void SimulationWorker::tick() {
   // not make it jump.
   double target = t0 + speed_ * std::min(dt_wall, 0.1);
   if (!run_past_end_) target = std::min(target, end);
+  if (std::isfinite(stop_at_s_)) target = std::min(target, stop_at_s_);
   advance(target);
   const double done = sim_->time_s() - t0;
   const double factor = dt_wall > 0.0 ? done / dt_wall : 0.0;

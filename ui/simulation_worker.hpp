@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <limits>
 #include <memory>
 
 #include "core/scenario.hpp"
@@ -45,6 +46,8 @@ class SimulationWorker : public QObject {
   void set_speed(double factor);  ///< 0.1× … 100× real time.
   /// Off (the default): running stops at the scenario's duration_s, with `reached_end`.
   void set_run_past_end(bool on) { run_past_end_ = on; }
+  /// Running pauses at t_s (a lesson's "run to"), with `stopped_at`; NaN: no such stop.
+  void set_stop_at(double t_s) { stop_at_s_ = t_s; }
   void step_once(double dt_s);  ///< Advances by dt_s while paused.
   void reset();
   void run_until(double t_s);  ///< As fast as it can, then pauses (screenshots, tests).
@@ -74,6 +77,8 @@ class SimulationWorker : public QObject {
   void restarted(const smarm::Scenario& scenario);
   /// Running reached the scenario's duration and stopped there.
   void reached_end(double t_s);
+  /// Running reached the time set_stop_at() asked for, and paused there.
+  void stopped_at(double t_s);
   /// A change was applied (gains, parameters, reference): what the simulator now runs.
   void applied(const smarm::Scenario& scenario, double t_s);
 
@@ -102,6 +107,7 @@ class SimulationWorker : public QObject {
 
   std::unique_ptr<Simulator> sim_;
   bool run_past_end_ = false;
+  double stop_at_s_ = std::numeric_limits<double>::quiet_NaN();
   SampleBuffer* buffer_;
   std::vector<SampleBuffer*> compare_buffers_;
   std::vector<std::unique_ptr<Simulator>> companions_;

@@ -54,10 +54,10 @@ TEST(Lesson, ABadLessonNamesTheStepAndTheKey) {
 }
 
 TEST(Lesson, AssignmentsApplyInOrder) {
-  const Lesson l = lesson_from_json(
-      json::parse(R"({"title": "t", "steps": [{"text": "x", "preset": "step",
+  const Lesson l =
+      lesson_from_json(json::parse(R"({"title": "t", "steps": [{"text": "x", "preset": "step",
                       "set": ["controller.K=5", "controller.K=6", "plant.T_amb_C=30"]}]})"),
-      "l.json");
+                       "l.json");
   Scenario s = apply_assignments(Scenario{}, l.steps[0].set, "here");
   EXPECT_EQ(s.controller["K"], 6.0);
   EXPECT_EQ(s.plant.T_amb_C, 30.0);

@@ -26,6 +26,7 @@
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
 #include "ui/labeled_slider.hpp"
+#include "ui/lesson_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot_panel.hpp"
 #include "ui/signal_editor.hpp"
@@ -379,6 +380,51 @@ class ControlsTruthTest : public QObject {
     full->trigger();
     QTRY_VERIFY(!(w.windowState() & Qt::WindowFullScreen));
     w.set_presentation("both", 1.0);  // the settings persist: leave them as found
+  }
+
+  // Every lesson that comes with the workbench runs to its end, step by step, as a teacher
+  // would click through it, and each step leaves what it says.
+  void everyBuiltInLessonRunsToItsEnd() {
+    const auto lessons = MainWindow::builtin_lessons();
+    QCOMPARE(lessons.size(), std::size_t{4});
+    for (const smarm::Lesson& lesson : lessons) {
+      MainWindow w(smarm::load_preset("paper-tracking"), false);
+      w.show();
+      w.set_speed(100.0);
+      w.open_lesson(lesson);
+      QVERIFY(w.lesson_panel()->isVisible());
+      for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
+        if (i > 0) w.lesson_next();
+        QCOMPARE(w.lesson_step(), i);
+        const smarm::LessonStep& st = lesson.steps[i];
+        if (st.preset) {
+          QTRY_COMPARE(QString::fromStdString(w.scenario().name),
+                       QString::fromStdString(*st.preset));
+        }
+        if (st.run_to_s) {
+          QTRY_VERIFY_WITH_TIMEOUT(
+              !w.history().empty() && w.history().latest().t_s >= *st.run_to_s - 1e-9, 20000);
+          QTRY_VERIFY(!w.running());
+          QCOMPARE(w.history().latest().t_s, *st.run_to_s);  // paused exactly there
+        }
+        const smarm::Scenario expected = smarm::apply_assignments(w.scenario(), st.set, "test");
+        QVERIFY2(w.scenario() == expected, qPrintable(QString::fromStdString(lesson.title)));
+        if (st.highlight) QVERIFY2(w.control_dock()->highlighted(), st.highlight->c_str());
+        QVERIFY2(w.last_failure().isEmpty(), qPrintable(w.last_failure()));
+      }
+      QVERIFY(!w.lesson_panel()->next_button()->isEnabled());
+      if (lesson.title.rfind("3.", 0) == 0) {
+        // The gentler gains end the limit cycle: settled within 0.5° of 30° at the end.
+        QVERIFY2(std::abs(w.history().latest().theta_deg - 30.0) < 0.5,
+                 qPrintable(QString::number(w.history().latest().theta_deg)));
+        // Back: the step before, as it ended (the paper's gains, t = 30 s).
+        w.lesson_back();
+        QTRY_VERIFY(!w.history().empty() && w.history().latest().t_s == 30.0 &&
+                    w.scenario().controller["K"] == 10.0);
+      }
+      w.close_lesson();
+      QVERIFY(!w.lesson());
+    }
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
