@@ -43,27 +43,19 @@ gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 if(SMARM_BUILD_GUI)
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
   find_program(XVFB_RUN xvfb-run REQUIRED)
-  add_executable(smarm_ui_tests ui/workbench_test.cpp)
-  set_target_properties(smarm_ui_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(smarm_ui_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
-  add_test(NAME ui.workbench
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_tests>)
-  # xvfb-run -a can pick the same display number when two start at once: one at a time.
-  set_tests_properties(ui.workbench PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
-
-  add_executable(smarm_ui_compare_tests ui/compare_mode_test.cpp)
-  set_target_properties(smarm_ui_compare_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(smarm_ui_compare_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
-  add_test(NAME ui.compare_mode
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_compare_tests>)
-  set_tests_properties(ui.compare_mode PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
-
-  add_executable(smarm_ui_controls_tests ui/controls_truth_test.cpp)
-  set_target_properties(smarm_ui_controls_tests PROPERTIES AUTOMOC ON)
-  target_link_libraries(smarm_ui_controls_tests PRIVATE smarm_ui smarm_warnings Qt5::Test)
-  add_test(NAME ui.controls_truth
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:smarm_ui_controls_tests>)
-  set_tests_properties(ui.controls_truth PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+  # A QtTest suite of the window: its own executable, run under its own X server. xvfb-run -a
+  # can pick the same display number when two start at once: one at a time.
+  function(smarm_ui_test name target source)
+    add_executable(${target} ${source})
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_link_libraries(${target} PRIVATE smarm_ui smarm_warnings Qt5::Test)
+    add_test(NAME ${name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
+    set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+  endfunction()
+  smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
+  smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
+  smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
