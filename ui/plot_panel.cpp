@@ -79,12 +79,16 @@ constexpr std::size_t kMaxPointsPerCurve = 4000;
 // Reads values under the cursor with their units; zooms with a rubber band.
 class Zoomer : public QwtPlotZoomer {
  public:
-  Zoomer(QWidget* canvas, QString x_name, QString x_unit, QString y_name, QString y_unit)
+  /// `values_at(t)`, if given, reads the plot's curves at the cursor's time ("θ = 30.1°,
+  /// θ_d = 30.0°") instead of the pointer's height.
+  Zoomer(QWidget* canvas, QString x_name, QString x_unit, QString y_name, QString y_unit,
+         std::function<QString(double)> values_at = {})
       : QwtPlotZoomer(canvas),
         x_name_(std::move(x_name)),
         x_unit_(std::move(x_unit)),
         y_name_(std::move(y_name)),
-        y_unit_(std::move(y_unit)) {
+        y_unit_(std::move(y_unit)),
+        values_at_(std::move(values_at)) {
     setTrackerMode(QwtPicker::AlwaysOn);
     setRubberBandPen(QPen(QColor(40, 40, 40), 1, Qt::DashLine));
     setTrackerPen(QPen(QColor(20, 20, 20)));
@@ -92,6 +96,15 @@ class Zoomer : public QwtPlotZoomer {
 
  protected:
   QwtText trackerTextF(const QPointF& p) const override {
+    if (values_at_) {
+      const QString values = values_at_(p.x());
+      if (!values.isEmpty()) {
+        QwtText t(
+            QString("%1 = %2 %3:  %4").arg(x_name_).arg(p.x(), 0, 'f', 2).arg(x_unit_, values));
+        t.setBackgroundBrush(QColor(255, 255, 255, 210));
+        return t;
+      }
+    }
     QwtText t(QString("%1 = %2 %3,  %4 = %5 %6")
                   .arg(x_name_)
                   .arg(p.x(), 0, 'f', 2)
@@ -105,6 +118,7 @@ class Zoomer : public QwtPlotZoomer {
 
  private:
   QString x_name_, x_unit_, y_name_, y_unit_;
+  std::function<QString(double)> values_at_;
 };
 
 class Magnifier : public QwtPlotMagnifier {
@@ -275,13 +289,15 @@ void PlotPanel::build_time_plots() {
       plot->setAxisScale(QwtPlot::yLeft, spec.y_min, spec.y_max, spec.y_step);
     }
     add_legend(plot);
-    auto* zoomer = new Zoomer(plot->canvas(), "t", "s", spec.cursor_name, spec.cursor_unit);
+    auto* zoomer = new Zoomer(plot->canvas(), "t", "s", spec.cursor_name, spec.cursor_unit,
+                              [this, i](double t) { return values_at(i, t); });
     zoomers_.push_back(zoomer);
     connect(zoomer, &QwtPlotZoomer::zoomed, this, [this, plot](const QRectF&) { inspect(plot); });
     auto* panner = new QwtPlotPanner(plot->canvas());
     panner->setMouseButton(Qt::MiddleButton);
     connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) { inspect(plot); });
-    new Magnifier(plot->canvas(), [this] { set_scrolling_paused(true); });
+    // The wheel zooms the time axis of every plot together, as a box zoom does.
+    new Magnifier(plot->canvas(), [this, plot] { inspect(plot); });
     layout->addWidget(plot, spec.stretch);
   }
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
@@ -293,6 +309,26 @@ void PlotPanel::build_time_plots() {
 
 QwtPlot* PlotPanel::plot(int index) const {
   return index == kXYPlot ? xy_plot_ : plots_.at(static_cast<std::size_t>(index));
+}
+
+QString PlotPanel::values_at(std::size_t plot, double t_s) const {
+  const auto& s = history_->samples();
+  if (s.empty() || t_s < s.front().t_s || t_s > s.back().t_s) return {};
+  std::size_t i = std::min(s.size() - 1, history_->lower_index(t_s));
+  if (i > 0 && t_s - s[i - 1].t_s < s[i].t_s - t_s) --i;  // the nearer sample
+  const PlotSpec& spec = time_plot_specs().at(plot);
+  QStringList parts;
+  for (const CurveSpec& c : spec.curves) {
+    const double v = s[i].*curve_member(c);
+    if (!std::isfinite(v)) continue;
+    const QString name = c.legend.section(' ', 0, 0);  // "θ_d (reference)" → "θ_d"
+    parts << QString("%1 = %2%3%4")
+                 .arg(name)
+                 .arg(v, 0, 'f', 2)
+                 .arg(spec.cursor_unit == "°" || spec.cursor_unit.isEmpty() ? "" : " ")
+                 .arg(spec.cursor_unit);
+  }
+  return parts.join(",  ");
 }
 
 void PlotPanel::inspect(QwtPlot* source) {

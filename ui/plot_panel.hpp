@@ -103,6 +103,9 @@ class PlotPanel : public QWidget {
   std::size_t compared_count() const { return compared_.size(); }
 
   QwtPlot* plot(int index) const;
+  /// What the cursor reads on time plot `plot` at t: its curves' values at the sample
+  /// nearest t, with units ("θ = 30.12°,  θ_d = 30.00°"); empty outside the run.
+  QString values_at(std::size_t plot, double t_s) const;
   std::size_t time_plot_count() const { return plots_.size(); }
   /// The time plots' own widget, without the XY plot (which the window places elsewhere).
   QWidget* xy_widget() const { return xy_box_; }

@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QWheelEvent>
 #include <QtTest/QtTest>
 #include <cmath>
 #include <fstream>
@@ -394,9 +395,12 @@ class ControlsTruthTest : public QObject {
       w.open_lesson(lesson);
       QVERIFY(w.lesson_panel()->isVisible());
       for (std::size_t i = 0; i < lesson.steps.size(); ++i) {
+        const int restarts = w.restarts();
         if (i > 0) w.lesson_next();
         QCOMPARE(w.lesson_step(), i);
         const smarm::LessonStep& st = lesson.steps[i];
+        // A step that loads starts a new run (the old one may have the same name and time).
+        if (i > 0 && (st.preset || st.scenario)) QTRY_VERIFY(w.restarts() > restarts);
         if (st.preset) {
           QTRY_COMPARE(QString::fromStdString(w.scenario().name),
                        QString::fromStdString(*st.preset));
@@ -424,6 +428,33 @@ class ControlsTruthTest : public QObject {
       }
       w.close_lesson();
       QVERIFY(!w.lesson());
+    }
+  }
+
+  void theCursorReadsTheCurvesAndTheWheelZoomsEveryTimeAxis() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.run_until(30.0);
+    w.drain_samples();
+    smarm::ui::PlotPanel* panel = w.plot_panel();
+    // At t = 15 s the sine is at its top: θ_d = 30° + 15° = 45°.
+    const smarm::Sample& at = w.history().samples()[1500];
+    QCOMPARE(at.t_s, 15.0);
+    QCOMPARE(panel->values_at(0, 15.001),
+             QString("θ = %1°,  θ_d = 45.00°").arg(at.theta_deg, 0, 'f', 2));
+    QCOMPARE(panel->values_at(2, 15.0), QString("T = %1 °C").arg(at.temperature_C, 0, 'f', 2));
+    QVERIFY(panel->values_at(0, 31.0).isEmpty());  // beyond the run
+    // The wheel over the voltage plot zooms the time axis of all four.
+    QwtPlot* voltage = panel->plot(1);
+    const QPoint centre = voltage->canvas()->rect().center();
+    QWheelEvent wheel(centre, voltage->canvas()->mapToGlobal(centre), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(voltage->canvas(), &wheel);
+    const QwtInterval x = voltage->axisInterval(QwtPlot::xBottom);
+    QVERIFY(std::abs(x.width() - 60.0) > 1.0);  // zoomed from the 60 s window
+    for (int i = 0; i < 4; ++i) {
+      QCOMPARE(panel->plot(i)->axisInterval(QwtPlot::xBottom).minValue(), x.minValue());
+      QCOMPARE(panel->plot(i)->axisInterval(QwtPlot::xBottom).maxValue(), x.maxValue());
     }
   }
 
