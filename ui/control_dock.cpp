@@ -214,13 +214,12 @@ QWidget* ControlDock::highlight(const std::string& key) {
     highlighted_ = reference_box_;
   }
   if (highlighted_) {
+    // The frame on the control itself, not on the spin boxes and sliders inside it.
+    if (highlighted_->objectName().isEmpty()) highlighted_->setObjectName("highlighted");
     highlighted_->setAttribute(Qt::WA_StyledBackground, true);
-    highlighted_->setStyleSheet(
-        QString("#%1 { border: 3px solid #f0a000; border-radius: 4px; "
-                "background: #fff4d0; }")
-            .arg(highlighted_->objectName().isEmpty()
-                     ? (highlighted_->setObjectName("highlighted"), QString("highlighted"))
-                     : highlighted_->objectName()));
+    highlighted_->setStyleSheet(QString("#%1 { border: 3px solid #f0a000; border-radius: 4px; "
+                                        "background: #fff4d0; }")
+                                    .arg(highlighted_->objectName()));
   }
   return highlighted_;
 }

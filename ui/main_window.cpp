@@ -900,10 +900,10 @@ void MainWindow::show_scenario(const Scenario& s) {
   update_title();
 }
 
-void MainWindow::update_compared_plots(bool force) {
+void MainWindow::update_compared_plots() {
   const std::vector<std::string> labels =
       comparing() && !replay_ ? comparison_labels(scenario_.compare) : std::vector<std::string>{};
-  if (labels == plotted_labels_ && !force) return;
+  if (labels == plotted_labels_) return;
   // Entering Compare mode shows its tab: the controllers and their metrics.
   if (plotted_labels_.empty() && !labels.empty()) settings_tabs_->setCurrentIndex(2);
   plotted_labels_ = labels;

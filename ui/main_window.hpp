@@ -175,7 +175,7 @@ class MainWindow : public QMainWindow {
   void recompute_peak();
   void update_scrubber();
   /// The plots draw the runs of the compare list (a change of its kinds or size only).
-  void update_compared_plots(bool force = false);
+  void update_compared_plots();
   void update_compare_metrics();
   void fit_dock_width();
   /// The runs to export: the scenario's, and in Compare mode the others (in `range` only).
