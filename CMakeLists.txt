@@ -55,6 +55,9 @@ if(SMARM_BUILD_GUI)
   find_package(Qwt 6.1 REQUIRED)
   find_package(OpenGL REQUIRED)
   find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)
+  # Recordings (ui/video_encoder.hpp): FFmpeg's libraries, which have no CMake package.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 endif()
 
 add_subdirectory(core)

@@ -6,14 +6,17 @@
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "core/file_io.hpp"
 #include "core/presets.hpp"
 #include "core/scenario.hpp"
 #include "smarm_version.hpp"
 #include "ui/main_window.hpp"
+#include "ui/video_encoder.hpp"
 
 namespace {
 
@@ -34,6 +37,21 @@ struct Options {
                                 "SECONDS"};
   QCommandLineOption plot_window{"plot-window", "Seconds of history the plots show (default 60)",
                                  "SECONDS", "60"};
+  QCommandLineOption record{"record",
+                            "Record a video (.mp4 H.264, .webm VP9 or .gif) of the run from "
+                            "--from to --to at --fps, --speed simulated seconds per second of "
+                            "video, and exit",
+                            "OUT"};
+  QCommandLineOption from{"from", "Simulated time the recording starts, seconds (default 0)",
+                          "SECONDS", "0"};
+  QCommandLineOption to{"to", "Simulated time the recording ends, seconds (default 60)", "SECONDS",
+                        "60"};
+  QCommandLineOption fps{"fps", "Frames per second of the recording, 1 … 60 (default 30)", "N",
+                         "30"};
+  QCommandLineOption part{"record-part",
+                          "What the recording shows: window, scene (the 3D view and the X–Y "
+                          "plot) or plots (default window)",
+                          "PART", "window"};
 
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
@@ -42,12 +60,15 @@ struct Options {
         "  smarm-workbench\n"
         "  smarm-workbench --preset paper-hysteresis\n"
         "  smarm-workbench my-scenario.json --speed 10\n"
-        "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90");
+        "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90\n"
+        "  smarm-workbench --preset paper-tracking --record out.mp4 --from 0 --to 60 --fps 30 "
+        "--speed 5");
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
                               "[FILE]");
-    cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window});
+    cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window, record, from,
+                    to, fps, part});
   }
 };
 
@@ -58,6 +79,86 @@ bool asks_for_text_only(int argc, char** argv) {
       return true;
   }
   return false;
+}
+
+// Parses a number option in [lo, hi]; nothing (with the message printed) when it is not.
+std::optional<double> number_option(const QCommandLineParser& cli, const QCommandLineOption& o,
+                                    double lo, double hi, const char* expected) {
+  bool ok = false;
+  const double v = cli.value(o).toDouble(&ok);
+  if (ok && v >= lo && v <= hi) return v;
+  std::fprintf(stderr, "smarm-workbench: error: --%s %s: expected %s\n",
+               qPrintable(o.names().back()), qPrintable(cli.value(o)), expected);
+  return std::nullopt;
+}
+
+// --record: frame k shows simulated time from + k·speed/fps, so the video plays the run at
+// exactly `speed` simulated seconds per second, however long each frame takes to draw.
+int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
+                 const Options& opts, double speed, double window_s) {
+  const auto from = number_option(cli, opts.from, 0.0, 1e6, "seconds in [0, 1e6]");
+  const auto to = number_option(cli, opts.to, 0.0, 1e6, "seconds in [0, 1e6]");
+  const auto fps = number_option(cli, opts.fps, smarm::ui::kMinVideoFps, smarm::ui::kMaxVideoFps,
+                                 "a frame rate of 1 … 60 fps");
+  if (!from || !to || !fps) return 2;
+  if (!(*to > *from)) {
+    std::fprintf(stderr, "smarm-workbench: error: --to %s: must be after --from %s\n",
+                 qPrintable(cli.value(opts.to)), qPrintable(cli.value(opts.from)));
+    return 2;
+  }
+  const auto part = smarm::ui::record_part_of(cli.value(opts.part));
+  if (!part) {
+    std::fprintf(stderr,
+                 "smarm-workbench: error: --record-part %s: expected window, scene or plots\n",
+                 qPrintable(cli.value(opts.part)));
+    return 2;
+  }
+  const int rate = static_cast<int>(std::lround(*fps));
+  const double frames_exact = (*to - *from) * rate / speed;
+  constexpr double kMaxFrames = 60.0 * 60 * 60;  // an hour at 60 fps
+  if (frames_exact > kMaxFrames) {
+    std::fprintf(stderr,
+                 "smarm-workbench: error: --from %s --to %s at --speed %s and --fps %d is %.0f "
+                 "frames, more than %.0f (raise --speed or lower --fps)\n",
+                 qPrintable(cli.value(opts.from)), qPrintable(cli.value(opts.to)),
+                 qPrintable(cli.value(opts.speed)), rate, frames_exact, kMaxFrames);
+    return 2;
+  }
+  const int frames = std::max(1, static_cast<int>(std::lround(frames_exact)));
+  const QString out = cli.value(opts.record);
+
+  smarm::ui::MainWindow window(scenario, /*start_running=*/false);
+  window.set_plot_window(window_s);
+  window.show();
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  try {
+    // The file is checked (and its temporary made) before the run.
+    auto video =
+        std::make_unique<smarm::ui::VideoEncoder>(out, window.render_part(*part).size(), rate);
+    for (int k = 0; k < frames; ++k) {
+      const double t = *from + k * speed / rate;
+      window.run_until(t);
+      if (!window.last_failure().isEmpty()) {
+        std::fprintf(stderr, "smarm-workbench: error: --record at t = %.2f s: %s\n", t,
+                     qPrintable(window.last_failure()));
+        return 3;  // the encoder's temporary goes with it: no half video
+      }
+      video->add_frame(window.render_part(*part));
+    }
+    video->finish();
+    std::fprintf(stderr,
+                 "smarm-workbench: recorded %s: %d frames, %dx%d, %.1f s of video for %.1f … "
+                 "%.1f s simulated (%s)\n",
+                 qPrintable(out), video->frames(), video->size().width(), video->size().height(),
+                 static_cast<double>(frames) / rate, *from, *from + (frames - 1) * speed / rate,
+                 qPrintable(smarm::ui::video_format_name(video->format())));
+  } catch (const smarm::ui::VideoError& e) {
+    std::fprintf(stderr, "smarm-workbench: error: --record %s\n", e.what());
+    return 2;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -93,7 +194,8 @@ int main(int argc, char** argv) {
   QCommandLineParser cli;
   opts.add_to(cli);
   cli.process(app);
-  const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window] = opts;
+  const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window, record, from, to,
+               fps, part] = opts;
 
   smarm::Scenario scenario;
   try {
@@ -167,6 +269,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "smarm-workbench: error: --plot-window %s: expected 5 … 3600 s\n",
                  qPrintable(cli.value(plot_window)));
     return 2;
+  }
+  if (cli.isSet(record)) {
+    return record_video(scenario, cli, opts, factor, window_s);
   }
   smarm::ui::MainWindow window(scenario, !cli.isSet(paused));
   window.set_speed(factor);

@@ -30,7 +30,7 @@ install(FILES ${generated}/smarm.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 set(doc ${CMAKE_INSTALL_DATADIR}/doc/smarm)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model.md
               ${PROJECT_SOURCE_DIR}/docs/paper.md ${PROJECT_SOURCE_DIR}/docs/architecture.md
-              ${PROJECT_SOURCE_DIR}/docs/lessons.md
+              ${PROJECT_SOURCE_DIR}/docs/lessons.md ${PROJECT_SOURCE_DIR}/docs/recording.md
         DESTINATION ${doc})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${doc})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/debian/copyright ${generated}/changelog.gz

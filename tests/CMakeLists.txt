@@ -64,6 +64,15 @@ if(SMARM_BUILD_GUI)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/screenshot_test.cmake)
   set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120 RESOURCE_LOCK xvfb)
 
+  # Recordings for slides, headless, checked with FFmpeg's own ffprobe.
+  find_program(FFPROBE ffprobe REQUIRED)
+  find_program(FFMPEG ffmpeg REQUIRED)
+  add_test(NAME ui.record
+           COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
+                   -DFFPROBE=${FFPROBE} -DFFMPEG=${FFMPEG} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/record-test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/record_test.cmake)
+  set_tests_properties(ui.record PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+
   # The Debian package: built, unpacked and run; installed with apt, run and purged.
   foreach(mode unpack apt)
     add_test(NAME packaging.deb_${mode}

@@ -34,14 +34,16 @@ add_library(smarm_ui STATIC
   main_window.cpp
   parameter_editor.cpp
   pinned_runs.cpp
+  recorder.cpp
   replay.cpp
   scenario_file.cpp
   settings_undo.cpp
   signal_editor.cpp
   simulation_worker.cpp
+  video_encoder.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 set_target_properties(smarm_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(smarm_ui SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(smarm_ui
   PUBLIC smarm_plots ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL
-  PRIVATE smarm_warnings)
+  PRIVATE smarm_warnings PkgConfig::LIBAV)

@@ -15,6 +15,7 @@
 #include "ui/figure.hpp"
 #include "ui/pinned_runs.hpp"
 #include "ui/plot_panel.hpp"
+#include "ui/recorder.hpp"
 #include "ui/replay.hpp"
 #include "ui/run_history.hpp"
 #include "ui/sample_buffer.hpp"
@@ -62,6 +63,16 @@ class MainWindow : public QMainWindow {
   void run_until(double t_s);
   /// The whole window as a picture, with the 3D view's overlay.
   QImage render_window();
+  /// A part of the window as a picture (what a recording shows).
+  QImage render_part(RecordPart part);
+
+  // Recordings (docs/recording.md): File ▸ Record video, the toolbar's Record.
+  /// Starts recording; false with the reason (nothing started) when it cannot.
+  bool start_recording(const RecordingRequest& request, QString* error = nullptr);
+  /// Stops and saves; false with the reason (no file left) when it cannot.
+  bool stop_recording(QString* error = nullptr);
+  bool recording() const { return recorder_->active(); }
+  QAction* record_action() const { return record_; }
   /// Moves everything the simulation has produced into the plots and the 3D view now.
   void drain_samples();
 
@@ -237,6 +248,11 @@ class MainWindow : public QMainWindow {
   QAction* step_ = nullptr;
   QAction* reset_ = nullptr;
   QAction* run_past_end_ = nullptr;
+  QAction* record_ = nullptr;
+  LiveRecorder* recorder_ = nullptr;
+  QLabel* status_record_ = nullptr;
+  void update_record_status();
+  QImage render_widget(QWidget* widget);
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
   QString shown_parts_ = "both";

@@ -10,8 +10,10 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QSlider>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -33,6 +35,7 @@
 #include "ui/signal_editor.hpp"
 
 using smarm::ui::MainWindow;
+using smarm::ui::RecordPart;
 
 namespace {
 
@@ -347,6 +350,57 @@ class ControlsTruthTest : public QObject {
     view.set_state(a);
     QVERIFY(view.warnings().front().contains("through an end stop"));
     QVERIFY(view.part_labels());
+  }
+
+  // Issue 10 §5: File ▸ Record video records what the audience sees, at the pace it ran.
+  void aRecordingFromTheWindowKeepsTheWallClockPace() {
+    const QString ffprobe = QStandardPaths::findExecutable("ffprobe");
+    QVERIFY2(!ffprobe.isEmpty(), "ffprobe is missing: bash packaging/install-deps.sh");
+    QTemporaryDir dir;
+    MainWindow w(smarm::load_preset("paper-tracking"), true);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QString error;
+    // Refused: an unknown format, a hidden part; nothing starts, the button stays up.
+    QVERIFY(!w.start_recording({dir.filePath("talk.avi"), RecordPart::window, 10}, &error));
+    QVERIFY2(error.contains(".avi"), qPrintable(error));
+    QVERIFY(!w.recording() && !w.record_action()->isChecked());
+    w.set_presentation("plots", 1.0);
+    QVERIFY(!w.start_recording({dir.filePath("talk.mp4"), RecordPart::scene, 10}, &error));
+    QVERIFY2(error.contains("hidden"), qPrintable(error));
+    w.set_presentation("both", 1.0);
+
+    const QString path = dir.filePath("talk.mp4");
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY2(w.start_recording({path, RecordPart::plots, 10}, &error), qPrintable(error));
+    QVERIFY(w.recording() && w.record_action()->isChecked());
+    QTest::qWait(1500);
+    const double elapsed = clock.elapsed() / 1000.0;
+    QVERIFY2(w.stop_recording(&error), qPrintable(error));
+    QVERIFY(!w.recording() && !w.record_action()->isChecked());
+    QVERIFY(w.statusBar()->currentMessage().contains("talk.mp4"));
+
+    QProcess probe;
+    probe.start(ffprobe, {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                          "stream=codec_name,width,height,nb_read_frames", "-of",
+                          "default=noprint_wrappers=1", path});
+    QVERIFY(probe.waitForFinished(30000));
+    QMap<QString, QString> info;
+    for (const QString& line : QString::fromUtf8(probe.readAllStandardOutput()).split('\n')) {
+      const int eq = line.indexOf('=');
+      if (eq > 0) info[line.left(eq)] = line.mid(eq + 1).trimmed();
+    }
+    QCOMPARE(info["codec_name"], QString("h264"));
+    QCOMPARE(info["width"].toInt(), w.plot_panel()->width() & ~1);
+    QCOMPARE(info["height"].toInt(), w.plot_panel()->height() & ~1);
+    // A frame every 0.1 s of the clock (the first at 0), repeated when drawing fell behind.
+    const int frames = info["nb_read_frames"].toInt();
+    const int due = static_cast<int>(elapsed * 10.0) + 1;
+    QVERIFY2(frames >= due - 1 && frames <= due + 2,
+             qPrintable(QString("%1 frames for %2 s").arg(frames).arg(elapsed)));
+    // Nothing beside the video: the temporary was renamed.
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"talk.mp4"});
   }
 
   void presentationScalesTheTextAndShowsWhatIsAsked() {
