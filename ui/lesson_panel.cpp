@@ -57,7 +57,12 @@ void LessonPanel::show_step(const Lesson* lesson, std::size_t index) {
   }
   title_->setText(QString::fromStdString(lesson->title));
   counter_->setText(QString("Step %1 of %2").arg(index + 1).arg(lesson->steps.size()));
-  text_->setHtml(QString::fromStdString(lesson->steps.at(index).text));
+  const QString text = QString::fromStdString(lesson->steps.at(index).text);
+  if (lesson->markdown) {
+    text_->setMarkdown(text);  // GitHub's dialect: inline HTML such as <sub> is kept
+  } else {
+    text_->setHtml(text);
+  }
   back_->setEnabled(index > 0);
   next_->setEnabled(index + 1 < lesson->steps.size());
   close_->setEnabled(true);

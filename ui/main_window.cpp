@@ -625,7 +625,7 @@ void MainWindow::build_actions() {
   QAction* lesson_file = lessons->addAction("Open a lesson &file…");
   connect(lesson_file, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open a lesson", QString(),
-                                                      "Lessons (*.json);;All files (*)");
+                                                      "Lessons (*.json *.md);;All files (*)");
     if (path.isEmpty()) return;
     try {
       const Lesson l = load_lesson_file(path.toStdString());
@@ -715,12 +715,15 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
 std::vector<Lesson> MainWindow::builtin_lessons() {
   init_resources();
   std::vector<Lesson> out;
-  for (const QString& name : QDir(":/lessons").entryList({"*.json"}, QDir::Files, QDir::Name)) {
+  for (const QString& name :
+       QDir(":/lessons").entryList({"*.json", "*.md"}, QDir::Files, QDir::Name)) {
     QFile f(":/lessons/" + name);
     if (!f.open(QIODevice::ReadOnly)) continue;
+    const std::string text = f.readAll().toStdString();
     try {
-      out.push_back(
-          lesson_from_json(nlohmann::json::parse(f.readAll().toStdString()), name.toStdString()));
+      out.push_back(name.endsWith(".md")
+                        ? lesson_from_markdown(text, name.toStdString())
+                        : lesson_from_json(nlohmann::json::parse(text), name.toStdString()));
     } catch (const std::exception&) {  // a test reads every built-in lesson
     }
   }
@@ -757,6 +760,7 @@ void MainWindow::enter_lesson_step(std::size_t i, bool live) {
   lesson_step_ = i;
   lesson_panel_->show_step(&*lesson_, i);
   set_running(false);
+  statusBar()->clearMessage();  // "Paused at …" belonged to the step before
   // The run a step belongs to starts at the last step at or before it that loads one.
   std::size_t first = i;
   while (!steps[first].preset && !steps[first].scenario) --first;

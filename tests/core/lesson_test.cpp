@@ -53,6 +53,79 @@ TEST(Lesson, ABadLessonNamesTheStepAndTheKey) {
             "and within it (60 s)");
 }
 
+std::string markdown_error_of(const std::string& text) {
+  try {
+    lesson_from_markdown(text, "l.md");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The Markdown form reads to what the same lesson in JSON reads to, with its text kept
+// as Markdown.
+TEST(Lesson, AMarkdownLessonReadsAsItsJson) {
+  const Lesson md = lesson_from_markdown(R"(---
+title: A step
+summary: The limit cycle
+---
+
+preset: step
+
+The **step**, with M<sub>s</sub>.
+
+Two paragraphs.
+---
+set: controller.K=5
+set: controller.alpha=1
+highlight: controller.K
+run_to_s: 30
+
+Note: gentler gains.
+)",
+                                         "l.md");
+  const Lesson js =
+      lesson_from_json(json::parse(R"({"title": "A step", "summary": "The limit cycle",
+      "steps": [{"preset": "step", "text": "The **step**, with M<sub>s</sub>.\n\nTwo paragraphs."},
+                {"set": ["controller.K=5", "controller.alpha=1"], "highlight": "controller.K",
+                 "run_to_s": 30, "text": "Note: gentler gains."}]})"),
+                       "l.json");
+  EXPECT_TRUE(md.markdown);
+  EXPECT_FALSE(js.markdown);
+  EXPECT_EQ(md.title, js.title);
+  EXPECT_EQ(md.summary, js.summary);
+  ASSERT_EQ(md.steps.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(md.steps[i].text, js.steps[i].text) << i;
+    EXPECT_EQ(md.steps[i].preset, js.steps[i].preset) << i;
+    EXPECT_EQ(md.steps[i].set, js.steps[i].set) << i;
+    EXPECT_EQ(md.steps[i].run_to_s, js.steps[i].run_to_s) << i;
+    EXPECT_EQ(md.steps[i].highlight, js.steps[i].highlight) << i;
+  }
+}
+
+TEST(Lesson, ABadMarkdownLessonNamesTheLine) {
+  EXPECT_EQ(markdown_error_of("title: t\n"),
+            "l.md:1: a Markdown lesson opens with a front matter: a line ---, title: …, a line "
+            "---");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n"),
+            "l.md:2: the front matter has no closing --- line");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\nauthor: me\n---\n"),
+            "l.md:3: the front matter takes title: and summary: lines, not \"author: me\"");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n---\npreset: step\nrun_to_s: soon\n\nx\n"),
+            "l.md:5: run_to_s: \"soon\" is not seconds");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n---\npreset: step\npreset: step\n\nx\n"),
+            "l.md:5: preset: given twice in the step");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n---\npreset: step\n---\n"),
+            "l.md:4: a step needs text after its key lines");
+  // The checks of the JSON form apply, naming the step.
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n---\nSome text.\n"),
+            "l.md: steps[0]: the first step must load a preset or a scenario");
+  EXPECT_NE(markdown_error_of("---\ntitle: t\n---\nscenario: /nonexistent.json\n\nx\n")
+                .find("l.md:4: scenario: "),
+            std::string::npos);
+}
+
 TEST(Lesson, AssignmentsApplyInOrder) {
   const Lesson l =
       lesson_from_json(json::parse(R"({"title": "t", "steps": [{"text": "x", "preset": "step",
