@@ -8,6 +8,7 @@ add_library(smarm_plots STATIC
   figure.cpp
   hysteresis_figure.cpp
   plot_panel.cpp
+  pop_out_window.cpp
   plot_specs.cpp)
 set_target_properties(smarm_plots PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_include_directories(smarm_plots PUBLIC ${PROJECT_SOURCE_DIR})

@@ -150,6 +150,7 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
 
 MainWindow::~MainWindow() {
   frame_timer_->stop();
+  plots_->close_pop_outs();  // their plots go back, to be deleted with the window
   // The worker and its timer belong to the simulation thread: delete them there.
   SimulationWorker* w = worker_;
   QMetaObject::invokeMethod(
@@ -591,7 +592,7 @@ void MainWindow::build_actions() {
   }
   connect(shown, &QActionGroup::triggered, this,
           [this](QAction* a) { set_presentation(a->data().toString(), text_scale()); });
-  QMenu* sizes = view->addMenu("&Text size");
+  QMenu* sizes = view->addMenu("&Text and line size");
   auto* sized = new QActionGroup(this);
   for (const double f : {1.0, 1.5, 2.0, 2.5}) {
     QAction* a = sizes->addAction(QString("%1 %").arg(f * 100.0, 0, 'f', 0));
@@ -601,6 +602,39 @@ void MainWindow::build_actions() {
   }
   connect(sized, &QActionGroup::triggered, this,
           [this](QAction* a) { set_presentation(shown_parts_, a->data().toDouble()); });
+  // One plot large (double-click a plot does the same), or in a window of its own.
+  QMenu* enlarge = view->addMenu("&Enlarge a plot");
+  auto* enlarged = new QActionGroup(this);
+  const auto& specs = time_plot_specs();
+  for (int i = -1; i < static_cast<int>(specs.size()); ++i) {
+    QAction* a = enlarge->addAction(i < 0 ? QString("All the plots")
+                                          : specs[static_cast<std::size_t>(i)].name);
+    a->setCheckable(true);
+    a->setChecked(i < 0);
+    a->setData(i);
+    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(i + 1)));
+    enlarged->addAction(a);
+  }
+  connect(enlarged, &QActionGroup::triggered, this, [this](QAction* a) {
+    const int i = a->data().toInt();
+    plots_->set_enlarged(i < 0 ? std::nullopt : std::optional<std::size_t>(i));
+  });
+  connect(plots_, &PlotPanel::enlarged_changed, this, [enlarged](std::optional<std::size_t> index) {
+    const int i = index ? static_cast<int>(*index) : -1;
+    for (QAction* a : enlarged->actions()) a->setChecked(a->data().toInt() == i);
+  });
+  QMenu* pop = view->addMenu("&Pop out a plot");
+  for (int i = 0; i <= static_cast<int>(specs.size()); ++i) {
+    const bool xy = i == static_cast<int>(specs.size());
+    QAction* a =
+        pop->addAction(xy ? QString("Hysteresis (X–Y)") : specs[static_cast<std::size_t>(i)].name);
+    a->setToolTip(
+        "Into a window of its own, to enlarge or move to another screen; closing "
+        "it puts the plot back");
+    connect(a, &QAction::triggered, this,
+            [this, i, xy] { plots_->pop_out(xy ? PlotPanel::kXYPlot : i); });
+  }
+  pop->setToolTipsVisible(true);
   presentation_actions_ = {shown, sized};
   set_presentation(QSettings().value("presentation/show", "both").toString(),
                    QSettings().value("presentation/text_scale", 1.0).toDouble());

@@ -96,7 +96,7 @@ class MainWindow : public QMainWindow {
   const QString& last_failure() const { return failure_; }
   /// Sizes and places the window inside `available` (a screen's available geometry).
   void fit_to(const QRect& available);
-  /// View ▸ Show and Text size: "both", "plots" or "scene", and a text scale 1 … 2.5
+  /// View ▸ Show and Text and line size: "both", "plots" or "scene", and a text scale 1 … 2.5
   /// (remembered).
   void set_presentation(const QString& parts, double text_scale);
   const QString& shown_parts() const { return shown_parts_; }

@@ -20,12 +20,14 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "core/units.hpp"
+#include "ui/pop_out_window.hpp"
 
 namespace smarm::ui {
 
@@ -136,10 +138,10 @@ class Magnifier : public QwtPlotMagnifier {
   std::function<void()> on_zoom_;
 };
 
-void set_axis_title(QwtPlot* plot, int axis, const QString& text) {
+void set_axis_title(QwtPlot* plot, int axis, const QString& text, double scale = 1.0) {
   QwtText title(text);
   QFont tf = plot->axisFont(axis);
-  tf.setPointSizeF(9.0);
+  tf.setPointSizeF(9.0 * scale);
   tf.setBold(false);
   title.setFont(tf);
   plot->setAxisTitle(axis, title);
@@ -244,7 +246,72 @@ PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
   set_scenario(scenario_);
 }
 
-PlotPanel::~PlotPanel() = default;
+PlotPanel::~PlotPanel() { close_pop_outs(); }
+
+void PlotPanel::set_enlarged(std::optional<std::size_t> index) {
+  if (index && *index >= plots_.size()) index.reset();
+  if (index == enlarged_) return;
+  enlarged_ = index;
+  arrange_time_plots();
+  emit enlarged_changed(enlarged_);
+}
+
+void PlotPanel::arrange_time_plots() {
+  // The time axis is titled under the lowest plot shown, and under a popped-out one; a
+  // popped-out plot lives in its own window and is left shown.
+  for (std::size_t i = 0; i < plots_.size(); ++i) {
+    const bool away = popped_out(static_cast<int>(i)) != nullptr;
+    if (!away) plots_[i]->setVisible(!enlarged_ || *enlarged_ == i);
+    const bool titled = away || (enlarged_ ? *enlarged_ == i : i + 1 == plots_.size());
+    set_axis_title(plots_[i], QwtPlot::xBottom, titled ? "time (s)" : QString(), text_scale_);
+  }
+}
+
+QWidget* PlotPanel::popped_out(int index) const {
+  const std::size_t slot = index == kXYPlot ? plots_.size() : static_cast<std::size_t>(index);
+  return slot < pop_outs_.size() ? pop_outs_[slot].data() : nullptr;
+}
+
+QWidget* PlotPanel::pop_out(int index) {
+  if (QWidget* open = popped_out(index)) {
+    open->raise();
+    open->activateWindow();
+    return open;
+  }
+  pop_outs_.resize(plots_.size() + 1);
+  const bool xy = index == kXYPlot;
+  QWidget* content = xy ? xy_box_ : plot(index);
+  const QString name =
+      xy ? QString("hysteresis (X–Y)") : time_plot_specs().at(static_cast<std::size_t>(index)).name;
+  auto* window = new PopOutWindow(content, "SMArm Workbench: " + name);
+  const std::size_t slot = xy ? plots_.size() : static_cast<std::size_t>(index);
+  pop_outs_[slot] = window;
+  // A widget says it is destroyed before its QPointers clear: the slot is cleared here.
+  connect(window, &QObject::destroyed, this, [this, slot] {
+    if (slot < pop_outs_.size()) pop_outs_[slot] = nullptr;
+    arrange_time_plots();
+  });
+  arrange_time_plots();
+  window->show();
+  return window;
+}
+
+void PlotPanel::close_pop_outs() {
+  for (QPointer<QWidget>& w : pop_outs_) delete w.data();  // puts the plot back
+  pop_outs_.clear();
+}
+
+bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (e->type() == QEvent::MouseButtonDblClick &&
+      static_cast<QMouseEvent*>(e)->button() == Qt::LeftButton) {
+    for (std::size_t i = 0; i < plots_.size(); ++i) {
+      if (watched != plots_[i]->canvas() || popped_out(static_cast<int>(i))) continue;
+      set_enlarged(enlarged_ == i ? std::nullopt : std::optional<std::size_t>(i));
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, e);
+}
 
 void PlotPanel::build_time_plots() {
   auto* layout = new QVBoxLayout(this);
@@ -299,6 +366,7 @@ void PlotPanel::build_time_plots() {
     // The wheel zooms the time axis of every plot together, as a box zoom does.
     new Magnifier(plot->canvas(), [this, plot] { inspect(plot); });
     layout->addWidget(plot, spec.stretch);
+    plot->canvas()->installEventFilter(this);  // a double-click enlarges it
   }
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
   band_label_ = new QLabel(this);
@@ -559,7 +627,7 @@ void PlotPanel::rebuild_overlay_curves() {
     QColor faded = c.colour;
     faded.setAlpha(85);
     auto* curve = make_curve(i == 0 ? c.legend + ", " + o.label : QString(), faded, Qt::SolidLine,
-                             plots_[i], 2.4);
+                             plots_[i], 2.4 * text_scale_);
     curve->setItemAttribute(QwtPlotItem::Legend, i == 0);
     curve->setZ(curve->z() - 1);
     auto* series = new HistorySeries(o.run.get(), &Sample::t_s, curve_member(c));
@@ -570,7 +638,28 @@ void PlotPanel::rebuild_overlay_curves() {
 }
 
 void PlotPanel::set_text_scale(double scale) {
+  const double ratio = std::clamp(scale, 1.0, 2.5) / text_scale_;
   text_scale_ = std::clamp(scale, 1.0, 2.5);
+  // Lines grow with the text, so that a curve reads from the back of a hall: every curve and
+  // marker line drawn so far (later ones are drawn at the scale).
+  std::vector<QwtPlot*> every = plots_;
+  every.push_back(xy_plot_);
+  for (QwtPlot* plot : every) {
+    for (QwtPlotItem* item : plot->itemList()) {
+      if (item->rtti() == QwtPlotItem::Rtti_PlotCurve) {
+        auto* curve = static_cast<QwtPlotCurve*>(item);
+        QPen pen = curve->pen();
+        pen.setWidthF(pen.widthF() * ratio);
+        curve->setPen(pen);
+      } else if (item->rtti() == QwtPlotItem::Rtti_PlotMarker) {
+        auto* marker = static_cast<QwtPlotMarker*>(item);
+        QPen pen = marker->linePen();
+        if (pen.style() == Qt::NoPen || marker->lineStyle() == QwtPlotMarker::NoLine) continue;
+        pen.setWidthF(pen.widthF() * ratio);
+        marker->setLinePen(pen);
+      }
+    }
+  }
   // Large text: the time plots' short titles ("T (°C)"), which fit along their axes.
   const auto& specs = time_plot_specs();
   for (std::size_t i = 0; i < plots_.size() && i < specs.size(); ++i) {
@@ -620,7 +709,7 @@ void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
     for (const ChangeMarker& c : markers_) {
       auto* m = new QwtPlotMarker;
       m->setLineStyle(QwtPlotMarker::VLine);
-      m->setLinePen(QPen(QColor(90, 60, 140, 200), 1.2, Qt::DashLine));
+      m->setLinePen(QPen(QColor(90, 60, 140, 200), 1.2 * text_scale_, Qt::DashLine));
       m->setXValue(c.t_s);
       m->setZ(40);
       if (p == 0) {  // the label once, on the angle plot, reading upwards beside the line
@@ -656,8 +745,8 @@ void PlotPanel::set_compared(const QString& primary_label, const QColor& primary
   for (const TimeCurve& c : curves_) {
     const bool first = c.spec == &specs[c.plot].curves.front();
     if (first) {
-      c.curve->setPen(
-          QPen(comparing ? primary_colour : c.spec->colour, comparing ? 2.0 : 1.6, c.spec->style));
+      c.curve->setPen(QPen(comparing ? primary_colour : c.spec->colour,
+                           (comparing ? 2.0 : 1.6) * text_scale_, c.spec->style));
       c.curve->setTitle(comparing && c.plot == 0 ? c.spec->legend + ", " + primary_label
                                                  : c.spec->legend);
       if (c.plot > 0) {  // the angle plot's legend names the runs for every plot
@@ -672,13 +761,13 @@ void PlotPanel::set_compared(const QString& primary_label, const QColor& primary
       c.curve->attach(plots_[c.plot]);
     }
   }
-  xy_curve_->setPen(QPen(comparing ? primary_colour : QColor(20, 90, 200), 1.3));
+  xy_curve_->setPen(QPen(comparing ? primary_colour : QColor(20, 90, 200), 1.3 * text_scale_));
   for (auto& trace : others) {
     Compared c{std::move(trace), {}, {}};
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const CurveSpec& spec = specs[i].curves.front();
       auto* curve = make_curve(i == 0 ? spec.legend + ", " + c.trace.label : QString(),
-                               c.trace.colour, Qt::SolidLine, plots_[i], 2.0);
+                               c.trace.colour, Qt::SolidLine, plots_[i], 2.0 * text_scale_);
       // Out of the legend before it is attached, or the legend keeps an empty entry.
       curve->detach();
       curve->setItemAttribute(QwtPlotItem::Legend, i == 0);
@@ -688,7 +777,7 @@ void PlotPanel::set_compared(const QString& primary_label, const QColor& primary
       c.curves.push_back(curve);
       c.series.push_back(series);
     }
-    auto* xy = make_curve("", c.trace.colour, Qt::SolidLine, xy_plot_, 1.3);
+    auto* xy = make_curve("", c.trace.colour, Qt::SolidLine, xy_plot_, 1.3 * text_scale_);
     auto* xy_series = new HistorySeries(
         c.trace.run.get(),
         xy_mode_ == XYMode::theta_vs_voltage ? &Sample::voltage_V : &Sample::temperature_C,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QColor>
+#include <QPointer>
 #include <QString>
 #include <QWidget>
 #include <array>
@@ -103,6 +104,18 @@ class PlotPanel : public QWidget {
   std::size_t compared_count() const { return compared_.size(); }
 
   QwtPlot* plot(int index) const;
+  /// Presentation: only time plot `index` (nullopt: all of them), with the time axis under
+  /// it. Double-clicking a time plot toggles it.
+  void set_enlarged(std::optional<std::size_t> index);
+  std::optional<std::size_t> enlarged() const { return enlarged_; }
+  /// Shows plot(index) (kXYPlot: the X–Y plot with its choices) in a window of its own,
+  /// twice its size; closing that window puts it back. Again for a plot popped out: raises
+  /// its window.
+  QWidget* pop_out(int index);
+  /// The plot's window when it is popped out, else nullptr.
+  QWidget* popped_out(int index) const;
+  /// Closes every pop-out window (the plots go back).
+  void close_pop_outs();
   /// What the cursor reads on time plot `plot` at t: its curves' values at the sample
   /// nearest t, with units ("θ = 30.12°,  θ_d = 30.00°"); empty outside the run.
   QString values_at(std::size_t plot, double t_s) const;
@@ -114,6 +127,10 @@ class PlotPanel : public QWidget {
 
  signals:
   void scrolling_paused_changed(bool paused);
+  void enlarged_changed(std::optional<std::size_t> index);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
   void build_time_plots();
@@ -121,6 +138,7 @@ class PlotPanel : public QWidget {
   void update_zones(std::size_t i0, std::size_t i1);
   void apply_y_ranges(double T_top);
   void align_axes();
+  void arrange_time_plots();
   void inspect(QwtPlot* source);
   void rebuild_overlay_curves();
 
@@ -166,6 +184,8 @@ class PlotPanel : public QWidget {
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
   double text_scale_ = 1.0;
+  std::optional<std::size_t> enlarged_;
+  std::vector<QPointer<QWidget>> pop_outs_;  ///< Per plot (the last: the X–Y plot).
   std::vector<QwtPlotMarker*> marker_lines_;
   struct Overlay {
     std::shared_ptr<const RunHistory> run;

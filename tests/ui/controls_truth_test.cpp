@@ -3,6 +3,8 @@
 // undo step, unsaved changes ask before a preset replaces them, a paused load shows the new
 // start, and a number typed outside a box's range says why it is refused.
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -35,6 +37,7 @@
 #include "ui/signal_editor.hpp"
 
 using smarm::ui::MainWindow;
+using smarm::ui::PlotPanel;
 using smarm::ui::RecordPart;
 
 namespace {
@@ -403,12 +406,79 @@ class ControlsTruthTest : public QObject {
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"talk.mp4"});
   }
 
+  // Issue 10 §3: any plot enlarged (double-click, View ▸ Enlarge) or popped out into a
+  // window of its own, and back.
+  void aPlotIsEnlargedOrPoppedOutAndComesBack() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.run_until(20.0);
+    PlotPanel* p = w.plot_panel();
+    const int before = p->plot(1)->height();
+    QTest::mouseDClick(p->plot(1)->canvas(), Qt::LeftButton, {}, QPoint(50, 30));
+    QCOMPARE(p->enlarged(), std::optional<std::size_t>(1));
+    QVERIFY(!p->plot(0)->isVisible() && p->plot(1)->isVisible() && !p->plot(3)->isVisible());
+    QCOMPARE(p->plot(1)->axisTitle(QwtPlot::xBottom).text(), QString("time (s)"));
+    QTRY_VERIFY(p->plot(1)->height() > 2 * before);
+    QAction* voltage = nullptr;
+    for (QAction* menu : w.menuBar()->actions())
+      if (menu->text() == "&View")
+        for (QAction* a : menu->menu()->actions())
+          if (a->menu() && a->text() == "&Enlarge a plot")
+            for (QAction* b : a->menu()->actions())
+              if (b->data().toInt() == 1) voltage = b;
+    QVERIFY(voltage && voltage->isChecked());
+    QTest::mouseDClick(p->plot(1)->canvas(), Qt::LeftButton, {}, QPoint(50, 30));
+    QVERIFY(!p->enlarged());
+    QVERIFY(p->plot(0)->isVisible() && p->plot(3)->isVisible());
+    QCOMPARE(p->plot(1)->axisTitle(QwtPlot::xBottom).text(), QString());
+
+    // Popped out: its own window, twice as large, still live; closing puts it back.
+    const QSize xy_size = p->xy_widget()->size();
+    QWidget* xy_window = p->pop_out(PlotPanel::kXYPlot);
+    QVERIFY(xy_window && xy_window->isVisible());
+    QCOMPARE(p->xy_widget()->window(), xy_window);
+    QTRY_VERIFY(p->xy_widget()->width() >= std::max(600, 2 * xy_size.width() - 20));
+    QWidget* t_window = p->pop_out(2);
+    QCOMPARE(p->plot(2)->window(), t_window);
+    QCOMPARE(p->plot(2)->axisTitle(QwtPlot::xBottom).text(), QString("time (s)"));
+    w.run_until(40.0);
+    QVERIFY(p->plot(2)->axisInterval(QwtPlot::xBottom).maxValue() >= 39.0);
+    p->set_enlarged(0);
+    QVERIFY(p->plot(2)->isVisible());  // in its window, left as it is
+    t_window->close();
+    QTRY_COMPARE(p->plot(2)->window(), static_cast<QWidget*>(&w));
+    QVERIFY(!p->plot(2)->isVisible());  // back among the others, which the angle plot hides
+    p->set_enlarged(std::nullopt);
+    QVERIFY(p->plot(2)->isVisible());
+    xy_window->close();
+    QTRY_COMPARE(p->xy_widget()->window(), static_cast<QWidget*>(&w));
+    QVERIFY(p->xy_widget()->isVisible());
+    QVERIFY(!p->popped_out(PlotPanel::kXYPlot) && !p->popped_out(2));
+    // A plot still out when the window closes goes with it, without a crash.
+    p->pop_out(0);
+  }
+
   void presentationScalesTheTextAndShowsWhatIsAsked() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
     w.run_until(30.0);
     const double base = w.font().pointSizeF();
+    // The lines of the plots grow with the text (the curve and its limit lines).
+    auto widths = [&w] {
+      std::vector<double> out;
+      for (QwtPlotItem* item : w.plot_panel()->plot(1)->itemList(QwtPlotItem::Rtti_PlotCurve))
+        out.push_back(static_cast<QwtPlotCurve*>(item)->pen().widthF());
+      for (QwtPlotItem* item : w.plot_panel()->plot(1)->itemList(QwtPlotItem::Rtti_PlotMarker))
+        out.push_back(static_cast<QwtPlotMarker*>(item)->linePen().widthF());
+      return out;
+    };
+    const std::vector<double> thin = widths();
+    QVERIFY(!thin.empty());
     w.set_presentation("plots", 2.0);
+    const std::vector<double> thick = widths();
+    QCOMPARE(thick.size(), thin.size());
+    for (std::size_t i = 0; i < thin.size(); ++i) QCOMPARE(thick[i], 2.0 * thin[i]);
     QVERIFY(!w.arm_view()->isVisible());
     QVERIFY(w.plot_panel()->isVisible());
     QCOMPARE(w.plot_panel()->text_scale(), 2.0);
@@ -435,6 +505,8 @@ class ControlsTruthTest : public QObject {
     full->trigger();
     QTRY_VERIFY(!(w.windowState() & Qt::WindowFullScreen));
     w.set_presentation("both", 1.0);  // the settings persist: leave them as found
+    const std::vector<double> back = widths();
+    for (std::size_t i = 0; i < thin.size(); ++i) QCOMPARE(back[i], thin[i]);
   }
 
   // Every lesson that comes with the workbench runs to its end, step by step, as a teacher
