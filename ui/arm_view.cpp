@@ -1,6 +1,7 @@
 #include "ui/arm_view.hpp"
 
 #include <QMouseEvent>
+#include <QFontMetrics>
 #include <QPainter>
 #include <QWheelEvent>
 #include <algorithm>
@@ -400,13 +401,23 @@ void ArmView::draw_overlay() {
   QFont small = font();
   small.setPointSizeF(9.0);
 
-  // Readouts, top left, on a light panel so they read over the model.
+  // Readouts, top left, on a light panel so they read over the model, left of the colour
+  // bar (at x = W − 58 and its labels): in a narrow view V goes to the line of t.
+  const QString T_sigma = QString("T = %1 °C   σ = %2 MPa")
+                              .arg(state_.temperature_C, 0, 'f', 1)
+                              .arg(state_.stress_MPa, 0, 'f', 0);
+  const QString volts = QString("V = %1 V").arg(state_.voltage_V, 0, 'f', 2);
+  const QString time = QString("t = %1 s").arg(state_.t_s, 0, 'f', 1);
+  const QFontMetrics small_metrics(small);
+  const int room = W - 62 - 12;  // from the text's left to the bar
+  const bool one_line =
+      small_metrics.horizontalAdvance(T_sigma + "   " + volts) <= std::min(room, 288);
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 190));
   const int compared_lines = static_cast<int>(state_.compared.size());
-  p.drawRoundedRect(
-      QRect(4, 4, 300, (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
-      6, 6);
+  p.drawRoundedRect(QRect(4, 4, std::clamp(room + 4, 160, 300),
+                          (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
+                    6, 6);
   p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
   p.setFont(big);
   p.drawText(QPoint(12, 24),
@@ -419,11 +430,8 @@ void ArmView::draw_overlay() {
   }
   p.setFont(small);
   p.setPen(QColor(40, 40, 40));
-  p.drawText(QPoint(12, 68), QString("T = %1 °C   σ = %2 MPa   V = %3 V")
-                                 .arg(state_.temperature_C, 0, 'f', 1)
-                                 .arg(state_.stress_MPa, 0, 'f', 0)
-                                 .arg(state_.voltage_V, 0, 'f', 2));
-  p.drawText(QPoint(12, 86), QString("t = %1 s").arg(state_.t_s, 0, 'f', 1));
+  p.drawText(QPoint(12, 68), one_line ? T_sigma + "   " + volts : T_sigma);
+  p.drawText(QPoint(12, 86), one_line ? time : volts + "   " + time);
   if (std::isfinite(state_.overlay_theta_deg)) {
     p.setPen(QColor(100, 100, 110));
     p.drawText(QPoint(12, 104),

@@ -302,6 +302,11 @@ void PlotPanel::close_pop_outs() {
 }
 
 bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (e->type() == QEvent::Resize) {
+    for (std::size_t i = 0; i < plots_.size(); ++i)
+      if (watched == plots_[i]->axisWidget(QwtPlot::yLeft)) fit_axis_title(i);
+    return false;
+  }
   if (e->type() == QEvent::MouseButtonDblClick &&
       static_cast<QMouseEvent*>(e)->button() == Qt::LeftButton) {
     for (std::size_t i = 0; i < plots_.size(); ++i) {
@@ -366,7 +371,8 @@ void PlotPanel::build_time_plots() {
     // The wheel zooms the time axis of every plot together, as a box zoom does.
     new Magnifier(plot->canvas(), [this, plot] { inspect(plot); });
     layout->addWidget(plot, spec.stretch);
-    plot->canvas()->installEventFilter(this);  // a double-click enlarges it
+    plot->canvas()->installEventFilter(this);                     // a double-click enlarges it
+    plot->axisWidget(QwtPlot::yLeft)->installEventFilter(this);  // its title fits its length
   }
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
   band_label_ = new QLabel(this);
@@ -660,15 +666,6 @@ void PlotPanel::set_text_scale(double scale) {
       }
     }
   }
-  // Large text: the time plots' short titles ("T (°C)"), which fit along their axes.
-  const auto& specs = time_plot_specs();
-  for (std::size_t i = 0; i < plots_.size() && i < specs.size(); ++i) {
-    const PlotSpec& spec = specs[i];
-    const QString short_title = spec.cursor_unit.isEmpty()
-                                    ? spec.cursor_name
-                                    : QString("%1 (%2)").arg(spec.cursor_name, spec.cursor_unit);
-    set_axis_title(plots_[i], QwtPlot::yLeft, text_scale_ >= 1.5 ? short_title : spec.y_title);
-  }
   std::vector<QwtPlot*> all = plots_;
   all.push_back(xy_plot_);
   for (QwtPlot* plot : all) {
@@ -693,8 +690,29 @@ void PlotPanel::set_text_scale(double scale) {
   f.setPointSizeF(8.0 * text_scale_);
   band_label_->setFont(f);
   band_label_->setStyleSheet("color: #555;");
+  for (std::size_t i = 0; i < plots_.size(); ++i) fit_axis_title(i);
   align_axes();
   refresh();
+}
+
+void PlotPanel::fit_axis_title(std::size_t i) {
+  // The long title ("temperature (°C)") where it fits along the axis, else the short one
+  // ("T (°C)"): Qwt leaves out a title longer than its axis, and a small window or large
+  // text must never lose what a plot shows.
+  const PlotSpec& spec = time_plot_specs().at(i);
+  QwtPlot* plot = plots_[i];
+  const int length = plot->axisWidget(QwtPlot::yLeft)->height();
+  if (length <= 0) return;  // not laid out yet
+  QFont font = plot->axisTitle(QwtPlot::yLeft).font();
+  font.setPointSizeF(9.0 * text_scale_);
+  const QString short_title = spec.cursor_unit.isEmpty()
+                                  ? spec.cursor_name
+                                  : QString("%1 (%2)").arg(spec.cursor_name, spec.cursor_unit);
+  const bool fits = QFontMetrics(font).horizontalAdvance(spec.y_title) + 8 <= length;
+  const QString& wanted = fits ? spec.y_title : short_title;
+  if (plot->axisTitle(QwtPlot::yLeft).text() != wanted) {
+    set_axis_title(plot, QwtPlot::yLeft, wanted, text_scale_);
+  }
 }
 
 void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {

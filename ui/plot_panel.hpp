@@ -139,6 +139,7 @@ class PlotPanel : public QWidget {
   void apply_y_ranges(double T_top);
   void align_axes();
   void arrange_time_plots();
+  void fit_axis_title(std::size_t i);
   void inspect(QwtPlot* source);
   void rebuild_overlay_curves();
 

@@ -5,6 +5,7 @@
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_widget.h>
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
@@ -457,6 +458,35 @@ class ControlsTruthTest : public QObject {
     QVERIFY(!p->popped_out(PlotPanel::kXYPlot) && !p->popped_out(2));
     // A plot still out when the window closes goes with it, without a crash.
     p->pop_out(0);
+  }
+
+  // Issue 10 §3: at 1024×700, or with large text, every plot keeps an axis title that fits
+  // along its axis (the short one, "T (°C)", where the long one does not).
+  void axisTitlesAreNeverCutInASmallWindow() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.fit_to(QRect(0, 0, 1024, 700));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto all_fit = [&w] {
+      for (std::size_t i = 0; i < w.plot_panel()->time_plot_count(); ++i) {
+        QwtPlot* plot = w.plot_panel()->plot(static_cast<int>(i));
+        const QwtText title = plot->axisTitle(QwtPlot::yLeft);
+        if (title.text().isEmpty()) return false;
+        if (QFontMetrics(title.font()).horizontalAdvance(title.text()) >
+            plot->axisWidget(QwtPlot::yLeft)->height())
+          return false;
+      }
+      return true;
+    };
+    auto title = [&w](int i) { return w.plot_panel()->plot(i)->axisTitle(QwtPlot::yLeft).text(); };
+    QTRY_VERIFY(all_fit());
+    QCOMPARE(title(2), QString("T (°C)"));  // "temperature (°C)" is longer than the axis
+    w.fit_to(QRect(0, 0, 1600, 1000));
+    QTRY_COMPARE(title(2), QString("temperature (°C)"));
+    QVERIFY(all_fit());
+    w.set_presentation("both", 2.5);
+    QTRY_VERIFY(all_fit());
+    w.set_presentation("both", 1.0);  // the settings persist: leave them as found
   }
 
   void presentationScalesTheTextAndShowsWhatIsAsked() {
