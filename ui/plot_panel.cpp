@@ -61,6 +61,8 @@ class HistorySeries : public QwtSeriesData<QPointF> {
   }
   QRectF boundingRect() const override { return rect_; }
   double max_y() const { return rect_.isValid() ? rect_.bottom() : 0.0; }
+  /// The time of sample i, s.
+  double t(size_t i) const { return history_->samples()[begin_ + i * stride_].t_s; }
 
  private:
   const RunHistory* history_;
@@ -71,6 +73,83 @@ class HistorySeries : public QwtSeriesData<QPointF> {
   std::size_t stride_ = 1;
   std::size_t count_ = 0;
   QRectF rect_;
+};
+
+// Arrowheads along an X–Y curve, in the direction it was travelled: at even distances
+// along its path on screen (so they look the same whatever the axes' scales), at most
+// kMax of them, each pointing along the last 6 px of the path before it.
+class DirectionArrows : public QwtPlotItem {
+ public:
+  static constexpr int kMax = 16;
+  static constexpr double kSpacingPx = 150.0;
+
+  explicit DirectionArrows(const QwtPlotCurve* curve) : curve_(curve) {
+    setZ(curve->z() + 1);
+    setItemAttribute(QwtPlotItem::Legend, false);
+    setRenderHint(QwtPlotItem::RenderAntialiased, true);
+  }
+  int rtti() const override { return QwtPlotItem::Rtti_PlotUserItem + 1; }
+
+  std::vector<PlotPanel::Arrow> arrows(const QwtScaleMap& xm, const QwtScaleMap& ym) const {
+    const auto* data = dynamic_cast<const HistorySeries*>(curve_->data());
+    std::vector<PlotPanel::Arrow> out;
+    if (!data || data->size() < 2 || !curve_->isVisible()) return out;
+    const std::size_t n = data->size();
+    auto pixel = [&](std::size_t i) {
+      const QPointF d = data->sample(i);
+      return QPointF(xm.transform(d.x()), ym.transform(d.y()));
+    };
+    auto finite = [](QPointF p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+    double length = 0.0;
+    for (std::size_t i = 1; i < n; ++i) {
+      const QPointF a = pixel(i - 1), b = pixel(i);
+      if (finite(a) && finite(b)) length += std::hypot(b.x() - a.x(), b.y() - a.y());
+    }
+    const double spacing = std::max(kSpacingPx, length / kMax);
+    double next = spacing / 2.0;
+    double walked = 0.0;
+    std::size_t back = 0;  // trails i by at least 6 px of screen
+    for (std::size_t i = 1; i < n && static_cast<int>(out.size()) < kMax; ++i) {
+      const QPointF a = pixel(i - 1), p = pixel(i);
+      if (!finite(a) || !finite(p)) continue;
+      walked += std::hypot(p.x() - a.x(), p.y() - a.y());
+      while (back + 1 < i) {
+        const QPointF q = pixel(back + 1);
+        if (std::hypot(p.x() - q.x(), p.y() - q.y()) < 6.0) break;
+        ++back;
+      }
+      if (walked < next) continue;
+      const QPointF q = pixel(back);
+      const double d = std::hypot(p.x() - q.x(), p.y() - q.y());
+      if (d < 6.0) continue;  // not moving on screen yet: the next sample
+      out.push_back(
+          {data->sample(i), QPointF((p.x() - q.x()) / d, (p.y() - q.y()) / d), data->t(i)});
+      next = walked + spacing;
+    }
+    return out;
+  }
+
+  void draw(QPainter* painter, const QwtScaleMap& xm, const QwtScaleMap& ym,
+            const QRectF&) const override {
+    QPen pen = curve_->pen();
+    pen.setColor(pen.color().darker(140));
+    pen.setWidthF(pen.widthF() * 1.3);
+    pen.setCapStyle(Qt::RoundCap);
+    painter->setPen(pen);
+    const double len = 5.0 + 4.0 * pen.widthF();
+    for (const PlotPanel::Arrow& a : arrows(xm, ym)) {
+      const QPointF tip(xm.transform(a.at.x()), ym.transform(a.at.y()));
+      for (double side : {1.0, -1.0}) {
+        const double ang = side * 0.45;
+        const double bx = -(a.direction.x() * std::cos(ang) - a.direction.y() * std::sin(ang));
+        const double by = -(a.direction.x() * std::sin(ang) + a.direction.y() * std::cos(ang));
+        painter->drawLine(tip, tip + QPointF(bx, by) * len);
+      }
+    }
+  }
+
+ private:
+  const QwtPlotCurve* curve_;
 };
 
 namespace {
@@ -248,6 +327,11 @@ PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
 
 PlotPanel::~PlotPanel() { close_pop_outs(); }
 
+std::vector<PlotPanel::Arrow> PlotPanel::xy_arrows() const {
+  return xy_arrows_->arrows(xy_plot_->canvasMap(QwtPlot::xBottom),
+                            xy_plot_->canvasMap(QwtPlot::yLeft));
+}
+
 void PlotPanel::set_enlarged(std::optional<std::size_t> index) {
   if (index && *index >= plots_.size()) index.reset();
   if (index == enlarged_) return;
@@ -371,7 +455,7 @@ void PlotPanel::build_time_plots() {
     // The wheel zooms the time axis of every plot together, as a box zoom does.
     new Magnifier(plot->canvas(), [this, plot] { inspect(plot); });
     layout->addWidget(plot, spec.stretch);
-    plot->canvas()->installEventFilter(this);                     // a double-click enlarges it
+    plot->canvas()->installEventFilter(this);                    // a double-click enlarges it
     plot->axisWidget(QwtPlot::yLeft)->installEventFilter(this);  // its title fits its length
   }
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
@@ -443,6 +527,8 @@ void PlotPanel::build_xy_plot() {
   xy_curve_ = make_curve("", QColor(20, 90, 200), Qt::SolidLine, xy_plot_, 1.3);
   xy_series_ = new HistorySeries(history_, &Sample::voltage_V, &Sample::theta_deg);
   xy_curve_->setData(xy_series_);
+  xy_arrows_ = new DirectionArrows(xy_curve_);
+  xy_arrows_->attach(xy_plot_);
   xy_now_ = new QwtPlotMarker;
   xy_now_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(QColor(230, 40, 40)),
                                    QPen(Qt::black, 1), QSize(9, 9)));

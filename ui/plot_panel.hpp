@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QColor>
+#include <QPointF>
 #include <QPointer>
 #include <QString>
 #include <QWidget>
@@ -31,6 +32,7 @@ class QLabel;
 namespace smarm::ui {
 
 class HistorySeries;
+class DirectionArrows;
 
 /// Safety cues a teacher can point at.
 struct SafetyLimits {
@@ -104,6 +106,14 @@ class PlotPanel : public QWidget {
   std::size_t compared_count() const { return compared_.size(); }
 
   QwtPlot* plot(int index) const;
+  /// The X–Y plot's direction arrows: where (data coordinates), which way on screen (a unit
+  /// vector in pixels, y down) and the time of the sample they point from.
+  struct Arrow {
+    QPointF at;
+    QPointF direction;
+    double t_s;
+  };
+  std::vector<Arrow> xy_arrows() const;
   /// Presentation: only time plot `index` (nullopt: all of them), with the time axis under
   /// it. Double-clicking a time plot toggles it.
   void set_enlarged(std::optional<std::size_t> index);
@@ -163,6 +173,7 @@ class PlotPanel : public QWidget {
   };
   std::vector<TimeCurve> curves_;
   QwtPlotCurve* xy_curve_ = nullptr;
+  DirectionArrows* xy_arrows_ = nullptr;
   HistorySeries* xy_series_ = nullptr;
   QwtPlotMarker* xy_now_ = nullptr;
   struct Decorations {  // per time plot, where its spec asks for them

@@ -460,6 +460,33 @@ class ControlsTruthTest : public QObject {
     p->pop_out(0);
   }
 
+  // Issue 10 §2: the live X–Y plot says which way the loop runs. On the open-loop triangle
+  // (0 → 3.2 V in 60 s, back in 60 s) every arrow on θ–V points to higher V while the
+  // voltage rises and to lower V while it falls.
+  void theHysteresisPlotShowsWhichWayTheLoopRuns() {
+    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.run_until(240.0);
+    QTest::qWait(100);
+    const auto arrows = w.plot_panel()->xy_arrows();
+    QVERIFY2(arrows.size() >= 6, qPrintable(QString::number(arrows.size())));
+    int rising = 0, falling = 0;
+    for (const auto& a : arrows) {
+      const double phase = std::fmod(a.t_s, 120.0);
+      QVERIFY(std::abs(std::hypot(a.direction.x(), a.direction.y()) - 1.0) < 1e-9);
+      if (std::abs(a.direction.x()) < 0.2) continue;  // along θ, where the wire transforms
+      if (phase < 60.0) {
+        QVERIFY2(a.direction.x() > 0.0, qPrintable(QString("t = %1 s").arg(a.t_s)));
+        ++rising;
+      } else {
+        QVERIFY2(a.direction.x() < 0.0, qPrintable(QString("t = %1 s").arg(a.t_s)));
+        ++falling;
+      }
+    }
+    QVERIFY(rising >= 2 && falling >= 2);
+  }
+
   // Issue 10 §3: at 1024×700, or with large text, every plot keeps an axis title that fits
   // along its axis (the short one, "T (°C)", where the long one does not).
   void axisTitlesAreNeverCutInASmallWindow() {
