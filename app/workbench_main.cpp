@@ -209,6 +209,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  bool window_ok = false;
+  const double window_s = cli.value(plot_window).toDouble(&window_ok);
+  if (!window_ok || !(window_s >= 5.0 && window_s <= 3600.0)) {
+    std::fprintf(stderr, "smarm-workbench: error: --plot-window %s: expected 5 … 3600 s\n",
+                 qPrintable(cli.value(plot_window)));
+    return 2;
+  }
+
   if (cli.isSet(screenshot)) {
     bool ok = false;
     const double t = cli.value(at).toDouble(&ok);
@@ -226,6 +234,7 @@ int main(int argc, char** argv) {
       return 2;
     }
     smarm::ui::MainWindow window(scenario, /*start_running=*/false);
+    window.set_plot_window(window_s);
     window.show();
     window.run_until(t);
     // Let the window lay out and the 3D view draw a few frames.
@@ -261,13 +270,6 @@ int main(int argc, char** argv) {
   if (!speed_ok || !(factor >= 0.1 && factor <= 100.0)) {
     std::fprintf(stderr, "smarm-workbench: error: --speed %s: expected a factor in [0.1, 100]\n",
                  qPrintable(cli.value(speed)));
-    return 2;
-  }
-  bool window_ok = false;
-  const double window_s = cli.value(plot_window).toDouble(&window_ok);
-  if (!window_ok || !(window_s >= 5.0 && window_s <= 3600.0)) {
-    std::fprintf(stderr, "smarm-workbench: error: --plot-window %s: expected 5 … 3600 s\n",
-                 qPrintable(cli.value(plot_window)));
     return 2;
   }
   if (cli.isSet(record)) {
