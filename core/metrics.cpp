@@ -9,135 +9,113 @@
 
 namespace smarm {
 namespace {
-
-// Linear interpolation of a cumulative column at time t (the samples are time-ordered).
-template <typename Field>
-double cumulative_at(std::span<const Sample> s, double t, Field field) {
-  if (t <= s.front().t_s) return field(s.front());
-  const auto hi =
-      std::lower_bound(s.begin(), s.end(), t, [](const Sample& a, double x) { return a.t_s < x; });
-  if (hi == s.end()) return field(s.back());
-  if (hi->t_s == t || hi == s.begin()) return field(*hi);
-  const auto lo = hi - 1;
-  const double w = (t - lo->t_s) / (hi->t_s - lo->t_s);
-  return field(*lo) + w * (field(*hi) - field(*lo));
-}
-
-// Turns of the applied voltage: moves of more than `threshold` against the direction it
-// last moved in (by more than `threshold`).
-long reversals(std::span<const Sample> s, double from_s, double threshold) {
-  long count = 0;
-  int direction = 0;   // +1 rising, −1 falling, 0 not moved yet
-  double extreme = 0;  // the furthest value in the present direction (the start value at 0)
-  bool started = false;
-  for (const Sample& x : s) {
-    if (x.t_s < from_s) continue;
-    const double v = x.voltage_V;
-    if (!started) {
-      extreme = v;
-      started = true;
-    } else if (direction > 0 ? v > extreme : direction < 0 ? v < extreme : false) {
-      extreme = v;  // further the same way
-    } else if (direction >= 0 && v < extreme - threshold) {
-      count += direction > 0 ? 1 : 0;
-      direction = -1;
-      extreme = v;
-    } else if (direction <= 0 && v > extreme + threshold) {
-      count += direction < 0 ? 1 : 0;
-      direction = 1;
-      extreme = v;
-    }
-  }
-  return count;
-}
-
-struct StepFigures {
-  double overshoot_deg = std::numeric_limits<double>::quiet_NaN();
-  double rise_time_s = std::numeric_limits<double>::quiet_NaN();
-  double settling_time_s = std::numeric_limits<double>::quiet_NaN();
-};
-
-// The figures of a step response, when θ_d takes two values with one jump between them.
-StepFigures step_figures(std::span<const Sample> s) {
-  StepFigures f;
-  std::size_t jump = 0;  // the first sample after the jump
-  for (std::size_t i = 1; i < s.size(); ++i) {
-    if (s[i].theta_ref_deg == s[i - 1].theta_ref_deg) continue;
-    if (jump != 0 || std::isnan(s[i].theta_ref_deg) || std::isnan(s[i - 1].theta_ref_deg)) {
-      return f;  // a second change, or no reference: not a step
-    }
-    jump = i;
-  }
-  if (jump == 0) return f;
-  const double r0 = s[jump - 1].theta_ref_deg;
-  const double r1 = s[jump].theta_ref_deg;
-  const double sign = r1 > r0 ? 1.0 : -1.0;
-  const double t_jump = s[jump].t_s;
-  double past = 0.0;
-  double t10 = std::numeric_limits<double>::quiet_NaN();
-  double t90 = t10;
-  double left_band = t_jump;  // the last time |e| was outside the band
-  bool ever_outside = false;
-  bool outside_at_end = false;
-  for (std::size_t i = jump; i < s.size(); ++i) {
-    const double progress = (s[i].theta_deg - r0) / (r1 - r0);
-    if (std::isnan(t10) && progress >= 0.1) t10 = s[i].t_s;
-    if (std::isnan(t90) && progress >= 0.9) t90 = s[i].t_s;
-    past = std::max(past, sign * (s[i].theta_deg - r1));
-    const bool outside = std::abs(r1 - s[i].theta_deg) > kSettlingBand_deg;
-    if (outside) left_band = s[i].t_s;
-    ever_outside = ever_outside || outside;
-    outside_at_end = outside;
-  }
-  f.overshoot_deg = past;
-  f.rise_time_s = t90 - t10;
-  // Settled at the first sample after the last one outside the band.
-  if (!outside_at_end) {
-    const auto after = std::upper_bound(s.begin() + static_cast<long>(jump), s.end(), left_band,
-                                        [](double t, const Sample& x) { return t < x.t_s; });
-    f.settling_time_s = (ever_outside ? after->t_s : t_jump) - t_jump;
-  }
-  return f;
-}
-
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-RunMetrics compute_metrics(std::span<const Sample> samples, double from_s) {
-  if (samples.empty() || samples.back().t_s < from_s) {
-    throw std::invalid_argument("no samples at or after t = " + num(from_s) + " s");
+MetricsAccumulator::MetricsAccumulator(double from_s)
+    : from_s_(from_s), peak_T_(-std::numeric_limits<double>::infinity()), t10_(kNaN), t90_(kNaN) {
+  m_.from_s = from_s;
+}
+
+void MetricsAccumulator::add(const Sample& s) {
+  const bool first = seen_ == 0;
+  ++seen_;
+  if (first) first_ = s;
+  const Sample previous = first ? s : last_;
+  last_ = s;
+
+  // The step figures look at the whole run, from its jump.
+  if (!first && !not_a_step_ && s.theta_ref_deg != previous.theta_ref_deg) {
+    if (jumped_ || std::isnan(s.theta_ref_deg) || std::isnan(previous.theta_ref_deg)) {
+      not_a_step_ = true;  // a second change, or no reference
+    } else {
+      jumped_ = true;
+      r0_ = previous.theta_ref_deg;
+      r1_ = s.theta_ref_deg;
+      t_jump_ = s.t_s;
+      settled_at_ = s.t_s;
+    }
   }
-  RunMetrics m;
-  m.from_s = from_s;
-  double sum_sq = 0.0;
-  double max_abs = 0.0;
-  double peak_T = -std::numeric_limits<double>::infinity();
-  for (const Sample& s : samples) {
-    if (s.t_s < from_s) continue;
-    ++m.samples;
-    sum_sq += s.error_deg * s.error_deg;
-    max_abs = std::max(max_abs, std::abs(s.error_deg));
-    if (std::isnan(s.error_deg)) max_abs = s.error_deg;
-    peak_T = std::max(peak_T, s.temperature_C);
-    m.peak_stress_MPa = std::max(m.peak_stress_MPa, s.stress_MPa);
+  if (jumped_ && !not_a_step_) {
+    const double progress = (s.theta_deg - r0_) / (r1_ - r0_);
+    if (std::isnan(t10_) && progress >= 0.1) t10_ = s.t_s;
+    if (std::isnan(t90_) && progress >= 0.9) t90_ = s.t_s;
+    past_ = std::max(past_, (r1_ > r0_ ? 1.0 : -1.0) * (s.theta_deg - r1_));
+    const bool outside = std::abs(r1_ - s.theta_deg) > kSettlingBand_deg;
+    if (!outside && outside_now_) settled_at_ = s.t_s;
+    ever_outside_ = ever_outside_ || outside;
+    outside_now_ = outside;
   }
-  m.rms_error_deg = std::sqrt(sum_sq / static_cast<double>(m.samples));
-  m.max_error_deg = std::isnan(m.rms_error_deg) ? m.rms_error_deg : max_abs;
-  m.peak_temperature_C = peak_T;
-  const double t0 = std::max(from_s, samples.front().t_s);
-  const double t1 = samples.back().t_s;
-  m.energy_J = samples.back().energy_J -
-               cumulative_at(samples, t0, [](const Sample& s) { return s.energy_J; });
-  const double saturated =
-      samples.back().saturated_time_s -
-      cumulative_at(samples, t0, [](const Sample& s) { return s.saturated_time_s; });
+
+  if (s.t_s < from_s_) return;
+  // Where the window opens: the cumulative columns there, interpolated from the sample
+  // before (none before: the first sample's).
+  if (!any_in_window_) {
+    any_in_window_ = true;
+    if (first || previous.t_s >= from_s_ || s.t_s == from_s_) {
+      energy_at_from_ = s.energy_J;
+      saturated_at_from_ = s.saturated_time_s;
+    } else {
+      const double w = (from_s_ - previous.t_s) / (s.t_s - previous.t_s);
+      energy_at_from_ = previous.energy_J + w * (s.energy_J - previous.energy_J);
+      saturated_at_from_ =
+          previous.saturated_time_s + w * (s.saturated_time_s - previous.saturated_time_s);
+    }
+    extreme_ = s.voltage_V;
+  } else {
+    // Turns of the applied voltage: moves of more than the threshold against the direction
+    // it last moved in (by more than the threshold).
+    const double v = s.voltage_V;
+    if (direction_ > 0 ? v > extreme_ : direction_ < 0 ? v < extreme_ : false) {
+      extreme_ = v;  // further the same way
+    } else if (direction_ >= 0 && v < extreme_ - kReversalThreshold_V) {
+      reversals_ += direction_ > 0 ? 1 : 0;
+      direction_ = -1;
+      extreme_ = v;
+    } else if (direction_ <= 0 && v > extreme_ + kReversalThreshold_V) {
+      reversals_ += direction_ < 0 ? 1 : 0;
+      direction_ = 1;
+      extreme_ = v;
+    }
+  }
+  ++m_.samples;
+  sum_sq_ += s.error_deg * s.error_deg;
+  max_abs_ = std::max(max_abs_, std::abs(s.error_deg));
+  if (std::isnan(s.error_deg)) max_abs_ = s.error_deg;
+  peak_T_ = std::max(peak_T_, s.temperature_C);
+  m_.peak_stress_MPa = std::max(m_.peak_stress_MPa, s.stress_MPa);
+}
+
+RunMetrics MetricsAccumulator::result() const {
+  if (!any_in_window_) {
+    throw std::invalid_argument("no samples at or after t = " + num(from_s_) + " s");
+  }
+  RunMetrics m = m_;
+  m.rms_error_deg = std::sqrt(sum_sq_ / static_cast<double>(m.samples));
+  m.max_error_deg = std::isnan(m.rms_error_deg) ? m.rms_error_deg : max_abs_;
+  m.peak_temperature_C = peak_T_;
+  const double t0 = std::max(from_s_, first_.t_s);
+  const double t1 = last_.t_s;
+  m.energy_J = last_.energy_J - energy_at_from_;
+  const double saturated = last_.saturated_time_s - saturated_at_from_;
   m.saturated_fraction = t1 > t0 ? saturated / (t1 - t0) : 0.0;
   m.saturated_time_s = saturated;
-  m.voltage_reversals = static_cast<double>(reversals(samples, from_s, kReversalThreshold_V));
-  const StepFigures step = step_figures(samples);
-  m.overshoot_deg = step.overshoot_deg;
-  m.rise_time_s = step.rise_time_s;
-  m.settling_time_s = step.settling_time_s;
+  m.voltage_reversals = static_cast<double>(reversals_);
+  m.overshoot_deg = m.rise_time_s = m.settling_time_s = kNaN;
+  if (jumped_ && !not_a_step_) {
+    m.overshoot_deg = past_;
+    m.rise_time_s = t90_ - t10_;
+    // Settled at the first sample after the last one outside the band (never outside: at
+    // the jump); still outside at the end: not settled.
+    if (!outside_now_) m.settling_time_s = (ever_outside_ ? settled_at_ : t_jump_) - t_jump_;
+  }
   return m;
+}
+
+RunMetrics compute_metrics(std::span<const Sample> samples, double from_s) {
+  MetricsAccumulator acc(from_s);
+  for (const Sample& s : samples) acc.add(s);
+  return acc.result();
 }
 
 }  // namespace smarm

@@ -83,6 +83,45 @@ inline constexpr double kSettlingBand_deg = 2.0;
 /// The smallest move of the applied voltage that counts for a reversal, V.
 inline constexpr double kReversalThreshold_V = 0.01;
 
+/// The figures computed from the samples, online: a sample at a time, in time order, in
+/// constant memory (a run of any length streams through it). The same figures as
+/// compute_metrics(), which is this over a span.
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(double from_s);
+  void add(const Sample& s);
+  /// The figures so far (not the solver's or the wall time's). Throws std::invalid_argument
+  /// when no sample lies in the window.
+  RunMetrics result() const;
+  long samples_seen() const { return seen_; }
+
+ private:
+  double from_s_;
+  long seen_ = 0;
+  RunMetrics m_;
+  double sum_sq_ = 0.0;
+  double max_abs_ = 0.0;
+  double peak_T_;
+  bool any_in_window_ = false;
+  Sample first_;  ///< The first sample, and the last.
+  Sample last_;
+  // The cumulative columns (energy, saturated time) where the window opens, interpolated
+  // between the samples either side of from_s.
+  double energy_at_from_ = 0.0;
+  double saturated_at_from_ = 0.0;
+  // Reversals of the applied voltage.
+  long reversals_ = 0;
+  int direction_ = 0;
+  double extreme_ = 0.0;
+  // A step of θ_d: its one jump (a second change means no step).
+  bool jumped_ = false;
+  bool not_a_step_ = false;
+  double r0_ = 0.0, r1_ = 0.0, t_jump_ = 0.0;
+  double past_ = 0.0, t10_, t90_;
+  bool ever_outside_ = false, outside_now_ = false;
+  double settled_at_ = 0.0;  ///< The first sample after the last one outside the band.
+};
+
 /// The figures computed from the samples (not the solver's or the wall time's). Throws
 /// std::invalid_argument when no sample lies in the window.
 RunMetrics compute_metrics(std::span<const Sample> samples, double from_s);
