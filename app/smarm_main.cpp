@@ -266,22 +266,33 @@ int run(const RunOptions& opt) {
 
   const auto start = std::chrono::steady_clock::now();
   smarm::Simulator sim(scenario);
+  // The samples stream through the metrics and into the CSV as they are made: memory stays
+  // constant in the run's length. Only a figure, which draws them all, keeps them.
+  smarm::MetricsAccumulator metrics(metrics_from_s);
+  std::optional<smarm::CsvWriter> writer;
+  if (csv) {
+    writer.emplace(csv->file->stream(), smarm::controller_state_columns(scenario.controller.type));
+  }
   std::vector<smarm::Sample> samples;
+  const bool keep = !figures.outputs.empty();
   {
     Progress progress(scenario.duration_s);
-    samples = sim.run_to_end([&](double t) { progress.at(t); });
+    sim.stream_to_end(
+        [&](const smarm::Sample& s) {
+          metrics.add(s);
+          if (writer) writer->write(s);
+          if (keep) samples.push_back(s);
+        },
+        [&](double t) { progress.at(t); });
   }
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  // Figures first: if one cannot be written, no CSV is left either.
+  // Figures first: if one cannot be written, no CSV is left either (it is still a
+  // temporary until commit()).
   write_figures(figures, samples, scenario);
-  if (csv) {
-    smarm::write_csv(csv->file->stream(), samples);
-    commit(*csv);
-  }
-  smarm::RunSummary summary =
-      smarm::summarize(scenario, samples, metrics_from_s, sim.stats(), wall_ms);
+  if (csv) commit(*csv);
+  smarm::RunSummary summary = smarm::summarize(scenario, metrics, sim.stats(), wall_ms);
   if (csv && !csv_on_stdout) summary.csv = *opt.csv;
   summary.figures = figure_paths(figures);
   const std::string text =

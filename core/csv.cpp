@@ -31,35 +31,45 @@ std::vector<std::string_view> controller_state_columns(std::span<const Sample> s
   return columns;
 }
 
-void write_csv(std::ostream& out, std::span<const Sample> samples) {
-  const auto states = controller_state_columns(samples);
-  // Per kind, per state column: which of its states fills it (−1: none).
-  std::vector<std::vector<int>> slot(controller_kinds().size(),
-                                     std::vector<int>(states.size(), -1));
+std::vector<std::string_view> controller_state_columns(std::string_view controller_type) {
+  const ControllerKind* kind = find_controller_kind(controller_type);
+  if (!kind) return {};
+  return {kind->states.begin(), kind->states.end()};
+}
+
+CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string_view> state_columns)
+    : out_(out),
+      states_(std::move(state_columns)),
+      slot_(controller_kinds().size(), std::vector<int>(states_.size(), -1)) {
   for (std::size_t k = 0; k < controller_kinds().size(); ++k) {
     const auto& names = controller_kinds()[k].states;
-    for (std::size_t c = 0; c < states.size(); ++c) {
-      const auto it = std::find(names.begin(), names.end(), states[c]);
-      if (it != names.end()) slot[k][c] = static_cast<int>(it - names.begin());
+    for (std::size_t c = 0; c < states_.size(); ++c) {
+      const auto it = std::find(names.begin(), names.end(), states_[c]);
+      if (it != names.end()) slot_[k][c] = static_cast<int>(it - names.begin());
     }
   }
   for (std::size_t i = 0; i < kNumSampleFields; ++i) {
-    out << (i ? "," : "") << kSampleFields[i].column;
+    out_ << (i ? "," : "") << kSampleFields[i].column;
   }
-  for (const auto name : states) out << ',' << name;
-  out << '\n';
-  for (const Sample& s : samples) {
-    const auto v = values(s);
-    write_csv_time(out, v[0]);
-    for (std::size_t i = 1; i < v.size(); ++i) write_csv_cell(out, v[i]);
-    for (std::size_t c = 0; c < states.size(); ++c) {
-      const int j =
-          s.controller_kind < 0 ? -1 : slot[static_cast<std::size_t>(s.controller_kind)][c];
-      write_csv_cell(out, j < 0 ? std::numeric_limits<double>::quiet_NaN()
-                                : s.controller_state[static_cast<std::size_t>(j)]);
-    }
-    out << '\n';
+  for (const auto name : states_) out_ << ',' << name;
+  out_ << '\n';
+}
+
+void CsvWriter::write(const Sample& s) {
+  const auto v = values(s);
+  write_csv_time(out_, v[0]);
+  for (std::size_t i = 1; i < v.size(); ++i) write_csv_cell(out_, v[i]);
+  for (std::size_t c = 0; c < states_.size(); ++c) {
+    const int j = s.controller_kind < 0 ? -1 : slot_[static_cast<std::size_t>(s.controller_kind)][c];
+    write_csv_cell(out_, j < 0 ? std::numeric_limits<double>::quiet_NaN()
+                               : s.controller_state[static_cast<std::size_t>(j)]);
   }
+  out_ << '\n';
+}
+
+void write_csv(std::ostream& out, std::span<const Sample> samples) {
+  CsvWriter writer(out, controller_state_columns(samples));
+  for (const Sample& s : samples) writer.write(s);
 }
 
 void write_csv_time(std::ostream& out, double t_s) {

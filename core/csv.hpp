@@ -23,6 +23,23 @@ inline constexpr std::size_t kMaxCsvLineBytes = 4096;
 /// as nan. A run under one law has its states' columns only.
 void write_csv(std::ostream& out, std::span<const Sample> samples);
 
+/// A CSV log written a sample at a time (a run streamed to its file in constant memory):
+/// the header at construction, with the controller-state columns given, then a row per
+/// sample, as write_csv() writes them.
+class CsvWriter {
+ public:
+  CsvWriter(std::ostream& out, std::vector<std::string_view> state_columns);
+  void write(const Sample& s);
+
+ private:
+  std::ostream& out_;
+  std::vector<std::string_view> states_;
+  std::vector<std::vector<int>> slot_;  ///< Per kind, per state column: its state (−1: none).
+};
+
+/// The controller-state columns of a run under one law (its kind's states).
+std::vector<std::string_view> controller_state_columns(std::string_view controller_type);
+
 /// A row's cells as write_csv() writes them: the time exactly (the shortest text that reads
 /// back as the same double, so two samples a rounding error apart stay two distinct,
 /// increasing times), then ",VALUE" to 10 significant digits, or ",nan".

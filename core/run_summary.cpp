@@ -11,12 +11,19 @@ namespace smarm {
 
 RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
                      double metrics_from_s, const SolverStats& stats, double wall_time_ms) {
+  MetricsAccumulator metrics(metrics_from_s);
+  for (const Sample& x : samples) metrics.add(x);
+  return summarize(scenario, metrics, stats, wall_time_ms);
+}
+
+RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics,
+                     const SolverStats& stats, double wall_time_ms) {
   RunSummary s;
   s.scenario = scenario.name;
   s.controller = scenario.controller.type;
   s.duration_s = scenario.duration_s;
-  s.samples = samples.size();
-  s.metrics = compute_metrics(samples, metrics_from_s);
+  s.samples = static_cast<std::size_t>(metrics.samples_seen());
+  s.metrics = metrics.result();
   s.metrics.solver_steps = static_cast<double>(stats.steps);
   s.metrics.solver_events = static_cast<double>(stats.events);
   s.metrics.wall_time_ms = wall_time_ms;

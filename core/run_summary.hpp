@@ -29,6 +29,9 @@ struct RunSummary {
 /// The metrics of the samples over t ≥ from_s with the solver's figures and the wall time.
 RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
                      double metrics_from_s, const SolverStats& stats, double wall_time_ms);
+/// The same from figures computed as the samples streamed by (MetricsAccumulator).
+RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics,
+                     const SolverStats& stats, double wall_time_ms);
 
 /// A header line, one line per metric (name, value, unit), then the files written.
 std::string summary_text(const RunSummary& s);

@@ -468,24 +468,53 @@ void Simulator::advance_to(double t_s, std::vector<Sample>& out) { impl_->advanc
 
 std::vector<Sample> Simulator::run_to_end(const std::function<void(double)>& progress) {
   std::vector<Sample> out;
-  const double end = impl_->scenario().duration_s;
   out.reserve(static_cast<std::size_t>(
-      std::max(0.0, (end - impl_->time_s()) * impl_->scenario().output_rate_hz) + 2.0));
-  if (progress) {
-    // A hundred slices: the caller hears about the run as it goes.
-    const double slice = std::max(end / 100.0, 1e-9);
-    while (impl_->time_s() < end) {
-      impl_->advance_to(std::min(end, impl_->time_s() + slice), out);
-      progress(impl_->time_s());
+      std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
+                        impl_->scenario().output_rate_hz) +
+      2.0));
+  stream_to_end([&out](const Sample& s) { out.push_back(s); }, progress);
+  return out;
+}
+
+std::size_t Simulator::stream_to_end(const std::function<void(const Sample&)>& sink,
+                                     const std::function<void(double)>& progress) {
+  const double end = impl_->scenario().duration_s;
+  const double rate = impl_->scenario().output_rate_hz;
+  std::vector<Sample> block;
+  block.reserve(kStreamBlock + 1);
+  std::size_t count = 0;
+  double last_t = -std::numeric_limits<double>::infinity();
+  int heard = 0;  // hundredths of the run reported
+  while (impl_->time_s() < end && !same_instant(impl_->time_s(), end)) {
+    // Blocks end on the output grid, so the solver stops where it would anyway.
+    const double grid = std::floor(impl_->time_s() * rate + 1e-9);
+    impl_->advance_to(
+        std::min(end, (grid + static_cast<double>(kStreamBlock)) / rate), block);
+    for (const Sample& s : block) sink(s);
+    count += block.size();
+    if (!block.empty()) last_t = block.back().t_s;
+    block.clear();
+    if (progress) {
+      const int now = end > 0.0 ? static_cast<int>(100.0 * impl_->time_s() / end) : 100;
+      if (now > heard || impl_->time_s() >= end) {
+        heard = now;
+        progress(impl_->time_s());
+      }
     }
-  } else {
-    impl_->advance_to(end, out);
+  }
+  if (count == 0 && impl_->time_s() >= end) {
+    impl_->advance_to(end, block);  // a run of zero length: its sample at t = 0
+    for (const Sample& s : block) sink(s);
+    count += block.size();
+    if (!block.empty()) last_t = block.back().t_s;
   }
   // The end of the run is always sampled, even off the output grid (but not twice when a
   // grid time is within rounding of it).
-  if (out.empty() || (out.back().t_s < end && !same_instant(out.back().t_s, end)))
-    out.push_back(impl_->current_sample());
-  return out;
+  if (count == 0 || (last_t < end && !same_instant(last_t, end))) {
+    sink(impl_->current_sample());
+    ++count;
+  }
+  return count;
 }
 
 double Simulator::time_s() const { return impl_->time_s(); }

@@ -109,8 +109,10 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
     }
     Simulator sim(scenario);
     sim.set_stop_flag(&stop);  // a stop request does not wait for a long run to end
-    const std::vector<Sample> samples = sim.run_to_end();
-    row.metrics = compute_metrics(samples, metrics_from_s_);
+    // Streamed through the metrics: a sweep's memory does not grow with jobs × samples.
+    MetricsAccumulator metrics(metrics_from_s_);
+    sim.stream_to_end([&metrics](const Sample& s) { metrics.add(s); });
+    row.metrics = metrics.result();
     row.metrics->solver_steps = static_cast<double>(sim.stats().steps);
     row.metrics->solver_events = static_cast<double>(sim.stats().events);
   } catch (const Interrupted&) {
