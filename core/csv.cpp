@@ -60,7 +60,8 @@ void CsvWriter::write(const Sample& s) {
   write_csv_time(out_, v[0]);
   for (std::size_t i = 1; i < v.size(); ++i) write_csv_cell(out_, v[i]);
   for (std::size_t c = 0; c < states_.size(); ++c) {
-    const int j = s.controller_kind < 0 ? -1 : slot_[static_cast<std::size_t>(s.controller_kind)][c];
+    const int j =
+        s.controller_kind < 0 ? -1 : slot_[static_cast<std::size_t>(s.controller_kind)][c];
     write_csv_cell(out_, j < 0 ? std::numeric_limits<double>::quiet_NaN()
                                : s.controller_state[static_cast<std::size_t>(j)]);
   }

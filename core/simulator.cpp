@@ -468,10 +468,10 @@ void Simulator::advance_to(double t_s, std::vector<Sample>& out) { impl_->advanc
 
 std::vector<Sample> Simulator::run_to_end(const std::function<void(double)>& progress) {
   std::vector<Sample> out;
-  out.reserve(static_cast<std::size_t>(
-      std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
-                        impl_->scenario().output_rate_hz) +
-      2.0));
+  out.reserve(
+      static_cast<std::size_t>(std::max(0.0, (impl_->scenario().duration_s - impl_->time_s()) *
+                                                 impl_->scenario().output_rate_hz) +
+                               2.0));
   stream_to_end([&out](const Sample& s) { out.push_back(s); }, progress);
   return out;
 }
@@ -488,8 +488,7 @@ std::size_t Simulator::stream_to_end(const std::function<void(const Sample&)>& s
   while (impl_->time_s() < end && !same_instant(impl_->time_s(), end)) {
     // Blocks end on the output grid, so the solver stops where it would anyway.
     const double grid = std::floor(impl_->time_s() * rate + 1e-9);
-    impl_->advance_to(
-        std::min(end, (grid + static_cast<double>(kStreamBlock)) / rate), block);
+    impl_->advance_to(std::min(end, (grid + static_cast<double>(kStreamBlock)) / rate), block);
     for (const Sample& s : block) sink(s);
     count += block.size();
     if (!block.empty()) last_t = block.back().t_s;

@@ -1,12 +1,15 @@
 // The smarm binary end to end: runs, CSV read back, exit codes and error messages.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/controller_registry.hpp"
+#include "core/sample.hpp"
 #include "tests/cli/cli_helpers.hpp"
 
 namespace {
@@ -58,6 +61,22 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
     EXPECT_TRUE(summary.contains(key)) << key;
   }
   EXPECT_GT(summary["solver_steps"].get<long>(), 100);
+}
+
+// Issue 11: a long run streams to its CSV and its metrics in constant memory. A million
+// samples kept would take sizeof(Sample) × 10⁶ bytes, over the 100 MB this allows.
+TEST_F(CliTest, ALongRunStreamsToItsCsvInConstantMemory) {
+  constexpr long kSamples = 1'000'001;  // 1000 s at 1 kHz, t = 0 included
+  constexpr long kLimitKiB = 100 * 1024;
+  ASSERT_GT(static_cast<long>(sizeof(smarm::Sample)) * kSamples / 1024, kLimitKiB);
+  const Result r = smarm(
+      "run --preset paper-tracking --duration 1000 --set output_rate_hz=1000 --csv /dev/null "
+      "--json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["samples"], kSamples);
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
 }
 
 TEST_F(CliTest, OverridesAndDurationChangeTheRun) {
