@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/metrics.hpp"
 #include "core/presets.hpp"
 #include "core/simulator.hpp"
 
@@ -11,14 +12,19 @@ namespace {
 
 void run_preset(benchmark::State& state, const char* name) {
   const smarm::Scenario s = smarm::load_preset(name);
-  long steps = 0;
+  smarm::SolverStats work;
   for (auto _ : state) {
     smarm::Simulator sim(s);
     auto samples = sim.run_to_end();
     benchmark::DoNotOptimize(samples.data());
-    steps = sim.stats().steps;
+    work = sim.stats();
   }
-  state.counters["solver_steps"] = static_cast<double>(steps);
+  // The solver's work per run (docs/performance.md): what a faster run must do less of.
+  state.counters["steps"] = static_cast<double>(work.steps);
+  state.counters["rhs"] = static_cast<double>(work.rhs_evals + work.jacobian_rhs_evals);
+  state.counters["jacobians"] = static_cast<double>(work.jacobian_evals);
+  state.counters["newton"] = static_cast<double>(work.newton_iters);
+  state.counters["restarts"] = static_cast<double>(work.restarts);
   state.counters["sim_s_per_wall_s"] =
       benchmark::Counter(s.duration_s * state.iterations(), benchmark::Counter::kIsRate);
 }
@@ -26,6 +32,17 @@ void run_preset(benchmark::State& state, const char* name) {
 void BM_PaperTracking(benchmark::State& state) { run_preset(state, "paper-tracking"); }
 void BM_PaperHysteresis(benchmark::State& state) { run_preset(state, "paper-hysteresis"); }
 void BM_Step(benchmark::State& state) { run_preset(state, "step"); }
+
+// The same run streamed through the metrics, as `smarm run` and a sweep make it.
+void BM_PaperTrackingStreamed(benchmark::State& state) {
+  const smarm::Scenario s = smarm::load_preset("paper-tracking");
+  for (auto _ : state) {
+    smarm::Simulator sim(s);
+    smarm::MetricsAccumulator metrics(120.0);
+    sim.stream_to_end([&metrics](const smarm::Sample& x) { metrics.add(x); });
+    benchmark::DoNotOptimize(metrics.result().rms_error_deg);
+  }
+}
 
 // The workbench at 100× speed and 60 frames per second: advance 100/60 s per frame.
 void BM_InteractiveFrame100x(benchmark::State& state) {
@@ -50,5 +67,6 @@ void BM_InteractiveFrame100x(benchmark::State& state) {
 BENCHMARK(BM_PaperTracking)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperHysteresis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperTrackingStreamed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractiveFrame100x)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -92,14 +92,39 @@ void CvodeIntegrator::set_settings(const IntegratorSettings& s) {
   check(CVodeSetMaxNumSteps(mem, s.max_steps), "CVodeSetMaxNumSteps");
 }
 
-void CvodeIntegrator::count_before_restart() {
-  long nst = 0;
-  long nfe = 0;
-  CVodeGetNumSteps(h_->mem.get(), &nst);
-  CVodeGetNumRhsEvals(h_->mem.get(), &nfe);
-  steps_before_ += nst;
-  rhs_before_ += nfe;
+IntegratorCounters& IntegratorCounters::operator+=(const IntegratorCounters& o) {
+  steps += o.steps;
+  rhs_evals += o.rhs_evals;
+  jacobian_evals += o.jacobian_evals;
+  jacobian_rhs_evals += o.jacobian_rhs_evals;
+  newton_iters += o.newton_iters;
+  newton_failures += o.newton_failures;
+  error_test_failures += o.error_test_failures;
+  linear_setups += o.linear_setups;
+  return *this;
 }
+
+IntegratorCounters CvodeIntegrator::current() const {
+  void* mem = h_->mem.get();
+  IntegratorCounters c;
+  CVodeGetNumSteps(mem, &c.steps);
+  CVodeGetNumRhsEvals(mem, &c.rhs_evals);
+  CVodeGetNumJacEvals(mem, &c.jacobian_evals);
+  CVodeGetNumLinRhsEvals(mem, &c.jacobian_rhs_evals);
+  CVodeGetNumNonlinSolvIters(mem, &c.newton_iters);
+  CVodeGetNumNonlinSolvConvFails(mem, &c.newton_failures);
+  CVodeGetNumErrTestFails(mem, &c.error_test_failures);
+  CVodeGetNumLinSolvSetups(mem, &c.linear_setups);
+  return c;
+}
+
+IntegratorCounters CvodeIntegrator::counters() const {
+  IntegratorCounters c = before_;
+  c += current();
+  return c;
+}
+
+void CvodeIntegrator::count_before_restart() { before_ += current(); }
 
 void CvodeIntegrator::reinit(double t, std::span<const double> y) {
   count_before_restart();  // CVodeReInit zeroes CVODE's counters
@@ -135,17 +160,9 @@ CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, doub
   return flag == CV_TSTOP_RETURN ? Result::stop_time : Result::reached;
 }
 
-long CvodeIntegrator::steps() const {
-  long nst = 0;
-  CVodeGetNumSteps(h_->mem.get(), &nst);
-  return steps_before_ + nst;
-}
+long CvodeIntegrator::steps() const { return counters().steps; }
 
-long CvodeIntegrator::rhs_evals() const {
-  long nfe = 0;
-  CVodeGetNumRhsEvals(h_->mem.get(), &nfe);
-  return rhs_before_ + nfe;
-}
+long CvodeIntegrator::rhs_evals() const { return counters().rhs_evals; }
 
 int CvodeIntegrator::Callbacks::rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self_ptr) {
   auto* self = static_cast<CvodeIntegrator*>(self_ptr);

@@ -19,6 +19,19 @@ struct IntegratorSettings {
   long max_steps = 100000;
 };
 
+/// CVODE's work, summed over restarts (CVodeReInit zeroes CVODE's own counters).
+struct IntegratorCounters {
+  long steps = 0;               ///< Internal steps.
+  long rhs_evals = 0;           ///< Right-hand sides for the steps (Newton iterations).
+  long jacobian_evals = 0;      ///< Jacobians formed.
+  long jacobian_rhs_evals = 0;  ///< Right-hand sides spent forming them by differences.
+  long newton_iters = 0;        ///< Nonlinear (Newton) iterations.
+  long newton_failures = 0;     ///< Newton convergence failures.
+  long error_test_failures = 0;
+  long linear_setups = 0;  ///< LU factorisations of the Newton matrix.
+  IntegratorCounters& operator+=(const IntegratorCounters& o);
+};
+
 class CvodeIntegrator {
  public:
   enum class Result { reached, stop_time, root };
@@ -40,6 +53,8 @@ class CvodeIntegrator {
 
   long steps() const;      ///< Internal steps since construction (across restarts).
   long rhs_evals() const;  ///< Right-hand-side evaluations since construction.
+  /// All of CVODE's counters since construction (across restarts).
+  IntegratorCounters counters() const;
   long warnings() const { return warnings_; }
   const std::string& last_warning() const { return last_warning_; }
 
@@ -60,8 +75,8 @@ class CvodeIntegrator {
   std::string last_error_;
   std::string last_warning_;
   long warnings_ = 0;
-  long steps_before_ = 0;
-  long rhs_before_ = 0;
+  IntegratorCounters before_;  ///< Counted up to the last restart.
+  IntegratorCounters current() const;
 };
 
 }  // namespace smarm

@@ -24,6 +24,7 @@ RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics
   s.duration_s = scenario.duration_s;
   s.samples = static_cast<std::size_t>(metrics.samples_seen());
   s.metrics = metrics.result();
+  s.solver = stats;
   s.metrics.solver_steps = static_cast<double>(stats.steps);
   s.metrics.solver_events = static_cast<double>(stats.events);
   s.metrics.wall_time_ms = wall_time_ms;
@@ -61,6 +62,18 @@ nlohmann::json summary_json(const RunSummary& s) {
     }
   }
   out["samples"] = s.samples;
+  const SolverStats& w = s.solver;
+  out["solver"] = {{"steps", w.steps},
+                   {"rhs_evals", w.rhs_evals},
+                   {"jacobian_evals", w.jacobian_evals},
+                   {"jacobian_rhs_evals", w.jacobian_rhs_evals},
+                   {"newton_iters", w.newton_iters},
+                   {"newton_failures", w.newton_failures},
+                   {"error_test_failures", w.error_test_failures},
+                   {"linear_setups", w.linear_setups},
+                   {"events", w.events},
+                   {"restarts", w.restarts},
+                   {"warnings", w.warnings}};
   if (s.csv) out["csv"] = *s.csv;
   return out;
 }

@@ -22,6 +22,7 @@ struct RunSummary {
   double duration_s = 0.0;
   std::size_t samples = 0;
   RunMetrics metrics;
+  SolverStats solver;                ///< CVODE's work over the whole run.
   std::optional<std::string> csv;    ///< Where the samples went, if a file.
   std::vector<std::string> figures;  ///< Figures written.
 };
@@ -36,7 +37,9 @@ RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics
 /// A header line, one line per metric (name, value, unit), then the files written.
 std::string summary_text(const RunSummary& s);
 /// One JSON object: scenario, duration_s, metrics_from_s, every metric (null where NaN),
-/// samples, and csv when a file was written.
+/// samples, solver (CVODE's work: steps, rhs_evals, jacobian_evals, jacobian_rhs_evals,
+/// newton_iters, newton_failures, error_test_failures, linear_setups, events, restarts,
+/// warnings), and csv when a file was written.
 nlohmann::json summary_json(const RunSummary& s);
 
 }  // namespace smarm

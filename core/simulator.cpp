@@ -15,6 +15,17 @@
 namespace smarm {
 namespace {
 
+void add_counters(SolverStats& s, const IntegratorCounters& c) {
+  s.steps += c.steps;
+  s.rhs_evals += c.rhs_evals;
+  s.jacobian_evals += c.jacobian_evals;
+  s.jacobian_rhs_evals += c.jacobian_rhs_evals;
+  s.newton_iters += c.newton_iters;
+  s.newton_failures += c.newton_failures;
+  s.error_test_failures += c.error_test_failures;
+  s.linear_setups += c.linear_setups;
+}
+
 // Layout of the integrated state. σ is integrated in MPa so that one absolute tolerance
 // suits every component (°C, MPa, rad, rad/s, J, s, V).
 constexpr int kT = 0;
@@ -184,8 +195,7 @@ class Simulator::Impl final : public OdeSystem {
 
   SolverStats stats() const {
     SolverStats s = retired_;
-    s.steps += integrator_->steps();
-    s.rhs_evals += integrator_->rhs_evals();
+    add_counters(s, integrator_->counters());
     s.warnings += integrator_->warnings();
     s.events = events_;
     s.restarts = restarts_;
@@ -338,8 +348,7 @@ class Simulator::Impl final : public OdeSystem {
 
   void new_integrator() {
     if (integrator_) {
-      retired_.steps += integrator_->steps();
-      retired_.rhs_evals += integrator_->rhs_evals();
+      add_counters(retired_, integrator_->counters());
       retired_.warnings += integrator_->warnings();
     }
     integrator_ = std::make_unique<CvodeIntegrator>(*this, integrator_settings(scenario_.solver));

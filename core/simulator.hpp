@@ -17,11 +17,17 @@
 namespace smarm {
 
 struct SolverStats {
-  long steps = 0;      ///< CVODE internal steps.
-  long rhs_evals = 0;  ///< Right-hand-side evaluations.
-  long events = 0;     ///< Root events (mode changes) handled.
-  long restarts = 0;   ///< Integrator restarts (events, breakpoints, live changes).
-  long warnings = 0;   ///< CVODE warnings.
+  long steps = 0;                ///< CVODE internal steps.
+  long rhs_evals = 0;            ///< Right-hand sides for the steps (Newton iterations).
+  long jacobian_evals = 0;       ///< Jacobians formed.
+  long jacobian_rhs_evals = 0;   ///< Right-hand sides spent forming them by differences.
+  long newton_iters = 0;         ///< Newton iterations.
+  long newton_failures = 0;      ///< Newton convergence failures.
+  long error_test_failures = 0;  ///< Steps rejected by the error test.
+  long linear_setups = 0;        ///< LU factorisations of the Newton matrix.
+  long events = 0;               ///< Root events (mode changes) handled.
+  long restarts = 0;             ///< Integrator restarts (events, breakpoints, live changes).
+  long warnings = 0;             ///< CVODE warnings.
 };
 
 /// A run stopped on request (Simulator::set_stop_flag) before reaching its target.
