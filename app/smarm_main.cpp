@@ -414,6 +414,10 @@ struct SweepOptions {
   std::string file;
   std::string preset;
   std::vector<std::string> grids;
+  std::vector<std::string> sampled;  ///< --sample KEY=LAW:…
+  std::string samples;               ///< --samples N
+  std::string seed = "1";
+  std::string shard;  ///< K/N or auto; empty: the whole sweep
   std::vector<std::string> overrides;
   std::string jobs = "0";
   std::optional<std::string> csv;
@@ -436,13 +440,60 @@ int parse_jobs(const std::string& text) {
   return static_cast<int>(v);
 }
 
+// A whole number in [lo, hi] for an option, or BadInput naming it.
+std::size_t parse_count(const char* option, const std::string& text, std::size_t lo, std::size_t hi,
+                        const char* expected) {
+  unsigned long long v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || ptr != end || v < lo || v > hi) {
+    throw BadInput(std::string(option) + " " + text + ": expected " + expected);
+  }
+  return static_cast<std::size_t>(v);
+}
+
+// --shard K/N, or auto from a Slurm job array's environment.
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  if (text == "auto") {
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
+    if (!id || !count) {
+      throw BadInput(
+          "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not in a "
+          "Slurm job array; give --shard K/N)");
+    }
+    const std::size_t n =
+        parse_count("--shard auto: SLURM_ARRAY_TASK_COUNT", count, 1, 1000000, "a number of tasks");
+    const std::size_t first =
+        min ? parse_count("--shard auto: SLURM_ARRAY_TASK_MIN", min, 0, 10000000, "a task id") : 0;
+    const std::size_t k = parse_count("--shard auto: SLURM_ARRAY_TASK_ID", id, first, first + n - 1,
+                                      "a task id within the array");
+    return {k - first + 1, n};  // the array's tasks in order, whatever its first id
+  }
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw BadInput("--shard " + text + ": expected K/N (the K-th of N shards, 1 ≤ K ≤ N) or auto");
+  }
+  try {
+    const std::size_t n = parse_count("", text.substr(slash + 1), 1, 1000000, "");
+    const std::size_t k = parse_count("", text.substr(0, slash), 1, n, "");
+    return {k, n};
+  } catch (const BadInput&) {
+    throw BadInput("--shard " + text + ": expected K/N, the K-th of N shards (1 ≤ K ≤ N ≤ 10^6)");
+  }
+}
+
 int sweep(const SweepOptions& opt) {
   const smarm::ScenarioDocument d =
       smarm::load_scenario_document(opt.file, opt.preset, opt.overrides);
   const smarm::Scenario base = smarm::parse_scenario_document(d, opt.overrides);
-  if (opt.grids.empty()) throw BadInput("give at least one --grid KEY=FROM:TO:N");
+  if (opt.grids.empty() && opt.sampled.empty()) {
+    throw BadInput("give at least one --grid KEY=FROM:TO:N or --sample KEY=LAW:…");
+  }
   const int jobs = parse_jobs(opt.jobs);
-  std::vector<smarm::GridAxis> axes;
+  smarm::SweepPlan plan;
+  std::vector<smarm::GridAxis>& axes = plan.grid;
   double total = 1.0;
   bool duration_gridded = false;
   for (const auto& g : opt.grids) {
@@ -451,23 +502,60 @@ int sweep(const SweepOptions& opt) {
     total *= static_cast<double>(axes.back().values.size());
   }
   smarm::check_grid_keys(base, axes, opt.grids);
-  if (total > 1e6)
-    throw BadInput("--grid: " + smarm::num(total) + " runs; a sweep takes at most a million");
+  const nlohmann::json full = smarm::scenario_to_json(base);
+  for (const auto& spec : opt.sampled) {
+    plan.sampled.push_back(smarm::parse_sample(spec, full));
+    const std::string& key = plan.sampled.back().key;
+    for (const auto& a : axes) {
+      if (a.key == key) throw BadInput("--sample " + spec + ": " + key + " is also gridded");
+    }
+    for (std::size_t k = 0; k + 1 < plan.sampled.size(); ++k) {
+      if (plan.sampled[k].key == key)
+        throw BadInput("--sample " + spec + ": " + key + " is sampled twice");
+    }
+    duration_gridded = duration_gridded || key == "duration_s";
+  }
+  if (!plan.sampled.empty()) {
+    if (opt.samples.empty()) throw BadInput("--sample needs --samples N (how many draws)");
+    plan.samples = parse_count("--samples", opt.samples, 1, 1000000, "1 … 10^6 draws");
+    plan.seed = parse_count("--seed", opt.seed, 0, std::numeric_limits<std::uint64_t>::max(),
+                            "a whole number");
+    total *= static_cast<double>(plan.samples);
+  } else if (!opt.samples.empty()) {
+    throw BadInput("--samples " + opt.samples + ": nothing to sample (give --sample KEY=LAW:…)");
+  }
+  if (total > 1e6) {
+    throw BadInput("--grid/--samples: " + smarm::num(total) +
+                   " runs; a sweep takes at most a million");
+  }
+  std::optional<std::pair<std::size_t, std::size_t>> shard;
+  if (!opt.shard.empty()) shard = parse_shard(opt.shard);
   if (!opt.metrics_from.empty() && !(parse_seconds("--metrics-from", opt.metrics_from) >= 0.0)) {
     throw BadInput("--metrics-from: must not be negative");
   }
   const double metrics_from_s = metrics_from(opt.metrics_from, base, !duration_gridded);
   Output csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
-  smarm::Sweep sw(d.doc, d.source, d.base_dir, axes, metrics_from_s);
+  smarm::Sweep sw(d.doc, d.source, d.base_dir, plan, metrics_from_s);
+  std::size_t first = 0;
+  std::size_t last = sw.size();
+  if (shard) std::tie(first, last) = smarm::shard_range(shard->first, shard->second, sw.size());
   const bool tty = isatty(fileno(stderr)) != 0;
   const int threads =
-      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), sw.size()));
-  std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
-               threads == 1 ? "" : "s");
+      static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), last - first));
+  if (shard) {
+    std::fprintf(stderr, "sweep: shard %zu/%zu, runs %zu … %zu of %zu on %d thread%s\n",
+                 shard->first, shard->second, first, last == 0 ? 0 : last - 1, sw.size(),
+                 std::max(threads, 1), threads == 1 ? "" : "s");
+  } else {
+    std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
+                 threads == 1 ? "" : "s");
+  }
+  const auto clock_start = std::chrono::steady_clock::now();
   std::signal(SIGINT, on_interrupt);
   std::size_t last_percent = 0;
-  const auto& rows =
-      sw.run(jobs, g_stop, [&](std::size_t done, std::size_t total, std::size_t failed) {
+  const auto& rows = sw.run(
+      jobs, g_stop,
+      [&](std::size_t done, std::size_t total, std::size_t failed) {
         if (tty) {
           const int width = 30;
           const int filled = static_cast<int>(width * done / total);
@@ -483,7 +571,10 @@ int sweep(const SweepOptions& opt) {
           }
         }
         std::fflush(stderr);
-      });
+      },
+      first, last);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   std::signal(SIGINT, remove_temporaries_and_die);
   std::size_t finished = 0;
   std::size_t failed = 0;
@@ -491,17 +582,63 @@ int sweep(const SweepOptions& opt) {
     finished += r.finished;
     failed += r.finished && !r.error.empty();
   }
+  if (shard) {
+    csv.file->stream() << smarm::shard_comment(shard->first, shard->second, first, last, sw.size())
+                       << '\n';
+  }
   smarm::write_sweep_csv(csv.file->stream(), sw, rows);
   commit(csv);
   const bool to_file = !csv.file->is_standard_output();
+  if (!plan.sampled.empty()) {
+    // A Monte Carlo study: the spread of each metric over the runs (to standard output when
+    // the rows went to a file, else beside the progress).
+    FILE* to = to_file ? stdout : stderr;
+    std::fprintf(to, "%-20s %6s %12s %12s %12s %12s %s\n", "metric", "runs", "mean", "p5", "p50",
+                 "p95", "unit");
+    for (const auto& m : smarm::metric_spread(rows)) {
+      if (m.metric->name == "wall_time_ms") continue;
+      if (m.runs == 0) {
+        std::fprintf(to, "%-20s %6zu %12s %12s %12s %12s %s\n", std::string(m.metric->name).c_str(),
+                     m.runs, "-", "-", "-", "-", std::string(m.metric->unit).c_str());
+        continue;
+      }
+      std::fprintf(to, "%-20s %6zu %12s %12s %12s %12s %s\n", std::string(m.metric->name).c_str(),
+                   m.runs, smarm::num(m.mean).c_str(), smarm::num(m.p05).c_str(),
+                   smarm::num(m.p50).c_str(), smarm::num(m.p95).c_str(),
+                   std::string(m.metric->unit).c_str());
+    }
+  }
   if (g_stop.load()) {
     if (tty) std::fprintf(stderr, "\n");
     std::fprintf(stderr, "sweep: interrupted; kept the %zu of %zu runs that finished\n", finished,
                  rows.size());
     return kExitInterrupted;
   }
-  std::fprintf(stderr, "sweep: %zu runs, %zu failed%s%s\n", finished, failed,
+  std::fprintf(stderr, "sweep: %zu runs, %zu failed, %.1f s (%.0f runs/s)%s%s\n", finished, failed,
+               wall_s, wall_s > 0.0 ? static_cast<double>(finished) / wall_s : 0.0,
                to_file ? ", wrote " : "", to_file ? csv.path.c_str() : "");
+  return 0;
+}
+
+struct MergeOptions {
+  std::string out;
+  std::vector<std::string> shards;
+};
+
+int merge(const MergeOptions& opt) {
+  std::vector<std::filesystem::path> paths(opt.shards.begin(), opt.shards.end());
+  Output out = open_output("merge", opt.out);
+  try {
+    smarm::merge_sweep_shards(paths, out.file->stream());
+  } catch (const smarm::FileError& e) {
+    throw BadInput(std::string("merge: ") + e.what());
+  } catch (const std::runtime_error& e) {
+    throw BadInput(std::string("merge: ") + e.what());
+  }
+  commit(out);
+  if (!out.file->is_standard_output()) {
+    std::fprintf(stderr, "merge: %zu shards, wrote %s\n", paths.size(), opt.out.c_str());
+  }
   return 0;
 }
 
@@ -766,6 +903,24 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
                    "KEY=FROM:TO:N: N evenly spaced values from FROM to TO inclusive; "
                    "several --grid form a product")
       ->type_name("KEY=FROM:TO:N");
+  sweep_cmd
+      ->add_option("--sample", sweep_opt.sampled,
+                   "KEY=LAW: a key drawn for each of --samples runs (per grid point): "
+                   "normal:MEAN:SD, uniform:LO:HI, lognormal:MEDIAN:SIGMA, or LAW:10% about the "
+                   "scenario's value")
+      ->type_name("KEY=LAW:…");
+  sweep_cmd->add_option("--samples", sweep_opt.samples, "Monte Carlo draws per grid point")
+      ->type_name("N");
+  sweep_cmd
+      ->add_option("--seed", sweep_opt.seed,
+                   "Seed of the draws (default 1); a run's draws depend on the seed and its "
+                   "sample number only")
+      ->type_name("S");
+  sweep_cmd
+      ->add_option("--shard", sweep_opt.shard,
+                   "Run the K-th of N contiguous slices of the sweep (auto: from a Slurm job "
+                   "array); smarm merge joins the shards' CSVs")
+      ->type_name("K/N|auto");
   sweep_cmd->add_option("--set", sweep_opt.overrides, "Override a scenario key for every run")
       ->type_name("KEY=VALUE");
   sweep_cmd->add_option("--jobs", sweep_opt.jobs, "Threads (default 0: all cores; at most 256)")
@@ -776,6 +931,15 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
       ->add_option("--metrics-from", sweep_opt.metrics_from,
                    "Metrics over t >= S only (default: the scenario's metrics_from_s, 0)")
       ->type_name("S");
+  MergeOptions merge_opt;
+  CLI::App* merge_cmd = app.add_subcommand(
+      "merge", "Join the CSVs of a sweep's shards into the CSV the whole sweep writes");
+  merge_cmd->add_option("out", merge_opt.out, "The merged CSV (- for standard output)")
+      ->required()
+      ->type_name("OUT.csv");
+  merge_cmd->add_option("shards", merge_opt.shards, "The shards' CSVs, in any order")
+      ->required()
+      ->type_name("SHARD.csv...");
 
   try {
     app.parse(argc, argv);
@@ -796,6 +960,7 @@ interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no fi
     if (*paper_cmd) status = paper(paper_opt);
     if (*run_cmd) status = run(opt);
     if (*sweep_cmd) status = sweep(sweep_opt);
+    if (*merge_cmd) status = merge(merge_opt);
     if (*replay_cmd) status = replay(replay_opt);
     if (*compare_cmd) status = compare(compare_opt);
     // Rows or a summary lost on a full disk or a closed pipe are a failure, not a success.

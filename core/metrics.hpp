@@ -33,14 +33,16 @@ struct RunMetrics {
 };
 
 /// One summary figure: its name (JSON key, sweep column), unit, how it is computed, where it
-/// lives, and whether a run that failed still has it.
+/// lives, whether it is a count, and whether it is reproducible.
 struct MetricInfo {
   std::string_view name;
   std::string_view unit;
   std::string_view description;
   double RunMetrics::*member;
-  bool known_when_failed = false;
   bool whole_number = false;
+  /// The same bits every time the run is made (not the wall time): a sweep's CSV has only
+  /// these, so that a rerun, or shards merged, give the same file.
+  bool reproducible = true;
 };
 
 inline constexpr auto kMetrics = std::to_array<MetricInfo>({
@@ -61,7 +63,7 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
     {"voltage_reversals", "",
      "turns of the applied voltage in the window, each a move of more than 10 mV against "
      "the last one (chattering)",
-     &RunMetrics::voltage_reversals, false, true},
+     &RunMetrics::voltage_reversals, true},
     {"overshoot_deg", "deg",
      "step reference: how far θ went past the final θ_d after the jump (nan without a step)",
      &RunMetrics::overshoot_deg},
@@ -72,10 +74,10 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
      "does not)",
      &RunMetrics::settling_time_s},
     {"solver_steps", "", "CVODE's internal steps over the whole run", &RunMetrics::solver_steps,
-     false, true},
+     true},
     {"solver_events", "", "mode changes (root events) over the whole run",
-     &RunMetrics::solver_events, false, true},
-    {"wall_time_ms", "ms", "wall-clock time of the run", &RunMetrics::wall_time_ms, true},
+     &RunMetrics::solver_events, true},
+    {"wall_time_ms", "ms", "wall-clock time of the run", &RunMetrics::wall_time_ms, false, false},
 });
 
 /// The band a step's settling time is measured to, deg.

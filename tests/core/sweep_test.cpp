@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "core/presets.hpp"
@@ -89,7 +93,8 @@ TEST(Sweep, AFailingRunKeepsItsRowAndTheOthersGoOn) {
   // The gridded key, every metric of the table in its order, then the error.
   std::ostringstream expected;
   expected << "controller.Gamma";
-  for (const MetricInfo& m : kMetrics) expected << ',' << m.name;
+  for (const MetricInfo& m : kMetrics)
+    if (m.reproducible) expected << ',' << m.name;
   expected << ",error";
   EXPECT_EQ(header, expected.str());
   EXPECT_TRUE(header.starts_with("controller.Gamma,rms_error_deg,max_error_deg,"));
@@ -108,6 +113,158 @@ TEST(Sweep, AStopRequestKeepsNoUnfinishedRow) {
   write_sweep_csv(csv, sw, rows);
   const std::string text = csv.str();
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);  // the header only
+}
+
+// Monte Carlo draws follow their laws: the sample mean and spread of 20 000 draws against
+// the law's own (the standard errors are 0.014 and 0.01 here: the bounds are 4σ).
+TEST(Sweep, DrawsFollowTheirLaws) {
+  const nlohmann::json base = scenario_to_json(load_preset("step"));
+  const SampleAxis normal{"controller.K", SampleAxis::Law::normal, 5.0, 2.0};
+  const SampleAxis uniform{"controller.K", SampleAxis::Law::uniform, 1.0, 3.0};
+  const SampleAxis lognormal{"controller.K", SampleAxis::Law::lognormal, 4.0, 0.5};
+  constexpr int n = 20000;
+  double sum = 0, sum_sq = 0, usum = 0, umin = 1e9, umax = -1e9;
+  std::vector<double> logs;
+  for (int i = 0; i < n; ++i) {
+    const double x = draw(normal, 42, i, 0);
+    sum += x;
+    sum_sq += x * x;
+    const double u = draw(uniform, 42, i, 1);
+    usum += u;
+    umin = std::min(umin, u);
+    umax = std::max(umax, u);
+    logs.push_back(draw(lognormal, 42, i, 2));
+  }
+  const double mean = sum / n;
+  EXPECT_NEAR(mean, 5.0, 4 * 2.0 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(sum_sq / n - mean * mean), 2.0, 4 * 2.0 / std::sqrt(2.0 * n));
+  EXPECT_NEAR(usum / n, 2.0, 4 * (2.0 / std::sqrt(12.0)) / std::sqrt(n));
+  EXPECT_GE(umin, 1.0);
+  EXPECT_LE(umax, 3.0);
+  std::nth_element(logs.begin(), logs.begin() + n / 2, logs.end());
+  EXPECT_NEAR(logs[n / 2], 4.0, 0.05);  // the median of a lognormal is e^μ
+  // A draw is a function of (seed, sample, axis) alone; another seed draws another number.
+  EXPECT_EQ(draw(normal, 42, 17, 0), draw(normal, 42, 17, 0));
+  EXPECT_NE(draw(normal, 42, 17, 0), draw(normal, 43, 17, 0));
+  EXPECT_NE(draw(normal, 42, 17, 0), draw(normal, 42, 17, 1));
+
+  // The relative forms take the scenario's value: K = 10 in the step preset.
+  const SampleAxis r = parse_sample("controller.K=normal:10%", base);
+  EXPECT_EQ(r.a, 10.0);
+  EXPECT_DOUBLE_EQ(r.b, 1.0);
+  const SampleAxis ru = parse_sample("controller.K=uniform:10%", base);
+  EXPECT_DOUBLE_EQ(ru.a, 9.0);
+  EXPECT_DOUBLE_EQ(ru.b, 11.0);
+  EXPECT_NEAR(parse_sample("controller.K=lognormal:10%", base).b, std::log(1.1), 1e-15);
+  for (const char* bad :
+       {"controller.K=gauss:1:2", "controller.K=normal:1", "controller.K=normal:1:-2",
+        "controller.K=uniform:3:1", "controller.K=lognormal:-1:1", "controller.K=normal:150%",
+        "controller.KK=normal:1:2", "normal:1:2"}) {
+    EXPECT_THROW(parse_sample(bad, base), ScenarioError) << bad;
+  }
+}
+
+TEST(Sweep, ShardsAreContiguousDisjointAndCoverTheSweep) {
+  for (std::size_t total : {0u, 1u, 7u, 400u, 10000u}) {
+    for (std::size_t count : {1u, 2u, 3u, 4u, 9u, 1000u}) {
+      std::size_t next = 0;
+      for (std::size_t k = 1; k <= count; ++k) {
+        const auto [begin, end] = shard_range(k, count, total);
+        EXPECT_EQ(begin, next) << k << "/" << count << " of " << total;
+        EXPECT_LE(end - begin, total / count + 1);
+        next = end;
+      }
+      EXPECT_EQ(next, total);
+    }
+  }
+}
+
+// Shards of a Monte Carlo sweep over a grid merge into exactly the CSV of the whole sweep,
+// bit for bit; the pieces' draws do not depend on the split.
+TEST(Sweep, ShardsMergeIntoTheWholeSweepBitForBit) {
+  const nlohmann::json doc = step_doc(4.0);
+  SweepPlan plan;
+  plan.grid = {parse_grid("controller.K=5:10:2")};
+  plan.sampled = {parse_sample("controller.alpha=uniform:0.5:2", doc),
+                  parse_sample("plant.h0_W_per_m2K=normal:10%", doc)};
+  plan.samples = 4;
+  plan.seed = 9;
+  std::atomic<bool> stop{false};
+  Sweep whole(doc, "step", {}, plan, 0.0);
+  ASSERT_EQ(whole.size(), 8u);
+  std::ostringstream expected;
+  write_sweep_csv(expected, whole, whole.run(2, stop));
+
+  const auto dir = std::filesystem::temp_directory_path() / "smarm_sweep_shards";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> files;
+  for (std::size_t k = 3; k >= 1; --k) {  // any order
+    Sweep part(doc, "step", {}, plan, 0.0);
+    const auto [begin, end] = shard_range(k, 3, part.size());
+    const auto& rows = part.run(1, stop, {}, begin, end);
+    files.push_back(dir / ("shard" + std::to_string(k) + ".csv"));
+    std::ofstream out(files.back());
+    out << shard_comment(k, 3, begin, end, part.size()) << '\n';
+    write_sweep_csv(out, part, rows);
+  }
+  std::ostringstream merged;
+  merge_sweep_shards(files, merged);
+  EXPECT_EQ(merged.str(), expected.str());
+  // A shard missing, given twice, or cut short is refused by name.
+  auto error_of = [&](std::vector<std::filesystem::path> f) {
+    std::ostringstream sink;
+    try {
+      merge_sweep_shards(f, sink);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of({files[0], files[2]}), "shard 2/3 is missing");
+  EXPECT_EQ(error_of({files[0], files[1], files[1], files[2]}), "shard 2/3 is given twice");
+  {
+    std::ofstream cut(dir / "cut.csv");
+    std::ifstream in(files[1]);
+    std::string line;
+    std::getline(in, line), cut << line << '\n';
+    std::getline(in, line), cut << line << '\n';
+  }
+  EXPECT_NE(error_of({files[0], dir / "cut.csv", files[2]}).find("shard 2/3 has 0 of its"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Sweep, TheSpreadOfAMetricIsItsQuantiles) {
+  std::vector<SweepRow> rows(101);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].finished = true;
+    rows[i].metrics = RunMetrics{};
+    rows[i].metrics->rms_error_deg = static_cast<double>(100 - i) + 1.0;  // 1 … 101, shuffled
+  }
+  rows[3].metrics.reset();  // a failed run is left out …
+  rows[3].error = "failed";
+  rows.push_back(rows[0]);  // … and a NaN
+  rows.back().metrics->rms_error_deg = std::nan("");
+  const auto spread = metric_spread(rows);
+  const auto rms = std::find_if(spread.begin(), spread.end(), [](const MetricSpread& m) {
+    return m.metric->name == "rms_error_deg";
+  });
+  ASSERT_NE(rms, spread.end());
+  EXPECT_EQ(rms->runs, 100u);
+  // 1 … 101 without 98 (row 3): type-7 quantiles of the 100 values left.
+  std::vector<double> v;
+  for (int x = 1; x <= 101; ++x)
+    if (x != 98) v.push_back(x);
+  const auto q = [&](double p) {
+    const double h = p * 99.0;
+    const auto lo = static_cast<std::size_t>(h);
+    return v[lo] + (h - static_cast<double>(lo)) * (v[lo + 1] - v[lo]);
+  };
+  EXPECT_DOUBLE_EQ(rms->p50, q(0.5));
+  EXPECT_DOUBLE_EQ(rms->p05, q(0.05));
+  EXPECT_DOUBLE_EQ(rms->p95, q(0.95));
+  EXPECT_NEAR(rms->mean, (101.0 * 102.0 / 2.0 - 98.0) / 100.0, 1e-12);
 }
 
 }  // namespace
