@@ -26,6 +26,9 @@ add_custom_command(OUTPUT ${generated}/changelog.gz
 list(APPEND compressed ${generated}/changelog.gz)
 add_custom_target(smarm_packaging_files ALL DEPENDS ${compressed})
 install(FILES ${generated}/smarm.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The job-array script of README.md's "A 10,000-run study on a Slurm cluster".
+install(PROGRAMS ${CMAKE_CURRENT_SOURCE_DIR}/slurm/sweep.sbatch
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/smarm/slurm)
 
 set(doc ${CMAKE_INSTALL_DATADIR}/doc/smarm)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model.md

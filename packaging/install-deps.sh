@@ -12,6 +12,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
   clang-14 libclang-rt-14-dev
   lintian appstream desktop-file-utils
+  slurm-wlm munge
 )
 
 missing=()

@@ -40,6 +40,14 @@ if(SMARM_BUILD_GUI)
 endif()
 gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# A sweep as a Slurm job array on a real one-node Slurm (packaging/slurm/sweep.sbatch),
+# merged and compared with the unsharded sweep; skipped (77) only where Slurm cannot start.
+add_test(NAME cluster.slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:smarm>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77
+                     RESOURCE_LOCK slurm)
+
 if(SMARM_BUILD_GUI)
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
   find_program(XVFB_RUN xvfb-run REQUIRED)

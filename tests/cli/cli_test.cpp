@@ -3,8 +3,11 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -77,6 +80,42 @@ TEST_F(CliTest, ALongRunStreamsToItsCsvInConstantMemory) {
   rusage usage{};
   ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
   EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
+}
+
+// Issue 11: a Monte Carlo sweep in shards, merged, is the whole sweep's file byte for byte;
+// the quantile table is printed; bad shard or sample options get one line.
+TEST_F(CliTest, AShardedMonteCarloSweepMergesIntoTheWholeSweep) {
+  const std::string sweep =
+      "sweep --preset step --set duration_s=4 --grid controller.K=5:10:2 --samples 3 --seed 5 "
+      "--sample controller.alpha=uniform:0.5:2 --sample plant.h0_W_per_m2K=lognormal:10% ";
+  const Result whole = smarm(sweep + "--csv " + path("whole.csv"));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  EXPECT_NE(whole.out.find("rms_error_deg"), std::string::npos) << whole.out;  // the quantiles
+  EXPECT_NE(whole.out.find("p95"), std::string::npos);
+  for (const char* k : {"1/2", "2/2"}) {
+    const Result part =
+        smarm(sweep + "--shard " + k + " --csv " + path(std::string("part") + k[0] + ".csv"));
+    ASSERT_EQ(part.status, 0) << part.err;
+  }
+  const Result merged =
+      smarm("merge " + path("merged.csv") + " " + path("part2.csv") + " " + path("part1.csv"));
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  auto read = [this](const std::string& name) {
+    std::ifstream in(path(name));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string whole_csv = read("whole.csv");
+  EXPECT_EQ(read("merged.csv"), whole_csv);
+  EXPECT_EQ(std::count(whole_csv.begin(), whole_csv.end(), '\n'), 7);  // 2 × 3 runs + header
+  expect_one_line(smarm("merge " + path("m.csv") + " " + path("part1.csv")), 2,
+                  "shard 2/2 is missing");
+  expect_one_line(smarm(sweep + "--shard 3/2"), 2, "--shard 3/2");
+  expect_one_line(smarm("sweep --preset step --sample controller.K=normal:1:2"), 2, "--samples");
+  expect_one_line(smarm("sweep --preset step --samples 3 --sample controller.K=cauchy:1:2"), 2,
+                  "unknown law");
+  EXPECT_FALSE(fs::exists(path("m.csv")));
 }
 
 TEST_F(CliTest, OverridesAndDurationChangeTheRun) {
