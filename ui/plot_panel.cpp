@@ -32,46 +32,93 @@
 namespace smarm::ui {
 
 // A window onto the run history as (x, y) points, without copying the samples.
+// A curve's points from the run's history, over a range of it. A range longer than the
+// curve's budget is decimated by buckets of consecutive samples, each giving (in order) its
+// samples of least and greatest x and y: at most four points a bucket, about one bucket a
+// pixel column, and no extreme ever dropped (a one-sample spike stays on the plot).
 class HistorySeries : public QwtSeriesData<QPointF> {
  public:
   HistorySeries(const RunHistory* h, double Sample::*x, double Sample::*y)
       : history_(h), x_(x), y_(y) {}
 
-  void set_range(std::size_t begin, std::size_t end, std::size_t stride) {
+  void set_range(std::size_t begin, std::size_t end, std::size_t max_points) {
     begin_ = begin;
     end_ = std::max(begin, end);
-    stride_ = std::max<std::size_t>(1, stride);
-    count_ = (end_ - begin_ + stride_ - 1) / stride_;
+    index_.clear();
+    const std::size_t n = end_ - begin_;
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (std::size_t i = 0; i < count_; ++i) {
-      const QPointF p = sample(i);
-      if (!std::isfinite(p.y())) continue;
+    auto extend = [&](const QPointF& p) {
       x0 = std::min(x0, p.x());
       x1 = std::max(x1, p.x());
       y0 = std::min(y0, p.y());
       y1 = std::max(y1, p.y());
+    };
+    const auto& s = history_->samples();
+    if (n <= max_points) {
+      decimated_ = false;
+      count_ = n;
+      for (std::size_t i = 0; i < count_; ++i) {
+        const QPointF p = sample(i);
+        if (std::isfinite(p.y())) extend(p);
+      }
+    } else {
+      decimated_ = true;
+      const std::size_t buckets = std::max<std::size_t>(1, max_points / 4);
+      const std::size_t width = (n + buckets - 1) / buckets;
+      for (std::size_t b = begin_; b < end_; b += width) {
+        const std::size_t e = std::min(end_, b + width);
+        std::array<std::size_t, 4> pick{b, b, b, b};  // least x, greatest x, least y, greatest y
+        bool any = false;
+        for (std::size_t i = b; i < e; ++i) {
+          const double x = s[i].*x_, y = s[i].*y_;
+          if (!std::isfinite(y)) continue;
+          if (!any) {
+            pick = {i, i, i, i};
+            any = true;
+            continue;
+          }
+          if (x < s[pick[0]].*x_) pick[0] = i;
+          if (x > s[pick[1]].*x_) pick[1] = i;
+          if (y < s[pick[2]].*y_) pick[2] = i;
+          if (y > s[pick[3]].*y_) pick[3] = i;
+        }
+        if (!any) {
+          index_.push_back(b);  // a gap (NaN) stays a gap
+          continue;
+        }
+        std::sort(pick.begin(), pick.end());
+        for (std::size_t k = 0; k < pick.size(); ++k) {
+          if (k > 0 && pick[k] == pick[k - 1]) continue;
+          index_.push_back(pick[k]);
+          extend({s[pick[k]].*x_, s[pick[k]].*y_});
+        }
+      }
+      count_ = index_.size();
     }
     rect_ = count_ && x0 <= x1 ? QRectF(x0, y0, x1 - x0, y1 - y0) : QRectF(1, 1, -2, -2);
   }
 
   size_t size() const override { return count_; }
   QPointF sample(size_t i) const override {
-    const Sample& s = history_->samples()[begin_ + i * stride_];
+    const Sample& s = history_->samples()[at(i)];
     return {s.*x_, s.*y_};
   }
   QRectF boundingRect() const override { return rect_; }
   double max_y() const { return rect_.isValid() ? rect_.bottom() : 0.0; }
-  /// The time of sample i, s.
-  double t(size_t i) const { return history_->samples()[begin_ + i * stride_].t_s; }
+  /// The time of point i, s.
+  double t(size_t i) const { return history_->samples()[at(i)].t_s; }
 
  private:
+  std::size_t at(std::size_t i) const { return decimated_ ? index_[i] : begin_ + i; }
+
   const RunHistory* history_;
   double Sample::*x_;
   double Sample::*y_;
   std::size_t begin_ = 0;
   std::size_t end_ = 0;
-  std::size_t stride_ = 1;
   std::size_t count_ = 0;
+  bool decimated_ = false;
+  std::vector<std::size_t> index_;  ///< The samples drawn, when decimated.
   QRectF rect_;
 };
 
@@ -940,12 +987,11 @@ void PlotPanel::refresh() {
   }
   const std::size_t i0 = history_->lower_index(t0);
   const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
-  const std::size_t stride = (i1 > i0 ? i1 - i0 : 0) / kMaxPointsPerCurve + 1;
-  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, stride);
+  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, kMaxPointsPerCurve);
   if (xy_whole_run_) {
-    xy_series_->set_range(0, s.size(), s.size() / kMaxPointsPerCurve + 1);
+    xy_series_->set_range(0, s.size(), kMaxPointsPerCurve);
   } else {
-    xy_series_->set_range(i0, i1, stride);
+    xy_series_->set_range(i0, i1, kMaxPointsPerCurve);
   }
 
   // Temperature: room for the start-up overshoot, but a steady scale otherwise.
@@ -997,20 +1043,15 @@ void PlotPanel::refresh() {
   for (auto& o : overlays_) {
     const std::size_t j0 = o.run->lower_index(t0);
     const std::size_t j1 = std::min(o.run->size(), o.run->lower_index(t1) + 1);
-    const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
-    for (auto* series : o.series) series->set_range(j0, j1, st);
+    for (auto* series : o.series) series->set_range(j0, j1, kMaxPointsPerCurve);
   }
   // Compared runs: the same time window of each (and the X–Y over the whole run if so).
   QRectF xy_data = xy_series_->boundingRect();
   for (auto& c : compared_) {
     const std::size_t j0 = c.trace.run->lower_index(t0);
     const std::size_t j1 = std::min(c.trace.run->size(), c.trace.run->lower_index(t1) + 1);
-    const std::size_t st = (j1 > j0 ? j1 - j0 : 0) / kMaxPointsPerCurve + 1;
-    for (auto* series : c.series) series->set_range(j0, j1, st);
-    if (xy_whole_run_) {
-      const std::size_t n = c.trace.run->size();
-      c.series.back()->set_range(0, n, n / kMaxPointsPerCurve + 1);
-    }
+    for (auto* series : c.series) series->set_range(j0, j1, kMaxPointsPerCurve);
+    if (xy_whole_run_) c.series.back()->set_range(0, c.trace.run->size(), kMaxPointsPerCurve);
     const QRectF r = c.series.back()->boundingRect();
     if (r.isValid()) xy_data = xy_data.isValid() ? xy_data.united(r) : r;
   }

@@ -35,6 +35,7 @@
 #include "ui/lesson_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot_panel.hpp"
+#include "ui/run_history.hpp"
 #include "ui/signal_editor.hpp"
 
 using smarm::ui::MainWindow;
@@ -485,6 +486,41 @@ class ControlsTruthTest : public QObject {
       }
     }
     QVERIFY(rising >= 2 && falling >= 2);
+  }
+
+  // Issue 11: a long history is drawn decimated, a few points a pixel column, without ever
+  // dropping an extreme: a one-sample spike in 200 000 samples stays on the plot.
+  void decimationKeepsEveryExtreme() {
+    smarm::ui::RunHistory history(300000);
+    std::vector<smarm::Sample> samples(200000);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i].t_s = 0.01 * static_cast<double>(i);
+      samples[i].theta_deg = 10.0 + std::sin(0.001 * static_cast<double>(i));
+      samples[i].theta_ref_deg = 10.0;
+    }
+    samples[123457].theta_deg = 80.0;
+    samples[77777].theta_deg = -5.0;
+    history.append(samples);
+    PlotPanel panel(&history);
+    panel.resize(900, 800);
+    panel.set_whole_run(true);
+    panel.refresh();
+    const auto* curve = static_cast<const QwtPlotCurve*>(
+        panel.plot(0)->itemList(QwtPlotItem::Rtti_PlotCurve).front());
+    const auto* data = curve->data();
+    QVERIFY(data->size() <= 4000);
+    QCOMPARE(data->boundingRect().bottom(), 80.0);
+    QCOMPARE(data->boundingRect().top(), -5.0);
+    bool spike = false, dip = false;
+    double last_t = -1.0;
+    for (std::size_t i = 0; i < data->size(); ++i) {
+      const QPointF p = data->sample(i);
+      QVERIFY(p.x() > last_t);  // in time order
+      last_t = p.x();
+      spike = spike || (p.y() == 80.0 && p.x() == samples[123457].t_s);
+      dip = dip || (p.y() == -5.0 && p.x() == samples[77777].t_s);
+    }
+    QVERIFY(spike && dip);
   }
 
   // Issue 10 §3: at 1024×700, or with large text, every plot keeps an axis title that fits
