@@ -1,2 +1,7 @@
 add_executable(smarm_bench simulator_bench.cpp)
 target_link_libraries(smarm_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
+
+if(SMARM_BUILD_GUI)
+  add_executable(smarm_plot_bench plot_bench.cpp)
+  target_link_libraries(smarm_plot_bench PRIVATE smarm_plots smarm_warnings benchmark::benchmark)
+endif()

@@ -1,0 +1,65 @@
+// Speed of the plot panel redrawing a long run offscreen (docs/performance.md): ten minutes
+// at 100 Hz, 60,000 samples a curve, the four time plots and the X–Y plot.
+// Run: ./build/bench/smarm_plot_bench  (Release build; no display needed)
+#include <benchmark/benchmark.h>
+
+#include <QApplication>
+#include <QImage>
+#include <QPainter>
+#include <cmath>
+#include <vector>
+
+#include "ui/plot_panel.hpp"
+#include "ui/run_history.hpp"
+
+namespace {
+
+smarm::ui::RunHistory ten_minutes() {
+  smarm::ui::RunHistory h;
+  std::vector<smarm::Sample> s(60000);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double t = 0.01 * static_cast<double>(i);
+    s[i].t_s = t;
+    s[i].theta_ref_deg = 30.0 + 15.0 * std::sin(2.0 * M_PI * t / 60.0);
+    s[i].theta_deg = s[i].theta_ref_deg - 0.5 * std::sin(t);
+    s[i].error_deg = s[i].theta_ref_deg - s[i].theta_deg;
+    s[i].voltage_V = 2.0 + std::sin(0.3 * t) + 0.2 * std::sin(7.0 * t);
+    s[i].temperature_C = 100.0 + 20.0 * std::sin(0.1 * t);
+    s[i].martensite = 0.5 + 0.4 * std::sin(0.1 * t);
+    s[i].stress_MPa = 150.0;
+  }
+  h.append(s);
+  return h;
+}
+
+// refresh() (ranges, decimation, bands) and a full paint of every plot into an image.
+void BM_RedrawTenMinutes(benchmark::State& state) {
+  const smarm::ui::RunHistory history = ten_minutes();
+  smarm::ui::PlotPanel panel(&history);
+  panel.resize(1000, 860);
+  panel.xy_widget()->resize(460, 320);
+  panel.set_whole_run(true);
+  QImage plots(panel.size(), QImage::Format_ARGB32_Premultiplied);
+  QImage xy(panel.xy_widget()->size(), QImage::Format_ARGB32_Premultiplied);
+  for (auto _ : state) {
+    panel.refresh();
+    QPainter p(&plots);
+    panel.render(&p);
+    QPainter q(&xy);
+    panel.xy_widget()->render(&q);
+  }
+  state.counters["points_per_curve"] = static_cast<double>(history.size());
+}
+
+}  // namespace
+
+BENCHMARK(BM_RedrawTenMinutes)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+  qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
