@@ -605,6 +605,18 @@ json scenario_to_json(const Scenario& s) {
   return doc;
 }
 
+const json* find_key(const json& doc, const std::string& dotted) {
+  const json* node = &doc;
+  for (std::size_t begin = 0; node;) {
+    const auto dot = dotted.find('.', begin);
+    const std::string part = dotted.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  return node;
+}
+
 void apply_override(json& doc, std::string_view assignment) {
   const std::string text(assignment);
   const auto eq = assignment.find('=');

@@ -90,6 +90,8 @@ nlohmann::json scenario_to_json(const Scenario& s);
 /// parameters from the controller object (the new kind starts from its defaults). Throws
 /// ScenarioError("--set", …) on a malformed assignment.
 void apply_override(nlohmann::json& doc, std::string_view assignment);
+/// The node at a dotted key path ("controller.K") of a scenario document, or nullptr.
+const nlohmann::json* find_key(const nlohmann::json& doc, const std::string& dotted);
 
 /// Throws ScenarioError if the scenario is not runnable (also used by the GUI before applying).
 void validate(const Scenario& s, const std::string& source);

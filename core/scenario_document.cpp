@@ -78,14 +78,7 @@ void check_grid_keys(const Scenario& base, const std::vector<GridAxis>& axes,
     for (std::size_t k = 0; k < i; ++k) {
       if (axes[k].key == key) throw ScenarioError(where, key, "is gridded twice");
     }
-    const nlohmann::json* node = &full;
-    for (std::size_t begin = 0; node;) {
-      const auto dot = key.find('.', begin);
-      const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
-      node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
-      if (dot == std::string::npos) break;
-      begin = dot + 1;
-    }
+    const nlohmann::json* node = find_key(full, key);
     if (!node || !node->is_number()) {
       throw ScenarioError(where, key,
                           "is not a numeric key of the scenario (see docs/model.md §7)");

@@ -104,18 +104,6 @@ double uniform01(std::uint64_t seed, std::size_t sample, std::size_t axis, unsig
   return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
 }
 
-const nlohmann::json* find_key(const nlohmann::json& doc, const std::string& key) {
-  const nlohmann::json* node = &doc;
-  for (std::size_t begin = 0; node;) {
-    const auto dot = key.find('.', begin);
-    const std::string part = key.substr(begin, dot == std::string::npos ? dot : dot - begin);
-    node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
-    if (dot == std::string::npos) break;
-    begin = dot + 1;
-  }
-  return node;
-}
-
 }  // namespace
 
 double draw(const SampleAxis& law, std::uint64_t seed, std::size_t sample, std::size_t axis) {
