@@ -226,13 +226,24 @@ void SimulationWorker::step_once(double dt_s) {
   emit_status();
 }
 
+namespace {
+constexpr double kRunBlock = 20000.0;  ///< Samples run_until() makes at a time.
+}  // namespace
+
 void SimulationWorker::run_until(double t_s) {
   running_ = false;
   try {
-    scratch_.clear();
-    sim_->advance_to(t_s, scratch_);
-    buffer_->push(scratch_);
-    advance_companions();
+    // In blocks of kRunBlock samples, each handed to the buffer (which keeps the latest
+    // ones): memory does not grow with the time run to. The blocks end on the output grid,
+    // where the solver stops anyway, so the run is the same bits as in one call.
+    const double rate = sim_->scenario().output_rate_hz;
+    do {
+      const double grid = std::floor(sim_->time_s() * rate + 1e-9);
+      scratch_.clear();
+      sim_->advance_to(std::min(t_s, (grid + kRunBlock) / rate), scratch_);
+      buffer_->push(scratch_);
+      advance_companions();
+    } while (sim_->time_s() < t_s);
   } catch (const std::exception& e) {
     pause_on(e);
   }
