@@ -133,6 +133,14 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   QElapsedTimer settle;
   settle.start();
   while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  if (!window.shows(*part)) {
+    std::fprintf(stderr,
+                 "smarm-workbench: error: --record-part %s: %s is hidden by the saved View ▸ "
+                 "Show setting (choose Plots and 3D view in the window)\n",
+                 qPrintable(cli.value(opts.part)),
+                 qPrintable(smarm::ui::record_part_label(*part).toLower()));
+    return 2;
+  }
   try {
     // The file is checked (and its temporary made) before the run.
     auto video =

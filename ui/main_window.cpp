@@ -1565,18 +1565,25 @@ QImage MainWindow::render_part(RecordPart part) {
   return render_window();
 }
 
+bool MainWindow::shows(RecordPart part) const {
+  const QWidget* shown = part == RecordPart::scene   ? scene_side_
+                         : part == RecordPart::plots ? static_cast<const QWidget*>(plots_)
+                                                     : this;
+  return shown->isVisible();
+}
+
 bool MainWindow::start_recording(const RecordingRequest& request, QString* error) {
   auto fail = [&](const QString& why) {
     if (error) *error = why;
     record_->blockSignals(true);
-    record_->setChecked(false);
+    record_->setChecked(recorder_->active());  // a recording under way goes on
     record_->blockSignals(false);
     return false;
   };
-  QWidget* shown = request.part == RecordPart::scene   ? scene_side_
-                   : request.part == RecordPart::plots ? static_cast<QWidget*>(plots_)
-                                                       : this;
-  if (!shown->isVisible()) {
+  if (recorder_->active()) {
+    return fail("already recording to " + recorder_->path() + ": stop that recording first");
+  }
+  if (!shows(request.part)) {
     return fail(record_part_label(request.part) +
                 " is hidden: show it (View ▸ Show both) before recording it");
   }

@@ -65,6 +65,8 @@ class MainWindow : public QMainWindow {
   QImage render_window();
   /// A part of the window as a picture (what a recording shows).
   QImage render_part(RecordPart part);
+  /// Whether that part is on screen (View ▸ Show can hide the 3D view or the plots).
+  bool shows(RecordPart part) const;
 
   // Recordings (docs/recording.md): File ▸ Record video, the toolbar's Record.
   /// Starts recording; false with the reason (nothing started) when it cannot.

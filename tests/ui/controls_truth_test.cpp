@@ -380,6 +380,10 @@ class ControlsTruthTest : public QObject {
     clock.start();
     QVERIFY2(w.start_recording({path, RecordPart::plots, 10}, &error), qPrintable(error));
     QVERIFY(w.recording() && w.record_action()->isChecked());
+    // A second recording is refused; the first goes on.
+    QVERIFY(!w.start_recording({dir.filePath("other.mp4"), RecordPart::window, 10}, &error));
+    QVERIFY2(error.contains("already recording"), qPrintable(error));
+    QVERIFY(w.recording() && w.record_action()->isChecked());
     QTest::qWait(1500);
     const double elapsed = clock.elapsed() / 1000.0;
     QVERIFY2(w.stop_recording(&error), qPrintable(error));
