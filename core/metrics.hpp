@@ -1,7 +1,7 @@
 // Summary figures of a run, over the samples with t ≥ from_s, as one table: the text and
 // JSON summaries of `smarm run` and the columns of a sweep all follow kMetrics, in order.
-// A new metric is a member of RunMetrics, a row of kMetrics, and its line in
-// compute_metrics() (or, for the solver's figures, where the run is made).
+// A new metric is a member of RunMetrics, a row of kMetrics, and its lines in
+// MetricsAccumulator (or, for the solver's figures, where the run is made).
 #pragma once
 
 #include <array>
