@@ -41,10 +41,7 @@ class HistorySeries : public QwtSeriesData<QPointF> {
   HistorySeries(const RunHistory* h, double Sample::*x, double Sample::*y)
       : history_(h), x_(x), y_(y) {}
 
-  /// `max_points`: the budget; `x_extremes`: a bucket keeps its least and greatest x too
-  /// (an X–Y curve; a time curve's x is monotonic, two points a bucket do).
-  void set_range(std::size_t begin, std::size_t end, std::size_t max_points,
-                 bool x_extremes = true) {
+  void set_range(std::size_t begin, std::size_t end, std::size_t max_points) {
     begin_ = begin;
     end_ = std::max(begin, end);
     index_.clear();
@@ -66,8 +63,7 @@ class HistorySeries : public QwtSeriesData<QPointF> {
       }
     } else {
       decimated_ = true;
-      const std::size_t per_bucket = x_extremes ? 4 : 2;
-      const std::size_t buckets = std::max<std::size_t>(1, max_points / per_bucket);
+      const std::size_t buckets = std::max<std::size_t>(1, max_points / 4);
       const std::size_t width = (n + buckets - 1) / buckets;
       for (std::size_t b = begin_; b < end_; b += width) {
         const std::size_t e = std::min(end_, b + width);
@@ -90,7 +86,6 @@ class HistorySeries : public QwtSeriesData<QPointF> {
           index_.push_back(b);  // a gap (NaN) stays a gap
           continue;
         }
-        if (!x_extremes) pick[0] = pick[1] = pick[2];  // the y extremes alone
         std::sort(pick.begin(), pick.end());
         for (std::size_t k = 0; k < pick.size(); ++k) {
           if (k > 0 && pick[k] == pick[k - 1]) continue;
@@ -992,10 +987,7 @@ void PlotPanel::refresh() {
   }
   const std::size_t i0 = history_->lower_index(t0);
   const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
-  // A time curve: its least and greatest value in each pixel column of the canvas.
-  const std::size_t columns = std::clamp<std::size_t>(
-      static_cast<std::size_t>(plots_.front()->canvas()->width()), 200, kMaxPointsPerCurve / 2);
-  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, 2 * columns, false);
+  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, kMaxPointsPerCurve);
   if (xy_whole_run_) {
     xy_series_->set_range(0, s.size(), kMaxPointsPerCurve);
   } else {
@@ -1051,21 +1043,15 @@ void PlotPanel::refresh() {
   for (auto& o : overlays_) {
     const std::size_t j0 = o.run->lower_index(t0);
     const std::size_t j1 = std::min(o.run->size(), o.run->lower_index(t1) + 1);
-    for (auto* series : o.series) series->set_range(j0, j1, 2 * columns, false);
+    for (auto* series : o.series) series->set_range(j0, j1, kMaxPointsPerCurve);
   }
   // Compared runs: the same time window of each (and the X–Y over the whole run if so).
   QRectF xy_data = xy_series_->boundingRect();
   for (auto& c : compared_) {
     const std::size_t j0 = c.trace.run->lower_index(t0);
     const std::size_t j1 = std::min(c.trace.run->size(), c.trace.run->lower_index(t1) + 1);
-    for (std::size_t k = 0; k + 1 < c.series.size(); ++k) {
-      c.series[k]->set_range(j0, j1, 2 * columns, false);
-    }
-    if (xy_whole_run_) {
-      c.series.back()->set_range(0, c.trace.run->size(), kMaxPointsPerCurve);
-    } else {
-      c.series.back()->set_range(j0, j1, kMaxPointsPerCurve);
-    }
+    for (auto* series : c.series) series->set_range(j0, j1, kMaxPointsPerCurve);
+    if (xy_whole_run_) c.series.back()->set_range(0, c.trace.run->size(), kMaxPointsPerCurve);
     const QRectF r = c.series.back()->boundingRect();
     if (r.isValid()) xy_data = xy_data.isValid() ? xy_data.united(r) : r;
   }
