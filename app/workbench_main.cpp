@@ -81,6 +81,13 @@ bool asks_for_text_only(int argc, char** argv) {
   return false;
 }
 
+// Lets a headless window lay out and the 3D view draw a few frames.
+void settle() {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+}
+
 // Parses a number option in [lo, hi]; nothing (with the message printed) when it is not.
 std::optional<double> number_option(const QCommandLineParser& cli, const QCommandLineOption& o,
                                     double lo, double hi, const char* expected) {
@@ -130,9 +137,7 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   smarm::ui::MainWindow window(scenario, /*start_running=*/false);
   window.set_plot_window(window_s);
   window.show();
-  QElapsedTimer settle;
-  settle.start();
-  while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  settle();
   if (!window.shows(*part)) {
     std::fprintf(stderr,
                  "smarm-workbench: error: --record-part %s: %s is hidden by the saved View ▸ "
@@ -217,22 +222,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  bool window_ok = false;
-  const double window_s = cli.value(plot_window).toDouble(&window_ok);
-  if (!window_ok || !(window_s >= 5.0 && window_s <= 3600.0)) {
-    std::fprintf(stderr, "smarm-workbench: error: --plot-window %s: expected 5 … 3600 s\n",
-                 qPrintable(cli.value(plot_window)));
-    return 2;
-  }
+  const auto window_s = number_option(cli, plot_window, 5.0, 3600.0, "5 … 3600 s");
+  if (!window_s) return 2;
 
   if (cli.isSet(screenshot)) {
-    bool ok = false;
-    const double t = cli.value(at).toDouble(&ok);
-    if (!ok || !(t >= 0.0) || t > 1e6) {
-      std::fprintf(stderr, "smarm-workbench: error: --at %s: expected seconds in [0, 1e6]\n",
-                   qPrintable(cli.value(at)));
-      return 2;
-    }
+    const auto t = number_option(cli, at, 0.0, 1e6, "seconds in [0, 1e6]");
+    if (!t) return 2;
     const QString out_path = cli.value(screenshot);
     std::unique_ptr<smarm::AtomicFile> out;
     try {
@@ -242,13 +237,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     smarm::ui::MainWindow window(scenario, /*start_running=*/false);
-    window.set_plot_window(window_s);
+    window.set_plot_window(*window_s);
     window.show();
-    window.run_until(t);
-    // Let the window lay out and the 3D view draw a few frames.
-    QElapsedTimer settle;
-    settle.start();
-    while (settle.elapsed() < 400) QApplication::processEvents(QEventLoop::AllEvents, 50);
+    window.run_until(*t);
+    settle();
     if (!window.last_failure().isEmpty()) {
       // A picture of a failed run (empty plots) is not what was asked for.
       std::fprintf(stderr, "smarm-workbench: error: --at %s: %s\n", qPrintable(cli.value(at)),
@@ -273,19 +265,14 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  bool speed_ok = false;
-  const double factor = cli.value(speed).toDouble(&speed_ok);
-  if (!speed_ok || !(factor >= 0.1 && factor <= 100.0)) {
-    std::fprintf(stderr, "smarm-workbench: error: --speed %s: expected a factor in [0.1, 100]\n",
-                 qPrintable(cli.value(speed)));
-    return 2;
-  }
+  const auto factor = number_option(cli, speed, 0.1, 100.0, "a factor in [0.1, 100]");
+  if (!factor) return 2;
   if (cli.isSet(record)) {
-    return record_video(scenario, cli, opts, factor, window_s);
+    return record_video(scenario, cli, opts, *factor, *window_s);
   }
   smarm::ui::MainWindow window(scenario, !cli.isSet(paused));
-  window.set_speed(factor);
-  window.set_plot_window(window_s);
+  window.set_speed(*factor);
+  window.set_plot_window(*window_s);
   window.show();
   if (cli.isSet(quit_after)) {
     bool ok = false;

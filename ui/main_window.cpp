@@ -348,7 +348,12 @@ void MainWindow::build_actions() {
   record_->setToolTip(
       "Record a video (MP4, WebM or GIF) of the window, the 3D view or the plots; press again "
       "to stop and save (Ctrl+Shift+R)");
-  recorder_ = new LiveRecorder([this] { return render_window(); }, this);
+  recorder_ = new LiveRecorder(this);
+  connect(recorder_, &LiveRecorder::progressed, this, &MainWindow::update_record_status);
+  connect(recorder_, &LiveRecorder::failed, this, [this](const QString& message) {
+    update_record_status();
+    show_error("The recording stopped", message);
+  });
   connect(record_, &QAction::toggled, this, [this](bool on) {
     QString error;
     if (!on) {
@@ -1587,16 +1592,9 @@ bool MainWindow::start_recording(const RecordingRequest& request, QString* error
     return fail(record_part_label(request.part) +
                 " is hidden: show it (View ▸ Show both) before recording it");
   }
-  recorder_->disconnect(this);
-  delete recorder_;
-  recorder_ = new LiveRecorder([this, part = request.part] { return render_part(part); }, this);
-  connect(recorder_, &LiveRecorder::progressed, this, &MainWindow::update_record_status);
-  connect(recorder_, &LiveRecorder::failed, this, [this](const QString& message) {
-    update_record_status();
-    show_error("The recording stopped", message);
-  });
   try {
-    recorder_->start(request.path, request.fps);
+    recorder_->start(request.path, request.fps,
+                     [this, part = request.part] { return render_part(part); });
   } catch (const VideoError& e) {
     return fail(QString::fromStdString(e.what()));
   }

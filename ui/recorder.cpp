@@ -90,16 +90,16 @@ std::optional<RecordingRequest> ask_recording(QWidget* parent, const QString& su
   return r;
 }
 
-LiveRecorder::LiveRecorder(std::function<QImage()> grab, QObject* parent)
-    : QObject(parent), grab_(std::move(grab)), timer_(new QTimer(this)) {
+LiveRecorder::LiveRecorder(QObject* parent) : QObject(parent), timer_(new QTimer(this)) {
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &LiveRecorder::tick);
 }
 
 LiveRecorder::~LiveRecorder() = default;
 
-void LiveRecorder::start(const QString& path, int fps) {
+void LiveRecorder::start(const QString& path, int fps, std::function<QImage()> grab) {
   abandon();
+  grab_ = std::move(grab);
   const QImage first = grab_();
   auto encoder = std::make_unique<VideoEncoder>(path, first.size(), fps);
   encoder->add_frame(first);

@@ -37,13 +37,12 @@ class LiveRecorder : public QObject {
   Q_OBJECT
 
  public:
-  /// `grab` draws the part to record (called on the GUI thread at each frame).
-  explicit LiveRecorder(std::function<QImage()> grab, QObject* parent = nullptr);
+  explicit LiveRecorder(QObject* parent = nullptr);
   ~LiveRecorder() override;
 
-  /// Starts recording to `path` at `fps`; throws VideoError (nothing started) when the file
-  /// cannot be written.
-  void start(const QString& path, int fps);
+  /// Starts recording to `path` at `fps` what `grab` draws (called on the GUI thread at each
+  /// frame); throws VideoError (nothing started) when the file cannot be written.
+  void start(const QString& path, int fps, std::function<QImage()> grab);
   /// Stops and saves the file; throws VideoError (and leaves no file) when it cannot.
   /// Returns the frames written.
   int stop();
