@@ -9,13 +9,13 @@
 #include <cmath>
 #include <vector>
 
+#include "core/run_history.hpp"
 #include "ui/plot_panel.hpp"
-#include "ui/run_history.hpp"
 
 namespace {
 
-smarm::ui::RunHistory ten_minutes() {
-  smarm::ui::RunHistory h;
+smarm::RunHistory ten_minutes() {
+  smarm::RunHistory h;
   std::vector<smarm::Sample> s(60000);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const double t = 0.01 * static_cast<double>(i);
@@ -34,7 +34,7 @@ smarm::ui::RunHistory ten_minutes() {
 
 // refresh() (ranges, decimation, bands) and a full paint of every plot into an image.
 void BM_RedrawTenMinutes(benchmark::State& state) {
-  const smarm::ui::RunHistory history = ten_minutes();
+  const smarm::RunHistory history = ten_minutes();
   smarm::ui::PlotPanel panel(&history);
   panel.resize(1000, 860);
   panel.xy_widget()->resize(460, 320);

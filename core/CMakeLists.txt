@@ -30,6 +30,7 @@ add_library(smarm_core STATIC
   pid_controller.cpp
   plant.cpp
   presets.cpp
+  run_history.cpp
   run_summary.cpp
   scenario.cpp
   scenario_document.cpp

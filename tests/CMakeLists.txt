@@ -15,6 +15,7 @@ add_executable(smarm_core_tests
   core/plant_test.cpp
   core/property_test.cpp
   core/scenario_document_test.cpp
+  core/run_history_test.cpp
   core/scenario_test.cpp
   core/signal_test.cpp
   core/signal_corners_test.cpp

@@ -15,7 +15,7 @@
 #include "core/file_io.hpp"
 #include "ui/hysteresis_figure.hpp"
 #include "ui/plot_specs.hpp"
-#include "ui/run_history.hpp"
+#include "core/run_history.hpp"
 
 namespace smarm::ui {
 namespace {

@@ -1002,7 +1002,8 @@ void MainWindow::update_compare_metrics() {
   const double from = compare_->metrics_from_s();
   auto metrics_of = [from](const RunHistory& h) -> std::optional<RunMetrics> {
     try {
-      return compute_metrics(h.samples(), from);
+      // Over whole samples only: the thinned older part is no uniform grid to integrate on.
+      return compute_metrics(h.whole_samples(), from);
     } catch (const std::invalid_argument&) {  // no sample in the window yet
       return std::nullopt;
     }
@@ -1124,13 +1125,13 @@ void MainWindow::drain_samples() {
     }
     if (!batch.samples.empty()) {
       for (const Sample& x : batch.samples) peak_T_ = std::max(peak_T_, x.temperature_C);
-      const bool was_trimmed = history_.trimmed();
+      const bool was_thinned = history_.thinned();
       history_.append(batch.samples);
-      if (history_.trimmed() && !was_trimmed) {
+      if (history_.thinned() && !was_thinned) {
         statusBar()->showMessage(
-            QString("The history keeps the last %1 samples; the oldest are dropped "
-                    "(export the run before, or Reset)")
-                .arg(history_.capacity()),
+            QString("The history keeps its last %1 samples whole; older ones are thinned to "
+                    "their extremes for the plots (export CSV before if you need them all)")
+                .arg(history_.whole_capacity()),
             15000);
       }
     }
@@ -1276,11 +1277,11 @@ bool MainWindow::save_scenario(const QString& path, QString* error) {
   return true;
 }
 
-std::vector<ComparedRun> MainWindow::compared_runs(
-    std::optional<std::pair<double, double>> range) const {
+std::vector<ComparedRun> MainWindow::compared_runs(std::optional<std::pair<double, double>> range,
+                                                   bool whole_only) const {
   auto chosen = [&](const RunHistory& h) {
     std::vector<Sample> out;
-    for (const Sample& s : h.samples()) {
+    for (const Sample& s : whole_only ? h.whole_samples() : std::span(h.samples())) {
       if (!range || (s.t_s >= range->first && s.t_s <= range->second)) out.push_back(s);
     }
     return out;
@@ -1301,7 +1302,7 @@ std::vector<ComparedRun> MainWindow::compared_runs(
 
 bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
   const std::vector<ComparedRun> runs =
-      compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt);
+      compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
   const std::vector<Sample>& chosen = runs.front().samples;
   if (chosen.empty()) {
     if (error) *error = path + ": there are no samples to export yet";
@@ -1343,8 +1344,12 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
                 .arg(runs.size())
                 .arg(path)
           : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
-                .arg(chosen.size())
-                .arg(path),
+                    .arg(chosen.size())
+                    .arg(path) +
+                (history_.thinned() && !visible_only
+                     ? QString("; from t = %1 s, before which the history keeps only extremes")
+                           .arg(history_.whole_samples().front().t_s, 0, 'f', 2)
+                     : QString()),
       6000);
   return true;
 }
@@ -1376,7 +1381,7 @@ bool MainWindow::export_run_figure(const QString& path, const FigureOptions& giv
     if (comparing() && !replay_) {
       std::vector<std::vector<Sample>> samples;
       std::vector<QString> labels;
-      for (ComparedRun& r : compared_runs(std::nullopt)) {
+      for (ComparedRun& r : compared_runs(std::nullopt, false)) {
         samples.push_back(std::move(r.samples));
         labels.push_back(QString::fromStdString(r.label));
       }

@@ -11,13 +11,13 @@
 
 #include "core/compare.hpp"
 #include "core/lesson.hpp"
+#include "core/run_history.hpp"
 #include "core/scenario.hpp"
 #include "ui/figure.hpp"
 #include "ui/pinned_runs.hpp"
 #include "ui/plot_panel.hpp"
 #include "ui/recorder.hpp"
 #include "ui/replay.hpp"
-#include "ui/run_history.hpp"
 #include "ui/sample_buffer.hpp"
 #include "ui/scenario_file.hpp"
 #include "ui/settings_undo.hpp"
@@ -191,8 +191,10 @@ class MainWindow : public QMainWindow {
   void update_compared_plots();
   void update_compare_metrics();
   void fit_dock_width();
-  /// The runs to export: the scenario's, and in Compare mode the others (in `range` only).
-  std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range) const;
+  /// The runs to export: the scenario's, and in Compare mode the others (in `range` only);
+  /// with `whole_only`, without the thinned older part of a long run (RunHistory).
+  std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range,
+                                         bool whole_only) const;
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/scenario.hpp"
-#include "ui/run_history.hpp"
+#include "core/run_history.hpp"
 
 namespace smarm::ui {
 

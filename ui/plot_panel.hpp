@@ -16,7 +16,7 @@
 #include "core/changes.hpp"
 #include "core/scenario.hpp"
 #include "ui/plot_specs.hpp"
-#include "ui/run_history.hpp"
+#include "core/run_history.hpp"
 
 class QwtPlot;
 class QwtPlotCurve;

@@ -182,7 +182,7 @@ class CompareModeTest : public QObject {
     QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 50.0);
     w.run_until(40.0);
     // Every run now has θ_d = 50° and is heading there (the step alone would hold 30°).
-    for (const smarm::ui::RunHistory* h :
+    for (const smarm::RunHistory* h :
          {&w.history(), &w.compared_history(0), &w.compared_history(1)}) {
       QCOMPARE(h->latest().theta_ref_deg, 50.0);
       QVERIFY2(h->latest().theta_deg > 40.0, qPrintable(QString::number(h->latest().theta_deg)));

@@ -28,6 +28,7 @@
 
 #include "core/changes.hpp"
 #include "core/presets.hpp"
+#include "core/run_history.hpp"
 #include "core/scenario.hpp"
 #include "ui/arm_view.hpp"
 #include "ui/control_dock.hpp"
@@ -35,7 +36,6 @@
 #include "ui/lesson_panel.hpp"
 #include "ui/main_window.hpp"
 #include "ui/plot_panel.hpp"
-#include "ui/run_history.hpp"
 #include "ui/signal_editor.hpp"
 
 using smarm::ui::MainWindow;
@@ -495,7 +495,7 @@ class ControlsTruthTest : public QObject {
   // Issue 11: a long history is drawn decimated, a few points a pixel column, without ever
   // dropping an extreme: a one-sample spike in 200 000 samples stays on the plot.
   void decimationKeepsEveryExtreme() {
-    smarm::ui::RunHistory history(300000);
+    smarm::RunHistory history(300000);
     std::vector<smarm::Sample> samples(200000);
     for (std::size_t i = 0; i < samples.size(); ++i) {
       samples[i].t_s = 0.01 * static_cast<double>(i);

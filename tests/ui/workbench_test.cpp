@@ -7,6 +7,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QtTest/QtTest>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -346,6 +347,52 @@ class WorkbenchTest : public QObject {
              std::size_t{3001});
     QVERIFY(!w.export_csv(dir.filePath("no/such/dir/x.csv"), false, &error));
     QVERIFY(error.contains("x.csv"));
+  }
+
+  void aLongRunKeepsItsExtremesAndExportsOnlyWholeSamples() {
+    // 660 000 samples at 1 kHz: past the history's whole part (576 000), so its oldest
+    // samples are thinned to their extremes (docs/performance.md, "Memory").
+    smarm::Scenario s = smarm::load_preset("paper-tracking");
+    s.output_rate_hz = 1000.0;
+    const double end_s = 660.0;
+    MainWindow w(s, false);
+    w.show();
+    for (double t = 100.0; t < end_s; t += 100.0) w.run_until(t);  // the buffer keeps 200 000
+    w.run_until(end_s);
+    const smarm::RunHistory& h = w.history();
+    QVERIFY(h.thinned());
+    QVERIFY(h.size() <= h.capacity());
+    QVERIFY(w.statusBar()->currentMessage().contains("thinned"));
+    // The same run made by the core alone: the history keeps each quantity's extremes.
+    smarm::Simulator sim(s);
+    std::vector<Sample> all;
+    sim.advance_to(end_s, all);
+    QCOMPARE(h.latest().t_s, all.back().t_s);
+    auto extremes = [](std::span<const Sample> v, double Sample::*m) {
+      auto [lo, hi] = std::minmax_element(
+          v.begin(), v.end(), [m](const Sample& a, const Sample& b) { return a.*m < b.*m; });
+      return std::pair{(*lo).*m, (*hi).*m};
+    };
+    for (double Sample::*m : {&Sample::theta_deg, &Sample::temperature_C, &Sample::voltage_V,
+                              &Sample::martensite, &Sample::stress_MPa}) {
+      const auto [lo, hi] = extremes(all, m);
+      const auto [hlo, hhi] = extremes(h.samples(), m);
+      QVERIFY(std::abs(lo - hlo) < 1e-9 && std::abs(hi - hhi) < 1e-9);
+    }
+    // A CSV export holds the whole samples only, and says from when.
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(w.export_csv(dir.filePath("long.csv"), false, &error), qPrintable(error));
+    QVERIFY(w.statusBar()->currentMessage().contains("only extremes"));
+    const smarm::CsvLog log = smarm::read_csv_log_file(dir.filePath("long.csv").toStdString());
+    QCOMPARE(log.samples.size(), h.whole_samples().size());
+    const double from = log.samples.front().t_s;
+    QVERIFY(from > 0.0);
+    const std::size_t first = static_cast<std::size_t>(std::llround(from * 1000.0));
+    for (std::size_t i = 0; i < log.samples.size(); i += 997) {
+      QCOMPARE(log.samples[i].t_s, all[first + i].t_s);
+      QVERIFY(std::abs(log.samples[i].theta_deg - all[first + i].theta_deg) < 1e-7);
+    }
   }
 
   void exportedFiguresAreValidFiles() {

@@ -1,0 +1,82 @@
+#include "core/run_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace smarm {
+namespace {
+
+/// The value of channel `c` of a sample: a logged field (after t), then a controller state.
+double channel(const Sample& s, std::size_t c) {
+  constexpr std::size_t kFields = kSampleFields.size() - 1;
+  return c < kFields ? s.*(kSampleFields[c + 1].member) : s.controller_state[c - kFields];
+}
+
+}  // namespace
+
+std::vector<Sample> keep_block_extremes(std::span<const Sample> samples, std::size_t block) {
+  std::vector<Sample> kept;
+  if (block == 0) block = 1;
+  std::vector<std::size_t> picks;
+  picks.reserve(kMaxKeptPerBlock);
+  for (std::size_t begin = 0; begin < samples.size(); begin += block) {
+    const std::size_t end = std::min(samples.size(), begin + block);
+    picks.assign({begin, end - 1});
+    for (std::size_t c = 0; c < kExtremeChannels; ++c) {
+      std::size_t lo = end, hi = end;
+      for (std::size_t i = begin; i < end; ++i) {
+        const double v = channel(samples[i], c);
+        if (std::isnan(v)) continue;
+        if (lo == end || v < channel(samples[lo], c)) lo = i;
+        if (hi == end || v > channel(samples[hi], c)) hi = i;
+      }
+      if (lo != end) picks.push_back(lo);
+      if (hi != end) picks.push_back(hi);
+    }
+    std::sort(picks.begin(), picks.end());
+    picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
+    for (std::size_t i : picks) kept.push_back(samples[i]);
+  }
+  return kept;
+}
+
+RunHistory::RunHistory(std::size_t capacity) : capacity_(std::max(capacity, kMinCapacity)) {}
+
+void RunHistory::append(std::span<const Sample> samples) {
+  samples_.insert(samples_.end(), samples.begin(), samples.end());
+  if (samples_.size() - whole_begin_ > whole_capacity()) thin();
+}
+
+void RunHistory::clear() {
+  samples_.clear();
+  whole_begin_ = 0;
+}
+
+void RunHistory::thin() {
+  // A tenth of the capacity more than needed at once, so a full history does not thin (and
+  // shift) at every frame.
+  const std::size_t whole = samples_.size() - whole_begin_;
+  const std::size_t chunk = std::min(whole, whole - whole_capacity() + capacity_ / 10);
+  const auto first = samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_);
+  const auto last = first + static_cast<std::ptrdiff_t>(chunk);
+  std::vector<Sample> older(samples_.begin(), first);
+  const std::vector<Sample> thinned =
+      keep_block_extremes(std::span(samples_).subspan(whole_begin_, chunk), kBlock);
+  older.insert(older.end(), thinned.begin(), thinned.end());
+  // The thinned part over its share is thinned again, coarser; each pass keeps at most a
+  // tenth of it (kBlock ≥ 10 × kMaxKeptPerBlock), and its share is several blocks.
+  while (older.size() > capacity_ / 5) older = keep_block_extremes(older, kBlock);
+  // In place: the vector shrinks, so nothing is reallocated.
+  samples_.erase(samples_.begin(), last);
+  samples_.insert(samples_.begin(), older.begin(), older.end());
+  whole_begin_ = older.size();
+}
+
+std::size_t RunHistory::lower_index(double t_s) const {
+  return static_cast<std::size_t>(
+      std::lower_bound(samples_.begin(), samples_.end(), t_s,
+                       [](const Sample& s, double t) { return s.t_s < t; }) -
+      samples_.begin());
+}
+
+}  // namespace smarm
