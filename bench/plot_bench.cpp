@@ -51,9 +51,38 @@ void BM_RedrawTenMinutes(benchmark::State& state) {
   state.counters["points_per_curve"] = static_cast<double>(history.size());
 }
 
+// The two halves of it: refresh() alone, and the paint alone (of what one refresh() set up).
+void BM_RefreshTenMinutes(benchmark::State& state) {
+  const smarm::RunHistory history = ten_minutes();
+  smarm::ui::PlotPanel panel(&history);
+  panel.resize(1000, 860);
+  panel.xy_widget()->resize(460, 320);
+  panel.set_whole_run(true);
+  for (auto _ : state) panel.refresh();
+}
+
+void BM_PaintTenMinutes(benchmark::State& state) {
+  const smarm::RunHistory history = ten_minutes();
+  smarm::ui::PlotPanel panel(&history);
+  panel.resize(1000, 860);
+  panel.xy_widget()->resize(460, 320);
+  panel.set_whole_run(true);
+  panel.refresh();
+  QImage plots(panel.size(), QImage::Format_ARGB32_Premultiplied);
+  QImage xy(panel.xy_widget()->size(), QImage::Format_ARGB32_Premultiplied);
+  for (auto _ : state) {
+    QPainter p(&plots);
+    panel.render(&p);
+    QPainter q(&xy);
+    panel.xy_widget()->render(&q);
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_RedrawTenMinutes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RefreshTenMinutes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaintTenMinutes)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   qputenv("QT_QPA_PLATFORM", "offscreen");

@@ -20,11 +20,15 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMouseEvent>
+#include <QPaintEngine>
+#include <QPainter>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/units.hpp"
 #include "ui/pop_out_window.hpp"
@@ -273,6 +277,27 @@ void set_axis_title(QwtPlot* plot, int axis, const QString& text, double scale =
   plot->setAxisTitle(axis, title);
 }
 
+// Tick labels in fixed notation with the decimals the ticks need, whatever their size: Qwt's
+// default writes 999,990 and then 1e+06 on one axis.
+class FixedScaleDraw : public QwtScaleDraw {
+ public:
+  QwtText label(double v) const override {
+    const QList<double> ticks = scaleDiv().ticks(QwtScaleDiv::MajorTick);
+    const double step = ticks.size() > 1 ? std::abs(ticks[1] - ticks[0]) : 1.0;
+    int decimals = 0;
+    while (decimals < 6) {
+      const double scale = std::pow(10.0, decimals);
+      const bool exact = std::all_of(ticks.begin(), ticks.end(), [&](double t) {
+        return std::abs(std::round(t * scale) / scale - t) <= 1e-6 * step;
+      });
+      if (exact) break;
+      ++decimals;
+    }
+    if (std::abs(v) < 1e-9 * step) v = 0.0;  // no "-0"
+    return QLocale().toString(v, 'f', decimals);
+  }
+};
+
 QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
   auto* plot = new QwtPlot(parent);
   plot->setCanvasBackground(Qt::white);
@@ -281,6 +306,8 @@ QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
   f.setPointSizeF(8.5);
   plot->setAxisFont(QwtPlot::yLeft, f);
   plot->setAxisFont(QwtPlot::xBottom, f);
+  plot->setAxisScaleDraw(QwtPlot::xBottom, new FixedScaleDraw);
+  plot->setAxisScaleDraw(QwtPlot::yLeft, new FixedScaleDraw);
   set_axis_title(plot, QwtPlot::yLeft, y_title);
   auto* grid = new QwtPlotGrid;
   grid->setMajorPen(QPen(QColor(225, 225, 225), 0));
@@ -293,9 +320,78 @@ QwtPlot* make_plot(const QString& y_title, QWidget* parent) {
   return plot;
 }
 
+// A curve that, on a raster device, draws its polyline as separate segments: Qt rasterises
+// each segment of a solid, square-capped wide pen directly, where a polyline of thousands of
+// points goes through the general stroker and a polygon fill, about ten times slower
+// (docs/performance.md, "The plots"). Joins at 1.6 px are not visible. Vector devices (SVG,
+// PDF) and dashed pens keep the polyline: one path, and dashes that run on across points.
+class SegmentCurve : public QwtPlotCurve {
+ public:
+  using QwtPlotCurve::QwtPlotCurve;
+
+ protected:
+  void drawLines(QPainter* painter, const QwtScaleMap& xm, const QwtScaleMap& ym,
+                 const QRectF& canvas, int from, int to) const override {
+    const QPen& pen = this->pen();
+    const bool raster =
+        painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster;
+    if (!raster || pen.style() != Qt::SolidLine || pen.capStyle() == Qt::RoundCap || to <= from) {
+      QwtPlotCurve::drawLines(painter, xm, ym, canvas, from, to);
+      return;
+    }
+    segments_.clear();
+    const QwtSeriesData<QPointF>& d = *data();
+    auto pixel = [&](int i) {
+      const QPointF p = d.sample(static_cast<std::size_t>(i));
+      return QPointF(xm.transform(p.x()), ym.transform(p.y()));
+    };
+    auto finite = [](const QPointF& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); };
+    // Each segment clipped to a little more than the canvas: zoomed far in, a segment can
+    // span more pixels than the rasteriser's fixed point holds.
+    const QRectF clip = canvas.adjusted(-10, -10, 10, 10);
+    QPointF a = pixel(from);
+    for (int i = from + 1; i <= to; ++i) {
+      const QPointF b = pixel(i);
+      if (finite(a) && finite(b)) {  // NaN: a gap
+        if (const auto l = clipped(QLineF(a, b), clip)) segments_.push_back(*l);
+      }
+      a = b;
+    }
+    painter->setPen(pen);
+    painter->setBrush(Qt::NoBrush);
+    painter->drawLines(segments_.data(), static_cast<int>(segments_.size()));
+  }
+
+ private:
+  /// The part of l inside r (Liang–Barsky), if any.
+  static std::optional<QLineF> clipped(const QLineF& l, const QRectF& r) {
+    const double dx = l.dx(), dy = l.dy();
+    double t0 = 0.0, t1 = 1.0;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {l.x1() - r.left(), r.right() - l.x1(), l.y1() - r.top(),
+                         r.bottom() - l.y1()};
+    for (int k = 0; k < 4; ++k) {
+      if (p[k] == 0.0) {
+        if (q[k] < 0.0) return std::nullopt;  // parallel to that edge, outside it
+        continue;
+      }
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+      if (t0 > t1) return std::nullopt;
+    }
+    return QLineF(l.pointAt(t0), l.pointAt(t1));
+  }
+
+  mutable std::vector<QLineF> segments_;  ///< Reused from paint to paint.
+};
+
 QwtPlotCurve* make_curve(const QString& title, QColor color, Qt::PenStyle style, QwtPlot* plot,
                          double width = 1.6) {
-  auto* c = new QwtPlotCurve(title);
+  auto* c = new SegmentCurve(title);
   c->setPen(QPen(color, width, style));
   c->setRenderHint(QwtPlotItem::RenderAntialiased, true);
   c->setPaintAttribute(QwtPlotCurve::ClipPolygons, true);
