@@ -12,6 +12,8 @@
 #include "core/run_history.hpp"
 #include "ui/plot_panel.hpp"
 
+#include <qwt_plot.h>
+
 namespace {
 
 smarm::RunHistory ten_minutes() {
@@ -49,6 +51,7 @@ void BM_RedrawTenMinutes(benchmark::State& state) {
     panel.xy_widget()->render(&q);
   }
   state.counters["points_per_curve"] = static_cast<double>(history.size());
+  state.counters["canvas_px"] = panel.plot(0)->canvas()->width();
 }
 
 // The two halves of it: refresh() alone, and the paint alone (of what one refresh() set up).

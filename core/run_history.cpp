@@ -1,6 +1,7 @@
 #include "core/run_history.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace smarm {
@@ -10,6 +11,12 @@ namespace {
 double channel(const Sample& s, std::size_t c) {
   constexpr std::size_t kFields = kSampleFields.size() - 1;
   return c < kFields ? s.*(kSampleFields[c + 1].member) : s.controller_state[c - kFields];
+}
+
+/// A generation no history has had yet (histories live on several threads' stacks).
+std::uint64_t new_generation() {
+  static std::atomic<std::uint64_t> next{1};
+  return next.fetch_add(1, std::memory_order_relaxed);
 }
 
 }  // namespace
@@ -40,7 +47,43 @@ std::vector<Sample> keep_block_extremes(std::span<const Sample> samples, std::si
   return kept;
 }
 
-RunHistory::RunHistory(std::size_t capacity) : capacity_(std::max(capacity, kMinCapacity)) {}
+RunHistory::RunHistory(std::size_t capacity)
+    : capacity_(std::max(capacity, kMinCapacity)), generation_(new_generation()) {}
+
+RunHistory::RunHistory(const RunHistory& other)
+    : capacity_(other.capacity_),
+      samples_(other.samples_),
+      whole_begin_(other.whole_begin_),
+      generation_(new_generation()) {}
+
+RunHistory& RunHistory::operator=(const RunHistory& other) {
+  if (this != &other) {
+    capacity_ = other.capacity_;
+    samples_ = other.samples_;
+    whole_begin_ = other.whole_begin_;
+    generation_ = new_generation();
+  }
+  return *this;
+}
+
+RunHistory::RunHistory(RunHistory&& other) noexcept
+    : capacity_(other.capacity_),
+      samples_(std::move(other.samples_)),
+      whole_begin_(other.whole_begin_),
+      generation_(other.generation_) {
+  other.clear();
+}
+
+RunHistory& RunHistory::operator=(RunHistory&& other) noexcept {
+  if (this != &other) {
+    capacity_ = other.capacity_;
+    samples_ = std::move(other.samples_);
+    whole_begin_ = other.whole_begin_;
+    generation_ = other.generation_;
+    other.clear();
+  }
+  return *this;
+}
 
 void RunHistory::append(std::span<const Sample> samples) {
   samples_.insert(samples_.end(), samples.begin(), samples.end());
@@ -50,6 +93,7 @@ void RunHistory::append(std::span<const Sample> samples) {
 void RunHistory::clear() {
   samples_.clear();
   whole_begin_ = 0;
+  generation_ = new_generation();
 }
 
 void RunHistory::thin() {
@@ -70,6 +114,7 @@ void RunHistory::thin() {
   samples_.erase(samples_.begin(), last);
   samples_.insert(samples_.begin(), older.begin(), older.end());
   whole_begin_ = older.size();
+  generation_ = new_generation();
 }
 
 std::size_t RunHistory::lower_index(double t_s) const {

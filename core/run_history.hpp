@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -41,6 +42,12 @@ class RunHistory {
   /// Keeps at most `capacity` samples (at least kMinCapacity): 2 h at 100 Hz by default. Of
   /// them at most a fifth are the thinned older part.
   explicit RunHistory(std::size_t capacity = 720000);
+  /// A copy goes its own way from here: it has a generation of its own.
+  RunHistory(const RunHistory& other);
+  RunHistory& operator=(const RunHistory& other);
+  /// The one moved from is left empty, with a new generation.
+  RunHistory(RunHistory&& other) noexcept;
+  RunHistory& operator=(RunHistory&& other) noexcept;
 
   void append(std::span<const Sample> samples);
   void clear();
@@ -64,12 +71,18 @@ class RunHistory {
   /// Index of the first sample with t ≥ t_s.
   std::size_t lower_index(double t_s) const;
 
+  /// Changes whenever a sample already kept may have moved or changed (clear, thinning, a
+  /// copy), never on an append, and is never the same for two histories that differ in a
+  /// kept sample: what a reader may cache by index is valid while it stays the same.
+  std::uint64_t generation() const { return generation_; }
+
  private:
   void thin();
 
   std::size_t capacity_;
   std::vector<Sample> samples_;
   std::size_t whole_begin_ = 0;  ///< samples_[whole_begin_, end) are whole.
+  std::uint64_t generation_;
 };
 
 }  // namespace smarm

@@ -13,9 +13,9 @@
 #include <stdexcept>
 
 #include "core/file_io.hpp"
+#include "core/run_history.hpp"
 #include "ui/hysteresis_figure.hpp"
 #include "ui/plot_specs.hpp"
-#include "core/run_history.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -219,8 +219,13 @@ void write_encoded(const QString& path, const std::function<QByteArray(FigureFor
   file.commit();
 }
 
-void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
+void write_panel_figure(PlotPanel& panel, const QString& title, const QString& path,
                         const FigureOptions& o) {
+  struct ScreenAfter {
+    PlotPanel& panel;
+    ~ScreenAfter() { panel.set_figure_resolution(false); }
+  } screen_after{panel};
+  panel.set_figure_resolution(true);
   write_encoded(path, [&](FigureFormat f) { return render_panel_figure(panel, title, f, o); });
 }
 
@@ -233,7 +238,7 @@ QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& sce
   panel.set_scenario(scenario);
   panel.set_markers(o.markers);
   panel.set_whole_run(true);
-  panel.refresh();
+  panel.set_figure_resolution(true);
   const QString title = o.title.isEmpty() ? default_title(scenario) : o.title;
   if (o.only || o.layout == FigureLayout::stacked) {
     return render_panel_figure(panel, title, format, o);
@@ -279,6 +284,7 @@ QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs
     others.push_back({histories[i], labels[i], comparison_colour(i)});
   }
   panel.set_compared(labels.front(), comparison_colour(0), others);
+  panel.set_figure_resolution(true);
   QString caption = o.caption;
   if (caption.isEmpty()) {
     QStringList parts;

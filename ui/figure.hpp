@@ -59,9 +59,10 @@ void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, 
 /// The plots of a panel as they are now (its time range, overlays), encoded.
 QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,
                                const FigureOptions& options);
-/// The same written to `path` (format by extension) whole or not at all; throws
+/// The same written to `path` (format by extension) whole or not at all, its curves at a
+/// figure's resolution (PlotPanel::set_figure_resolution, back to the screen's after); throws
 /// std::runtime_error with the path and the reason.
-void write_panel_figure(const PlotPanel& panel, const QString& title, const QString& path,
+void write_panel_figure(PlotPanel& panel, const QString& title, const QString& path,
                         const FigureOptions& options);
 
 /// The same as an image (for the clipboard).

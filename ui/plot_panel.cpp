@@ -27,6 +27,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <numbers>
 #include <optional>
 
@@ -36,29 +38,29 @@
 namespace smarm::ui {
 
 // A window onto the run history as (x, y) points, without copying the samples.
-// A curve's points from the run's history, over a range of it. A range longer than the
-// curve's budget is decimated by buckets of consecutive samples, each giving (in order) its
-// samples of least and greatest x and y: at most four points a bucket, about one bucket a
-// pixel column, and no extreme ever dropped (a one-sample spike stays on the plot).
+// A range longer than the budget's whole_up_to is decimated by buckets of consecutive
+// samples, each giving (in order) its samples of least and greatest x and y: at most four
+// points a bucket, and no extreme ever dropped (a one-sample spike stays on the plot). The
+// buckets are aligned on the history's own indices and a power of two wide, so as the range
+// slides or grows a full bucket's points stay the same: they are kept from one refresh to the
+// next (while the history's generation holds) and only the buckets new to the range are read.
 class HistorySeries : public QwtSeriesData<QPointF> {
  public:
+  struct Budget {
+    std::size_t whole_up_to;  ///< A range this short is drawn whole.
+    std::size_t buckets;      ///< About this many buckets (between half and all of it).
+  };
+
   HistorySeries(const RunHistory* h, double Sample::*x, double Sample::*y)
       : history_(h), x_(x), y_(y) {}
 
-  void set_range(std::size_t begin, std::size_t end, std::size_t max_points) {
+  void set_range(std::size_t begin, std::size_t end, const Budget& budget) {
     begin_ = begin;
     end_ = std::max(begin, end);
     index_.clear();
     const std::size_t n = end_ - begin_;
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    auto extend = [&](const QPointF& p) {
-      x0 = std::min(x0, p.x());
-      x1 = std::max(x1, p.x());
-      y0 = std::min(y0, p.y());
-      y1 = std::max(y1, p.y());
-    };
-    const auto& s = history_->samples();
-    if (n <= max_points) {
+    bounds_ = {1e300, -1e300, 1e300, -1e300};
+    if (n <= budget.whole_up_to) {
       decimated_ = false;
       count_ = n;
       for (std::size_t i = 0; i < count_; ++i) {
@@ -67,38 +69,33 @@ class HistorySeries : public QwtSeriesData<QPointF> {
       }
     } else {
       decimated_ = true;
-      const std::size_t buckets = std::max<std::size_t>(1, max_points / 4);
-      const std::size_t width = (n + buckets - 1) / buckets;
-      for (std::size_t b = begin_; b < end_; b += width) {
-        const std::size_t e = std::min(end_, b + width);
-        std::array<std::size_t, 4> pick{b, b, b, b};  // least x, greatest x, least y, greatest y
-        bool any = false;
-        for (std::size_t i = b; i < e; ++i) {
-          const double x = s[i].*x_, y = s[i].*y_;
-          if (!std::isfinite(y)) continue;
-          if (!any) {
-            pick = {i, i, i, i};
-            any = true;
-            continue;
-          }
-          if (x < s[pick[0]].*x_) pick[0] = i;
-          if (x > s[pick[1]].*x_) pick[1] = i;
-          if (y < s[pick[2]].*y_) pick[2] = i;
-          if (y > s[pick[3]].*y_) pick[3] = i;
+      std::size_t width = 1;
+      while (width * std::max<std::size_t>(budget.buckets, 1) < n) width *= 2;
+      if (width != width_ || history_->generation() != generation_) {
+        cache_.clear();
+        width_ = width;
+        generation_ = history_->generation();
+      }
+      // Buckets [first, last) lie whole in the range; the parts before and after are read
+      // afresh (they grow as the range moves).
+      const std::size_t first = (begin_ + width - 1) / width;
+      const std::size_t last = end_ / width;
+      if (first >= last) {
+        add(pick(begin_, end_));
+      } else {
+        if (begin_ < first * width) add(pick(begin_, first * width));
+        for (std::size_t k = first; k < last; ++k) add(cached(k));
+        if (last * width < end_) add(pick(last * width, end_));
+        // Only the buckets in the range stay cached.
+        while (!cache_.empty() && cache_first_ < first) {
+          cache_.pop_front();
+          ++cache_first_;
         }
-        if (!any) {
-          index_.push_back(b);  // a gap (NaN) stays a gap
-          continue;
-        }
-        std::sort(pick.begin(), pick.end());
-        for (std::size_t k = 0; k < pick.size(); ++k) {
-          if (k > 0 && pick[k] == pick[k - 1]) continue;
-          index_.push_back(pick[k]);
-          extend({s[pick[k]].*x_, s[pick[k]].*y_});
-        }
+        while (!cache_.empty() && cache_first_ + cache_.size() > last) cache_.pop_back();
       }
       count_ = index_.size();
     }
+    const auto& [x0, x1, y0, y1] = bounds_;
     rect_ = count_ && x0 <= x1 ? QRectF(x0, y0, x1 - x0, y1 - y0) : QRectF(1, 1, -2, -2);
   }
 
@@ -113,6 +110,78 @@ class HistorySeries : public QwtSeriesData<QPointF> {
   double t(size_t i) const { return history_->samples()[at(i)].t_s; }
 
  private:
+  /// A bucket's samples to draw, in order; a bucket with no finite y is a gap (NaN).
+  struct Picks {
+    std::array<std::size_t, 4> index{};
+    std::uint8_t count = 0;
+    bool gap = false;
+  };
+
+  Picks pick(std::size_t b, std::size_t e) const {
+    const auto& s = history_->samples();
+    std::array<std::size_t, 4> p{b, b, b, b};  // least x, greatest x, least y, greatest y
+    bool any = false;
+    for (std::size_t i = b; i < e; ++i) {
+      const double x = s[i].*x_, y = s[i].*y_;
+      if (!std::isfinite(y)) continue;
+      if (!any) {
+        p = {i, i, i, i};
+        any = true;
+        continue;
+      }
+      if (x < s[p[0]].*x_) p[0] = i;
+      if (x > s[p[1]].*x_) p[1] = i;
+      if (y < s[p[2]].*y_) p[2] = i;
+      if (y > s[p[3]].*y_) p[3] = i;
+    }
+    Picks out;
+    if (!any) {
+      out.index[0] = b;
+      out.count = 1;
+      out.gap = true;
+      return out;
+    }
+    std::sort(p.begin(), p.end());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (k > 0 && p[k] == p[k - 1]) continue;
+      out.index[out.count++] = p[k];
+    }
+    return out;
+  }
+
+  /// Bucket k (of width_), from the cache or read now.
+  const Picks& cached(std::size_t k) {
+    if (!cache_.empty() && (k + 1 < cache_first_ || k > cache_first_ + cache_.size())) {
+      cache_.clear();  // a jump (scrubbing): start afresh there
+    }
+    if (cache_.empty()) {
+      cache_first_ = k;
+      cache_.push_back(pick(k * width_, (k + 1) * width_));
+    } else if (k < cache_first_) {
+      cache_.push_front(pick(k * width_, (k + 1) * width_));
+      cache_first_ = k;
+    } else if (k == cache_first_ + cache_.size()) {
+      cache_.push_back(pick(k * width_, (k + 1) * width_));
+    }
+    return cache_[k - cache_first_];
+  }
+
+  void add(const Picks& p) {
+    const auto& s = history_->samples();
+    for (std::uint8_t k = 0; k < p.count; ++k) {
+      index_.push_back(p.index[k]);
+      if (!p.gap) extend({s[p.index[k]].*x_, s[p.index[k]].*y_});
+    }
+  }
+
+  void extend(const QPointF& p) {
+    auto& [x0, x1, y0, y1] = bounds_;
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+
   std::size_t at(std::size_t i) const { return decimated_ ? index_[i] : begin_ + i; }
 
   const RunHistory* history_;
@@ -123,7 +192,13 @@ class HistorySeries : public QwtSeriesData<QPointF> {
   std::size_t count_ = 0;
   bool decimated_ = false;
   std::vector<std::size_t> index_;  ///< The samples drawn, when decimated.
+  std::array<double, 4> bounds_{};  ///< x0, x1, y0, y1 of the points drawn.
   QRectF rect_;
+  // Full buckets' points from the last refreshes: buckets cache_first_, cache_first_ + 1, …
+  std::deque<Picks> cache_;
+  std::size_t cache_first_ = 0;
+  std::size_t width_ = 0;
+  std::uint64_t generation_ = 0;
 };
 
 // Arrowheads along an X–Y curve, in the direction it was travelled: at even distances
@@ -206,7 +281,18 @@ class DirectionArrows : public QwtPlotItem {
 namespace {
 
 constexpr double kDeg = units::kDegPerRad;
-constexpr std::size_t kMaxPointsPerCurve = 4000;
+// A range of at most this many samples is drawn whole.
+constexpr std::size_t kWholeUpTo = 4000;
+// A figure's curves keep this many buckets whatever its size (a reader zooms into a PDF).
+constexpr std::size_t kFigureBuckets = 1000;
+
+// On screen, about a bucket a pixel column of the plot's canvas (four points at most each).
+HistorySeries::Budget budget_of(const QwtPlot* plot, bool figure) {
+  if (figure || !plot) return {kWholeUpTo, kFigureBuckets};
+  const QWidget* canvas = plot->canvas();
+  const double px = canvas->width() * canvas->devicePixelRatioF();
+  return {kWholeUpTo, static_cast<std::size_t>(std::max(256.0, px))};
+}
 
 // Reads values under the cursor with their units; zooms with a rubber band.
 class Zoomer : public QwtPlotZoomer {
@@ -1060,7 +1146,13 @@ void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
   }
 }
 
+void PlotPanel::set_figure_resolution(bool on) {
+  figure_resolution_ = on;
+  refresh();
+}
+
 void PlotPanel::refresh() {
+  auto budget = [this](const QwtPlot* plot) { return budget_of(plot, figure_resolution_); };
   const auto& s = history_->samples();
   double t0 = 0.0;
   double t1 = window_s_;
@@ -1083,11 +1175,11 @@ void PlotPanel::refresh() {
   }
   const std::size_t i0 = history_->lower_index(t0);
   const std::size_t i1 = std::min(s.size(), history_->lower_index(t1) + 1);
-  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, kMaxPointsPerCurve);
+  for (const TimeCurve& c : curves_) c.series->set_range(i0, i1, budget(plots_[c.plot]));
   if (xy_whole_run_) {
-    xy_series_->set_range(0, s.size(), kMaxPointsPerCurve);
+    xy_series_->set_range(0, s.size(), budget(xy_plot_));
   } else {
-    xy_series_->set_range(i0, i1, kMaxPointsPerCurve);
+    xy_series_->set_range(i0, i1, budget(xy_plot_));
   }
 
   // Temperature: room for the start-up overshoot, but a steady scale otherwise.
@@ -1139,15 +1231,19 @@ void PlotPanel::refresh() {
   for (auto& o : overlays_) {
     const std::size_t j0 = o.run->lower_index(t0);
     const std::size_t j1 = std::min(o.run->size(), o.run->lower_index(t1) + 1);
-    for (auto* series : o.series) series->set_range(j0, j1, kMaxPointsPerCurve);
+    for (std::size_t k = 0; k < o.series.size(); ++k) {
+      o.series[k]->set_range(j0, j1, budget(o.curves[k]->plot()));
+    }
   }
   // Compared runs: the same time window of each (and the X–Y over the whole run if so).
   QRectF xy_data = xy_series_->boundingRect();
   for (auto& c : compared_) {
     const std::size_t j0 = c.trace.run->lower_index(t0);
     const std::size_t j1 = std::min(c.trace.run->size(), c.trace.run->lower_index(t1) + 1);
-    for (auto* series : c.series) series->set_range(j0, j1, kMaxPointsPerCurve);
-    if (xy_whole_run_) c.series.back()->set_range(0, c.trace.run->size(), kMaxPointsPerCurve);
+    for (std::size_t k = 0; k < c.series.size(); ++k) {
+      c.series[k]->set_range(j0, j1, budget(c.curves[k]->plot()));
+    }
+    if (xy_whole_run_) c.series.back()->set_range(0, c.trace.run->size(), budget(xy_plot_));
     const QRectF r = c.series.back()->boundingRect();
     if (r.isValid()) xy_data = xy_data.isValid() ? xy_data.united(r) : r;
   }

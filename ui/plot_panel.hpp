@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "core/changes.hpp"
+#include "core/run_history.hpp"
 #include "core/scenario.hpp"
 #include "ui/plot_specs.hpp"
-#include "core/run_history.hpp"
 
 class QwtPlot;
 class QwtPlotCurve;
@@ -53,6 +53,9 @@ class PlotPanel : public QWidget {
 
   /// Redraws from the history (call after appending samples).
   void refresh();
+  /// Curves decimated for a figure (a fixed 1000 buckets, which a reader can zoom into)
+  /// instead of for the screen (about a bucket a pixel column); refreshes.
+  void set_figure_resolution(bool on);
   /// Limits, transformation temperatures and stop angles come from the scenario.
   void set_scenario(const Scenario& scenario);
   void set_safety_limits(const SafetyLimits& limits);
@@ -196,6 +199,7 @@ class PlotPanel : public QWidget {
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
   double text_scale_ = 1.0;
+  bool figure_resolution_ = false;
   std::optional<std::size_t> enlarged_;
   std::vector<QPointer<QWidget>> pop_outs_;  ///< Per plot (the last: the X–Y plot).
   std::vector<QwtPlotMarker*> marker_lines_;

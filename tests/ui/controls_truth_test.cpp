@@ -527,6 +527,77 @@ class ControlsTruthTest : public QObject {
     QVERIFY(spike && dip);
   }
 
+  // The points of full buckets are kept from refresh to refresh: as the run grows and the
+  // window slides, the drawn curve still holds the window's least and greatest value (a spike
+  // in the newest samples included), and nothing of a cleared run survives.
+  void decimationStaysTrueAsTheWindowSlides() {
+    smarm::RunHistory history;
+    PlotPanel panel(&history);
+    panel.resize(900, 800);
+    panel.set_window_s(300.0);  // 30 000 samples: decimated
+    const auto* data = static_cast<const QwtPlotCurve*>(
+                           panel.plot(0)->itemList(QwtPlotItem::Rtti_PlotCurve).front())
+                           ->data();
+    // Empty when the curve is true to the window, else what is wrong.
+    auto wrong = [&]() -> QString {
+      const auto [t0, t1] = panel.visible_range();
+      double lo = 1e300, hi = -1e300;
+      for (const smarm::Sample& x : history.samples()) {
+        if (x.t_s >= t0 && x.t_s <= t1) {
+          lo = std::min(lo, x.theta_deg);
+          hi = std::max(hi, x.theta_deg);
+        }
+      }
+      if (data->size() > 4 * 2048) return QString("%1 points").arg(data->size());
+      if (data->boundingRect().top() != lo || data->boundingRect().bottom() != hi) {
+        return QString("drawn %1 … %2, the window holds %3 … %4")
+            .arg(data->boundingRect().top())
+            .arg(data->boundingRect().bottom())
+            .arg(lo)
+            .arg(hi);
+      }
+      double last = -1.0;
+      for (std::size_t i = 0; i < data->size(); ++i) {
+        const double t = data->sample(i).x();
+        if (t <= last || t < t0 - 1e-9) return QString("point at t = %1 out of order").arg(t);
+        last = t;
+      }
+      return {};
+    };
+    std::size_t n = 0;
+    auto grow = [&](std::size_t count, double offset) {
+      std::vector<smarm::Sample> block(count);
+      for (smarm::Sample& x : block) {
+        x.t_s = 0.01 * static_cast<double>(n);
+        // The second run (offset 500) has another shape: its extremes at other samples.
+        const bool second = offset > 100.0;
+        x.theta_deg = offset + std::sin((second ? 0.0011 : 0.0007) * static_cast<double>(n));
+        if (n % (second ? 6007 : 7919) == 0) {
+          x.theta_deg = offset + 3.0 + 0.0001 * static_cast<double>(n % 13);
+        }
+        ++n;
+      }
+      block.back().theta_deg = offset - 4.0;  // the newest sample is a dip
+      history.append(block);
+      panel.refresh();
+    };
+    for (int frame = 0; frame < 120; ++frame) {
+      grow(1 + static_cast<std::size_t>(frame * 37 % 900), 10.0);
+      const QString error = wrong();
+      QVERIFY2(error.isEmpty(), qPrintable(QString("frame %1: %2").arg(frame).arg(error)));
+    }
+    // A new run as long at once: the same buckets, none of the old run's points.
+    const std::size_t as_long = n;
+    history.clear();
+    n = 0;
+    for (int frame = 0; frame < 20; ++frame) {
+      grow(frame == 0 ? as_long : 1500, 500.0);
+      const QString error = wrong();
+      QVERIFY2(error.isEmpty(), qPrintable(QString("after a clear, %1: %2").arg(frame).arg(error)));
+      QVERIFY(data->boundingRect().top() >= 490.0);
+    }
+  }
+
   // Issue 10 §3: at 1024×700, or with large text, every plot keeps an axis title that fits
   // along its axis (the short one, "T (°C)", where the long one does not).
   void axisTitlesAreNeverCutInASmallWindow() {
