@@ -270,7 +270,12 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
         worst = std::max(worst, v);
       }
     }
-    const auto shown = [&](double v) { return QString::number(v, 'f', row.decimals); };
+    // At most three significant digits beyond the row's decimals: four runs' columns share a
+    // narrow dock, and a bold 307.7 no longer fits (the tooltip has the full value).
+    const auto shown = [&](double v) {
+      const int before = v == 0.0 ? 1 : static_cast<int>(std::floor(std::log10(std::abs(v)))) + 1;
+      return QString::number(v, 'f', std::clamp(3 - before, 0, row.decimals));
+    };
     // A row where every run shows the same has no best.
     const bool has_best = finite >= 2 && shown(best) != shown(worst);
     for (int c = 0; c < columns; ++c) {
@@ -282,6 +287,9 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
         table_->setItem(r, c, item);
       }
       item->setText(std::isfinite(v) ? shown(v) : QString("—"));
+      item->setToolTip(std::isfinite(v)
+                           ? QString("%1 %2").arg(QString::number(v, 'g', 8), row.unit).trimmed()
+                           : QString("not defined for this run"));
       QFont f = item->font();
       // Equal to the best as shown: ties for the best are all bold.
       f.setBold(has_best && std::isfinite(v) && shown(v) == shown(best));

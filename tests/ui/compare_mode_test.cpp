@@ -96,7 +96,15 @@ class CompareModeTest : public QObject {
       double sum = 0.0;
       for (const Sample& s : alone) sum += s.error_deg * s.error_deg;
       rms.push_back(std::sqrt(sum / static_cast<double>(alone.size())));
-      QTRY_COMPARE(table->item(0, c)->text(), QString::number(rms.back(), 'f', 2));
+      // The tooltip has it to 8 digits; the cell to three significant digits (two decimals
+      // at most), so within half its last digit.
+      QTRY_VERIFY(std::abs(table->item(0, c)->toolTip().section(' ', 0, 0).toDouble() -
+                           rms.back()) < 1e-6 * std::max(1.0, rms.back()));
+      const QString text = table->item(0, c)->text();
+      const int decimals = text.contains('.') ? static_cast<int>(text.section('.', 1).size()) : 0;
+      QCOMPARE(decimals,
+               std::clamp(3 - static_cast<int>(std::floor(std::log10(rms.back()))) - 1, 0, 2));
+      QVERIFY(std::abs(text.toDouble() - rms.back()) <= 0.5 * std::pow(10.0, -decimals) + 1e-12);
     }
     const int best = static_cast<int>(std::min_element(rms.begin(), rms.end()) - rms.begin());
     for (int c = 0; c < 3; ++c) QCOMPARE(table->item(0, c)->font().bold(), c == best);
