@@ -34,51 +34,49 @@ smarm::RunHistory ten_minutes() {
   return h;
 }
 
-// refresh() (ranges, decimation, bands) and a full paint of every plot into an image.
-void BM_RedrawTenMinutes(benchmark::State& state) {
-  const smarm::RunHistory history = ten_minutes();
-  smarm::ui::PlotPanel panel(&history);
-  panel.resize(1000, 860);
-  panel.xy_widget()->resize(460, 320);
-  panel.set_whole_run(true);
-  QImage plots(panel.size(), QImage::Format_ARGB32_Premultiplied);
-  QImage xy(panel.xy_widget()->size(), QImage::Format_ARGB32_Premultiplied);
-  for (auto _ : state) {
-    panel.refresh();
+// The panel of the window's size over ten minutes, and images to paint it into.
+struct TenMinutesPanel {
+  smarm::RunHistory history = ten_minutes();
+  smarm::ui::PlotPanel panel{&history};
+  QImage plots;
+  QImage xy;
+
+  TenMinutesPanel() {
+    panel.resize(1000, 860);
+    panel.xy_widget()->resize(460, 320);
+    panel.set_whole_run(true);
+    plots = QImage(panel.size(), QImage::Format_ARGB32_Premultiplied);
+    xy = QImage(panel.xy_widget()->size(), QImage::Format_ARGB32_Premultiplied);
+  }
+  void paint() {
     QPainter p(&plots);
     panel.render(&p);
     QPainter q(&xy);
     panel.xy_widget()->render(&q);
   }
-  state.counters["points_per_curve"] = static_cast<double>(history.size());
-  state.counters["canvas_px"] = panel.plot(0)->canvas()->width();
+};
+
+// refresh() (ranges, decimation, bands) and a full paint of every plot into an image.
+void BM_RedrawTenMinutes(benchmark::State& state) {
+  TenMinutesPanel t;
+  for (auto _ : state) {
+    t.panel.refresh();
+    t.paint();
+  }
+  state.counters["points_per_curve"] = static_cast<double>(t.history.size());
+  state.counters["canvas_px"] = t.panel.plot(0)->canvas()->width();
 }
 
 // The two halves of it: refresh() alone, and the paint alone (of what one refresh() set up).
 void BM_RefreshTenMinutes(benchmark::State& state) {
-  const smarm::RunHistory history = ten_minutes();
-  smarm::ui::PlotPanel panel(&history);
-  panel.resize(1000, 860);
-  panel.xy_widget()->resize(460, 320);
-  panel.set_whole_run(true);
-  for (auto _ : state) panel.refresh();
+  TenMinutesPanel t;
+  for (auto _ : state) t.panel.refresh();
 }
 
 void BM_PaintTenMinutes(benchmark::State& state) {
-  const smarm::RunHistory history = ten_minutes();
-  smarm::ui::PlotPanel panel(&history);
-  panel.resize(1000, 860);
-  panel.xy_widget()->resize(460, 320);
-  panel.set_whole_run(true);
-  panel.refresh();
-  QImage plots(panel.size(), QImage::Format_ARGB32_Premultiplied);
-  QImage xy(panel.xy_widget()->size(), QImage::Format_ARGB32_Premultiplied);
-  for (auto _ : state) {
-    QPainter p(&plots);
-    panel.render(&p);
-    QPainter q(&xy);
-    panel.xy_widget()->render(&q);
-  }
+  TenMinutesPanel t;
+  t.panel.refresh();
+  for (auto _ : state) t.paint();
 }
 
 }  // namespace
