@@ -527,6 +527,32 @@ class ControlsTruthTest : public QObject {
     QVERIFY(spike && dip);
   }
 
+  // A figure draws its samples through a RunHistory: a run longer than the history's
+  // capacity (smarm run --duration 1e4 --png: a million samples) is drawn from its start,
+  // with its extremes, not only its last two hours.
+  void aRunLongerThanTheHistoryIsDrawnFromItsStart() {
+    smarm::RunHistory history;
+    std::vector<smarm::Sample> samples(history.capacity() + history.capacity() / 2);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      samples[i].t_s = 0.01 * static_cast<double>(i);
+      samples[i].theta_deg = 20.0 + std::sin(0.0001 * static_cast<double>(i));
+    }
+    samples[1000].theta_deg = 90.0;  // early on, in what gets thinned
+    history.append(samples);
+    QVERIFY(history.thinned());
+    PlotPanel panel(&history);
+    panel.resize(900, 800);
+    panel.set_whole_run(true);
+    panel.set_figure_resolution(true);
+    QCOMPARE(panel.visible_range().first, 0.0);
+    QCOMPARE(panel.visible_range().second, samples.back().t_s);
+    const auto* data = static_cast<const QwtPlotCurve*>(
+                           panel.plot(0)->itemList(QwtPlotItem::Rtti_PlotCurve).front())
+                           ->data();
+    QCOMPARE(data->boundingRect().bottom(), 90.0);
+    QCOMPARE(data->sample(0).x(), 0.0);
+  }
+
   // The points of full buckets are kept from refresh to refresh: as the run grows and the
   // window slides, the drawn curve still holds the window's least and greatest value (a spike
   // in the newest samples included), and nothing of a cleared run survives.
