@@ -86,6 +86,13 @@ RunHistory& RunHistory::operator=(RunHistory&& other) noexcept {
 }
 
 void RunHistory::append(std::span<const Sample> samples) {
+  const std::size_t needed = samples_.size() + samples.size();
+  if (needed > samples_.capacity() && needed > kBlock * 8) {
+    // Past a few thousand samples, room for the whole capacity at once (address space: the
+    // pages are touched as samples arrive). Doubling a vector of hundreds of thousands of
+    // samples copies them all, a pause of a tenth of a second in the window.
+    samples_.reserve(std::max(needed, capacity_ + capacity_ / 10));
+  }
   samples_.insert(samples_.end(), samples.begin(), samples.end());
   if (samples_.size() - whole_begin_ > whole_capacity()) thin();
 }
@@ -110,9 +117,11 @@ void RunHistory::thin() {
   // The thinned part over its share is thinned again, coarser; each pass keeps at most a
   // tenth of it (kBlock ≥ 10 × kMaxKeptPerBlock), and its share is several blocks.
   while (older.size() > capacity_ / 5) older = keep_block_extremes(older, kBlock);
-  // In place: the vector shrinks, so nothing is reallocated.
-  samples_.erase(samples_.begin(), last);
-  samples_.insert(samples_.begin(), older.begin(), older.end());
+  // In place, the newer samples moved down once: the vector shrinks, nothing is reallocated.
+  const auto kept_end =
+      std::move(last, samples_.end(), samples_.begin() + static_cast<std::ptrdiff_t>(older.size()));
+  samples_.erase(kept_end, samples_.end());
+  std::copy(older.begin(), older.end(), samples_.begin());
   whole_begin_ = older.size();
   generation_ = new_generation();
 }
