@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 
 namespace smarm {
 namespace {
@@ -57,12 +58,8 @@ RunHistory::RunHistory(const RunHistory& other)
       generation_(new_generation()) {}
 
 RunHistory& RunHistory::operator=(const RunHistory& other) {
-  if (this != &other) {
-    capacity_ = other.capacity_;
-    samples_ = other.samples_;
-    whole_begin_ = other.whole_begin_;
-    generation_ = new_generation();
-  }
+  // Copy, then swap in: a failed copy leaves this history as it was.
+  if (this != &other) *this = RunHistory(other);
   return *this;
 }
 
@@ -86,6 +83,14 @@ RunHistory& RunHistory::operator=(RunHistory&& other) noexcept {
 }
 
 void RunHistory::append(std::span<const Sample> samples) {
+  const std::less<const Sample*> before;
+  if (!samples.empty() && !before(samples.data(), samples_.data()) &&
+      before(samples.data(), samples_.data() + samples_.size())) {
+    // Its own samples: copied first, for the vector may move them.
+    const std::vector<Sample> copy(samples.begin(), samples.end());
+    append(copy);
+    return;
+  }
   const std::size_t needed = samples_.size() + samples.size();
   if (needed > samples_.capacity() && needed > kBlock * 8) {
     // Past a few thousand samples, room for the whole capacity at once (address space: the

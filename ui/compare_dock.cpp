@@ -274,7 +274,10 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
     // narrow dock, and a bold 307.7 no longer fits (the tooltip has the full value).
     const auto shown = [&](double v) {
       const int before = v == 0.0 ? 1 : static_cast<int>(std::floor(std::log10(std::abs(v)))) + 1;
-      return QString::number(v, 'f', std::clamp(3 - before, 0, row.decimals));
+      const int decimals = std::clamp(3 - before, 0, row.decimals);
+      // What rounds to zero is 0, not "-0.00" (which would differ from "0.00").
+      if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
+      return QString::number(v, 'f', decimals);
     };
     // A row where every run shows the same has no best.
     const bool has_best = finite >= 2 && shown(best) != shown(worst);

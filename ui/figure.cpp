@@ -223,7 +223,12 @@ void write_panel_figure(PlotPanel& panel, const QString& title, const QString& p
                         const FigureOptions& o) {
   struct ScreenAfter {
     PlotPanel& panel;
-    ~ScreenAfter() { panel.set_figure_resolution(false); }
+    ~ScreenAfter() {
+      try {
+        panel.set_figure_resolution(false);
+      } catch (...) {  // not while another exception unwinds; the next refresh redoes it
+      }
+    }
   } screen_after{panel};
   panel.set_figure_resolution(true);
   write_encoded(path, [&](FigureFormat f) { return render_panel_figure(panel, title, f, o); });

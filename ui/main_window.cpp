@@ -44,6 +44,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <osg/Version>
 
@@ -1000,10 +1001,11 @@ void MainWindow::update_compare_metrics() {
   metrics_clock_.restart();
   if (!comparing()) return;
   const double from = compare_->metrics_from_s();
-  auto metrics_of = [from](const RunHistory& h) -> std::optional<RunMetrics> {
+  const double whole_from = whole_from_s();
+  auto metrics_of = [from, whole_from](const RunHistory& h) -> std::optional<RunMetrics> {
     try {
       // Over whole samples only: the thinned older part is no uniform grid to integrate on.
-      return compute_metrics(h.whole_samples(), from);
+      return compute_metrics(h.whole_samples(), std::max(from, whole_from));
     } catch (const std::invalid_argument&) {  // no sample in the window yet
       return std::nullopt;
     }
@@ -1277,11 +1279,27 @@ bool MainWindow::save_scenario(const QString& path, QString* error) {
   return true;
 }
 
+double MainWindow::whole_from_s() const {
+  double from = -std::numeric_limits<double>::infinity();
+  auto take = [&](const RunHistory& h) {
+    if (h.thinned()) from = std::max(from, h.whole_samples().front().t_s);
+  };
+  take(history_);
+  if (comparing() && !replay_) {
+    for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) take(*compare_histories_[i]);
+  }
+  return from;
+}
+
 std::vector<ComparedRun> MainWindow::compared_runs(std::optional<std::pair<double, double>> range,
                                                    bool whole_only) const {
+  // Whole samples from the same time in every run: each history thins on its own, a frame
+  // apart, and the comparison's rows pair samples by index.
+  const double from = whole_only ? whole_from_s() : -std::numeric_limits<double>::infinity();
   auto chosen = [&](const RunHistory& h) {
     std::vector<Sample> out;
     for (const Sample& s : whole_only ? h.whole_samples() : std::span(h.samples())) {
+      if (s.t_s < from) continue;
       if (!range || (s.t_s >= range->first && s.t_s <= range->second)) out.push_back(s);
     }
     return out;
@@ -1304,10 +1322,23 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
   const std::vector<ComparedRun> runs =
       compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
   const std::vector<Sample>& chosen = runs.front().samples;
+  const double whole_from = whole_from_s();
   if (chosen.empty()) {
-    if (error) *error = path + ": there are no samples to export yet";
+    if (error) {
+      *error = history_.empty() || !std::isfinite(whole_from)
+                   ? path + ": there are no samples to export yet"
+                   : QString(
+                         "%1: the range shown ends before t = %2 s, where the history's whole "
+                         "samples start (older ones are kept as extremes for the plots only)")
+                         .arg(path)
+                         .arg(whole_from, 0, 'f', 2);
+    }
     return false;
   }
+  // Whether the file starts later than asked because older samples were thinned.
+  const double asked_from =
+      visible_only ? plots_->visible_range().first : history_.samples().front().t_s;
+  const bool cut = std::isfinite(whole_from) && whole_from > asked_from;
   try {
     AtomicFile csv(path.toStdString());
     AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
@@ -1337,19 +1368,18 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     return false;
   }
   statusBar()->showMessage(
-      runs.size() > 1
-          ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json, "
-                    ".changes.csv)")
-                .arg(chosen.size())
-                .arg(runs.size())
-                .arg(path)
-          : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
-                    .arg(chosen.size())
-                    .arg(path) +
-                (history_.thinned() && !visible_only
-                     ? QString("; from t = %1 s, before which the history keeps only extremes")
-                           .arg(history_.whole_samples().front().t_s, 0, 'f', 2)
-                     : QString()),
+      (runs.size() > 1
+           ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json, "
+                     ".changes.csv)")
+                 .arg(chosen.size())
+                 .arg(runs.size())
+                 .arg(path)
+           : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
+                 .arg(chosen.size())
+                 .arg(path)) +
+          (cut ? QString("; from t = %1 s, before which the history keeps only extremes")
+                     .arg(chosen.front().t_s, 0, 'f', 2)
+               : QString()),
       6000);
   return true;
 }

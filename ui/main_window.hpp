@@ -195,6 +195,8 @@ class MainWindow : public QMainWindow {
   /// with `whole_only`, without the thinned older part of a long run (RunHistory).
   std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range,
                                          bool whole_only) const;
+  /// The time from which every run shown has its whole samples (−∞ when none is thinned).
+  double whole_from_s() const;
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);

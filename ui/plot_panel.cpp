@@ -421,7 +421,9 @@ class SegmentCurve : public QwtPlotCurve {
     const QPen& pen = this->pen();
     const bool raster =
         painter->paintEngine() && painter->paintEngine()->type() == QPaintEngine::Raster;
-    if (!raster || pen.style() != Qt::SolidLine || pen.capStyle() == Qt::RoundCap || to <= from) {
+    // A translucent pen too: its segments overlap at the points and would darken there.
+    if (!raster || pen.style() != Qt::SolidLine || pen.capStyle() == Qt::RoundCap ||
+        !pen.brush().isOpaque() || to <= from) {
       QwtPlotCurve::drawLines(painter, xm, ym, canvas, from, to);
       return;
     }

@@ -157,6 +157,37 @@ TEST(RunHistory, AShortRunIsKeptWholeAndClearStartsAgain) {
   EXPECT_FALSE(h.thinned());
 }
 
+TEST(RunHistory, AppendingItsOwnSamplesCopiesThemFirst) {
+  // The vector may move as it grows (here past the size where it reserves its capacity).
+  RunHistory h;
+  std::vector<Sample> run;
+  for (long i = 0; i < 5000; ++i) run.push_back(smooth(i));
+  h.append(run);
+  h.append(h.whole_samples());
+  ASSERT_EQ(h.size(), 10000u);
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    ASSERT_EQ(h.samples()[5000 + i].t_s, run[i].t_s);
+    ASSERT_EQ(h.samples()[5000 + i].theta_deg, run[i].theta_deg);
+  }
+}
+
+TEST(RunHistory, ACopyOrAClearHasANewGenerationAnAppendKeepsIt) {
+  RunHistory h;
+  h.append(std::vector<Sample>{smooth(0)});
+  const auto g = h.generation();
+  h.append(std::vector<Sample>{smooth(1)});
+  EXPECT_EQ(h.generation(), g);
+  RunHistory copy(h);
+  EXPECT_NE(copy.generation(), g);
+  RunHistory assigned;
+  assigned = h;
+  EXPECT_NE(assigned.generation(), g);
+  EXPECT_NE(assigned.generation(), copy.generation());
+  EXPECT_EQ(assigned.size(), 2u);
+  h.clear();
+  EXPECT_NE(h.generation(), g);
+}
+
 TEST(RunHistory, OneHugeAppendIsThinnedAtOnce) {
   // A replayed log longer than the capacity arrives in one piece.
   RunHistory h(RunHistory::kMinCapacity);

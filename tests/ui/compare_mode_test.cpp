@@ -10,6 +10,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -230,6 +231,53 @@ class CompareModeTest : public QObject {
     QVERIFY2(w.statusBar()->currentMessage().contains("reference"),
              qPrintable(w.statusBar()->currentMessage()));
     QVERIFY(!w.comparing());
+  }
+
+  // Each run's history thins on its own, a frame apart; an export pairs samples of one time
+  // in each row, from where every run still has them whole (docs/performance.md, "Memory").
+  void aLongCompareRunExportsRowsOfOneTime() {
+    smarm::Scenario s = smarm::load_preset("step");
+    s.output_rate_hz = 1000.0;
+    const double end_s = 660.0;  // 660 000 samples a run: past the history's whole part
+    MainWindow w(s, false);
+    w.show();
+    w.set_comparison({smarm::default_controller_settings("sliding_mode")});
+    QTRY_VERIFY(w.comparing());
+    for (double t = 100.0; t < end_s; t += 100.0) w.run_until(t);
+    w.run_until(end_s);
+    QVERIFY(w.history().thinned() && w.compared_history(0).thinned());
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("long.csv");
+    QString error;
+    QVERIFY2(w.export_csv(csv, false, &error), qPrintable(error));
+    QVERIFY(w.statusBar()->currentMessage().contains("only extremes"));
+    const double from = std::max(w.history().whole_samples().front().t_s,
+                                 w.compared_history(0).whole_samples().front().t_s);
+    // Each controller alone, from its own Simulator.
+    const auto adaptive = run_alone(w.scenario(), w.scenario().compare[0], end_s);
+    const auto sliding = run_alone(w.scenario(), w.scenario().compare[1], end_s);
+    std::ifstream in(csv.toStdString());
+    std::string line;
+    std::getline(in, line);
+    const QStringList header = QString::fromStdString(line).split(',');
+    const int a = static_cast<int>(header.indexOf("adaptive.theta_deg"));
+    const int b = static_cast<int>(header.indexOf("sliding_mode.theta_deg"));
+    QVERIFY(a > 0 && b > 0);
+    std::size_t rows = 0;
+    while (std::getline(in, line)) {
+      const QStringList cells = QString::fromStdString(line).split(',');
+      const double t = cells[0].toDouble();
+      if (rows == 0) QCOMPARE(t, from);
+      const auto i = static_cast<std::size_t>(std::llround(t * 1000.0));
+      if (rows % 4999 == 0) {
+        QVERIFY2(std::abs(cells[a].toDouble() - adaptive[i].theta_deg) < 1e-7,
+                 qPrintable(line.c_str()));
+        QVERIFY2(std::abs(cells[b].toDouble() - sliding[i].theta_deg) < 1e-7,
+                 qPrintable(line.c_str()));
+      }
+      ++rows;
+    }
+    QVERIFY(rows > 500000);
   }
 
   void saveReopenAndExportACompareRun() {
