@@ -113,21 +113,29 @@ void RunHistory::thin() {
   // shift) at every frame.
   const std::size_t whole = samples_.size() - whole_begin_;
   const std::size_t chunk = std::min(whole, whole - whole_capacity() + capacity_ / 10);
-  const auto first = samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_);
-  const auto last = first + static_cast<std::ptrdiff_t>(chunk);
-  std::vector<Sample> older(samples_.begin(), first);
+  const auto last = samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_ + chunk);
   const std::vector<Sample> thinned =
       keep_block_extremes(std::span(samples_).subspan(whole_begin_, chunk), kBlock);
-  older.insert(older.end(), thinned.begin(), thinned.end());
-  // The thinned part over its share is thinned again, coarser; each pass keeps at most a
-  // tenth of it (kBlock ≥ 10 × kMaxKeptPerBlock), and its share is several blocks.
-  while (older.size() > capacity_ / 5) older = keep_block_extremes(older, kBlock);
-  // In place, the newer samples moved down once: the vector shrinks, nothing is reallocated.
+  if (whole_begin_ + thinned.size() <= capacity_ / 5) {
+    // Mostly: the thinned part grows by the chunk's extremes, where the chunk was.
+    std::copy(thinned.begin(), thinned.end(),
+              samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
+    whole_begin_ += thinned.size();
+  } else {
+    // Over its share, the thinned part is thinned again, coarser; each pass keeps at most a
+    // tenth of it (kBlock ≥ 10 × kMaxKeptPerBlock), and its share is several blocks.
+    std::vector<Sample> older(samples_.begin(),
+                              samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
+    older.insert(older.end(), thinned.begin(), thinned.end());
+    while (older.size() > capacity_ / 5) older = keep_block_extremes(older, kBlock);
+    std::copy(older.begin(), older.end(), samples_.begin());
+    whole_begin_ = older.size();
+  }
+  // The newer samples moved down once, after the thinned part: the vector shrinks, nothing is
+  // reallocated.
   const auto kept_end =
-      std::move(last, samples_.end(), samples_.begin() + static_cast<std::ptrdiff_t>(older.size()));
+      std::move(last, samples_.end(), samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
   samples_.erase(kept_end, samples_.end());
-  std::copy(older.begin(), older.end(), samples_.begin());
-  whole_begin_ = older.size();
   generation_ = new_generation();
 }
 

@@ -102,7 +102,7 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   worker_ = new SimulationWorker(scenario, &buffer_);
   std::vector<SampleBuffer*> companion_buffers;
   for (std::size_t i = 0; i < kCompanions; ++i) {
-    compare_buffers_[i] = std::make_unique<SampleBuffer>(200000);
+    compare_buffers_[i] = std::make_unique<SampleBuffer>(kBufferSamples);
     compare_histories_[i] = std::make_shared<RunHistory>();
     companion_buffers.push_back(compare_buffers_[i].get());
   }
@@ -1572,10 +1572,17 @@ void MainWindow::on_frame() {
 void MainWindow::run_until(double t_s) {
   set_running(false);
   SimulationWorker* w = worker_;
-  QMetaObject::invokeMethod(
-      w, [w, t_s] { w->run_until(t_s); }, Qt::BlockingQueuedConnection);
-  QApplication::processEvents();
-  drain_samples();
+  // In pieces of half what a sample buffer holds, each drained into the history: the
+  // history then has the whole run (thinned where long), not only the buffer's last samples.
+  const double piece_s = 0.5 * static_cast<double>(kBufferSamples) / scenario_.output_rate_hz;
+  double next = t_s;
+  do {
+    next = std::min(t_s, status_.sim_time_s + piece_s);
+    QMetaObject::invokeMethod(
+        w, [w, next] { w->run_until(next); }, Qt::BlockingQueuedConnection);
+    QApplication::processEvents();  // the worker's status, and a failure if one came
+    drain_samples();
+  } while (next < t_s && status_.sim_time_s >= next - 1e-9 * std::max(1.0, next));
 }
 
 QImage MainWindow::render_window() { return render_widget(this); }

@@ -210,7 +210,10 @@ class MainWindow : public QMainWindow {
   void post(F&& f);
 
   Scenario scenario_;
-  SampleBuffer buffer_{200000};
+  /// Samples a sample buffer holds before it drops the oldest (the window drains it at every
+  /// frame; run_until() in pieces of half of it).
+  static constexpr std::size_t kBufferSamples = 200000;
+  SampleBuffer buffer_{kBufferSamples};
   std::uint64_t history_run_ = 0;  ///< The buffer's run that history_ holds.
   QString failure_;                ///< The last failure of the running simulation, if any.
   RunHistory history_;

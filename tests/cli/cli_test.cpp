@@ -82,6 +82,23 @@ TEST_F(CliTest, ALongRunStreamsToItsCsvInConstantMemory) {
   EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
 }
 
+// Issue 11: a sweep streams each run through its metrics, so its memory does not grow with
+// jobs × samples: two long runs at once stay under what one of them kept would take.
+TEST_F(CliTest, ASweepOfLongRunsRunsInConstantMemory) {
+  constexpr long kSamples = 1'000'001;  // each run: 1000 s at 1 kHz
+  constexpr long kLimitKiB = 100 * 1024;
+  ASSERT_GT(static_cast<long>(sizeof(smarm::Sample)) * kSamples / 1024, kLimitKiB);
+  const Result r = smarm(
+      "sweep --preset paper-tracking --set duration_s=1000 --set output_rate_hz=1000 "
+      "--grid controller.K=8:10:2 --jobs 2 --csv " +
+      path("long.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("2 runs, 0 failed"), std::string::npos) << r.err;
+  rusage usage{};
+  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
+}
+
 // Issue 11: a Monte Carlo sweep in shards, merged, is the whole sweep's file byte for byte;
 // the quantile table is printed; bad shard or sample options get one line.
 TEST_F(CliTest, AShardedMonteCarloSweepMergesIntoTheWholeSweep) {

@@ -243,7 +243,6 @@ class CompareModeTest : public QObject {
     w.show();
     w.set_comparison({smarm::default_controller_settings("sliding_mode")});
     QTRY_VERIFY(w.comparing());
-    for (double t = 100.0; t < end_s; t += 100.0) w.run_until(t);
     w.run_until(end_s);
     QVERIFY(w.history().thinned() && w.compared_history(0).thinned());
     QTemporaryDir dir;

@@ -357,8 +357,7 @@ class WorkbenchTest : public QObject {
     const double end_s = 660.0;
     MainWindow w(s, false);
     w.show();
-    for (double t = 100.0; t < end_s; t += 100.0) w.run_until(t);  // the buffer keeps 200 000
-    w.run_until(end_s);
+    w.run_until(end_s);  // in one call: more than a sample buffer holds
     const smarm::RunHistory& h = w.history();
     QVERIFY(h.thinned());
     QVERIFY(h.size() <= h.capacity());
