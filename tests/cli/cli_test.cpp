@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -66,37 +67,41 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
   EXPECT_GT(summary["solver_steps"].get<long>(), 100);
 }
 
+// A run of 1000 s at 1 kHz (t = 0 included), and what the constant-memory tests allow: less
+// than keeping its samples would take.
+constexpr long kLongRunSamples = 1'000'001;
+constexpr long kMemoryLimitKiB = 100 * 1024;
+static_assert(static_cast<long>(sizeof(smarm::Sample)) * kLongRunSamples / 1024 > kMemoryLimitKiB);
+
+// The most resident memory any child (smarm) has had so far, KiB (the most a long can hold,
+// so that a check fails, if it cannot be read).
+long children_peak_kib() {
+  rusage usage{};
+  return getrusage(RUSAGE_CHILDREN, &usage) == 0 ? usage.ru_maxrss
+                                                 : std::numeric_limits<long>::max();
+}
+
 // Issue 11: a long run streams to its CSV and its metrics in constant memory. A million
 // samples kept would take sizeof(Sample) × 10⁶ bytes, over the 100 MB this allows.
 TEST_F(CliTest, ALongRunStreamsToItsCsvInConstantMemory) {
-  constexpr long kSamples = 1'000'001;  // 1000 s at 1 kHz, t = 0 included
-  constexpr long kLimitKiB = 100 * 1024;
-  ASSERT_GT(static_cast<long>(sizeof(smarm::Sample)) * kSamples / 1024, kLimitKiB);
   const Result r = smarm(
       "run --preset paper-tracking --duration 1000 --set output_rate_hz=1000 --csv /dev/null "
       "--json");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["samples"], kSamples);
-  rusage usage{};
-  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
-  EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
+  EXPECT_EQ(nlohmann::json::parse(r.out)["samples"], kLongRunSamples);
+  EXPECT_LT(children_peak_kib(), kMemoryLimitKiB) << "peak resident set of smarm, KiB";
 }
 
 // Issue 11: a sweep streams each run through its metrics, so its memory does not grow with
 // jobs × samples: two long runs at once stay under what one of them kept would take.
 TEST_F(CliTest, ASweepOfLongRunsRunsInConstantMemory) {
-  constexpr long kSamples = 1'000'001;  // each run: 1000 s at 1 kHz
-  constexpr long kLimitKiB = 100 * 1024;
-  ASSERT_GT(static_cast<long>(sizeof(smarm::Sample)) * kSamples / 1024, kLimitKiB);
   const Result r = smarm(
       "sweep --preset paper-tracking --set duration_s=1000 --set output_rate_hz=1000 "
       "--grid controller.K=8:10:2 --jobs 2 --csv " +
       path("long.csv"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("2 runs, 0 failed"), std::string::npos) << r.err;
-  rusage usage{};
-  ASSERT_EQ(getrusage(RUSAGE_CHILDREN, &usage), 0);
-  EXPECT_LT(usage.ru_maxrss, kLimitKiB) << "peak resident set of smarm, KiB";
+  EXPECT_LT(children_peak_kib(), kMemoryLimitKiB) << "peak resident set of smarm, KiB";
 }
 
 // Issue 11: a Monte Carlo sweep in shards, merged, is the whole sweep's file byte for byte;
