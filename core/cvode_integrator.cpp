@@ -101,6 +101,7 @@ IntegratorCounters& IntegratorCounters::operator+=(const IntegratorCounters& o) 
   newton_failures += o.newton_failures;
   error_test_failures += o.error_test_failures;
   linear_setups += o.linear_setups;
+  switching_evals += o.switching_evals;
   return *this;
 }
 
@@ -115,6 +116,7 @@ IntegratorCounters CvodeIntegrator::current() const {
   CVodeGetNumNonlinSolvConvFails(mem, &c.newton_failures);
   CVodeGetNumErrTestFails(mem, &c.error_test_failures);
   CVodeGetNumLinSolvSetups(mem, &c.linear_setups);
+  if (system_.num_roots() > 0) CVodeGetNumGEvals(mem, &c.switching_evals);
   return c;
 }
 

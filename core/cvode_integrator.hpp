@@ -28,7 +28,8 @@ struct IntegratorCounters {
   long newton_iters = 0;        ///< Nonlinear (Newton) iterations.
   long newton_failures = 0;     ///< Newton convergence failures.
   long error_test_failures = 0;
-  long linear_setups = 0;  ///< LU factorisations of the Newton matrix.
+  long linear_setups = 0;    ///< LU factorisations of the Newton matrix.
+  long switching_evals = 0;  ///< Evaluations of the switching (root) functions.
   IntegratorCounters& operator+=(const IntegratorCounters& o);
 };
 

@@ -71,6 +71,7 @@ nlohmann::json summary_json(const RunSummary& s) {
                    {"newton_failures", w.newton_failures},
                    {"error_test_failures", w.error_test_failures},
                    {"linear_setups", w.linear_setups},
+                   {"switching_evals", w.switching_evals},
                    {"events", w.events},
                    {"restarts", w.restarts},
                    {"warnings", w.warnings}};

@@ -38,8 +38,8 @@ RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics
 std::string summary_text(const RunSummary& s);
 /// One JSON object: scenario, duration_s, metrics_from_s, every metric (null where NaN),
 /// samples, solver (CVODE's work: steps, rhs_evals, jacobian_evals, jacobian_rhs_evals,
-/// newton_iters, newton_failures, error_test_failures, linear_setups, events, restarts,
-/// warnings), and csv when a file was written.
+/// newton_iters, newton_failures, error_test_failures, linear_setups, switching_evals,
+/// events, restarts, warnings), and csv when a file was written.
 nlohmann::json summary_json(const RunSummary& s);
 
 }  // namespace smarm

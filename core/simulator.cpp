@@ -24,6 +24,7 @@ void add_counters(SolverStats& s, const IntegratorCounters& c) {
   s.newton_failures += c.newton_failures;
   s.error_test_failures += c.error_test_failures;
   s.linear_setups += c.linear_setups;
+  s.switching_evals += c.switching_evals;
 }
 
 // Layout of the integrated state. σ is integrated in MPa so that one absolute tolerance

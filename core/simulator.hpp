@@ -25,6 +25,7 @@ struct SolverStats {
   long newton_failures = 0;      ///< Newton convergence failures.
   long error_test_failures = 0;  ///< Steps rejected by the error test.
   long linear_setups = 0;        ///< LU factorisations of the Newton matrix.
+  long switching_evals = 0;      ///< Evaluations of the switching (root) functions.
   long events = 0;               ///< Root events (mode changes) handled.
   long restarts = 0;             ///< Integrator restarts (events, breakpoints, live changes).
   long warnings = 0;             ///< CVODE warnings.

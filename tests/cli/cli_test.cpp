@@ -67,6 +67,34 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
   EXPECT_GT(summary["solver_steps"].get<long>(), 100);
 }
 
+// --json reports CVODE's work, and the counts hang together as BDF with Newton iteration and
+// a Jacobian by differences make them: every step takes at least one Newton iteration, each
+// iteration one right-hand side; a Jacobian costs one right-hand side per state (seven of the
+// plant's and the adaptive law's one); the switching functions are evaluated at least at the
+// end of every step; every event restarts the solver, and so does the start.
+TEST_F(CliTest, JsonReportsTheSolversWork) {
+  const Result r = smarm("run --preset step --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto solver = nlohmann::json::parse(r.out).at("solver");
+  for (const char* key : {"steps", "rhs_evals", "jacobian_evals", "jacobian_rhs_evals",
+                          "newton_iters", "newton_failures", "error_test_failures", "linear_setups",
+                          "switching_evals", "events", "restarts", "warnings"}) {
+    ASSERT_TRUE(solver.contains(key)) << key;
+    EXPECT_GE(solver[key].get<long>(), 0) << key;
+  }
+  const auto n = [&](const char* key) { return solver[key].get<long>(); };
+  EXPECT_GT(n("steps"), 100);
+  EXPECT_GE(n("newton_iters"), n("steps"));
+  EXPECT_GE(n("rhs_evals"), n("newton_iters"));
+  EXPECT_GT(n("jacobian_evals"), 0);
+  EXPECT_EQ(n("jacobian_rhs_evals"), 8 * n("jacobian_evals"));
+  EXPECT_GE(n("linear_setups"), n("jacobian_evals"));
+  EXPECT_GE(n("switching_evals"), n("steps"));
+  EXPECT_GT(n("events"), 0);
+  EXPECT_GE(n("restarts"), n("events") + 1);
+  EXPECT_EQ(n("warnings"), 0);
+}
+
 // A run of 1000 s at 1 kHz (t = 0 included), and what the constant-memory tests allow: less
 // than keeping its samples would take.
 constexpr long kLongRunSamples = 1'000'001;
