@@ -33,6 +33,7 @@ struct CvodeIntegrator::Handles {
   // Destroyed in reverse order: the CVODE memory first, the context last.
   std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter> ctx;
   std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> y;
+  std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter> interpolated;
   std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter> A;
   std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter> ls;
   std::unique_ptr<void, MemoryDeleter> mem;
@@ -63,7 +64,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   if (SUNContext_Create(nullptr, &ctx) != 0) throw SolverError(0.0, "SUNContext_Create failed");
   h_->ctx.reset(ctx);
   h_->y.reset(N_VNew_Serial(n, ctx));
-  if (!h_->y) throw SolverError(0.0, "CVODE allocation failed");
+  h_->interpolated.reset(N_VNew_Serial(n, ctx));
+  if (!h_->y || !h_->interpolated) throw SolverError(0.0, "CVODE allocation failed");
   N_VConst(0.0, h_->y.get());
   h_->A.reset(SUNDenseMatrix(n, n, ctx));
   h_->ls.reset(SUNLinSol_Dense(h_->y.get(), h_->A.get(), ctx));
@@ -89,7 +91,7 @@ void CvodeIntegrator::set_settings(const IntegratorSettings& s) {
   void* mem = h_->mem.get();
   check(CVodeSStolerances(mem, s.rtol, s.atol), "CVodeSStolerances");
   check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
-  check(CVodeSetMaxNumSteps(mem, s.max_steps), "CVodeSetMaxNumSteps");
+  // max_steps is counted by step(): CVODE's own bound is per call, and a call is one step.
 }
 
 IntegratorCounters& IntegratorCounters::operator+=(const IntegratorCounters& o) {
@@ -133,16 +135,23 @@ void CvodeIntegrator::reinit(double t, std::span<const double> y) {
   double* data = N_VGetArrayPointer(h_->y.get());
   for (std::size_t i = 0; i < y.size(); ++i) data[i] = y[i];
   check(CVodeReInit(h_->mem.get(), t, h_->y.get()), "CVodeReInit", last_error_);
+  reached_ = t;
+  steps_since_output_ = 0;
 }
 
-CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, double& t,
-                                                 std::span<double> y) {
+CvodeIntegrator::Result CvodeIntegrator::step(double tout, double tstop) {
+  if (++steps_since_output_ > settings_.max_steps) {
+    throw SolverError(reached_, "more than " + std::to_string(settings_.max_steps) +
+                                    " steps without reaching the next output time "
+                                    "(solver.max_steps)");
+  }
   void* mem = h_->mem.get();
+  // CVODE forgets the stop time once it reaches it, so it is set for every step.
   check(CVodeSetStopTime(mem, tstop), "CVodeSetStopTime");
   pending_exception_.clear();
   last_error_.clear();
-  double tret = t;
-  const int flag = CVode(mem, tout, h_->y.get(), &tret, CV_NORMAL);
+  double tret = reached_;
+  const int flag = CVode(mem, tout, h_->y.get(), &tret, CV_ONE_STEP);
   if (!pending_exception_.empty()) throw SolverError(tret, pending_exception_);
   if (flag < 0) {
     double tcur = tret;
@@ -152,14 +161,19 @@ CvodeIntegrator::Result CvodeIntegrator::advance(double tout, double tstop, doub
     std::free(name);
     throw SolverError(tcur, last_error_.empty() ? "CVODE failed (" + flag_name + ")" : last_error_);
   }
-  const double* data = N_VGetArrayPointer(h_->y.get());
-  for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];
-  t = tret;
+  reached_ = tret;
   if (flag == CV_ROOT_RETURN) {
     check(CVodeGetRootInfo(mem, roots_found_.data()), "CVodeGetRootInfo");
     return Result::root;
   }
-  return flag == CV_TSTOP_RETURN ? Result::stop_time : Result::reached;
+  return flag == CV_TSTOP_RETURN ? Result::stop_time : Result::stepped;
+}
+
+void CvodeIntegrator::interpolate(double t, std::span<double> y) {
+  steps_since_output_ = 0;
+  check(CVodeGetDky(h_->mem.get(), t, 0, h_->interpolated.get()), "CVodeGetDky");
+  const double* data = N_VGetArrayPointer(h_->interpolated.get());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];
 }
 
 long CvodeIntegrator::steps() const { return counters().steps; }

@@ -16,7 +16,7 @@ struct IntegratorSettings {
   double rtol = 1e-6;
   double atol = 1e-8;
   double max_step = 0.05;
-  long max_steps = 100000;
+  long max_steps = 100000;  ///< Steps allowed between two outputs.
 };
 
 /// CVODE's work, summed over restarts (CVodeReInit zeroes CVODE's own counters).
@@ -35,7 +35,7 @@ struct IntegratorCounters {
 
 class CvodeIntegrator {
  public:
-  enum class Result { reached, stop_time, root };
+  enum class Result { stepped, stop_time, root };
 
   CvodeIntegrator(OdeSystem& system, const IntegratorSettings& settings);
   ~CvodeIntegrator();
@@ -46,9 +46,19 @@ class CvodeIntegrator {
   void reinit(double t, std::span<const double> y);
   void set_settings(const IntegratorSettings& settings);
 
-  /// Integrates towards tout without passing tstop (≥ tout to not stop early). On return
-  /// t and y hold the point reached: tout, tstop, or the first root.
-  Result advance(double tout, double tstop, double& t, std::span<double> y);
+  /// Takes one internal step from reached(), not past tstop; tout, ahead of reached(), bounds
+  /// the first step after a restart (CVODE sizes it from the distance to tout). On return
+  /// reached() is where it stopped: the step's end, tstop, or the first root in the step.
+  /// Outputs inside the step are interpolated (interpolate), so the solver never stops at
+  /// them: an output time costs neither a call into CVODE nor a switching-function check.
+  Result step(double tout, double tstop);
+  /// The solution at t, which lies in the last step (not before its start, not after
+  /// reached()), from CVODE's interpolating polynomial: the same values CVODE returns when
+  /// asked to stop at t.
+  void interpolate(double t, std::span<double> y);
+  /// The time the last step reached (after a root, the root's time): the solution is known
+  /// up to here.
+  double reached() const { return reached_; }
   /// After Result::root: +1 / −1 for each root function that crossed upwards / downwards.
   const std::vector<int>& root_directions() const { return roots_found_; }
 
@@ -77,6 +87,8 @@ class CvodeIntegrator {
   std::string last_warning_;
   long warnings_ = 0;
   IntegratorCounters before_;  ///< Counted up to the last restart.
+  double reached_ = 0.0;
+  long steps_since_output_ = 0;  ///< Steps since the last interpolation or restart.
   IntegratorCounters current() const;
 };
 

@@ -150,13 +150,22 @@ class Simulator::Impl final : public OdeSystem {
         t_ = std::max(t_, t_target);
         return;
       }
+      // The solver steps as far as its error control allows and the times inside a step are
+      // interpolated: up to the next output time, the target or the next breakpoint, or
+      // the event the step found, whichever comes first.
       const double tout = std::min({t_sample, t_target, segment_end_});
-      const double tstop = std::isfinite(segment_end_) ? segment_end_ : tout + 1e9;
-      double t = t_;
-      const auto result = integrator_->advance(tout, tstop, t, y_);
-      t_ = t;
-      if (result == CvodeIntegrator::Result::root) {
+      const double reached = integrator_->reached();
+      if (tout < reached || (tout == reached && !root_pending_)) {
+        t_ = tout;
+        integrator_->interpolate(t_, y_);
+      } else if (root_pending_) {
+        t_ = reached;
+        integrator_->interpolate(t_, y_);
         handle_roots(integrator_->root_directions());
+      } else {
+        const double tstop = std::isfinite(segment_end_) ? segment_end_ : tout + 1e9;
+        root_pending_ = integrator_->step(tout, tstop) == CvodeIntegrator::Result::root;
+        continue;
       }
       if (t_ >= segment_end_) {
         // A discontinuity of the reference or the voltage program: restart just after it.
@@ -388,7 +397,13 @@ class Simulator::Impl final : public OdeSystem {
     PlantState x = plant_state(y_);
     plant_.settle_modes(x, V);
     store_plant_state(x);
+    restart();
+  }
+
+  // Restarts the solver from (t_, y_), forgetting any step it took beyond t_.
+  void restart() {
     integrator_->reinit(t_, y_);
+    root_pending_ = false;
     ++restarts_;
   }
 
@@ -445,9 +460,7 @@ class Simulator::Impl final : public OdeSystem {
       plant_.settle_modes(x, V);
     }
     store_plant_state(x);
-
-    integrator_->reinit(t_, y_);
-    ++restarts_;
+    restart();
   }
 
   Scenario scenario_;
@@ -456,6 +469,7 @@ class Simulator::Impl final : public OdeSystem {
   int kind_index_ = -1;  ///< of the controller in controller_kinds()
   std::optional<Signal> reference_;
   std::unique_ptr<CvodeIntegrator> integrator_;
+  bool root_pending_ = false;  ///< The last step found an event at integrator_->reached().
   std::vector<double> y_;
   double t_ = 0.0;
   double segment_end_ = kInf;
