@@ -57,6 +57,31 @@ TEST(Thermal, SteadyTemperatureAtConstantVoltageIsTheHeatBalanceRoot) {
   EXPECT_NEAR(end.energy_J, 9.0 / 7.4 * 60.0, 1e-6);  // ∫ V²/R dt at constant V
 }
 
+// With h2 = 0 and no latent heat, eq. (1) is linear and apart from the phase: from ambient at
+// constant V, T = T_amb + ΔT (1 − exp(−t/τ)), ΔT = V²/(R h0 A_w), τ = m c_p/(h0 A_w). Every
+// sample must be the solution at its own time, including the samples just before an event
+// the solver found inside a step (the heating branch taking over at A_s, its end at A_f, the
+// wire going taut): the run's samples are interpolated within the solver's steps.
+TEST(Thermal, EverySampleIsTheSolutionAtItsOwnTimeAcrossEvents) {
+  Scenario s = constant_voltage(3.0, 20.0);
+  s.plant.h2_W_per_m2K3 = 0.0;
+  Simulator sim(s);
+  const auto samples = sim.run_to_end();
+  ASSERT_EQ(samples.size(), 2001u);
+  EXPECT_GE(sim.stats().events, 2);
+  const double hA = 20.0 * 290.45e-6;
+  const double dT = 9.0 / 7.4 / hA;
+  const double tau = 6.8e-4 * 0.37 * 320.0 / hA;
+  double worst = 0.0;
+  for (const Sample& x : samples) {
+    const double expected = 25.0 + dT * (1.0 - std::exp(-x.t_s / tau));
+    worst = std::max(worst, std::abs(x.temperature_C - expected));
+  }
+  EXPECT_LT(worst, 1e-5) << "K, against the closed form";
+  EXPECT_GT(samples.back().temperature_C, 25.0 + 0.7 * dT);  // past A_f: ξ = 0
+  EXPECT_NEAR(samples.back().martensite, 0.0, 1e-12);
+}
+
 TEST(Thermal, SteadyTemperatureScalesWithVoltage) {
   for (double V : {1.0, 2.0, 4.0}) {
     Simulator sim(constant_voltage(V, 200.0));  // τ is about 14 s at 1 V
