@@ -97,9 +97,10 @@ constexpr int kSlots = 64;
 constexpr std::size_t kPathMax = 4096;
 struct Slot {
   std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
-  char path[kPathMax];
+  char path[kPathMax] = {};
 };
-std::array<Slot, kSlots> g_temporaries;
+// Zero-initialised at load time (no constructor touching its 256 KiB at start-up).
+constinit std::array<Slot, kSlots> g_temporaries{};
 
 int register_temporary(const std::string& path) {
   if (path.size() >= kPathMax) return -1;

@@ -58,9 +58,9 @@ class Simulator {
   /// given, hears the simulated time a hundred times along the way.
   std::vector<Sample> run_to_end(const std::function<void(double t_s)>& progress = {});
   /// The same run, each sample handed to `sink` as it is made and then dropped: constant
-  /// memory whatever the run's length (the solver stops at the output grid's times in
-  /// blocks of kStreamBlock samples, as run_to_end() does, so the samples are the same
-  /// bits). Returns the number of samples.
+  /// memory whatever the run's length (in blocks of kStreamBlock samples ending on the
+  /// output grid, as run_to_end() does, so the samples are the same bits). Returns the
+  /// number of samples.
   std::size_t stream_to_end(const std::function<void(const Sample&)>& sink,
                             const std::function<void(double t_s)>& progress = {});
   static constexpr std::size_t kStreamBlock = 4096;
