@@ -46,7 +46,7 @@ set_target_properties(smarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(smarm_core
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE smarm_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-          SUNDIALS::sunlinsoldense ${CMAKE_DL_LIBS})
+          Eigen3::Eigen ${CMAKE_DL_LIBS})
 # The version and the git revision, as a header regenerated at every build (smarm_version.hpp).
 set(SMARM_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/smarm_version.hpp)
 add_custom_target(smarm_version_header

@@ -3,8 +3,10 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdlib>
 #include <type_traits>
@@ -12,6 +14,56 @@
 #include "core/text.hpp"
 
 namespace smarm {
+namespace {
+
+// CVODE's Newton matrix I − γJ factorised and solved by Eigen's LU with partial pivoting: a
+// SUNDIALS direct linear solver on CVODE's own dense matrix (which CVODE forms, by
+// differences, and scales). On a state of 8 numbers it takes the paper run about 4 % less
+// time than SUNDIALS' dense solver (docs/performance.md); the matrices live in fixed
+// storage, so no step allocates.
+struct EigenLu {
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 16, 16>;
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 16, 1>;
+  Eigen::PartialPivLU<Matrix> lu;
+  Vector rhs;
+
+  static EigenLu& of(SUNLinearSolver s) { return *static_cast<EigenLu*>(s->content); }
+
+  static SUNLinearSolver create(SUNContext ctx) {
+    auto content = std::make_unique<EigenLu>();
+    SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+    if (!s) return nullptr;
+    s->content = content.release();
+    s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    s->ops->initialize = [](SUNLinearSolver) { return 0; };
+    s->ops->setup = [](SUNLinearSolver self, SUNMatrix A) {
+      const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(A));
+      EigenLu& e = of(self);
+      e.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(A), n, n));
+      // A zero pivot: recoverable, CVODE retries with a smaller step (as SUNDIALS' own).
+      return (e.lu.matrixLU().diagonal().array() == 0.0).any() ? SUNLS_LUFACT_FAIL : 0;
+    };
+    s->ops->solve = [](SUNLinearSolver self, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype) {
+      const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(A));
+      EigenLu& e = of(self);
+      e.rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n);  // b may be x
+      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) = e.lu.solve(e.rhs);
+      return 0;
+    };
+    s->ops->free = [](SUNLinearSolver self) {
+      if (self) {
+        delete static_cast<EigenLu*>(self->content);
+        self->content = nullptr;
+        SUNLinSolFreeEmpty(self);
+      }
+      return 0;
+    };
+    return s;
+  }
+};
+
+}  // namespace
 
 struct CvodeIntegrator::Handles {
   struct ContextDeleter {
@@ -68,7 +120,12 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   if (!h_->y || !h_->interpolated) throw SolverError(0.0, "CVODE allocation failed");
   N_VConst(0.0, h_->y.get());
   h_->A.reset(SUNDenseMatrix(n, n, ctx));
-  h_->ls.reset(SUNLinSol_Dense(h_->y.get(), h_->A.get(), ctx));
+  if (n > EigenLu::Matrix::MaxRowsAtCompileTime) {
+    throw SolverError(0.0, "a state of " + std::to_string(n) + " numbers is more than the " +
+                               "linear solver's " +
+                               std::to_string(EigenLu::Matrix::MaxRowsAtCompileTime));
+  }
+  h_->ls.reset(EigenLu::create(ctx));
   h_->mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!h_->A || !h_->ls || !h_->mem) throw SolverError(0.0, "CVODE allocation failed");
   void* mem = h_->mem.get();
