@@ -304,6 +304,7 @@ void MainWindow::build_layout() {
   status_factor_ = new QLabel;
   status_steps_ = new QLabel;
   status_fps_ = new QLabel;
+  status_fps_->setObjectName("frame_rate");
   for (QLabel* l : {status_time_, status_factor_, status_steps_, status_fps_}) {
     l->setMinimumWidth(150);
     statusBar()->addPermanentWidget(l);
@@ -1565,7 +1566,8 @@ void MainWindow::on_frame() {
     fps_ = frames_ / elapsed;
     frames_ = 0;
     fps_clock_.restart();
-    status_fps_->setText(QString("%1 fps").arg(fps_, 0, 'f', 0));
+    // How smoothly the run animates: shown while it runs (paused, the window only redraws).
+    status_fps_->setText(status_.running ? QString("%1 fps").arg(fps_, 0, 'f', 0) : QString());
   }
 }
 

@@ -80,6 +80,24 @@ class WorkbenchTest : public QObject {
     QVERIFY(checked > 100);
   }
 
+  // The status bar's frame rate says how smoothly a run animates: while it runs; paused, the
+  // window only redraws, and a rate there (or the 1 fps of a window that was busy running
+  // to a time) would read as a slow machine.
+  void theFrameRateIsShownWhileRunningOnly() {
+    MainWindow w(smarm::load_preset("step"), false);
+    w.show();
+    auto* fps = w.findChild<QLabel*>("frame_rate");
+    QVERIFY(fps);
+    w.run_until(5.0);
+    QTest::qWait(1300);
+    QVERIFY2(fps->text().isEmpty(), qPrintable(fps->text()));
+    w.set_running(true);
+    QTRY_VERIFY_WITH_TIMEOUT(fps->text().endsWith(" fps"), 3000);
+    QVERIFY(fps->text().split(' ').front().toInt() >= 1);
+    w.set_running(false);
+    QTRY_VERIFY_WITH_TIMEOUT(fps->text().isEmpty(), 3000);
+  }
+
   void resetRestoresTheInitialState() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
