@@ -37,7 +37,7 @@ class ScenarioError : public std::runtime_error {
 /// of vanishing tolerances on every preset and regime the tests cover.
 struct SolverSettings {
   double rtol = 1e-9;
-  double atol = 1e-10;       ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
+  double atol = 1e-11;       ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
   double max_step_s = 0.05;  ///< Upper bound on CVODE's step, so no event hides inside one.
   long max_steps = 100000;   ///< Most internal steps between two outputs.
   /// How far a heating/cooling drive or a branch rate must come back after crossing zero
