@@ -148,8 +148,7 @@ void CvodeIntegrator::set_settings(const IntegratorSettings& s) {
   void* mem = h_->mem.get();
   check(CVodeSStolerances(mem, s.rtol, s.atol), "CVodeSStolerances");
   check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
-  check(CVodeSetEtaFixedStepBounds(mem, 0.0, s.step_growth_threshold),
-        "CVodeSetEtaFixedStepBounds");
+  check(CVodeSetEtaFixedStepBounds(mem, 0.0, s.step_growth), "CVodeSetEtaFixedStepBounds");
   // max_steps is counted by step(): CVODE's own bound is per call, and a call is one step.
 }
 

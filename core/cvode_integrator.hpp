@@ -19,7 +19,7 @@ struct IntegratorSettings {
   long max_steps = 100000;  ///< Steps allowed between two outputs.
   /// A step grows when the error test allows this factor or more (CVODE's default waits for
   /// 1.5, to spare factorisations, which Eigen's LU makes cheap here): docs/model.md §6.
-  double step_growth_threshold = 1.1;
+  double step_growth = 1.1;
 };
 
 /// CVODE's work, summed over restarts (CVodeReInit zeroes CVODE's own counters).

@@ -412,6 +412,11 @@ void validate(const Scenario& s, const std::string& source) {
     throw ScenarioError(source, "solver.switch_hysteresis",
                         "must be in [1e-15, 1e-3] (got " + num(s.solver.switch_hysteresis) + ")");
   }
+  // Exactly 1 would be CVODE's "use the default" (1.5), not "always grow".
+  if (!(s.solver.step_growth > 1.0 && s.solver.step_growth <= 10.0)) {
+    throw ScenarioError(source, "solver.step_growth",
+                        "must be in (1, 10] (got " + num(s.solver.step_growth) + ")");
+  }
   if (s.solver.max_steps < 1) {
     throw ScenarioError(source, "solver.max_steps",
                         "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
@@ -543,6 +548,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     r.number("max_step_s", s.solver.max_step_s);
     r.integer("max_steps", s.solver.max_steps, 1, 100'000'000);
     r.number("switch_hysteresis", s.solver.switch_hysteresis);
+    r.number("step_growth", s.solver.step_growth);
     r.finish();
   }
   top.finish();
@@ -600,7 +606,8 @@ json scenario_to_json(const Scenario& s) {
                 {"atol", s.solver.atol},
                 {"max_step_s", s.solver.max_step_s},
                 {"max_steps", s.solver.max_steps},
-                {"switch_hysteresis", s.solver.switch_hysteresis}}}};
+                {"switch_hysteresis", s.solver.switch_hysteresis},
+                {"step_growth", s.solver.step_growth}}}};
   if (!s.compare.empty()) doc["compare"] = compare;
   return doc;
 }

@@ -33,13 +33,16 @@ class ScenarioError : public std::runtime_error {
   std::string reason_;
 };
 
-/// Defaults from the convergence study of docs/model.md §6: within 0.015° RMS of the limit
-/// of vanishing tolerances on every preset and regime the tests cover.
+/// Defaults from the convergence study of docs/model.md §6: within 0.002° RMS of the limit
+/// of vanishing tolerances on every preset and regime the tests cover, and within 0.01°
+/// under CVODE's other step rules.
 struct SolverSettings {
   double rtol = 1e-9;
   double atol = 1e-11;       ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
   double max_step_s = 0.05;  ///< Upper bound on CVODE's step, so no event hides inside one.
   long max_steps = 100000;   ///< Most internal steps between two outputs.
+  /// A step grows once the error test allows this factor (CVODE's own rule waits for 1.5).
+  double step_growth = 1.1;
   /// How far a heating/cooling drive or a branch rate must come back after crossing zero
   /// before that counts, relative to the terms it is the balance of: above rounding noise,
   /// and decades below anything that decides an outcome (docs/model.md §6).

@@ -74,7 +74,7 @@ int kind_index(std::string_view type) {
 }
 
 IntegratorSettings integrator_settings(const SolverSettings& s) {
-  return {s.rtol, s.atol, s.max_step_s, s.max_steps};
+  return {s.rtol, s.atol, s.max_step_s, s.max_steps, s.step_growth};
 }
 
 }  // namespace

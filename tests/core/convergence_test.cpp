@@ -1,8 +1,9 @@
 // The hybrid model is well posed (docs/model.md §6, "Convergence"): as the solver's
 // tolerances go to zero the runs approach one trajectory, the defaults are within 0.1° RMS
 // of it on every preset and in the hard regimes (latent heat, warm air), no numerical
-// setting decides an outcome (a decade either way moves θ by less than 0.1° RMS), and under
-// the stress-driven rule nothing moves at all when the output grid or the tolerances change.
+// setting decides an outcome (a decade either way moves θ by less than 0.1° RMS, CVODE's step
+// rule by less than 0.02°), and under the stress-driven rule nothing moves at all when the
+// output grid or the tolerances change.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,6 +81,22 @@ TEST(Convergence, TheSwitchHysteresisDecidesNothing) {
       s.solver.switch_hysteresis *= factor;
       const double d = rms_difference(reference, theta(s));
       EXPECT_LT(d, 0.1) << c.name << ", hysteresis × " << factor << ": " << d << "° RMS";
+    }
+  }
+}
+
+// A converged result does not depend on how the solver chooses its steps: CVODE's own rule
+// (a step kept until it may grow 1.5-fold) and a lazier one land where the default does. At
+// the earlier defaults (atol 1e-10) they did not: paper-tracking moved 0.18°, the other
+// outcome of a grazing (docs/model.md §6).
+TEST(Convergence, TheStepRuleDecidesNothing) {
+  for (const Case& c : cases()) {
+    const auto reference = theta(c.scenario);
+    for (double growth : {1.5, 3.0}) {
+      Scenario s = c.scenario;
+      s.solver.step_growth = growth;
+      const double d = rms_difference(reference, theta(s));
+      EXPECT_LT(d, 0.02) << c.name << ", step growth " << growth << ": " << d << "° RMS";
     }
   }
 }

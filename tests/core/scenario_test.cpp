@@ -151,6 +151,9 @@ TEST(Scenario, OutOfRangeValuesAreErrors) {
   EXPECT_EQ(parse_error(R"({"duration_s": -1})").key(), "duration_s");
   EXPECT_EQ(parse_error(R"({"output_rate_hz": 0})").key(), "output_rate_hz");
   EXPECT_EQ(parse_error(R"({"solver": {"rtol": 2}})").key(), "solver.rtol");
+  // 1 is CVODE's "use the default" (1.5), so it is refused rather than quietly changed.
+  EXPECT_EQ(parse_error(R"({"solver": {"step_growth": 1}})").key(), "solver.step_growth");
+  EXPECT_EQ(parse_error(R"({"solver": {"step_growth": 11}})").key(), "solver.step_growth");
   EXPECT_EQ(parse_error(R"({"plant": {"A_f_C": 80}})").key(), "plant.A_f_C");
   EXPECT_EQ(parse_error(R"({"plant": {"wire_length_m": 0}})").key(), "plant.wire_length_m");
   EXPECT_EQ(parse_error(R"({"controller": {"Gamma": 0}})").key(), "controller.Gamma");
