@@ -155,7 +155,8 @@ class Simulator::Impl final : public OdeSystem {
       // the event the step found, whichever comes first.
       const double tout = std::min({t_sample, t_target, segment_end_});
       const double reached = integrator_->reached();
-      if (tout < reached || (tout == reached && !root_pending_)) {
+      // An event found at tout is handled before the sample there (as CVODE reports it).
+      if (root_pending_ ? tout < reached : tout <= reached) {
         t_ = tout;
         integrator_->interpolate(t_, y_);
       } else if (root_pending_) {
