@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 #include <vector>
 
+#include "core/cvode_integrator.hpp"
 #include "core/metrics.hpp"
 #include "core/presets.hpp"
 #include "core/run_history.hpp"
@@ -66,6 +68,51 @@ void BM_InteractiveFrame100x(benchmark::State& state) {
   }
 }
 
+// What CVODE's own work costs a step, with a right-hand side of next to nothing: eight
+// decoupled linear states, y_i' = -l_i y_i + sin(w_i t), decay rates from 0.1 to 1000 /s (as
+// the arm's and the wire's) and forcings of 0.05 to 0.4 Hz (as the reference), with the
+// paper run's solver settings for 240 s and no switching functions. The time a step is the
+// floor under any run of the model with CVODE at these settings (docs/performance.md).
+class ForcedDecays final : public smarm::OdeSystem {
+ public:
+  ForcedDecays() {
+    for (std::size_t i = 0; i < 8; ++i) {
+      rate_[i] = 0.1 * std::pow(10.0, 4.0 * static_cast<double>(i) / 7.0);
+      w_[i] = 2.0 * 3.141592653589793 * (0.05 + 0.05 * static_cast<double>(i));
+    }
+  }
+  int size() const override { return 8; }
+  int num_roots() const override { return 0; }
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    for (std::size_t i = 0; i < 8; ++i) ydot[i] = -rate_[i] * y[i] + std::sin(w_[i] * t);
+  }
+  void roots(double, std::span<const double>, std::span<double>) override {}
+
+ private:
+  double rate_[8];
+  double w_[8];
+};
+
+void BM_CvodeFloor(benchmark::State& state) {
+  const smarm::SolverSettings d;
+  const smarm::IntegratorSettings settings{d.rtol, d.atol, d.max_step_s, d.max_steps,
+                                           d.step_growth};
+  ForcedDecays system;
+  long steps = 0;
+  for (auto _ : state) {
+    smarm::CvodeIntegrator cvode(system, settings);
+    const std::vector<double> y0(8, 0.0);
+    cvode.reinit(0.0, y0);
+    while (cvode.step(240.0, 240.0) != smarm::CvodeIntegrator::Result::stop_time) {
+    }
+    steps = cvode.steps();
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["time_per_step"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+}
+
 }  // namespace
 
 // The window's history at 100× (a frame of 167 samples, 1.67 s at 100 Hz) from empty to
@@ -100,5 +147,6 @@ BENCHMARK(BM_PaperHysteresis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperTrackingStreamed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractiveFrame100x)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CvodeFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HistoryAppendAt100x)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -37,10 +37,14 @@ add_library(smarm_core STATIC
   signal.cpp
   simulator.cpp
   sliding_mode_controller.cpp
+  sundials_kernels.cpp
   sweep.cpp
   thermal.cpp
   ${SMARM_PRESETS_CPP})
 target_include_directories(smarm_core PUBLIC ${PROJECT_SOURCE_DIR})
+# The kernels compute CVODE's numbers bit for bit as the library does (core/sundials_kernels.hpp):
+# no a·x + y fused into one rounding.
+set_source_files_properties(sundials_kernels.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # Linked into the figure plug-in (a shared module) as well as into the programs.
 set_target_properties(smarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(smarm_core

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <type_traits>
 
+#include "core/sundials_kernels.hpp"
 #include "core/text.hpp"
 
 namespace smarm {
@@ -118,8 +119,13 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   h_->y.reset(N_VNew_Serial(n, ctx));
   h_->interpolated.reset(N_VNew_Serial(n, ctx));
   if (!h_->y || !h_->interpolated) throw SolverError(0.0, "CVODE allocation failed");
+  // CVODE's vectors are clones of y, and its copy of the Jacobian a clone of A: all of them
+  // get the kernels compiled with the project (core/sundials_kernels.hpp).
+  use_compiled_kernels(h_->y.get());
+  use_compiled_kernels(h_->interpolated.get());
   N_VConst(0.0, h_->y.get());
   h_->A.reset(SUNDenseMatrix(n, n, ctx));
+  if (h_->A) use_compiled_kernels(h_->A.get());
   if (n > EigenLu::Matrix::MaxRowsAtCompileTime) {
     throw SolverError(0.0, "a state of " + std::to_string(n) + " numbers is more than the " +
                                "linear solver's " +

@@ -21,10 +21,12 @@ add_executable(smarm_core_tests
   core/signal_corners_test.cpp
   core/simulator_test.cpp
   core/sweep_test.cpp
+  core/sundials_kernels_test.cpp
   core/thermal_test.cpp
   core/fuzz_regressions_test.cpp
   fuzz/fuzz_entries.cpp)
-target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
+target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main
+                      SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)
 target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz"
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
