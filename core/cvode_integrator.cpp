@@ -19,12 +19,15 @@ namespace {
 
 // CVODE's Newton matrix I − γJ factorised and solved by Eigen's LU with partial pivoting: a
 // SUNDIALS direct linear solver on CVODE's own dense matrix (which CVODE forms, by
-// differences, and scales). On a state of 8 numbers it takes the paper run about 4 % less
-// time than SUNDIALS' dense solver (docs/performance.md); the matrices live in fixed
-// storage, so no step allocates.
+// differences, and scales). The matrices live in fixed storage, so no step allocates, and the
+// models' sizes (7 to 9 states: the plant's 7 and the controller's) are compiled for their
+// size, which takes a factorisation and a solve a third of the instructions of a size known
+// only at run time (docs/performance.md).
+template <int Size>
 struct EigenLu {
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 16, 16>;
-  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 16, 1>;
+  static constexpr int kMaxSize = Size == Eigen::Dynamic ? 16 : Size;
+  using Matrix = Eigen::Matrix<double, Size, Size, Eigen::ColMajor, kMaxSize, kMaxSize>;
+  using Vector = Eigen::Matrix<double, Size, 1, Eigen::ColMajor, kMaxSize, 1>;
   Eigen::PartialPivLU<Matrix> lu;
   Vector rhs;
 
@@ -41,15 +44,15 @@ struct EigenLu {
     s->ops->setup = [](SUNLinearSolver self, SUNMatrix A) {
       const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(A));
       EigenLu& e = of(self);
-      e.lu.compute(Eigen::Map<const Eigen::MatrixXd>(SUNDenseMatrix_Data(A), n, n));
+      e.lu.compute(Eigen::Map<const Matrix>(SUNDenseMatrix_Data(A), n, n));
       // A zero pivot: recoverable, CVODE retries with a smaller step (as SUNDIALS' own).
       return (e.lu.matrixLU().diagonal().array() == 0.0).any() ? SUNLS_LUFACT_FAIL : 0;
     };
     s->ops->solve = [](SUNLinearSolver self, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype) {
       const auto n = static_cast<Eigen::Index>(SUNDenseMatrix_Rows(A));
       EigenLu& e = of(self);
-      e.rhs = Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(b), n);  // b may be x
-      Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(x), n) = e.lu.solve(e.rhs);
+      e.rhs = Eigen::Map<const Vector>(N_VGetArrayPointer(b), n);  // b may be x
+      Eigen::Map<Vector>(N_VGetArrayPointer(x), n) = e.lu.solve(e.rhs);
       return 0;
     };
     s->ops->free = [](SUNLinearSolver self) {
@@ -63,6 +66,21 @@ struct EigenLu {
     return s;
   }
 };
+
+constexpr int kMostStates = EigenLu<Eigen::Dynamic>::kMaxSize;
+
+SUNLinearSolver create_linear_solver(SUNContext ctx, int n) {
+  switch (n) {
+    case 7:
+      return EigenLu<7>::create(ctx);
+    case 8:
+      return EigenLu<8>::create(ctx);
+    case 9:
+      return EigenLu<9>::create(ctx);
+    default:
+      return EigenLu<Eigen::Dynamic>::create(ctx);
+  }
+}
 
 }  // namespace
 
@@ -126,12 +144,11 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorSettings& se
   N_VConst(0.0, h_->y.get());
   h_->A.reset(SUNDenseMatrix(n, n, ctx));
   if (h_->A) use_compiled_kernels(h_->A.get());
-  if (n > EigenLu::Matrix::MaxRowsAtCompileTime) {
+  if (n > kMostStates) {
     throw SolverError(0.0, "a state of " + std::to_string(n) + " numbers is more than the " +
-                               "linear solver's " +
-                               std::to_string(EigenLu::Matrix::MaxRowsAtCompileTime));
+                               "linear solver's " + std::to_string(kMostStates));
   }
-  h_->ls.reset(EigenLu::create(ctx));
+  h_->ls.reset(create_linear_solver(ctx, n));
   h_->mem.reset(CVodeCreate(CV_BDF, ctx));
   if (!h_->A || !h_->ls || !h_->mem) throw SolverError(0.0, "CVODE allocation failed");
   void* mem = h_->mem.get();

@@ -7,6 +7,7 @@ add_executable(smarm_core_tests
   core/lesson_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
+  core/cvode_integrator_test.cpp
   core/file_io_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp

@@ -75,20 +75,25 @@ TEST(Compare, TheBoundaryLayerCutsTheSlidingModesVoltageReversals) {
 }
 
 // The tracking preset's figures are answers, not solver noise: each law's RMS error over the
-// paper's window moves by less than 2 % when the solver is made 100 times stricter. (A
-// thinner boundary layer, φ = 0.1 with k = 10, fails this: 0.163° against 0.172°.)
+// paper's window is within 2 % of the run with a 100 times stricter solver, at the defaults
+// and under CVODE's own step rule and a 3-fold one (docs/model.md §4.5). (The sliding mode's
+// previous gains, λ 4, k 13, φ 0.2, fail this: 0.215° at the defaults against 0.221°.)
 TEST(Compare, TheTrackingPresetsErrorsAreConverged) {
   const Scenario s = load_preset("compare-tracking");
   Scenario strict = s;
   strict.solver.rtol /= 100.0;
-  const auto runs = run_comparison(s, s.compare, 120.0);
   const auto strict_runs = run_comparison(strict, s.compare, 120.0);
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    ASSERT_TRUE(runs[i].metrics && strict_runs[i].metrics) << runs[i].label;
-    const double a = runs[i].metrics->rms_error_deg;
-    const double b = strict_runs[i].metrics->rms_error_deg;
-    EXPECT_NEAR(a, b, 0.02 * b) << runs[i].label;
-    EXPECT_LT(a, 1.0) << runs[i].label;  // each tracks the sine within the paper's 1°
+  for (double growth : {s.solver.step_growth, 1.5, 3.0}) {
+    Scenario v = s;
+    v.solver.step_growth = growth;
+    const auto runs = run_comparison(v, s.compare, 120.0);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      ASSERT_TRUE(runs[i].metrics && strict_runs[i].metrics) << runs[i].label;
+      const double a = runs[i].metrics->rms_error_deg;
+      const double b = strict_runs[i].metrics->rms_error_deg;
+      EXPECT_NEAR(a, b, 0.02 * b) << runs[i].label << ", step rule " << growth;
+      EXPECT_LT(a, 1.0) << runs[i].label;  // each tracks the sine within the paper's 1°
+    }
   }
 }
 
