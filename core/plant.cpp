@@ -270,16 +270,40 @@ void Plant::jump(Direction d, PlantState& x) {
     return pt;
   };
   // G(ξ1) = branch(path(ξ1)) − ξ1 changes sign once between ξ0 and the branch's far end, and
-  // decreases strictly in ξ1: bisection.
+  // decreases strictly in ξ1 (where it does not change sign, the jump goes to the end G's sign
+  // points to). Its root to 10⁻¹⁵ by false position with the Illinois rule (the end kept twice
+  // in a row has its value halved), which keeps the bracket and converges superlinearly: about
+  // 12 paths where bisection took 50, each 64 slopes.
   auto G = [&](double xi1) {
     const Point pt = path(xi1);
     return branch_value(p_, d, scale, pt.T, pt.sigma).xi - xi1;
   };
   double lo = d == Direction::heating ? 0.0 : xi0;
   double hi = d == Direction::heating ? xi0 : 1.0;
-  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (G(mid) > 0.0 ? lo : hi) = mid;
+  constexpr double kWidth = 1e-15;
+  if (hi - lo > kWidth) {
+    double g_lo = G(lo), g_hi = G(hi);
+    if (g_lo <= 0.0) {
+      hi = lo;
+    } else if (g_hi > 0.0) {
+      lo = hi;
+    } else {
+      int kept = 0;  // −1: lo was replaced last, +1: hi was
+      for (int i = 0; i < 100 && hi - lo > kWidth; ++i) {
+        double next = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const double g = G(next);
+        if (g > 0.0) {
+          lo = next, g_lo = g;
+          if (kept == -1) g_hi *= 0.5;
+          kept = -1;
+        } else {
+          hi = next, g_hi = g;
+          if (kept == 1) g_lo *= 0.5;
+          kept = 1;
+        }
+      }
+    }
   }
   const double xi1 = 0.5 * (lo + hi);
   const Point end = path(xi1);
