@@ -15,18 +15,6 @@
 namespace smarm {
 namespace {
 
-void add_counters(SolverStats& s, const IntegratorCounters& c) {
-  s.steps += c.steps;
-  s.rhs_evals += c.rhs_evals;
-  s.jacobian_evals += c.jacobian_evals;
-  s.jacobian_rhs_evals += c.jacobian_rhs_evals;
-  s.newton_iters += c.newton_iters;
-  s.newton_failures += c.newton_failures;
-  s.error_test_failures += c.error_test_failures;
-  s.linear_setups += c.linear_setups;
-  s.switching_evals += c.switching_evals;
-}
-
 // Layout of the integrated state. σ is integrated in MPa so that one absolute tolerance
 // suits every component (°C, MPa, rad, rad/s, J, s, V).
 constexpr int kT = 0;
@@ -206,7 +194,7 @@ class Simulator::Impl final : public OdeSystem {
 
   SolverStats stats() const {
     SolverStats s = retired_;
-    add_counters(s, integrator_->counters());
+    s += integrator_->counters();
     s.warnings += integrator_->warnings();
     s.events = events_;
     s.restarts = restarts_;
@@ -359,7 +347,7 @@ class Simulator::Impl final : public OdeSystem {
 
   void new_integrator() {
     if (integrator_) {
-      add_counters(retired_, integrator_->counters());
+      retired_ += integrator_->counters();
       retired_.warnings += integrator_->warnings();
     }
     integrator_ = std::make_unique<CvodeIntegrator>(*this, integrator_settings(scenario_.solver));

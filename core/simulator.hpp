@@ -11,24 +11,17 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/cvode_integrator.hpp"
 #include "core/sample.hpp"
 #include "core/scenario.hpp"
 
 namespace smarm {
 
-struct SolverStats {
-  long steps = 0;                ///< CVODE internal steps.
-  long rhs_evals = 0;            ///< Right-hand sides for the steps (Newton iterations).
-  long jacobian_evals = 0;       ///< Jacobians formed.
-  long jacobian_rhs_evals = 0;   ///< Right-hand sides spent forming them by differences.
-  long newton_iters = 0;         ///< Newton iterations.
-  long newton_failures = 0;      ///< Newton convergence failures.
-  long error_test_failures = 0;  ///< Steps rejected by the error test.
-  long linear_setups = 0;        ///< LU factorisations of the Newton matrix.
-  long switching_evals = 0;      ///< Evaluations of the switching (root) functions.
-  long events = 0;               ///< Root events (mode changes) handled.
-  long restarts = 0;             ///< Integrator restarts (events, breakpoints, live changes).
-  long warnings = 0;             ///< CVODE warnings.
+/// CVODE's work over a run (summed over its integrators and restarts), and the simulator's.
+struct SolverStats : IntegratorCounters {
+  long events = 0;    ///< Root events (mode changes) handled.
+  long restarts = 0;  ///< Integrator restarts (events, breakpoints, live changes).
+  long warnings = 0;  ///< CVODE warnings.
 };
 
 /// A run stopped on request (Simulator::set_stop_flag) before reaching its target.
