@@ -21,8 +21,8 @@ namespace {
 // SUNDIALS direct linear solver on CVODE's own dense matrix (which CVODE forms, by
 // differences, and scales). The matrices live in fixed storage, so no step allocates, and the
 // models' sizes (7 to 9 states: the plant's 7 and the controller's) are compiled for their
-// size, which takes a factorisation and a solve a third of the instructions of a size known
-// only at run time (docs/performance.md).
+// size, which takes a factorisation and a solve half the instructions of a size known only
+// at run time (docs/performance.md).
 template <int Size>
 struct EigenLu {
   static constexpr int kMaxSize = Size == Eigen::Dynamic ? 16 : Size;

@@ -273,7 +273,9 @@ void Plant::jump(Direction d, PlantState& x) {
   // decreases strictly in ξ1 (where it does not change sign, the jump goes to the end G's sign
   // points to). Its root to 10⁻¹⁵ by false position with the Illinois rule (the end kept twice
   // in a row has its value halved), which keeps the bracket and converges superlinearly: about
-  // 12 paths where bisection took 50, each 64 slopes.
+  // 13 paths where bisection took 50, each 64 slopes. Where two trials have not halved the
+  // bracket the next is its midpoint, so it halves at least every third trial, as bisection's
+  // does every one.
   auto G = [&](double xi1) {
     const Point pt = path(xi1);
     return branch_value(p_, d, scale, pt.T, pt.sigma).xi - xi1;
@@ -288,10 +290,16 @@ void Plant::jump(Direction d, PlantState& x) {
     } else if (g_hi > 0.0) {
       lo = hi;
     } else {
-      int kept = 0;  // −1: lo was replaced last, +1: hi was
-      for (int i = 0; i < 100 && hi - lo > kWidth; ++i) {
+      int kept = 0;                 // −1: lo was replaced last, +1: hi was
+      double checkpoint = hi - lo;  // the bracket two trials ago
+      for (int i = 0; i < 180 && hi - lo > kWidth; ++i) {
         double next = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        bool bisect = !(next > lo && next < hi);
+        if (i > 0 && i % 2 == 0) {
+          bisect = bisect || hi - lo > 0.5 * checkpoint;
+          checkpoint = hi - lo;
+        }
+        if (bisect) next = 0.5 * (lo + hi);
         const double g = G(next);
         if (g > 0.0) {
           lo = next, g_lo = g;
