@@ -245,6 +245,17 @@ double Signal::rate(double t) const {
   return r * scale_;
 }
 
+Signal::ValueAndRate Signal::value_and_rate(double t) const {
+  const SignalSpec& s = spec_;
+  if (s.type != SignalType::sine || t < s.start_s) return {value(t), rate(t)};
+  // As value() and rate() compute them: one angle, whose sine and cosine the compiler takes
+  // in one call (sincos, which returns sin's and cos's results).
+  const double angle = kTwoPi * (t - s.start_s) / s.period_s;
+  const double v = s.offset + s.amplitude * std::sin(angle);
+  const double r = s.amplitude * kTwoPi / s.period_s * std::cos(angle);
+  return {v * scale_, r * scale_};
+}
+
 std::optional<double> Signal::next_breakpoint(double t) const {
   const SignalSpec& s = spec_;
   if (s.type == SignalType::constant) return std::nullopt;

@@ -64,6 +64,12 @@ class Signal {
 
   double value(double t_s) const;
   double rate(double t_s) const;  ///< d value / dt, per second (0 across jumps).
+  struct ValueAndRate {
+    double value, rate;
+  };
+  /// value(t_s) and rate(t_s), the same numbers, a sine's sine and cosine computed together
+  /// (the simulator asks for both at every right-hand side).
+  ValueAndRate value_and_rate(double t_s) const;
   /// First time strictly after t_s at which the value or its rate is discontinuous.
   std::optional<double> next_breakpoint(double t_s) const;
   const SignalSpec& spec() const { return spec_; }

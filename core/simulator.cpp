@@ -309,8 +309,10 @@ class Simulator::Impl final : public OdeSystem {
     in.t_s = ts;
     in.theta_rad = y[kTheta];
     in.omega_rad_s = y[kOmega];
-    in.theta_ref_rad = reference_ ? reference_->value(ts) : kNaN;
-    in.theta_ref_rate_rad_s = reference_ ? reference_->rate(ts) : kNaN;
+    const Signal::ValueAndRate ref =
+        reference_ ? reference_->value_and_rate(ts) : Signal::ValueAndRate{kNaN, kNaN};
+    in.theta_ref_rad = ref.value;
+    in.theta_ref_rate_rad_s = ref.rate;
     return in;
   }
 

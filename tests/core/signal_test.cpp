@@ -59,6 +59,21 @@ TEST(Signal, SineIsThePapersReference) {
   EXPECT_NEAR(scaled.value(15.0), 45.0 * kPi / 180.0, 1e-12);
 }
 
+// The simulator reads both at once: the same numbers as value() and rate(), before and after
+// the start, scaled, and for a kind without a combined form.
+TEST(Signal, ValueAndRateAreValueAndRate) {
+  const Signal sine(spec(SignalType::sine, 30.0, 15.0, 60.0, 2.0), kPi / 180.0);
+  const Signal triangle(spec(SignalType::triangle, 1.0, 2.0, 7.0, 0.5));
+  for (const Signal* sig : {&sine, &triangle}) {
+    for (int i = 0; i < 2000; ++i) {
+      const double t = 0.0137 * i * i;  // 0 to 55 000 s
+      const Signal::ValueAndRate both = sig->value_and_rate(t);
+      EXPECT_EQ(both.value, sig->value(t)) << to_string(sig->spec().type) << " at t = " << t;
+      EXPECT_EQ(both.rate, sig->rate(t)) << to_string(sig->spec().type) << " at t = " << t;
+    }
+  }
+}
+
 TEST(Signal, SquareAndTriangleSwingAroundTheOffset) {
   const Signal sq(spec(SignalType::square, 1.0, 2.0, 10.0, 5.0));
   EXPECT_DOUBLE_EQ(sq.value(6.0), 3.0);
