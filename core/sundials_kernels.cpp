@@ -23,10 +23,10 @@ namespace {
 double* data(N_Vector v) { return NV_DATA_S(v); }
 sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
 
-// z = a·x + b·y. SUNDIALS' serial vector takes nine cases; where a or b is ±1 each of them is
-// a·x + b·y rounded once (a product by ±1 is exact and addition commutes), but where a = b or
-// a = −b (and neither is ±1) it computes a·(x + y) or a·(x − y), which rounds differently, so
-// those two are kept.
+// z = a·x + b·y. SUNDIALS' serial vector takes nine cases; where a or b is ±1 each of them
+// gives what a·x + b·y gives (a product by ±1 is exact and addition commutes), but where a = b
+// or a = −b (and neither is ±1) it computes a·(x + y) or a·(x − y), which rounds differently,
+// so those two are kept.
 void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
   const sunindextype n = length(x);
   const double* xd = data(x);
