@@ -94,9 +94,7 @@ class ForcedDecays final : public smarm::OdeSystem {
 };
 
 void BM_CvodeFloor(benchmark::State& state) {
-  const smarm::SolverSettings d;
-  const smarm::IntegratorSettings settings{d.rtol, d.atol, d.max_step_s, d.max_steps,
-                                           d.step_growth};
+  const smarm::IntegratorSettings settings = smarm::integrator_settings(smarm::SolverSettings{});
   ForcedDecays system;
   long steps = 0;
   for (auto _ : state) {

@@ -61,11 +61,11 @@ int kind_index(std::string_view type) {
   return static_cast<int>(find_controller_kind(type) - controller_kinds().data());
 }
 
+}  // namespace
+
 IntegratorSettings integrator_settings(const SolverSettings& s) {
   return {s.rtol, s.atol, s.max_step_s, s.max_steps, s.step_growth};
 }
-
-}  // namespace
 
 class Simulator::Impl final : public OdeSystem {
  public:

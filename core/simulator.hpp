@@ -24,6 +24,9 @@ struct SolverStats : IntegratorCounters {
   long warnings = 0;  ///< CVODE warnings.
 };
 
+/// The integrator's settings of a scenario's solver settings.
+IntegratorSettings integrator_settings(const SolverSettings& s);
+
 /// A run stopped on request (Simulator::set_stop_flag) before reaching its target.
 class Interrupted : public std::runtime_error {
  public:
