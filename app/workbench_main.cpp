@@ -158,6 +158,7 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
                      qPrintable(window.last_failure()));
         return 3;  // the encoder's temporary goes with it: no half video
       }
+      QApplication::processEvents();  // the layout and labels of the new samples
       video->add_frame(window.render_part(*part));
     }
     video->finish();

@@ -5,3 +5,10 @@ if(SMARM_BUILD_GUI)
   add_executable(smarm_plot_bench plot_bench.cpp)
   target_link_libraries(smarm_plot_bench PRIVATE smarm_plots smarm_warnings benchmark::benchmark)
 endif()
+
+if(SMARM_BUILD_GUI)
+  # A live recording’s frame: drawing the window's part and encoding it (needs an X server).
+  add_executable(smarm_record_bench record_bench.cpp)
+  target_link_libraries(smarm_record_bench PRIVATE smarm_ui smarm_warnings benchmark::benchmark
+                        Qt5::Test)
+endif()

@@ -68,6 +68,9 @@ if(SMARM_BUILD_GUI)
   smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
+  find_program(FFPROBE ffprobe REQUIRED)
+  smarm_ui_test(ui.recording smarm_ui_recording_tests ui/recording_test.cpp)
+  target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
@@ -77,7 +80,6 @@ if(SMARM_BUILD_GUI)
   set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 120 RESOURCE_LOCK xvfb)
 
   # Recordings for slides, headless, checked with FFmpeg's own ffprobe.
-  find_program(FFPROBE ffprobe REQUIRED)
   find_program(FFMPEG ffmpeg REQUIRED)
   add_test(NAME ui.record
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}

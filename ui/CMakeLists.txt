@@ -26,6 +26,7 @@ install(TARGETS smarm_figures LIBRARY DESTINATION ${SMARM_PLUGIN_INSTALL_DIR})
 
 add_library(smarm_ui STATIC
   arm_view.cpp
+  background_encoder.cpp
   compare_dock.cpp
   control_dock.cpp
   controller_editor.cpp

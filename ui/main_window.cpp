@@ -1590,14 +1590,22 @@ void MainWindow::run_until(double t_s) {
 QImage MainWindow::render_window() { return render_widget(this); }
 
 QImage MainWindow::render_widget(QWidget* widget) {
-  QApplication::processEvents();
-  QImage image = widget->grab().toImage();
-  // QWidget::grab() drops what paintGL() paints with QPainter; the framebuffer has it.
-  if (arm_->isVisible() && (widget == arm_ || widget->isAncestorOf(arm_))) {
-    const QImage gl = arm_->grabFramebuffer();
+  // No event loop here: a recording grabs from a timer, and an event handled inside the grab
+  // (the Stop click) would change the recording under it. Headless callers settle first.
+  const qreal ratio = widget->devicePixelRatioF();
+  QImage image(widget->size() * ratio, QImage::Format_ARGB32_Premultiplied);
+  image.setDevicePixelRatio(ratio);
+  image.fill(widget->palette().window().color());
+  // The widgets without the 3D view, which is drawn once, from its framebuffer: painted as a
+  // widget it would render its scene a second time and still lack the QPainter overlay.
+  const bool gl = arm_->isVisible() && (widget == arm_ || widget->isAncestorOf(arm_));
+  const QRect gl_rect(gl ? arm_->mapTo(widget, QPoint(0, 0)) : QPoint(), arm_->size());
+  QRegion region(widget->rect());
+  if (gl) region -= gl_rect;
+  if (!region.isEmpty()) widget->render(&image, QPoint(), region);
+  if (gl) {
     QPainter p(&image);
-    const QPoint at = arm_->mapTo(widget, QPoint(0, 0));
-    p.drawImage(QRect(at, arm_->size()), gl);
+    p.drawImage(gl_rect, arm_->grabFramebuffer());
   }
   return image;
 }

@@ -98,11 +98,14 @@ LiveRecorder::LiveRecorder(QObject* parent) : QObject(parent), timer_(new QTimer
 LiveRecorder::~LiveRecorder() = default;
 
 void LiveRecorder::start(const QString& path, int fps, std::function<QImage()> grab) {
+  if (grabbing_) throw VideoError("a frame of the previous recording is being drawn: try again");
   abandon();
+  drawn_ = 0;
   grab_ = std::move(grab);
-  const QImage first = grab_();
-  auto encoder = std::make_unique<VideoEncoder>(path, first.size(), fps);
-  encoder->add_frame(first);
+  const QImage first = grab_frame();
+  auto encoder =
+      std::make_unique<BackgroundEncoder>(std::make_unique<VideoEncoder>(path, first.size(), fps));
+  encoder->add(first);
   encoder_ = std::move(encoder);
   path_ = path;
   fps_ = fps;
@@ -112,29 +115,50 @@ void LiveRecorder::start(const QString& path, int fps, std::function<QImage()> g
 }
 
 void LiveRecorder::tick() {
-  if (!encoder_) return;
+  if (!encoder_ || grabbing_) return;
+  if (const auto failure = encoder_->failure()) {
+    abandon();
+    emit failed(QString::fromStdString(*failure));
+    return;
+  }
   // The frames due by now: those the clock has passed, the first at t = 0.
   const auto due = static_cast<int>(std::floor(clock_.nsecsElapsed() * 1e-9 * encoder_->fps())) + 1;
   if (encoder_->frames() >= due) return;
-  try {
-    const QImage image = grab_();
-    while (encoder_->frames() < due) encoder_->add_frame(image);
-  } catch (const VideoError& e) {
-    abandon();
-    emit failed(e.what());
+  if (!encoder_->can_add()) {
+    // The encoder is behind: the video repeats the last frame rather than wait for it.
+    encoder_->repeat(due - encoder_->frames());
+    emit progressed();
     return;
   }
+  const QImage image = grab_frame();
+  // A grab that ran the event loop may have let the user stop (or a failure abandon) the
+  // recording meanwhile: then there is no encoder to write to any more.
+  if (!encoder_) return;
+  encoder_->add(image, due - encoder_->frames());
   emit progressed();
 }
 
 int LiveRecorder::stop() {
   if (!encoder_) return 0;
   timer_->stop();
-  tick();                   // the last frame: the state as the recording stopped
-  if (!encoder_) return 0;  // tick() failed and said so
-  std::unique_ptr<VideoEncoder> encoder = std::move(encoder_);
-  encoder->finish();  // throws, and the encoder's destructor removes the temporary
-  return encoder->frames();
+  // The last frame: the state as the recording stopped; unless a frame is being grabbed now
+  // (stop() was reached from inside that grab), whose frame the video then goes without.
+  if (!grabbing_) tick();
+  if (!encoder_) return 0;  // tick() found a failure and said so
+  std::unique_ptr<BackgroundEncoder> encoder = std::move(encoder_);
+  return encoder->finish();  // throws, and the encoder's destructor removes the temporary
+}
+
+QImage LiveRecorder::grab_frame() {
+  // A copy: a grab that re-enters start() must not destroy the function it is running in.
+  const std::function<QImage()> grab = grab_;
+  grabbing_ = true;
+  ++drawn_;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{grabbing_};
+  return grab();
 }
 
 void LiveRecorder::abandon() {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 
+#include "ui/background_encoder.hpp"
 #include "ui/video_encoder.hpp"
 
 class QTimer;
@@ -41,7 +42,9 @@ class LiveRecorder : public QObject {
   ~LiveRecorder() override;
 
   /// Starts recording to `path` at `fps` what `grab` draws (called on the GUI thread at each
-  /// frame); throws VideoError (nothing started) when the file cannot be written.
+  /// frame); throws VideoError (nothing started) when the file cannot be written. `grab`
+  /// should not run the event loop; if it does, and stop() or abandon() is reached from
+  /// inside it, the recording ends cleanly without that frame.
   void start(const QString& path, int fps, std::function<QImage()> grab);
   /// Stops and saves the file; throws VideoError (and leaves no file) when it cannot.
   /// Returns the frames written.
@@ -53,6 +56,8 @@ class LiveRecorder : public QObject {
   /// The video's length so far, seconds, and its frames.
   double seconds() const;
   int frames() const;
+  /// The frames drawn so far (the others repeat the one before: the machine was busy).
+  int drawn() const { return drawn_; }
   const QString& path() const { return path_; }
   /// The frame rate of the recording (the last one, once stopped).
   int fps() const { return fps_; }
@@ -65,13 +70,17 @@ class LiveRecorder : public QObject {
 
  private:
   void tick();
+  /// grab_() with grabbing_ set while it runs.
+  QImage grab_frame();
 
   std::function<QImage()> grab_;
-  std::unique_ptr<VideoEncoder> encoder_;
+  std::unique_ptr<BackgroundEncoder> encoder_;
   QTimer* timer_ = nullptr;
   QElapsedTimer clock_;
   QString path_;
   int fps_ = 30;
+  int drawn_ = 0;
+  bool grabbing_ = false;  ///< Inside grab_(): a nested tick() or stop() must not grab again.
 };
 
 }  // namespace smarm::ui
