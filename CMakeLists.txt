@@ -56,10 +56,17 @@ if(SMARM_BUILD_GUI)
   find_package(Qwt 6.1 REQUIRED)
   find_package(OpenGL REQUIRED)
   find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)
-  # Recordings (ui/video_encoder.hpp): FFmpeg's libraries, which have no CMake package.
+  # Recordings (ui/media/video_encoder.hpp): FFmpeg's libraries, which have no CMake package.
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 endif()
+
+# The layers (cmake/Layers.cmake, docs/architecture.md), checked before anything compiles.
+include(Layers)
+add_custom_target(smarm_layer_check
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake
+  COMMENT "Checking that every include follows the layers"
+  VERBATIM)
 
 add_subdirectory(core)
 if(SMARM_BUILD_GUI)

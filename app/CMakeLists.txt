@@ -1,13 +1,7 @@
 include(GNUInstallDirs)
-# main() of each program, nothing else.
-add_executable(smarm smarm_main.cpp)
-# No Qt, no OpenSceneGraph, no OpenGL: figures come from the plug-in, loaded when asked for.
-target_link_libraries(smarm PRIVATE smarm_core smarm_warnings CLI11::CLI11 ${CMAKE_DL_LIBS})
-install(TARGETS smarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-
+# The programs (cmake/Layers.cmake): smarm's commands in app/smarm, the workbench's main().
+# (its build folder is not build/app/smarm, which is the program)
+add_subdirectory(smarm ${CMAKE_CURRENT_BINARY_DIR}/smarm-cli)
 if(SMARM_BUILD_GUI)
-  add_dependencies(smarm smarm_figures)
-  add_executable(smarm-workbench workbench_main.cpp)
-  target_link_libraries(smarm-workbench PRIVATE smarm_ui smarm_warnings)
-  install(TARGETS smarm-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  add_subdirectory(workbench)
 endif()

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/run_history.hpp"
-#include "ui/plot_panel.hpp"
+#include "core/sim/run_history.hpp"
+#include "ui/plots/plot_panel.hpp"
 
 #include <qwt_plot.h>
 

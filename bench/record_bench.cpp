@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "core/presets.hpp"
-#include "ui/main_window.hpp"
-#include "ui/video_encoder.hpp"
+#include "core/scenario/presets.hpp"
+#include "ui/media/video_encoder.hpp"
+#include "ui/window/main_window.hpp"
 
 namespace {
 

@@ -8,11 +8,11 @@
 #include <span>
 #include <vector>
 
-#include "core/cvode_integrator.hpp"
-#include "core/metrics.hpp"
-#include "core/presets.hpp"
-#include "core/run_history.hpp"
-#include "core/simulator.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/metrics.hpp"
+#include "core/sim/run_history.hpp"
+#include "core/sim/simulator.hpp"
+#include "core/solve/cvode_integrator.hpp"
 
 namespace {
 

@@ -44,6 +44,15 @@ if(SMARM_BUILD_GUI)
 endif()
 gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# The layers (cmake/Layers.cmake): every include follows them, and the check refuses a
+# planted wrong-way include.
+add_test(NAME layers.includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/CheckLayers.cmake)
+add_test(NAME layers.planted_wrong_way
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers-planted -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/planted_test.cmake)
+set_tests_properties(layers.includes layers.planted_wrong_way PROPERTIES LABELS layers)
+
 # A sweep as a Slurm job array on a real one-node Slurm (packaging/slurm/sweep.sbatch),
 # merged and compared with the unsharded sweep; skipped (77) only where Slurm cannot start.
 add_test(NAME cluster.slurm

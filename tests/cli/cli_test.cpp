@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/controller_registry.hpp"
-#include "core/sample.hpp"
+#include "core/control/controller_registry.hpp"
+#include "core/sim/sample.hpp"
 #include "tests/cli/cli_helpers.hpp"
 
 namespace {

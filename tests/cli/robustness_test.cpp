@@ -307,7 +307,7 @@ namespace {
 using namespace smarm::cli_testing;
 
 // smarm links no Qt, no OpenSceneGraph and no OpenGL: it runs where they are not installed,
-// and loads the plotting plug-in only when a figure is asked for (core/figure_plugin.hpp).
+// and loads the plotting plug-in only when a figure is asked for (core/io/figure_plugin.hpp).
 TEST_F(CliTest, TheHeadlessToolLoadsNoGraphicsLibraries) {
   FILE* pipe = popen(("ldd " + std::string(SMARM_CLI)).c_str(), "r");
   ASSERT_NE(pipe, nullptr);

@@ -1,6 +1,6 @@
 // The changes sidecar (docs/model.md §8): what the workbench writes beside an exported log
 // reads back as it was, quotes and all, and a damaged file names its line.
-#include "core/changes.hpp"
+#include "core/io/changes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Comparisons (docs/model.md §4.5): the tuned presets give every controller a settled step,
 // the boundary layer of the sliding-mode law cuts its chattering, and a compared run is
 // exactly the run of that controller alone.
-#include "core/compare.hpp"
+#include "core/study/compare.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "core/controller_registry.hpp"
-#include "core/csv.hpp"
-#include "core/presets.hpp"
+#include "core/control/controller_registry.hpp"
+#include "core/io/csv.hpp"
+#include "core/scenario/presets.hpp"
 
 namespace smarm {
 namespace {

@@ -1,7 +1,7 @@
 // The controller registry (docs/model.md §4): every kind's every parameter reads, writes,
 // overrides and validates through the one table, and the scenario refuses what the table
 // does not list, naming what it does.
-#include "core/controller_registry.hpp"
+#include "core/control/controller_registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 #include <set>
 #include <sstream>
 
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
-#include "core/simulator.hpp"
-#include "core/text.hpp"
+#include "core/base/text.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "core/plant.hpp"
-#include "core/presets.hpp"
-#include "core/simulator.hpp"
+#include "core/model/plant.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

@@ -1,6 +1,6 @@
 // CSV logs: every field of the sample table reaches the header, the written row and the
 // reader, in the table's order, and docs/model.md §8 lists the same columns.
-#include "core/csv.hpp"
+#include "core/io/csv.hpp"
 
 #include <gtest/gtest.h>
 

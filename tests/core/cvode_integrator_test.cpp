@@ -1,6 +1,6 @@
 // The integrator on linear systems with a closed-form solution, at every state size it accepts:
 // the sizes compiled for their size (7 to 9) and those solved at a size known at run time.
-#include "core/cvode_integrator.hpp"
+#include "core/solve/cvode_integrator.hpp"
 
 #include <gtest/gtest.h>
 

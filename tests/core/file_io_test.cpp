@@ -1,6 +1,6 @@
 // Files in and out (core/file_io): what is read is bounded and regular; what is written is
 // whole or not at all, keeps the replaced file's mode, and leaves no temporary.
-#include "core/file_io.hpp"
+#include "core/base/file_io.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>

@@ -1,6 +1,6 @@
 // Lessons (docs/lessons.md): the built-in ones read and check, and a bad lesson is refused
 // with the step and key that is wrong.
-#include "core/lesson.hpp"
+#include "core/scenario/lesson.hpp"
 
 #include <gtest/gtest.h>
 

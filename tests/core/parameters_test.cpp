@@ -1,6 +1,6 @@
 // Parameters: defaults against docs/model.md §2, and validate() against every rule it names.
-#include "core/parameters.hpp"
-#include "core/controller_registry.hpp"
+#include "core/model/parameters.hpp"
+#include "core/control/controller_registry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,8 +8,8 @@
 
 #include <span>
 
-#include "core/parameters.hpp"
-#include "core/sample.hpp"
+#include "core/model/parameters.hpp"
+#include "core/sim/sample.hpp"
 
 namespace smarm::testing {
 

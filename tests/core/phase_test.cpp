@@ -1,6 +1,6 @@
 // Phase transformation: eq. (7)–(8) as the paper prints them (with the bounds of docs/model.md
 // §3.2), and the three requirements of docs/model.md §3 on the branch memory.
-#include "core/phase.hpp"
+#include "core/model/phase.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The PID controller (docs/model.md §4.2): its law against the logged signals, its
 // anti-windup against the same PID without one, the derivative on the measurement, a
 // bumpless switch into it, and its parameters through the registry.
-#include "core/pid_controller.hpp"
+#include "core/control/pid_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "core/controller_registry.hpp"
-#include "core/metrics.hpp"
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
-#include "core/simulator.hpp"
+#include "core/control/controller_registry.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/metrics.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

@@ -1,5 +1,5 @@
 // The plant's right-hand side against eq. (9)–(13) evaluated independently.
-#include "core/plant.hpp"
+#include "core/model/plant.hpp"
 
 #include <gtest/gtest.h>
 

@@ -17,9 +17,9 @@
 #include <random>
 #include <thread>
 
-#include "core/ode_system.hpp"
-#include "core/presets.hpp"
-#include "core/simulator.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
+#include "core/solve/ode_system.hpp"
 #include "tests/core/phase_invariants.hpp"
 
 namespace smarm {

@@ -1,7 +1,7 @@
 // The workbench's bounded history: however long the run, it stays under its capacity, keeps
 // the latest samples exactly as made, and keeps every quantity's least and greatest value
 // (docs/performance.md, "Memory").
-#include "core/run_history.hpp"
+#include "core/sim/run_history.hpp"
 
 #include <gtest/gtest.h>
 

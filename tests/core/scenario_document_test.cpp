@@ -1,12 +1,13 @@
 // The command line's scenario assembly and run summary, without running the binary.
-#include "core/scenario_document.hpp"
+#include "core/scenario/scenario_document.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-#include "core/presets.hpp"
-#include "core/run_summary.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/study/run_summary.hpp"
+#include "core/study/sweep.hpp"
 
 namespace smarm {
 namespace {

@@ -1,5 +1,5 @@
 // Scenario files: presets, defaults, round trips, overrides and every bad-input case.
-#include "core/scenario.hpp"
+#include "core/scenario/scenario.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/presets.hpp"
-#include "core/simulator.hpp"
+#include "core/control/controller_registry.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "core/ode_system.hpp"
-#include "core/presets.hpp"
-#include "core/simulator.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
+#include "core/solve/ode_system.hpp"
 
 namespace smarm {
 namespace {

@@ -1,5 +1,5 @@
 // Reference and voltage signals against their closed forms.
-#include "core/signal.hpp"
+#include "core/control/signal.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Whole runs against the paper and docs/model.md §9, and the stepping API the GUI relies on.
-#include "core/simulator.hpp"
+#include "core/sim/simulator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/metrics.hpp"
-#include "core/presets.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/metrics.hpp"
 #include "tests/core/phase_invariants.hpp"
 
 namespace smarm {

@@ -1,6 +1,6 @@
 // The sliding-mode controller (docs/model.md §4.3): its law against the logged signals, and
 // a bumpless switch into it whose transfer offset fades as e^(−t/T_b).
-#include "core/sliding_mode_controller.hpp"
+#include "core/control/sliding_mode_controller.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/controller_registry.hpp"
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
-#include "core/simulator.hpp"
+#include "core/control/controller_registry.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

@@ -1,7 +1,7 @@
-// The kernels CVODE runs on (core/sundials_kernels.hpp) against the library's own serial vector
-// and dense matrix functions: the same numbers, bit for bit, so a run's result does not depend
-// on which of them computed it.
-#include "core/sundials_kernels.hpp"
+// The kernels CVODE runs on (core/solve/sundials_kernels.hpp) against the library's own serial
+// vector and dense matrix functions: the same numbers, bit for bit, so a run's result does not
+// depend on which of them computed it.
+#include "core/solve/sundials_kernels.hpp"
 
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>

@@ -1,5 +1,5 @@
 // Sweeps: grid parsing, the product order, parallel runs equal to serial ones, failures.
-#include "core/sweep.hpp"
+#include "core/study/sweep.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace smarm {
 namespace {

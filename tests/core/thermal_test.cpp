@@ -1,13 +1,13 @@
 // Heat transfer: eq. (1)–(6) against their closed forms, and the simulated steady state
 // against the root of the heat balance.
-#include "core/thermal.hpp"
+#include "core/model/thermal.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/simulator.hpp"
+#include "core/sim/simulator.hpp"
 
 namespace smarm {
 namespace {

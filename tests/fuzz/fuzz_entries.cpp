@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/csv.hpp"
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
+#include "core/io/csv.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
 
 namespace smarm::fuzz {
 namespace {

@@ -15,18 +15,18 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/compare.hpp"
-#include "core/metrics.hpp"
-#include "core/presets.hpp"
-#include "core/scenario.hpp"
-#include "core/simulator.hpp"
-#include "ui/arm_view.hpp"
-#include "ui/compare_dock.hpp"
-#include "ui/control_dock.hpp"
-#include "ui/controller_editor.hpp"
-#include "ui/labeled_slider.hpp"
-#include "ui/main_window.hpp"
-#include "ui/plot_panel.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/metrics.hpp"
+#include "core/sim/simulator.hpp"
+#include "core/study/compare.hpp"
+#include "ui/panels/compare_dock.hpp"
+#include "ui/panels/control_dock.hpp"
+#include "ui/plots/plot_panel.hpp"
+#include "ui/scene/arm_view.hpp"
+#include "ui/widgets/controller_editor.hpp"
+#include "ui/widgets/labeled_slider.hpp"
+#include "ui/window/main_window.hpp"
 
 using smarm::ControllerSettings;
 using smarm::Sample;

@@ -26,17 +26,17 @@
 #include <fstream>
 #include <numbers>
 
-#include "core/changes.hpp"
-#include "core/presets.hpp"
-#include "core/run_history.hpp"
-#include "core/scenario.hpp"
-#include "ui/arm_view.hpp"
-#include "ui/control_dock.hpp"
-#include "ui/labeled_slider.hpp"
-#include "ui/lesson_panel.hpp"
-#include "ui/main_window.hpp"
-#include "ui/plot_panel.hpp"
-#include "ui/signal_editor.hpp"
+#include "core/io/changes.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/run_history.hpp"
+#include "ui/panels/control_dock.hpp"
+#include "ui/panels/lesson_panel.hpp"
+#include "ui/plots/plot_panel.hpp"
+#include "ui/scene/arm_view.hpp"
+#include "ui/widgets/labeled_slider.hpp"
+#include "ui/widgets/signal_editor.hpp"
+#include "ui/window/main_window.hpp"
 
 using smarm::ui::MainWindow;
 using smarm::ui::PlotPanel;

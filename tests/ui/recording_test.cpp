@@ -13,9 +13,9 @@
 #include <QtTest/QtTest>
 #include <cstdint>
 
-#include "core/presets.hpp"
-#include "ui/main_window.hpp"
-#include "ui/recorder.hpp"
+#include "core/scenario/presets.hpp"
+#include "ui/media/recorder.hpp"
+#include "ui/window/main_window.hpp"
 
 using smarm::ui::LiveRecorder;
 using smarm::ui::MainWindow;

@@ -15,17 +15,17 @@
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 
-#include "core/csv.hpp"
-#include "core/presets.hpp"
-#include "core/simulator.hpp"
+#include "core/io/csv.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
 #include "smarm_version.hpp"
-#include "ui/arm_view.hpp"
-#include "ui/control_dock.hpp"
-#include "ui/figure.hpp"
-#include "ui/labeled_slider.hpp"
-#include "ui/main_window.hpp"
-#include "ui/parameter_editor.hpp"
-#include "ui/plot_panel.hpp"
+#include "ui/panels/control_dock.hpp"
+#include "ui/plots/figure.hpp"
+#include "ui/plots/plot_panel.hpp"
+#include "ui/scene/arm_view.hpp"
+#include "ui/widgets/labeled_slider.hpp"
+#include "ui/widgets/parameter_editor.hpp"
+#include "ui/window/main_window.hpp"
 
 using smarm::Sample;
 using smarm::ui::MainWindow;

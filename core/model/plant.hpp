@@ -1,0 +1,134 @@
+// The SMA-actuated arm as a hybrid dynamical system (docs/model.md §3).
+//
+// Continuous state: wire temperature, wire stress, joint angle and rate. Discrete state
+// (modes): the phase memory, whether the wire is slack, and end-stop contact. Inside a mode
+// the right-hand side is smooth; the simulator finds mode changes as roots of the switching
+// functions and calls on_events() there (docs/model.md §6). Every discrete decision is made
+// from quantities computed with ξ held, so a decision never depends on itself.
+#pragma once
+
+#include <array>
+#include <span>
+
+#include "core/model/parameters.hpp"
+#include "core/model/phase.hpp"
+
+namespace smarm {
+
+/// Continuous plant state, SI (°C for temperature).
+struct PlantState {
+  double T_C = 25.0;
+  double sigma_Pa = 0.0;
+  double theta_rad = 0.0;
+  double omega_rad_s = 0.0;
+  double xi = 1.0;        ///< Martensite fraction: algebraic, set by the plant's modes.
+  double latent_J = 0.0;  ///< Latent heat released so far, ∫ ΔH(σ) V_w dξ (negative: absorbed).
+};
+
+enum class Contact { none, lower, upper };
+
+/// Discrete plant state.
+struct PlantModes {
+  PhaseMemory phase;
+  /// Holding with the heating (cooling) branch past its take-over point while the wire is
+  /// not heating (cooling): it jumps there as soon as it is.
+  bool pending_heating = false;
+  bool pending_cooling = false;
+  bool slack = false;  ///< σ is held at 0: a wire cannot push.
+  Contact contact = Contact::none;
+  /// The direction (±1) in which each drive and rate switching function last crossed zero.
+  std::array<int, 11> last_crossing{};
+};
+
+/// Time derivatives and the quantities computed on the way to them.
+struct PlantRates {
+  double dT_C_per_s = 0.0;
+  double dsigma_Pa_per_s = 0.0;
+  double dtheta_rad_per_s = 0.0;
+  double domega_rad_per_s2 = 0.0;
+  double xi = 0.0;  ///< Martensite fraction.
+  double dxi_per_s = 0.0;
+  double latent_W = 0.0;  ///< ΔH(σ) V_w dξ/dt: latent heat released (absorbed when < 0).
+  double wire_torque_Nm = 0.0;
+  double stop_torque_Nm = 0.0;
+};
+
+/// The switching functions, each a root the simulator locates (docs/model.md §6).
+enum class Switch {
+  heating_drive,      ///< The wire turns to heating / from it (by the branch rule).
+  cooling_drive,      ///< … to cooling / from it.
+  heating_rate,       ///< dx_A/dt: the heating branch turns back (release).
+  cooling_rate,       ///< dx_M/dt: the cooling branch turns back.
+  heating_take_over,  ///< x_A reaches the heating branch's take-over point while holding.
+  cooling_take_over,  ///< x_M reaches the cooling branch's take-over point while holding.
+  heating_end,        ///< x_A reaches A_f while following: ξ = 0.
+  cooling_end,        ///< x_M reaches M_f while following: ξ = 1.
+  slack,              ///< σ reaches 0 (taut) / the taut stress rate turns positive (slack).
+  lower_stop,         ///< θ − θ_min.
+  upper_stop,         ///< θ − θ_max.
+};
+inline constexpr int kNumSwitches = 11;
+
+class Plant {
+ public:
+  static constexpr int kNumSwitches = smarm::kNumSwitches;
+
+  /// Starts in the initial state of docs/model.md §3: T = T_amb, σ = 0, θ = 0 (or on the
+  /// nearer stop), ω = 0, ξ = 1, holding with ξ_M = 1, ξ_A = 0.
+  explicit Plant(const PlantParameters& p);
+
+  const PlantParameters& parameters() const { return p_; }
+  const PlantModes& modes() const { return modes_; }
+  PlantState initial_state() const;
+  /// Back to the initial modes.
+  void reset();
+
+  /// Replaces the parameters at state x under voltage V. ξ holds where it is; where the new
+  /// parameters put a branch past its take-over point, ξ jumps there (x changes).
+  void set_parameters(const PlantParameters& p, PlantState& x, double voltage_V);
+
+  double martensite_fraction(const PlantState& x) const;
+  PlantRates rates(const PlantState& x, double voltage_V) const;
+
+  /// The values of the switching functions (constant 1 where a function does not apply).
+  void switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const;
+  /// Some switching functions crossed zero: `crossed[i]` is +1 (upwards), −1 (downwards) or
+  /// 0 for each Switch. Updates every mode at x under V (the input after the event) and may
+  /// move x: σ onto 0 when the wire goes slack, (ξ, T, σ) to a branch when ξ jumps.
+  void on_events(std::span<const int> crossed, PlantState& x, double voltage_V);
+  /// Chooses modes consistent with x and V from the current ones: at the start, after a
+  /// discontinuity of the input, after a parameter change. May move x as on_events().
+  void settle_modes(PlantState& x, double voltage_V);
+
+  /// How far, relative to the terms it balances, a drive or branch rate that has crossed zero
+  /// must come back before it counts as crossing again (`solver.switch_hysteresis`).
+  void set_switch_hysteresis(double relative) { switch_hysteresis_ = relative; }
+
+  /// ΔH(σ) V_w: the latent heat of transforming the whole wire at stress σ, J (eq. 6).
+  double latent_heat_J(double sigma_Pa) const;
+
+ private:
+  struct Signs;
+  /// A switching function's value and the size of the terms it is the balance of.
+  struct Level {
+    double value;
+    double scale;
+  };
+  double level(Switch s, const Level& l) const;
+  PlantRates rates_in(const PlantModes& m, const PlantState& x, double voltage_V) const;
+  /// dT/dt and dσ/dt with ξ held: what every discrete decision is made from.
+  std::pair<double, double> held_rates(const PlantState& x, double voltage_V) const;
+  Level drive(Direction d, const PlantState& x, double voltage_V) const;
+  Level branch_rate(Direction d, const PlantState& x, double voltage_V) const;
+  Signs signs(const PlantState& x, double voltage_V, std::span<const int> crossed) const;
+  void settle_phase(PlantState& x, double voltage_V, std::span<const int> crossed);
+  void jump(Direction d, PlantState& x);
+  void settle_slack(PlantState& x, double voltage_V, int crossed);
+  void settle_contact(const PlantState& x, double voltage_V, int lower_crossed, int upper_crossed);
+
+  PlantParameters p_;
+  PlantModes modes_;
+  double switch_hysteresis_ = 1e-11;
+};
+
+}  // namespace smarm

@@ -1,0 +1,667 @@
+#include "core/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "core/base/file_io.hpp"
+#include "core/base/text.hpp"
+#include "core/control/controller_registry.hpp"
+
+namespace smarm {
+namespace {
+
+using nlohmann::json;
+
+std::string join_key(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+std::string type_name(const json& v) {
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  return "null";
+}
+
+// Reads the keys of one JSON object, and reports the ones nobody asked for.
+class ObjectReader {
+ public:
+  ObjectReader(const json& obj, std::string prefix, const std::string& source)
+      : obj_(obj), prefix_(std::move(prefix)), source_(source) {
+    if (!obj_.is_object()) fail("", "must be an object, got " + type_name(obj_));
+  }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& reason) const {
+    throw ScenarioError(source_, key.empty() ? prefix_ : join_key(prefix_, key), reason);
+  }
+
+  const json* find(std::string_view key) {
+    seen_.insert(std::string(key));
+    const auto it = obj_.find(std::string(key));
+    return it == obj_.end() ? nullptr : &*it;
+  }
+
+  void number(std::string_view key, double& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_number()) fail(key, "must be a number, got " + type_name(*v));
+      out = v->get<double>();
+      if (!std::isfinite(out)) fail(key, "must be a finite number");
+    }
+  }
+
+  void integer(std::string_view key, long& out, long lo, long hi) {
+    if (const json* v = find(key)) {
+      if (!v->is_number()) fail(key, "must be a whole number, got " + type_name(*v));
+      // 1e5 is a whole number too; 18446744073709551615 is not a long.
+      const double d = v->get<double>();
+      const std::string range = " from " + std::to_string(lo) + " to " + std::to_string(hi);
+      if (v->is_number_float() && d != std::floor(d)) {
+        fail(key, "must be a whole number" + range + " (got " + num(d) + ")");
+      }
+      if (v->is_number_unsigned()
+              ? v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
+              : !(d >= static_cast<double>(lo) && d <= static_cast<double>(hi))) {
+        fail(key, "must be a whole number" + range + " (got " + v->dump() + ")");
+      }
+      out = v->is_number_float() ? static_cast<long>(d) : v->get<long>();
+    }
+  }
+
+  void boolean(std::string_view key, bool& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_boolean()) fail(key, "must be true or false, got " + type_name(*v));
+      out = v->get<bool>();
+    }
+  }
+
+  void string(std::string_view key, std::string& out) {
+    if (const json* v = find(key)) {
+      if (!v->is_string()) fail(key, "must be a string, got " + type_name(*v));
+      out = v->get<std::string>();
+      if (const auto bad = invalid_utf8_at(out)) {
+        fail(key, "is not valid UTF-8 text (byte " + std::to_string(*bad + 1) + ")");
+      }
+    }
+  }
+
+  bool seen(std::string_view key) const { return seen_.contains(key); }
+  const std::string& prefix() const { return prefix_; }
+  const std::string& source() const { return source_; }
+
+  void finish() const {
+    for (const auto& [key, value] : obj_.items()) {
+      if (!seen_.contains(key)) fail(key, "unknown key");
+    }
+  }
+
+ private:
+  const json& obj_;
+  std::string prefix_;
+  const std::string& source_;
+  std::set<std::string, std::less<>> seen_;
+};
+
+SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_view unit,
+                       const std::string& source, const std::filesystem::path& base_dir) {
+  ObjectReader r(obj, prefix, source);
+  SignalSpec s;
+  std::string type = "constant";
+  r.string("type", type);
+  const auto t = signal_type_from_string(type);
+  if (!t) {
+    r.fail("type", "unknown signal type '" + type +
+                       "' (known: constant, step, sine, square, triangle, ramp, chirp, table)");
+  }
+  s.type = *t;
+  const std::string u(unit);
+  r.number("offset_" + u, s.offset);
+  r.number("amplitude_" + u, s.amplitude);
+  r.number("period_s", s.period_s);
+  r.number("start_s", s.start_s);
+  if (s.type == SignalType::ramp) r.number("rise_time_s", s.rise_time_s);
+  if (s.type == SignalType::chirp) {
+    r.number("start_frequency_Hz", s.start_frequency_Hz);
+    r.number("end_frequency_Hz", s.end_frequency_Hz);
+    r.number("sweep_time_s", s.sweep_time_s);
+  }
+  if (s.type == SignalType::table) {
+    const json* points = r.find("points");
+    r.string("file", s.file);
+    if (points && !s.file.empty()) r.fail("file", "give either 'points' or 'file', not both");
+    if (points) {
+      if (!points->is_array()) r.fail("points", "must be an array of [time_s, value] pairs");
+      for (std::size_t i = 0; i < points->size(); ++i) {
+        const json& p = (*points)[i];
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+          r.fail("points[" + std::to_string(i) + "]", "must be a [time_s, value] pair of numbers");
+        }
+        s.points.emplace_back(p[0].get<double>(), p[1].get<double>());
+      }
+    } else if (!s.file.empty()) {
+      // Relative to the scenario's folder; only a regular text file of bounded size.
+      const std::filesystem::path path = base_dir / s.file;
+      try {
+        s.points = parse_table_csv(read_file(path, kMaxTableBytes));
+      } catch (const FileError& e) {
+        r.fail("file", e.what());
+      } catch (const std::exception& e) {
+        r.fail("file", path.string() + ": " + e.what());
+      }
+    } else {
+      r.fail("points", "a table needs 'points' or 'file'");
+    }
+  }
+  r.finish();
+  if (auto err = check(s)) {
+    const auto colon = err->find(':');
+    r.fail(err->substr(0, colon), err->substr(colon + 2));
+  }
+  return s;
+}
+
+json signal_to_json(const SignalSpec& s, std::string_view unit) {
+  const std::string u(unit);
+  json j = {{"type", std::string(to_string(s.type))},
+            {"offset_" + u, s.offset},
+            {"amplitude_" + u, s.amplitude},
+            {"period_s", s.period_s},
+            {"start_s", s.start_s}};
+  if (s.type == SignalType::ramp) j["rise_time_s"] = s.rise_time_s;
+  if (s.type == SignalType::chirp) {
+    j["start_frequency_Hz"] = s.start_frequency_Hz;
+    j["end_frequency_Hz"] = s.end_frequency_Hz;
+    j["sweep_time_s"] = s.sweep_time_s;
+  }
+  if (s.type == SignalType::table) {
+    json pts = json::array();
+    for (const auto& [t, v] : s.points) pts.push_back({t, v});
+    j["points"] = pts;  // self-contained: the table travels with the scenario
+  }
+  return j;
+}
+
+// JSON's number grammar: -?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][+-]?[0-9]+)?
+bool looks_like_json_number(std::string_view v) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < v.size() && v[i] >= '0' && v[i] <= '9') ++i;
+    return i > start;
+  };
+  if (i < v.size() && v[i] == '-') ++i;
+  if (i < v.size() && v[i] == '0') {
+    ++i;
+  } else if (!digits()) {
+    return false;
+  }
+  if (i < v.size() && v[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  }
+  if (i < v.size() && (v[i] == 'e' || v[i] == 'E')) {
+    ++i;
+    if (i < v.size() && (v[i] == '+' || v[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == v.size();
+}
+
+// Where an old file's actuator keys under "controller" go (only the scenario's controller
+// may have them).
+struct LegacyLimits {
+  std::optional<ActuatorSettings>* limits;
+  std::string* first_key;
+  ActuatorSettings defaults;
+};
+
+// One controller object: its type, that kind's parameters by the registry, and its voltage
+// program; every other key is refused, naming the parameters the kind takes.
+ControllerSettings read_controller(const json& obj, const std::string& prefix,
+                                   const std::string& source, const std::filesystem::path& base_dir,
+                                   const SignalSpec& voltage, bool* has_voltage,
+                                   LegacyLimits* legacy) {
+  ObjectReader r(obj, prefix, source);
+  std::string type{kDefaultControllerKind};
+  r.string("type", type);
+  const ControllerKind* kind = find_controller_kind(type);
+  if (!kind) {
+    r.fail("type",
+           "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
+  }
+  ControllerSettings c = default_controller_settings(type);
+  c.voltage = voltage;
+  for (const ControllerParam& p : kind->params) {
+    double& value = c.params[std::string(p.key)];
+    switch (p.kind) {
+      case ParamKind::number:
+        r.number(p.key, value);
+        break;
+      case ParamKind::flag: {
+        bool b = value != 0.0;
+        r.boolean(p.key, b);
+        value = b ? 1.0 : 0.0;
+        break;
+      }
+      case ParamKind::choice: {
+        std::string name(p.choices[static_cast<std::size_t>(value)]);
+        r.string(p.key, name);
+        const auto it = std::find(p.choices.begin(), p.choices.end(), name);
+        if (it == p.choices.end()) {
+          std::string known;
+          for (auto choice : p.choices) known += (known.empty() ? "" : ", ") + std::string(choice);
+          r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
+        }
+        value = static_cast<double>(it - p.choices.begin());
+        break;
+      }
+    }
+  }
+  if (legacy) {
+    for (const char* key : {"v_min_V", "v_max_V", "anti_windup_time_s"}) {
+      if (r.find(key) && !*legacy->limits) {
+        *legacy->limits = legacy->defaults;
+        *legacy->first_key = key;
+      }
+    }
+    if (*legacy->limits) {
+      r.number("v_min_V", (*legacy->limits)->v_min_V);
+      r.number("v_max_V", (*legacy->limits)->v_max_V);
+      r.number("anti_windup_time_s", (*legacy->limits)->anti_windup_time_s);
+    }
+  }
+  if (const json* v = r.find("voltage")) {
+    c.voltage = read_signal(*v, prefix + ".voltage", "V", source, base_dir);
+    *has_voltage = true;
+  }
+  for (const auto& [key, value] : obj.items()) {
+    if (!r.seen(key)) {
+      r.fail(key, "unknown parameter of the " + type + " controller (it takes " +
+                      kind->param_list() + ")");
+    }
+  }
+  return c;
+}
+
+json controller_to_json(const ControllerSettings& c) {
+  json j = {{"type", c.type}};
+  const ControllerKind* kind = find_controller_kind(c.type);
+  for (const ControllerParam& p : kind->params) {
+    const double v = c[p.key];
+    switch (p.kind) {
+      case ParamKind::number:
+        j[std::string(p.key)] = v;
+        break;
+      case ParamKind::flag:
+        j[std::string(p.key)] = v != 0.0;
+        break;
+      case ParamKind::choice:
+        j[std::string(p.key)] = std::string(p.choices.at(static_cast<std::size_t>(v)));
+        break;
+    }
+  }
+  j["voltage"] = signal_to_json(c.voltage, "V");
+  return j;
+}
+
+void throw_first(const std::vector<ParameterError>& errors, const std::string& source) {
+  if (!errors.empty()) throw ScenarioError(source, errors.front().field, errors.front().message);
+}
+
+// Another type of controller does not take the old one's parameters: they go, and the new
+// kind starts from its defaults. The rest (the voltage program, the actuator) stays.
+void drop_other_kinds_parameters(json& controller, const json& new_type) {
+  const std::string old_type = controller.contains("type") && controller["type"].is_string()
+                                   ? controller["type"].get<std::string>()
+                                   : std::string(kDefaultControllerKind);
+  if (!new_type.is_string() || new_type.get<std::string>() == old_type) return;
+  const ControllerKind* old_kind = find_controller_kind(old_type);
+  const ControllerKind* new_kind = find_controller_kind(new_type.get<std::string>());
+  if (!old_kind || !new_kind) return;  // reading will name the unknown type
+  for (const ControllerParam& p : old_kind->params) controller.erase(std::string(p.key));
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string where, std::string key, std::string reason)
+    : std::runtime_error(where + ": " + (key.empty() ? "" : key + ": ") + reason),
+      where_(std::move(where)),
+      key_(std::move(key)),
+      reason_(std::move(reason)) {}
+
+bool operator==(const Scenario& a, const Scenario& b) {
+  return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
+         a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
+         a.metrics_from_s == b.metrics_from_s && a.plant == b.plant &&
+         a.controller == b.controller && a.actuator == b.actuator && a.compare == b.compare &&
+         a.reference == b.reference && a.solver == b.solver;
+}
+
+json parse_json_text(std::string_view text, const std::string& source) {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // Turn the byte offset into line and column.
+    std::size_t line = 1;
+    std::size_t column = 1;
+    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    for (std::size_t i = 0; i < end; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
+    // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
+    if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
+    throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
+                        "malformed JSON: " + printable(what));
+  } catch (const json::exception& e) {
+    // E.g. a number beyond the range of a double (1e400).
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw ScenarioError(source, "", "malformed JSON: " + what);
+  }
+}
+
+void validate(const Scenario& s, const std::string& source) {
+  if (!(s.duration_s > 0.0) || s.duration_s > 1e6) {
+    throw ScenarioError(source, "duration_s",
+                        "must be in (0, 1e6] s (got " + num(s.duration_s) + ")");
+  }
+  if (!(s.metrics_from_s >= 0.0) || !std::isfinite(s.metrics_from_s)) {
+    throw ScenarioError(source, "metrics_from_s",
+                        "must be 0 or more seconds (got " + num(s.metrics_from_s) + ")");
+  }
+  if (!(s.output_rate_hz > 0.0) || s.output_rate_hz > 10000.0) {
+    throw ScenarioError(source, "output_rate_hz",
+                        "must be in (0, 10000] Hz (got " + num(s.output_rate_hz) + ")");
+  }
+  if (s.duration_s * s.output_rate_hz > 2e7) {
+    throw ScenarioError(
+        source, "output_rate_hz",
+        "duration_s × output_rate_hz is over 20 million samples; lower one of them");
+  }
+  throw_first(smarm::validate(s.plant), source);
+  if (const auto err = check(s.controller)) {
+    throw ScenarioError(source, "controller." + err->key, err->message);
+  }
+  if (const auto err = check(s.actuator)) {
+    throw ScenarioError(source, "actuator." + err->key, err->message);
+  }
+  if (!(s.solver.rtol >= 1e-12 && s.solver.rtol <= 0.1)) {
+    throw ScenarioError(source, "solver.rtol",
+                        "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
+  }
+  if (!(s.solver.atol > 0.0 && s.solver.atol <= 1.0)) {
+    throw ScenarioError(source, "solver.atol",
+                        "must be in (0, 1] (got " + num(s.solver.atol) + ")");
+  }
+  if (!(s.solver.max_step_s > 0.0)) {
+    throw ScenarioError(source, "solver.max_step_s",
+                        "must be positive (got " + num(s.solver.max_step_s) + ")");
+  }
+  if (!(s.solver.switch_hysteresis >= 1e-15 && s.solver.switch_hysteresis <= 1e-3)) {
+    throw ScenarioError(source, "solver.switch_hysteresis",
+                        "must be in [1e-15, 1e-3] (got " + num(s.solver.switch_hysteresis) + ")");
+  }
+  // Exactly 1 would be CVODE's "use the default" (1.5), not "always grow".
+  if (!(s.solver.step_growth > 1.0 && s.solver.step_growth <= 10.0)) {
+    throw ScenarioError(source, "solver.step_growth",
+                        "must be in (1, 10] (got " + num(s.solver.step_growth) + ")");
+  }
+  if (s.solver.max_steps < 1) {
+    throw ScenarioError(source, "solver.max_steps",
+                        "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
+  }
+  if (find_controller_kind(s.controller.type)->needs_reference && !s.reference) {
+    throw ScenarioError(source, "reference",
+                        "the " + s.controller.type + " controller needs a reference");
+  }
+  auto check_signal = [&](const SignalSpec& sig, const std::string& key) {
+    if (auto err = check(sig)) {
+      const auto colon = err->find(':');
+      throw ScenarioError(source, key + "." + err->substr(0, colon), err->substr(colon + 2));
+    }
+  };
+  if (!s.compare.empty() && (s.compare.size() < 2 || s.compare.size() > 4)) {
+    throw ScenarioError(
+        source, "compare",
+        "lists 2 to 4 controllers to compare (got " + std::to_string(s.compare.size()) + ")");
+  }
+  for (std::size_t i = 0; i < s.compare.size(); ++i) {
+    const std::string key = "compare[" + std::to_string(i) + "]";
+    if (const auto err = check(s.compare[i])) {
+      throw ScenarioError(source, key + "." + err->key, err->message);
+    }
+    if (find_controller_kind(s.compare[i].type)->needs_reference && !s.reference) {
+      throw ScenarioError(source, key,
+                          "the " + s.compare[i].type + " controller needs a reference");
+    }
+  }
+  if (s.reference) check_signal(*s.reference, "reference");
+  check_signal(s.controller.voltage, "controller.voltage");
+}
+
+Scenario scenario_from_json(const json& doc, const std::string& source,
+                            const std::filesystem::path& base_dir) {
+  Scenario s;
+  ObjectReader top(doc, "", source);
+  top.string("name", s.name);
+  top.string("description", s.description);
+  top.number("duration_s", s.duration_s);
+  top.number("output_rate_hz", s.output_rate_hz);
+  top.number("metrics_from_s", s.metrics_from_s);
+  std::string layout(to_string(s.figure_layout));
+  top.string("figure_layout", layout);
+  if (const auto l = figure_layout_from_string(layout)) {
+    s.figure_layout = *l;
+  } else {
+    top.fail("figure_layout", "unknown layout '" + layout + "' (known: stacked, xy, both)");
+  }
+
+  if (const json* plant = top.find("plant")) {
+    ObjectReader r(*plant, "plant", source);
+    for (const auto& info : plant_parameter_table()) {
+      double v = s.plant.*info.member / info.to_si;
+      r.number(info.key, v);
+      s.plant.*info.member = v * info.to_si;
+    }
+    r.boolean("latent_heat", s.plant.latent_heat);
+    std::string rule(to_string(s.plant.branch_rule));
+    r.string("branch_rule", rule);
+    if (const auto br = branch_rule_from_string(rule)) {
+      s.plant.branch_rule = *br;
+    } else {
+      r.fail("branch_rule",
+             "unknown branch rule '" + rule + "' (known: temperature, shifted_temperature)");
+    }
+    r.finish();
+  }
+
+  bool has_voltage = false;
+  const ControllerKind* kind = find_controller_kind(s.controller.type);
+  // Old files kept the actuator's limits under "controller"; they are read from there too.
+  std::optional<ActuatorSettings> legacy_actuator;
+  std::string legacy_key;
+  if (const json* ctrl = top.find("controller")) {
+    LegacyLimits legacy{&legacy_actuator, &legacy_key, s.actuator};
+    s.controller = read_controller(*ctrl, "controller", source, base_dir, s.controller.voltage,
+                                   &has_voltage, &legacy);
+    kind = find_controller_kind(s.controller.type);
+  }
+  if (kind->has_program && !has_voltage) {
+    throw ScenarioError(
+        source, "controller.voltage",
+        "required when controller.type is " + std::string(kind->type) + " (the voltage program)");
+  }
+  if (const json* act = top.find("actuator")) {
+    if (legacy_actuator) {
+      throw ScenarioError(source, "controller." + legacy_key,
+                          "belongs to the actuator: set actuator." + legacy_key +
+                              " (this scenario has an actuator object)");
+    }
+    ObjectReader r(*act, "actuator", source);
+    r.number("v_min_V", s.actuator.v_min_V);
+    r.number("v_max_V", s.actuator.v_max_V);
+    r.number("anti_windup_time_s", s.actuator.anti_windup_time_s);
+    r.finish();
+  } else if (legacy_actuator) {
+    s.actuator = *legacy_actuator;
+  }
+
+  if (const json* ref = top.find("reference")) {
+    if (ref->is_null()) {
+      s.reference.reset();
+    } else {
+      s.reference = read_signal(*ref, "reference", "deg", source, base_dir);
+    }
+  } else if (!kind->needs_reference) {
+    s.reference.reset();  // an open-loop run has no target unless one is given
+  }
+
+  if (const json* list = top.find("compare")) {
+    if (!list->is_array()) {
+      throw ScenarioError(source, "compare",
+                          "must be an array of controllers, got " + type_name(*list));
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string prefix = "compare[" + std::to_string(i) + "]";
+      bool program = false;
+      ControllerSettings c = read_controller((*list)[i], prefix, source, base_dir,
+                                             s.controller.voltage, &program, nullptr);
+      s.compare.push_back(std::move(c));
+    }
+  }
+
+  if (const json* solver = top.find("solver")) {
+    ObjectReader r(*solver, "solver", source);
+    r.number("rtol", s.solver.rtol);
+    r.number("atol", s.solver.atol);
+    r.number("max_step_s", s.solver.max_step_s);
+    r.integer("max_steps", s.solver.max_steps, 1, 100'000'000);
+    r.number("switch_hysteresis", s.solver.switch_hysteresis);
+    r.number("step_growth", s.solver.step_growth);
+    r.finish();
+  }
+  top.finish();
+  validate(s, source);
+  return s;
+}
+
+std::string read_scenario_text(const std::filesystem::path& path) {
+  try {
+    return read_file(path, kMaxScenarioBytes);
+  } catch (const FileError& e) {
+    // "PATH: reason" → ScenarioError(PATH, "", reason), like every other scenario error.
+    const std::string what = e.what();
+    const std::string prefix = path.string() + ": ";
+    throw ScenarioError(path.string(), "",
+                        what.starts_with(prefix) ? what.substr(prefix.size()) : what);
+  }
+}
+
+Scenario load_scenario_file(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  return scenario_from_json(parse_json_text(read_scenario_text(path), source), source,
+                            path.parent_path());
+}
+
+json scenario_to_json(const Scenario& s) {
+  json plant = json::object();
+  for (const auto& info : plant_parameter_table()) {
+    plant[std::string(info.key)] = s.plant.*info.member / info.to_si;
+  }
+  plant["latent_heat"] = s.plant.latent_heat;
+  plant["branch_rule"] = std::string(to_string(s.plant.branch_rule));
+  json controller = controller_to_json(s.controller);
+  json actuator = {{"v_min_V", s.actuator.v_min_V},
+                   {"v_max_V", s.actuator.v_max_V},
+                   {"anti_windup_time_s", s.actuator.anti_windup_time_s}};
+  json compare = json::array();
+  for (const ControllerSettings& c : s.compare) {
+    json j = controller_to_json(c);
+    if (!find_controller_kind(c.type)->has_program) j.erase("voltage");
+    compare.push_back(j);
+  }
+  json doc = {{"name", s.name},
+              {"description", s.description},
+              {"duration_s", s.duration_s},
+              {"output_rate_hz", s.output_rate_hz},
+              {"metrics_from_s", s.metrics_from_s},
+              {"figure_layout", std::string(to_string(s.figure_layout))},
+              {"plant", plant},
+              {"controller", controller},
+              {"actuator", actuator},
+              {"reference", s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr)},
+              {"solver",
+               {{"rtol", s.solver.rtol},
+                {"atol", s.solver.atol},
+                {"max_step_s", s.solver.max_step_s},
+                {"max_steps", s.solver.max_steps},
+                {"switch_hysteresis", s.solver.switch_hysteresis},
+                {"step_growth", s.solver.step_growth}}}};
+  if (!s.compare.empty()) doc["compare"] = compare;
+  return doc;
+}
+
+const json* find_key(const json& doc, const std::string& dotted) {
+  const json* node = &doc;
+  for (std::size_t begin = 0; node;) {
+    const auto dot = dotted.find('.', begin);
+    const std::string part = dotted.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    node = node->is_object() && node->contains(part) ? &(*node)[part] : nullptr;
+    if (dot == std::string::npos) break;
+    begin = dot + 1;
+  }
+  return node;
+}
+
+void apply_override(json& doc, std::string_view assignment) {
+  const std::string text(assignment);
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw ScenarioError("--set " + text, "", "expected KEY=VALUE, e.g. controller.K=5");
+  }
+  const std::string path(assignment.substr(0, eq));
+  const std::string value(assignment.substr(eq + 1));
+  json* node = &doc;
+  std::size_t begin = 0;
+  while (true) {
+    const auto dot = path.find('.', begin);
+    const std::string part = path.substr(begin, dot == std::string::npos ? dot : dot - begin);
+    if (part.empty()) throw ScenarioError("--set " + text, path, "empty part in the key path");
+    if (!node->is_object()) {
+      throw ScenarioError("--set " + text, path.substr(0, begin ? begin - 1 : 0),
+                          "is not an object, cannot set '" + part + "' in it");
+    }
+    if (dot == std::string::npos) {
+      // A JSON number too large for a double (1e400) is an error, not the string "1e400";
+      // words that strtod() would read as numbers (nan, inf, 0x10) are strings.
+      if (looks_like_json_number(value)) {
+        const double numeric = std::strtod(value.c_str(), nullptr);
+        if (!std::isfinite(numeric)) {
+          throw ScenarioError("--set " + text, path, "number out of range");
+        }
+      }
+      json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
+      if (parsed.is_discarded()) parsed = json(value);
+      if (path == "controller.type") drop_other_kinds_parameters(*node, parsed);
+      (*node)[part] = parsed;
+      return;
+    }
+    node = &(*node)[part];
+    if (node->is_null()) *node = json::object();
+    begin = dot + 1;
+  }
+}
+
+}  // namespace smarm

@@ -1,0 +1,77 @@
+// The Compare tab (docs/model.md §4.5): two to four controllers on identical plants with the
+// same reference, run in lock step. A row per controller (its colour, its kind and gains,
+// Remove), Add, and a table of the run metrics, a column per controller, with the best of
+// each row in bold. Controller 1 is the scenario's own (the Controls tab edits it too).
+// The tab only shows and asks: the window applies what it asks and shows the result back.
+#pragma once
+
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "core/control/controller_settings.hpp"
+#include "core/sim/metrics.hpp"
+
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QTableWidget;
+class QVBoxLayout;
+
+namespace smarm::ui {
+
+class ControllerEditor;
+
+class CompareDock : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CompareDock(QWidget* parent = nullptr);
+
+  /// Shows the compare list (empty: Compare mode is off) without emitting anything.
+  void set_comparison_silently(const std::vector<ControllerSettings>& all);
+  /// The metrics of each controller's run so far (nullopt: no sample in the window yet).
+  void set_metrics(const std::vector<std::optional<RunMetrics>>& metrics);
+  double metrics_from_s() const;
+  /// Starts the metrics at t_s (a scenario's metrics_from_s) without emitting anything.
+  void set_metrics_from_silently(double t_s);
+
+  // For tests.
+  std::size_t entries() const { return editors_.size(); }
+  ControllerEditor* editor(std::size_t i) const { return editors_.at(i); }
+  QPushButton* add_button() const { return add_; }
+  QPushButton* remove_button(std::size_t i) const { return removes_.at(i); }
+  QPushButton* start_button() const { return start_; }
+  QPushButton* stop_button() const { return stop_; }
+  QTableWidget* metrics_table() const { return table_; }
+
+  /// The controller a new row starts with: the first kind that is not compared yet (with its
+  /// defaults), else the last row's settings again (to compare gains).
+  static ControllerSettings next_controller(const std::vector<ControllerSettings>& all);
+
+ signals:
+  /// Controller `index` of the list (0: the scenario's own) changed.
+  void controller_changed(int index, const smarm::ControllerSettings& c);
+  /// A different comparison: the controllers beside the scenario's own (empty: stop).
+  void comparison_requested(const std::vector<smarm::ControllerSettings>& others);
+  void metrics_from_changed(double t_s);
+  void refused(const QString& message);
+
+ private:
+  void rebuild(const std::vector<ControllerSettings>& all);
+  std::vector<ControllerSettings> others_without(std::size_t index) const;
+
+  std::vector<ControllerSettings> shown_;
+  std::vector<ControllerEditor*> editors_;
+  std::vector<QPushButton*> removes_;
+  QLabel* intro_;
+  QPushButton* start_;
+  QWidget* rows_;
+  QVBoxLayout* rows_layout_;
+  QPushButton* add_;
+  QPushButton* stop_;
+  QDoubleSpinBox* from_;
+  QTableWidget* table_;
+};
+
+}  // namespace smarm::ui

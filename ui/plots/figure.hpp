@@ -1,0 +1,72 @@
+// Figures of a run: the stacked time plots (angle, voltage, temperature, martensite fraction
+// on one time axis), the hysteresis loops of the whole run, or both; or one plot. Rendered
+// with QwtPlotRenderer to PNG, SVG or PDF in memory, with a title and a caption, and written
+// whole or not at all. Needs a QApplication; the offscreen platform is enough.
+#pragma once
+
+#include <QByteArray>
+#include <QImage>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "core/io/changes.hpp"
+#include "core/io/figure_plugin.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/sample.hpp"
+#include "ui/plots/plot_panel.hpp"
+
+namespace smarm::ui {
+
+struct FigureOptions {
+  int width_px = 1200;
+  int height_px = 1500;
+  double dpi = 150.0;
+  QString title;  ///< Above the plots; empty: the scenario's name and description.
+  /// One plot only: the index of a time plot (time_plot_specs()), or PlotPanel::kXYPlot;
+  /// empty: what `layout` says.
+  std::optional<int> only;
+  /// For a whole run (render_figure): the stacked time plots, the loops, or both.
+  FigureLayout layout = FigureLayout::stacked;
+  QString caption;  ///< Under the plots; empty: none.
+  /// For a whole run: its live changes, marked as on the workbench's plots.
+  std::vector<ChangeMarker> markers;
+};
+
+/// The scenario's name and description, as a figure's title.
+QString default_title(const Scenario& s);
+
+/// The figure of `samples` (the whole run), encoded; throws std::runtime_error when it
+/// cannot be drawn.
+QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
+                         FigureFormat format, const FigureOptions& options);
+
+/// The stacked time plots of a comparison: every run on the same axes, each in its colour
+/// (comparison_colour), labelled in the legend; the caption names the colours.
+QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                                    const std::vector<QString>& labels, const Scenario& scenario,
+                                    FigureFormat format, const FigureOptions& options);
+
+/// The same written to `path` (format by extension) whole or not at all.
+void write_comparison_figure(const std::vector<std::vector<Sample>>& runs,
+                             const std::vector<QString>& labels, const Scenario& scenario,
+                             const QString& path, const FigureOptions& options);
+
+/// render_figure() written to `path` (format by extension) whole or not at all.
+void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,
+                  const FigureOptions& options);
+
+/// The plots of a panel as they are now (its time range, overlays), encoded.
+QByteArray render_panel_figure(const PlotPanel& panel, const QString& title, FigureFormat format,
+                               const FigureOptions& options);
+/// The same written to `path` (format by extension) whole or not at all, its curves at a
+/// figure's resolution (PlotPanel::set_figure_resolution, back to the screen's after); throws
+/// std::runtime_error with the path and the reason.
+void write_panel_figure(PlotPanel& panel, const QString& title, const QString& path,
+                        const FigureOptions& options);
+
+/// The same as an image (for the clipboard).
+QImage render_panel_image(const PlotPanel& panel, const QString& title,
+                          const FigureOptions& options);
+
+}  // namespace smarm::ui

@@ -1,0 +1,664 @@
+#include "ui/scene/arm_view.hpp"
+
+#include <QFontMetrics>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <osg/BlendFunc>
+#include <osg/Depth>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/LineStipple>
+#include <osg/LineWidth>
+#include <osg/Material>
+#include <osg/MatrixTransform>
+#include <osg/ShapeDrawable>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/Viewer>
+
+#include "core/base/units.hpp"
+
+namespace smarm::ui {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRadPerDeg = units::kRadPerDeg;
+// The scene is in millimetres: the arm is 250 mm across.
+constexpr double kMm = 1000.0;
+constexpr double kBarTop_C = 200.0;
+
+osg::Vec4 rgba(QColor c, float alpha = 1.0f) {
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+          static_cast<float>(c.blueF()), alpha};
+}
+
+void set_material(osg::Node* node, osg::Vec4 colour) {
+  auto* m = new osg::Material;
+  m->setDiffuse(osg::Material::FRONT_AND_BACK, colour);
+  m->setAmbient(osg::Material::FRONT_AND_BACK, colour * 0.45f);
+  m->setSpecular(osg::Material::FRONT_AND_BACK, osg::Vec4(0.25f, 0.25f, 0.25f, 1.0f));
+  m->setShininess(osg::Material::FRONT_AND_BACK, 30.0f);
+  m->setAlpha(osg::Material::FRONT_AND_BACK, colour.a());
+  node->getOrCreateStateSet()->setAttributeAndModes(m, osg::StateAttribute::ON);
+}
+
+osg::Geode* solid(osg::Shape* shape, osg::Vec4 colour) {
+  auto* d = new osg::ShapeDrawable(shape);
+  auto* hints = new osg::TessellationHints;
+  hints->setDetailRatio(1.5f);
+  d->setTessellationHints(hints);
+  auto* g = new osg::Geode;
+  g->addDrawable(d);
+  set_material(g, colour);
+  return g;
+}
+
+// A line strip whose vertices and colour change every frame.
+osg::Geometry* dynamic_lines(float width, osg::Vec4 colour, bool stipple = false) {
+  auto* g = new osg::Geometry;
+  g->setUseDisplayList(false);
+  g->setUseVertexBufferObjects(true);
+  g->setDataVariance(osg::Object::DYNAMIC);
+  g->setVertexArray(new osg::Vec3Array);
+  auto* colours = new osg::Vec4Array;
+  colours->push_back(colour);
+  g->setColorArray(colours, osg::Array::BIND_OVERALL);
+  g->addPrimitiveSet(new osg::DrawArrays(GL_LINE_STRIP, 0, 0));
+  osg::StateSet* ss = g->getOrCreateStateSet();
+  ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+  ss->setAttributeAndModes(new osg::LineWidth(width));
+  ss->setMode(GL_LINE_SMOOTH, osg::StateAttribute::ON);
+  if (stipple) ss->setAttributeAndModes(new osg::LineStipple(2, 0x00FF));
+  return g;
+}
+
+void set_points(osg::Geometry* g, const std::vector<osg::Vec3>& pts) {
+  auto* v = static_cast<osg::Vec3Array*>(g->getVertexArray());
+  v->assign(pts.begin(), pts.end());
+  v->dirty();
+  static_cast<osg::DrawArrays*>(g->getPrimitiveSet(0))->setCount(static_cast<GLsizei>(pts.size()));
+  g->dirtyBound();
+}
+
+void set_colour(osg::Geometry* g, osg::Vec4 c) {
+  auto* colours = static_cast<osg::Vec4Array*>(g->getColorArray());
+  (*colours)[0] = c;
+  colours->dirty();
+}
+
+// A point of the x–z plane (the arm's plane) at depth y.
+osg::Vec3 xz(double x, double z, double y = 0.0) {
+  return {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)};
+}
+
+osg::Matrix rotation_of(double theta_deg) {
+  // θ raises the hanging link towards +x: a rotation by −θ about +y.
+  return osg::Matrix::rotate(-theta_deg * kRadPerDeg, osg::Vec3(0, 1, 0));
+}
+
+}  // namespace
+
+double ArmView::bar_top() const {
+  return std::max(kBarTop_C, std::ceil(state_.bar_top_C / 50.0) * 50.0);
+}
+
+QColor temperature_colour(double T_C, double cold_C, double hot_C) {
+  const double f = std::clamp((T_C - cold_C) / std::max(1.0, hot_C - cold_C), 0.0, 1.0);
+  // Blue → violet → red, at constant-ish lightness so that every step reads.
+  const QColor stops[] = {QColor(40, 100, 235), QColor(150, 70, 200), QColor(230, 35, 35)};
+  const double x = f * 2.0;
+  const int i = std::min(1, static_cast<int>(x));
+  const double w = x - i;
+  auto mix = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * w)); };
+  return {mix(stops[i].red(), stops[i + 1].red()), mix(stops[i].green(), stops[i + 1].green()),
+          mix(stops[i].blue(), stops[i + 1].blue())};
+}
+
+ArmView::ArmView(QWidget* parent) : QOpenGLWidget(parent) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 260);
+  setMouseTracking(false);
+  setToolTip(
+      "Left drag: orbit · right drag: zoom · middle drag: pan · wheel: zoom · "
+      "double-click: reset view");
+}
+
+ArmView::~ArmView() {
+  makeCurrent();
+  viewer_ = nullptr;
+  window_ = nullptr;
+  doneCurrent();
+}
+
+void ArmView::set_plant(const PlantParameters& p) {
+  plant_ = p;
+  geometry_dirty_ = true;
+  update();
+}
+
+void ArmView::set_state(const ArmState& s) {
+  state_ = s;
+  update();
+}
+
+void ArmView::set_safety_limits(double max_temperature_C, double max_stress_MPa) {
+  max_temperature_C_ = max_temperature_C;
+  max_stress_MPa_ = max_stress_MPa;
+  update();
+}
+
+void ArmView::reset_view() {
+  if (manipulator_) manipulator_->home(0.0);
+  update();
+}
+
+void ArmView::initializeGL() {
+  const double dpr = devicePixelRatioF();
+  viewer_ = new osgViewer::Viewer;
+  window_ = viewer_->setUpViewerAsEmbeddedInWindow(0, 0, static_cast<int>(width() * dpr),
+                                                   static_cast<int>(height() * dpr));
+  viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
+  viewer_->getCamera()->setClearColor(osg::Vec4(0.93f, 0.95f, 0.98f, 1.0f));
+  viewer_->getCamera()->setProjectionMatrixAsPerspective(
+      30.0, std::max(1.0, static_cast<double>(width()) / std::max(1, height())), 10.0, 5000.0);
+  manipulator_ = new osgGA::TrackballManipulator;
+  manipulator_->setAllowThrow(false);
+  viewer_->setCameraManipulator(manipulator_, false);
+  build_scene();
+  viewer_->setSceneData(root_);
+  // A little from the left and above, so the joint's depth reads.
+  manipulator_->setHomePosition(osg::Vec3d(-190, -520, 150), osg::Vec3d(-15, 0, -45),
+                                osg::Vec3d(0, 0, 1));
+  manipulator_->home(0.0);
+  viewer_->realize();
+}
+
+void ArmView::resizeGL(int w, int h) {
+  if (!window_) return;
+  const double dpr = devicePixelRatioF();
+  const int pw = static_cast<int>(w * dpr);
+  const int ph = static_cast<int>(h * dpr);
+  window_->resized(0, 0, pw, ph);
+  window_->getEventQueue()->windowResize(0, 0, pw, ph);
+  viewer_->getCamera()->setViewport(0, 0, pw, ph);
+  viewer_->getCamera()->setProjectionMatrixAsPerspective(
+      30.0, static_cast<double>(pw) / std::max(1, ph), 10.0, 5000.0);
+}
+
+void ArmView::build_scene() {
+  root_ = new osg::Group;
+  static_parts_ = new osg::Group;
+  root_->addChild(static_parts_);
+  link_ = new osg::MatrixTransform;
+  ghost_ = new osg::MatrixTransform;
+  overlay_ = new osg::MatrixTransform;
+  root_->addChild(link_);
+  root_->addChild(overlay_);
+  root_->addChild(ghost_);
+  compared_ = new osg::Group;
+  root_->addChild(compared_);
+
+  auto* wire_geode = new osg::Geode;
+  glow_ = dynamic_lines(15.0f, osg::Vec4(1.0f, 0.85f, 0.1f, 0.55f));
+  osg::StateSet* glow_state = glow_->getOrCreateStateSet();
+  glow_state->setMode(GL_BLEND, osg::StateAttribute::ON);
+  glow_state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  glow_state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+  glow_state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+  wire_ = dynamic_lines(5.0f, osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
+  wire_geode->addDrawable(wire_);
+  root_->addChild(wire_geode);
+  auto* glow_geode = new osg::Geode;
+  glow_geode->addDrawable(glow_);
+  root_->addChild(glow_geode);
+
+  auto* arc_geode = new osg::Geode;
+  arc_ = dynamic_lines(2.0f, osg::Vec4(0.25f, 0.25f, 0.3f, 1.0f));
+  arc_geode->addDrawable(arc_);
+  root_->addChild(arc_geode);
+  geometry_dirty_ = true;
+}
+
+void ArmView::update_scene() {
+  const double r = plant_.coupler_radius_m * kMm;
+  const double L = plant_.link_length_m * kMm;
+  const double L0 = plant_.fixed_link_length_m * kMm;
+  if (geometry_dirty_) {
+    geometry_dirty_ = false;
+    geometry_dirty_compared_ = true;
+    static_parts_->removeChildren(0, static_parts_->getNumChildren());
+    link_->removeChildren(0, link_->getNumChildren());
+    ghost_->removeChildren(0, ghost_->getNumChildren());
+    overlay_->removeChildren(0, overlay_->getNumChildren());
+    const osg::Vec4 carbon(0.18f, 0.19f, 0.21f, 1.0f);
+    const osg::Vec4 alu(0.72f, 0.74f, 0.78f, 1.0f);
+    // Base: a wall plate with the winding wheel, then the fixed link to the joint.
+    static_parts_->addChild(solid(new osg::Box(xz(-L0 - 12.0, 0.0), 14.0f, 70.0f, 110.0f), alu));
+    static_parts_->addChild(
+        solid(new osg::Box(xz(-L0 / 2.0, 0.0, 6.0), static_cast<float>(L0), 8.0f, 8.0f), carbon));
+    auto* wheel = new osg::Cylinder(xz(-L0 + 14.0, r + 12.0, -8.0), 12.0f, 5.0f);
+    wheel->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+    static_parts_->addChild(solid(wheel, alu));
+    // The joint: coupler 1 (the SMA wire's, in front) and coupler 2 (the rigid wire's).
+    for (double y : {-8.0, 8.0}) {
+      auto* c = new osg::Cylinder(xz(0, 0, y), static_cast<float>(r), 5.0f);
+      c->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+      static_parts_->addChild(solid(c, y < 0 ? osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f) : alu));
+    }
+    auto* axle = new osg::Cylinder(xz(0, 0, 0), 1.5f, 26.0f);
+    axle->setRotation(osg::Quat(kPi / 2, osg::Vec3(1, 0, 0)));
+    static_parts_->addChild(solid(axle, carbon));
+    // The torsional spring between the couplers: a helix around the axis.
+    auto* spring_geode = new osg::Geode;
+    auto* spring = dynamic_lines(2.0f, osg::Vec4(0.55f, 0.57f, 0.6f, 1.0f));
+    std::vector<osg::Vec3> coil;
+    for (int i = 0; i <= 200; ++i) {
+      const double a = i / 200.0 * 6.0 * 2 * kPi;
+      coil.push_back(xz(0.55 * r * std::cos(a), 0.55 * r * std::sin(a), -5.0 + 10.0 * i / 200.0));
+    }
+    set_points(spring, coil);
+    spring_geode->addDrawable(spring);
+    static_parts_->addChild(spring_geode);
+    // End-stop marks at θ_min and θ_max.
+    for (double th : {plant_.theta_min_rad, plant_.theta_max_rad}) {
+      auto* stop = new osg::MatrixTransform(rotation_of(th / kRadPerDeg));
+      stop->addChild(solid(new osg::Box(xz(0, -r - 26.0, -14.0), 3.0f, 3.0f, 16.0f),
+                           osg::Vec4(0.8f, 0.2f, 0.2f, 1.0f)));
+      static_parts_->addChild(stop);
+    }
+    // The moving link hangs from the joint; the ghost shows where θ_d would put it.
+    link_->addChild(
+        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 9.0f, 9.0f, static_cast<float>(L)), carbon));
+    link_->addChild(
+        solid(new osg::Sphere(xz(0, -L, 2.0), 7.0f), osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f)));
+    osg::Geode* ghost =
+        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)),
+              osg::Vec4(1.0f, 0.55f, 0.1f, 0.3f));
+    osg::StateSet* ss = ghost->getOrCreateStateSet();
+    ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+    ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    ghost_->addChild(ghost);
+    // A pinned run's arm: grey and translucent, behind the live one.
+    osg::Geode* pinned =
+        solid(new osg::Box(xz(0, -L / 2.0, 14.0), 8.0f, 8.0f, static_cast<float>(L)),
+              osg::Vec4(0.45f, 0.45f, 0.5f, 0.35f));
+    osg::StateSet* ps = pinned->getOrCreateStateSet();
+    ps->setMode(GL_BLEND, osg::StateAttribute::ON);
+    ps->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ps->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+    ps->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+    overlay_->addChild(pinned);
+  }
+
+  link_->setMatrix(rotation_of(state_.theta_deg));
+  const bool has_ref = std::isfinite(state_.theta_ref_deg);
+  ghost_->setNodeMask(has_ref ? ~0u : 0u);
+  if (has_ref) ghost_->setMatrix(rotation_of(state_.theta_ref_deg));
+  // Compared arms: rebuilt when their number or colours change, turned every frame.
+  std::vector<QColor> colours;
+  for (const ComparedArm& c : state_.compared) colours.push_back(c.colour);
+  if (colours != compared_colours_ || geometry_dirty_compared_) {
+    geometry_dirty_compared_ = false;
+    compared_colours_ = colours;
+    compared_->removeChildren(0, compared_->getNumChildren());
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+      auto* t = new osg::MatrixTransform;
+      osg::Vec4 c = rgba(colours[i]);
+      c.a() = 0.45f;
+      // Each a little behind the live arm, so they do not fight for the same pixels.
+      osg::Geode* arm = solid(new osg::Box(xz(0, -L / 2.0, 12.0 + 6.0 * static_cast<double>(i)),
+                                           7.0f, 7.0f, static_cast<float>(L)),
+                              c);
+      osg::StateSet* st = arm->getOrCreateStateSet();
+      st->setMode(GL_BLEND, osg::StateAttribute::ON);
+      st->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+      st->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
+      st->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+      t->addChild(arm);
+      compared_->addChild(t);
+    }
+  }
+  for (std::size_t i = 0; i < state_.compared.size(); ++i) {
+    auto* t = static_cast<osg::MatrixTransform*>(compared_->getChild(static_cast<unsigned>(i)));
+    const double theta = state_.compared[i].theta_deg;
+    t->setNodeMask(std::isfinite(theta) ? ~0u : 0u);
+    if (std::isfinite(theta)) t->setMatrix(rotation_of(theta));
+  }
+  const bool has_overlay = std::isfinite(state_.overlay_theta_deg);
+  overlay_->setNodeMask(has_overlay ? ~0u : 0u);
+  if (has_overlay) overlay_->setMatrix(rotation_of(state_.overlay_theta_deg));
+
+  // The wire: from the winding wheel along the fixed link to the top of coupler 1, then
+  // wrapped around it down to its anchor, which turns with the link (angle θ from +x).
+  std::vector<osg::Vec3> wire;
+  const double y = -11.0;
+  const double wheel_x = -L0 + 14.0;
+  const double wheel_z = r + 12.0;
+  for (int i = 0; i <= 24; ++i) {  // half a turn around the wheel, top to bottom
+    const double a = kPi / 2 + kPi * i / 24.0;
+    wire.push_back(xz(wheel_x + 12.5 * std::cos(a), wheel_z + 12.5 * std::sin(a), y));
+  }
+  wire.push_back(xz(0.0, r + 0.5, y));
+  const double anchor = state_.theta_deg * kRadPerDeg;  // from +x towards +z
+  const int n = 24;
+  for (int i = 1; i <= n; ++i) {
+    const double a = kPi / 2 + (anchor - kPi / 2) * i / n;
+    wire.push_back(xz((r + 0.6) * std::cos(a), (r + 0.6) * std::sin(a), y));
+  }
+  set_points(wire_, wire);
+  const bool hot = state_.temperature_C > max_temperature_C_;
+  const bool overstressed = state_.stress_MPa > max_stress_MPa_;
+  // The wire keeps its temperature's colour; over the safe temperature it glows yellow,
+  // over the safe stress it is drawn dashed.
+  set_colour(wire_, rgba(temperature_colour(state_.temperature_C, plant_.T_amb_C, bar_top())));
+  osg::StateSet* wire_state = wire_->getOrCreateStateSet();
+  if (overstressed) {
+    wire_state->setAttributeAndModes(new osg::LineStipple(3, 0x3F3F), osg::StateAttribute::ON);
+  } else {
+    wire_state->setMode(GL_LINE_STIPPLE, osg::StateAttribute::OFF);
+  }
+  set_points(glow_, wire);
+  glow_->setNodeMask(hot ? ~0u : 0u);
+
+  // The angle arc, from straight down to the link, in front of the joint.
+  std::vector<osg::Vec3> arc;
+  const double R = 42.0;
+  arc.push_back(xz(0, -R - 14.0, -14.0));
+  arc.push_back(xz(0, 0, -14.0));
+  const int m = std::max(2, static_cast<int>(std::abs(state_.theta_deg) / 2.0));
+  for (int i = 0; i <= m; ++i) {
+    const double a = -kPi / 2 + state_.theta_deg * kRadPerDeg * i / m;
+    arc.push_back(xz(R * std::cos(a), R * std::sin(a), -14.0));
+  }
+  set_points(arc_, arc);
+}
+
+void ArmView::paintGL() {
+  if (!viewer_) return;
+  // Qt renders into its own framebuffer object, whose id changes on resize.
+  window_->setDefaultFboId(defaultFramebufferObject());
+  update_scene();
+  viewer_->frame();
+  draw_overlay();
+}
+
+void ArmView::draw_overlay() {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  // Presentation: the readouts, the bar and the notes all larger, laid out in a widget
+  // `text_scale_` times smaller.
+  p.scale(text_scale_, text_scale_);
+  const int W = static_cast<int>(width() / text_scale_);
+  const int H = static_cast<int>(height() / text_scale_);
+  QFont big = font();
+  big.setPointSizeF(12.5);
+  big.setBold(true);
+  QFont small = font();
+  small.setPointSizeF(9.0);
+
+  // Readouts, top left, on a light panel so they read over the model, left of the colour
+  // bar (at x = W − 58 and its labels): in a narrow view V goes to the line of t.
+  const QString T_sigma = QString("T = %1 °C   σ = %2 MPa")
+                              .arg(state_.temperature_C, 0, 'f', 1)
+                              .arg(state_.stress_MPa, 0, 'f', 0);
+  const QString volts = QString("V = %1 V").arg(state_.voltage_V, 0, 'f', 2);
+  const QString time = QString("t = %1 s").arg(state_.t_s, 0, 'f', 1);
+  const QFontMetrics small_metrics(small);
+  const int room = W - 62 - 12;  // from the text's left to the bar
+  const bool one_line =
+      small_metrics.horizontalAdvance(T_sigma + "   " + volts) <= std::min(room, 288);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 190));
+  const int compared_lines = static_cast<int>(state_.compared.size());
+  p.drawRoundedRect(
+      QRect(4, 4, std::clamp(room + 4, 160, 300),
+            (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
+      6, 6);
+  p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
+  p.setFont(big);
+  p.drawText(QPoint(12, 24),
+             state_.own_label.isEmpty()
+                 ? QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1)
+                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_label));
+  if (std::isfinite(state_.theta_ref_deg)) {
+    p.setPen(QColor(215, 105, 0));
+    p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
+  }
+  p.setFont(small);
+  p.setPen(QColor(40, 40, 40));
+  p.drawText(QPoint(12, 68), one_line ? T_sigma + "   " + volts : T_sigma);
+  p.drawText(QPoint(12, 86), one_line ? time : volts + "   " + time);
+  if (std::isfinite(state_.overlay_theta_deg)) {
+    p.setPen(QColor(100, 100, 110));
+    p.drawText(QPoint(12, 104),
+               QString("pinned run: θ = %1°").arg(state_.overlay_theta_deg, 0, 'f', 1));
+  }
+  // The compared runs' angles, each in its colour, under the rest.
+  int y = std::isfinite(state_.overlay_theta_deg) ? 122 : 104;
+  QFont mid = big;
+  mid.setPointSizeF(10.5);
+  p.setFont(mid);
+  for (const ComparedArm& c : state_.compared) {
+    p.setPen(c.colour.darker(115));
+    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.label));
+    y += 18;
+  }
+
+  // Colour bar with °C labels, right edge.
+  const int bar_w = 14;
+  const int top = 30;
+  const int bottom = H - 40;
+  const int x = W - bar_w - 44;
+  const double cold = plant_.T_amb_C;
+  const double hot = bar_top();
+  QLinearGradient grad(0, bottom, 0, top);
+  for (int i = 0; i <= 10; ++i) {
+    grad.setColorAt(i / 10.0, temperature_colour(cold + (hot - cold) * i / 10.0, cold, hot));
+  }
+  p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
+  p.setPen(QColor(90, 90, 90));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(QRect(x, top, bar_w, bottom - top));
+  auto y_of = [&](double T) {
+    return bottom -
+           static_cast<int>((std::clamp(T, cold, hot) - cold) / (hot - cold) * (bottom - top));
+  };
+  p.setFont(small);
+  std::vector<double> ticks{cold};
+  const double step = hot > 300.0 ? 100.0 : 50.0;
+  for (double T = step; T <= hot + 1e-9; T += step) ticks.push_back(T);
+  for (double T : ticks) {
+    if (T < cold || (T != cold && T - cold < 0.06 * (hot - cold))) continue;
+    const int y = y_of(T);
+    p.drawLine(x + bar_w, y, x + bar_w + 4, y);
+    p.drawText(QPoint(x + bar_w + 6, y + 4), QString("%1").arg(T, 0, 'f', 0));
+  }
+  p.drawText(QPoint(x - 8, top - 10), "wire °C");
+  // Safe limit and the current temperature on the bar.
+  p.setPen(QPen(QColor(200, 0, 0), 2));
+  p.drawLine(x - 4, y_of(max_temperature_C_), x + bar_w + 4, y_of(max_temperature_C_));
+  const int yt = y_of(state_.temperature_C);
+  QPolygon tri;
+  tri << QPoint(x - 2, yt) << QPoint(x - 10, yt - 5) << QPoint(x - 10, yt + 5);
+  p.setBrush(Qt::black);
+  p.setPen(Qt::NoPen);
+  p.drawPolygon(tri);
+
+  if (labels_) draw_part_labels(p, W);
+
+  // Warnings, bottom left.
+  const QStringList warnings = this->warnings();
+  // A note, not a warning: the actuator saturates (the paper's start-up sits at 10 V).
+  QStringList notes;
+  if (std::isfinite(state_.command_V) && std::abs(state_.command_V - state_.voltage_V) > 1e-3) {
+    notes << QString("Saturated at %1 V: the controller asks %2 V")
+                 .arg(state_.voltage_V, 0, 'f', 1)
+                 .arg(state_.command_V, 0, 'f', 1);
+  }
+  // One line per warning, stacked from the bottom, each as wide as its text.
+  QFont wf = font();
+  wf.setBold(true);
+  wf.setPointSizeF(10.0);
+  p.setFont(wf);
+  int y_box = H - 34;
+  std::vector<std::pair<QString, QColor>> lines;
+  for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
+  for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
+  for (const auto& [text, colour] : lines) {
+    const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
+    const QRect box(8, y_box, std::min(W - 70, text_w), 26);
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    p.drawRoundedRect(box, 5, 5);
+    p.setPen(Qt::white);
+    p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
+               p.fontMetrics().elidedText(text, Qt::ElideRight, box.width() - 10));
+    y_box -= 30;
+  }
+}
+
+QStringList ArmView::warnings() const {
+  QStringList out;
+  const double lo = plant_.theta_min_rad / kRadPerDeg;
+  const double hi = plant_.theta_max_rad / kRadPerDeg;
+  if (std::isfinite(state_.theta_ref_deg) &&
+      (state_.theta_ref_deg > hi || state_.theta_ref_deg < lo)) {
+    out << QString("θ_d %1° is beyond the end stop at %2°: the arm cannot reach it")
+               .arg(state_.theta_ref_deg, 0, 'f', 0)
+               .arg(state_.theta_ref_deg > hi ? hi : lo, 0, 'f', 0);
+  }
+  if (state_.theta_deg > hi + 0.5 || state_.theta_deg < lo - 0.5) {
+    out << QString("θ = %1° is through an end stop: the parameters are not physical")
+               .arg(state_.theta_deg, 0, 'f', 0);
+  }
+  if (state_.temperature_C > max_temperature_C_) {
+    out << QString("Wire above %1 °C (glowing)").arg(max_temperature_C_, 0, 'f', 0);
+  }
+  if (state_.stress_MPa > max_stress_MPa_) {
+    out << QString("Wire stress above %1 MPa (dashed)").arg(max_stress_MPa_, 0, 'f', 0);
+  }
+  return out;
+}
+
+void ArmView::set_text_scale(double scale) {
+  text_scale_ = std::clamp(scale, 1.0, 2.5);
+  update();
+}
+
+void ArmView::set_part_labels(bool on) {
+  labels_ = on;
+  update();
+}
+
+std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
+  const osg::Camera* cam = viewer_ ? viewer_->getCamera() : nullptr;
+  if (!cam || !cam->getViewport()) return std::nullopt;
+  const osg::Vec3d eye = world * cam->getViewMatrix();
+  if (eye.z() >= 0.0) return std::nullopt;  // behind the camera
+  const osg::Vec3d w = world * (cam->getViewMatrix() * cam->getProjectionMatrix() *
+                                cam->getViewport()->computeWindowMatrix());
+  const double dpr = devicePixelRatioF();
+  return QPointF(w.x() / dpr, height() - w.y() / dpr);
+}
+
+void ArmView::draw_part_labels(QPainter& p, int W) {
+  const double r = plant_.coupler_radius_m * kMm;
+  const double L = plant_.link_length_m * kMm;
+  const double L0 = plant_.fixed_link_length_m * kMm;
+  auto turned = [](const osg::Vec3& v, double theta_deg) { return v * rotation_of(theta_deg); };
+  struct Label {
+    osg::Vec3 at;
+    QString text;
+    QPointF offset;  ///< From the point to the text, px.
+  };
+  std::vector<Label> labels = {
+      {xz(-L0 * 0.45, r + 0.5, -11.0), "SMA wire", {-20, -16}},
+      {xz(0, 0, 0), "torsion spring, couplers", {14, 30}},
+      {turned(xz(0, -r - 26.0, -14.0), plant_.theta_max_rad / kRadPerDeg), "end stop", {10, 4}},
+      {turned(xz(0, -L * 0.75, 2.0), state_.theta_deg), "moving link (θ)", {12, 0}},
+  };
+  if (std::isfinite(state_.theta_ref_deg)) {
+    labels.push_back({turned(xz(0, -L, 14.0), state_.theta_ref_deg), "θ_d (target)", {10, 14}});
+  }
+  QFont f = font();
+  f.setPointSizeF(8.5);
+  p.setFont(f);
+  for (const Label& l : labels) {
+    auto at = project(l.at);
+    if (!at) continue;
+    *at /= text_scale_;  // the painter is scaled
+    QPointF text_at = *at + l.offset;
+    const int text_w = p.fontMetrics().horizontalAdvance(l.text);
+    // Clear of the colour bar on the right: such a label goes to the left of its part.
+    if (text_at.x() + text_w > W - 70) {
+      text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
+    }
+    p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
+    p.drawLine(*at, text_at + QPointF(text_at.x() < at->x() ? text_w : 0, 0));
+    const QRectF box =
+        p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(text_at.toPoint());
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 200));
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(QColor(40, 40, 50));
+    p.drawText(text_at, l.text);
+  }
+}
+
+namespace {
+int osg_button(Qt::MouseButton b) {
+  switch (b) {
+    case Qt::LeftButton:
+      return 1;
+    case Qt::MiddleButton:
+      return 2;
+    case Qt::RightButton:
+      return 3;
+    default:
+      return 0;
+  }
+}
+}  // namespace
+
+// Mouse position in the framebuffer's pixels, as OSG's event queue wants it.
+static std::pair<float, float> device_point(const QMouseEvent* e, double dpr) {
+  return {static_cast<float>(e->x() * dpr), static_cast<float>(e->y() * dpr)};
+}
+
+void ArmView::mousePressEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseButtonPress(x, y, osg_button(e->button()));
+  update();
+}
+
+void ArmView::mouseReleaseEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseButtonRelease(x, y, osg_button(e->button()));
+  update();
+}
+
+void ArmView::mouseMoveEvent(QMouseEvent* e) {
+  if (!window_) return;
+  const auto [x, y] = device_point(e, devicePixelRatioF());
+  window_->getEventQueue()->mouseMotion(x, y);
+  update();
+}
+
+void ArmView::mouseDoubleClickEvent(QMouseEvent*) { reset_view(); }
+
+void ArmView::wheelEvent(QWheelEvent* e) {
+  if (!window_) return;
+  window_->getEventQueue()->mouseScroll(e->angleDelta().y() > 0
+                                            ? osgGA::GUIEventAdapter::SCROLL_UP
+                                            : osgGA::GUIEventAdapter::SCROLL_DOWN);
+  update();
+}
+
+}  // namespace smarm::ui

@@ -1,0 +1,43 @@
+// The scenario document of the window: the file its settings came from or went to, whether
+// they changed since (the title's `*`), and the recent files (kept in QSettings).
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include "core/scenario/scenario.hpp"
+
+namespace smarm::ui {
+
+class ScenarioFile : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ScenarioFile(const Scenario& opened, QObject* parent = nullptr);
+
+  /// Reads a scenario file; throws ScenarioError (naming the file) and changes nothing.
+  Scenario open(const QString& path);
+  /// Writes `s` whole or not at all (its name from the file when it has none); throws
+  /// FileError. Returns what was written.
+  Scenario save(const QString& path, const Scenario& s);
+  /// A preset (not a file) replaced the settings: Save will ask where.
+  void opened_preset(const Scenario& s);
+
+  const QString& path() const { return path_; }
+  const Scenario& saved() const { return saved_; }
+  bool modified(const Scenario& current) const { return !(current == saved_); }
+
+  QStringList recent() const;
+
+ signals:
+  void recent_changed();
+
+ private:
+  void add_recent(const QString& path);
+
+  QString path_;
+  Scenario saved_;
+};
+
+}  // namespace smarm::ui

@@ -1,0 +1,131 @@
+// Runs the Simulator on its own thread. The GUI never touches the simulator: it calls the
+// slots below through queued connections (QMetaObject::invokeMethod), which Qt delivers on
+// the worker thread between two integration chunks, so every change applies at a step
+// boundary from the current simulated time. Samples travel back through a SampleBuffer.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <limits>
+#include <memory>
+
+#include "core/scenario/scenario.hpp"
+#include "core/sim/simulator.hpp"
+#include "ui/session/sample_buffer.hpp"
+
+namespace smarm::ui {
+
+/// What the status bar shows; sent after every chunk.
+struct WorkerStatus {
+  double sim_time_s = 0.0;
+  double achieved_factor = 0.0;  ///< Simulated seconds per wall second, recent average.
+  double requested_factor = 1.0;
+  long solver_steps = 0;
+  bool running = false;
+};
+
+class SimulationWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `buffer` must outlive the worker. Throws ScenarioError for an invalid scenario.
+  SimulationWorker(const Scenario& scenario, SampleBuffer* buffer, QObject* parent = nullptr);
+  ~SimulationWorker() override;
+
+  /// The scenario as the simulator has it now (call on the worker thread, or when stopped).
+  const Scenario& scenario() const;
+  /// Where the compared controllers' samples go (Compare mode): one buffer each, at most
+  /// kMaxCompared − 1, owned by the caller. Call before the thread starts.
+  void set_comparison_buffers(std::vector<SampleBuffer*> buffers);
+
+ public slots:
+  void start_timer();  ///< Call once on the worker thread.
+  void set_running(bool running);
+  void set_speed(double factor);  ///< 0.1× … 100× real time.
+  /// Off (the default): running stops at the scenario's duration_s, with `reached_end`.
+  void set_run_past_end(bool on) { run_past_end_ = on; }
+  /// Running pauses at t_s (a lesson's "run to"), with `stopped_at`; NaN: no such stop.
+  void set_stop_at(double t_s) { stop_at_s_ = t_s; }
+  void step_once(double dt_s);  ///< Advances by dt_s while paused.
+  void reset();
+  void run_until(double t_s);  ///< As fast as it can, then pauses (screenshots, tests).
+  void load_scenario(const smarm::Scenario& scenario);
+  void set_plant_parameters(const smarm::PlantParameters& p);
+  void set_reference(const smarm::SignalSpec& reference);
+  /// Same type: new gains, the state carries on; another type: a bumpless switch.
+  void set_controller(const smarm::ControllerSettings& c);
+  void set_actuator(const smarm::ActuatorSettings& a);
+  /// Applies the settings of `s` (controller, actuator, plant, reference) live, from the current
+  /// time, as one change: one `applied` signal (an undo or redo of the window).
+  void apply_settings(const smarm::Scenario& s);
+  /// Compare mode: these controllers run beside the scenario's own, each on an identical
+  /// plant with the identical reference, in lock step; all restart at t = 0. Empty: back to
+  /// one run (the scenario's goes on).
+  void set_comparison(const std::vector<smarm::ControllerSettings>& others);
+  /// A compared controller's settings, live (index into the list of set_comparison()).
+  void set_compared_controller(int index, const smarm::ControllerSettings& c);
+
+ signals:
+  void status(const smarm::ui::WorkerStatus& status);
+  /// The solver failed: the run is paused, the message says when and why.
+  void failed(const QString& message);
+  /// A change was refused (it names the key); nothing changed.
+  void rejected(const QString& message);
+  /// The simulator was rebuilt or reset: the GUI should forget the samples it has.
+  void restarted(const smarm::Scenario& scenario);
+  /// Running reached the scenario's duration and stopped there.
+  void reached_end(double t_s);
+  /// Running reached the time set_stop_at() asked for, and paused there.
+  void stopped_at(double t_s);
+  /// A change was applied (gains, parameters, reference): what the simulator now runs.
+  void applied(const smarm::Scenario& scenario, double t_s);
+
+ private:
+  void tick();
+  void advance(double target_s);
+  void emit_status();
+  /// Pauses and reports a failure (with the simulated time for a solver failure).
+  void pause_on(const std::exception& e);
+  template <typename F>
+  void apply(F&& change);
+
+  /// The settings now run, with the compare list (the scenario's own controller first) in
+  /// Compare mode: what `restarted` and `applied` report.
+  Scenario current() const;
+  /// Whether the comparison stays valid with `candidate`'s settings; emits `rejected` if not.
+  bool comparison_accepts(const Scenario& candidate);
+  /// Replaces the companions by `others` on `base` (nothing changes on failure, `rejected`).
+  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others);
+  /// Runs the companions up to the main simulator's time, in lock step.
+  void advance_companions();
+  void restart_companions();
+  /// The same change on every companion (plant, reference, actuator: the shared parts).
+  template <typename F>
+  void on_companions(F&& change);
+
+  std::unique_ptr<Simulator> sim_;
+  bool run_past_end_ = false;
+  double stop_at_s_ = std::numeric_limits<double>::quiet_NaN();
+  SampleBuffer* buffer_;
+  std::vector<SampleBuffer*> compare_buffers_;
+  std::vector<std::unique_ptr<Simulator>> companions_;
+  QTimer* timer_ = nullptr;
+  QElapsedTimer wall_;
+  double last_wall_s_ = 0.0;
+  double speed_ = 1.0;
+  bool running_ = false;
+  double achieved_ = 0.0;
+  std::vector<Sample> scratch_;
+};
+
+}  // namespace smarm::ui
+
+Q_DECLARE_METATYPE(smarm::ui::WorkerStatus)
+Q_DECLARE_METATYPE(smarm::Scenario)
+Q_DECLARE_METATYPE(smarm::ActuatorSettings)
+Q_DECLARE_METATYPE(smarm::PlantParameters)
+Q_DECLARE_METATYPE(smarm::SignalSpec)
+Q_DECLARE_METATYPE(smarm::ControllerSettings)
+Q_DECLARE_METATYPE(std::vector<smarm::ControllerSettings>)

@@ -1,0 +1,1695 @@
+#include "ui/window/main_window.hpp"
+
+#include <qwt_global.h>
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGuiApplication>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QPushButton>
+#include <QScreen>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <osg/Version>
+
+#include "core/base/file_io.hpp"
+#include "core/io/csv.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/solve/cvode_integrator.hpp"
+#include "core/study/compare.hpp"
+#include "smarm_version.hpp"
+#include "ui/panels/compare_dock.hpp"
+#include "ui/panels/control_dock.hpp"
+#include "ui/panels/export_dialog.hpp"
+#include "ui/panels/lesson_panel.hpp"
+#include "ui/scene/arm_view.hpp"
+#include "ui/widgets/parameter_editor.hpp"
+
+// The help and the icon are compiled into this static library: a program linking it (the
+// workbench, a test) must register them once.
+static void init_resources_once() { Q_INIT_RESOURCE(resources); }
+
+namespace smarm::ui {
+namespace {
+
+void init_resources() {
+  static const bool done = (init_resources_once(), true);
+  (void)done;
+}
+
+constexpr int kFrameInterval_ms = 16;  // redraw at up to 60 fps
+constexpr double kStep_s = 0.1;        // what Step advances while paused
+
+double speed_of(int pos) { return 0.1 * std::pow(1000.0, pos / 100.0); }
+int pos_of(double speed) {
+  return static_cast<int>(std::lround(100.0 * std::log10(speed / 0.1) / 3.0));
+}
+
+QString speed_text(double s) {
+  return s < 1.0 ? QString("%1×").arg(s, 0, 'f', 2) : QString("%1×").arg(s, 0, 'f', s < 10 ? 1 : 0);
+}
+
+}  // namespace
+
+MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
+    : QMainWindow(parent), scenario_(scenario) {
+  base_point_size_ = QApplication::font().pointSizeF();
+  file_ = new ScenarioFile(scenario, this);
+  undo_ = new SettingsUndo(
+      [this](const Scenario& s, bool restart) {
+        if (restart) {
+          post([s](SimulationWorker& w) { w.load_scenario(s); });
+        } else {
+          post([s](SimulationWorker& w) { w.apply_settings(s); });
+        }
+      },
+      this);
+  worker_ = new SimulationWorker(scenario, &buffer_);
+  std::vector<SampleBuffer*> companion_buffers;
+  for (std::size_t i = 0; i < kCompanions; ++i) {
+    compare_buffers_[i] = std::make_unique<SampleBuffer>(kBufferSamples);
+    compare_histories_[i] = std::make_shared<RunHistory>();
+    companion_buffers.push_back(compare_buffers_[i].get());
+  }
+  worker_->set_comparison_buffers(std::move(companion_buffers));
+  worker_->moveToThread(&thread_);
+  connect(worker_, &SimulationWorker::status, this, &MainWindow::on_status);
+  connect(worker_, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
+  connect(worker_, &SimulationWorker::applied, this, &MainWindow::on_applied);
+  connect(worker_, &SimulationWorker::failed, this, &MainWindow::on_failed);
+  connect(worker_, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
+  connect(worker_, &SimulationWorker::stopped_at, this, [this](double t_s) {
+    set_running(false);
+    statusBar()->showMessage(
+        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
+  });
+  connect(worker_, &SimulationWorker::reached_end, this, [this](double t_s) {
+    set_running(false);
+    statusBar()->showMessage(
+        QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
+                "Simulation ▸ Run past the end")
+            .arg(t_s, 0, 'g', 6),
+        10000);
+  });
+  thread_.setObjectName("simulation");
+  thread_.start();
+  post([](SimulationWorker& w) { w.start_timer(); });
+  // A scenario with a compare list opens in Compare mode.
+  if (!scenario.compare.empty())
+    post([scenario](SimulationWorker& w) { w.load_scenario(scenario); });
+  metrics_clock_.start();
+
+  build_layout();
+  build_actions();
+  compare_->set_metrics_from_silently(scenario_.metrics_from_s);
+  show_scenario(scenario_);
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
+
+  qApp->installEventFilter(this);
+  frame_timer_ = new QTimer(this);
+  connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
+  frame_timer_->start(kFrameInterval_ms);
+  fps_clock_.start();
+  set_running(start_running);
+}
+
+MainWindow::~MainWindow() {
+  frame_timer_->stop();
+  plots_->close_pop_outs();  // their plots go back, to be deleted with the window
+  // The worker and its timer belong to the simulation thread: delete them there.
+  SimulationWorker* w = worker_;
+  QMetaObject::invokeMethod(
+      w, [w] { delete w; }, Qt::BlockingQueuedConnection);
+  worker_ = nullptr;
+  thread_.quit();
+  thread_.wait();
+}
+
+template <typename F>
+void MainWindow::post(F&& f) {
+  SimulationWorker* w = worker_;
+  QMetaObject::invokeMethod(
+      w, [w, f = std::forward<F>(f)]() mutable { f(*w); }, Qt::QueuedConnection);
+}
+
+void MainWindow::build_layout() {
+  arm_ = new ArmView;
+  plots_ = new PlotPanel(&history_);
+  auto* left = new QSplitter(Qt::Vertical);
+  scene_side_ = left;
+  left->addWidget(arm_);
+  left->addWidget(plots_->xy_widget());
+  left->setStretchFactor(0, 3);
+  left->setStretchFactor(1, 2);
+  // The plots with the history scrubber under them.
+  auto* right = new QWidget;
+  plot_side_ = right;
+  auto* rl = new QVBoxLayout(right);
+  rl->setContentsMargins(0, 0, 0, 0);
+  rl->setSpacing(2);
+  rl->addWidget(plots_, 1);
+  auto* scrub_row = new QHBoxLayout;
+  play_button_ = new QPushButton("▶ Play");
+  play_button_->setToolTip(
+      "Replay: play the log through the 3D view and the plots at the set speed");
+  play_button_->setCheckable(true);
+  play_button_->setVisible(false);
+  scrub_row->addWidget(play_button_);
+  scrub_row->addWidget(new QLabel("History"));
+  scrubber_ = new QSlider(Qt::Horizontal);
+  scrubber_->setRange(0, 10000);
+  scrubber_->setValue(10000);
+  scrubber_->setToolTip(
+      "Drag to look back through the run: the 3D view shows the arm then and the "
+      "plots mark the time");
+  scrub_row->addWidget(scrubber_, 1);
+  scrub_label_ = new QLabel("live");
+  scrub_label_->setMinimumWidth(90);
+  scrub_row->addWidget(scrub_label_);
+  live_button_ = new QPushButton("Back to live");
+  live_button_->setToolTip("Stop looking back: the view and plots follow the simulation again");
+  live_button_->setEnabled(false);
+  scrub_row->addWidget(live_button_);
+  rl->addLayout(scrub_row);
+  connect(scrubber_, &QSlider::sliderMoved, this, [this](int pos) {
+    const auto& s = history_.samples();
+    if (s.empty()) return;
+    scrub_to(s.front().t_s + (s.back().t_s - s.front().t_s) * pos / 10000.0);
+  });
+  connect(live_button_, &QPushButton::clicked, this, &MainWindow::resume_live);
+  connect(play_button_, &QPushButton::toggled, this, &MainWindow::set_replay_playing);
+
+  auto* centre = new QSplitter(Qt::Horizontal);
+  centre->addWidget(left);
+  centre->addWidget(right);
+  centre->setStretchFactor(0, 4);
+  centre->setStretchFactor(1, 5);
+  centre->setChildrenCollapsible(false);
+  setCentralWidget(centre);
+
+  controls_ = new ControlDock;
+  parameters_ = new ParameterEditor;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(controls_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  compare_ = new CompareDock;
+  auto* compare_scroll = new QScrollArea;
+  compare_scroll->setWidget(compare_);
+  compare_scroll->setWidgetResizable(true);
+  compare_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  auto* tabs = new QTabWidget;
+  settings_tabs_ = tabs;
+  tabs->addTab(scroll, "Controls");
+  tabs->addTab(parameters_, "Plant parameters");
+  tabs->addTab(compare_scroll, "Compare");
+  tabs->setTabToolTip(2, "Two to four controllers side by side, with their metrics");
+  auto* dock = new QDockWidget("Settings", this);
+  dock->setObjectName("settings");
+  dock->setWidget(tabs);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  settings_dock_ = dock;
+  fit_dock_width();
+
+  lesson_panel_ = new LessonPanel;
+  lesson_dock_ = new QDockWidget("Lesson", this);
+  lesson_dock_->setObjectName("lesson");
+  lesson_dock_->setWidget(lesson_panel_);
+  lesson_dock_->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                            QDockWidget::DockWidgetClosable);
+  addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
+  lesson_dock_->hide();
+  connect(lesson_panel_, &LessonPanel::next_requested, this, &MainWindow::lesson_next);
+  connect(lesson_panel_, &LessonPanel::back_requested, this, &MainWindow::lesson_back);
+  connect(lesson_panel_, &LessonPanel::close_requested, this, &MainWindow::close_lesson);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
+    post([a](SimulationWorker& w) { w.set_actuator(a); });
+  });
+  connect(controls_, &ControlDock::controller_changed, this, [this](const ControllerSettings& c) {
+    post([c](SimulationWorker& w) { w.set_controller(c); });
+  });
+  connect(controls_, &ControlDock::reference_changed, this,
+          [this](const SignalSpec& r) { post([r](SimulationWorker& w) { w.set_reference(r); }); });
+  connect(controls_, &ControlDock::ambient_changed, this, [this](double T) {
+    PlantParameters p = scenario_.plant;
+    p.T_amb_C = T;
+    send_plant(p);
+  });
+  connect(controls_, &ControlDock::latent_heat_changed, this, [this](bool on) {
+    PlantParameters p = scenario_.plant;
+    p.latent_heat = on;
+    send_plant(p);
+  });
+  connect(controls_, &ControlDock::branch_rule_changed, this, [this](BranchRule rule) {
+    PlantParameters p = scenario_.plant;
+    p.branch_rule = rule;
+    send_plant(p);
+  });
+  connect(controls_, &ControlDock::safety_changed, this, [this](const SafetyLimits& l) {
+    plots_->set_safety_limits(l);
+    arm_->set_safety_limits(l.max_temperature_C, l.max_stress_MPa);
+  });
+  connect(parameters_, &ParameterEditor::parameters_changed, this, &MainWindow::send_plant);
+  connect(compare_, &CompareDock::controller_changed, this,
+          [this](int index, const ControllerSettings& c) {
+            if (index == 0) {
+              post([c](SimulationWorker& w) { w.set_controller(c); });
+            } else {
+              post([index, c](SimulationWorker& w) { w.set_compared_controller(index - 1, c); });
+            }
+          });
+  connect(compare_, &CompareDock::comparison_requested, this, &MainWindow::set_comparison);
+  connect(compare_, &CompareDock::metrics_from_changed, this, [this] { update_compare_metrics(); });
+  connect(compare_, &CompareDock::refused, this, &MainWindow::on_rejected);
+
+  status_time_ = new QLabel;
+  status_factor_ = new QLabel;
+  status_steps_ = new QLabel;
+  status_fps_ = new QLabel;
+  status_fps_->setObjectName("frame_rate");
+  for (QLabel* l : {status_time_, status_factor_, status_steps_, status_fps_}) {
+    l->setMinimumWidth(150);
+    statusBar()->addPermanentWidget(l);
+  }
+  status_record_ = new QLabel;
+  status_record_->setStyleSheet("color: #c81e1e; font-weight: bold");
+  status_record_->setVisible(false);
+  statusBar()->addPermanentWidget(status_record_);
+}
+
+void MainWindow::build_actions() {
+  auto* bar = addToolBar("Run");
+  bar->setObjectName("run");
+  bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  run_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Run");
+  run_->setCheckable(true);
+  run_->setShortcut(Qt::Key_Space);
+  run_->setToolTip("Run or pause the simulation (Space)");
+  connect(run_, &QAction::toggled, this, &MainWindow::set_running);
+  step_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekForward), "Step");
+  step_->setShortcut(Qt::Key_S);
+  step_->setToolTip(QString("Advance %1 s while paused (S)").arg(kStep_s));
+  connect(step_, &QAction::triggered, this, [this] {
+    if (!status_.running) post([](SimulationWorker& w) { w.step_once(kStep_s); });
+  });
+  reset_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), "Reset");
+  reset_->setShortcut(QKeySequence("Ctrl+R"));
+  reset_->setToolTip("Back to t = 0 with the current settings (Ctrl+R)");
+  connect(reset_, &QAction::triggered, this, &MainWindow::reset_run);
+  QPixmap dot(32, 32);
+  dot.fill(Qt::transparent);
+  {
+    QPainter p(&dot);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(200, 30, 30));
+    p.drawEllipse(QRectF(5, 5, 22, 22));
+  }
+  record_ = bar->addAction(QIcon(dot), "Record");
+  record_->setCheckable(true);
+  record_->setShortcut(QKeySequence("Ctrl+Shift+R"));
+  record_->setToolTip(
+      "Record a video (MP4, WebM or GIF) of the window, the 3D view or the plots; press again "
+      "to stop and save (Ctrl+Shift+R)");
+  recorder_ = new LiveRecorder(this);
+  connect(recorder_, &LiveRecorder::progressed, this, &MainWindow::update_record_status);
+  connect(recorder_, &LiveRecorder::failed, this, [this](const QString& message) {
+    update_record_status();
+    show_error("The recording stopped", message);
+  });
+  connect(record_, &QAction::toggled, this, [this](bool on) {
+    QString error;
+    if (!on) {
+      if (!stop_recording(&error)) show_error("Cannot save the recording", error);
+      return;
+    }
+    record_->blockSignals(true);
+    record_->setChecked(false);  // until the recording really starts
+    record_->blockSignals(false);
+    const auto request =
+        ask_recording(this, QFileInfo(file_->path()).completeBaseName().isEmpty()
+                                ? QString::fromStdString(scenario_.name) + ".mp4"
+                                : QFileInfo(file_->path()).completeBaseName() + ".mp4");
+    if (request && !start_recording(*request, &error)) show_error("Cannot record", error);
+  });
+  bar->addSeparator();
+
+  bar->addWidget(new QLabel(" Speed "));
+  speed_ = new QSlider(Qt::Horizontal);
+  speed_->setRange(0, 100);
+  speed_->setFixedWidth(150);
+  speed_->setValue(pos_of(1.0));
+  speed_->setToolTip("Simulated seconds per real second, 0.1× … 100×");
+  bar->addWidget(speed_);
+  speed_label_ = new QLabel(speed_text(1.0));
+  speed_label_->setMinimumWidth(48);
+  bar->addWidget(speed_label_);
+  connect(speed_, &QSlider::valueChanged, this, [this](int pos) {
+    const double s = speed_of(pos);
+    speed_label_->setText(speed_text(s));
+    post([s](SimulationWorker& w) { w.set_speed(s); });
+  });
+  bar->addSeparator();
+
+  bar->addWidget(new QLabel(" Plot window "));
+  window_s_ = new QDoubleSpinBox;
+  window_s_->setRange(5.0, 3600.0);
+  window_s_->setDecimals(0);
+  window_s_->setSuffix(" s");
+  window_s_->setValue(plots_->window_s());
+  window_s_->setKeyboardTracking(false);
+  window_s_->setToolTip("The plots scroll over the last this many seconds");
+  bar->addWidget(window_s_);
+  connect(window_s_, qOverload<double>(&QDoubleSpinBox::valueChanged), plots_,
+          &PlotPanel::set_window_s);
+  whole_run_ = new QCheckBox("Whole run");
+  whole_run_->setToolTip("Show the run from t = 0 instead of a scrolling window");
+  bar->addWidget(whole_run_);
+  connect(whole_run_, &QCheckBox::toggled, plots_, &PlotPanel::set_whole_run);
+  live_ = bar->addAction("Follow live");
+  live_->setCheckable(true);
+  live_->setChecked(true);
+  live_->setToolTip(
+      "Unchecked (or after a zoom or pan) the plots stop scrolling so you can inspect");
+  connect(live_, &QAction::toggled, this, [this](bool on) { plots_->set_scrolling_paused(!on); });
+  connect(plots_, &PlotPanel::scrolling_paused_changed, this, [this](bool paused) {
+    live_->blockSignals(true);
+    live_->setChecked(!paused);
+    live_->blockSignals(false);
+  });
+  bar->addSeparator();
+  QAction* reset_view = bar->addAction("Reset view");
+  reset_view->setToolTip("Back to the front view of the arm (or double-click it)");
+  connect(reset_view, &QAction::triggered, arm_, &ArmView::reset_view);
+
+  // Menus.
+  QMenu* file = menuBar()->addMenu("&File");
+  QAction* open = file->addAction("&Open scenario…");
+  open->setShortcut(QKeySequence::Open);
+  connect(open, &QAction::triggered, this, [this] {
+    if (!settle_unsaved("opening another")) return;
+    const QString path =
+        QFileDialog::getOpenFileName(this, "Open scenario", QFileInfo(file_->path()).path(),
+                                     "Scenarios (*.json);;All files (*)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
+  });
+  recent_menu_ = file->addMenu("Open &recent");
+  rebuild_recent_menu();
+  connect(file_, &ScenarioFile::recent_changed, this, &MainWindow::rebuild_recent_menu);
+  QAction* save = file->addAction("&Save scenario");
+  save->setShortcut(QKeySequence::Save);
+  QAction* save_as = file->addAction("Save scenario &as…");
+  save_as->setShortcut(QKeySequence::SaveAs);
+  auto save_to = [this](bool ask) {
+    QString path = file_->path();
+    if (ask || path.isEmpty()) {
+      const QString suggestion =
+          path.isEmpty() ? QString::fromStdString(scenario_.name) + ".json" : path;
+      path = QFileDialog::getSaveFileName(this, "Save scenario", suggestion, "Scenarios (*.json)");
+      if (path.isEmpty()) return;
+      if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+    }
+    QString error;
+    if (!save_scenario(path, &error)) show_error("Cannot save the scenario", error);
+  };
+  connect(save, &QAction::triggered, this, [save_to] { save_to(false); });
+  connect(save_as, &QAction::triggered, this, [save_to] { save_to(true); });
+  file->addSeparator();
+  auto add_csv_export = [this, file](const QString& text, bool visible_only) {
+    QAction* a = file->addAction(text);
+    connect(a, &QAction::triggered, this, [this, visible_only] {
+      QString path = QFileDialog::getSaveFileName(
+          this, "Export CSV", QString::fromStdString(scenario_.name) + ".csv", "CSV (*.csv)");
+      if (path.isEmpty()) return;
+      if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
+      QString error;
+      if (!export_csv(path, visible_only, &error)) show_error("Cannot export the CSV log", error);
+    });
+    return a;
+  };
+  add_csv_export("Export CSV: &whole run…", false)->setShortcut(QKeySequence("Ctrl+E"));
+  add_csv_export("Export CSV: &visible range…", true);
+  QAction* figure = file->addAction("Export &figure (PNG, SVG, PDF)…");
+  figure->setShortcut(QKeySequence("Ctrl+Shift+E"));
+  connect(figure, &QAction::triggered, this, [this] {
+    const auto e = ask_figure_export(this, QString::fromStdString(scenario_.name) + ".png");
+    if (!e) return;
+    QString error;
+    const bool ok = e->whole_run ? export_run_figure(e->path, e->options, &error)
+                                 : export_figure(e->path, e->options, &error);
+    if (!ok) show_error("Cannot export the figure", error);
+  });
+  QAction* copy = file->addAction("&Copy plots to clipboard");
+  copy->setShortcut(QKeySequence::Copy);
+  connect(copy, &QAction::triggered, this, [this] {
+    FigureOptions o;
+    o.width_px = std::max(400, plots_->width());
+    o.height_px = std::max(400, plots_->height());
+    o.dpi = 96;
+    QApplication::clipboard()->setImage(
+        render_panel_image(*plots_, QString::fromStdString(scenario_.name), o));
+    statusBar()->showMessage("Copied the plots as an image", 4000);
+  });
+  file->addAction(record_);  // "Record video…" from the toolbar
+  file->addSeparator();
+  QAction* replay = file->addAction("&Replay a CSV log…");
+  connect(replay, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Replay a CSV log", QString(),
+                                                      "CSV logs (*.csv);;All files (*)");
+    if (path.isEmpty()) return;
+    QString error;
+    if (!open_replay(path, &error)) show_error("Cannot replay the log", error);
+  });
+  file->addSeparator();
+  QAction* quit = file->addAction("&Quit");
+  quit->setShortcut(QKeySequence::Quit);
+  connect(quit, &QAction::triggered, this, &QWidget::close);
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = undo_->stack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setToolTip(
+      "Back to the settings before the last change (or before the last preset or file opened)");
+  edit->addAction(undo);
+  QAction* redo = undo_->stack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(redo);
+  QMenu* sim = menuBar()->addMenu("&Simulation");
+  sim->addAction(run_);
+  sim->addAction(step_);
+  sim->addAction(reset_);
+  sim->addSeparator();
+  run_past_end_ = sim->addAction("Run past the &end");
+  run_past_end_->setCheckable(true);
+  run_past_end_->setToolTip(
+      "Off: the run pauses at the scenario's duration (duration_s). On: it goes on until "
+      "paused");
+  connect(run_past_end_, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("run_past_end", on);
+    post([on](SimulationWorker& w) { w.set_run_past_end(on); });
+  });
+  run_past_end_->setChecked(QSettings().value("run_past_end", false).toBool());
+  QMenu* presets_menu = menuBar()->addMenu("&Presets");
+  for (const Preset& p : presets()) {
+    const QString name = QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size()));
+    QString description;
+    try {
+      description = QString::fromStdString(smarm::load_preset(p.name).description);
+    } catch (const ScenarioError&) {
+    }
+    QAction* a = presets_menu->addAction(name);
+    a->setToolTip(description);
+    a->setStatusTip(description);
+    connect(a, &QAction::triggered, this, [this, name] {
+      if (settle_unsaved("loading the preset " + name)) load_preset(name);
+    });
+  }
+  presets_menu->setToolTipsVisible(true);
+  QMenu* compare = menuBar()->addMenu("&Compare");
+  QAction* pin = compare->addAction("&Pin this run as an overlay");
+  pin->setShortcut(QKeySequence("Ctrl+P"));
+  pin->setToolTip(
+      "Keep the run so far as a faded trace (and a grey arm), then change gains and run again");
+  connect(pin, &QAction::triggered, this, &MainWindow::pin_overlay);
+  QAction* clear = compare->addAction("&Clear overlays");
+  connect(clear, &QAction::triggered, this, &MainWindow::clear_overlays);
+  compare->addSeparator();
+  compare_action_ = compare->addAction("Compare &controllers");
+  compare_action_->setCheckable(true);
+  compare_action_->setShortcut(QKeySequence("Ctrl+K"));
+  compare_action_->setToolTip(
+      "Run up to four controllers side by side on identical plants with the same reference, "
+      "from t = 0 (the Compare tab edits them and shows their metrics)");
+  connect(compare_action_, &QAction::triggered, this, [this](bool on) {
+    // The check mark follows what runs (show_scenario), not the click.
+    compare_action_->setChecked(comparing());
+    if (on == comparing()) return;
+    set_comparison(
+        on ? std::vector<ControllerSettings>{CompareDock::next_controller({scenario_.controller})}
+           : std::vector<ControllerSettings>{});
+  });
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction(reset_view);
+  view->addAction(live_);
+  QAction* labels = view->addAction("&Label the parts");
+  labels->setCheckable(true);
+  labels->setToolTip(
+      "Name the wire, the spring, the couplers, the end stop and θ_d in the 3D view");
+  connect(labels, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("part_labels", on);
+    arm_->set_part_labels(on);
+  });
+  labels->setChecked(QSettings().value("part_labels", true).toBool());
+  arm_->set_part_labels(labels->isChecked());
+  // Presentation: for the back of a lecture hall.
+  view->addSeparator();
+  QAction* full = view->addAction("&Full screen");
+  full->setCheckable(true);
+  full->setShortcut(QKeySequence(Qt::Key_F11));
+  connect(full, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+  QMenu* show = view->addMenu("&Show");
+  auto* shown = new QActionGroup(this);
+  for (const auto& [text, key] :
+       {std::pair{"Plots and 3D view", "both"}, std::pair{"Plots only", "plots"},
+        std::pair{"3D view only", "scene"}}) {
+    QAction* a = show->addAction(text);
+    a->setCheckable(true);
+    a->setData(QString(key));
+    shown->addAction(a);
+  }
+  connect(shown, &QActionGroup::triggered, this,
+          [this](QAction* a) { set_presentation(a->data().toString(), text_scale()); });
+  QMenu* sizes = view->addMenu("&Text and line size");
+  auto* sized = new QActionGroup(this);
+  for (const double f : {1.0, 1.5, 2.0, 2.5}) {
+    QAction* a = sizes->addAction(QString("%1 %").arg(f * 100.0, 0, 'f', 0));
+    a->setCheckable(true);
+    a->setData(f);
+    sized->addAction(a);
+  }
+  connect(sized, &QActionGroup::triggered, this,
+          [this](QAction* a) { set_presentation(shown_parts_, a->data().toDouble()); });
+  // One plot large (double-click a plot does the same), or in a window of its own.
+  QMenu* enlarge = view->addMenu("&Enlarge a plot");
+  auto* enlarged = new QActionGroup(this);
+  const auto& specs = time_plot_specs();
+  for (int i = -1; i < static_cast<int>(specs.size()); ++i) {
+    QAction* a = enlarge->addAction(i < 0 ? QString("All the plots")
+                                          : specs[static_cast<std::size_t>(i)].name);
+    a->setCheckable(true);
+    a->setChecked(i < 0);
+    a->setData(i);
+    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(i + 1)));
+    enlarged->addAction(a);
+  }
+  connect(enlarged, &QActionGroup::triggered, this, [this](QAction* a) {
+    const int i = a->data().toInt();
+    plots_->set_enlarged(i < 0 ? std::nullopt : std::optional<std::size_t>(i));
+  });
+  connect(plots_, &PlotPanel::enlarged_changed, this, [enlarged](std::optional<std::size_t> index) {
+    const int i = index ? static_cast<int>(*index) : -1;
+    for (QAction* a : enlarged->actions()) a->setChecked(a->data().toInt() == i);
+  });
+  QMenu* pop = view->addMenu("&Pop out a plot");
+  for (int i = 0; i <= static_cast<int>(specs.size()); ++i) {
+    const bool xy = i == static_cast<int>(specs.size());
+    QAction* a =
+        pop->addAction(xy ? QString("Hysteresis (X–Y)") : specs[static_cast<std::size_t>(i)].name);
+    a->setToolTip(
+        "Into a window of its own, to enlarge or move to another screen; closing "
+        "it puts the plot back");
+    connect(a, &QAction::triggered, this,
+            [this, i, xy] { plots_->pop_out(xy ? PlotPanel::kXYPlot : i); });
+  }
+  pop->setToolTipsVisible(true);
+  presentation_actions_ = {shown, sized};
+  set_presentation(QSettings().value("presentation/show", "both").toString(),
+                   QSettings().value("presentation/text_scale", 1.0).toDouble());
+  QMenu* help = menuBar()->addMenu("&Help");
+  QAction* quick = help->addAction("&Quick start");
+  quick->setShortcut(QKeySequence::HelpContents);
+  connect(quick, &QAction::triggered, this,
+          [this] { show_help_text("Quick start", quick_start_text()); });
+  QAction* keys = help->addAction("&Keyboard shortcuts");
+  connect(keys, &QAction::triggered, this,
+          [this] { show_help_text("Keyboard shortcuts", shortcuts_text()); });
+  QMenu* lessons = help->addMenu("&Lessons");
+  for (const Lesson& l : builtin_lessons()) {
+    QAction* a = lessons->addAction(QString::fromStdString(l.title));
+    a->setToolTip(QString::fromStdString(l.summary));
+    connect(a, &QAction::triggered, this, [this, l] {
+      if (settle_unsaved("starting the lesson")) open_lesson(l);
+    });
+  }
+  lessons->setToolTipsVisible(true);
+  lessons->addSeparator();
+  QAction* lesson_file = lessons->addAction("Open a lesson &file…");
+  connect(lesson_file, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a lesson", QString(),
+                                                      "Lessons (*.json *.md);;All files (*)");
+    if (path.isEmpty()) return;
+    try {
+      const Lesson l = load_lesson_file(path.toStdString());
+      if (settle_unsaved("starting the lesson")) open_lesson(l);
+    } catch (const std::exception& e) {
+      show_error("Cannot open the lesson", QString::fromUtf8(e.what()));
+    }
+  });
+  help->addSeparator();
+  QAction* about = help->addAction("&About SMArm Workbench");
+  connect(about, &QAction::triggered, this,
+          [this] { QMessageBox::about(this, "About SMArm Workbench", about_text()); });
+}
+
+QString quick_start_text() {
+  init_resources();
+  QFile f(":/help/quickstart.html");
+  if (!f.open(QIODevice::ReadOnly)) return "The quick start is missing from this build.";
+  return QString::fromUtf8(f.readAll());
+}
+
+QString MainWindow::shortcuts_text() const {
+  // Every action with a shortcut, from the menus themselves: the list cannot go stale.
+  QString rows;
+  for (QAction* menu : menuBar()->actions()) {
+    if (!menu->menu()) continue;
+    for (QAction* a : menu->menu()->actions()) {
+      if (a->shortcut().isEmpty()) continue;
+      rows += QString("<tr><td><b>%1</b></td><td>%2 ▸ %3</td></tr>")
+                  .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                       menu->text().remove('&'), a->text().remove('&').toHtmlEscaped());
+    }
+  }
+  return "<h3>Keyboard shortcuts</h3><table cellspacing=6>" + rows +
+         "<tr><td><b>Space</b></td><td>Run or pause, also while a number box has the "
+         "focus</td></tr>"
+         "<tr><td><b>Esc</b></td><td>Leave a number box without applying what was "
+         "typed</td></tr>"
+         "<tr><td><b>Double-click</b></td><td>3D view: back to the front view</td></tr>"
+         "</table>";
+}
+
+void MainWindow::show_help_text(const QString& title, const QString& html) {
+  auto* box = new QDialog(this);
+  box->setObjectName("help");
+  box->setWindowTitle(title);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  auto* layout = new QVBoxLayout(box);
+  auto* text = new QTextBrowser;
+  text->setHtml(html);
+  text->setOpenExternalLinks(false);
+  layout->addWidget(text);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
+  connect(buttons, &QDialogButtonBox::rejected, box, &QDialog::close);
+  layout->addWidget(buttons);
+  box->resize(640, 620);
+  box->show();
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+  // Space runs and pauses even while a number box has the focus (a number never has a
+  // space); Esc leaves the box, dropping what was typed.
+  if (e->type() == QEvent::KeyPress) {
+    auto* key = static_cast<QKeyEvent*>(e);
+    QAbstractSpinBox* box = nullptr;  // the key's receiver (the focus widget) or its box
+    for (QWidget* w = qobject_cast<QWidget*>(watched); w && !box; w = w->parentWidget()) {
+      box = qobject_cast<QAbstractSpinBox*>(w);
+    }
+    if (box && isAncestorOf(box) && key->modifiers() == Qt::NoModifier) {
+      if (key->key() == Qt::Key_Space) {
+        run_->toggle();
+        return true;
+      }
+      if (key->key() == Qt::Key_Escape) {
+        if (auto* d = qobject_cast<QDoubleSpinBox*>(box)) {
+          const QSignalBlocker block(d);
+          d->setValue(d->value());  // the text back to the value it has
+        }
+        box->clearFocus();
+        return true;
+      }
+    }
+  }
+  return QMainWindow::eventFilter(watched, e);
+}
+
+std::vector<Lesson> MainWindow::builtin_lessons() {
+  init_resources();
+  std::vector<Lesson> out;
+  for (const QString& name :
+       QDir(":/lessons").entryList({"*.json", "*.md"}, QDir::Files, QDir::Name)) {
+    QFile f(":/lessons/" + name);
+    if (!f.open(QIODevice::ReadOnly)) continue;
+    const std::string text = f.readAll().toStdString();
+    try {
+      out.push_back(name.endsWith(".md")
+                        ? lesson_from_markdown(text, name.toStdString())
+                        : lesson_from_json(nlohmann::json::parse(text), name.toStdString()));
+    } catch (const std::exception&) {  // a test reads every built-in lesson
+    }
+  }
+  return out;
+}
+
+void MainWindow::open_lesson(const Lesson& lesson) {
+  lesson_ = lesson;
+  lesson_dock_->show();
+  lesson_dock_->raise();
+  enter_lesson_step(0, true);
+}
+
+void MainWindow::lesson_next() {
+  if (lesson_ && lesson_step_ + 1 < lesson_->steps.size())
+    enter_lesson_step(lesson_step_ + 1, true);
+}
+
+void MainWindow::lesson_back() {
+  if (lesson_ && lesson_step_ > 0) enter_lesson_step(lesson_step_ - 1, false);
+}
+
+void MainWindow::close_lesson() {
+  lesson_.reset();
+  lesson_step_ = 0;
+  controls_->highlight({});
+  lesson_panel_->show_step(nullptr, 0);
+  lesson_dock_->hide();
+  post([](SimulationWorker& w) { w.set_stop_at(std::numeric_limits<double>::quiet_NaN()); });
+}
+
+void MainWindow::enter_lesson_step(std::size_t i, bool live) {
+  const auto& steps = lesson_->steps;
+  lesson_step_ = i;
+  lesson_panel_->show_step(&*lesson_, i);
+  set_running(false);
+  statusBar()->clearMessage();  // "Paused at …" belonged to the step before
+  // The run a step belongs to starts at the last step at or before it that loads one.
+  std::size_t first = i;
+  while (!steps[first].preset && !steps[first].scenario) --first;
+  try {
+    auto base_of = [&](const LessonStep& st) {
+      return st.preset ? smarm::load_preset(*st.preset) : *st.scenario;
+    };
+    if (live) {
+      const LessonStep& st = steps[i];
+      if (st.preset || st.scenario) {
+        const Scenario s = apply_assignments(base_of(st), st.set, "lesson");
+        post([s](SimulationWorker& w) { w.load_scenario(s); });
+      } else if (!st.set.empty()) {
+        const Scenario s = apply_assignments(scenario_, st.set, "lesson");
+        post([s](SimulationWorker& w) { w.apply_settings(s); });
+      }
+    } else {
+      // Back: the step's end rebuilt, as fast as it runs, from its run's start.
+      Scenario s = apply_assignments(base_of(steps[first]), steps[first].set, "lesson");
+      post([s](SimulationWorker& w) { w.load_scenario(s); });
+      for (std::size_t k = first; k <= i; ++k) {
+        if (k > first && !steps[k].set.empty()) {
+          s = apply_assignments(s, steps[k].set, "lesson");
+          post([s](SimulationWorker& w) { w.apply_settings(s); });
+        }
+        if (steps[k].run_to_s) {
+          const double t = *steps[k].run_to_s;
+          post([t](SimulationWorker& w) { w.run_until(t); });
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    on_rejected(QString::fromUtf8(e.what()));
+    return;
+  }
+  controls_->highlight(steps[i].highlight.value_or(""));
+  if (steps[i].highlight) settings_tabs_->setCurrentIndex(0);
+  if (live && steps[i].run_to_s) {
+    const double t = *steps[i].run_to_s;
+    post([t](SimulationWorker& w) { w.set_stop_at(t); });
+    set_running(true);
+  }
+}
+
+QString about_text() {
+  return QString(
+             "<b>SMArm Workbench %1</b>"
+             "<p>A one-joint arm pulled by a shape-memory-alloy wire, and the adaptive controller "
+             "of the paper it implements:<br><i>Adaptive Control of Robotic arm with Hysteretic "
+             "Joint</i> (a one-degree-of-freedom arm with an SMA-actuated joint, its model after "
+             "Table 1, and an adaptive law with Lyapunov stability analysis). The model and its "
+             "conventions are in docs/model.md, installed in /usr/share/doc/smarm.</p>"
+             "<p>3D view: left drag orbits, right drag zooms, middle drag pans, double-click "
+             "resets. Plots: drag a box to zoom, right-click to zoom out, middle drag pans, the "
+             "wheel zooms.</p>"
+             "<p>SMArm Workbench is free software under the MIT licence. It uses:</p><ul>"
+             "<li>Qt %2 (LGPL-3.0), the Qt Company and contributors</li>"
+             "<li>Qwt %3 (Qwt License 1.0: LGPL-2.1 with exceptions), Uwe Rathmann</li>"
+             "<li>OpenSceneGraph %4 (OpenSceneGraph Public License: LGPL-2.1 with exceptions)</li>"
+             "<li>SUNDIALS %5, CVODE (BSD-3-Clause), Lawrence Livermore National Security</li>"
+             "<li>Eigen %7 (MPL-2.0), for the solver's Newton matrix (its LU)</li>"
+             "<li>nlohmann/json %6 (MIT), Niels Lohmann</li>"
+             "<li>CLI11 (BSD-3-Clause), in the command-line tool smarm</li></ul>")
+      .arg(QString::fromUtf8(smarm::kVersionString), QString::fromUtf8(qVersion()),
+           QString::fromUtf8(QWT_VERSION_STR), QString::fromUtf8(osgGetVersion()),
+           QString::fromStdString(smarm::sundials_version()),
+           QString("%1.%2.%3")
+               .arg(NLOHMANN_JSON_VERSION_MAJOR)
+               .arg(NLOHMANN_JSON_VERSION_MINOR)
+               .arg(NLOHMANN_JSON_VERSION_PATCH),
+           QString::fromStdString(smarm::eigen_version()));
+}
+
+void MainWindow::fit_to(const QRect& available) {
+  // 1440×880 where there is room; else the screen's available area, on it, with room for the
+  // window manager's frame and title bar (not known before the window is shown).
+  const QSize frame(16, 40);
+  const QSize size(std::min(1440, available.width() - frame.width()),
+                   std::min(880, available.height() - frame.height()));
+  setMinimumSize(std::min(minimumSizeHint().width(), size.width()),
+                 std::min(minimumSizeHint().height(), size.height()));
+  resize(size);
+  move(available.topLeft() +
+       QPoint((available.width() - size.width()) / 2, (available.height() - size.height()) / 2));
+}
+
+void MainWindow::fit_dock_width() {
+  // Never narrower than its controls: a spin box is never clipped (the tabs scroll down).
+  const int scrollbar = style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+  settings_dock_->setMinimumWidth(
+      std::max({330, controls_->minimumSizeHint().width() + scrollbar + 8,
+                compare_->minimumSizeHint().width() + scrollbar + 8}));
+}
+
+void MainWindow::set_presentation(const QString& parts, double text_scale) {
+  shown_parts_ = parts == "plots" || parts == "scene" ? parts : QString("both");
+  const double scale = std::clamp(text_scale, 1.0, 2.5);
+  scene_side_->setVisible(shown_parts_ != "plots");
+  plot_side_->setVisible(shown_parts_ != "scene");
+  arm_->set_text_scale(scale);
+  plots_->set_text_scale(scale);
+  // The menus and the dock too: the base font of the window, scaled.
+  QFont f = QApplication::font();
+  f.setPointSizeF(base_point_size_ * scale);
+  setFont(f);
+  fit_dock_width();
+  QSettings().setValue("presentation/show", shown_parts_);
+  QSettings().setValue("presentation/text_scale", scale);
+  for (QActionGroup* g : presentation_actions_) {
+    for (QAction* a : g->actions()) {
+      a->setChecked(a->data().type() == QVariant::String ? a->data().toString() == shown_parts_
+                                                         : a->data().toDouble() == scale);
+    }
+  }
+}
+
+double MainWindow::text_scale() const { return arm_->text_scale(); }
+
+void MainWindow::set_running(bool running) {
+  if (running && replaying()) leave_replay();  // back to the run the replay interrupted
+  run_->blockSignals(true);
+  run_->setChecked(running);
+  run_->setText(running ? "Pause" : "Run");
+  run_->setIcon(style()->standardIcon(running ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  run_->blockSignals(false);
+  step_->setEnabled(!running);
+  status_.running = running;
+  post([running](SimulationWorker& w) { w.set_running(running); });
+}
+
+void MainWindow::set_speed(double factor) {
+  speed_->setValue(pos_of(std::clamp(factor, 0.1, 100.0)));
+}
+
+void MainWindow::set_plot_window(double seconds) { window_s_->setValue(seconds); }
+
+void MainWindow::reset_run() {
+  post([](SimulationWorker& w) { w.reset(); });
+}
+
+void MainWindow::load_preset(const QString& name) {
+  try {
+    const Scenario s = smarm::load_preset(name.toStdString());
+    file_->opened_preset(s);  // a preset is not a file: Save asks where to put it
+    post([s](SimulationWorker& w) { w.load_scenario(s); });
+    statusBar()->showMessage(QString("Loaded preset %1").arg(name), 5000);
+  } catch (const ScenarioError& e) {
+    on_rejected(QString::fromUtf8(e.what()));
+  }
+}
+
+void MainWindow::send_plant(const PlantParameters& p) {
+  if (const auto errors = validate(p); !errors.empty()) {
+    on_rejected(QString::fromStdString(errors.front().field + ": " + errors.front().message));
+    show_scenario(scenario_);
+    return;
+  }
+  post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
+}
+
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+  if (replay_) {
+    on_rejected("leave the replay first (Run goes back to the simulation)");
+    return;
+  }
+  post([others](SimulationWorker& w) { w.set_comparison(others); });
+}
+
+void MainWindow::show_scenario(const Scenario& s) {
+  controls_->set_scenario_silently(s);
+  compare_->set_comparison_silently(
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+  if (compare_action_) compare_action_->setChecked(s.compare.size() >= kMinCompared);
+  parameters_->set_parameters_silently(s.plant);
+  plots_->set_scenario(s);
+  arm_->set_plant(s.plant);
+  update_compared_plots();
+  update_title();
+}
+
+void MainWindow::update_compared_plots() {
+  const std::vector<std::string> labels =
+      comparing() && !replay_ ? comparison_labels(scenario_.compare) : std::vector<std::string>{};
+  if (labels == plotted_labels_) return;
+  // Entering Compare mode shows its tab: the controllers and their metrics.
+  if (plotted_labels_.empty() && !labels.empty()) settings_tabs_->setCurrentIndex(2);
+  plotted_labels_ = labels;
+  std::vector<PlotPanel::ComparedTrace> others;
+  for (std::size_t i = 1; i < labels.size(); ++i) {
+    others.push_back(
+        {compare_histories_[i - 1], QString::fromStdString(labels[i]), comparison_colour(i)});
+  }
+  plots_->set_compared(labels.empty() ? QString() : QString::fromStdString(labels.front()),
+                       comparison_colour(0), std::move(others));
+  update_compare_metrics();
+}
+
+void MainWindow::update_compare_metrics() {
+  metrics_clock_.restart();
+  if (!comparing()) return;
+  const double from = compare_->metrics_from_s();
+  const double whole_from = whole_from_s();
+  auto metrics_of = [from, whole_from](const RunHistory& h) -> std::optional<RunMetrics> {
+    try {
+      // Over whole samples only: the thinned older part is no uniform grid to integrate on.
+      return compute_metrics(h.whole_samples(), std::max(from, whole_from));
+    } catch (const std::invalid_argument&) {  // no sample in the window yet
+      return std::nullopt;
+    }
+  };
+  std::vector<std::optional<RunMetrics>> m{metrics_of(history_)};
+  for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) {
+    m.push_back(metrics_of(*compare_histories_[i]));
+  }
+  compare_->set_metrics(m);
+}
+
+void MainWindow::update_title() {
+  QString title = QString::fromStdString(scenario_.name);
+  if (replay_) title = "replay of " + QFileInfo(replay_->path).fileName();
+  setWindowTitle(QString("SMArm Workbench — %1%2").arg(title, modified() && !replay_ ? " *" : ""));
+}
+
+bool MainWindow::modified() const { return file_->modified(scenario_); }
+
+const QString& MainWindow::current_file() const { return file_->path(); }
+
+void MainWindow::on_status(const WorkerStatus& st) {
+  status_ = st;
+  status_time_->setText(QString("t = %1 s").arg(st.sim_time_s, 0, 'f', 2));
+  status_factor_->setText(
+      st.running ? QString("speed %1 (asked %2)")
+                       .arg(speed_text(st.achieved_factor), speed_text(st.requested_factor))
+                 : QString("paused"));
+  status_steps_->setText(QString("solver steps %1").arg(st.solver_steps));
+}
+
+void MainWindow::on_restarted(const Scenario& s) {
+  leave_replay();  // first: the run it brings back is the one to replace
+  // The worker has started a new run in the buffer. Samples of it may already be in the
+  // history (drained before this signal arrived): clear only what belongs to the old run.
+  if (history_run_ != buffer_.run()) {
+    history_.clear();
+    history_run_ = buffer_.run();
+  }
+  recompute_peak();
+  for (std::size_t i = 0; i < kCompanions; ++i) {
+    if (compare_runs_[i] != compare_buffers_[i]->run()) {
+      compare_histories_[i]->clear();
+      compare_runs_[i] = compare_buffers_[i]->run();
+    }
+  }
+  failure_.clear();
+  markers_.clear();
+  marker_fields_.clear();
+  plots_->set_markers({});
+  ++restarts_;
+  undo_->restarted(scenario_, s);  // an opened file or preset replaced these settings
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
+  scenario_ = s;
+  compare_->set_metrics_from_silently(s.metrics_from_s);
+  show_scenario(s);
+  if (history_.empty()) {
+    // Paused at t = 0: the arm, its readouts and its banners show the new run's start, not
+    // the old run's end.
+    try {
+      Scenario own = s;
+      own.compare.clear();
+      arm_->set_state(arm_state_of(Simulator(own).current_sample()));
+    } catch (const std::exception&) {  // the worker accepted it: this does not happen
+    }
+  }
+  plots_->set_scrolling_paused(false);
+  plots_->refresh();
+}
+
+void MainWindow::on_applied(const Scenario& s, double t_s) {
+  const QStringList fields = changed_fields(scenario_, s);
+  if (!fields.isEmpty()) {
+    if (!markers_.empty() && fields == marker_fields_ && marker_clock_.isValid() &&
+        marker_clock_.elapsed() < 1500) {
+      // The same fields again (a drag): one marker, from where it started to where it is.
+      if (same_settings(marker_before_, s)) {
+        markers_.pop_back();
+      } else {
+        markers_.back().label = describe_change(marker_before_, s).toStdString();
+      }
+    } else {
+      markers_.push_back({t_s, describe_change(scenario_, s).toStdString()});
+      marker_before_ = scenario_;
+      marker_fields_ = fields;
+    }
+    marker_clock_.start();
+    if (!replay_) plots_->set_markers(markers_);
+  }
+  undo_->applied(scenario_, s);
+  scenario_ = s;
+  show_scenario(s);
+  ++applied_changes_;
+}
+
+void MainWindow::on_failed(const QString& message) {
+  failure_ = message;
+  set_running(false);
+  statusBar()->showMessage(message);
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, "Simulation paused", message, QMessageBox::Ok, this);
+  box->setInformativeText("Change a setting and press Run to go on, or Reset to start again.");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void MainWindow::on_rejected(const QString& message) {
+  statusBar()->showMessage("Not applied: " + message, 8000);
+  show_scenario(scenario_);
+}
+
+void MainWindow::drain_samples() {
+  if (!replay_) {
+    auto batch = buffer_.take_all();
+    if (batch.run != history_run_) {  // the first samples of a new run
+      history_.clear();
+      history_run_ = batch.run;
+    }
+    if (!batch.samples.empty()) {
+      for (const Sample& x : batch.samples) peak_T_ = std::max(peak_T_, x.temperature_C);
+      const bool was_thinned = history_.thinned();
+      history_.append(batch.samples);
+      if (history_.thinned() && !was_thinned) {
+        statusBar()->showMessage(
+            QString("The history keeps its last %1 samples whole; older ones are thinned to "
+                    "their extremes for the plots (export CSV before if you need them all)")
+                .arg(history_.whole_capacity()),
+            15000);
+      }
+    }
+    for (std::size_t i = 0; i < kCompanions; ++i) {
+      auto companion = compare_buffers_[i]->take_all();
+      if (companion.run != compare_runs_[i]) {
+        compare_histories_[i]->clear();
+        compare_runs_[i] = companion.run;
+      }
+      compare_histories_[i]->append(companion.samples);
+    }
+    if (comparing() && metrics_clock_.elapsed() > 500) update_compare_metrics();
+  }
+  if (!history_.empty()) controls_->set_live_reference(history_.latest().theta_ref_deg);
+  update_arm();
+  plots_->refresh();
+  update_scrubber();
+}
+
+void MainWindow::recompute_peak() {
+  peak_T_ = 0.0;
+  for (const Sample& x : history_.samples()) peak_T_ = std::max(peak_T_, x.temperature_C);
+}
+
+ArmState MainWindow::arm_state_of(const Sample& s) {
+  ArmState a;
+  a.theta_deg = s.theta_deg;
+  a.theta_ref_deg = s.theta_ref_deg;
+  a.temperature_C = s.temperature_C;
+  a.stress_MPa = s.stress_MPa;
+  a.voltage_V = s.voltage_V;
+  a.command_V = s.command_V;
+  a.t_s = s.t_s;
+  return a;
+}
+
+void MainWindow::update_arm() {
+  if (history_.empty()) return;
+  const auto& samples = history_.samples();
+  std::size_t i = samples.size() - 1;
+  if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
+  const Sample& s = samples[i];
+  ArmState a = arm_state_of(s);
+  a.bar_top_C = peak_T_;
+  a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
+  if (comparing() && !replay_ && plotted_labels_.size() == scenario_.compare.size()) {
+    a.own_colour = comparison_colour(0);
+    a.own_label = QString::fromStdString(plotted_labels_.front());
+    // Each compared arm where its run was at the same time (or its last, if it is behind).
+    for (std::size_t k = 0; k + 1 < scenario_.compare.size(); ++k) {
+      const RunHistory& h = *compare_histories_[k];
+      if (h.empty()) continue;
+      const std::size_t j = std::min(h.size() - 1, h.lower_index(s.t_s - 1e-9));
+      a.compared.push_back({h.samples()[j].theta_deg, comparison_colour(k + 1),
+                            QString::fromStdString(plotted_labels_.at(k + 1))});
+    }
+  }
+  arm_->set_state(a);
+}
+
+void MainWindow::update_scrubber() {
+  const auto& s = history_.samples();
+  if (scrubber_->isSliderDown()) return;
+  scrubber_->blockSignals(true);
+  if (s.empty() || !cursor_) {
+    scrubber_->setValue(10000);
+  } else {
+    const double span = std::max(1e-9, s.back().t_s - s.front().t_s);
+    scrubber_->setValue(static_cast<int>(std::lround((*cursor_ - s.front().t_s) / span * 10000.0)));
+  }
+  scrubber_->blockSignals(false);
+  scrub_label_->setText(cursor_ ? QString("t = %1 s").arg(*cursor_, 0, 'f', 2) : QString("live"));
+  live_button_->setEnabled(cursor_.has_value() && !replay_);
+}
+
+void MainWindow::scrub_to(double t_s) {
+  if (history_.empty()) return;
+  cursor_ = std::clamp(t_s, history_.samples().front().t_s, history_.samples().back().t_s);
+  plots_->set_cursor(cursor_);
+  update_arm();
+  update_scrubber();
+}
+
+void MainWindow::resume_live() {
+  if (replay_) return;
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
+  plots_->set_scrolling_paused(false);
+  update_arm();
+  update_scrubber();
+}
+
+void MainWindow::undo() {
+  if (!undo_->can_undo()) return;
+  undo_->undo();
+  statusBar()->showMessage("Undone", 3000);
+}
+
+void MainWindow::redo() {
+  if (!undo_->can_redo()) return;
+  undo_->redo();
+  statusBar()->showMessage("Redone", 3000);
+}
+
+bool MainWindow::can_undo() const { return undo_->can_undo(); }
+
+void MainWindow::pin_overlay() {
+  if (history_.empty()) return;
+  const QString label = pinned_.pin(history_, scenario_);
+  plots_->add_overlay(pinned_.latest(), label);
+  statusBar()->showMessage("Pinned " + label + " as an overlay; Reset and run again to compare",
+                           6000);
+  update_arm();
+}
+
+void MainWindow::clear_overlays() {
+  pinned_.clear();
+  plots_->clear_overlays();
+  update_arm();
+}
+
+bool MainWindow::open_scenario(const QString& path, QString* error) {
+  try {
+    const Scenario s = file_->open(path);
+    post([s](SimulationWorker& w) { w.load_scenario(s); });
+    statusBar()->showMessage("Opened " + path, 5000);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+}
+
+bool MainWindow::save_scenario(const QString& path, QString* error) {
+  try {
+    scenario_ = file_->save(path, scenario_);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  update_title();
+  statusBar()->showMessage("Saved " + path, 5000);
+  return true;
+}
+
+double MainWindow::whole_from_s() const {
+  double from = -std::numeric_limits<double>::infinity();
+  auto take = [&](const RunHistory& h) {
+    if (h.thinned()) from = std::max(from, h.whole_samples().front().t_s);
+  };
+  take(history_);
+  if (comparing() && !replay_) {
+    for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) take(*compare_histories_[i]);
+  }
+  return from;
+}
+
+std::vector<ComparedRun> MainWindow::compared_runs(std::optional<std::pair<double, double>> range,
+                                                   bool whole_only) const {
+  // Whole samples from the same time in every run: each history thins on its own, a frame
+  // apart, and the comparison's rows pair samples by index.
+  const double from = whole_only ? whole_from_s() : -std::numeric_limits<double>::infinity();
+  auto chosen = [&](const RunHistory& h) {
+    std::vector<Sample> out;
+    for (const Sample& s : whole_only ? h.whole_samples() : std::span(h.samples())) {
+      if (s.t_s < from) continue;
+      if (!range || (s.t_s >= range->first && s.t_s <= range->second)) out.push_back(s);
+    }
+    return out;
+  };
+  std::vector<ComparedRun> runs;
+  const bool with_others = comparing() && !replay_;
+  const std::vector<std::string> labels =
+      with_others ? comparison_labels(scenario_.compare) : std::vector<std::string>{""};
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    ComparedRun r;
+    r.label = labels[i];
+    r.controller = with_others ? scenario_.compare[i] : scenario_.controller;
+    r.samples = chosen(i == 0 ? history_ : *compare_histories_[i - 1]);
+    runs.push_back(std::move(r));
+  }
+  return runs;
+}
+
+bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
+  const std::vector<ComparedRun> runs =
+      compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
+  const std::vector<Sample>& chosen = runs.front().samples;
+  const double whole_from = whole_from_s();
+  if (chosen.empty()) {
+    if (error) {
+      *error = history_.empty() || !std::isfinite(whole_from)
+                   ? path + ": there are no samples to export yet"
+                   : QString(
+                         "%1: the range shown ends before t = %2 s, where the history's whole "
+                         "samples start (older ones are kept as extremes for the plots only)")
+                         .arg(path)
+                         .arg(whole_from, 0, 'f', 2);
+    }
+    return false;
+  }
+  // Whether the file starts later than asked because older samples were thinned.
+  const double asked_from =
+      visible_only ? plots_->visible_range().first : history_.samples().front().t_s;
+  const bool cut = std::isfinite(whole_from) && whole_from > asked_from;
+  try {
+    AtomicFile csv(path.toStdString());
+    AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
+    // The live changes beside it (those in the range exported), for a replay to mark again.
+    AtomicFile changes(changes_sidecar_path(path.toStdString()));
+    std::vector<ChangeMarker> in_range;
+    for (const ChangeMarker& m : replay_ ? replay_->markers : markers_) {
+      if (m.t_s >= chosen.front().t_s && m.t_s <= chosen.back().t_s) in_range.push_back(m);
+    }
+    write_changes_csv(changes.stream(), in_range);
+    // Compare mode: the layout of `smarm compare --csv`, a column group per controller.
+    if (runs.size() > 1) {
+      write_comparison_csv(csv.stream(), runs);
+    } else {
+      write_csv(csv.stream(), chosen);
+    }
+    // The settings at the time of export; changes made during the run are not recorded.
+    Scenario settings = scenario_;
+    settings.description = (settings.description.empty() ? "" : settings.description + "; ") +
+                           "settings when exported from the workbench";
+    scenario.stream() << scenario_to_json(settings).dump(2) << '\n';
+    csv.commit();
+    scenario.commit();
+    changes.commit();
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage(
+      (runs.size() > 1
+           ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json, "
+                     ".changes.csv)")
+                 .arg(chosen.size())
+                 .arg(runs.size())
+                 .arg(path)
+           : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
+                 .arg(chosen.size())
+                 .arg(path)) +
+          (cut ? QString("; from t = %1 s, before which the history keeps only extremes")
+                     .arg(chosen.front().t_s, 0, 'f', 2)
+               : QString()),
+      6000);
+  return true;
+}
+
+bool MainWindow::export_figure(const QString& path, const FigureOptions& options, QString* error) {
+  try {
+    QString title = QString::fromStdString(scenario_.name);
+    if (!scenario_.description.empty())
+      title += " — " + QString::fromStdString(scenario_.description);
+    write_panel_figure(*plots_, title, path, options);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage("Exported the figure to " + path, 5000);
+  return true;
+}
+
+bool MainWindow::export_run_figure(const QString& path, const FigureOptions& given,
+                                   QString* error) {
+  FigureOptions options = given;
+  options.markers = replay_ ? replay_->markers : markers_;
+  if (history_.empty()) {
+    if (error) *error = path + ": there are no samples to draw yet";
+    return false;
+  }
+  try {
+    // The scenario of the run drawn: the replayed log's, or the simulation's.
+    if (comparing() && !replay_) {
+      std::vector<std::vector<Sample>> samples;
+      std::vector<QString> labels;
+      for (ComparedRun& r : compared_runs(std::nullopt, false)) {
+        samples.push_back(std::move(r.samples));
+        labels.push_back(QString::fromStdString(r.label));
+      }
+      write_comparison_figure(samples, labels, scenario_, path, options);
+    } else {
+      write_figure(history_.samples(), replay_ ? replay_->scenario : scenario_, path, options);
+    }
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  statusBar()->showMessage("Exported the figure of the whole run to " + path, 5000);
+  return true;
+}
+
+bool MainWindow::open_replay(const QString& csv_path, QString* error) {
+  ReplayLog log;
+  try {
+    log = load_replay(csv_path);
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
+  set_running(false);
+  // The run goes aside while the log plays, and comes back when the replay ends.
+  if (!replay_) interrupted_ = std::move(history_);
+  history_ = RunHistory();
+  history_.append(log.samples);
+  plots_->set_scenario(log.scenario);
+  arm_->set_plant(log.scenario.plant);
+  play_button_->setVisible(true);
+  const std::size_t n = log.samples.size();
+  const double start = log.samples.front().t_s;
+  replay_ = std::move(log);
+  recompute_peak();
+  plots_->set_markers(replay_->markers);
+  update_compared_plots();  // a log is one run: the compared ones step aside
+  scrub_to(start);
+  update_title();
+  statusBar()->showMessage(
+      QString("Replaying %1 (%2 samples): press Play; Run goes back to the simulation")
+          .arg(csv_path)
+          .arg(n));
+  return true;
+}
+
+void MainWindow::set_replay_playing(bool playing) {
+  if (!replay_) return;
+  replay_clock_.set_playing(playing);
+  play_button_->blockSignals(true);
+  play_button_->setChecked(playing);
+  play_button_->setText(playing ? "❚❚ Pause" : "▶ Play");
+  play_button_->blockSignals(false);
+}
+
+void MainWindow::leave_replay() {
+  if (!replay_) return;
+  replay_.reset();
+  history_ = interrupted_ ? std::move(*interrupted_) : RunHistory();
+  interrupted_.reset();
+  recompute_peak();
+  replay_clock_.set_playing(false);
+  play_button_->setVisible(false);
+  play_button_->setChecked(false);
+  cursor_.reset();
+  plots_->set_cursor(std::nullopt);
+  plots_->set_scenario(scenario_);
+  plots_->set_markers(markers_);
+  arm_->set_plant(scenario_.plant);
+  update_compared_plots();
+  update_title();
+}
+
+void MainWindow::rebuild_recent_menu() {
+  recent_menu_->clear();
+  const QStringList recent = file_->recent();
+  for (const QString& path : recent) {
+    QAction* a = recent_menu_->addAction(QFileInfo(path).fileName());
+    a->setToolTip(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (!settle_unsaved("opening another")) return;
+      QString error;
+      if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
+    });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::show_error(const QString& title, const QString& message) {
+  statusBar()->showMessage(message, 10000);
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setInformativeText("Nothing was changed.");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+bool MainWindow::settle_unsaved(const QString& what) {
+  if (!modified() || replay_) return true;
+  QMessageBox box(QMessageBox::Question, "Unsaved changes",
+                  QString("The scenario “%1” has changes that are not saved. Save them before %2?")
+                      .arg(QString::fromStdString(scenario_.name), what),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsaved_changes");
+  box.setDefaultButton(QMessageBox::Save);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = file_->path();
+    if (path.isEmpty()) {
+      path = QFileDialog::getSaveFileName(this, "Save scenario",
+                                          QString::fromStdString(scenario_.name) + ".json",
+                                          "Scenarios (*.json)");
+    }
+    QString error;
+    if (path.isEmpty() || !save_scenario(path, &error)) {
+      if (!error.isEmpty()) show_error("Cannot save the scenario", error);
+      return false;
+    }
+  }
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  if (recorder_->active()) {
+    // Closing ends the recording as pressing Record again would: the video is saved.
+    QString error;
+    if (!stop_recording(&error)) {
+      show_error("Cannot save the recording", error);
+      e->ignore();
+      return;
+    }
+  }
+  if (settle_unsaved("closing")) {
+    e->accept();
+  } else {
+    e->ignore();
+  }
+}
+
+void MainWindow::on_frame() {
+  if (replay_ && replay_clock_.playing() && cursor_ && !history_.empty()) {
+    cursor_ =
+        replay_clock_.advance(*cursor_, history_.samples().back().t_s, speed_of(speed_->value()));
+    plots_->set_cursor(cursor_);
+    if (!replay_clock_.playing()) set_replay_playing(false);
+  }
+  drain_samples();
+  ++frames_;
+  const double elapsed = fps_clock_.elapsed() / 1000.0;
+  if (elapsed >= 1.0) {
+    fps_ = frames_ / elapsed;
+    frames_ = 0;
+    fps_clock_.restart();
+    // How smoothly the run animates: shown while it runs (paused, the window only redraws).
+    status_fps_->setText(status_.running ? QString("%1 fps").arg(fps_, 0, 'f', 0) : QString());
+  }
+}
+
+void MainWindow::run_until(double t_s) {
+  set_running(false);
+  SimulationWorker* w = worker_;
+  // In pieces of half what a sample buffer holds, each drained into the history: the
+  // history then has the whole run (thinned where long), not only the buffer's last samples.
+  const double piece_s = 0.5 * static_cast<double>(kBufferSamples) / scenario_.output_rate_hz;
+  double next = t_s;
+  do {
+    next = std::min(t_s, status_.sim_time_s + piece_s);
+    QMetaObject::invokeMethod(
+        w, [w, next] { w->run_until(next); }, Qt::BlockingQueuedConnection);
+    QApplication::processEvents();  // the worker's status, and a failure if one came
+    drain_samples();
+  } while (next < t_s && status_.sim_time_s >= next - 1e-9 * std::max(1.0, next));
+}
+
+QImage MainWindow::render_window() { return render_widget(this); }
+
+QImage MainWindow::render_widget(QWidget* widget) {
+  // No event loop here: a recording grabs from a timer, and an event handled inside the grab
+  // (the Stop click) would change the recording under it. Headless callers settle first.
+  const qreal ratio = widget->devicePixelRatioF();
+  QImage image(widget->size() * ratio, QImage::Format_ARGB32_Premultiplied);
+  image.setDevicePixelRatio(ratio);
+  image.fill(widget->palette().window().color());
+  // The widgets without the 3D view, which is drawn once, from its framebuffer: painted as a
+  // widget it would render its scene a second time and still lack the QPainter overlay.
+  const bool gl = arm_->isVisible() && (widget == arm_ || widget->isAncestorOf(arm_));
+  const QRect gl_rect(gl ? arm_->mapTo(widget, QPoint(0, 0)) : QPoint(), arm_->size());
+  QRegion region(widget->rect());
+  if (gl) region -= gl_rect;
+  if (!region.isEmpty()) widget->render(&image, QPoint(), region);
+  if (gl) {
+    QPainter p(&image);
+    p.drawImage(gl_rect, arm_->grabFramebuffer());
+  }
+  return image;
+}
+
+QImage MainWindow::render_part(RecordPart part) {
+  switch (part) {
+    case RecordPart::scene:
+      return render_widget(scene_side_);
+    case RecordPart::plots:
+      return render_widget(plots_);
+    case RecordPart::window:
+      break;
+  }
+  return render_window();
+}
+
+bool MainWindow::shows(RecordPart part) const {
+  const QWidget* shown = part == RecordPart::scene   ? scene_side_
+                         : part == RecordPart::plots ? static_cast<const QWidget*>(plots_)
+                                                     : this;
+  return shown->isVisible();
+}
+
+bool MainWindow::start_recording(const RecordingRequest& request, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    record_->blockSignals(true);
+    record_->setChecked(recorder_->active());  // a recording under way goes on
+    record_->blockSignals(false);
+    return false;
+  };
+  if (recorder_->active()) {
+    return fail("already recording to " + recorder_->path() + ": stop that recording first");
+  }
+  if (!shows(request.part)) {
+    return fail(record_part_label(request.part) +
+                " is hidden: show it (View ▸ Show both) before recording it");
+  }
+  try {
+    recorder_->start(request.path, request.fps,
+                     [this, part = request.part] { return render_part(part); });
+  } catch (const VideoError& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
+  update_record_status();
+  return true;
+}
+
+bool MainWindow::stop_recording(QString* error) {
+  if (!recorder_->active()) return true;
+  const QString path = recorder_->path();
+  try {
+    const int frames = recorder_->stop();
+    const auto format = video_format_of(path);
+    update_record_status();
+    statusBar()->showMessage(QString("Saved %1: %2 s, %3 frames (%4)")
+                                 .arg(QFileInfo(path).fileName())
+                                 .arg(static_cast<double>(frames) / recorder_->fps(), 0, 'f', 1)
+                                 .arg(frames)
+                                 .arg(video_format_name(*format)),
+                             10000);
+    return true;
+  } catch (const VideoError& e) {
+    update_record_status();
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+void MainWindow::update_record_status() {
+  const bool on = recorder_->active();
+  record_->blockSignals(true);
+  record_->setChecked(on);
+  record_->blockSignals(false);
+  record_->setText(on ? "Stop recording" : "Record");
+  status_record_->setVisible(on);
+  if (on) {
+    const int s = static_cast<int>(recorder_->seconds());
+    status_record_->setText(QString("● REC %1:%2  %3")
+                                .arg(s / 60)
+                                .arg(s % 60, 2, 10, QChar('0'))
+                                .arg(QFileInfo(recorder_->path()).fileName()));
+  }
+}
+
+}  // namespace smarm::ui

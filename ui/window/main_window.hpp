@@ -1,0 +1,297 @@
+// The workbench window: the 3D arm and the hysteresis plot, the stacked live plots, the
+// control dock, a toolbar to run, pause, step, reset and set the speed, and a status bar.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QThread>
+#include <array>
+#include <memory>
+#include <optional>
+
+#include "core/scenario/lesson.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/sim/run_history.hpp"
+#include "core/study/compare.hpp"
+#include "ui/media/recorder.hpp"
+#include "ui/plots/figure.hpp"
+#include "ui/plots/plot_panel.hpp"
+#include "ui/session/pinned_runs.hpp"
+#include "ui/session/replay.hpp"
+#include "ui/session/sample_buffer.hpp"
+#include "ui/session/scenario_file.hpp"
+#include "ui/session/settings_undo.hpp"
+#include "ui/session/simulation_worker.hpp"
+
+class QAction;
+class QDockWidget;
+class QActionGroup;
+class QLabel;
+class QSlider;
+class QTimer;
+class QDoubleSpinBox;
+class QCheckBox;
+class QMenu;
+class QPushButton;
+class QTabWidget;
+
+namespace smarm::ui {
+
+class ArmView;
+class LessonPanel;
+struct ArmState;
+class CompareDock;
+class ControlDock;
+class ParameterEditor;
+
+/// Help ▸ About: the version and git revision (as `smarm --version`), the paper, and the
+/// libraries with their licences.
+QString about_text();
+/// Help ▸ Quick start: what each area shows and four demos (bundled, offline).
+QString quick_start_text();
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// Opens on the scenario, running unless `start_running` is false.
+  explicit MainWindow(const Scenario& scenario, bool start_running = true,
+                      QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
+  void run_until(double t_s);
+  /// The whole window as a picture, with the 3D view's overlay.
+  QImage render_window();
+  /// A part of the window as a picture (what a recording shows).
+  QImage render_part(RecordPart part);
+  /// Whether that part is on screen (View ▸ Show can hide the 3D view or the plots).
+  bool shows(RecordPart part) const;
+
+  // Recordings (docs/recording.md): File ▸ Record video, the toolbar's Record.
+  /// Starts recording; false with the reason (nothing started) when it cannot.
+  bool start_recording(const RecordingRequest& request, QString* error = nullptr);
+  /// Stops and saves; false with the reason (no file left) when it cannot.
+  bool stop_recording(QString* error = nullptr);
+  bool recording() const { return recorder_->active(); }
+  QAction* record_action() const { return record_; }
+  /// Moves everything the simulation has produced into the plots and the 3D view now.
+  void drain_samples();
+
+  // For tests and scripting.
+  const Scenario& scenario() const { return scenario_; }
+  const RunHistory& history() const { return history_; }
+  ControlDock* control_dock() const { return controls_; }
+  CompareDock* compare_dock() const { return compare_; }
+  QAction* compare_action() const { return compare_action_; }
+  ParameterEditor* parameter_editor() const { return parameters_; }
+  PlotPanel* plot_panel() const { return plots_; }
+  ArmView* arm_view() const { return arm_; }
+  QAction* run_action() const { return run_; }
+  QAction* reset_action() const { return reset_; }
+  QAction* run_past_end_action() const { return run_past_end_; }
+  bool running() const { return status_.running; }
+  const WorkerStatus& status() const { return status_; }
+  double frames_per_second() const { return fps_; }
+  /// Why the simulation last paused on a failure (solver, memory); empty when it has not
+  /// since the run started.
+  const QString& last_failure() const { return failure_; }
+  /// Sizes and places the window inside `available` (a screen's available geometry).
+  void fit_to(const QRect& available);
+  /// View ▸ Show and Text and line size: "both", "plots" or "scene", and a text scale 1 … 2.5
+  /// (remembered).
+  void set_presentation(const QString& parts, double text_scale);
+  const QString& shown_parts() const { return shown_parts_; }
+  double text_scale() const;
+  /// Sets the speed factor as the toolbar slider would.
+  void set_speed(double factor);
+  void set_plot_window(double seconds);
+  /// The run's live changes as marked on the plots ("K 10 → 5" at t).
+  const std::vector<ChangeMarker>& change_markers() const { return markers_; }
+  /// Number of changes the simulation has applied since start (tests wait on it).
+  int applied_changes() const { return applied_changes_; }
+  /// Number of times the simulation restarted (reset, opened scenario).
+  int restarts() const { return restarts_; }
+
+  // Files. Each returns false with the reason in `error` (and changes nothing) on failure.
+  bool open_scenario(const QString& path, QString* error = nullptr);
+  bool save_scenario(const QString& path, QString* error = nullptr);
+  /// The run (or only the visible time range) with the scenario beside it (OUT.scenario.json).
+  bool export_csv(const QString& path, bool visible_only, QString* error = nullptr);
+  bool export_figure(const QString& path, const FigureOptions& options, QString* error = nullptr);
+  /// The whole run in options.layout: the same pixels as `smarm run --layout … --size …`.
+  bool export_run_figure(const QString& path, const FigureOptions& options,
+                         QString* error = nullptr);
+  /// The scenario differs from the one last opened or saved.
+  bool modified() const;
+  const QString& current_file() const;
+
+  // History: scrub through the run so far, replay a log, pin runs as overlays.
+  void scrub_to(double t_s);
+  void resume_live();
+  std::optional<double> cursor() const { return cursor_; }
+  bool open_replay(const QString& csv_path, QString* error = nullptr);
+  void set_replay_playing(bool playing);
+  bool replaying() const { return replay_.has_value(); }
+  void pin_overlay();
+  void clear_overlays();
+
+  // Compare mode (docs/model.md §4.5): the scenario's controller and up to three others in
+  // lock step, each on its own identical plant; adding, removing, starting or stopping
+  // restarts every run at t = 0.
+  bool comparing() const { return scenario_.compare.size() >= kMinCompared; }
+  /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
+  void set_comparison(const std::vector<ControllerSettings>& others);
+  /// The run of controller i + 2 of the comparison (i < compare list size − 1).
+  const RunHistory& compared_history(std::size_t i) const { return *compare_histories_.at(i); }
+
+  /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
+  QString shortcuts_text() const;
+
+  // Lessons (docs/lessons.md): Help ▸ Lessons, a step at a time.
+  void open_lesson(const Lesson& lesson);
+  void lesson_next();
+  void lesson_back();
+  void close_lesson();
+  const std::optional<Lesson>& lesson() const { return lesson_; }
+  std::size_t lesson_step() const { return lesson_step_; }
+  LessonPanel* lesson_panel() const { return lesson_panel_; }
+  /// The built-in lessons, from the program's resources.
+  static std::vector<Lesson> builtin_lessons();
+
+  /// Undoes the last change of settings (gains, reference, plant, controller) or the last
+  /// preset or scenario opened (which restarts the run on the settings before it).
+  void undo();
+  void redo();
+  bool can_undo() const;
+
+ public slots:
+  void set_running(bool running);
+  void reset_run();
+  void load_preset(const QString& name);
+
+ private:
+  void build_actions();
+  void build_layout();
+  void on_frame();
+  void on_status(const WorkerStatus& st);
+  void on_restarted(const Scenario& s);
+  void on_applied(const Scenario& s, double t_s);
+  void on_failed(const QString& message);
+  void on_rejected(const QString& message);
+  void send_plant(const PlantParameters& p);
+  void show_scenario(const Scenario& s);
+  void update_title();
+  void update_arm();
+  static ArmState arm_state_of(const Sample& s);
+  /// The peak wire temperature of the history shown (the 3D view's colour bar reaches it).
+  void recompute_peak();
+  void update_scrubber();
+  /// The plots draw the runs of the compare list (a change of its kinds or size only).
+  void update_compared_plots();
+  void update_compare_metrics();
+  void fit_dock_width();
+  /// The runs to export: the scenario's, and in Compare mode the others (in `range` only);
+  /// with `whole_only`, without the thinned older part of a long run (RunHistory).
+  std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range,
+                                         bool whole_only) const;
+  /// The time from which every run shown has its whole samples (−∞ when none is thinned).
+  double whole_from_s() const;
+  void leave_replay();
+  void rebuild_recent_menu();
+  void show_error(const QString& title, const QString& message);
+  void show_help_text(const QString& title, const QString& html);
+  bool eventFilter(QObject* watched, QEvent* e) override;
+  /// Unsaved changes (title `*`) ask first: Save (true once saved), Discard (true) or
+  /// Cancel (false). `what` ends the question: "Save them before closing?".
+  bool settle_unsaved(const QString& what);
+  void closeEvent(QCloseEvent* e) override;
+  template <typename F>
+  void post(F&& f);
+
+  Scenario scenario_;
+  /// Samples a sample buffer holds before it drops the oldest (the window drains it at every
+  /// frame; run_until() in pieces of half of it).
+  static constexpr std::size_t kBufferSamples = 200000;
+  SampleBuffer buffer_{kBufferSamples};
+  std::uint64_t history_run_ = 0;  ///< The buffer's run that history_ holds.
+  QString failure_;                ///< The last failure of the running simulation, if any.
+  RunHistory history_;
+  QThread thread_;
+  SimulationWorker* worker_ = nullptr;
+  WorkerStatus status_;
+  int applied_changes_ = 0;
+  int restarts_ = 0;
+  ScenarioFile* file_ = nullptr;           ///< Where the settings came from or went to.
+  SettingsUndo* undo_ = nullptr;           ///< Undo and redo of applied changes.
+  std::optional<ReplayLog> replay_;        ///< The CSV log being replayed, if any.
+  std::optional<RunHistory> interrupted_;  ///< The run a replay put aside.
+  ReplayClock replay_clock_;
+  PinnedRuns pinned_;
+  std::optional<double> cursor_;
+  double peak_T_ = 0.0;
+  // The run's live changes, marked on the plots; the last one grows while the same fields
+  // keep changing (a drag) within the merge window.
+  std::vector<ChangeMarker> markers_;
+  Scenario marker_before_;
+  QStringList marker_fields_;
+  QElapsedTimer marker_clock_;
+
+  // Compare mode: a sample buffer and a history per companion run (their order: the compare
+  // list's after the first), and the runs the histories hold.
+  static constexpr std::size_t kCompanions = kMaxCompared - 1;
+  std::array<std::unique_ptr<SampleBuffer>, kCompanions> compare_buffers_;
+  std::array<std::shared_ptr<RunHistory>, kCompanions> compare_histories_;
+  std::array<std::uint64_t, kCompanions> compare_runs_{};
+  std::vector<std::string> plotted_labels_;  ///< The compare list the plots draw.
+  QElapsedTimer metrics_clock_;
+
+  ArmView* arm_ = nullptr;
+  PlotPanel* plots_ = nullptr;
+  ControlDock* controls_ = nullptr;
+  CompareDock* compare_ = nullptr;
+  QTabWidget* settings_tabs_ = nullptr;
+  QAction* compare_action_ = nullptr;
+  ParameterEditor* parameters_ = nullptr;
+  QAction* run_ = nullptr;
+  QAction* step_ = nullptr;
+  QAction* reset_ = nullptr;
+  QAction* run_past_end_ = nullptr;
+  QAction* record_ = nullptr;
+  LiveRecorder* recorder_ = nullptr;
+  QLabel* status_record_ = nullptr;
+  void update_record_status();
+  QImage render_widget(QWidget* widget);
+  QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
+  QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
+  QString shown_parts_ = "both";
+  std::optional<Lesson> lesson_;
+  std::size_t lesson_step_ = 0;
+  LessonPanel* lesson_panel_ = nullptr;
+  QDockWidget* lesson_dock_ = nullptr;
+  /// Carries out step i: from the current state when `live`, else rebuilt from its run's start.
+  void enter_lesson_step(std::size_t i, bool live);
+  QDockWidget* settings_dock_ = nullptr;
+  double base_point_size_ = 9.0;
+  std::vector<QActionGroup*> presentation_actions_;
+  QSlider* speed_ = nullptr;
+  QLabel* speed_label_ = nullptr;
+  QDoubleSpinBox* window_s_ = nullptr;
+  QCheckBox* whole_run_ = nullptr;
+  QAction* live_ = nullptr;
+  QLabel* status_time_ = nullptr;
+  QLabel* status_factor_ = nullptr;
+  QLabel* status_steps_ = nullptr;
+  QLabel* status_fps_ = nullptr;
+  QTimer* frame_timer_ = nullptr;
+  QSlider* scrubber_ = nullptr;
+  QLabel* scrub_label_ = nullptr;
+  QPushButton* live_button_ = nullptr;
+  QPushButton* play_button_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QElapsedTimer fps_clock_;
+  int frames_ = 0;
+  double fps_ = 0.0;
+};
+
+}  // namespace smarm::ui
