@@ -374,6 +374,9 @@ class ControlsTruthTest : public QObject {
     QVERIFY(!w.start_recording({dir.filePath("talk.mp4"), RecordPart::scene, 10}, &error));
     QVERIFY2(error.contains("hidden"), qPrintable(error));
     w.set_presentation("both", 1.0);
+    // The layout settles, as it has by the time anyone can press Record again (the recording
+    // draws without running the event loop, and its size is its first frame's).
+    QApplication::processEvents();
 
     const QString path = dir.filePath("talk.mp4");
     QElapsedTimer clock;
@@ -794,8 +797,8 @@ class ControlsTruthTest : public QObject {
     QDoubleSpinBox* K = w.control_dock()->gain_slider("K")->spin_box();
     K->setFocus();
     K->selectAll();
-    QTest::keyClicks(K, "100000");
-    QVERIFY2(message->text().startsWith("K: 100000 V s/rad is beyond"),
+    QTest::keyClicks(K, "1000");
+    QVERIFY2(message->text().startsWith("K: 1000 V s/rad is beyond 0.1 … 100 V s/rad"),
              qPrintable(message->text()));
   }
 };

@@ -18,6 +18,7 @@
 #include "core/study/compare.hpp"
 #include "ui/plots/plot_specs.hpp"
 #include "ui/widgets/controller_editor.hpp"
+#include "ui/widgets/wheel_guard.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -54,6 +55,7 @@ QPixmap swatch(const QColor& c) {
 }  // namespace
 
 CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
+  guard_wheel(this);  // scrolling the panel never changes a setting
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(6);

@@ -14,9 +14,11 @@
 #include "ui/widgets/controller_editor.hpp"
 #include "ui/widgets/labeled_slider.hpp"
 #include "ui/widgets/signal_editor.hpp"
+#include "ui/widgets/wheel_guard.hpp"
 
 namespace smarm::ui {
 ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
+  guard_wheel(this);  // scrolling the panel never changes a setting
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(6);
