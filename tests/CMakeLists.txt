@@ -97,6 +97,12 @@ if(SMARM_BUILD_GUI)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/record_test.cmake)
   set_tests_properties(ui.record PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
 
+  # A signal during --record or --screenshot leaves the old file and no temporary.
+  add_test(NAME ui.signals
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/signal_test.sh $<TARGET_FILE:smarm-workbench>
+                   ${XVFB_RUN} ${CMAKE_CURRENT_BINARY_DIR}/signal-test)
+  set_tests_properties(ui.signals PROPERTIES LABELS ui TIMEOUT 180 RESOURCE_LOCK xvfb)
+
   # The Debian package: built, unpacked and run; installed with apt, run and purged.
   foreach(mode unpack apt)
     add_test(NAME packaging.deb_${mode}

@@ -178,6 +178,8 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A recording or screenshot interrupted by a signal leaves the old file and no temporary.
+  smarm::remove_temporaries_on_signals();
   const Options opts;
   if (asks_for_text_only(argc, argv)) {
     // Help and version need no display.

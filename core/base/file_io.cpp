@@ -1,5 +1,9 @@
 #include "core/base/file_io.hpp"
 
+#include <signal.h>
+
+#include <csignal>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -338,6 +342,27 @@ void check_standard_output() {
   if (err == 0) err = errno;
   if (!cout_ok || !stdio_ok) {
     throw FileError("standard output: writing failed (" + reason(err ? err : EIO) + ")");
+  }
+}
+
+namespace {
+extern "C" void die_after_removing_temporaries(int sig) {
+  remove_temporaries_now();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+void remove_temporaries_on_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE}) {
+    struct sigaction old {};
+    // A signal the caller ignores stays ignored: `nohup` keeps a recording going when the
+    // terminal closes, and a background job of a script is not stopped by Ctrl-C.
+    if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    struct sigaction action {};
+    action.sa_handler = die_after_removing_temporaries;
+    sigemptyset(&action.sa_mask);
+    sigaction(sig, &action, nullptr);
   }
 }
 

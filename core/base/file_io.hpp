@@ -84,6 +84,13 @@ class AtomicFile {
 /// for a signal handler that is about to end the process.
 void remove_temporaries_now() noexcept;
 
+/// Makes Ctrl-C, kill, a closed terminal or pipe (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE)
+/// remove every temporary an AtomicFile has open before the process dies of the signal as it
+/// would have: the old file stays and nothing half-written is left beside it. A signal the
+/// process was started ignoring (nohup, a script's background job) stays ignored. Both
+/// programs call it first thing.
+void remove_temporaries_on_signals();
+
 /// Checks that standard output took everything written to it (std::cout and stdio):
 /// throws FileError("standard output: …") when a write failed (a full disk, a closed pipe).
 void check_standard_output();
