@@ -11,6 +11,7 @@
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/io/csv.hpp"
+#include "core/study/run_summary.hpp"
 
 namespace smarm {
 
@@ -133,10 +134,7 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
         }
       }
       r.stats = sim.stats();
-      if (r.metrics) {
-        r.metrics->solver_steps = static_cast<double>(r.stats.steps);
-        r.metrics->solver_events = static_cast<double>(r.stats.events);
-      }
+      if (r.metrics) set_solver_figures(*r.metrics, r.stats);
     });
   }
   for (auto& t : threads) t.join();

@@ -9,6 +9,11 @@
 
 namespace smarm {
 
+void set_solver_figures(RunMetrics& metrics, const SolverStats& stats) {
+  metrics.solver_steps = static_cast<double>(stats.steps);
+  metrics.solver_events = static_cast<double>(stats.events);
+}
+
 RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
                      double metrics_from_s, const SolverStats& stats, double wall_time_ms) {
   MetricsAccumulator metrics(metrics_from_s);
@@ -25,8 +30,7 @@ RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics
   s.samples = static_cast<std::size_t>(metrics.samples_seen());
   s.metrics = metrics.result();
   s.solver = stats;
-  s.metrics.solver_steps = static_cast<double>(stats.steps);
-  s.metrics.solver_events = static_cast<double>(stats.events);
+  set_solver_figures(s.metrics, stats);
   s.metrics.wall_time_ms = wall_time_ms;
   return s;
 }

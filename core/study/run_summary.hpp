@@ -27,6 +27,11 @@ struct RunSummary {
   std::vector<std::string> figures;  ///< Figures written.
 };
 
+/// Copies the solver's figures (CVODE's internal steps and the mode changes handled, over the
+/// whole run) into a run's metrics: the one place a summary, a comparison and a sweep's row
+/// take them from.
+void set_solver_figures(RunMetrics& metrics, const SolverStats& stats);
+
 /// The metrics of the samples over t ≥ from_s with the solver's figures and the wall time.
 RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
                      double metrics_from_s, const SolverStats& stats, double wall_time_ms);

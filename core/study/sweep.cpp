@@ -17,6 +17,7 @@
 #include "core/scenario/scenario.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/ode_system.hpp"
+#include "core/study/run_summary.hpp"
 
 namespace smarm {
 namespace {
@@ -244,8 +245,7 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
     MetricsAccumulator metrics(metrics_from_s_);
     sim.stream_to_end([&metrics](const Sample& s) { metrics.add(s); });
     row.metrics = metrics.result();
-    row.metrics->solver_steps = static_cast<double>(sim.stats().steps);
-    row.metrics->solver_events = static_cast<double>(sim.stats().events);
+    set_solver_figures(*row.metrics, sim.stats());
   } catch (const Interrupted&) {
     return;  // not finished: the row is left out
   } catch (const ScenarioError& e) {
