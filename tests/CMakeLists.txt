@@ -22,6 +22,7 @@ add_executable(smarm_core_tests
   core/signal_corners_test.cpp
   core/simulator_test.cpp
   core/sweep_test.cpp
+  core/sweep_plan_test.cpp
   core/run_summary_test.cpp
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp

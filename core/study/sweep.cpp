@@ -1,13 +1,11 @@
 #include "core/study/sweep.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
-#include <numbers>
 #include <sstream>
 #include <system_error>
 #include <thread>
@@ -21,12 +19,6 @@
 
 namespace smarm {
 namespace {
-
-bool parse_double(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
-}
 
 std::string exact(double v) {
   char buf[40];
@@ -46,147 +38,6 @@ std::string csv_field(const std::string& text) {
 
 }  // namespace
 
-GridAxis parse_grid(std::string_view spec) {
-  const std::string where = "--grid " + std::string(spec);
-  const auto eq = spec.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    throw ScenarioError(where, "", "expected KEY=FROM:TO:N, e.g. controller.K=1:10:4");
-  }
-  GridAxis axis;
-  axis.key = std::string(spec.substr(0, eq));
-  const std::string_view range = spec.substr(eq + 1);
-  const auto c1 = range.find(':');
-  const auto c2 = c1 == std::string_view::npos ? c1 : range.find(':', c1 + 1);
-  double from = 0.0;
-  double to = 0.0;
-  double n = 0.0;
-  if (c2 == std::string_view::npos || !parse_double(range.substr(0, c1), from) ||
-      !parse_double(range.substr(c1 + 1, c2 - c1 - 1), to) ||
-      !parse_double(range.substr(c2 + 1), n)) {
-    throw ScenarioError(where, axis.key, "expected FROM:TO:N with three numbers");
-  }
-  if (n < 1.0 || n != std::floor(n) || n > 10000.0) {
-    throw ScenarioError(where, axis.key,
-                        "N must be a whole number from 1 to 10000 (got " + num(n) + ")");
-  }
-  if (n == 1.0 && from != to) {
-    throw ScenarioError(where, axis.key, "N = 1 needs FROM = TO");
-  }
-  const int count = static_cast<int>(n);
-  for (int i = 0; i < count; ++i) {
-    axis.values.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
-  }
-  axis.values.back() = to;  // exactly TO, whatever the rounding
-  return axis;
-}
-
-std::size_t SweepPlan::size() const {
-  if (grid.empty() && sampled.empty()) return 0;
-  std::size_t total = 1;
-  for (const auto& a : grid) total *= a.values.size();
-  return sampled.empty() ? total : total * samples;
-}
-
-namespace {
-
-// SplitMix64: a counter-based generator, so a draw depends on its indices alone.
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// A uniform number in (0, 1) for (seed, sample, axis, which).
-double uniform01(std::uint64_t seed, std::size_t sample, std::size_t axis, unsigned which) {
-  const std::uint64_t h = mix(
-      mix(mix(mix(seed) ^ static_cast<std::uint64_t>(sample)) ^ static_cast<std::uint64_t>(axis)) ^
-      which);
-  return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
-}
-
-}  // namespace
-
-double draw(const SampleAxis& law, std::uint64_t seed, std::size_t sample, std::size_t axis) {
-  const double u1 = uniform01(seed, sample, axis, 0);
-  if (law.law == SampleAxis::Law::uniform) return law.a + (law.b - law.a) * u1;
-  // Box–Muller: a standard normal from two uniforms.
-  const double u2 = uniform01(seed, sample, axis, 1);
-  const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-  if (law.law == SampleAxis::Law::normal) return law.a + law.b * z;
-  return law.a * std::exp(law.b * z);  // lognormal: median · e^(σz)
-}
-
-SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base) {
-  const std::string where = "--sample " + std::string(spec);
-  const auto eq = spec.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    throw ScenarioError(where, "",
-                        "expected KEY=LAW:…, e.g. plant.R=normal:10% or controller.K=uniform:5:15");
-  }
-  SampleAxis axis;
-  axis.key = std::string(spec.substr(0, eq));
-  const std::string_view rest = spec.substr(eq + 1);
-  const auto colon = rest.find(':');
-  const std::string_view law = rest.substr(0, colon);
-  if (law == "normal") {
-    axis.law = SampleAxis::Law::normal;
-  } else if (law == "uniform") {
-    axis.law = SampleAxis::Law::uniform;
-  } else if (law == "lognormal") {
-    axis.law = SampleAxis::Law::lognormal;
-  } else {
-    throw ScenarioError(where, axis.key,
-                        "unknown law \"" + std::string(law) +
-                            "\" (normal:MEAN:SD, uniform:LO:HI, lognormal:MEDIAN:SIGMA, or "
-                            "LAW:P% about the scenario's value)");
-  }
-  const nlohmann::json* node = find_key(base, axis.key);
-  if (!node || !node->is_number()) {
-    throw ScenarioError(where, axis.key,
-                        "is not a numeric key of the scenario (see docs/model.md §7)");
-  }
-  const std::string_view params = colon == std::string_view::npos ? "" : rest.substr(colon + 1);
-  if (!params.empty() && params.back() == '%' && params.find(':') == std::string_view::npos) {
-    double percent = 0.0;
-    if (!parse_double(params.substr(0, params.size() - 1), percent) || !(percent > 0.0) ||
-        percent >= 100.0) {
-      throw ScenarioError(where, axis.key, "expected a percentage in (0, 100), e.g. 10%");
-    }
-    const double v = node->get<double>();
-    const double f = percent / 100.0;
-    switch (axis.law) {
-      case SampleAxis::Law::normal:
-        axis.a = v, axis.b = std::abs(v) * f;
-        break;
-      case SampleAxis::Law::uniform:
-        axis.a = v - std::abs(v) * f, axis.b = v + std::abs(v) * f;
-        break;
-      case SampleAxis::Law::lognormal:
-        axis.a = v, axis.b = std::log1p(f);
-        break;
-    }
-  } else {
-    const auto c = params.find(':');
-    if (c == std::string_view::npos || !parse_double(params.substr(0, c), axis.a) ||
-        !parse_double(params.substr(c + 1), axis.b)) {
-      throw ScenarioError(where, axis.key,
-                          "expected two numbers after the law (" + std::string(law) +
-                              ":A:B) or a percentage (" + std::string(law) + ":10%)");
-    }
-    if (axis.law == SampleAxis::Law::uniform && !(axis.b > axis.a)) {
-      throw ScenarioError(where, axis.key, "uniform:LO:HI needs LO < HI");
-    }
-    if (axis.law != SampleAxis::Law::uniform && !(axis.b > 0.0)) {
-      throw ScenarioError(where, axis.key, "the spread (the second number) must be positive");
-    }
-    if (axis.law == SampleAxis::Law::lognormal && !(axis.a > 0.0)) {
-      throw ScenarioError(where, axis.key, "lognormal:MEDIAN:SIGMA needs a positive median");
-    }
-  }
-  return axis;
-}
-
 Sweep::Sweep(nlohmann::json base, std::string source, std::filesystem::path base_dir,
              std::vector<GridAxis> axes, double metrics_from_s)
     : Sweep(std::move(base), std::move(source), std::move(base_dir),
@@ -199,24 +50,8 @@ Sweep::Sweep(nlohmann::json base, std::string source, std::filesystem::path base
       base_dir_(std::move(base_dir)),
       plan_(std::move(plan)),
       metrics_from_s_(metrics_from_s) {
-  const auto& grid = plan_.grid;
-  const std::size_t per_point = plan_.sampled.empty() ? 1 : plan_.samples;
   rows_.resize(plan_.size());
-  for (std::size_t i = 0; i < rows_.size(); ++i) {
-    std::size_t rest = i / per_point;
-    const std::size_t sample = i % per_point;
-    auto& values = rows_[i].grid_values;
-    values.resize(grid.size() + plan_.sampled.size());
-    // The last axis varies fastest, as nested loops in the order given; the samples of one
-    // point follow each other.
-    for (std::size_t k = grid.size(); k-- > 0;) {
-      values[k] = grid[k].values[rest % grid[k].values.size()];
-      rest /= grid[k].values.size();
-    }
-    for (std::size_t k = 0; k < plan_.sampled.size(); ++k) {
-      values[grid.size() + k] = draw(plan_.sampled[k], plan_.seed, sample, k);
-    }
-  }
+  for (std::size_t i = 0; i < rows_.size(); ++i) rows_[i].grid_values = plan_.values(i);
 }
 
 std::vector<std::string> Sweep::keys() const {
@@ -298,6 +133,15 @@ const std::vector<SweepRow>& Sweep::run(
   return rows_;
 }
 
+SweepTally tally(const std::vector<SweepRow>& rows) {
+  SweepTally t;
+  for (const SweepRow& r : rows) {
+    t.finished += r.finished;
+    t.failed += r.finished && !r.error.empty();
+  }
+  return t;
+}
+
 void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows) {
   for (const auto& key : sweep.keys()) out << key << ',';
   for (const MetricInfo& m : kMetrics)
@@ -325,16 +169,6 @@ void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<Sw
     }
     out << csv_field(r.error) << '\n';
   }
-}
-
-std::pair<std::size_t, std::size_t> shard_range(std::size_t index, std::size_t count,
-                                                std::size_t total) {
-  // Shard k of n holds runs [⌊(k−1)·total/n⌋, ⌊k·total/n⌋) (a sweep has at most 10⁶ runs
-  // and as many shards: the product fits 64 bits).
-  const auto at = [&](std::size_t k) {
-    return static_cast<std::size_t>(static_cast<std::uint64_t>(total) * k / count);
-  };
-  return {at(index - 1), at(index)};
 }
 
 std::string shard_comment(std::size_t index, std::size_t count, std::size_t begin, std::size_t end,
@@ -440,23 +274,6 @@ std::vector<MetricSpread> metric_spread(const std::vector<SweepRow>& rows) {
     out.push_back(s);
   }
   return out;
-}
-
-void check_grid_keys(const Scenario& base, const std::vector<GridAxis>& axes,
-                     const std::vector<std::string>& specs) {
-  const nlohmann::json full = scenario_to_json(base);
-  for (std::size_t i = 0; i < axes.size(); ++i) {
-    const std::string& key = axes[i].key;
-    const std::string where = "--grid " + (i < specs.size() ? specs[i] : key);
-    for (std::size_t k = 0; k < i; ++k) {
-      if (axes[k].key == key) throw ScenarioError(where, key, "is gridded twice");
-    }
-    const nlohmann::json* node = find_key(full, key);
-    if (!node || !node->is_number()) {
-      throw ScenarioError(where, key,
-                          "is not a numeric key of the scenario (see docs/model.md §7)");
-    }
-  }
 }
 
 }  // namespace smarm

@@ -1,68 +1,26 @@
-// Batch sweeps: the full product of grids over scenario keys, each point run once or for N
-// Monte Carlo samples of other keys (drawn from normal, uniform or lognormal laws with a
-// seed), run in parallel, one row of metrics per run. A run that fails keeps its row with the
+// Batch sweeps: the runs of a plan (core/study/sweep_plan.hpp: the full product of grids over
+// scenario keys, each point run once or for N Monte Carlo samples of other keys) run in
+// parallel, one row of metrics per run. A run that fails keeps its row with the
 // error; a stop request ends the sweep after the runs in progress reach their next check,
 // keeping the finished rows. A sweep splits into shards (contiguous runs, drawn the same
 // whatever the split) that merge back into the CSV the whole sweep writes.
 #pragma once
 
 #include <atomic>
-#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
-#include <string_view>
-#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/scenario/scenario.hpp"
 #include "core/sim/metrics.hpp"
+#include "core/study/sweep_plan.hpp"
 
 namespace smarm {
-
-/// One --grid KEY=FROM:TO:N: N evenly spaced values from FROM to TO inclusive.
-struct GridAxis {
-  std::string key;  ///< Dotted scenario path, e.g. "controller.K".
-  std::vector<double> values;
-};
-
-/// Parses "KEY=FROM:TO:N"; ScenarioError("--grid …", key, reason) when malformed.
-GridAxis parse_grid(std::string_view spec);
-
-/// One --sample KEY=LAW:…: a key drawn for each Monte Carlo sample.
-struct SampleAxis {
-  enum class Law { normal, uniform, lognormal };
-  std::string key;
-  Law law = Law::normal;
-  /// normal: mean, standard deviation; uniform: low, high; lognormal: median, σ of the log.
-  double a = 0.0;
-  double b = 0.0;
-};
-
-/// Parses "KEY=normal:MEAN:SD", "KEY=uniform:LO:HI", "KEY=lognormal:MEDIAN:SIGMA", or the
-/// relative forms about the key's value in `base` (the whole scenario as JSON, defaults
-/// included; the key must be a number there): "KEY=normal:10%"
-/// (SD 10 % of it), "KEY=uniform:10%" (±10 %), "KEY=lognormal:10%" (σ = ln 1.1).
-/// ScenarioError("--sample …", key, reason) when malformed or not a numeric key.
-SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base);
-
-/// Draw `sample` of axis `axis` under `seed`: a function of the three alone (a shard, a
-/// thread or a rerun draws the same number).
-double draw(const SampleAxis& law, std::uint64_t seed, std::size_t sample, std::size_t axis);
-
-/// What a sweep runs: the product of the grid's points (the last axis fastest), each for
-/// `samples` Monte Carlo draws of the sampled keys (0 without sampled keys: once).
-struct SweepPlan {
-  std::vector<GridAxis> grid;
-  std::vector<SampleAxis> sampled;
-  std::size_t samples = 0;
-  std::uint64_t seed = 1;
-  std::size_t size() const;
-};
 
 struct SweepRow {
   std::vector<double> grid_values;    ///< One per column: the grid's keys, then the sampled.
@@ -106,13 +64,16 @@ class Sweep {
   std::vector<SweepRow> rows_;
 };
 
+/// How the runs of a sweep ended.
+struct SweepTally {
+  std::size_t finished = 0;  ///< Ran to the end or failed (not stopped before the end).
+  std::size_t failed = 0;    ///< Of those, the ones that failed.
+};
+SweepTally tally(const std::vector<SweepRow>& rows);
+
 /// Writes a header (grid keys, the metrics of kMetrics, "error") and the finished rows.
 void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows);
 
-/// The runs of shard `index` of `count` (1-based) of a sweep of `total` runs: contiguous,
-/// disjoint, covering them all, as even as can be.
-std::pair<std::size_t, std::size_t> shard_range(std::size_t index, std::size_t count,
-                                                std::size_t total);
 /// The first line of a shard's CSV, which `smarm merge` reads:
 /// "# smarm sweep shard 2/4: runs [100, 200) of 400".
 std::string shard_comment(std::size_t index, std::size_t count, std::size_t begin, std::size_t end,
@@ -129,10 +90,5 @@ struct MetricSpread {
   double mean = 0.0, p05 = 0.0, p50 = 0.0, p95 = 0.0;
 };
 std::vector<MetricSpread> metric_spread(const std::vector<SweepRow>& rows);
-
-/// Checks every --grid axis names a numeric key of the scenario, once: a typo is bad input,
-/// not N failed rows. Throws ScenarioError("--grid SPEC", key, reason).
-void check_grid_keys(const Scenario& base, const std::vector<GridAxis>& axes,
-                     const std::vector<std::string>& specs);
 
 }  // namespace smarm
