@@ -15,6 +15,7 @@ add_executable(smarm_core_tests
   core/sliding_mode_controller_test.cpp
   core/plant_test.cpp
   core/property_test.cpp
+  core/quantile_table_test.cpp
   core/scenario_document_test.cpp
   core/run_history_test.cpp
   core/scenario_test.cpp

@@ -27,6 +27,7 @@
 #include "core/solve/ode_system.hpp"
 #include "core/study/compare.hpp"
 #include "core/study/paper.hpp"
+#include "core/study/quantile_table.hpp"
 #include "core/study/run_summary.hpp"
 #include "core/study/sweep.hpp"
 #include "smarm_version.hpp"
@@ -593,20 +594,7 @@ int sweep(const SweepOptions& opt) {
     // A Monte Carlo study: the spread of each metric over the runs (to standard output when
     // the rows went to a file, else beside the progress).
     FILE* to = to_file ? stdout : stderr;
-    std::fprintf(to, "%-20s %6s %12s %12s %12s %12s %s\n", "metric", "runs", "mean", "p5", "p50",
-                 "p95", "unit");
-    for (const auto& m : smarm::metric_spread(rows)) {
-      if (m.metric->name == "wall_time_ms") continue;
-      if (m.runs == 0) {
-        std::fprintf(to, "%-20s %6zu %12s %12s %12s %12s %s\n", std::string(m.metric->name).c_str(),
-                     m.runs, "-", "-", "-", "-", std::string(m.metric->unit).c_str());
-        continue;
-      }
-      std::fprintf(to, "%-20s %6zu %12s %12s %12s %12s %s\n", std::string(m.metric->name).c_str(),
-                   m.runs, smarm::num(m.mean).c_str(), smarm::num(m.p05).c_str(),
-                   smarm::num(m.p50).c_str(), smarm::num(m.p95).c_str(),
-                   std::string(m.metric->unit).c_str());
-    }
+    std::fputs(smarm::quantile_table(smarm::metric_spread(rows)).c_str(), to);
   }
   if (g_stop.load()) {
     if (tty) std::fprintf(stderr, "\n");

@@ -244,36 +244,4 @@ void merge_sweep_shards(const std::vector<std::filesystem::path>& shards, std::o
   for (const Part& p : parts) out << p.rows;
 }
 
-std::vector<MetricSpread> metric_spread(const std::vector<SweepRow>& rows) {
-  std::vector<MetricSpread> out;
-  for (const MetricInfo& m : kMetrics) {
-    std::vector<double> v;
-    for (const SweepRow& r : rows) {
-      if (!r.finished || !r.metrics) continue;
-      const double x = (*r.metrics).*m.member;
-      if (std::isfinite(x)) v.push_back(x);
-    }
-    MetricSpread s{&m};
-    s.runs = v.size();
-    if (!v.empty()) {
-      std::sort(v.begin(), v.end());
-      // Linear interpolation between order statistics (type 7, as R and NumPy default).
-      const auto q = [&](double p) {
-        const double h = p * static_cast<double>(v.size() - 1);
-        const auto lo = static_cast<std::size_t>(std::floor(h));
-        const std::size_t hi = std::min(lo + 1, v.size() - 1);
-        return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
-      };
-      double sum = 0.0;
-      for (double x : v) sum += x;
-      s.mean = sum / static_cast<double>(v.size());
-      s.p05 = q(0.05);
-      s.p50 = q(0.5);
-      s.p95 = q(0.95);
-    }
-    out.push_back(s);
-  }
-  return out;
-}
-
 }  // namespace smarm

@@ -83,12 +83,4 @@ std::string shard_comment(std::size_t index, std::size_t count, std::size_t begi
 /// twice or from another sweep, a header that differs, rows missing (an interrupted shard).
 void merge_sweep_shards(const std::vector<std::filesystem::path>& shards, std::ostream& out);
 
-/// The spread of a metric over the runs that finished without error (NaNs left out).
-struct MetricSpread {
-  const MetricInfo* metric;
-  std::size_t runs = 0;
-  double mean = 0.0, p05 = 0.0, p50 = 0.0, p95 = 0.0;
-};
-std::vector<MetricSpread> metric_spread(const std::vector<SweepRow>& rows);
-
 }  // namespace smarm

@@ -235,37 +235,5 @@ TEST(Sweep, ShardsMergeIntoTheWholeSweepBitForBit) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Sweep, TheSpreadOfAMetricIsItsQuantiles) {
-  std::vector<SweepRow> rows(101);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    rows[i].finished = true;
-    rows[i].metrics = RunMetrics{};
-    rows[i].metrics->rms_error_deg = static_cast<double>(100 - i) + 1.0;  // 1 … 101, shuffled
-  }
-  rows[3].metrics.reset();  // a failed run is left out …
-  rows[3].error = "failed";
-  rows.push_back(rows[0]);  // … and a NaN
-  rows.back().metrics->rms_error_deg = std::nan("");
-  const auto spread = metric_spread(rows);
-  const auto rms = std::find_if(spread.begin(), spread.end(), [](const MetricSpread& m) {
-    return m.metric->name == "rms_error_deg";
-  });
-  ASSERT_NE(rms, spread.end());
-  EXPECT_EQ(rms->runs, 100u);
-  // 1 … 101 without 98 (row 3): type-7 quantiles of the 100 values left.
-  std::vector<double> v;
-  for (int x = 1; x <= 101; ++x)
-    if (x != 98) v.push_back(x);
-  const auto q = [&](double p) {
-    const double h = p * 99.0;
-    const auto lo = static_cast<std::size_t>(h);
-    return v[lo] + (h - static_cast<double>(lo)) * (v[lo + 1] - v[lo]);
-  };
-  EXPECT_DOUBLE_EQ(rms->p50, q(0.5));
-  EXPECT_DOUBLE_EQ(rms->p05, q(0.05));
-  EXPECT_DOUBLE_EQ(rms->p95, q(0.95));
-  EXPECT_NEAR(rms->mean, (101.0 * 102.0 / 2.0 - 98.0) / 100.0, 1e-12);
-}
-
 }  // namespace
 }  // namespace smarm
