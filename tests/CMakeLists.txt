@@ -9,6 +9,7 @@ add_executable(smarm_core_tests
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
+  core/paper_captions_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp

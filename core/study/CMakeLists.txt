@@ -1,3 +1,3 @@
 # Studies of many runs: sweeps, comparisons, the paper's figures, run summaries.
-smarm_layer(core/study SOURCES compare.cpp paper.cpp quantile_table.cpp run_summary.cpp sweep.cpp
-                               sweep_plan.cpp)
+smarm_layer(core/study SOURCES compare.cpp paper.cpp paper_captions.cpp quantile_table.cpp
+                               run_summary.cpp sweep.cpp sweep_plan.cpp)
