@@ -48,6 +48,11 @@ if(SMARM_BUILD_GUI)
 endif()
 gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# smarm's commands as functions (app/smarm), and the values of their options.
+add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
+target_link_libraries(smarm_command_tests PRIVATE smarm_commands smarm_warnings GTest::gtest_main)
+gtest_discover_tests(smarm_command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
 # The layers (cmake/Layers.cmake): every include follows them, and the check refuses a
 # planted wrong-way include.
 add_test(NAME layers.includes
