@@ -16,6 +16,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options of `smarm compare`, as given.
 struct CompareOptions {
   ScenarioOptions scenario;
   FigureOptions figures;

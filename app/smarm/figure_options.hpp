@@ -10,6 +10,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options as given, checked when the figures are opened (figure_outputs.hpp).
 struct FigureOptions {
   std::string png;  ///< Paths; empty: not that format.
   std::string svg;

@@ -10,6 +10,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The arguments of `smarm merge`.
 struct MergeOptions {
   std::string out;                  ///< The merged CSV ("-": standard output).
   std::vector<std::string> shards;  ///< In any order.

@@ -11,6 +11,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options of `smarm paper`, as given.
 struct PaperOptions {
   std::string dir;              ///< Created if missing.
   std::string formats = "png";  ///< png, svg, pdf or a list: png,svg.

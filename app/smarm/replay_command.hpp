@@ -11,6 +11,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options of `smarm replay`, as given.
 struct ReplayOptions {
   std::string log;  ///< A CSV log: smarm's, or any with t_s and theta_deg.
   FigureOptions figures;

@@ -14,6 +14,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options of `smarm run`, as given.
 struct RunOptions {
   ScenarioOptions scenario;
   FigureOptions figures;

@@ -15,6 +15,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options as given, read when the scenario is built.
 struct ScenarioOptions {
   std::string file;                    ///< A scenario JSON file; or
   std::string preset;                  ///< a built-in preset's name.

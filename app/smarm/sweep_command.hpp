@@ -15,6 +15,7 @@ class App;
 
 namespace smarm::cli {
 
+/// The options of `smarm sweep`, as given (read strictly when the command runs).
 struct SweepOptions {
   ScenarioOptions scenario;          ///< Without --duration: a sweep sets duration_s.
   std::vector<std::string> grids;    ///< --grid KEY=FROM:TO:N

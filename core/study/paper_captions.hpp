@@ -34,6 +34,7 @@ enum class PaperRun { hysteresis, tracking };
 inline constexpr std::array<std::string_view, 3> kPaperFigureNames = {
     "fig4-hysteresis", "fig5-tracking", "fig6-voltage"};
 
+/// One figure of `smarm paper`.
 struct PaperFigure {
   std::string_view name;  ///< One of kPaperFigureNames.
   PaperRun run;

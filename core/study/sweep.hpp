@@ -69,6 +69,7 @@ struct SweepTally {
   std::size_t finished = 0;  ///< Ran to the end or failed (not stopped before the end).
   std::size_t failed = 0;    ///< Of those, the ones that failed.
 };
+/// Counts the rows of each kind.
 SweepTally tally(const std::vector<SweepRow>& rows);
 
 /// Writes a header (grid keys, the metrics of kMetrics, "error") and the finished rows.
