@@ -9,12 +9,14 @@ add_executable(smarm_core_tests
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
+  core/paper_captions_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
   core/sliding_mode_controller_test.cpp
   core/plant_test.cpp
   core/property_test.cpp
+  core/quantile_table_test.cpp
   core/scenario_document_test.cpp
   core/run_history_test.cpp
   core/scenario_test.cpp
@@ -22,6 +24,8 @@ add_executable(smarm_core_tests
   core/signal_corners_test.cpp
   core/simulator_test.cpp
   core/sweep_test.cpp
+  core/sweep_plan_test.cpp
+  core/run_summary_test.cpp
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp
   core/fuzz_regressions_test.cpp
@@ -43,6 +47,11 @@ if(SMARM_BUILD_GUI)
   target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI_HAS_FIGURES)
 endif()
 gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# smarm's commands as functions (app/smarm), and the values of their options.
+add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
+target_link_libraries(smarm_command_tests PRIVATE smarm_commands smarm_warnings GTest::gtest_main)
+gtest_discover_tests(smarm_command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # The layers (cmake/Layers.cmake): every include follows them, and the check refuses a
 # planted wrong-way include.
