@@ -24,6 +24,7 @@ add_executable(smarm_core_tests
   core/sweep_test.cpp
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp
+  core/transformation_temperatures_test.cpp
   core/fuzz_regressions_test.cpp
   fuzz/fuzz_entries.cpp)
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main

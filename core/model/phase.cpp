@@ -13,9 +13,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
+double stress_shift_K(const PlantParameters& p, Direction d, double sigma_Pa) {
+  return sigma_Pa / (d == Direction::heating ? p.C_A_Pa_per_K : p.C_M_Pa_per_K);
+}
+
 double shifted_temperature_C(const PlantParameters& p, Direction d, double T_C, double sigma_Pa) {
-  const double C = d == Direction::heating ? p.C_A_Pa_per_K : p.C_M_Pa_per_K;
-  return T_C - sigma_Pa / C;
+  return T_C - stress_shift_K(p, d, sigma_Pa);
 }
 
 BranchValue xi_heating(const PlantParameters& p, double xi_M, double T_C, double sigma_Pa) {

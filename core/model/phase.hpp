@@ -33,6 +33,10 @@ BranchValue xi_heating(const PlantParameters& p, double xi_M, double T_C, double
 /// outside M_f + σ/C_M ≤ T ≤ M_s + σ/C_M (1 below, ξ_A above).
 BranchValue xi_cooling(const PlantParameters& p, double xi_A, double T_C, double sigma_Pa);
 
+/// How far stress σ moves branch `d`'s transformation range up in temperature, K: σ/C_A
+/// heating, σ/C_M cooling (docs/model.md §3.2).
+double stress_shift_K(const PlantParameters& p, Direction d, double sigma_Pa);
+
 /// Stress-shifted temperature x = T − σ/C of a branch (C_A heating, C_M cooling): both
 /// formulas depend on T and σ only through it, and decrease monotonically in it.
 double shifted_temperature_C(const PlantParameters& p, Direction d, double T_C, double sigma_Pa);

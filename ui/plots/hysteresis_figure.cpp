@@ -1,5 +1,4 @@
 #include "ui/plots/hysteresis_figure.hpp"
-#include "core/control/controller_registry.hpp"
 
 #include <qwt_legend.h>
 #include <qwt_plot.h>
@@ -11,6 +10,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "core/control/controller_registry.hpp"
+#include "core/model/transformation_temperatures.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -184,13 +186,15 @@ HysteresisFigure::HysteresisFigure(const std::vector<Sample>& s, const Scenario&
   };
   add_loops(plots_[0].get(), s, &Sample::voltage_V, &Sample::theta_deg, starts,
             range(&Sample::voltage_V), range(&Sample::theta_deg), plot_w_px, plot_h_px);
-  const PlantParameters& p = scenario.plant;
-  const double sigma_A = stress_heating_MPa_ * 1e6;
-  const double sigma_M = stress_cooling_MPa_ * 1e6;
-  const double A_s = p.A_s_C + sigma_A / p.C_A_Pa_per_K;
-  const double A_f = p.A_f_C + sigma_A / p.C_A_Pa_per_K;
-  const double M_s = p.M_s_C + sigma_M / p.C_M_Pa_per_K;
-  const double M_f = p.M_f_C + sigma_M / p.C_M_Pa_per_K;
+  // A at the heating stress, M at the cooling one.
+  const TransformationTemperatures heating =
+      transformation_temperatures(scenario.plant, stress_heating_MPa_ * 1e6);
+  const TransformationTemperatures cooling =
+      transformation_temperatures(scenario.plant, stress_cooling_MPa_ * 1e6);
+  const double A_s = heating.A_s_C;
+  const double A_f = heating.A_f_C;
+  const double M_s = cooling.M_s_C;
+  const double M_f = cooling.M_f_C;
   auto T_range = range(&Sample::temperature_C);
   T_range.first = std::min(T_range.first, M_f - 3.0);
   T_range.second = std::max(T_range.second, A_f + 3.0);

@@ -33,6 +33,7 @@
 #include <optional>
 
 #include "core/base/units.hpp"
+#include "core/model/transformation_temperatures.hpp"
 #include "ui/plots/pop_out_window.hpp"
 
 namespace smarm::ui {
@@ -1194,22 +1195,20 @@ void PlotPanel::refresh() {
 
   // Transformation bands, shifted by the current stress.
   const double sigma = s.empty() ? 0.0 : std::max(0.0, s.back().stress_MPa) * 1e6;
-  const PlantParameters& p = scenario_.plant;
+  const TransformationTemperatures tt = transformation_temperatures(scenario_.plant, sigma);
   for (Decorations& d : decorations_) {
     if (!d.austenite_band) continue;
-    d.austenite_band->setInterval(p.A_s_C + sigma / p.C_A_Pa_per_K,
-                                  p.A_f_C + sigma / p.C_A_Pa_per_K);
-    d.martensite_band->setInterval(p.M_f_C + sigma / p.C_M_Pa_per_K,
-                                   p.M_s_C + sigma / p.C_M_Pa_per_K);
+    d.austenite_band->setInterval(tt.A_s_C, tt.A_f_C);
+    d.martensite_band->setInterval(tt.M_f_C, tt.M_s_C);
   }
   band_label_->setText(
       QString(
           "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 MPa. "
           "Red time zones: command beyond a voltage limit / T over %6 °C; purple: σ over %7 MPa.")
-          .arg(p.A_s_C + sigma / p.C_A_Pa_per_K, 0, 'f', 0)
-          .arg(p.A_f_C + sigma / p.C_A_Pa_per_K, 0, 'f', 0)
-          .arg(p.M_f_C + sigma / p.C_M_Pa_per_K, 0, 'f', 0)
-          .arg(p.M_s_C + sigma / p.C_M_Pa_per_K, 0, 'f', 0)
+          .arg(tt.A_s_C, 0, 'f', 0)
+          .arg(tt.A_f_C, 0, 'f', 0)
+          .arg(tt.M_f_C, 0, 'f', 0)
+          .arg(tt.M_s_C, 0, 'f', 0)
           .arg(sigma * 1e-6, 0, 'f', 0)
           .arg(safety_.max_temperature_C, 0, 'f', 0)
           .arg(safety_.max_stress_MPa, 0, 'f', 0));
@@ -1217,12 +1216,9 @@ void PlotPanel::refresh() {
   update_zones(i0, i1);
 
   const bool theta_v = xy_mode_ == XYMode::theta_vs_voltage;
+  const double marks_C[] = {tt.A_s_C, tt.A_f_C, tt.M_s_C, tt.M_f_C};
   for (std::size_t k = 0; k < 4; ++k) {
-    const double T = k == 0   ? p.A_s_C + sigma / p.C_A_Pa_per_K
-                     : k == 1 ? p.A_f_C + sigma / p.C_A_Pa_per_K
-                     : k == 2 ? p.M_s_C + sigma / p.C_M_Pa_per_K
-                              : p.M_f_C + sigma / p.C_M_Pa_per_K;
-    xy_transition_lines_[k]->setXValue(T);
+    xy_transition_lines_[k]->setXValue(marks_C[k]);
     xy_transition_lines_[k]->setVisible(!theta_v);
   }
   for (auto* m : cursor_lines_) {
