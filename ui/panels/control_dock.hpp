@@ -8,8 +8,8 @@
 #include <QWidget>
 #include <limits>
 
+#include "core/model/safety_limits.hpp"
 #include "core/scenario/scenario.hpp"
-#include "ui/plots/plot_panel.hpp"
 #include "ui/widgets/labeled_slider.hpp"
 
 class QCheckBox;
@@ -63,7 +63,7 @@ class ControlDock : public QWidget {
   void ambient_changed(double T_amb_C);
   void latent_heat_changed(bool on);
   void branch_rule_changed(smarm::BranchRule rule);
-  void safety_changed(const smarm::ui::SafetyLimits& limits);
+  void safety_changed(const smarm::SafetyLimits& limits);
 
  private:
   void send_actuator();

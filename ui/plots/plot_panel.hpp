@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/io/changes.hpp"
+#include "core/model/safety_limits.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
 #include "ui/plots/plot_specs.hpp"
@@ -33,12 +34,6 @@ namespace smarm::ui {
 
 class HistorySeries;
 class DirectionArrows;
-
-/// Safety cues a teacher can point at.
-struct SafetyLimits {
-  double max_temperature_C = 150.0;
-  double max_stress_MPa = 200.0;
-};
 
 class PlotPanel : public QWidget {
   Q_OBJECT
