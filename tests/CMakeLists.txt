@@ -63,6 +63,12 @@ set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 180 SKIP_RE
                      RESOURCE_LOCK slurm)
 
 if(SMARM_BUILD_GUI)
+  # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
+  add_executable(smarm_plots_tests ui/history_series_test.cpp)
+  target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
+  gtest_discover_tests(smarm_plots_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS plots ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
   find_program(XVFB_RUN xvfb-run REQUIRED)
   # A QtTest suite of the window: its own executable, run under its own X server. xvfb-run -a

@@ -1,7 +1,8 @@
 # The live plots and the figures drawn from them (Qt Widgets, Qwt, Svg); no OpenSceneGraph,
 # no OpenGL, so that the figure plug-in below stays light.
 smarm_layer(ui/plots
-  SOURCES figure.cpp hysteresis_figure.cpp plot_panel.cpp plot_specs.cpp pop_out_window.cpp
+  SOURCES figure.cpp history_series.cpp hysteresis_figure.cpp plot_panel.cpp plot_specs.cpp
+          pop_out_window.cpp
   PUBLIC_LINK Qt5::Widgets Qt5::Gui Qt5::Svg Qwt::Qwt)
 
 # smarm_figures is the plug-in `smarm` loads for --png/--svg/--pdf (core/io/figure_plugin.hpp);
