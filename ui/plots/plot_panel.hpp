@@ -4,11 +4,9 @@
 #pragma once
 
 #include <QColor>
-#include <QPointF>
 #include <QPointer>
 #include <QString>
 #include <QWidget>
-#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -17,31 +15,31 @@
 #include "core/model/safety_limits.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
+#include "ui/plots/direction_arrows.hpp"
+#include "ui/plots/history_series.hpp"
 #include "ui/plots/plot_specs.hpp"
+#include "ui/plots/xy_plot.hpp"
 
 class QwtPlot;
 class QwtPlotCurve;
 class QwtPlotMarker;
 class QwtPlotZoneItem;
 class QwtPlotZoomer;
-class QComboBox;
-class QCheckBox;
-class QDoubleSpinBox;
-class QPushButton;
 class QLabel;
 
 namespace smarm::ui {
 
-class HistorySeries;
-class DirectionArrows;
+class RunOverlay;
 
+/// The time plots and the X–Y plot of one run (the window's, or a figure's), with the runs
+/// drawn over it: pinned overlays and the other runs of a comparison (RunOverlay).
 class PlotPanel : public QWidget {
   Q_OBJECT
 
  public:
   /// plot(kXYPlot) is the X–Y plot; plot(i) for i ≥ 0 the i-th time plot.
   static constexpr int kXYPlot = -1;
-  enum class XYMode { theta_vs_voltage, xi_vs_temperature };
+  using XYMode = ui::XYMode;
 
   PlotPanel(const RunHistory* history, QWidget* parent = nullptr);
   ~PlotPanel() override;
@@ -66,7 +64,7 @@ class PlotPanel : public QWidget {
   /// The X–Y plot over the whole run (the default: every cycle of a loop), or over the
   /// time plots' visible range.
   void set_xy_whole_run(bool whole);
-  bool xy_whole_run() const { return xy_whole_run_; }
+  bool xy_whole_run() const;
 
   /// A cursor at t_s (scrubbing, replay): the time axis ends there and every plot marks it.
   /// nullopt: follow the live end.
@@ -106,11 +104,7 @@ class PlotPanel : public QWidget {
   QwtPlot* plot(int index) const;
   /// The X–Y plot's direction arrows: where (data coordinates), which way on screen (a unit
   /// vector in pixels, y down) and the time of the sample they point from.
-  struct Arrow {
-    QPointF at;
-    QPointF direction;
-    double t_s;
-  };
+  using Arrow = DirectionArrow;
   std::vector<Arrow> xy_arrows() const;
   /// Presentation: only time plot `index` (nullopt: all of them), with the time axis under
   /// it. Double-clicking a time plot toggles it.
@@ -128,8 +122,9 @@ class PlotPanel : public QWidget {
   /// nearest t, with units ("θ = 30.12°,  θ_d = 30.00°"); empty outside the run.
   QString values_at(std::size_t plot, double t_s) const;
   std::size_t time_plot_count() const { return plots_.size(); }
-  /// The time plots' own widget, without the XY plot (which the window places elsewhere).
-  QWidget* xy_widget() const { return xy_box_; }
+  /// The X–Y plot with its choices: a widget apart from the panel, which the window places
+  /// elsewhere.
+  QWidget* xy_widget() const { return xy_; }
   /// Points in the angle plot's θ curve now (for tests).
   std::size_t plotted_points() const;
 
@@ -142,14 +137,26 @@ class PlotPanel : public QWidget {
 
  private:
   void build_time_plots();
-  void build_xy_plot();
-  void update_zones(std::size_t i0, std::size_t i1);
+  void add_time_plot(std::size_t i, const PlotSpec& spec);
+  void add_decorations(std::size_t i, const PlotSpec& spec);
+  void add_mouse(std::size_t i, const PlotSpec& spec);
+  std::vector<QwtPlot*> every_plot() const;
+  HistorySeries::Budget budget(const QwtPlot* plot) const;
+  // refresh(), by concern:
+  std::pair<double, double> time_window() const;
+  void decimate(std::size_t i0, std::size_t i1, double t0_s, double t1_s);
+  double temperature_top() const;
   void apply_y_ranges(double T_top);
+  void mark_transformation();
+  void update_zones(std::size_t i0, std::size_t i1);
+  void update_cursor_lines();
+  void update_xy(double T_top);
+  // Compare mode's look of the panel's own run:
+  void restyle_own_run(const QString& primary_label, const std::optional<QColor>& primary);
   void align_axes();
   void arrange_time_plots();
   void fit_axis_title(std::size_t i);
   void inspect(QwtPlot* source);
-  void rebuild_overlay_curves();
 
   const RunHistory* history_;
   Scenario scenario_;
@@ -157,12 +164,8 @@ class PlotPanel : public QWidget {
   double window_s_ = 60.0;
   bool whole_run_ = false;
   bool paused_ = false;
-  XYMode xy_mode_ = XYMode::theta_vs_voltage;
-  bool xy_whole_run_ = true;  ///< The X–Y plot over the whole run, else the visible range.
-  std::array<QwtPlotMarker*, 4> xy_transition_lines_{};  ///< A_s, A_f, M_s, M_f on ξ–T.
 
   std::vector<QwtPlot*> plots_;  ///< The time plots, in spec order.
-  QwtPlot* xy_plot_ = nullptr;
   struct TimeCurve {
     std::size_t plot;
     const CurveSpec* spec;
@@ -170,10 +173,6 @@ class PlotPanel : public QWidget {
     HistorySeries* series;
   };
   std::vector<TimeCurve> curves_;
-  QwtPlotCurve* xy_curve_ = nullptr;
-  DirectionArrows* xy_arrows_ = nullptr;
-  HistorySeries* xy_series_ = nullptr;
-  QwtPlotMarker* xy_now_ = nullptr;
   struct Decorations {  // per time plot, where its spec asks for them
     QwtPlotMarker* v_min_line = nullptr;
     QwtPlotMarker* v_max_line = nullptr;
@@ -186,31 +185,18 @@ class PlotPanel : public QWidget {
   };
   std::vector<Decorations> decorations_;
   std::vector<QwtPlotZoomer*> zoomers_;
-  QWidget* xy_box_ = nullptr;
-  QComboBox* xy_choice_ = nullptr;
-  QComboBox* xy_span_ = nullptr;
+  XYPlot* xy_ = nullptr;  ///< Placed by the window, apart from the time plots.
   QLabel* band_label_ = nullptr;
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
+  std::vector<QwtPlotMarker*> marker_lines_;
   double text_scale_ = 1.0;
   bool figure_resolution_ = false;
   std::optional<std::size_t> enlarged_;
-  std::vector<QPointer<QWidget>> pop_outs_;  ///< Per plot (the last: the X–Y plot).
-  std::vector<QwtPlotMarker*> marker_lines_;
-  struct Overlay {
-    std::shared_ptr<const RunHistory> run;
-    QString label;
-    std::vector<QwtPlotCurve*> curves;
-    std::vector<HistorySeries*> series;
-  };
-  std::vector<Overlay> overlays_;
-  struct Compared {
-    ComparedTrace trace;
-    std::vector<QwtPlotCurve*> curves;  ///< One per time plot, then the X–Y plot's.
-    std::vector<HistorySeries*> series;
-  };
-  std::vector<Compared> compared_;
+  std::vector<QPointer<QWidget>> pop_outs_;            ///< Per plot (the last: the X–Y plot).
+  std::vector<std::unique_ptr<RunOverlay>> overlays_;  ///< Pinned runs, oldest first.
+  std::vector<std::unique_ptr<RunOverlay>> compared_;  ///< The other runs of a comparison.
 };
 
 }  // namespace smarm::ui
