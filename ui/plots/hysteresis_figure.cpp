@@ -1,18 +1,16 @@
 #include "ui/plots/hysteresis_figure.hpp"
 
-#include <qwt_legend.h>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
-#include <qwt_plot_grid.h>
 #include <qwt_plot_marker.h>
-#include <qwt_scale_engine.h>
 #include <QPen>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/control/controller_registry.hpp"
 #include "core/model/transformation_temperatures.hpp"
+#include "ui/plots/plot_style.hpp"
+#include "ui/plots/transformation_marks.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -37,25 +35,6 @@ std::optional<std::pair<double, double>> cycle_of(const Scenario& s) {
     default:
       return std::nullopt;
   }
-}
-
-QwtPlot* make_xy_plot(const QString& x_title, const QString& y_title) {
-  auto* plot = new QwtPlot;
-  plot->setCanvasBackground(Qt::white);
-  for (int axis : {QwtPlot::xBottom, QwtPlot::yLeft}) {
-    QFont f = plot->axisFont(axis);
-    f.setPointSizeF(8.5);
-    plot->setAxisFont(axis, f);
-    QwtText t(axis == QwtPlot::xBottom ? x_title : y_title);
-    QFont tf = f;
-    tf.setPointSizeF(9.0);
-    t.setFont(tf);
-    plot->setAxisTitle(axis, t);
-  }
-  auto* grid = new QwtPlotGrid;
-  grid->setMajorPen(QPen(QColor(225, 225, 225), 0));
-  grid->attach(plot);
-  return plot;
 }
 
 // Axis range of the data with a margin.
@@ -125,27 +104,12 @@ void add_loops(QwtPlot* plot, const std::vector<Sample>& s, double Sample::*x, d
   plot->setAxisScale(QwtPlot::yLeft, yr.first, yr.second);
 }
 
-void add_vline(QwtPlot* plot, double x, const QString& label, QColor colour) {
-  auto* m = new QwtPlotMarker;
-  m->setLineStyle(QwtPlotMarker::VLine);
-  m->setLinePen(QPen(colour, 1.2, Qt::DashLine));
-  m->setXValue(x);
-  QwtText t(label);
-  t.setColor(colour.darker(130));
-  QFont f = t.font();
-  f.setPointSizeF(8.0);
-  t.setFont(f);
-  m->setLabel(t);
-  m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-  m->attach(plot);
-}
-
 }  // namespace
 
 HysteresisFigure::HysteresisFigure(const std::vector<Sample>& s, const Scenario& scenario,
                                    int plot_w_px, int plot_h_px) {
-  plots_[0].reset(make_xy_plot("voltage V (V)", "angle θ (deg)"));
-  plots_[1].reset(make_xy_plot("temperature T (°C)", "martensite ξ (–)"));
+  plots_[0].reset(make_plot("voltage V (V)", "angle θ (deg)"));
+  plots_[1].reset(make_plot("temperature T (°C)", "martensite ξ (–)"));
   if (s.empty()) return;
   // Cycles by the input's period; one cycle otherwise.
   std::vector<std::size_t> starts = {0};
@@ -191,30 +155,20 @@ HysteresisFigure::HysteresisFigure(const std::vector<Sample>& s, const Scenario&
       transformation_temperatures(scenario.plant, stress_heating_MPa_ * 1e6);
   const TransformationTemperatures cooling =
       transformation_temperatures(scenario.plant, stress_cooling_MPa_ * 1e6);
-  const double A_s = heating.A_s_C;
-  const double A_f = heating.A_f_C;
-  const double M_s = cooling.M_s_C;
-  const double M_f = cooling.M_f_C;
   auto T_range = range(&Sample::temperature_C);
-  T_range.first = std::min(T_range.first, M_f - 3.0);
-  T_range.second = std::max(T_range.second, A_f + 3.0);
+  T_range.first = std::min(T_range.first, cooling.M_f_C - 3.0);
+  T_range.second = std::max(T_range.second, heating.A_f_C + 3.0);
   add_loops(plots_[1].get(), s, &Sample::temperature_C, &Sample::martensite, starts, T_range,
             {-0.05, 1.05}, plot_w_px, plot_h_px);
-  const QColor austenite(230, 120, 20);
-  const QColor martensite(40, 90, 220);
-  add_vline(plots_[1].get(), A_s, "A_s", austenite);
-  add_vline(plots_[1].get(), A_f, "A_f", austenite);
-  add_vline(plots_[1].get(), M_f, "M_f", martensite);
-  add_vline(plots_[1].get(), M_s, "M_s", martensite);
+  TransformationMarks marks(plots_[1].get());
+  marks.place(heating, cooling);
+  marks.set_visible(true);
   auto* note = new QwtPlotMarker;
-  QwtText t(QString("marks shifted by the median stress\nwhile transforming: A at %1 MPa\n"
-                    "(heating), M at %2 MPa (cooling)")
-                .arg(stress_heating_MPa_, 0, 'f', 0)
-                .arg(stress_cooling_MPa_, 0, 'f', 0));
-  QFont f = t.font();
-  f.setPointSizeF(8.0);
-  t.setFont(f);
-  t.setColor(QColor(80, 80, 80));
+  QwtText t = note_text(QString("marks shifted by the median stress\nwhile transforming: A at "
+                                "%1 MPa\n(heating), M at %2 MPa (cooling)")
+                            .arg(stress_heating_MPa_, 0, 'f', 0)
+                            .arg(stress_cooling_MPa_, 0, 'f', 0),
+                        QColor(80, 80, 80));
   t.setRenderFlags(Qt::AlignLeft);
   t.setBackgroundBrush(QColor(255, 255, 255, 210));
   note->setLabel(t);
