@@ -74,8 +74,6 @@ std::vector<QwtPlot*> PlotPanel::every_plot() const {
 
 std::vector<PlotPanel::Arrow> PlotPanel::xy_arrows() const { return xy_->arrows(); }
 
-// ---- Building ----
-
 void PlotPanel::build_time_plots() {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -165,8 +163,6 @@ void PlotPanel::align_axes() {
   for (QwtPlot* p : plots_)
     p->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
 }
-
-// ---- Layout: enlarged and popped-out plots, axis titles ----
 
 void PlotPanel::set_enlarged(std::optional<std::size_t> index) {
   if (index && *index >= plots_.size()) index.reset();
@@ -258,8 +254,6 @@ void PlotPanel::fit_axis_title(std::size_t i) {
   }
 }
 
-// ---- Reading and moving the time axis ----
-
 QString PlotPanel::values_at(std::size_t plot, double t_s) const {
   const auto& s = history_->samples();
   if (s.empty() || t_s < s.front().t_s || t_s > s.back().t_s) return {};
@@ -295,8 +289,6 @@ std::pair<double, double> PlotPanel::visible_range() const {
   const QwtInterval x = plots_.front()->axisInterval(QwtPlot::xBottom);
   return {x.minValue(), x.maxValue()};
 }
-
-// ---- Settings ----
 
 void PlotPanel::set_scenario(const Scenario& scenario) {
   scenario_ = scenario;
@@ -417,8 +409,6 @@ void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
   refresh();
 }
 
-// ---- Other runs over this one ----
-
 void PlotPanel::add_overlay(std::shared_ptr<const RunHistory> run, const QString& label) {
   if (overlays_.size() == kMaxOverlays) overlays_.erase(overlays_.begin());
   overlays_.push_back(std::make_unique<RunOverlay>(std::move(run), label, pinned_style(), plots_,
@@ -471,8 +461,6 @@ void PlotPanel::restyle_own_run(const QString& primary_label,
   }
   xy_->set_colour(primary, text_scale_);
 }
-
-// ---- Redrawing ----
 
 void PlotPanel::refresh() {
   const auto [t0, t1] = time_window();
