@@ -9,41 +9,44 @@ namespace smarm {
 namespace {
 
 constexpr double kDeg = units::kRadPerDeg;  // a scenario's degrees to the stored radians
+constexpr PlantRule kPositive = PlantRule::positive;
+constexpr PlantRule kNonNegative = PlantRule::non_negative;
+constexpr PlantRule kAboveZero = PlantRule::above_absolute_zero;
 
 // clang-format off
 constexpr PlantParameterInfo kPlantTable[] = {
-    {"E_M_Pa", "E_M", "Young's modulus of martensite", "Pa", &PlantParameters::E_M_Pa, 1.0},
-    {"E_A_Pa", "E_A", "Young's modulus of austenite", "Pa", &PlantParameters::E_A_Pa, 1.0},
-    {"A_s_C", "A_s", "Austenite start temperature (zero stress)", "°C", &PlantParameters::A_s_C, 1.0},
-    {"A_f_C", "A_f", "Austenite finish temperature (zero stress)", "°C", &PlantParameters::A_f_C, 1.0},
-    {"M_s_C", "M_s", "Martensite start temperature (zero stress)", "°C", &PlantParameters::M_s_C, 1.0},
-    {"M_f_C", "M_f", "Martensite finish temperature (zero stress)", "°C", &PlantParameters::M_f_C, 1.0},
-    {"C_A_Pa_per_K", "C_A", "Stress influence coefficient, austenite", "Pa/K", &PlantParameters::C_A_Pa_per_K, 1.0},
-    {"C_M_Pa_per_K", "C_M", "Stress influence coefficient, martensite", "Pa/K", &PlantParameters::C_M_Pa_per_K, 1.0},
-    {"eps_L", "ε_L", "Maximum recoverable strain", "1", &PlantParameters::eps_L, 1.0},
+    {"E_M_Pa", "E_M", "Young's modulus of martensite", "Pa", &PlantParameters::E_M_Pa, 1.0, kPositive},
+    {"E_A_Pa", "E_A", "Young's modulus of austenite", "Pa", &PlantParameters::E_A_Pa, 1.0, kPositive},
+    {"A_s_C", "A_s", "Austenite start temperature (zero stress)", "°C", &PlantParameters::A_s_C, 1.0, kAboveZero},
+    {"A_f_C", "A_f", "Austenite finish temperature (zero stress)", "°C", &PlantParameters::A_f_C, 1.0, kAboveZero},
+    {"M_s_C", "M_s", "Martensite start temperature (zero stress)", "°C", &PlantParameters::M_s_C, 1.0, kAboveZero},
+    {"M_f_C", "M_f", "Martensite finish temperature (zero stress)", "°C", &PlantParameters::M_f_C, 1.0, kAboveZero},
+    {"C_A_Pa_per_K", "C_A", "Stress influence coefficient, austenite", "Pa/K", &PlantParameters::C_A_Pa_per_K, 1.0, kPositive},
+    {"C_M_Pa_per_K", "C_M", "Stress influence coefficient, martensite", "Pa/K", &PlantParameters::C_M_Pa_per_K, 1.0, kPositive},
+    {"eps_L", "ε_L", "Maximum recoverable strain", "1", &PlantParameters::eps_L, 1.0, kPositive},
     {"Theta_Pa_per_K", "Θ", "Thermal coefficient of eq. (9)", "Pa/K", &PlantParameters::Theta_Pa_per_K, 1.0},
-    {"c_p_J_per_kgK", "c_p", "Specific heat", "J/(kg K)", &PlantParameters::c_p_J_per_kgK, 1.0},
-    {"latent_heat_J_per_m3", "ΔH", "Latent heat of transformation, volumetric", "J/m³", &PlantParameters::latent_heat_J_per_m3, 1.0},
-    {"wire_area_m2", "A", "Wire cross-section", "m²", &PlantParameters::wire_area_m2, 1.0},
-    {"wire_surface_m2", "A_w", "Wire surface (whole wire)", "m²", &PlantParameters::wire_surface_m2, 1.0},
-    {"wire_mass_per_length_kg_per_m", "m_w", "Wire mass per unit length", "kg/m", &PlantParameters::wire_mass_per_length_kg_per_m, 1.0},
-    {"wire_resistance_ohm_per_m", "R", "Wire resistance per unit length", "Ω/m", &PlantParameters::wire_resistance_ohm_per_m, 1.0},
-    {"wire_length_m", "l0", "Wire length", "m", &PlantParameters::wire_length_m, 1.0},
-    {"h0_W_per_m2K", "h0", "Convection coefficient, constant term", "W/(m² K)", &PlantParameters::h0_W_per_m2K, 1.0},
-    {"h2_W_per_m2K3", "h2", "Convection coefficient, quadratic term", "W/(m² K³)", &PlantParameters::h2_W_per_m2K3, 1.0},
-    {"T_amb_C", "T_amb", "Ambient temperature", "°C", &PlantParameters::T_amb_C, 1.0},
-    {"coupler_radius_m", "r", "Coupler radius", "m", &PlantParameters::coupler_radius_m, 1.0},
-    {"k_s_Nm_per_rad", "k_s", "Torsional spring stiffness", "N m/rad", &PlantParameters::k_s_Nm_per_rad, 1.0},
-    {"b_s_Nms_per_rad", "b_s", "Spring friction", "N m s/rad", &PlantParameters::b_s_Nms_per_rad, 1.0},
-    {"c_Nms_per_rad", "c", "Joint viscous coefficient", "N m s/rad", &PlantParameters::c_Nms_per_rad, 1.0},
-    {"link_mass_kg", "m_link", "Moving link mass", "kg", &PlantParameters::link_mass_kg, 1.0},
-    {"link_length_m", "L", "Moving link length", "m", &PlantParameters::link_length_m, 1.0},
-    {"fixed_link_length_m", "L_0", "Fixed link length (drawing only)", "m", &PlantParameters::fixed_link_length_m, 1.0},
-    {"gravity_m_per_s2", "g", "Gravity", "m/s²", &PlantParameters::gravity_m_per_s2, 1.0},
+    {"c_p_J_per_kgK", "c_p", "Specific heat", "J/(kg K)", &PlantParameters::c_p_J_per_kgK, 1.0, kPositive},
+    {"latent_heat_J_per_m3", "ΔH", "Latent heat of transformation, volumetric", "J/m³", &PlantParameters::latent_heat_J_per_m3, 1.0, kNonNegative},
+    {"wire_area_m2", "A", "Wire cross-section", "m²", &PlantParameters::wire_area_m2, 1.0, kPositive},
+    {"wire_surface_m2", "A_w", "Wire surface (whole wire)", "m²", &PlantParameters::wire_surface_m2, 1.0, kPositive},
+    {"wire_mass_per_length_kg_per_m", "m_w", "Wire mass per unit length", "kg/m", &PlantParameters::wire_mass_per_length_kg_per_m, 1.0, kPositive},
+    {"wire_resistance_ohm_per_m", "R", "Wire resistance per unit length", "Ω/m", &PlantParameters::wire_resistance_ohm_per_m, 1.0, kPositive},
+    {"wire_length_m", "l0", "Wire length", "m", &PlantParameters::wire_length_m, 1.0, kPositive},
+    {"h0_W_per_m2K", "h0", "Convection coefficient, constant term", "W/(m² K)", &PlantParameters::h0_W_per_m2K, 1.0, kNonNegative},
+    {"h2_W_per_m2K3", "h2", "Convection coefficient, quadratic term", "W/(m² K³)", &PlantParameters::h2_W_per_m2K3, 1.0, kNonNegative},
+    {"T_amb_C", "T_amb", "Ambient temperature", "°C", &PlantParameters::T_amb_C, 1.0, kAboveZero},
+    {"coupler_radius_m", "r", "Coupler radius", "m", &PlantParameters::coupler_radius_m, 1.0, kPositive},
+    {"k_s_Nm_per_rad", "k_s", "Torsional spring stiffness", "N m/rad", &PlantParameters::k_s_Nm_per_rad, 1.0, kNonNegative},
+    {"b_s_Nms_per_rad", "b_s", "Spring friction", "N m s/rad", &PlantParameters::b_s_Nms_per_rad, 1.0, kNonNegative},
+    {"c_Nms_per_rad", "c", "Joint viscous coefficient", "N m s/rad", &PlantParameters::c_Nms_per_rad, 1.0, kNonNegative},
+    {"link_mass_kg", "m_link", "Moving link mass", "kg", &PlantParameters::link_mass_kg, 1.0, kPositive},
+    {"link_length_m", "L", "Moving link length", "m", &PlantParameters::link_length_m, 1.0, kPositive},
+    {"fixed_link_length_m", "L_0", "Fixed link length (drawing only)", "m", &PlantParameters::fixed_link_length_m, 1.0, kNonNegative},
+    {"gravity_m_per_s2", "g", "Gravity", "m/s²", &PlantParameters::gravity_m_per_s2, 1.0, kNonNegative},
     {"theta_min_deg", "θ_min", "Lower end stop", "deg", &PlantParameters::theta_min_rad, kDeg},
     {"theta_max_deg", "θ_max", "Upper end stop", "deg", &PlantParameters::theta_max_rad, kDeg},
-    {"stop_stiffness_Nm_per_rad", "k_stop", "End-stop stiffness", "N m/rad", &PlantParameters::stop_stiffness_Nm_per_rad, 1.0},
-    {"stop_damping_Nms_per_rad", "b_stop", "End-stop damping", "N m s/rad", &PlantParameters::stop_damping_Nms_per_rad, 1.0},
+    {"stop_stiffness_Nm_per_rad", "k_stop", "End-stop stiffness", "N m/rad", &PlantParameters::stop_stiffness_Nm_per_rad, 1.0, kPositive},
+    {"stop_damping_Nms_per_rad", "b_stop", "End-stop damping", "N m s/rad", &PlantParameters::stop_damping_Nms_per_rad, 1.0, kNonNegative},
 };
 // clang-format on
 
@@ -72,17 +75,10 @@ std::string_view to_string(BranchRule r) {
 }
 
 std::optional<BranchRule> branch_rule_from_string(std::string_view s) {
-  for (BranchRule r : {BranchRule::temperature, BranchRule::shifted_temperature}) {
+  for (BranchRule r : kBranchRules) {
     if (to_string(r) == s) return r;
   }
   return std::nullopt;
-}
-
-bool operator==(const PlantParameters& a, const PlantParameters& b) {
-  for (const auto& info : plant_parameter_table()) {
-    if (a.*info.member != b.*info.member) return false;
-  }
-  return a.latent_heat == b.latent_heat && a.branch_rule == b.branch_rule;
 }
 
 std::vector<ParameterError> validate(const PlantParameters& p) {
@@ -97,26 +93,19 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
   auto require = [&](bool ok, std::string_view key, std::string message) {
     if (!ok) errors.push_back({plant_key(key), std::move(message)});
   };
-  auto positive = [&](std::string_view key) {
-    const double v = shown(p, key);
+  // Each parameter's own rule from the table, by rule: the positive ones, the non-negative
+  // ones, then the rules between parameters, then the temperatures (the order of the list).
+  auto each_with = [&](PlantRule rule, auto check) {
+    for (const auto& info : kPlantTable) {
+      if (info.rule == rule) check(info.key, p.*info.member / info.to_si);
+    }
+  };
+  each_with(PlantRule::positive, [&](std::string_view key, double v) {
     require(v > 0.0, key, "must be positive (got " + num(v) + ")");
-  };
-  auto non_negative = [&](std::string_view key) {
-    const double v = shown(p, key);
+  });
+  each_with(PlantRule::non_negative, [&](std::string_view key, double v) {
     require(v >= 0.0, key, "must not be negative (got " + num(v) + ")");
-  };
-
-  for (auto key : {"E_M_Pa", "E_A_Pa", "C_A_Pa_per_K", "C_M_Pa_per_K", "eps_L", "c_p_J_per_kgK",
-                   "wire_area_m2", "wire_surface_m2", "wire_mass_per_length_kg_per_m",
-                   "wire_resistance_ohm_per_m", "wire_length_m", "coupler_radius_m", "link_mass_kg",
-                   "link_length_m", "stop_stiffness_Nm_per_rad"}) {
-    positive(key);
-  }
-  for (auto key : {"latent_heat_J_per_m3", "h0_W_per_m2K", "h2_W_per_m2K3", "k_s_Nm_per_rad",
-                   "b_s_Nms_per_rad", "c_Nms_per_rad", "fixed_link_length_m", "gravity_m_per_s2",
-                   "stop_damping_Nms_per_rad"}) {
-    non_negative(key);
-  }
+  });
   require(p.h0_W_per_m2K > 0.0 || p.h2_W_per_m2K3 > 0.0, "h0_W_per_m2K",
           "h0 and h2 cannot both be zero: the wire could never cool");
   require(p.eps_L < 1.0, "eps_L", "must be below 1 (got " + num(p.eps_L) + ")");
@@ -126,10 +115,9 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
   require(
       p.M_s_C > p.M_f_C, "M_s_C",
       "must be greater than plant.M_f_C (" + num(p.M_f_C) + " °C, got " + num(p.M_s_C) + " °C)");
-  for (auto key : {"A_s_C", "A_f_C", "M_s_C", "M_f_C", "T_amb_C"}) {
-    const double v = shown(p, key);
-    require(v > -273.15, key, "must be above absolute zero (got " + num(v) + " °C)");
-  }
+  each_with(PlantRule::above_absolute_zero, [&](std::string_view key, double v) {
+    require(v > -units::kKelvinOffset, key, "must be above absolute zero (got " + num(v) + " °C)");
+  });
   require(p.theta_max_rad > p.theta_min_rad, "theta_max_deg",
           "must be greater than plant.theta_min_deg (" + num(shown(p, "theta_min_deg")) +
               "°, got " + num(shown(p, "theta_max_deg")) + "°)");

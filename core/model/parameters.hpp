@@ -19,6 +19,9 @@ namespace smarm {
 /// §3.2): the paper's sign of dT/dt (`temperature`), or the stress-shifted temperature
 /// x = T − σ/C that physically drives the transformation (`shifted_temperature`).
 enum class BranchRule { temperature, shifted_temperature };
+/// Every rule, in the order messages list them.
+inline constexpr BranchRule kBranchRules[] = {BranchRule::temperature,
+                                              BranchRule::shifted_temperature};
 std::string_view to_string(BranchRule r);
 std::optional<BranchRule> branch_rule_from_string(std::string_view s);
 
@@ -72,6 +75,8 @@ struct PlantParameters {
   double wire_density_kg_per_m3() const { return wire_mass_per_length_kg_per_m / wire_area_m2; }
   /// Joint inertia J = m L² / 3 (thin rod about its end).
   double inertia_kgm2() const { return link_mass_kg * link_length_m * link_length_m / 3.0; }
+
+  bool operator==(const PlantParameters&) const = default;
 };
 
 /// One broken rule: the scenario key of the offending field and what is wrong with it.
@@ -80,10 +85,16 @@ struct ParameterError {
   std::string message;  ///< The rule, e.g. "must be greater than plant.A_s_C (88)".
 };
 
-bool operator==(const PlantParameters& a, const PlantParameters& b);
-
 /// Returns every rule the plant parameters break (empty when they are usable).
 std::vector<ParameterError> validate(const PlantParameters& p);
+
+/// The rule of one parameter alone (validate() adds the rules between parameters).
+enum class PlantRule {
+  any,
+  positive,
+  non_negative,
+  above_absolute_zero,  ///< A temperature in °C above −273.15.
+};
 
 /// Descriptor of one numeric plant parameter, for scenario I/O and parameter editors.
 struct PlantParameterInfo {
@@ -93,6 +104,7 @@ struct PlantParameterInfo {
   std::string_view unit;            ///< Unit of the scenario value, e.g. "°C".
   double PlantParameters::*member;  ///< Field in PlantParameters.
   double to_si;  ///< Scenario value × to_si = stored value (π/180 for degrees, else 1).
+  PlantRule rule = PlantRule::any;  ///< On the scenario value; every one must be finite.
 };
 
 /// All numeric plant parameters, in documentation order. `latent_heat` (a bool) and

@@ -9,6 +9,10 @@ namespace smarm {
 
 enum class FigureLayout { stacked, xy, both };
 
+/// Every layout, in the order messages list them.
+inline constexpr FigureLayout kFigureLayouts[] = {FigureLayout::stacked, FigureLayout::xy,
+                                                  FigureLayout::both};
+
 inline std::string_view to_string(FigureLayout l) {
   switch (l) {
     case FigureLayout::stacked:
@@ -22,7 +26,7 @@ inline std::string_view to_string(FigureLayout l) {
 }
 
 inline std::optional<FigureLayout> figure_layout_from_string(std::string_view s) {
-  for (FigureLayout l : {FigureLayout::stacked, FigureLayout::xy, FigureLayout::both}) {
+  for (FigureLayout l : kFigureLayouts) {
     if (to_string(l) == s) return l;
   }
   return std::nullopt;

@@ -3,113 +3,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_io.hpp"
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/scenario/field_json.hpp"
+#include "core/scenario/strict_reader.hpp"
 
 namespace smarm {
 namespace {
 
 using nlohmann::json;
 
-std::string join_key(const std::string& prefix, std::string_view key) {
-  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
-}
-
-std::string type_name(const json& v) {
-  if (v.is_boolean()) return "a boolean";
-  if (v.is_number()) return "a number";
-  if (v.is_string()) return "a string";
-  if (v.is_array()) return "an array";
-  if (v.is_object()) return "an object";
-  return "null";
-}
-
-// Reads the keys of one JSON object, and reports the ones nobody asked for.
-class ObjectReader {
- public:
-  ObjectReader(const json& obj, std::string prefix, const std::string& source)
-      : obj_(obj), prefix_(std::move(prefix)), source_(source) {
-    if (!obj_.is_object()) fail("", "must be an object, got " + type_name(obj_));
-  }
-
-  [[noreturn]] void fail(std::string_view key, const std::string& reason) const {
-    throw ScenarioError(source_, key.empty() ? prefix_ : join_key(prefix_, key), reason);
-  }
-
-  const json* find(std::string_view key) {
-    seen_.insert(std::string(key));
-    const auto it = obj_.find(std::string(key));
-    return it == obj_.end() ? nullptr : &*it;
-  }
-
-  void number(std::string_view key, double& out) {
-    if (const json* v = find(key)) {
-      if (!v->is_number()) fail(key, "must be a number, got " + type_name(*v));
-      out = v->get<double>();
-      if (!std::isfinite(out)) fail(key, "must be a finite number");
-    }
-  }
-
-  void integer(std::string_view key, long& out, long lo, long hi) {
-    if (const json* v = find(key)) {
-      if (!v->is_number()) fail(key, "must be a whole number, got " + type_name(*v));
-      // 1e5 is a whole number too; 18446744073709551615 is not a long.
-      const double d = v->get<double>();
-      const std::string range = " from " + std::to_string(lo) + " to " + std::to_string(hi);
-      if (v->is_number_float() && d != std::floor(d)) {
-        fail(key, "must be a whole number" + range + " (got " + num(d) + ")");
-      }
-      if (v->is_number_unsigned()
-              ? v->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)
-              : !(d >= static_cast<double>(lo) && d <= static_cast<double>(hi))) {
-        fail(key, "must be a whole number" + range + " (got " + v->dump() + ")");
-      }
-      out = v->is_number_float() ? static_cast<long>(d) : v->get<long>();
-    }
-  }
-
-  void boolean(std::string_view key, bool& out) {
-    if (const json* v = find(key)) {
-      if (!v->is_boolean()) fail(key, "must be true or false, got " + type_name(*v));
-      out = v->get<bool>();
-    }
-  }
-
-  void string(std::string_view key, std::string& out) {
-    if (const json* v = find(key)) {
-      if (!v->is_string()) fail(key, "must be a string, got " + type_name(*v));
-      out = v->get<std::string>();
-      if (const auto bad = invalid_utf8_at(out)) {
-        fail(key, "is not valid UTF-8 text (byte " + std::to_string(*bad + 1) + ")");
-      }
-    }
-  }
-
-  bool seen(std::string_view key) const { return seen_.contains(key); }
-  const std::string& prefix() const { return prefix_; }
-  const std::string& source() const { return source_; }
-
-  void finish() const {
-    for (const auto& [key, value] : obj_.items()) {
-      if (!seen_.contains(key)) fail(key, "unknown key");
-    }
-  }
-
- private:
-  const json& obj_;
-  std::string prefix_;
-  const std::string& source_;
-  std::set<std::string, std::less<>> seen_;
-};
-
 SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_view unit,
                        const std::string& source, const std::filesystem::path& base_dir) {
-  ObjectReader r(obj, prefix, source);
+  StrictReader r(obj, prefix, source);
   SignalSpec s;
   std::string type = "constant";
   r.string("type", type);
@@ -226,7 +136,7 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
                                    const std::string& source, const std::filesystem::path& base_dir,
                                    const SignalSpec& voltage, bool* has_voltage,
                                    LegacyLimits* legacy) {
-  ObjectReader r(obj, prefix, source);
+  StrictReader r(obj, prefix, source);
   std::string type{kDefaultControllerKind};
   r.string("type", type);
   const ControllerKind* kind = find_controller_kind(type);
@@ -263,28 +173,20 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
     }
   }
   if (legacy) {
-    for (const char* key : {"v_min_V", "v_max_V", "anti_windup_time_s"}) {
-      if (r.find(key) && !*legacy->limits) {
+    Fields<ActuatorSettings>::visit([&](const auto& field) {
+      if (r.find(field.key) && !*legacy->limits) {
         *legacy->limits = legacy->defaults;
-        *legacy->first_key = key;
+        *legacy->first_key = field.key;
       }
-    }
-    if (*legacy->limits) {
-      r.number("v_min_V", (*legacy->limits)->v_min_V);
-      r.number("v_max_V", (*legacy->limits)->v_max_V);
-      r.number("anti_windup_time_s", (*legacy->limits)->anti_windup_time_s);
-    }
+    });
+    if (*legacy->limits) read_fields(r, **legacy->limits);
   }
   if (const json* v = r.find("voltage")) {
     c.voltage = read_signal(*v, prefix + ".voltage", "V", source, base_dir);
     *has_voltage = true;
   }
-  for (const auto& [key, value] : obj.items()) {
-    if (!r.seen(key)) {
-      r.fail(key, "unknown parameter of the " + type + " controller (it takes " +
-                      kind->param_list() + ")");
-    }
-  }
+  r.finish("unknown parameter of the " + type + " controller (it takes " + kind->param_list() +
+           ")");
   return c;
 }
 
@@ -328,20 +230,6 @@ void drop_other_kinds_parameters(json& controller, const json& new_type) {
 
 }  // namespace
 
-ScenarioError::ScenarioError(std::string where, std::string key, std::string reason)
-    : std::runtime_error(where + ": " + (key.empty() ? "" : key + ": ") + reason),
-      where_(std::move(where)),
-      key_(std::move(key)),
-      reason_(std::move(reason)) {}
-
-bool operator==(const Scenario& a, const Scenario& b) {
-  return a.name == b.name && a.description == b.description && a.duration_s == b.duration_s &&
-         a.output_rate_hz == b.output_rate_hz && a.figure_layout == b.figure_layout &&
-         a.metrics_from_s == b.metrics_from_s && a.plant == b.plant &&
-         a.controller == b.controller && a.actuator == b.actuator && a.compare == b.compare &&
-         a.reference == b.reference && a.solver == b.solver;
-}
-
 json parse_json_text(std::string_view text, const std::string& source) {
   try {
     return json::parse(text.begin(), text.end());
@@ -373,18 +261,7 @@ json parse_json_text(std::string_view text, const std::string& source) {
 }
 
 void validate(const Scenario& s, const std::string& source) {
-  if (!(s.duration_s > 0.0) || s.duration_s > 1e6) {
-    throw ScenarioError(source, "duration_s",
-                        "must be in (0, 1e6] s (got " + num(s.duration_s) + ")");
-  }
-  if (!(s.metrics_from_s >= 0.0) || !std::isfinite(s.metrics_from_s)) {
-    throw ScenarioError(source, "metrics_from_s",
-                        "must be 0 or more seconds (got " + num(s.metrics_from_s) + ")");
-  }
-  if (!(s.output_rate_hz > 0.0) || s.output_rate_hz > 10000.0) {
-    throw ScenarioError(source, "output_rate_hz",
-                        "must be in (0, 10000] Hz (got " + num(s.output_rate_hz) + ")");
-  }
+  check_fields(s, source);
   if (s.duration_s * s.output_rate_hz > 2e7) {
     throw ScenarioError(
         source, "output_rate_hz",
@@ -397,31 +274,7 @@ void validate(const Scenario& s, const std::string& source) {
   if (const auto err = check(s.actuator)) {
     throw ScenarioError(source, "actuator." + err->key, err->message);
   }
-  if (!(s.solver.rtol >= 1e-12 && s.solver.rtol <= 0.1)) {
-    throw ScenarioError(source, "solver.rtol",
-                        "must be in [1e-12, 0.1] (got " + num(s.solver.rtol) + ")");
-  }
-  if (!(s.solver.atol > 0.0 && s.solver.atol <= 1.0)) {
-    throw ScenarioError(source, "solver.atol",
-                        "must be in (0, 1] (got " + num(s.solver.atol) + ")");
-  }
-  if (!(s.solver.max_step_s > 0.0)) {
-    throw ScenarioError(source, "solver.max_step_s",
-                        "must be positive (got " + num(s.solver.max_step_s) + ")");
-  }
-  if (!(s.solver.switch_hysteresis >= 1e-15 && s.solver.switch_hysteresis <= 1e-3)) {
-    throw ScenarioError(source, "solver.switch_hysteresis",
-                        "must be in [1e-15, 1e-3] (got " + num(s.solver.switch_hysteresis) + ")");
-  }
-  // Exactly 1 would be CVODE's "use the default" (1.5), not "always grow".
-  if (!(s.solver.step_growth > 1.0 && s.solver.step_growth <= 10.0)) {
-    throw ScenarioError(source, "solver.step_growth",
-                        "must be in (1, 10] (got " + num(s.solver.step_growth) + ")");
-  }
-  if (s.solver.max_steps < 1) {
-    throw ScenarioError(source, "solver.max_steps",
-                        "must be at least 1 (got " + std::to_string(s.solver.max_steps) + ")");
-  }
+  check_fields(s.solver, source);
   if (find_controller_kind(s.controller.type)->needs_reference && !s.reference) {
     throw ScenarioError(source, "reference",
                         "the " + s.controller.type + " controller needs a reference");
@@ -454,38 +307,9 @@ void validate(const Scenario& s, const std::string& source) {
 Scenario scenario_from_json(const json& doc, const std::string& source,
                             const std::filesystem::path& base_dir) {
   Scenario s;
-  ObjectReader top(doc, "", source);
-  top.string("name", s.name);
-  top.string("description", s.description);
-  top.number("duration_s", s.duration_s);
-  top.number("output_rate_hz", s.output_rate_hz);
-  top.number("metrics_from_s", s.metrics_from_s);
-  std::string layout(to_string(s.figure_layout));
-  top.string("figure_layout", layout);
-  if (const auto l = figure_layout_from_string(layout)) {
-    s.figure_layout = *l;
-  } else {
-    top.fail("figure_layout", "unknown layout '" + layout + "' (known: stacked, xy, both)");
-  }
-
-  if (const json* plant = top.find("plant")) {
-    ObjectReader r(*plant, "plant", source);
-    for (const auto& info : plant_parameter_table()) {
-      double v = s.plant.*info.member / info.to_si;
-      r.number(info.key, v);
-      s.plant.*info.member = v * info.to_si;
-    }
-    r.boolean("latent_heat", s.plant.latent_heat);
-    std::string rule(to_string(s.plant.branch_rule));
-    r.string("branch_rule", rule);
-    if (const auto br = branch_rule_from_string(rule)) {
-      s.plant.branch_rule = *br;
-    } else {
-      r.fail("branch_rule",
-             "unknown branch rule '" + rule + "' (known: temperature, shifted_temperature)");
-    }
-    r.finish();
-  }
+  StrictReader top(doc, "", source);
+  read_fields(top, s);
+  read_section(top, s.plant, source);
 
   bool has_voltage = false;
   const ControllerKind* kind = find_controller_kind(s.controller.type);
@@ -503,20 +327,15 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
         source, "controller.voltage",
         "required when controller.type is " + std::string(kind->type) + " (the voltage program)");
   }
-  if (const json* act = top.find("actuator")) {
-    if (legacy_actuator) {
+  if (legacy_actuator) {
+    if (top.find("actuator")) {
       throw ScenarioError(source, "controller." + legacy_key,
                           "belongs to the actuator: set actuator." + legacy_key +
                               " (this scenario has an actuator object)");
     }
-    ObjectReader r(*act, "actuator", source);
-    r.number("v_min_V", s.actuator.v_min_V);
-    r.number("v_max_V", s.actuator.v_max_V);
-    r.number("anti_windup_time_s", s.actuator.anti_windup_time_s);
-    r.finish();
-  } else if (legacy_actuator) {
     s.actuator = *legacy_actuator;
   }
+  read_section(top, s.actuator, source);
 
   if (const json* ref = top.find("reference")) {
     if (ref->is_null()) {
@@ -531,7 +350,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
   if (const json* list = top.find("compare")) {
     if (!list->is_array()) {
       throw ScenarioError(source, "compare",
-                          "must be an array of controllers, got " + type_name(*list));
+                          "must be an array of controllers, got " + json_type_name(*list));
     }
     for (std::size_t i = 0; i < list->size(); ++i) {
       const std::string prefix = "compare[" + std::to_string(i) + "]";
@@ -542,16 +361,7 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     }
   }
 
-  if (const json* solver = top.find("solver")) {
-    ObjectReader r(*solver, "solver", source);
-    r.number("rtol", s.solver.rtol);
-    r.number("atol", s.solver.atol);
-    r.number("max_step_s", s.solver.max_step_s);
-    r.integer("max_steps", s.solver.max_steps, 1, 100'000'000);
-    r.number("switch_hysteresis", s.solver.switch_hysteresis);
-    r.number("step_growth", s.solver.step_growth);
-    r.finish();
-  }
+  read_section(top, s.solver, source);
   top.finish();
   validate(s, source);
   return s;
@@ -576,39 +386,18 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
 }
 
 json scenario_to_json(const Scenario& s) {
-  json plant = json::object();
-  for (const auto& info : plant_parameter_table()) {
-    plant[std::string(info.key)] = s.plant.*info.member / info.to_si;
-  }
-  plant["latent_heat"] = s.plant.latent_heat;
-  plant["branch_rule"] = std::string(to_string(s.plant.branch_rule));
-  json controller = controller_to_json(s.controller);
-  json actuator = {{"v_min_V", s.actuator.v_min_V},
-                   {"v_max_V", s.actuator.v_max_V},
-                   {"anti_windup_time_s", s.actuator.anti_windup_time_s}};
   json compare = json::array();
   for (const ControllerSettings& c : s.compare) {
     json j = controller_to_json(c);
     if (!find_controller_kind(c.type)->has_program) j.erase("voltage");
     compare.push_back(j);
   }
-  json doc = {{"name", s.name},
-              {"description", s.description},
-              {"duration_s", s.duration_s},
-              {"output_rate_hz", s.output_rate_hz},
-              {"metrics_from_s", s.metrics_from_s},
-              {"figure_layout", std::string(to_string(s.figure_layout))},
-              {"plant", plant},
-              {"controller", controller},
-              {"actuator", actuator},
-              {"reference", s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr)},
-              {"solver",
-               {{"rtol", s.solver.rtol},
-                {"atol", s.solver.atol},
-                {"max_step_s", s.solver.max_step_s},
-                {"max_steps", s.solver.max_steps},
-                {"switch_hysteresis", s.solver.switch_hysteresis},
-                {"step_growth", s.solver.step_growth}}}};
+  json doc = write_fields(s);
+  doc["plant"] = write_fields(s.plant);
+  doc["controller"] = controller_to_json(s.controller);
+  doc["actuator"] = write_fields(s.actuator);
+  doc["reference"] = s.reference ? signal_to_json(*s.reference, "deg") : json(nullptr);
+  doc["solver"] = write_fields(s.solver);
   if (!s.compare.empty()) doc["compare"] = compare;
   return doc;
 }

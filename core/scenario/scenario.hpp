@@ -1,10 +1,10 @@
 // Scenarios: everything that defines a run, read from and written to JSON (nlohmann_json).
-// The keys are listed in docs/model.md, "Scenario files". Unknown keys are errors.
+// The keys are listed in docs/model.md, "Scenario files". Unknown keys are errors. The
+// fields of each section are described once, in core/scenario/scenario_fields.hpp.
 #pragma once
 
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,22 +15,9 @@
 #include "core/control/signal.hpp"
 #include "core/model/parameters.hpp"
 #include "core/scenario/figure_layout.hpp"
+#include "core/scenario/scenario_error.hpp"
 
 namespace smarm {
-
-/// Bad input: where (file, or file:line:column), which key (dotted path, may be empty), why.
-class ScenarioError : public std::runtime_error {
- public:
-  ScenarioError(std::string where, std::string key, std::string reason);
-  const std::string& where() const { return where_; }
-  const std::string& key() const { return key_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string where_;
-  std::string key_;
-  std::string reason_;
-};
 
 /// Defaults from the convergence study of docs/model.md §6: within 0.002° RMS of the limit
 /// of vanishing tolerances on every preset and regime the tests cover, and within 0.01°
@@ -68,9 +55,10 @@ struct Scenario {
   std::vector<ControllerSettings> compare;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
   SolverSettings solver;
-};
 
-bool operator==(const Scenario& a, const Scenario& b);
+  /// Every member: what the window's modified mark and undo compare.
+  bool operator==(const Scenario&) const = default;
+};
 
 /// Parses JSON text; a syntax error becomes ScenarioError("source:line:column", "", …).
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
