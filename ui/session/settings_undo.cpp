@@ -5,6 +5,7 @@
 
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/scenario/scenario_fields.hpp"
 
 namespace smarm::ui {
 
@@ -16,6 +17,48 @@ bool same_settings(const Scenario& a, const Scenario& b) {
 namespace {
 
 QString number(double v) { return QString::fromStdString(num(v)); }
+
+QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<int>(s.size())); }
+
+// After a value: "°" sticks to it ("30 → 45°"), and a dimensionless value has none.
+QString unit_after(std::string_view unit) {
+  if (unit.empty() || unit == "1") return {};
+  if (unit == "deg") return "°";
+  return " " + text(unit);
+}
+
+enum class Units { shown, bare };
+
+// Every described field of the section that differs, in its order, as the Edit menu names it:
+// "T_amb 25 → 30 °C", "max steps 100000 → 5000", "latent heat on", "branch rule …".
+template <class Section>
+QStringList field_changes(const Section& a, const Section& b, Units units = Units::shown) {
+  QStringList parts;
+  auto change = [&](std::string_view symbol, const QString& x, const QString& y, QString unit) {
+    parts << QString("%1 %2 → %3%4").arg(text(symbol), x, y, unit);
+  };
+  Fields<Section>::visit(FieldVisitor{
+      [&](const NumberField<Section>& f) {
+        if (a.*f.member == b.*f.member) return;
+        change(f.symbol, number(a.*f.member / f.to_si), number(b.*f.member / f.to_si),
+               units == Units::shown ? unit_after(f.unit) : QString());
+      },
+      [&](const WholeField<Section>& f) {
+        if (a.*f.member == b.*f.member) return;
+        change(f.symbol, QString::number(a.*f.member), QString::number(b.*f.member), {});
+      },
+      [&](const TextField<Section>& f) {
+        if (a.*f.member != b.*f.member) parts << text(f.symbol);
+      },
+      [&](const FlagField<Section>& f) {
+        if (a.*f.member != b.*f.member) parts << text(f.symbol) + (b.*f.member ? " on" : " off");
+      },
+      [&]<class Enum>(const ChoiceField<Section, Enum>& f) {
+        if (a.*f.member != b.*f.member) parts << text(f.symbol) + " " + text(f.name(b.*f.member));
+      },
+  });
+  return parts;
+}
 
 // Every parameter of the kind that differs, as its table row names it: "K 10 → 5".
 QStringList parameter_changes(const ControllerSettings& a, const ControllerSettings& b) {
@@ -122,18 +165,9 @@ QString describe_change(const Scenario& before, const Scenario& after) {
       }
     }
   }
-  const ActuatorSettings& u = before.actuator;
-  const ActuatorSettings& v = after.actuator;
-  const std::pair<const char*, double ActuatorSettings::*> limits[] = {
-      {"V_min", &ActuatorSettings::v_min_V},
-      {"V_max", &ActuatorSettings::v_max_V},
-      {"T_t", &ActuatorSettings::anti_windup_time_s}};
-  for (const auto& [name, member] : limits) {
-    if (u.*member != v.*member) {
-      parts << QString("%1 %2 → %3")
-                   .arg(QString::fromUtf8(name), number(u.*member), number(v.*member));
-    }
-  }
+  // The actuator's changes have always been named without units ("V_max 10 → 8"), and change
+  // logs saved with them keep that text.
+  parts << field_changes(before.actuator, after.actuator, Units::bare);
   if (before.controller.voltage != after.controller.voltage) parts << "voltage program";
   if (before.reference != after.reference) {
     const auto& x = before.reference;
@@ -160,19 +194,9 @@ QString describe_change(const Scenario& before, const Scenario& after) {
       parts << QString("θ_d %1 → %2").arg(type(x), type(y));
     }
   }
-  if (!(before.plant == after.plant)) {
-    if (before.plant.T_amb_C != after.plant.T_amb_C) {
-      parts << QString("T_amb %1 → %2 °C")
-                   .arg(number(before.plant.T_amb_C), number(after.plant.T_amb_C));
-    } else if (before.plant.latent_heat != after.plant.latent_heat) {
-      parts << (after.plant.latent_heat ? "latent heat on" : "latent heat off");
-    } else if (before.plant.branch_rule != after.plant.branch_rule) {
-      parts << QString("branch rule %1")
-                   .arg(QString::fromUtf8(to_string(after.plant.branch_rule).data()));
-    } else {
-      parts << "plant parameters";
-    }
-  }
+  parts << field_changes(before.plant, after.plant);
+  parts << field_changes(before, after);  // the name is "open" above
+  parts << field_changes(before.solver, after.solver);
   return parts.isEmpty() ? QString("settings") : parts.join(", ");
 }
 
