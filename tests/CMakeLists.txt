@@ -18,6 +18,8 @@ add_executable(smarm_core_tests
   core/scenario_document_test.cpp
   core/run_history_test.cpp
   core/scenario_test.cpp
+  core/scenario_fields_test.cpp
+  core/strict_reader_test.cpp
   core/signal_test.cpp
   core/signal_corners_test.cpp
   core/simulator_test.cpp
@@ -74,6 +76,11 @@ if(SMARM_BUILD_GUI)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
     set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
   endfunction()
+  # Undo over every scenario field: QObjects without a window, so no X server.
+  add_executable(smarm_settings_undo_tests ui/settings_undo_test.cpp)
+  target_link_libraries(smarm_settings_undo_tests PRIVATE smarm_session smarm_warnings GTest::gtest)
+  gtest_discover_tests(smarm_settings_undo_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
   smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
