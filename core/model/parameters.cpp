@@ -74,13 +74,6 @@ std::string_view to_string(BranchRule r) {
   return "temperature";
 }
 
-std::optional<BranchRule> branch_rule_from_string(std::string_view s) {
-  for (BranchRule r : kBranchRules) {
-    if (to_string(r) == s) return r;
-  }
-  return std::nullopt;
-}
-
 std::vector<ParameterError> validate(const PlantParameters& p) {
   std::vector<ParameterError> errors;
   for (const auto& info : kPlantTable) {
@@ -93,8 +86,8 @@ std::vector<ParameterError> validate(const PlantParameters& p) {
   auto require = [&](bool ok, std::string_view key, std::string message) {
     if (!ok) errors.push_back({plant_key(key), std::move(message)});
   };
-  // Each parameter's own rule from the table, by rule: the positive ones, the non-negative
-  // ones, then the rules between parameters, then the temperatures (the order of the list).
+  // The rules of the table's column, one rule at a time, around the rules between
+  // parameters: that order decides which error comes first, and it has always been this one.
   auto each_with = [&](PlantRule rule, auto check) {
     for (const auto& info : kPlantTable) {
       if (info.rule == rule) check(info.key, p.*info.member / info.to_si);

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <numbers>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -23,9 +22,9 @@ enum class BranchRule { temperature, shifted_temperature };
 inline constexpr BranchRule kBranchRules[] = {BranchRule::temperature,
                                               BranchRule::shifted_temperature};
 std::string_view to_string(BranchRule r);
-std::optional<BranchRule> branch_rule_from_string(std::string_view s);
 
-/// Physical parameters of the wire, the joint and the link (docs/model.md §2).
+/// Physical parameters of the wire, the joint and the link (docs/model.md §2). Each number is
+/// a row of plant_parameter_table() too (a test counts the members).
 struct PlantParameters {
   // Wire material.
   double E_M_Pa = 28e9;        ///< Young's modulus, martensite.
@@ -108,7 +107,8 @@ struct PlantParameterInfo {
 };
 
 /// All numeric plant parameters, in documentation order. `latent_heat` (a bool) and
-/// `branch_rule` are apart.
+/// `branch_rule` are apart; the plant's description for scenario files
+/// (core/scenario/scenario_fields.hpp) is this table and those two.
 std::span<const PlantParameterInfo> plant_parameter_table();
 
 }  // namespace smarm

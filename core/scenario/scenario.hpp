@@ -21,7 +21,8 @@ namespace smarm {
 
 /// Defaults from the convergence study of docs/model.md §6: within 0.002° RMS of the limit
 /// of vanishing tolerances on every preset and regime the tests cover, and within 0.01°
-/// under CVODE's other step rules.
+/// under CVODE's other step rules. A member is a field of Fields<SolverSettings>
+/// (core/scenario/scenario_fields.hpp) too: a test counts them.
 struct SolverSettings {
   double rtol = 1e-9;
   double atol = 1e-11;       ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
@@ -36,6 +37,8 @@ struct SolverSettings {
   bool operator==(const SolverSettings&) const = default;
 };
 
+/// A member is a field of Fields<Scenario> (core/scenario/scenario_fields.hpp) or a section
+/// of its own (plant, controller, actuator, compare, reference, solver): a test counts them.
 struct Scenario {
   std::string name = "untitled";
   std::string description;
