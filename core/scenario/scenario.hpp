@@ -1,10 +1,10 @@
 // Scenarios: everything that defines a run, read from and written to JSON (nlohmann_json).
-// The keys are listed in docs/model.md, "Scenario files". Unknown keys are errors.
+// The keys are listed in docs/model.md, "Scenario files". Unknown keys are errors. The
+// fields of each section are described once, in core/scenario/scenario_fields.hpp.
 #pragma once
 
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,26 +15,14 @@
 #include "core/control/signal.hpp"
 #include "core/model/parameters.hpp"
 #include "core/scenario/figure_layout.hpp"
+#include "core/scenario/scenario_error.hpp"
 
 namespace smarm {
 
-/// Bad input: where (file, or file:line:column), which key (dotted path, may be empty), why.
-class ScenarioError : public std::runtime_error {
- public:
-  ScenarioError(std::string where, std::string key, std::string reason);
-  const std::string& where() const { return where_; }
-  const std::string& key() const { return key_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string where_;
-  std::string key_;
-  std::string reason_;
-};
-
 /// Defaults from the convergence study of docs/model.md §6: within 0.002° RMS of the limit
 /// of vanishing tolerances on every preset and regime the tests cover, and within 0.01°
-/// under CVODE's other step rules.
+/// under CVODE's other step rules. A member is a field of Fields<SolverSettings>
+/// (core/scenario/scenario_fields.hpp) too: a test counts them.
 struct SolverSettings {
   double rtol = 1e-9;
   double atol = 1e-11;       ///< On the scaled state (°C, MPa, rad, rad/s, V, J, s).
@@ -49,6 +37,8 @@ struct SolverSettings {
   bool operator==(const SolverSettings&) const = default;
 };
 
+/// A member is a field of Fields<Scenario> (core/scenario/scenario_fields.hpp) or a section
+/// of its own (plant, controller, actuator, compare, reference, solver): a test counts them.
 struct Scenario {
   std::string name = "untitled";
   std::string description;
@@ -68,9 +58,10 @@ struct Scenario {
   std::vector<ControllerSettings> compare;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
   SolverSettings solver;
-};
 
-bool operator==(const Scenario& a, const Scenario& b);
+  /// Every member: what the window's modified mark and undo compare.
+  bool operator==(const Scenario&) const = default;
+};
 
 /// Parses JSON text; a syntax error becomes ScenarioError("source:line:column", "", …).
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
