@@ -74,6 +74,11 @@ if(SMARM_BUILD_GUI)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
     set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
   endfunction()
+  # The parts of a session that need no window (and no X server).
+  add_executable(smarm_session_tests ui/change_log_test.cpp)
+  target_link_libraries(smarm_session_tests PRIVATE smarm_session smarm_warnings GTest::gtest_main)
+  gtest_discover_tests(smarm_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
+
   smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)

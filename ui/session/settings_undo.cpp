@@ -5,6 +5,7 @@
 
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
+#include "ui/session/change_log.hpp"
 
 namespace smarm::ui {
 
@@ -78,13 +79,6 @@ QStringList changed_fields(const Scenario& a, const Scenario& b) {
   }
   return out;
 }
-
-namespace {
-
-// Changes of the same fields this close together are one step.
-constexpr std::chrono::milliseconds kMergeWindow{1500};
-
-}  // namespace
 
 QString describe_change(const Scenario& before, const Scenario& after) {
   if (before.name != after.name) return "open " + QString::fromStdString(after.name);

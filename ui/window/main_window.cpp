@@ -1055,8 +1055,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     }
   }
   failure_.clear();
-  markers_.clear();
-  marker_fields_.clear();
+  changes_.clear();
   plots_->set_markers({});
   ++restarts_;
   undo_->restarted(scenario_, s);  // an opened file or preset replaced these settings
@@ -1080,24 +1079,7 @@ void MainWindow::on_restarted(const Scenario& s) {
 }
 
 void MainWindow::on_applied(const Scenario& s, double t_s) {
-  const QStringList fields = changed_fields(scenario_, s);
-  if (!fields.isEmpty()) {
-    if (!markers_.empty() && fields == marker_fields_ && marker_clock_.isValid() &&
-        marker_clock_.elapsed() < 1500) {
-      // The same fields again (a drag): one marker, from where it started to where it is.
-      if (same_settings(marker_before_, s)) {
-        markers_.pop_back();
-      } else {
-        markers_.back().label = describe_change(marker_before_, s).toStdString();
-      }
-    } else {
-      markers_.push_back({t_s, describe_change(scenario_, s).toStdString()});
-      marker_before_ = scenario_;
-      marker_fields_ = fields;
-    }
-    marker_clock_.start();
-    if (!replay_) plots_->set_markers(markers_);
-  }
+  if (changes_.record(scenario_, s, t_s) && !replay_) plots_->set_markers(changes_.markers());
   undo_->applied(scenario_, s);
   scenario_ = s;
   show_scenario(s);
@@ -1347,7 +1329,7 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
     // The live changes beside it (those in the range exported), for a replay to mark again.
     AtomicFile changes(changes_sidecar_path(path.toStdString()));
     std::vector<ChangeMarker> in_range;
-    for (const ChangeMarker& m : replay_ ? replay_->markers : markers_) {
+    for (const ChangeMarker& m : replay_ ? replay_->markers : changes_.markers()) {
       if (m.t_s >= chosen.front().t_s && m.t_s <= chosen.back().t_s) in_range.push_back(m);
     }
     write_changes_csv(changes.stream(), in_range);
@@ -1403,7 +1385,7 @@ bool MainWindow::export_figure(const QString& path, const FigureOptions& options
 bool MainWindow::export_run_figure(const QString& path, const FigureOptions& given,
                                    QString* error) {
   FigureOptions options = given;
-  options.markers = replay_ ? replay_->markers : markers_;
+  options.markers = replay_ ? replay_->markers : changes_.markers();
   if (history_.empty()) {
     if (error) *error = path + ": there are no samples to draw yet";
     return false;
@@ -1481,7 +1463,7 @@ void MainWindow::leave_replay() {
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   plots_->set_scenario(scenario_);
-  plots_->set_markers(markers_);
+  plots_->set_markers(changes_.markers());
   arm_->set_plant(scenario_.plant);
   update_compared_plots();
   update_title();

@@ -16,6 +16,7 @@
 #include "ui/media/recorder.hpp"
 #include "ui/plots/figure.hpp"
 #include "ui/plots/plot_panel.hpp"
+#include "ui/session/change_log.hpp"
 #include "ui/session/pinned_runs.hpp"
 #include "ui/session/replay.hpp"
 #include "ui/session/sample_buffer.hpp"
@@ -107,7 +108,7 @@ class MainWindow : public QMainWindow {
   void set_speed(double factor);
   void set_plot_window(double seconds);
   /// The run's live changes as marked on the plots ("K 10 → 5" at t).
-  const std::vector<ChangeMarker>& change_markers() const { return markers_; }
+  const std::vector<ChangeMarker>& change_markers() const { return changes_.markers(); }
   /// Number of changes the simulation has applied since start (tests wait on it).
   int applied_changes() const { return applied_changes_; }
   /// Number of times the simulation restarted (reset, opened scenario).
@@ -230,12 +231,7 @@ class MainWindow : public QMainWindow {
   PinnedRuns pinned_;
   std::optional<double> cursor_;
   double peak_T_ = 0.0;
-  // The run's live changes, marked on the plots; the last one grows while the same fields
-  // keep changing (a drag) within the merge window.
-  std::vector<ChangeMarker> markers_;
-  Scenario marker_before_;
-  QStringList marker_fields_;
-  QElapsedTimer marker_clock_;
+  ChangeLog changes_;  ///< The run's live changes, marked on the plots.
 
   // Compare mode: a sample buffer and a history per companion run (their order: the compare
   // list's after the first), and the runs the histories hold.
