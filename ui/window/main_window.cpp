@@ -1,6 +1,5 @@
 #include "ui/window/main_window.hpp"
 
-#include <qwt_global.h>
 #include <QAbstractSpinBox>
 #include <QAction>
 #include <QActionGroup>
@@ -10,7 +9,6 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -36,7 +34,6 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
-#include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -45,32 +42,21 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <osg/Version>
 
 #include "core/base/file_io.hpp"
 #include "core/io/csv.hpp"
 #include "core/scenario/presets.hpp"
-#include "core/solve/cvode_integrator.hpp"
 #include "core/study/compare.hpp"
-#include "smarm_version.hpp"
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/export_dialog.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/parameter_editor.hpp"
-
-// The help and the icon are compiled into this static library: a program linking it (the
-// workbench, a test) must register them once.
-static void init_resources_once() { Q_INIT_RESOURCE(resources); }
+#include "ui/window/bundled_resources.hpp"
 
 namespace smarm::ui {
 namespace {
-
-void init_resources() {
-  static const bool done = (init_resources_once(), true);
-  (void)done;
-}
 
 constexpr int kFrameInterval_ms = 16;  // redraw at up to 60 fps
 constexpr double kStep_s = 0.1;        // what Step advances while paused
@@ -649,10 +635,10 @@ void MainWindow::build_actions() {
   QAction* quick = help->addAction("&Quick start");
   quick->setShortcut(QKeySequence::HelpContents);
   connect(quick, &QAction::triggered, this,
-          [this] { show_help_text("Quick start", quick_start_text()); });
+          [this] { show_help(this, "Quick start", quick_start_text()); });
   QAction* keys = help->addAction("&Keyboard shortcuts");
   connect(keys, &QAction::triggered, this,
-          [this] { show_help_text("Keyboard shortcuts", shortcuts_text()); });
+          [this] { show_help(this, "Keyboard shortcuts", shortcuts_text()); });
   QMenu* lessons = help->addMenu("&Lessons");
   for (const Lesson& l : builtin_lessons()) {
     QAction* a = lessons->addAction(QString::fromStdString(l.title));
@@ -681,50 +667,7 @@ void MainWindow::build_actions() {
           [this] { QMessageBox::about(this, "About SMArm Workbench", about_text()); });
 }
 
-QString quick_start_text() {
-  init_resources();
-  QFile f(":/help/quickstart.html");
-  if (!f.open(QIODevice::ReadOnly)) return "The quick start is missing from this build.";
-  return QString::fromUtf8(f.readAll());
-}
-
-QString MainWindow::shortcuts_text() const {
-  // Every action with a shortcut, from the menus themselves: the list cannot go stale.
-  QString rows;
-  for (QAction* menu : menuBar()->actions()) {
-    if (!menu->menu()) continue;
-    for (QAction* a : menu->menu()->actions()) {
-      if (a->shortcut().isEmpty()) continue;
-      rows += QString("<tr><td><b>%1</b></td><td>%2 ▸ %3</td></tr>")
-                  .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
-                       menu->text().remove('&'), a->text().remove('&').toHtmlEscaped());
-    }
-  }
-  return "<h3>Keyboard shortcuts</h3><table cellspacing=6>" + rows +
-         "<tr><td><b>Space</b></td><td>Run or pause, also while a number box has the "
-         "focus</td></tr>"
-         "<tr><td><b>Esc</b></td><td>Leave a number box without applying what was "
-         "typed</td></tr>"
-         "<tr><td><b>Double-click</b></td><td>3D view: back to the front view</td></tr>"
-         "</table>";
-}
-
-void MainWindow::show_help_text(const QString& title, const QString& html) {
-  auto* box = new QDialog(this);
-  box->setObjectName("help");
-  box->setWindowTitle(title);
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  auto* layout = new QVBoxLayout(box);
-  auto* text = new QTextBrowser;
-  text->setHtml(html);
-  text->setOpenExternalLinks(false);
-  layout->addWidget(text);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close);
-  connect(buttons, &QDialogButtonBox::rejected, box, &QDialog::close);
-  layout->addWidget(buttons);
-  box->resize(640, 620);
-  box->show();
-}
+QString MainWindow::shortcuts_text() const { return keyboard_shortcuts_text(*menuBar()); }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
   // Space runs and pauses even while a number box has the focus (a number never has a
@@ -754,7 +697,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
 }
 
 std::vector<Lesson> MainWindow::builtin_lessons() {
-  init_resources();
+  register_bundled_resources();
   std::vector<Lesson> out;
   for (const QString& name :
        QDir(":/lessons").entryList({"*.json", "*.md"}, QDir::Files, QDir::Name)) {
@@ -844,35 +787,6 @@ void MainWindow::enter_lesson_step(std::size_t i, bool live) {
     post([t](SimulationWorker& w) { w.set_stop_at(t); });
     set_running(true);
   }
-}
-
-QString about_text() {
-  return QString(
-             "<b>SMArm Workbench %1</b>"
-             "<p>A one-joint arm pulled by a shape-memory-alloy wire, and the adaptive controller "
-             "of the paper it implements:<br><i>Adaptive Control of Robotic arm with Hysteretic "
-             "Joint</i> (a one-degree-of-freedom arm with an SMA-actuated joint, its model after "
-             "Table 1, and an adaptive law with Lyapunov stability analysis). The model and its "
-             "conventions are in docs/model.md, installed in /usr/share/doc/smarm.</p>"
-             "<p>3D view: left drag orbits, right drag zooms, middle drag pans, double-click "
-             "resets. Plots: drag a box to zoom, right-click to zoom out, middle drag pans, the "
-             "wheel zooms.</p>"
-             "<p>SMArm Workbench is free software under the MIT licence. It uses:</p><ul>"
-             "<li>Qt %2 (LGPL-3.0), the Qt Company and contributors</li>"
-             "<li>Qwt %3 (Qwt License 1.0: LGPL-2.1 with exceptions), Uwe Rathmann</li>"
-             "<li>OpenSceneGraph %4 (OpenSceneGraph Public License: LGPL-2.1 with exceptions)</li>"
-             "<li>SUNDIALS %5, CVODE (BSD-3-Clause), Lawrence Livermore National Security</li>"
-             "<li>Eigen %7 (MPL-2.0), for the solver's Newton matrix (its LU)</li>"
-             "<li>nlohmann/json %6 (MIT), Niels Lohmann</li>"
-             "<li>CLI11 (BSD-3-Clause), in the command-line tool smarm</li></ul>")
-      .arg(QString::fromUtf8(smarm::kVersionString), QString::fromUtf8(qVersion()),
-           QString::fromUtf8(QWT_VERSION_STR), QString::fromUtf8(osgGetVersion()),
-           QString::fromStdString(smarm::sundials_version()),
-           QString("%1.%2.%3")
-               .arg(NLOHMANN_JSON_VERSION_MAJOR)
-               .arg(NLOHMANN_JSON_VERSION_MINOR)
-               .arg(NLOHMANN_JSON_VERSION_PATCH),
-           QString::fromStdString(smarm::eigen_version()));
 }
 
 void MainWindow::fit_to(const QRect& available) {

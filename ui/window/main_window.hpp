@@ -23,6 +23,7 @@
 #include "ui/session/scenario_file.hpp"
 #include "ui/session/settings_undo.hpp"
 #include "ui/session/simulation_worker.hpp"
+#include "ui/window/help_text.hpp"
 
 class QAction;
 class QDockWidget;
@@ -44,12 +45,6 @@ struct ArmState;
 class CompareDock;
 class ControlDock;
 class ParameterEditor;
-
-/// Help ▸ About: the version and git revision (as `smarm --version`), the paper, and the
-/// libraries with their licences.
-QString about_text();
-/// Help ▸ Quick start: what each area shows and four demos (bundled, offline).
-QString quick_start_text();
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -201,7 +196,6 @@ class MainWindow : public QMainWindow {
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
-  void show_help_text(const QString& title, const QString& html);
   bool eventFilter(QObject* watched, QEvent* e) override;
   /// Unsaved changes (title `*`) ask first: Save (true once saved), Discard (true) or
   /// Cancel (false). `what` ends the question: "Save them before closing?".
