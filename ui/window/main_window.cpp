@@ -73,38 +73,30 @@ QString speed_text(double s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario) {
+    : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
   base_point_size_ = QApplication::font().pointSizeF();
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
         if (restart) {
-          post([s](SimulationWorker& w) { w.load_scenario(s); });
+          sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
         } else {
-          post([s](SimulationWorker& w) { w.apply_settings(s); });
+          sim_.post([s](SimulationWorker& w) { w.apply_settings(s); });
         }
       },
       this);
-  worker_ = new SimulationWorker(scenario, &buffer_);
-  std::vector<SampleBuffer*> companion_buffers;
-  for (std::size_t i = 0; i < kCompanions; ++i) {
-    compare_buffers_[i] = std::make_unique<SampleBuffer>(kBufferSamples);
-    compare_histories_[i] = std::make_shared<RunHistory>();
-    companion_buffers.push_back(compare_buffers_[i].get());
-  }
-  worker_->set_comparison_buffers(std::move(companion_buffers));
-  worker_->moveToThread(&thread_);
-  connect(worker_, &SimulationWorker::status, this, &MainWindow::on_status);
-  connect(worker_, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
-  connect(worker_, &SimulationWorker::applied, this, &MainWindow::on_applied);
-  connect(worker_, &SimulationWorker::failed, this, &MainWindow::on_failed);
-  connect(worker_, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
-  connect(worker_, &SimulationWorker::stopped_at, this, [this](double t_s) {
+  SimulationWorker* worker = sim_.worker();
+  connect(worker, &SimulationWorker::status, this, &MainWindow::on_status);
+  connect(worker, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
+  connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
+  connect(worker, &SimulationWorker::failed, this, &MainWindow::on_failed);
+  connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
+  connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
     statusBar()->showMessage(
         QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
   });
-  connect(worker_, &SimulationWorker::reached_end, this, [this](double t_s) {
+  connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
     set_running(false);
     statusBar()->showMessage(
         QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
@@ -112,12 +104,10 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
             .arg(t_s, 0, 'g', 6),
         10000);
   });
-  thread_.setObjectName("simulation");
-  thread_.start();
-  post([](SimulationWorker& w) { w.start_timer(); });
+  sim_.start();
   // A scenario with a compare list opens in Compare mode.
   if (!scenario.compare.empty())
-    post([scenario](SimulationWorker& w) { w.load_scenario(scenario); });
+    sim_.post([scenario](SimulationWorker& w) { w.load_scenario(scenario); });
   metrics_clock_.start();
 
   build_layout();
@@ -138,25 +128,11 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
 MainWindow::~MainWindow() {
   frame_timer_->stop();
   plots_->close_pop_outs();  // their plots go back, to be deleted with the window
-  // The worker and its timer belong to the simulation thread: delete them there.
-  SimulationWorker* w = worker_;
-  QMetaObject::invokeMethod(
-      w, [w] { delete w; }, Qt::BlockingQueuedConnection);
-  worker_ = nullptr;
-  thread_.quit();
-  thread_.wait();
-}
-
-template <typename F>
-void MainWindow::post(F&& f) {
-  SimulationWorker* w = worker_;
-  QMetaObject::invokeMethod(
-      w, [w, f = std::forward<F>(f)]() mutable { f(*w); }, Qt::QueuedConnection);
 }
 
 void MainWindow::build_layout() {
   arm_ = new ArmView;
-  plots_ = new PlotPanel(&history_);
+  plots_ = new PlotPanel(&runs_.own());
   auto* left = new QSplitter(Qt::Vertical);
   scene_side_ = left;
   left->addWidget(arm_);
@@ -194,7 +170,7 @@ void MainWindow::build_layout() {
   scrub_row->addWidget(live_button_);
   rl->addLayout(scrub_row);
   connect(scrubber_, &QSlider::sliderMoved, this, [this](int pos) {
-    const auto& s = history_.samples();
+    const auto& s = runs_.own().samples();
     if (s.empty()) return;
     scrub_to(s.front().t_s + (s.back().t_s - s.front().t_s) * pos / 10000.0);
   });
@@ -247,13 +223,14 @@ void MainWindow::build_layout() {
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
-    post([a](SimulationWorker& w) { w.set_actuator(a); });
+    sim_.post([a](SimulationWorker& w) { w.set_actuator(a); });
   });
   connect(controls_, &ControlDock::controller_changed, this, [this](const ControllerSettings& c) {
-    post([c](SimulationWorker& w) { w.set_controller(c); });
+    sim_.post([c](SimulationWorker& w) { w.set_controller(c); });
   });
-  connect(controls_, &ControlDock::reference_changed, this,
-          [this](const SignalSpec& r) { post([r](SimulationWorker& w) { w.set_reference(r); }); });
+  connect(controls_, &ControlDock::reference_changed, this, [this](const SignalSpec& r) {
+    sim_.post([r](SimulationWorker& w) { w.set_reference(r); });
+  });
   connect(controls_, &ControlDock::ambient_changed, this, [this](double T) {
     PlantParameters p = scenario_.plant;
     p.T_amb_C = T;
@@ -274,14 +251,15 @@ void MainWindow::build_layout() {
     arm_->set_safety_limits(l.max_temperature_C, l.max_stress_MPa);
   });
   connect(parameters_, &ParameterEditor::parameters_changed, this, &MainWindow::send_plant);
-  connect(compare_, &CompareDock::controller_changed, this,
-          [this](int index, const ControllerSettings& c) {
-            if (index == 0) {
-              post([c](SimulationWorker& w) { w.set_controller(c); });
-            } else {
-              post([index, c](SimulationWorker& w) { w.set_compared_controller(index - 1, c); });
-            }
-          });
+  connect(
+      compare_, &CompareDock::controller_changed, this,
+      [this](int index, const ControllerSettings& c) {
+        if (index == 0) {
+          sim_.post([c](SimulationWorker& w) { w.set_controller(c); });
+        } else {
+          sim_.post([index, c](SimulationWorker& w) { w.set_compared_controller(index - 1, c); });
+        }
+      });
   connect(compare_, &CompareDock::comparison_requested, this, &MainWindow::set_comparison);
   connect(compare_, &CompareDock::metrics_from_changed, this, [this] { update_compare_metrics(); });
   connect(compare_, &CompareDock::refused, this, &MainWindow::on_rejected);
@@ -315,7 +293,7 @@ void MainWindow::build_actions() {
   step_->setShortcut(Qt::Key_S);
   step_->setToolTip(QString("Advance %1 s while paused (S)").arg(kStep_s));
   connect(step_, &QAction::triggered, this, [this] {
-    if (!status_.running) post([](SimulationWorker& w) { w.step_once(kStep_s); });
+    if (!status_.running) sim_.post([](SimulationWorker& w) { w.step_once(kStep_s); });
   });
   reset_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), "Reset");
   reset_->setShortcut(QKeySequence("Ctrl+R"));
@@ -372,7 +350,7 @@ void MainWindow::build_actions() {
   connect(speed_, &QSlider::valueChanged, this, [this](int pos) {
     const double s = speed_of(pos);
     speed_label_->setText(speed_text(s));
-    post([s](SimulationWorker& w) { w.set_speed(s); });
+    sim_.post([s](SimulationWorker& w) { w.set_speed(s); });
   });
   bar->addSeparator();
 
@@ -512,7 +490,7 @@ void MainWindow::build_actions() {
       "paused");
   connect(run_past_end_, &QAction::toggled, this, [this](bool on) {
     QSettings().setValue("run_past_end", on);
-    post([on](SimulationWorker& w) { w.set_run_past_end(on); });
+    sim_.post([on](SimulationWorker& w) { w.set_run_past_end(on); });
   });
   run_past_end_->setChecked(QSettings().value("run_past_end", false).toBool());
   QMenu* presets_menu = menuBar()->addMenu("&Presets");
@@ -736,7 +714,7 @@ void MainWindow::close_lesson() {
   controls_->highlight({});
   lesson_panel_->show_step(nullptr, 0);
   lesson_dock_->hide();
-  post([](SimulationWorker& w) { w.set_stop_at(std::numeric_limits<double>::quiet_NaN()); });
+  sim_.post([](SimulationWorker& w) { w.set_stop_at(std::numeric_limits<double>::quiet_NaN()); });
 }
 
 void MainWindow::enter_lesson_step(std::size_t i, bool live) {
@@ -756,23 +734,23 @@ void MainWindow::enter_lesson_step(std::size_t i, bool live) {
       const LessonStep& st = steps[i];
       if (st.preset || st.scenario) {
         const Scenario s = apply_assignments(base_of(st), st.set, "lesson");
-        post([s](SimulationWorker& w) { w.load_scenario(s); });
+        sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
       } else if (!st.set.empty()) {
         const Scenario s = apply_assignments(scenario_, st.set, "lesson");
-        post([s](SimulationWorker& w) { w.apply_settings(s); });
+        sim_.post([s](SimulationWorker& w) { w.apply_settings(s); });
       }
     } else {
       // Back: the step's end rebuilt, as fast as it runs, from its run's start.
       Scenario s = apply_assignments(base_of(steps[first]), steps[first].set, "lesson");
-      post([s](SimulationWorker& w) { w.load_scenario(s); });
+      sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
       for (std::size_t k = first; k <= i; ++k) {
         if (k > first && !steps[k].set.empty()) {
           s = apply_assignments(s, steps[k].set, "lesson");
-          post([s](SimulationWorker& w) { w.apply_settings(s); });
+          sim_.post([s](SimulationWorker& w) { w.apply_settings(s); });
         }
         if (steps[k].run_to_s) {
           const double t = *steps[k].run_to_s;
-          post([t](SimulationWorker& w) { w.run_until(t); });
+          sim_.post([t](SimulationWorker& w) { w.run_until(t); });
         }
       }
     }
@@ -784,7 +762,7 @@ void MainWindow::enter_lesson_step(std::size_t i, bool live) {
   if (steps[i].highlight) settings_tabs_->setCurrentIndex(0);
   if (live && steps[i].run_to_s) {
     const double t = *steps[i].run_to_s;
-    post([t](SimulationWorker& w) { w.set_stop_at(t); });
+    sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });
     set_running(true);
   }
 }
@@ -843,7 +821,7 @@ void MainWindow::set_running(bool running) {
   run_->blockSignals(false);
   step_->setEnabled(!running);
   status_.running = running;
-  post([running](SimulationWorker& w) { w.set_running(running); });
+  sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 
 void MainWindow::set_speed(double factor) {
@@ -853,14 +831,14 @@ void MainWindow::set_speed(double factor) {
 void MainWindow::set_plot_window(double seconds) { window_s_->setValue(seconds); }
 
 void MainWindow::reset_run() {
-  post([](SimulationWorker& w) { w.reset(); });
+  sim_.post([](SimulationWorker& w) { w.reset(); });
 }
 
 void MainWindow::load_preset(const QString& name) {
   try {
     const Scenario s = smarm::load_preset(name.toStdString());
     file_->opened_preset(s);  // a preset is not a file: Save asks where to put it
-    post([s](SimulationWorker& w) { w.load_scenario(s); });
+    sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
     statusBar()->showMessage(QString("Loaded preset %1").arg(name), 5000);
   } catch (const ScenarioError& e) {
     on_rejected(QString::fromUtf8(e.what()));
@@ -873,7 +851,7 @@ void MainWindow::send_plant(const PlantParameters& p) {
     show_scenario(scenario_);
     return;
   }
-  post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
+  sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
 void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
@@ -881,7 +859,7 @@ void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
-  post([others](SimulationWorker& w) { w.set_comparison(others); });
+  sim_.post([others](SimulationWorker& w) { w.set_comparison(others); });
 }
 
 void MainWindow::show_scenario(const Scenario& s) {
@@ -906,7 +884,7 @@ void MainWindow::update_compared_plots() {
   std::vector<PlotPanel::ComparedTrace> others;
   for (std::size_t i = 1; i < labels.size(); ++i) {
     others.push_back(
-        {compare_histories_[i - 1], QString::fromStdString(labels[i]), comparison_colour(i)});
+        {runs_.shared_companion(i - 1), QString::fromStdString(labels[i]), comparison_colour(i)});
   }
   plots_->set_compared(labels.empty() ? QString() : QString::fromStdString(labels.front()),
                        comparison_colour(0), std::move(others));
@@ -917,7 +895,7 @@ void MainWindow::update_compare_metrics() {
   metrics_clock_.restart();
   if (!comparing()) return;
   const double from = compare_->metrics_from_s();
-  const double whole_from = whole_from_s();
+  const double whole_from = runs_.whole_from_s(scenario_);
   auto metrics_of = [from, whole_from](const RunHistory& h) -> std::optional<RunMetrics> {
     try {
       // Over whole samples only: the thinned older part is no uniform grid to integrate on.
@@ -926,9 +904,9 @@ void MainWindow::update_compare_metrics() {
       return std::nullopt;
     }
   };
-  std::vector<std::optional<RunMetrics>> m{metrics_of(history_)};
+  std::vector<std::optional<RunMetrics>> m{metrics_of(runs_.own())};
   for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) {
-    m.push_back(metrics_of(*compare_histories_[i]));
+    m.push_back(metrics_of(runs_.companion(i)));
   }
   compare_->set_metrics(m);
 }
@@ -957,17 +935,7 @@ void MainWindow::on_restarted(const Scenario& s) {
   leave_replay();  // first: the run it brings back is the one to replace
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
-  if (history_run_ != buffer_.run()) {
-    history_.clear();
-    history_run_ = buffer_.run();
-  }
-  recompute_peak();
-  for (std::size_t i = 0; i < kCompanions; ++i) {
-    if (compare_runs_[i] != compare_buffers_[i]->run()) {
-      compare_histories_[i]->clear();
-      compare_runs_[i] = compare_buffers_[i]->run();
-    }
-  }
+  runs_.restarted();
   failure_.clear();
   changes_.clear();
   plots_->set_markers({});
@@ -978,7 +946,7 @@ void MainWindow::on_restarted(const Scenario& s) {
   scenario_ = s;
   compare_->set_metrics_from_silently(s.metrics_from_s);
   show_scenario(s);
-  if (history_.empty()) {
+  if (runs_.own().empty()) {
     // Paused at t = 0: the arm, its readouts and its banners show the new run's start, not
     // the old run's end.
     try {
@@ -1017,43 +985,18 @@ void MainWindow::on_rejected(const QString& message) {
 }
 
 void MainWindow::drain_samples() {
-  if (!replay_) {
-    auto batch = buffer_.take_all();
-    if (batch.run != history_run_) {  // the first samples of a new run
-      history_.clear();
-      history_run_ = batch.run;
-    }
-    if (!batch.samples.empty()) {
-      for (const Sample& x : batch.samples) peak_T_ = std::max(peak_T_, x.temperature_C);
-      const bool was_thinned = history_.thinned();
-      history_.append(batch.samples);
-      if (history_.thinned() && !was_thinned) {
-        statusBar()->showMessage(
-            QString("The history keeps its last %1 samples whole; older ones are thinned to "
-                    "their extremes for the plots (export CSV before if you need them all)")
-                .arg(history_.whole_capacity()),
-            15000);
-      }
-    }
-    for (std::size_t i = 0; i < kCompanions; ++i) {
-      auto companion = compare_buffers_[i]->take_all();
-      if (companion.run != compare_runs_[i]) {
-        compare_histories_[i]->clear();
-        compare_runs_[i] = companion.run;
-      }
-      compare_histories_[i]->append(companion.samples);
-    }
-    if (comparing() && metrics_clock_.elapsed() > 500) update_compare_metrics();
+  if (runs_.drain()) {
+    statusBar()->showMessage(
+        QString("The history keeps its last %1 samples whole; older ones are thinned to "
+                "their extremes for the plots (export CSV before if you need them all)")
+            .arg(runs_.own().whole_capacity()),
+        15000);
   }
-  if (!history_.empty()) controls_->set_live_reference(history_.latest().theta_ref_deg);
+  if (!replay_ && comparing() && metrics_clock_.elapsed() > 500) update_compare_metrics();
+  if (!runs_.own().empty()) controls_->set_live_reference(runs_.own().latest().theta_ref_deg);
   update_arm();
   plots_->refresh();
   update_scrubber();
-}
-
-void MainWindow::recompute_peak() {
-  peak_T_ = 0.0;
-  for (const Sample& x : history_.samples()) peak_T_ = std::max(peak_T_, x.temperature_C);
 }
 
 ArmState MainWindow::arm_state_of(const Sample& s) {
@@ -1069,20 +1012,20 @@ ArmState MainWindow::arm_state_of(const Sample& s) {
 }
 
 void MainWindow::update_arm() {
-  if (history_.empty()) return;
-  const auto& samples = history_.samples();
+  if (runs_.own().empty()) return;
+  const auto& samples = runs_.own().samples();
   std::size_t i = samples.size() - 1;
-  if (cursor_) i = std::min(i, history_.lower_index(*cursor_ - 1e-9));
+  if (cursor_) i = std::min(i, runs_.own().lower_index(*cursor_ - 1e-9));
   const Sample& s = samples[i];
   ArmState a = arm_state_of(s);
-  a.bar_top_C = peak_T_;
+  a.bar_top_C = runs_.peak_temperature_C();
   a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
   if (comparing() && !replay_ && plotted_labels_.size() == scenario_.compare.size()) {
     a.own_colour = comparison_colour(0);
     a.own_label = QString::fromStdString(plotted_labels_.front());
     // Each compared arm where its run was at the same time (or its last, if it is behind).
     for (std::size_t k = 0; k + 1 < scenario_.compare.size(); ++k) {
-      const RunHistory& h = *compare_histories_[k];
+      const RunHistory& h = runs_.companion(k);
       if (h.empty()) continue;
       const std::size_t j = std::min(h.size() - 1, h.lower_index(s.t_s - 1e-9));
       a.compared.push_back({h.samples()[j].theta_deg, comparison_colour(k + 1),
@@ -1093,7 +1036,7 @@ void MainWindow::update_arm() {
 }
 
 void MainWindow::update_scrubber() {
-  const auto& s = history_.samples();
+  const auto& s = runs_.own().samples();
   if (scrubber_->isSliderDown()) return;
   scrubber_->blockSignals(true);
   if (s.empty() || !cursor_) {
@@ -1108,8 +1051,8 @@ void MainWindow::update_scrubber() {
 }
 
 void MainWindow::scrub_to(double t_s) {
-  if (history_.empty()) return;
-  cursor_ = std::clamp(t_s, history_.samples().front().t_s, history_.samples().back().t_s);
+  if (runs_.own().empty()) return;
+  cursor_ = std::clamp(t_s, runs_.own().samples().front().t_s, runs_.own().samples().back().t_s);
   plots_->set_cursor(cursor_);
   update_arm();
   update_scrubber();
@@ -1139,8 +1082,8 @@ void MainWindow::redo() {
 bool MainWindow::can_undo() const { return undo_->can_undo(); }
 
 void MainWindow::pin_overlay() {
-  if (history_.empty()) return;
-  const QString label = pinned_.pin(history_, scenario_);
+  if (runs_.own().empty()) return;
+  const QString label = pinned_.pin(runs_.own(), scenario_);
   plots_->add_overlay(pinned_.latest(), label);
   statusBar()->showMessage("Pinned " + label + " as an overlay; Reset and run again to compare",
                            6000);
@@ -1156,7 +1099,7 @@ void MainWindow::clear_overlays() {
 bool MainWindow::open_scenario(const QString& path, QString* error) {
   try {
     const Scenario s = file_->open(path);
-    post([s](SimulationWorker& w) { w.load_scenario(s); });
+    sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
     statusBar()->showMessage("Opened " + path, 5000);
     return true;
   } catch (const std::exception& e) {
@@ -1177,53 +1120,14 @@ bool MainWindow::save_scenario(const QString& path, QString* error) {
   return true;
 }
 
-double MainWindow::whole_from_s() const {
-  double from = -std::numeric_limits<double>::infinity();
-  auto take = [&](const RunHistory& h) {
-    if (h.thinned()) from = std::max(from, h.whole_samples().front().t_s);
-  };
-  take(history_);
-  if (comparing() && !replay_) {
-    for (std::size_t i = 0; i + 1 < scenario_.compare.size(); ++i) take(*compare_histories_[i]);
-  }
-  return from;
-}
-
-std::vector<ComparedRun> MainWindow::compared_runs(std::optional<std::pair<double, double>> range,
-                                                   bool whole_only) const {
-  // Whole samples from the same time in every run: each history thins on its own, a frame
-  // apart, and the comparison's rows pair samples by index.
-  const double from = whole_only ? whole_from_s() : -std::numeric_limits<double>::infinity();
-  auto chosen = [&](const RunHistory& h) {
-    std::vector<Sample> out;
-    for (const Sample& s : whole_only ? h.whole_samples() : std::span(h.samples())) {
-      if (s.t_s < from) continue;
-      if (!range || (s.t_s >= range->first && s.t_s <= range->second)) out.push_back(s);
-    }
-    return out;
-  };
-  std::vector<ComparedRun> runs;
-  const bool with_others = comparing() && !replay_;
-  const std::vector<std::string> labels =
-      with_others ? comparison_labels(scenario_.compare) : std::vector<std::string>{""};
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    ComparedRun r;
-    r.label = labels[i];
-    r.controller = with_others ? scenario_.compare[i] : scenario_.controller;
-    r.samples = chosen(i == 0 ? history_ : *compare_histories_[i - 1]);
-    runs.push_back(std::move(r));
-  }
-  return runs;
-}
-
 bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
-  const std::vector<ComparedRun> runs =
-      compared_runs(visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
+  const std::vector<ComparedRun> runs = runs_.runs(
+      scenario_, visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
   const std::vector<Sample>& chosen = runs.front().samples;
-  const double whole_from = whole_from_s();
+  const double whole_from = runs_.whole_from_s(scenario_);
   if (chosen.empty()) {
     if (error) {
-      *error = history_.empty() || !std::isfinite(whole_from)
+      *error = runs_.own().empty() || !std::isfinite(whole_from)
                    ? path + ": there are no samples to export yet"
                    : QString(
                          "%1: the range shown ends before t = %2 s, where the history's whole "
@@ -1235,7 +1139,7 @@ bool MainWindow::export_csv(const QString& path, bool visible_only, QString* err
   }
   // Whether the file starts later than asked because older samples were thinned.
   const double asked_from =
-      visible_only ? plots_->visible_range().first : history_.samples().front().t_s;
+      visible_only ? plots_->visible_range().first : runs_.own().samples().front().t_s;
   const bool cut = std::isfinite(whole_from) && whole_from > asked_from;
   try {
     AtomicFile csv(path.toStdString());
@@ -1300,7 +1204,7 @@ bool MainWindow::export_run_figure(const QString& path, const FigureOptions& giv
                                    QString* error) {
   FigureOptions options = given;
   options.markers = replay_ ? replay_->markers : changes_.markers();
-  if (history_.empty()) {
+  if (runs_.own().empty()) {
     if (error) *error = path + ": there are no samples to draw yet";
     return false;
   }
@@ -1309,13 +1213,13 @@ bool MainWindow::export_run_figure(const QString& path, const FigureOptions& giv
     if (comparing() && !replay_) {
       std::vector<std::vector<Sample>> samples;
       std::vector<QString> labels;
-      for (ComparedRun& r : compared_runs(std::nullopt, false)) {
+      for (ComparedRun& r : runs_.runs(scenario_, std::nullopt, false)) {
         samples.push_back(std::move(r.samples));
         labels.push_back(QString::fromStdString(r.label));
       }
       write_comparison_figure(samples, labels, scenario_, path, options);
     } else {
-      write_figure(history_.samples(), replay_ ? replay_->scenario : scenario_, path, options);
+      write_figure(runs_.own().samples(), replay_ ? replay_->scenario : scenario_, path, options);
     }
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());
@@ -1335,16 +1239,13 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   }
   set_running(false);
   // The run goes aside while the log plays, and comes back when the replay ends.
-  if (!replay_) interrupted_ = std::move(history_);
-  history_ = RunHistory();
-  history_.append(log.samples);
+  runs_.show_log(log.samples);
   plots_->set_scenario(log.scenario);
   arm_->set_plant(log.scenario.plant);
   play_button_->setVisible(true);
   const std::size_t n = log.samples.size();
   const double start = log.samples.front().t_s;
   replay_ = std::move(log);
-  recompute_peak();
   plots_->set_markers(replay_->markers);
   update_compared_plots();  // a log is one run: the compared ones step aside
   scrub_to(start);
@@ -1368,9 +1269,7 @@ void MainWindow::set_replay_playing(bool playing) {
 void MainWindow::leave_replay() {
   if (!replay_) return;
   replay_.reset();
-  history_ = interrupted_ ? std::move(*interrupted_) : RunHistory();
-  interrupted_.reset();
-  recompute_peak();
+  runs_.show_run();
   replay_clock_.set_playing(false);
   play_button_->setVisible(false);
   play_button_->setChecked(false);
@@ -1450,9 +1349,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::on_frame() {
-  if (replay_ && replay_clock_.playing() && cursor_ && !history_.empty()) {
-    cursor_ =
-        replay_clock_.advance(*cursor_, history_.samples().back().t_s, speed_of(speed_->value()));
+  if (replay_ && replay_clock_.playing() && cursor_ && !runs_.own().empty()) {
+    cursor_ = replay_clock_.advance(*cursor_, runs_.own().samples().back().t_s,
+                                    speed_of(speed_->value()));
     plots_->set_cursor(cursor_);
     if (!replay_clock_.playing()) set_replay_playing(false);
   }
@@ -1470,15 +1369,14 @@ void MainWindow::on_frame() {
 
 void MainWindow::run_until(double t_s) {
   set_running(false);
-  SimulationWorker* w = worker_;
   // In pieces of half what a sample buffer holds, each drained into the history: the
   // history then has the whole run (thinned where long), not only the buffer's last samples.
-  const double piece_s = 0.5 * static_cast<double>(kBufferSamples) / scenario_.output_rate_hz;
+  const double piece_s =
+      0.5 * static_cast<double>(SimulationThread::kBufferSamples) / scenario_.output_rate_hz;
   double next = t_s;
   do {
     next = std::min(t_s, status_.sim_time_s + piece_s);
-    QMetaObject::invokeMethod(
-        w, [w, next] { w->run_until(next); }, Qt::BlockingQueuedConnection);
+    sim_.run_until(next);
     QApplication::processEvents();  // the worker's status, and a failure if one came
     drain_samples();
   } while (next < t_s && status_.sim_time_s >= next - 1e-9 * std::max(1.0, next));

@@ -4,8 +4,6 @@
 
 #include <QElapsedTimer>
 #include <QMainWindow>
-#include <QThread>
-#include <array>
 #include <memory>
 #include <optional>
 
@@ -19,9 +17,11 @@
 #include "ui/session/change_log.hpp"
 #include "ui/session/pinned_runs.hpp"
 #include "ui/session/replay.hpp"
+#include "ui/session/run_histories.hpp"
 #include "ui/session/sample_buffer.hpp"
 #include "ui/session/scenario_file.hpp"
 #include "ui/session/settings_undo.hpp"
+#include "ui/session/simulation_thread.hpp"
 #include "ui/session/simulation_worker.hpp"
 #include "ui/window/help_text.hpp"
 
@@ -76,7 +76,7 @@ class MainWindow : public QMainWindow {
 
   // For tests and scripting.
   const Scenario& scenario() const { return scenario_; }
-  const RunHistory& history() const { return history_; }
+  const RunHistory& history() const { return runs_.own(); }
   ControlDock* control_dock() const { return controls_; }
   CompareDock* compare_dock() const { return compare_; }
   QAction* compare_action() const { return compare_action_; }
@@ -139,7 +139,7 @@ class MainWindow : public QMainWindow {
   /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
   void set_comparison(const std::vector<ControllerSettings>& others);
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
-  const RunHistory& compared_history(std::size_t i) const { return *compare_histories_.at(i); }
+  const RunHistory& compared_history(std::size_t i) const { return runs_.companion(i); }
 
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
@@ -180,19 +180,11 @@ class MainWindow : public QMainWindow {
   void update_title();
   void update_arm();
   static ArmState arm_state_of(const Sample& s);
-  /// The peak wire temperature of the history shown (the 3D view's colour bar reaches it).
-  void recompute_peak();
   void update_scrubber();
   /// The plots draw the runs of the compare list (a change of its kinds or size only).
   void update_compared_plots();
   void update_compare_metrics();
   void fit_dock_width();
-  /// The runs to export: the scenario's, and in Compare mode the others (in `range` only);
-  /// with `whole_only`, without the thinned older part of a long run (RunHistory).
-  std::vector<ComparedRun> compared_runs(std::optional<std::pair<double, double>> range,
-                                         bool whole_only) const;
-  /// The time from which every run shown has its whole samples (−∞ when none is thinned).
-  double whole_from_s() const;
   void leave_replay();
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
@@ -201,38 +193,22 @@ class MainWindow : public QMainWindow {
   /// Cancel (false). `what` ends the question: "Save them before closing?".
   bool settle_unsaved(const QString& what);
   void closeEvent(QCloseEvent* e) override;
-  template <typename F>
-  void post(F&& f);
 
-  Scenario scenario_;
-  /// Samples a sample buffer holds before it drops the oldest (the window drains it at every
-  /// frame; run_until() in pieces of half of it).
-  static constexpr std::size_t kBufferSamples = 200000;
-  SampleBuffer buffer_{kBufferSamples};
-  std::uint64_t history_run_ = 0;  ///< The buffer's run that history_ holds.
-  QString failure_;                ///< The last failure of the running simulation, if any.
-  RunHistory history_;
-  QThread thread_;
-  SimulationWorker* worker_ = nullptr;
+  Scenario scenario_;  ///< The settings the simulation runs, as it last reported them.
+  SimulationThread sim_;
+  RunHistories runs_;
+  QString failure_;  ///< The last failure of the running simulation, if any.
   WorkerStatus status_;
   int applied_changes_ = 0;
   int restarts_ = 0;
-  ScenarioFile* file_ = nullptr;           ///< Where the settings came from or went to.
-  SettingsUndo* undo_ = nullptr;           ///< Undo and redo of applied changes.
-  std::optional<ReplayLog> replay_;        ///< The CSV log being replayed, if any.
-  std::optional<RunHistory> interrupted_;  ///< The run a replay put aside.
+  ScenarioFile* file_ = nullptr;     ///< Where the settings came from or went to.
+  SettingsUndo* undo_ = nullptr;     ///< Undo and redo of applied changes.
+  std::optional<ReplayLog> replay_;  ///< The CSV log being replayed, if any.
   ReplayClock replay_clock_;
   PinnedRuns pinned_;
   std::optional<double> cursor_;
-  double peak_T_ = 0.0;
   ChangeLog changes_;  ///< The run's live changes, marked on the plots.
 
-  // Compare mode: a sample buffer and a history per companion run (their order: the compare
-  // list's after the first), and the runs the histories hold.
-  static constexpr std::size_t kCompanions = kMaxCompared - 1;
-  std::array<std::unique_ptr<SampleBuffer>, kCompanions> compare_buffers_;
-  std::array<std::shared_ptr<RunHistory>, kCompanions> compare_histories_;
-  std::array<std::uint64_t, kCompanions> compare_runs_{};
   std::vector<std::string> plotted_labels_;  ///< The compare list the plots draw.
   QElapsedTimer metrics_clock_;
 

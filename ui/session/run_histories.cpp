@@ -1,0 +1,112 @@
+#include "ui/session/run_histories.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace smarm::ui {
+
+RunHistories::RunHistories(SimulationThread& sim) : sim_(sim) {
+  for (auto& h : companions_) h = std::make_shared<RunHistory>();
+}
+
+bool RunHistories::drain() {
+  if (showing_log()) return false;
+  bool began_thinning = false;
+  auto batch = sim_.buffer().take_all();
+  if (batch.run != own_run_) {  // the first samples of a new run
+    own_.clear();
+    own_run_ = batch.run;
+  }
+  if (!batch.samples.empty()) {
+    for (const Sample& x : batch.samples) peak_T_C_ = std::max(peak_T_C_, x.temperature_C);
+    const bool was_thinned = own_.thinned();
+    own_.append(batch.samples);
+    began_thinning = own_.thinned() && !was_thinned;
+  }
+  for (std::size_t i = 0; i < companions_.size(); ++i) {
+    auto companion = sim_.companion_buffer(i).take_all();
+    if (companion.run != companion_runs_[i]) {
+      companions_[i]->clear();
+      companion_runs_[i] = companion.run;
+    }
+    companions_[i]->append(companion.samples);
+  }
+  return began_thinning;
+}
+
+void RunHistories::restarted() {
+  if (own_run_ != sim_.buffer().run()) {
+    own_.clear();
+    own_run_ = sim_.buffer().run();
+  }
+  recompute_peak();
+  for (std::size_t i = 0; i < companions_.size(); ++i) {
+    if (companion_runs_[i] != sim_.companion_buffer(i).run()) {
+      companions_[i]->clear();
+      companion_runs_[i] = sim_.companion_buffer(i).run();
+    }
+  }
+}
+
+void RunHistories::show_log(std::span<const Sample> samples) {
+  if (!aside_) aside_ = std::move(own_);
+  own_ = RunHistory();
+  own_.append(samples);
+  recompute_peak();
+}
+
+void RunHistories::show_run() {
+  if (!aside_) return;
+  own_ = std::move(*aside_);
+  aside_.reset();
+  recompute_peak();
+}
+
+void RunHistories::recompute_peak() {
+  peak_T_C_ = 0.0;
+  for (const Sample& x : own_.samples()) peak_T_C_ = std::max(peak_T_C_, x.temperature_C);
+}
+
+std::size_t RunHistories::compared(const Scenario& s) const {
+  return s.compare.size() >= kMinCompared && !showing_log() ? s.compare.size() - 1 : 0;
+}
+
+double RunHistories::whole_from_s(const Scenario& s) const {
+  double from = -std::numeric_limits<double>::infinity();
+  auto take = [&](const RunHistory& h) {
+    if (h.thinned()) from = std::max(from, h.whole_samples().front().t_s);
+  };
+  take(own_);
+  for (std::size_t i = 0; i < compared(s); ++i) take(*companions_[i]);
+  return from;
+}
+
+std::vector<ComparedRun> RunHistories::runs(const Scenario& s,
+                                            std::optional<std::pair<double, double>> range,
+                                            bool whole_only) const {
+  // Whole samples from the same time in every run: each history thins on its own, a frame
+  // apart, and the comparison's rows pair samples by index.
+  const double from = whole_only ? whole_from_s(s) : -std::numeric_limits<double>::infinity();
+  auto chosen = [&](const RunHistory& h) {
+    std::vector<Sample> out;
+    for (const Sample& x : whole_only ? h.whole_samples() : std::span(h.samples())) {
+      if (x.t_s < from) continue;
+      if (!range || (x.t_s >= range->first && x.t_s <= range->second)) out.push_back(x);
+    }
+    return out;
+  };
+  const bool with_others = compared(s) > 0;
+  const std::vector<std::string> labels =
+      with_others ? comparison_labels(s.compare) : std::vector<std::string>{""};
+  std::vector<ComparedRun> out;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    ComparedRun r;
+    r.label = labels[i];
+    r.controller = with_others ? s.compare[i] : s.controller;
+    r.samples = chosen(i == 0 ? own_ : *companions_[i - 1]);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace smarm::ui
