@@ -110,6 +110,17 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
     sim_.post([scenario](SimulationWorker& w) { w.load_scenario(scenario); });
   metrics_clock_.start();
 
+  recording_ = new RecordingControl(
+      {this, [this](RecordPart part) { return shows(part); },
+       [this](RecordPart part) { return render_part(part); },
+       [this] {
+         const QString base = QFileInfo(file_->path()).completeBaseName();
+         return (base.isEmpty() ? QString::fromStdString(scenario_.name) : base) + ".mp4";
+       }},
+      this);
+  connect(recording_, &RecordingControl::failed, this, &MainWindow::show_error);
+  connect(recording_, &RecordingControl::saved, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 10000); });
   build_layout();
   build_actions();
   compare_->set_metrics_from_silently(scenario_.metrics_from_s);
@@ -273,10 +284,7 @@ void MainWindow::build_layout() {
     l->setMinimumWidth(150);
     statusBar()->addPermanentWidget(l);
   }
-  status_record_ = new QLabel;
-  status_record_->setStyleSheet("color: #c81e1e; font-weight: bold");
-  status_record_->setVisible(false);
-  statusBar()->addPermanentWidget(status_record_);
+  statusBar()->addPermanentWidget(recording_->status_label());
 }
 
 void MainWindow::build_actions() {
@@ -299,42 +307,7 @@ void MainWindow::build_actions() {
   reset_->setShortcut(QKeySequence("Ctrl+R"));
   reset_->setToolTip("Back to t = 0 with the current settings (Ctrl+R)");
   connect(reset_, &QAction::triggered, this, &MainWindow::reset_run);
-  QPixmap dot(32, 32);
-  dot.fill(Qt::transparent);
-  {
-    QPainter p(&dot);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(200, 30, 30));
-    p.drawEllipse(QRectF(5, 5, 22, 22));
-  }
-  record_ = bar->addAction(QIcon(dot), "Record");
-  record_->setCheckable(true);
-  record_->setShortcut(QKeySequence("Ctrl+Shift+R"));
-  record_->setToolTip(
-      "Record a video (MP4, WebM or GIF) of the window, the 3D view or the plots; press again "
-      "to stop and save (Ctrl+Shift+R)");
-  recorder_ = new LiveRecorder(this);
-  connect(recorder_, &LiveRecorder::progressed, this, &MainWindow::update_record_status);
-  connect(recorder_, &LiveRecorder::failed, this, [this](const QString& message) {
-    update_record_status();
-    show_error("The recording stopped", message);
-  });
-  connect(record_, &QAction::toggled, this, [this](bool on) {
-    QString error;
-    if (!on) {
-      if (!stop_recording(&error)) show_error("Cannot save the recording", error);
-      return;
-    }
-    record_->blockSignals(true);
-    record_->setChecked(false);  // until the recording really starts
-    record_->blockSignals(false);
-    const auto request =
-        ask_recording(this, QFileInfo(file_->path()).completeBaseName().isEmpty()
-                                ? QString::fromStdString(scenario_.name) + ".mp4"
-                                : QFileInfo(file_->path()).completeBaseName() + ".mp4");
-    if (request && !start_recording(*request, &error)) show_error("Cannot record", error);
-  });
+  bar->addAction(recording_->action());
   bar->addSeparator();
 
   bar->addWidget(new QLabel(" Speed "));
@@ -455,7 +428,7 @@ void MainWindow::build_actions() {
         render_panel_image(*plots_, QString::fromStdString(scenario_.name), o));
     statusBar()->showMessage("Copied the plots as an image", 4000);
   });
-  file->addAction(record_);  // "Record video…" from the toolbar
+  file->addAction(recording_->action());  // "Record video…" from the toolbar
   file->addSeparator();
   QAction* replay = file->addAction("&Replay a CSV log…");
   connect(replay, &QAction::triggered, this, [this] {
@@ -1332,7 +1305,7 @@ bool MainWindow::settle_unsaved(const QString& what) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  if (recorder_->active()) {
+  if (recording_->active()) {
     // Closing ends the recording as pressing Record again would: the video is saved.
     QString error;
     if (!stop_recording(&error)) {
@@ -1425,65 +1398,9 @@ bool MainWindow::shows(RecordPart part) const {
 }
 
 bool MainWindow::start_recording(const RecordingRequest& request, QString* error) {
-  auto fail = [&](const QString& why) {
-    if (error) *error = why;
-    record_->blockSignals(true);
-    record_->setChecked(recorder_->active());  // a recording under way goes on
-    record_->blockSignals(false);
-    return false;
-  };
-  if (recorder_->active()) {
-    return fail("already recording to " + recorder_->path() + ": stop that recording first");
-  }
-  if (!shows(request.part)) {
-    return fail(record_part_label(request.part) +
-                " is hidden: show it (View ▸ Show both) before recording it");
-  }
-  try {
-    recorder_->start(request.path, request.fps,
-                     [this, part = request.part] { return render_part(part); });
-  } catch (const VideoError& e) {
-    return fail(QString::fromStdString(e.what()));
-  }
-  update_record_status();
-  return true;
+  return recording_->start(request, error);
 }
 
-bool MainWindow::stop_recording(QString* error) {
-  if (!recorder_->active()) return true;
-  const QString path = recorder_->path();
-  try {
-    const int frames = recorder_->stop();
-    const auto format = video_format_of(path);
-    update_record_status();
-    statusBar()->showMessage(QString("Saved %1: %2 s, %3 frames (%4)")
-                                 .arg(QFileInfo(path).fileName())
-                                 .arg(static_cast<double>(frames) / recorder_->fps(), 0, 'f', 1)
-                                 .arg(frames)
-                                 .arg(video_format_name(*format)),
-                             10000);
-    return true;
-  } catch (const VideoError& e) {
-    update_record_status();
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
-  }
-}
-
-void MainWindow::update_record_status() {
-  const bool on = recorder_->active();
-  record_->blockSignals(true);
-  record_->setChecked(on);
-  record_->blockSignals(false);
-  record_->setText(on ? "Stop recording" : "Record");
-  status_record_->setVisible(on);
-  if (on) {
-    const int s = static_cast<int>(recorder_->seconds());
-    status_record_->setText(QString("● REC %1:%2  %3")
-                                .arg(s / 60)
-                                .arg(s % 60, 2, 10, QChar('0'))
-                                .arg(QFileInfo(recorder_->path()).fileName()));
-  }
-}
+bool MainWindow::stop_recording(QString* error) { return recording_->stop(error); }
 
 }  // namespace smarm::ui

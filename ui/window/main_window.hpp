@@ -12,6 +12,7 @@
 #include "core/sim/run_history.hpp"
 #include "core/study/compare.hpp"
 #include "ui/media/recorder.hpp"
+#include "ui/media/recording_control.hpp"
 #include "ui/plots/figure.hpp"
 #include "ui/plots/plot_panel.hpp"
 #include "ui/session/change_log.hpp"
@@ -69,8 +70,8 @@ class MainWindow : public QMainWindow {
   bool start_recording(const RecordingRequest& request, QString* error = nullptr);
   /// Stops and saves; false with the reason (no file left) when it cannot.
   bool stop_recording(QString* error = nullptr);
-  bool recording() const { return recorder_->active(); }
-  QAction* record_action() const { return record_; }
+  bool recording() const { return recording_->active(); }
+  QAction* record_action() const { return recording_->action(); }
   /// Moves everything the simulation has produced into the plots and the 3D view now.
   void drain_samples();
 
@@ -223,10 +224,7 @@ class MainWindow : public QMainWindow {
   QAction* step_ = nullptr;
   QAction* reset_ = nullptr;
   QAction* run_past_end_ = nullptr;
-  QAction* record_ = nullptr;
-  LiveRecorder* recorder_ = nullptr;
-  QLabel* status_record_ = nullptr;
-  void update_record_status();
+  RecordingControl* recording_ = nullptr;
   QImage render_widget(QWidget* widget);
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
