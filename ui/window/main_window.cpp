@@ -9,10 +9,8 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDialog>
-#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -53,7 +51,6 @@
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/parameter_editor.hpp"
-#include "ui/window/bundled_resources.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -228,9 +225,21 @@ void MainWindow::build_layout() {
                             QDockWidget::DockWidgetClosable);
   addDockWidget(Qt::LeftDockWidgetArea, lesson_dock_);
   lesson_dock_->hide();
-  connect(lesson_panel_, &LessonPanel::next_requested, this, &MainWindow::lesson_next);
-  connect(lesson_panel_, &LessonPanel::back_requested, this, &MainWindow::lesson_back);
-  connect(lesson_panel_, &LessonPanel::close_requested, this, &MainWindow::close_lesson);
+  lessons_ = new LessonRunner(sim_, scenario_, lesson_panel_, lesson_dock_, this);
+  connect(lesson_panel_, &LessonPanel::next_requested, lessons_, &LessonRunner::next);
+  connect(lesson_panel_, &LessonPanel::back_requested, lessons_, &LessonRunner::back);
+  connect(lesson_panel_, &LessonPanel::close_requested, lessons_, &LessonRunner::close);
+  connect(lessons_, &LessonRunner::step_started, this, [this] {
+    set_running(false);
+    statusBar()->clearMessage();  // "Paused at …" belonged to the step before
+  });
+  connect(lessons_, &LessonRunner::run_requested, this, [this] { set_running(true); });
+  connect(lessons_, &LessonRunner::highlight_requested, this,
+          [this](const std::optional<std::string>& key) {
+            controls_->highlight(key.value_or(""));
+            if (key) settings_tabs_->setCurrentIndex(0);
+          });
+  connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   connect(controls_, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
@@ -647,98 +656,11 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
   return QMainWindow::eventFilter(watched, e);
 }
 
-std::vector<Lesson> MainWindow::builtin_lessons() {
-  register_bundled_resources();
-  std::vector<Lesson> out;
-  for (const QString& name :
-       QDir(":/lessons").entryList({"*.json", "*.md"}, QDir::Files, QDir::Name)) {
-    QFile f(":/lessons/" + name);
-    if (!f.open(QIODevice::ReadOnly)) continue;
-    const std::string text = f.readAll().toStdString();
-    try {
-      out.push_back(name.endsWith(".md")
-                        ? lesson_from_markdown(text, name.toStdString())
-                        : lesson_from_json(nlohmann::json::parse(text), name.toStdString()));
-    } catch (const std::exception&) {  // a test reads every built-in lesson
-    }
-  }
-  return out;
-}
-
-void MainWindow::open_lesson(const Lesson& lesson) {
-  lesson_ = lesson;
-  lesson_dock_->show();
-  lesson_dock_->raise();
-  enter_lesson_step(0, true);
-}
-
-void MainWindow::lesson_next() {
-  if (lesson_ && lesson_step_ + 1 < lesson_->steps.size())
-    enter_lesson_step(lesson_step_ + 1, true);
-}
-
-void MainWindow::lesson_back() {
-  if (lesson_ && lesson_step_ > 0) enter_lesson_step(lesson_step_ - 1, false);
-}
-
-void MainWindow::close_lesson() {
-  lesson_.reset();
-  lesson_step_ = 0;
-  controls_->highlight({});
-  lesson_panel_->show_step(nullptr, 0);
-  lesson_dock_->hide();
-  sim_.post([](SimulationWorker& w) { w.set_stop_at(std::numeric_limits<double>::quiet_NaN()); });
-}
-
-void MainWindow::enter_lesson_step(std::size_t i, bool live) {
-  const auto& steps = lesson_->steps;
-  lesson_step_ = i;
-  lesson_panel_->show_step(&*lesson_, i);
-  set_running(false);
-  statusBar()->clearMessage();  // "Paused at …" belonged to the step before
-  // The run a step belongs to starts at the last step at or before it that loads one.
-  std::size_t first = i;
-  while (!steps[first].preset && !steps[first].scenario) --first;
-  try {
-    auto base_of = [&](const LessonStep& st) {
-      return st.preset ? smarm::load_preset(*st.preset) : *st.scenario;
-    };
-    if (live) {
-      const LessonStep& st = steps[i];
-      if (st.preset || st.scenario) {
-        const Scenario s = apply_assignments(base_of(st), st.set, "lesson");
-        sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
-      } else if (!st.set.empty()) {
-        const Scenario s = apply_assignments(scenario_, st.set, "lesson");
-        sim_.post([s](SimulationWorker& w) { w.apply_settings(s); });
-      }
-    } else {
-      // Back: the step's end rebuilt, as fast as it runs, from its run's start.
-      Scenario s = apply_assignments(base_of(steps[first]), steps[first].set, "lesson");
-      sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
-      for (std::size_t k = first; k <= i; ++k) {
-        if (k > first && !steps[k].set.empty()) {
-          s = apply_assignments(s, steps[k].set, "lesson");
-          sim_.post([s](SimulationWorker& w) { w.apply_settings(s); });
-        }
-        if (steps[k].run_to_s) {
-          const double t = *steps[k].run_to_s;
-          sim_.post([t](SimulationWorker& w) { w.run_until(t); });
-        }
-      }
-    }
-  } catch (const std::exception& e) {
-    on_rejected(QString::fromUtf8(e.what()));
-    return;
-  }
-  controls_->highlight(steps[i].highlight.value_or(""));
-  if (steps[i].highlight) settings_tabs_->setCurrentIndex(0);
-  if (live && steps[i].run_to_s) {
-    const double t = *steps[i].run_to_s;
-    sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });
-    set_running(true);
-  }
-}
+std::vector<Lesson> MainWindow::builtin_lessons() { return LessonRunner::builtin(); }
+void MainWindow::open_lesson(const Lesson& lesson) { lessons_->open(lesson); }
+void MainWindow::lesson_next() { lessons_->next(); }
+void MainWindow::lesson_back() { lessons_->back(); }
+void MainWindow::close_lesson() { lessons_->close(); }
 
 void MainWindow::fit_to(const QRect& available) {
   // 1440×880 where there is room; else the screen's available area, on it, with room for the

@@ -25,6 +25,7 @@
 #include "ui/session/simulation_thread.hpp"
 #include "ui/session/simulation_worker.hpp"
 #include "ui/window/help_text.hpp"
+#include "ui/window/lesson_runner.hpp"
 
 class QAction;
 class QDockWidget;
@@ -150,8 +151,8 @@ class MainWindow : public QMainWindow {
   void lesson_next();
   void lesson_back();
   void close_lesson();
-  const std::optional<Lesson>& lesson() const { return lesson_; }
-  std::size_t lesson_step() const { return lesson_step_; }
+  const std::optional<Lesson>& lesson() const { return lessons_->lesson(); }
+  std::size_t lesson_step() const { return lessons_->step(); }
   LessonPanel* lesson_panel() const { return lesson_panel_; }
   /// The built-in lessons, from the program's resources.
   static std::vector<Lesson> builtin_lessons();
@@ -229,12 +230,9 @@ class MainWindow : public QMainWindow {
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
   QString shown_parts_ = "both";
-  std::optional<Lesson> lesson_;
-  std::size_t lesson_step_ = 0;
+  LessonRunner* lessons_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;
   QDockWidget* lesson_dock_ = nullptr;
-  /// Carries out step i: from the current state when `live`, else rebuilt from its run's start.
-  void enter_lesson_step(std::size_t i, bool live);
   QDockWidget* settings_dock_ = nullptr;
   double base_point_size_ = 9.0;
   std::vector<QActionGroup*> presentation_actions_;
