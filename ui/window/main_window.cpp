@@ -37,12 +37,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <nlohmann/json.hpp>
 
-#include "core/base/file_io.hpp"
-#include "core/io/csv.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/study/compare.hpp"
 #include "ui/panels/compare_dock.hpp"
@@ -51,6 +47,7 @@
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/parameter_editor.hpp"
+#include "ui/window/run_export.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -65,6 +62,19 @@ int pos_of(double speed) {
 
 QString speed_text(double s) {
   return s < 1.0 ? QString("%1×").arg(s, 0, 'f', 2) : QString("%1×").arg(s, 0, 'f', s < 10 ? 1 : 0);
+}
+
+// Runs `f`, which returns what to tell in the status bar (for `shown_ms`) or throws with the
+// reason, into `error`.
+template <typename F>
+bool reported(QStatusBar* bar, int shown_ms, QString* error, F&& f) {
+  try {
+    bar->showMessage(f(), shown_ms);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
 }
 
 }  // namespace
@@ -215,6 +225,7 @@ void MainWindow::build_layout() {
   dock->setWidget(tabs);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   settings_dock_ = dock;
+  export_ = std::make_unique<RunExport>(runs_, *plots_);
   fit_dock_width();
 
   lesson_panel_ = new LessonPanel;
@@ -992,136 +1003,41 @@ void MainWindow::clear_overlays() {
 }
 
 bool MainWindow::open_scenario(const QString& path, QString* error) {
-  try {
+  return reported(statusBar(), 5000, error, [&] {
     const Scenario s = file_->open(path);
     sim_.post([s](SimulationWorker& w) { w.load_scenario(s); });
-    statusBar()->showMessage("Opened " + path, 5000);
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
+    return "Opened " + path;
+  });
 }
 
 bool MainWindow::save_scenario(const QString& path, QString* error) {
-  try {
+  return reported(statusBar(), 5000, error, [&] {
     scenario_ = file_->save(path, scenario_);
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  update_title();
-  statusBar()->showMessage("Saved " + path, 5000);
-  return true;
+    update_title();
+    return "Saved " + path;
+  });
+}
+
+const std::vector<ChangeMarker>& MainWindow::shown_changes() const {
+  return replay_ ? replay_->markers : changes_.markers();
 }
 
 bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
-  const std::vector<ComparedRun> runs = runs_.runs(
-      scenario_, visible_only ? std::optional(plots_->visible_range()) : std::nullopt, true);
-  const std::vector<Sample>& chosen = runs.front().samples;
-  const double whole_from = runs_.whole_from_s(scenario_);
-  if (chosen.empty()) {
-    if (error) {
-      *error = runs_.own().empty() || !std::isfinite(whole_from)
-                   ? path + ": there are no samples to export yet"
-                   : QString(
-                         "%1: the range shown ends before t = %2 s, where the history's whole "
-                         "samples start (older ones are kept as extremes for the plots only)")
-                         .arg(path)
-                         .arg(whole_from, 0, 'f', 2);
-    }
-    return false;
-  }
-  // Whether the file starts later than asked because older samples were thinned.
-  const double asked_from =
-      visible_only ? plots_->visible_range().first : runs_.own().samples().front().t_s;
-  const bool cut = std::isfinite(whole_from) && whole_from > asked_from;
-  try {
-    AtomicFile csv(path.toStdString());
-    AtomicFile scenario(scenario_sidecar_path(path.toStdString()));
-    // The live changes beside it (those in the range exported), for a replay to mark again.
-    AtomicFile changes(changes_sidecar_path(path.toStdString()));
-    std::vector<ChangeMarker> in_range;
-    for (const ChangeMarker& m : replay_ ? replay_->markers : changes_.markers()) {
-      if (m.t_s >= chosen.front().t_s && m.t_s <= chosen.back().t_s) in_range.push_back(m);
-    }
-    write_changes_csv(changes.stream(), in_range);
-    // Compare mode: the layout of `smarm compare --csv`, a column group per controller.
-    if (runs.size() > 1) {
-      write_comparison_csv(csv.stream(), runs);
-    } else {
-      write_csv(csv.stream(), chosen);
-    }
-    // The settings at the time of export; changes made during the run are not recorded.
-    Scenario settings = scenario_;
-    settings.description = (settings.description.empty() ? "" : settings.description + "; ") +
-                           "settings when exported from the workbench";
-    scenario.stream() << scenario_to_json(settings).dump(2) << '\n';
-    csv.commit();
-    scenario.commit();
-    changes.commit();
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  statusBar()->showMessage(
-      (runs.size() > 1
-           ? QString("Exported %1 samples of %2 controllers to %3 (and its .scenario.json, "
-                     ".changes.csv)")
-                 .arg(chosen.size())
-                 .arg(runs.size())
-                 .arg(path)
-           : QString("Exported %1 samples to %2 (and its .scenario.json, .changes.csv)")
-                 .arg(chosen.size())
-                 .arg(path)) +
-          (cut ? QString("; from t = %1 s, before which the history keeps only extremes")
-                     .arg(chosen.front().t_s, 0, 'f', 2)
-               : QString()),
-      6000);
-  return true;
+  return reported(statusBar(), 6000, error,
+                  [&] { return export_->csv(path, visible_only, scenario_, shown_changes()); });
 }
 
 bool MainWindow::export_figure(const QString& path, const FigureOptions& options, QString* error) {
-  try {
-    QString title = QString::fromStdString(scenario_.name);
-    if (!scenario_.description.empty())
-      title += " — " + QString::fromStdString(scenario_.description);
-    write_panel_figure(*plots_, title, path, options);
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  statusBar()->showMessage("Exported the figure to " + path, 5000);
-  return true;
+  return reported(statusBar(), 5000, error,
+                  [&] { return export_->plots_figure(path, options, scenario_); });
 }
 
-bool MainWindow::export_run_figure(const QString& path, const FigureOptions& given,
+bool MainWindow::export_run_figure(const QString& path, const FigureOptions& options,
                                    QString* error) {
-  FigureOptions options = given;
-  options.markers = replay_ ? replay_->markers : changes_.markers();
-  if (runs_.own().empty()) {
-    if (error) *error = path + ": there are no samples to draw yet";
-    return false;
-  }
-  try {
-    // The scenario of the run drawn: the replayed log's, or the simulation's.
-    if (comparing() && !replay_) {
-      std::vector<std::vector<Sample>> samples;
-      std::vector<QString> labels;
-      for (ComparedRun& r : runs_.runs(scenario_, std::nullopt, false)) {
-        samples.push_back(std::move(r.samples));
-        labels.push_back(QString::fromStdString(r.label));
-      }
-      write_comparison_figure(samples, labels, scenario_, path, options);
-    } else {
-      write_figure(runs_.own().samples(), replay_ ? replay_->scenario : scenario_, path, options);
-    }
-  } catch (const std::exception& e) {
-    if (error) *error = QString::fromUtf8(e.what());
-    return false;
-  }
-  statusBar()->showMessage("Exported the figure of the whole run to " + path, 5000);
-  return true;
+  return reported(statusBar(), 5000, error, [&] {
+    return export_->run_figure(path, options, scenario_, replay_ ? replay_->scenario : scenario_,
+                               shown_changes());
+  });
 }
 
 bool MainWindow::open_replay(const QString& csv_path, QString* error) {

@@ -42,6 +42,7 @@ class QTabWidget;
 namespace smarm::ui {
 
 class ArmView;
+class RunExport;
 class LessonPanel;
 struct ArmState;
 class CompareDock;
@@ -188,6 +189,8 @@ class MainWindow : public QMainWindow {
   void update_compare_metrics();
   void fit_dock_width();
   void leave_replay();
+  /// The change markers of the run shown: the simulation's, or the replayed log's.
+  const std::vector<ChangeMarker>& shown_changes() const;
   void rebuild_recent_menu();
   void show_error(const QString& title, const QString& message);
   bool eventFilter(QObject* watched, QEvent* e) override;
@@ -231,6 +234,7 @@ class MainWindow : public QMainWindow {
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
   QString shown_parts_ = "both";
   LessonRunner* lessons_ = nullptr;
+  std::unique_ptr<RunExport> export_;
   LessonPanel* lesson_panel_ = nullptr;
   QDockWidget* lesson_dock_ = nullptr;
   QDockWidget* settings_dock_ = nullptr;
