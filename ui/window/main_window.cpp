@@ -47,22 +47,14 @@
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/parameter_editor.hpp"
+#include "ui/window/error_box.hpp"
+#include "ui/window/file_commands.hpp"
 #include "ui/window/run_export.hpp"
 
 namespace smarm::ui {
 namespace {
 
 constexpr int kFrameInterval_ms = 16;  // redraw at up to 60 fps
-constexpr double kStep_s = 0.1;        // what Step advances while paused
-
-double speed_of(int pos) { return 0.1 * std::pow(1000.0, pos / 100.0); }
-int pos_of(double speed) {
-  return static_cast<int>(std::lround(100.0 * std::log10(speed / 0.1) / 3.0));
-}
-
-QString speed_text(double s) {
-  return s < 1.0 ? QString("%1×").arg(s, 0, 'f', 2) : QString("%1×").arg(s, 0, 'f', s < 10 ? 1 : 0);
-}
 
 // Runs `f`, which returns what to tell in the status bar (for `shown_ms`) or throws with the
 // reason, into `error`.
@@ -125,7 +117,9 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
          return (base.isEmpty() ? QString::fromStdString(scenario_.name) : base) + ".mp4";
        }},
       this);
-  connect(recording_, &RecordingControl::failed, this, &MainWindow::show_error);
+  connect(
+      recording_, &RecordingControl::failed, this,
+      [this](const QString& title, const QString& message) { show_error(this, title, message); });
   connect(recording_, &RecordingControl::saved, this,
           [this](const QString& message) { statusBar()->showMessage(message, 10000); });
   build_layout();
@@ -308,334 +302,20 @@ void MainWindow::build_layout() {
 }
 
 void MainWindow::build_actions() {
-  auto* bar = addToolBar("Run");
-  bar->setObjectName("run");
-  bar->setMovable(false);
-  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-  run_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaPlay), "Run");
-  run_->setCheckable(true);
-  run_->setShortcut(Qt::Key_Space);
-  run_->setToolTip("Run or pause the simulation (Space)");
-  connect(run_, &QAction::toggled, this, &MainWindow::set_running);
-  step_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaSeekForward), "Step");
-  step_->setShortcut(Qt::Key_S);
-  step_->setToolTip(QString("Advance %1 s while paused (S)").arg(kStep_s));
-  connect(step_, &QAction::triggered, this, [this] {
-    if (!status_.running) sim_.post([](SimulationWorker& w) { w.step_once(kStep_s); });
+  toolbar_ = new RunToolbar(recording_->action(), plots_, arm_, this);
+  addToolBar(toolbar_);
+  connect(toolbar_, &RunToolbar::running_toggled, this, &MainWindow::set_running);
+  connect(toolbar_, &RunToolbar::step_requested, this, [this](double dt_s) {
+    if (!status_.running) sim_.post([dt_s](SimulationWorker& w) { w.step_once(dt_s); });
   });
-  reset_ = bar->addAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), "Reset");
-  reset_->setShortcut(QKeySequence("Ctrl+R"));
-  reset_->setToolTip("Back to t = 0 with the current settings (Ctrl+R)");
-  connect(reset_, &QAction::triggered, this, &MainWindow::reset_run);
-  bar->addAction(recording_->action());
-  bar->addSeparator();
-
-  bar->addWidget(new QLabel(" Speed "));
-  speed_ = new QSlider(Qt::Horizontal);
-  speed_->setRange(0, 100);
-  speed_->setFixedWidth(150);
-  speed_->setValue(pos_of(1.0));
-  speed_->setToolTip("Simulated seconds per real second, 0.1× … 100×");
-  bar->addWidget(speed_);
-  speed_label_ = new QLabel(speed_text(1.0));
-  speed_label_->setMinimumWidth(48);
-  bar->addWidget(speed_label_);
-  connect(speed_, &QSlider::valueChanged, this, [this](int pos) {
-    const double s = speed_of(pos);
-    speed_label_->setText(speed_text(s));
-    sim_.post([s](SimulationWorker& w) { w.set_speed(s); });
-  });
-  bar->addSeparator();
-
-  bar->addWidget(new QLabel(" Plot window "));
-  window_s_ = new QDoubleSpinBox;
-  window_s_->setRange(5.0, 3600.0);
-  window_s_->setDecimals(0);
-  window_s_->setSuffix(" s");
-  window_s_->setValue(plots_->window_s());
-  window_s_->setKeyboardTracking(false);
-  window_s_->setToolTip("The plots scroll over the last this many seconds");
-  bar->addWidget(window_s_);
-  connect(window_s_, qOverload<double>(&QDoubleSpinBox::valueChanged), plots_,
-          &PlotPanel::set_window_s);
-  whole_run_ = new QCheckBox("Whole run");
-  whole_run_->setToolTip("Show the run from t = 0 instead of a scrolling window");
-  bar->addWidget(whole_run_);
-  connect(whole_run_, &QCheckBox::toggled, plots_, &PlotPanel::set_whole_run);
-  live_ = bar->addAction("Follow live");
-  live_->setCheckable(true);
-  live_->setChecked(true);
-  live_->setToolTip(
-      "Unchecked (or after a zoom or pan) the plots stop scrolling so you can inspect");
-  connect(live_, &QAction::toggled, this, [this](bool on) { plots_->set_scrolling_paused(!on); });
-  connect(plots_, &PlotPanel::scrolling_paused_changed, this, [this](bool paused) {
-    live_->blockSignals(true);
-    live_->setChecked(!paused);
-    live_->blockSignals(false);
-  });
-  bar->addSeparator();
-  QAction* reset_view = bar->addAction("Reset view");
-  reset_view->setToolTip("Back to the front view of the arm (or double-click it)");
-  connect(reset_view, &QAction::triggered, arm_, &ArmView::reset_view);
-
-  // Menus.
-  QMenu* file = menuBar()->addMenu("&File");
-  QAction* open = file->addAction("&Open scenario…");
-  open->setShortcut(QKeySequence::Open);
-  connect(open, &QAction::triggered, this, [this] {
-    if (!settle_unsaved("opening another")) return;
-    const QString path =
-        QFileDialog::getOpenFileName(this, "Open scenario", QFileInfo(file_->path()).path(),
-                                     "Scenarios (*.json);;All files (*)");
-    if (path.isEmpty()) return;
-    QString error;
-    if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
-  });
-  recent_menu_ = file->addMenu("Open &recent");
-  rebuild_recent_menu();
-  connect(file_, &ScenarioFile::recent_changed, this, &MainWindow::rebuild_recent_menu);
-  QAction* save = file->addAction("&Save scenario");
-  save->setShortcut(QKeySequence::Save);
-  QAction* save_as = file->addAction("Save scenario &as…");
-  save_as->setShortcut(QKeySequence::SaveAs);
-  auto save_to = [this](bool ask) {
-    QString path = file_->path();
-    if (ask || path.isEmpty()) {
-      const QString suggestion =
-          path.isEmpty() ? QString::fromStdString(scenario_.name) + ".json" : path;
-      path = QFileDialog::getSaveFileName(this, "Save scenario", suggestion, "Scenarios (*.json)");
-      if (path.isEmpty()) return;
-      if (QFileInfo(path).suffix().isEmpty()) path += ".json";
-    }
-    QString error;
-    if (!save_scenario(path, &error)) show_error("Cannot save the scenario", error);
-  };
-  connect(save, &QAction::triggered, this, [save_to] { save_to(false); });
-  connect(save_as, &QAction::triggered, this, [save_to] { save_to(true); });
-  file->addSeparator();
-  auto add_csv_export = [this, file](const QString& text, bool visible_only) {
-    QAction* a = file->addAction(text);
-    connect(a, &QAction::triggered, this, [this, visible_only] {
-      QString path = QFileDialog::getSaveFileName(
-          this, "Export CSV", QString::fromStdString(scenario_.name) + ".csv", "CSV (*.csv)");
-      if (path.isEmpty()) return;
-      if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
-      QString error;
-      if (!export_csv(path, visible_only, &error)) show_error("Cannot export the CSV log", error);
-    });
-    return a;
-  };
-  add_csv_export("Export CSV: &whole run…", false)->setShortcut(QKeySequence("Ctrl+E"));
-  add_csv_export("Export CSV: &visible range…", true);
-  QAction* figure = file->addAction("Export &figure (PNG, SVG, PDF)…");
-  figure->setShortcut(QKeySequence("Ctrl+Shift+E"));
-  connect(figure, &QAction::triggered, this, [this] {
-    const auto e = ask_figure_export(this, QString::fromStdString(scenario_.name) + ".png");
-    if (!e) return;
-    QString error;
-    const bool ok = e->whole_run ? export_run_figure(e->path, e->options, &error)
-                                 : export_figure(e->path, e->options, &error);
-    if (!ok) show_error("Cannot export the figure", error);
-  });
-  QAction* copy = file->addAction("&Copy plots to clipboard");
-  copy->setShortcut(QKeySequence::Copy);
-  connect(copy, &QAction::triggered, this, [this] {
-    FigureOptions o;
-    o.width_px = std::max(400, plots_->width());
-    o.height_px = std::max(400, plots_->height());
-    o.dpi = 96;
-    QApplication::clipboard()->setImage(
-        render_panel_image(*plots_, QString::fromStdString(scenario_.name), o));
-    statusBar()->showMessage("Copied the plots as an image", 4000);
-  });
-  file->addAction(recording_->action());  // "Record video…" from the toolbar
-  file->addSeparator();
-  QAction* replay = file->addAction("&Replay a CSV log…");
-  connect(replay, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Replay a CSV log", QString(),
-                                                      "CSV logs (*.csv);;All files (*)");
-    if (path.isEmpty()) return;
-    QString error;
-    if (!open_replay(path, &error)) show_error("Cannot replay the log", error);
-  });
-  file->addSeparator();
-  QAction* quit = file->addAction("&Quit");
-  quit->setShortcut(QKeySequence::Quit);
-  connect(quit, &QAction::triggered, this, &QWidget::close);
-  QMenu* edit = menuBar()->addMenu("&Edit");
-  QAction* undo = undo_->stack()->createUndoAction(this, "&Undo");
-  undo->setShortcut(QKeySequence::Undo);
-  undo->setToolTip(
-      "Back to the settings before the last change (or before the last preset or file opened)");
-  edit->addAction(undo);
-  QAction* redo = undo_->stack()->createRedoAction(this, "&Redo");
-  redo->setShortcut(QKeySequence::Redo);
-  edit->addAction(redo);
-  QMenu* sim = menuBar()->addMenu("&Simulation");
-  sim->addAction(run_);
-  sim->addAction(step_);
-  sim->addAction(reset_);
-  sim->addSeparator();
-  run_past_end_ = sim->addAction("Run past the &end");
-  run_past_end_->setCheckable(true);
-  run_past_end_->setToolTip(
-      "Off: the run pauses at the scenario's duration (duration_s). On: it goes on until "
-      "paused");
-  connect(run_past_end_, &QAction::toggled, this, [this](bool on) {
-    QSettings().setValue("run_past_end", on);
-    sim_.post([on](SimulationWorker& w) { w.set_run_past_end(on); });
-  });
-  run_past_end_->setChecked(QSettings().value("run_past_end", false).toBool());
-  QMenu* presets_menu = menuBar()->addMenu("&Presets");
-  for (const Preset& p : presets()) {
-    const QString name = QString::fromUtf8(p.name.data(), static_cast<int>(p.name.size()));
-    QString description;
-    try {
-      description = QString::fromStdString(smarm::load_preset(p.name).description);
-    } catch (const ScenarioError&) {
-    }
-    QAction* a = presets_menu->addAction(name);
-    a->setToolTip(description);
-    a->setStatusTip(description);
-    connect(a, &QAction::triggered, this, [this, name] {
-      if (settle_unsaved("loading the preset " + name)) load_preset(name);
-    });
-  }
-  presets_menu->setToolTipsVisible(true);
-  QMenu* compare = menuBar()->addMenu("&Compare");
-  QAction* pin = compare->addAction("&Pin this run as an overlay");
-  pin->setShortcut(QKeySequence("Ctrl+P"));
-  pin->setToolTip(
-      "Keep the run so far as a faded trace (and a grey arm), then change gains and run again");
-  connect(pin, &QAction::triggered, this, &MainWindow::pin_overlay);
-  QAction* clear = compare->addAction("&Clear overlays");
-  connect(clear, &QAction::triggered, this, &MainWindow::clear_overlays);
-  compare->addSeparator();
-  compare_action_ = compare->addAction("Compare &controllers");
-  compare_action_->setCheckable(true);
-  compare_action_->setShortcut(QKeySequence("Ctrl+K"));
-  compare_action_->setToolTip(
-      "Run up to four controllers side by side on identical plants with the same reference, "
-      "from t = 0 (the Compare tab edits them and shows their metrics)");
-  connect(compare_action_, &QAction::triggered, this, [this](bool on) {
-    // The check mark follows what runs (show_scenario), not the click.
-    compare_action_->setChecked(comparing());
-    if (on == comparing()) return;
-    set_comparison(
-        on ? std::vector<ControllerSettings>{CompareDock::next_controller({scenario_.controller})}
-           : std::vector<ControllerSettings>{});
-  });
-  QMenu* view = menuBar()->addMenu("&View");
-  view->addAction(reset_view);
-  view->addAction(live_);
-  QAction* labels = view->addAction("&Label the parts");
-  labels->setCheckable(true);
-  labels->setToolTip(
-      "Name the wire, the spring, the couplers, the end stop and θ_d in the 3D view");
-  connect(labels, &QAction::toggled, this, [this](bool on) {
-    QSettings().setValue("part_labels", on);
-    arm_->set_part_labels(on);
-  });
-  labels->setChecked(QSettings().value("part_labels", true).toBool());
-  arm_->set_part_labels(labels->isChecked());
-  // Presentation: for the back of a lecture hall.
-  view->addSeparator();
-  QAction* full = view->addAction("&Full screen");
-  full->setCheckable(true);
-  full->setShortcut(QKeySequence(Qt::Key_F11));
-  connect(full, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
-  QMenu* show = view->addMenu("&Show");
-  auto* shown = new QActionGroup(this);
-  for (const auto& [text, key] :
-       {std::pair{"Plots and 3D view", "both"}, std::pair{"Plots only", "plots"},
-        std::pair{"3D view only", "scene"}}) {
-    QAction* a = show->addAction(text);
-    a->setCheckable(true);
-    a->setData(QString(key));
-    shown->addAction(a);
-  }
-  connect(shown, &QActionGroup::triggered, this,
-          [this](QAction* a) { set_presentation(a->data().toString(), text_scale()); });
-  QMenu* sizes = view->addMenu("&Text and line size");
-  auto* sized = new QActionGroup(this);
-  for (const double f : {1.0, 1.5, 2.0, 2.5}) {
-    QAction* a = sizes->addAction(QString("%1 %").arg(f * 100.0, 0, 'f', 0));
-    a->setCheckable(true);
-    a->setData(f);
-    sized->addAction(a);
-  }
-  connect(sized, &QActionGroup::triggered, this,
-          [this](QAction* a) { set_presentation(shown_parts_, a->data().toDouble()); });
-  // One plot large (double-click a plot does the same), or in a window of its own.
-  QMenu* enlarge = view->addMenu("&Enlarge a plot");
-  auto* enlarged = new QActionGroup(this);
-  const auto& specs = time_plot_specs();
-  for (int i = -1; i < static_cast<int>(specs.size()); ++i) {
-    QAction* a = enlarge->addAction(i < 0 ? QString("All the plots")
-                                          : specs[static_cast<std::size_t>(i)].name);
-    a->setCheckable(true);
-    a->setChecked(i < 0);
-    a->setData(i);
-    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(i + 1)));
-    enlarged->addAction(a);
-  }
-  connect(enlarged, &QActionGroup::triggered, this, [this](QAction* a) {
-    const int i = a->data().toInt();
-    plots_->set_enlarged(i < 0 ? std::nullopt : std::optional<std::size_t>(i));
-  });
-  connect(plots_, &PlotPanel::enlarged_changed, this, [enlarged](std::optional<std::size_t> index) {
-    const int i = index ? static_cast<int>(*index) : -1;
-    for (QAction* a : enlarged->actions()) a->setChecked(a->data().toInt() == i);
-  });
-  QMenu* pop = view->addMenu("&Pop out a plot");
-  for (int i = 0; i <= static_cast<int>(specs.size()); ++i) {
-    const bool xy = i == static_cast<int>(specs.size());
-    QAction* a =
-        pop->addAction(xy ? QString("Hysteresis (X–Y)") : specs[static_cast<std::size_t>(i)].name);
-    a->setToolTip(
-        "Into a window of its own, to enlarge or move to another screen; closing "
-        "it puts the plot back");
-    connect(a, &QAction::triggered, this,
-            [this, i, xy] { plots_->pop_out(xy ? PlotPanel::kXYPlot : i); });
-  }
-  pop->setToolTipsVisible(true);
-  presentation_actions_ = {shown, sized};
+  connect(toolbar_, &RunToolbar::reset_requested, this, &MainWindow::reset_run);
+  connect(toolbar_, &RunToolbar::speed_changed, this,
+          [this](double s) { sim_.post([s](SimulationWorker& w) { w.set_speed(s); }); });
+  files_ = std::make_unique<FileCommands>(*this);
+  menus_ = new WindowMenus(
+      *this, {files_.get(), toolbar_, recording_->action(), undo_->stack(), file_, &sim_});
   set_presentation(QSettings().value("presentation/show", "both").toString(),
                    QSettings().value("presentation/text_scale", 1.0).toDouble());
-  QMenu* help = menuBar()->addMenu("&Help");
-  QAction* quick = help->addAction("&Quick start");
-  quick->setShortcut(QKeySequence::HelpContents);
-  connect(quick, &QAction::triggered, this,
-          [this] { show_help(this, "Quick start", quick_start_text()); });
-  QAction* keys = help->addAction("&Keyboard shortcuts");
-  connect(keys, &QAction::triggered, this,
-          [this] { show_help(this, "Keyboard shortcuts", shortcuts_text()); });
-  QMenu* lessons = help->addMenu("&Lessons");
-  for (const Lesson& l : builtin_lessons()) {
-    QAction* a = lessons->addAction(QString::fromStdString(l.title));
-    a->setToolTip(QString::fromStdString(l.summary));
-    connect(a, &QAction::triggered, this, [this, l] {
-      if (settle_unsaved("starting the lesson")) open_lesson(l);
-    });
-  }
-  lessons->setToolTipsVisible(true);
-  lessons->addSeparator();
-  QAction* lesson_file = lessons->addAction("Open a lesson &file…");
-  connect(lesson_file, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a lesson", QString(),
-                                                      "Lessons (*.json *.md);;All files (*)");
-    if (path.isEmpty()) return;
-    try {
-      const Lesson l = load_lesson_file(path.toStdString());
-      if (settle_unsaved("starting the lesson")) open_lesson(l);
-    } catch (const std::exception& e) {
-      show_error("Cannot open the lesson", QString::fromUtf8(e.what()));
-    }
-  });
-  help->addSeparator();
-  QAction* about = help->addAction("&About SMArm Workbench");
-  connect(about, &QAction::triggered, this,
-          [this] { QMessageBox::about(this, "About SMArm Workbench", about_text()); });
 }
 
 QString MainWindow::shortcuts_text() const { return keyboard_shortcuts_text(*menuBar()); }
@@ -651,7 +331,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
     }
     if (box && isAncestorOf(box) && key->modifiers() == Qt::NoModifier) {
       if (key->key() == Qt::Key_Space) {
-        run_->toggle();
+        toolbar_->run()->toggle();
         return true;
       }
       if (key->key() == Qt::Key_Escape) {
@@ -708,33 +388,21 @@ void MainWindow::set_presentation(const QString& parts, double text_scale) {
   fit_dock_width();
   QSettings().setValue("presentation/show", shown_parts_);
   QSettings().setValue("presentation/text_scale", scale);
-  for (QActionGroup* g : presentation_actions_) {
-    for (QAction* a : g->actions()) {
-      a->setChecked(a->data().type() == QVariant::String ? a->data().toString() == shown_parts_
-                                                         : a->data().toDouble() == scale);
-    }
-  }
+  if (menus_) menus_->show_presentation(shown_parts_, scale);
 }
 
 double MainWindow::text_scale() const { return arm_->text_scale(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
-  run_->blockSignals(true);
-  run_->setChecked(running);
-  run_->setText(running ? "Pause" : "Run");
-  run_->setIcon(style()->standardIcon(running ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-  run_->blockSignals(false);
-  step_->setEnabled(!running);
+  toolbar_->show_running(running);
   status_.running = running;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 
-void MainWindow::set_speed(double factor) {
-  speed_->setValue(pos_of(std::clamp(factor, 0.1, 100.0)));
-}
+void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
 
-void MainWindow::set_plot_window(double seconds) { window_s_->setValue(seconds); }
+void MainWindow::set_plot_window(double seconds) { toolbar_->set_plot_window(seconds); }
 
 void MainWindow::reset_run() {
   sim_.post([](SimulationWorker& w) { w.reset(); });
@@ -772,7 +440,7 @@ void MainWindow::show_scenario(const Scenario& s) {
   controls_->set_scenario_silently(s);
   compare_->set_comparison_silently(
       s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
-  if (compare_action_) compare_action_->setChecked(s.compare.size() >= kMinCompared);
+  if (menus_) menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
   parameters_->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
@@ -1093,66 +761,17 @@ void MainWindow::leave_replay() {
   update_title();
 }
 
-void MainWindow::rebuild_recent_menu() {
-  recent_menu_->clear();
-  const QStringList recent = file_->recent();
-  for (const QString& path : recent) {
-    QAction* a = recent_menu_->addAction(QFileInfo(path).fileName());
-    a->setToolTip(path);
-    connect(a, &QAction::triggered, this, [this, path] {
-      if (!settle_unsaved("opening another")) return;
-      QString error;
-      if (!open_scenario(path, &error)) show_error("Cannot open the scenario", error);
-    });
-  }
-  recent_menu_->setEnabled(!recent.isEmpty());
-}
-
-void MainWindow::show_error(const QString& title, const QString& message) {
-  statusBar()->showMessage(message, 10000);
-  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
-  box->setInformativeText("Nothing was changed.");
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();
-}
-
-bool MainWindow::settle_unsaved(const QString& what) {
-  if (!modified() || replay_) return true;
-  QMessageBox box(QMessageBox::Question, "Unsaved changes",
-                  QString("The scenario “%1” has changes that are not saved. Save them before %2?")
-                      .arg(QString::fromStdString(scenario_.name), what),
-                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-  box.setObjectName("unsaved_changes");
-  box.setDefaultButton(QMessageBox::Save);
-  const int answer = box.exec();
-  if (answer == QMessageBox::Cancel) return false;
-  if (answer == QMessageBox::Save) {
-    QString path = file_->path();
-    if (path.isEmpty()) {
-      path = QFileDialog::getSaveFileName(this, "Save scenario",
-                                          QString::fromStdString(scenario_.name) + ".json",
-                                          "Scenarios (*.json)");
-    }
-    QString error;
-    if (path.isEmpty() || !save_scenario(path, &error)) {
-      if (!error.isEmpty()) show_error("Cannot save the scenario", error);
-      return false;
-    }
-  }
-  return true;
-}
-
 void MainWindow::closeEvent(QCloseEvent* e) {
   if (recording_->active()) {
     // Closing ends the recording as pressing Record again would: the video is saved.
     QString error;
     if (!stop_recording(&error)) {
-      show_error("Cannot save the recording", error);
+      show_error(this, "Cannot save the recording", error);
       e->ignore();
       return;
     }
   }
-  if (settle_unsaved("closing")) {
+  if (files_->settle_unsaved("closing")) {
     e->accept();
   } else {
     e->ignore();
@@ -1161,8 +780,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 
 void MainWindow::on_frame() {
   if (replay_ && replay_clock_.playing() && cursor_ && !runs_.own().empty()) {
-    cursor_ = replay_clock_.advance(*cursor_, runs_.own().samples().back().t_s,
-                                    speed_of(speed_->value()));
+    cursor_ = replay_clock_.advance(*cursor_, runs_.own().samples().back().t_s, toolbar_->speed());
     plots_->set_cursor(cursor_);
     if (!replay_clock_.playing()) set_replay_playing(false);
   }

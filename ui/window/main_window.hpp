@@ -26,6 +26,8 @@
 #include "ui/session/simulation_worker.hpp"
 #include "ui/window/help_text.hpp"
 #include "ui/window/lesson_runner.hpp"
+#include "ui/window/run_toolbar.hpp"
+#include "ui/window/window_menus.hpp"
 
 class QAction;
 class QDockWidget;
@@ -42,6 +44,7 @@ class QTabWidget;
 namespace smarm::ui {
 
 class ArmView;
+class FileCommands;
 class RunExport;
 class LessonPanel;
 struct ArmState;
@@ -82,13 +85,13 @@ class MainWindow : public QMainWindow {
   const RunHistory& history() const { return runs_.own(); }
   ControlDock* control_dock() const { return controls_; }
   CompareDock* compare_dock() const { return compare_; }
-  QAction* compare_action() const { return compare_action_; }
+  QAction* compare_action() const { return menus_->compare(); }
   ParameterEditor* parameter_editor() const { return parameters_; }
   PlotPanel* plot_panel() const { return plots_; }
   ArmView* arm_view() const { return arm_; }
-  QAction* run_action() const { return run_; }
-  QAction* reset_action() const { return reset_; }
-  QAction* run_past_end_action() const { return run_past_end_; }
+  QAction* run_action() const { return toolbar_->run(); }
+  QAction* reset_action() const { return toolbar_->reset(); }
+  QAction* run_past_end_action() const { return menus_->run_past_end(); }
   bool running() const { return status_.running; }
   const WorkerStatus& status() const { return status_; }
   double frames_per_second() const { return fps_; }
@@ -191,12 +194,7 @@ class MainWindow : public QMainWindow {
   void leave_replay();
   /// The change markers of the run shown: the simulation's, or the replayed log's.
   const std::vector<ChangeMarker>& shown_changes() const;
-  void rebuild_recent_menu();
-  void show_error(const QString& title, const QString& message);
   bool eventFilter(QObject* watched, QEvent* e) override;
-  /// Unsaved changes (title `*`) ask first: Save (true once saved), Discard (true) or
-  /// Cancel (false). `what` ends the question: "Save them before closing?".
-  bool settle_unsaved(const QString& what);
   void closeEvent(QCloseEvent* e) override;
 
   Scenario scenario_;  ///< The settings the simulation runs, as it last reported them.
@@ -222,12 +220,10 @@ class MainWindow : public QMainWindow {
   ControlDock* controls_ = nullptr;
   CompareDock* compare_ = nullptr;
   QTabWidget* settings_tabs_ = nullptr;
-  QAction* compare_action_ = nullptr;
   ParameterEditor* parameters_ = nullptr;
-  QAction* run_ = nullptr;
-  QAction* step_ = nullptr;
-  QAction* reset_ = nullptr;
-  QAction* run_past_end_ = nullptr;
+  RunToolbar* toolbar_ = nullptr;
+  WindowMenus* menus_ = nullptr;
+  std::unique_ptr<FileCommands> files_;
   RecordingControl* recording_ = nullptr;
   QImage render_widget(QWidget* widget);
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
@@ -239,12 +235,6 @@ class MainWindow : public QMainWindow {
   QDockWidget* lesson_dock_ = nullptr;
   QDockWidget* settings_dock_ = nullptr;
   double base_point_size_ = 9.0;
-  std::vector<QActionGroup*> presentation_actions_;
-  QSlider* speed_ = nullptr;
-  QLabel* speed_label_ = nullptr;
-  QDoubleSpinBox* window_s_ = nullptr;
-  QCheckBox* whole_run_ = nullptr;
-  QAction* live_ = nullptr;
   QLabel* status_time_ = nullptr;
   QLabel* status_factor_ = nullptr;
   QLabel* status_steps_ = nullptr;
@@ -254,7 +244,6 @@ class MainWindow : public QMainWindow {
   QLabel* scrub_label_ = nullptr;
   QPushButton* live_button_ = nullptr;
   QPushButton* play_button_ = nullptr;
-  QMenu* recent_menu_ = nullptr;
   QElapsedTimer fps_clock_;
   int frames_ = 0;
   double fps_ = 0.0;

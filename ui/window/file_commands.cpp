@@ -1,0 +1,114 @@
+#include "ui/window/file_commands.hpp"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+
+#include "core/scenario/lesson.hpp"
+#include "ui/panels/export_dialog.hpp"
+#include "ui/window/error_box.hpp"
+#include "ui/window/main_window.hpp"
+
+namespace smarm::ui {
+
+FileCommands::FileCommands(MainWindow& window) : window_(window) {}
+
+bool FileCommands::settle_unsaved(const QString& what) {
+  if (!window_.modified() || window_.replaying()) return true;
+  const QString name = QString::fromStdString(window_.scenario().name);
+  QMessageBox box(QMessageBox::Question, "Unsaved changes",
+                  QString("The scenario “%1” has changes that are not saved. Save them before %2?")
+                      .arg(name, what),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, &window_);
+  box.setObjectName("unsaved_changes");
+  box.setDefaultButton(QMessageBox::Save);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = window_.current_file();
+    if (path.isEmpty()) {
+      path = QFileDialog::getSaveFileName(&window_, "Save scenario", name + ".json",
+                                          "Scenarios (*.json)");
+    }
+    QString error;
+    if (path.isEmpty() || !window_.save_scenario(path, &error)) {
+      if (!error.isEmpty()) show_error(&window_, "Cannot save the scenario", error);
+      return false;
+    }
+  }
+  return true;
+}
+
+void FileCommands::open() {
+  if (!settle_unsaved("opening another")) return;
+  const QString path = QFileDialog::getOpenFileName(&window_, "Open scenario",
+                                                    QFileInfo(window_.current_file()).path(),
+                                                    "Scenarios (*.json);;All files (*)");
+  if (path.isEmpty()) return;
+  QString error;
+  if (!window_.open_scenario(path, &error)) show_error(&window_, "Cannot open the scenario", error);
+}
+
+void FileCommands::open_recent(const QString& path) {
+  if (!settle_unsaved("opening another")) return;
+  QString error;
+  if (!window_.open_scenario(path, &error)) show_error(&window_, "Cannot open the scenario", error);
+}
+
+void FileCommands::save(bool ask_where) {
+  QString path = window_.current_file();
+  if (ask_where || path.isEmpty()) {
+    const QString suggestion =
+        path.isEmpty() ? QString::fromStdString(window_.scenario().name) + ".json" : path;
+    path =
+        QFileDialog::getSaveFileName(&window_, "Save scenario", suggestion, "Scenarios (*.json)");
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+  }
+  QString error;
+  if (!window_.save_scenario(path, &error)) show_error(&window_, "Cannot save the scenario", error);
+}
+
+void FileCommands::export_csv(bool visible_only) {
+  QString path = QFileDialog::getSaveFileName(
+      &window_, "Export CSV", QString::fromStdString(window_.scenario().name) + ".csv",
+      "CSV (*.csv)");
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
+  QString error;
+  if (!window_.export_csv(path, visible_only, &error)) {
+    show_error(&window_, "Cannot export the CSV log", error);
+  }
+}
+
+void FileCommands::export_figure() {
+  const auto e =
+      ask_figure_export(&window_, QString::fromStdString(window_.scenario().name) + ".png");
+  if (!e) return;
+  QString error;
+  const bool ok = e->whole_run ? window_.export_run_figure(e->path, e->options, &error)
+                               : window_.export_figure(e->path, e->options, &error);
+  if (!ok) show_error(&window_, "Cannot export the figure", error);
+}
+
+void FileCommands::replay() {
+  const QString path = QFileDialog::getOpenFileName(&window_, "Replay a CSV log", QString(),
+                                                    "CSV logs (*.csv);;All files (*)");
+  if (path.isEmpty()) return;
+  QString error;
+  if (!window_.open_replay(path, &error)) show_error(&window_, "Cannot replay the log", error);
+}
+
+void FileCommands::open_lesson_file() {
+  const QString path = QFileDialog::getOpenFileName(&window_, "Open a lesson", QString(),
+                                                    "Lessons (*.json *.md);;All files (*)");
+  if (path.isEmpty()) return;
+  try {
+    const Lesson l = load_lesson_file(path.toStdString());
+    if (settle_unsaved("starting the lesson")) window_.open_lesson(l);
+  } catch (const std::exception& e) {
+    show_error(&window_, "Cannot open the lesson", QString::fromUtf8(e.what()));
+  }
+}
+
+}  // namespace smarm::ui
