@@ -2,14 +2,18 @@
 
 #include <QMainWindow>
 #include <QMessageBox>
-#include <QStatusBar>
 
 namespace smarm::ui {
 
 void show_error(QMainWindow* window, const QString& title, const QString& message) {
   window->statusBar()->showMessage(message, 10000);
-  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, window);
-  box->setInformativeText("Nothing was changed.");
+  show_warning(window, title, message, "Nothing was changed.");
+}
+
+void show_warning(QWidget* parent, const QString& title, const QString& message,
+                  const QString& what_next) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, parent);
+  box->setInformativeText(what_next);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
 }

@@ -15,7 +15,11 @@ namespace smarm::ui {
 
 LessonRunner::LessonRunner(SimulationThread& sim, const Scenario& current, LessonPanel* panel,
                            QDockWidget* dock, QObject* parent)
-    : QObject(parent), sim_(sim), current_(current), panel_(panel), dock_(dock) {}
+    : QObject(parent), sim_(sim), current_(current), panel_(panel), dock_(dock) {
+  connect(panel, &LessonPanel::next_requested, this, &LessonRunner::next);
+  connect(panel, &LessonPanel::back_requested, this, &LessonRunner::back);
+  connect(panel, &LessonPanel::close_requested, this, &LessonRunner::close);
+}
 
 std::vector<Lesson> LessonRunner::builtin() {
   register_bundled_resources();

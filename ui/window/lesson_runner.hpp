@@ -23,7 +23,7 @@ class LessonRunner : public QObject {
 
  public:
   /// Steps run on `sim`, from `current` (the settings the simulation runs now, kept up to
-  /// date by the window); `panel` shows them in `dock`.
+  /// date by the window); `panel` shows them in `dock`, and its Next, Back and Close step.
   LessonRunner(SimulationThread& sim, const Scenario& current, LessonPanel* panel,
                QDockWidget* dock, QObject* parent = nullptr);
 

@@ -1,8 +1,9 @@
 // The workbench window: the 3D arm and the hysteresis plot, the stacked live plots, the
 // control dock, a toolbar to run, pause, step, reset and set the speed, and a status bar.
+// The window lays out its parts and wires them together; each job is a class of its own
+// (docs/architecture.md, "The window's parts").
 #pragma once
 
-#include <QElapsedTimer>
 #include <QMainWindow>
 #include <memory>
 #include <optional>
@@ -19,38 +20,29 @@
 #include "ui/session/pinned_runs.hpp"
 #include "ui/session/replay.hpp"
 #include "ui/session/run_histories.hpp"
-#include "ui/session/sample_buffer.hpp"
 #include "ui/session/scenario_file.hpp"
 #include "ui/session/settings_undo.hpp"
 #include "ui/session/simulation_thread.hpp"
-#include "ui/session/simulation_worker.hpp"
 #include "ui/window/help_text.hpp"
 #include "ui/window/lesson_runner.hpp"
+#include "ui/window/run_readouts.hpp"
 #include "ui/window/run_toolbar.hpp"
+#include "ui/window/settings_dock.hpp"
 #include "ui/window/window_menus.hpp"
 
-class QAction;
-class QDockWidget;
-class QActionGroup;
-class QLabel;
-class QSlider;
 class QTimer;
-class QDoubleSpinBox;
-class QCheckBox;
-class QMenu;
-class QPushButton;
-class QTabWidget;
 
 namespace smarm::ui {
 
 class ArmView;
-class FileCommands;
-class RunExport;
-class LessonPanel;
-struct ArmState;
 class CompareDock;
+class CompareView;
 class ControlDock;
+class FileCommands;
+class HistoryScrubber;
+class LessonPanel;
 class ParameterEditor;
+class RunExport;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -83,10 +75,10 @@ class MainWindow : public QMainWindow {
   // For tests and scripting.
   const Scenario& scenario() const { return scenario_; }
   const RunHistory& history() const { return runs_.own(); }
-  ControlDock* control_dock() const { return controls_; }
-  CompareDock* compare_dock() const { return compare_; }
+  ControlDock* control_dock() const { return settings_->controls(); }
+  CompareDock* compare_dock() const { return settings_->compare(); }
   QAction* compare_action() const { return menus_->compare(); }
-  ParameterEditor* parameter_editor() const { return parameters_; }
+  ParameterEditor* parameter_editor() const { return settings_->parameters(); }
   PlotPanel* plot_panel() const { return plots_; }
   ArmView* arm_view() const { return arm_; }
   QAction* run_action() const { return toolbar_->run(); }
@@ -94,7 +86,7 @@ class MainWindow : public QMainWindow {
   QAction* run_past_end_action() const { return menus_->run_past_end(); }
   bool running() const { return status_.running; }
   const WorkerStatus& status() const { return status_; }
-  double frames_per_second() const { return fps_; }
+  double frames_per_second() const { return readouts_->frames_per_second(); }
   /// Why the simulation last paused on a failure (solver, memory); empty when it has not
   /// since the run started.
   const QString& last_failure() const { return failure_; }
@@ -173,28 +165,28 @@ class MainWindow : public QMainWindow {
   void load_preset(const QString& name);
 
  private:
-  void build_actions();
   void build_layout();
+  /// The toolbar, the menus and the status bar.
+  void build_bars();
+  /// The settings dock's edits go to the simulation.
+  void wire_settings();
+  /// The simulation's reports come to the window.
+  void wire_simulation();
   void on_frame();
-  void on_status(const WorkerStatus& st);
   void on_restarted(const Scenario& s);
   void on_applied(const Scenario& s, double t_s);
   void on_failed(const QString& message);
   void on_rejected(const QString& message);
   void send_plant(const PlantParameters& p);
   void show_scenario(const Scenario& s);
+  /// The plots draw the runs of the compare list; entering Compare mode shows its tab.
+  void update_compared_plots();
   void update_title();
   void update_arm();
-  static ArmState arm_state_of(const Sample& s);
   void update_scrubber();
-  /// The plots draw the runs of the compare list (a change of its kinds or size only).
-  void update_compared_plots();
-  void update_compare_metrics();
-  void fit_dock_width();
   void leave_replay();
   /// The change markers of the run shown: the simulation's, or the replayed log's.
   const std::vector<ChangeMarker>& shown_changes() const;
-  bool eventFilter(QObject* watched, QEvent* e) override;
   void closeEvent(QCloseEvent* e) override;
 
   Scenario scenario_;  ///< The settings the simulation runs, as it last reported them.
@@ -206,47 +198,30 @@ class MainWindow : public QMainWindow {
   int restarts_ = 0;
   ScenarioFile* file_ = nullptr;     ///< Where the settings came from or went to.
   SettingsUndo* undo_ = nullptr;     ///< Undo and redo of applied changes.
+  ChangeLog changes_;                ///< The run's live changes, marked on the plots.
   std::optional<ReplayLog> replay_;  ///< The CSV log being replayed, if any.
   ReplayClock replay_clock_;
   PinnedRuns pinned_;
-  std::optional<double> cursor_;
-  ChangeLog changes_;  ///< The run's live changes, marked on the plots.
-
-  std::vector<std::string> plotted_labels_;  ///< The compare list the plots draw.
-  QElapsedTimer metrics_clock_;
+  std::optional<double> cursor_;  ///< The time looked back at (nothing: live).
+  QString shown_parts_ = "both";
+  double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
-  ControlDock* controls_ = nullptr;
-  CompareDock* compare_ = nullptr;
-  QTabWidget* settings_tabs_ = nullptr;
-  ParameterEditor* parameters_ = nullptr;
-  RunToolbar* toolbar_ = nullptr;
-  WindowMenus* menus_ = nullptr;
-  std::unique_ptr<FileCommands> files_;
-  RecordingControl* recording_ = nullptr;
-  QImage render_widget(QWidget* widget);
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
-  QString shown_parts_ = "both";
-  LessonRunner* lessons_ = nullptr;
-  std::unique_ptr<RunExport> export_;
+  HistoryScrubber* scrubber_ = nullptr;
+  SettingsDock* settings_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;
-  QDockWidget* lesson_dock_ = nullptr;
-  QDockWidget* settings_dock_ = nullptr;
-  double base_point_size_ = 9.0;
-  QLabel* status_time_ = nullptr;
-  QLabel* status_factor_ = nullptr;
-  QLabel* status_steps_ = nullptr;
-  QLabel* status_fps_ = nullptr;
+  LessonRunner* lessons_ = nullptr;
+  RecordingControl* recording_ = nullptr;
+  RunToolbar* toolbar_ = nullptr;
+  WindowMenus* menus_ = nullptr;
+  std::unique_ptr<RunReadouts> readouts_;
+  std::unique_ptr<FileCommands> files_;
+  std::unique_ptr<RunExport> export_;
+  std::unique_ptr<CompareView> compare_view_;
   QTimer* frame_timer_ = nullptr;
-  QSlider* scrubber_ = nullptr;
-  QLabel* scrub_label_ = nullptr;
-  QPushButton* live_button_ = nullptr;
-  QPushButton* play_button_ = nullptr;
-  QElapsedTimer fps_clock_;
-  int frames_ = 0;
-  double fps_ = 0.0;
 };
 
 }  // namespace smarm::ui

@@ -1,0 +1,79 @@
+#include "ui/window/compare_view.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <stdexcept>
+
+#include "core/sim/metrics.hpp"
+#include "core/study/compare.hpp"
+#include "ui/panels/compare_dock.hpp"
+#include "ui/plots/plot_panel.hpp"
+#include "ui/plots/plot_specs.hpp"
+#include "ui/scene/arm_view.hpp"
+#include "ui/session/run_histories.hpp"
+
+namespace smarm::ui {
+
+CompareView::CompareView(const Scenario& settings, const RunHistories& runs, PlotPanel& plots,
+                         CompareDock& dock)
+    : settings_(settings), runs_(runs), plots_(plots), dock_(dock) {
+  metrics_clock_.start();
+}
+
+bool CompareView::update_plots() {
+  const std::vector<std::string> labels = runs_.compared(settings_) > 0
+                                              ? comparison_labels(settings_.compare)
+                                              : std::vector<std::string>{};
+  if (labels == plotted_) return false;
+  const bool began = plotted_.empty() && !labels.empty();
+  plotted_ = labels;
+  std::vector<PlotPanel::ComparedTrace> others;
+  for (std::size_t i = 1; i < labels.size(); ++i) {
+    others.push_back(
+        {runs_.shared_companion(i - 1), QString::fromStdString(labels[i]), comparison_colour(i)});
+  }
+  plots_.set_compared(labels.empty() ? QString() : QString::fromStdString(labels.front()),
+                      comparison_colour(0), std::move(others));
+  update_metrics();
+  return began;
+}
+
+void CompareView::update_metrics() {
+  metrics_clock_.restart();
+  if (settings_.compare.size() < kMinCompared) return;
+  const double from = dock_.metrics_from_s();
+  const double whole_from = runs_.whole_from_s(settings_);
+  auto metrics_of = [from, whole_from](const RunHistory& h) -> std::optional<RunMetrics> {
+    try {
+      // Over whole samples only: the thinned older part is no uniform grid to integrate on.
+      return compute_metrics(h.whole_samples(), std::max(from, whole_from));
+    } catch (const std::invalid_argument&) {  // no sample in the window yet
+      return std::nullopt;
+    }
+  };
+  std::vector<std::optional<RunMetrics>> m{metrics_of(runs_.own())};
+  for (std::size_t i = 0; i + 1 < settings_.compare.size(); ++i) {
+    m.push_back(metrics_of(runs_.companion(i)));
+  }
+  dock_.set_metrics(m);
+}
+
+void CompareView::refresh_metrics() {
+  if (runs_.compared(settings_) > 0 && metrics_clock_.elapsed() > 500) update_metrics();
+}
+
+void CompareView::add_arms(ArmState& arm, double t_s) const {
+  const std::size_t n = runs_.compared(settings_);
+  if (n == 0 || plotted_.size() != n + 1) return;
+  arm.own_colour = comparison_colour(0);
+  arm.own_label = QString::fromStdString(plotted_.front());
+  for (std::size_t k = 0; k < n; ++k) {
+    const RunHistory& h = runs_.companion(k);
+    if (h.empty()) continue;
+    const std::size_t j = std::min(h.size() - 1, h.lower_index(t_s - 1e-9));
+    arm.compared.push_back({h.samples()[j].theta_deg, comparison_colour(k + 1),
+                            QString::fromStdString(plotted_.at(k + 1))});
+  }
+}
+
+}  // namespace smarm::ui

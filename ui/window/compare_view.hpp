@@ -1,0 +1,46 @@
+// Compare mode as the window shows it (docs/model.md §4.5): the compared runs on the plots,
+// each in its colour; their metrics in the Compare tab, at most half a second old; and the
+// compared arms in the 3D view.
+#pragma once
+
+#include <QElapsedTimer>
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.hpp"
+
+namespace smarm::ui {
+
+class CompareDock;
+class PlotPanel;
+class RunHistories;
+struct ArmState;
+
+class CompareView {
+ public:
+  /// Shows what `settings` (the window's, kept up to date) compare, from `runs`, on `plots`
+  /// and in `dock` (all must outlive it).
+  CompareView(const Scenario& settings, const RunHistories& runs, PlotPanel& plots,
+              CompareDock& dock);
+
+  /// The plots draw the runs of the compare list (nothing more to do when its kinds and size
+  /// are those drawn). Returns true when Compare mode has just begun: its tab is worth showing.
+  bool update_plots();
+  /// The metrics of every run now, from the Compare tab's time on, over whole samples only.
+  void update_metrics();
+  /// The metrics again when they are half a second old (at every frame).
+  void refresh_metrics();
+  /// Marks the run of `arm` as the first of the comparison, and adds the compared arms where
+  /// their runs were at the same time t_s (or at their last sample, when behind).
+  void add_arms(ArmState& arm, double t_s) const;
+
+ private:
+  const Scenario& settings_;
+  const RunHistories& runs_;
+  PlotPanel& plots_;
+  CompareDock& dock_;
+  std::vector<std::string> plotted_;  ///< The labels of the compare list the plots draw.
+  QElapsedTimer metrics_clock_;
+};
+
+}  // namespace smarm::ui
