@@ -26,6 +26,7 @@
 #include "ui/window/file_commands.hpp"
 #include "ui/window/history_scrubber.hpp"
 #include "ui/window/number_box_keys.hpp"
+#include "ui/window/replay_view.hpp"
 #include "ui/window/run_export.hpp"
 #include "ui/window/widget_picture.hpp"
 
@@ -152,6 +153,7 @@ void MainWindow::build_layout() {
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
 
   export_ = std::make_unique<RunExport>(runs_, *plots_);
+  replay_ = std::make_unique<ReplayView>(runs_, *plots_, *arm_, *scrubber_);
   compare_view_ = std::make_unique<CompareView>(scenario_, runs_, *plots_, *compare_dock());
 }
 
@@ -168,8 +170,12 @@ void MainWindow::build_bars() {
   new NumberBoxKeys(this, toolbar_->run());
 
   files_ = std::make_unique<FileCommands>(*this);
-  menus_ = new WindowMenus(
-      *this, {files_.get(), toolbar_, recording_->action(), undo_->stack(), file_, &sim_});
+  menus_ = new WindowMenus(*this, {.files = files_.get(),
+                                   .toolbar = toolbar_,
+                                   .record = recording_->action(),
+                                   .undo = undo_->stack(),
+                                   .file = file_,
+                                   .sim = &sim_});
   set_presentation(QSettings().value("presentation/show", "both").toString(),
                    QSettings().value("presentation/text_scale", 1.0).toDouble());
 
@@ -325,7 +331,7 @@ void MainWindow::send_plant(const PlantParameters& p) {
 }
 
 void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
-  if (replay_) {
+  if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
@@ -351,8 +357,9 @@ void MainWindow::update_compared_plots() {
 
 void MainWindow::update_title() {
   QString title = QString::fromStdString(scenario_.name);
-  if (replay_) title = "replay of " + QFileInfo(replay_->path).fileName();
-  setWindowTitle(QString("SMArm Workbench — %1%2").arg(title, modified() && !replay_ ? " *" : ""));
+  if (replaying()) title = "replay of " + QFileInfo(replay_->log().path).fileName();
+  setWindowTitle(
+      QString("SMArm Workbench — %1%2").arg(title, modified() && !replaying() ? " *" : ""));
 }
 
 bool MainWindow::modified() const { return file_->modified(scenario_); }
@@ -389,7 +396,7 @@ void MainWindow::on_restarted(const Scenario& s) {
 }
 
 void MainWindow::on_applied(const Scenario& s, double t_s) {
-  if (changes_.record(scenario_, s, t_s) && !replay_) plots_->set_markers(changes_.markers());
+  if (changes_.record(scenario_, s, t_s) && !replaying()) plots_->set_markers(changes_.markers());
   undo_->applied(scenario_, s);
   scenario_ = s;
   show_scenario(s);
@@ -437,7 +444,7 @@ void MainWindow::update_arm() {
   arm_->set_state(a);
 }
 
-void MainWindow::update_scrubber() { scrubber_->show_cursor(cursor_, !replay_); }
+void MainWindow::update_scrubber() { scrubber_->show_cursor(cursor_, !replaying()); }
 
 void MainWindow::scrub_to(double t_s) {
   if (runs_.own().empty()) return;
@@ -448,7 +455,7 @@ void MainWindow::scrub_to(double t_s) {
 }
 
 void MainWindow::resume_live() {
-  if (replay_) return;
+  if (replaying()) return;
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   plots_->set_scrolling_paused(false);
@@ -502,7 +509,7 @@ bool MainWindow::save_scenario(const QString& path, QString* error) {
 }
 
 const std::vector<ChangeMarker>& MainWindow::shown_changes() const {
-  return replay_ ? replay_->markers : changes_.markers();
+  return replaying() ? replay_->log().markers : changes_.markers();
 }
 
 bool MainWindow::export_csv(const QString& path, bool visible_only, QString* error) {
@@ -518,8 +525,8 @@ bool MainWindow::export_figure(const QString& path, const FigureOptions& options
 bool MainWindow::export_run_figure(const QString& path, const FigureOptions& options,
                                    QString* error) {
   return reported(statusBar(), 5000, error, [&] {
-    return export_->run_figure(path, options, scenario_, replay_ ? replay_->scenario : scenario_,
-                               shown_changes());
+    return export_->run_figure(path, options, scenario_,
+                               replaying() ? replay_->log().scenario : scenario_, shown_changes());
   });
 }
 
@@ -532,16 +539,10 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
     return false;
   }
   set_running(false);
-  // The run goes aside while the log plays, and comes back when the replay ends.
-  runs_.show_log(log.samples);
-  plots_->set_scenario(log.scenario);
-  arm_->set_plant(log.scenario.plant);
-  scrubber_->set_replaying(true);
   const std::size_t n = log.samples.size();
   const double start = log.samples.front().t_s;
-  replay_ = std::move(log);
-  plots_->set_markers(replay_->markers);
-  update_compared_plots();  // a log is one run: the compared ones step aside
+  replay_->show(std::move(log));  // the run goes aside while the log plays
+  update_compared_plots();        // a log is one run: the compared ones step aside
   scrub_to(start);
   update_title();
   statusBar()->showMessage(
@@ -551,23 +552,12 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
   return true;
 }
 
-void MainWindow::set_replay_playing(bool playing) {
-  if (!replay_) return;
-  replay_clock_.set_playing(playing);
-  scrubber_->show_playing(playing);
-}
+void MainWindow::set_replay_playing(bool playing) { replay_->set_playing(playing); }
 
 void MainWindow::leave_replay() {
-  if (!replay_) return;
-  replay_.reset();
-  runs_.show_run();
-  replay_clock_.set_playing(false);
-  scrubber_->set_replaying(false);
+  if (!replaying()) return;
+  replay_->leave(scenario_, changes_.markers());
   cursor_.reset();
-  plots_->set_cursor(std::nullopt);
-  plots_->set_scenario(scenario_);
-  plots_->set_markers(changes_.markers());
-  arm_->set_plant(scenario_.plant);
   update_compared_plots();
   update_title();
 }
@@ -590,10 +580,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 void MainWindow::on_frame() {
-  if (replay_ && replay_clock_.playing() && cursor_ && !runs_.own().empty()) {
-    cursor_ = replay_clock_.advance(*cursor_, runs_.own().samples().back().t_s, toolbar_->speed());
+  if (replay_->playing() && cursor_ && !runs_.own().empty()) {
+    cursor_ = replay_->advance(*cursor_, toolbar_->speed());
     plots_->set_cursor(cursor_);
-    if (!replay_clock_.playing()) set_replay_playing(false);
   }
   drain_samples();
   readouts_->frame_drawn(status_.running);

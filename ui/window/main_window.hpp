@@ -18,13 +18,13 @@
 #include "ui/plots/plot_panel.hpp"
 #include "ui/session/change_log.hpp"
 #include "ui/session/pinned_runs.hpp"
-#include "ui/session/replay.hpp"
 #include "ui/session/run_histories.hpp"
 #include "ui/session/scenario_file.hpp"
 #include "ui/session/settings_undo.hpp"
 #include "ui/session/simulation_thread.hpp"
 #include "ui/window/help_text.hpp"
 #include "ui/window/lesson_runner.hpp"
+#include "ui/window/replay_view.hpp"
 #include "ui/window/run_readouts.hpp"
 #include "ui/window/run_toolbar.hpp"
 #include "ui/window/settings_dock.hpp"
@@ -126,7 +126,7 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor() const { return cursor_; }
   bool open_replay(const QString& csv_path, QString* error = nullptr);
   void set_replay_playing(bool playing);
-  bool replaying() const { return replay_.has_value(); }
+  bool replaying() const { return replay_->active(); }
   void pin_overlay();
   void clear_overlays();
 
@@ -196,11 +196,9 @@ class MainWindow : public QMainWindow {
   WorkerStatus status_;
   int applied_changes_ = 0;
   int restarts_ = 0;
-  ScenarioFile* file_ = nullptr;     ///< Where the settings came from or went to.
-  SettingsUndo* undo_ = nullptr;     ///< Undo and redo of applied changes.
-  ChangeLog changes_;                ///< The run's live changes, marked on the plots.
-  std::optional<ReplayLog> replay_;  ///< The CSV log being replayed, if any.
-  ReplayClock replay_clock_;
+  ScenarioFile* file_ = nullptr;  ///< Where the settings came from or went to.
+  SettingsUndo* undo_ = nullptr;  ///< Undo and redo of applied changes.
+  ChangeLog changes_;             ///< The run's live changes, marked on the plots.
   PinnedRuns pinned_;
   std::optional<double> cursor_;  ///< The time looked back at (nothing: live).
   QString shown_parts_ = "both";
@@ -220,6 +218,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RunReadouts> readouts_;
   std::unique_ptr<FileCommands> files_;
   std::unique_ptr<RunExport> export_;
+  std::unique_ptr<ReplayView> replay_;  ///< The CSV log being replayed, if any.
   std::unique_ptr<CompareView> compare_view_;
   QTimer* frame_timer_ = nullptr;
 };

@@ -111,6 +111,7 @@ std::vector<MenuItem> WindowMenus::table() {
                   .checkable = true,
                   .triggered =
                       [this] {
+                        // The check mark follows what runs (show_scenario), not the click.
                         const bool on = compare_->isChecked();
                         compare_->setChecked(window_.comparing());
                         if (on == window_.comparing()) return;
