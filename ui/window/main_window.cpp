@@ -63,12 +63,14 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
       },
       this);
   recording_ = new RecordingControl(
-      {this, [this](RecordPart part) { return shows(part); },
-       [this](RecordPart part) { return render_part(part); },
-       [this] {
-         const QString base = QFileInfo(file_->path()).completeBaseName();
-         return (base.isEmpty() ? QString::fromStdString(scenario_.name) : base) + ".mp4";
-       }},
+      {.widget = this,
+       .shows = [this](RecordPart part) { return shows(part); },
+       .render = [this](RecordPart part) { return render_part(part); },
+       .suggested_name =
+           [this] {
+             const QString base = QFileInfo(file_->path()).completeBaseName();
+             return (base.isEmpty() ? QString::fromStdString(scenario_.name) : base) + ".mp4";
+           }},
       this);
   connect(
       recording_, &RecordingControl::failed, this,
