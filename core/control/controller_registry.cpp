@@ -49,10 +49,9 @@ ControllerParam flag(std::string_view key, std::string_view label, std::string_v
   return p;
 }
 
-// A kind may have none (the sliding-mode law has no choices).
-[[maybe_unused]] ControllerParam choice(std::string_view key, std::string_view label,
-                                        std::string_view tooltip,
-                                        std::vector<std::string_view> choices, int def) {
+// One of a few named options (the PID's anti-windup), stored as the option's index.
+ControllerParam choice(std::string_view key, std::string_view label, std::string_view tooltip,
+                       std::vector<std::string_view> choices, int def) {
   ControllerParam p;
   p.key = key;
   p.symbol = label;

@@ -32,52 +32,117 @@ struct RunMetrics {
   long samples = 0;              ///< Samples in the window.
 };
 
-/// One summary figure: its name (JSON key, sweep column), unit, how it is computed, where it
-/// lives, whether it is a count, and whether it is reproducible.
+/// One summary figure: its name (JSON key, sweep column), unit, the label tables show, how
+/// it is computed, where it lives, whether it is a count, whether it is reproducible, and
+/// whether the window's Compare tab shows it. Every table of metrics reads this list: a new
+/// row here reaches the text and JSON summaries, a sweep's columns and quantiles, `smarm
+/// compare` and the Compare tab.
 struct MetricInfo {
   std::string_view name;
   std::string_view unit;
+  std::string_view label;  ///< As a teacher names it in a table: "RMS error".
+  int decimals = 2;        ///< Shown in a table (the tooltip and the files have every digit).
   std::string_view description;
-  double RunMetrics::*member;
+  double RunMetrics::*member = nullptr;
   bool whole_number = false;
   /// The same bits every time the run is made (not the wall time): a sweep's CSV has only
   /// these, so that a rerun, or shards merged, give the same file.
   bool reproducible = true;
+  /// A row of the window's Compare tab (the solver's counters and a share that repeats a
+  /// time are not).
+  bool compared = true;
 };
 
 inline constexpr auto kMetrics = std::to_array<MetricInfo>({
-    {"rms_error_deg", "deg", "RMS of θ_d − θ over the samples in the window",
-     &RunMetrics::rms_error_deg},
-    {"max_error_deg", "deg", "largest |θ_d − θ| over the samples in the window",
-     &RunMetrics::max_error_deg},
-    {"peak_temperature_C", "°C", "highest wire temperature sampled in the window",
-     &RunMetrics::peak_temperature_C},
-    {"energy_J", "J", "∫ V²/R_wire dt over the window (from the integrated state, exact)",
-     &RunMetrics::energy_J},
-    {"saturated_fraction", "", "share of the window with the command beyond a voltage limit",
-     &RunMetrics::saturated_fraction},
-    {"peak_stress_MPa", "MPa", "highest wire stress sampled in the window",
-     &RunMetrics::peak_stress_MPa},
-    {"saturated_time_s", "s", "time in the window with the command beyond a voltage limit",
-     &RunMetrics::saturated_time_s},
-    {"voltage_reversals", "",
-     "turns of the applied voltage in the window, each a move of more than 10 mV against "
-     "the last one (chattering)",
-     &RunMetrics::voltage_reversals, true},
-    {"overshoot_deg", "deg",
-     "step reference: how far θ went past the final θ_d after the jump (nan without a step)",
-     &RunMetrics::overshoot_deg},
-    {"rise_time_s", "s", "step reference: from 10 % to 90 % of the step (nan without one)",
-     &RunMetrics::rise_time_s},
-    {"settling_time_s", "s",
-     "step reference: from the jump until |θ_d − θ| stays within 2° to the end (nan if it "
-     "does not)",
-     &RunMetrics::settling_time_s},
-    {"solver_steps", "", "CVODE's internal steps over the whole run", &RunMetrics::solver_steps,
-     true},
-    {"solver_events", "", "mode changes (root events) over the whole run",
-     &RunMetrics::solver_events, true},
-    {"wall_time_ms", "ms", "wall-clock time of the run", &RunMetrics::wall_time_ms, false, false},
+    {.name = "rms_error_deg",
+     .unit = "deg",
+     .label = "RMS error",
+     .description = "RMS of θ_d − θ over the samples in the window",
+     .member = &RunMetrics::rms_error_deg},
+    {.name = "max_error_deg",
+     .unit = "deg",
+     .label = "Peak error",
+     .description = "largest |θ_d − θ| over the samples in the window",
+     .member = &RunMetrics::max_error_deg},
+    {.name = "peak_temperature_C",
+     .unit = "°C",
+     .label = "Peak T",
+     .decimals = 1,
+     .description = "highest wire temperature sampled in the window",
+     .member = &RunMetrics::peak_temperature_C},
+    {.name = "energy_J",
+     .unit = "J",
+     .label = "Energy",
+     .decimals = 1,
+     .description = "∫ V²/R_wire dt over the window (from the integrated state, exact)",
+     .member = &RunMetrics::energy_J},
+    {.name = "saturated_fraction",
+     .unit = "",
+     .label = "Saturated share",
+     .description = "share of the window with the command beyond a voltage limit",
+     .member = &RunMetrics::saturated_fraction,
+     .compared = false},
+    {.name = "peak_stress_MPa",
+     .unit = "MPa",
+     .label = "Peak σ",
+     .decimals = 0,
+     .description = "highest wire stress sampled in the window",
+     .member = &RunMetrics::peak_stress_MPa},
+    {.name = "saturated_time_s",
+     .unit = "s",
+     .label = "Saturated",
+     .decimals = 1,
+     .description = "time in the window with the command beyond a voltage limit",
+     .member = &RunMetrics::saturated_time_s},
+    {.name = "voltage_reversals",
+     .unit = "",
+     .label = "V reversals",
+     .decimals = 0,
+     .description = "turns of the applied voltage in the window, each a move of more than 10 mV "
+                    "against the last one (chattering)",
+     .member = &RunMetrics::voltage_reversals,
+     .whole_number = true},
+    {.name = "overshoot_deg",
+     .unit = "deg",
+     .label = "Overshoot",
+     .description =
+         "step reference: how far θ went past the final θ_d after the jump (nan without a step)",
+     .member = &RunMetrics::overshoot_deg},
+    {.name = "rise_time_s",
+     .unit = "s",
+     .label = "Rise time",
+     .description = "step reference: from 10 % to 90 % of the step (nan without one)",
+     .member = &RunMetrics::rise_time_s},
+    {.name = "settling_time_s",
+     .unit = "s",
+     .label = "Settling (2°)",
+     .description = "step reference: from the jump until |θ_d − θ| stays within 2° to the end "
+                    "(nan if it does not)",
+     .member = &RunMetrics::settling_time_s},
+    {.name = "solver_steps",
+     .unit = "",
+     .label = "Solver steps",
+     .decimals = 0,
+     .description = "CVODE's internal steps over the whole run",
+     .member = &RunMetrics::solver_steps,
+     .whole_number = true,
+     .compared = false},
+    {.name = "solver_events",
+     .unit = "",
+     .label = "Solver events",
+     .decimals = 0,
+     .description = "mode changes (root events) over the whole run",
+     .member = &RunMetrics::solver_events,
+     .whole_number = true,
+     .compared = false},
+    {.name = "wall_time_ms",
+     .unit = "ms",
+     .label = "Wall time",
+     .decimals = 0,
+     .description = "wall-clock time of the run",
+     .member = &RunMetrics::wall_time_ms,
+     .reproducible = false,
+     .compared = false},
 });
 
 /// The band a step's settling time is measured to, deg.

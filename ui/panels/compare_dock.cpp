@@ -23,27 +23,20 @@
 namespace smarm::ui {
 namespace {
 
-// The rows of the table: a metric of kMetrics, as a teacher would name it, with its unit.
-struct Row {
-  std::string_view metric;
-  const char* label;
-  const char* unit;
-  int decimals;
-};
-constexpr Row kRows[] = {
-    {"rms_error_deg", "RMS error", "°", 2},       {"max_error_deg", "Peak error", "°", 2},
-    {"overshoot_deg", "Overshoot", "°", 2},       {"rise_time_s", "Rise time", "s", 2},
-    {"settling_time_s", "Settling (2°)", "s", 2}, {"energy_J", "Energy", "J", 1},
-    {"peak_temperature_C", "Peak T", "°C", 1},    {"peak_stress_MPa", "Peak σ", "MPa", 0},
-    {"saturated_time_s", "Saturated", "s", 1},    {"voltage_reversals", "V reversals", "", 0},
-};
-
-double RunMetrics::*member_of(std::string_view name) {
-  for (const MetricInfo& m : kMetrics) {
-    if (m.name == name) return m.member;
-  }
-  return nullptr;
+// The table's rows: the metrics of kMetrics that the Compare tab shows, in their order.
+std::vector<const MetricInfo*> compared_metrics() {
+  std::vector<const MetricInfo*> rows;
+  for (const MetricInfo& m : kMetrics)
+    if (m.compared) rows.push_back(&m);
+  return rows;
 }
+
+QString text_of(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<int>(s.size()));
+}
+
+// "°" for degrees, as the rest of the window writes them.
+QString unit_of(const MetricInfo& m) { return m.unit == "deg" ? QString("°") : text_of(m.unit); }
 
 // A square of the run's colour, for the row headers and the table's column headers.
 QPixmap swatch(const QColor& c) {
@@ -92,10 +85,12 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
   ml->addLayout(from_row);
   connect(from_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &CompareDock::metrics_from_changed);
-  table_ = new QTableWidget(static_cast<int>(std::size(kRows)), 0);
+  const std::vector<const MetricInfo*> metrics = compared_metrics();
+  table_ = new QTableWidget(static_cast<int>(metrics.size()), 0);
   QStringList rows;
-  for (const Row& r : kRows) {
-    rows << (r.unit[0] ? QString("%1 (%2)").arg(r.label, r.unit) : QString(r.label));
+  for (const MetricInfo* m : metrics) {
+    const QString unit = unit_of(*m);
+    rows << (unit.isEmpty() ? text_of(m->label) : QString("%1 (%2)").arg(text_of(m->label), unit));
   }
   table_->setVerticalHeaderLabels(rows);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -251,9 +246,10 @@ void CompareDock::rebuild(const std::vector<ControllerSettings>& all) {
 
 void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metrics) {
   const int columns = table_->columnCount();
-  for (int r = 0; r < static_cast<int>(std::size(kRows)); ++r) {
-    const Row& row = kRows[r];
-    double RunMetrics::*member = member_of(row.metric);
+  const std::vector<const MetricInfo*> rows = compared_metrics();
+  for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
+    const MetricInfo& row = *rows[static_cast<std::size_t>(r)];
+    double RunMetrics::*member = row.member;
     // The best (lowest) finite value of the row, when two runs or more have one.
     std::vector<double> values(static_cast<std::size_t>(columns),
                                std::numeric_limits<double>::quiet_NaN());
@@ -292,9 +288,10 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
         table_->setItem(r, c, item);
       }
       item->setText(std::isfinite(v) ? shown(v) : QString("—"));
-      item->setToolTip(std::isfinite(v)
-                           ? QString("%1 %2").arg(QString::number(v, 'g', 8), row.unit).trimmed()
-                           : QString("not defined for this run"));
+      item->setToolTip(
+          std::isfinite(v)
+              ? QString("%1 %2").arg(QString::number(v, 'g', 8), unit_of(row)).trimmed()
+              : QString("not defined for this run"));
       QFont f = item->font();
       // Equal to the best as shown: ties for the best are all bold.
       f.setBold(has_best && std::isfinite(v) && shown(v) == shown(best));
