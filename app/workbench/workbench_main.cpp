@@ -52,6 +52,10 @@ struct Options {
                           "What the recording shows: window, scene (the 3D view and the X–Y "
                           "plot) or plots (default window)",
                           "PART", "window"};
+  QCommandLineOption size{"size",
+                          "The window's size for --screenshot and --record, WIDTHxHEIGHT pixels "
+                          "(default: fitted to the screen), e.g. 1280x720 for a projector",
+                          "WxH"};
 
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
@@ -68,7 +72,7 @@ struct Options {
     cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
                               "[FILE]");
     cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window, record, from,
-                    to, fps, part});
+                    to, fps, part, size});
   }
 };
 
@@ -99,6 +103,23 @@ std::optional<double> number_option(const QCommandLineParser& cli, const QComman
   return std::nullopt;
 }
 
+// --size WxH, within what a screen can be (640x480 … 7680x4320); nothing (with the message
+// printed) when it is not a size; an empty size when the option is not given.
+std::optional<QSize> size_option(const QCommandLineParser& cli, const QCommandLineOption& o) {
+  if (!cli.isSet(o)) return QSize();
+  const QStringList parts = cli.value(o).split('x');
+  bool w_ok = false;
+  bool h_ok = false;
+  const int w = parts.size() == 2 ? parts[0].toInt(&w_ok) : 0;
+  const int h = parts.size() == 2 ? parts[1].toInt(&h_ok) : 0;
+  if (w_ok && h_ok && w >= 640 && w <= 7680 && h >= 480 && h <= 4320) return QSize(w, h);
+  std::fprintf(stderr,
+               "smarm-workbench: error: --size %s: expected WIDTHxHEIGHT in pixels, 640x480 … "
+               "7680x4320 (e.g. 1280x720)\n",
+               qPrintable(cli.value(o).left(40)));
+  return std::nullopt;
+}
+
 // --record: frame k shows simulated time from + k·speed/fps, so the video plays the run at
 // exactly `speed` simulated seconds per second, however long each frame takes to draw.
 int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
@@ -107,7 +128,8 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   const auto to = number_option(cli, opts.to, 0.0, 1e6, "seconds in [0, 1e6]");
   const auto fps = number_option(cli, opts.fps, smarm::ui::kMinVideoFps, smarm::ui::kMaxVideoFps,
                                  "a frame rate of 1 … 60 fps");
-  if (!from || !to || !fps) return 2;
+  const auto size = size_option(cli, opts.size);
+  if (!from || !to || !fps || !size) return 2;
   if (!(*to > *from)) {
     std::fprintf(stderr, "smarm-workbench: error: --to %s: must be after --from %s\n",
                  qPrintable(cli.value(opts.to)), qPrintable(cli.value(opts.from)));
@@ -136,7 +158,10 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
 
   smarm::ui::MainWindow window(scenario, /*start_running=*/false);
   window.set_plot_window(window_s);
+  window.set_speed(speed);
+  window.show_as_running(speed);  // the frames show a running workbench, not a paused one
   window.show();
+  if (!size->isEmpty()) window.resize(*size);
   settle();
   if (!window.shows(*part)) {
     std::fprintf(stderr,
@@ -211,7 +236,7 @@ int main(int argc, char** argv) {
   opts.add_to(cli);
   cli.process(app);
   const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window, record, from, to,
-               fps, part] = opts;
+               fps, part, window_size] = opts;
 
   smarm::Scenario scenario;
   try {
@@ -230,7 +255,8 @@ int main(int argc, char** argv) {
 
   if (cli.isSet(screenshot)) {
     const auto t = number_option(cli, at, 0.0, 1e6, "seconds in [0, 1e6]");
-    if (!t) return 2;
+    const auto size = size_option(cli, window_size);
+    if (!t || !size) return 2;
     const QString out_path = cli.value(screenshot);
     std::unique_ptr<smarm::AtomicFile> out;
     try {
@@ -242,6 +268,7 @@ int main(int argc, char** argv) {
     smarm::ui::MainWindow window(scenario, /*start_running=*/false);
     window.set_plot_window(*window_s);
     window.show();
+    if (!size->isEmpty()) window.resize(*size);
     window.run_until(*t);
     settle();
     if (!window.last_failure().isEmpty()) {

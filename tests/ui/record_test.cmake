@@ -67,6 +67,21 @@ foreach(case "mp4;h264;window" "webm;vp9;plots" "gif;gif;scene")
   message(STATUS "${out}: ${got_codec}, ${frames} frames, ${width}x${height}")
 endforeach()
 
+# --size: the window at a projector's size, whatever the screen.
+set(out ${DIR}/projector.mp4)
+execute_process(
+  COMMAND ${xvfb} ${WORKBENCH} --preset paper-tracking --record ${out} --to 2 --fps 5
+          --speed 2 --size 1280x720
+  RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "--record --size 1280x720: exit ${status}: ${err}")
+endif()
+probe(${out} width width)
+probe(${out} height height)
+if(NOT width EQUAL 1280 OR NOT height EQUAL 720)
+  message(FATAL_ERROR "--record --size 1280x720 recorded ${width}x${height}")
+endif()
+
 # Refusals: exit 2 (or 3 for a run that fails), the reason named, nothing written.
 set(failing ${DIR}/failing-scenario.json)
 file(WRITE ${failing} "{\"solver\": {\"max_steps\": 3}, \"reference\": {\"type\": \"sine\", \"offset_deg\": 30, \"amplitude_deg\": 15}}")
@@ -75,6 +90,8 @@ foreach(case "2;\\.avi;--record;${DIR}/bad.avi"
              "2;no folder;--record;${DIR}/missing/bad.mp4"
              "2;--fps 500;--record;${DIR}/bad.mp4;--fps;500"
              "2;--record-part desk;--record;${DIR}/bad.mp4;--record-part;desk"
+             "2;--size 12x3: expected WIDTHxHEIGHT;--record;${DIR}/bad.mp4;--size;12x3"
+             "2;--size big: expected WIDTHxHEIGHT;--screenshot;${DIR}/bad.png;--size;big"
              "3;at t = ;${failing};--record;${DIR}/bad.mp4;--to;30")
   list(POP_FRONT case want pattern)
   execute_process(COMMAND ${xvfb} ${WORKBENCH} ${case} RESULT_VARIABLE status ERROR_VARIABLE err)

@@ -54,16 +54,30 @@ QString quick_start_text() {
   return QString::fromUtf8(f.readAll());
 }
 
+namespace {
+
+// The rows of every action with a shortcut in `menu` and its submenus, named by their path
+// ("View ▸ Text and line size ▸ 150 %").
+void shortcut_rows(const QMenu& menu, const QString& path, QString& rows) {
+  for (QAction* a : menu.actions()) {
+    const QString name = a->text().remove('&');
+    if (a->menu()) {
+      shortcut_rows(*a->menu(), path + " ▸ " + name, rows);
+      continue;
+    }
+    if (a->shortcut().isEmpty()) continue;
+    rows += QString("<tr><td><b>%1</b></td><td>%2 ▸ %3</td></tr>")
+                .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                     path.toHtmlEscaped(), name.toHtmlEscaped());
+  }
+}
+
+}  // namespace
+
 QString keyboard_shortcuts_text(const QMenuBar& menus) {
   QString rows;
   for (QAction* menu : menus.actions()) {
-    if (!menu->menu()) continue;
-    for (QAction* a : menu->menu()->actions()) {
-      if (a->shortcut().isEmpty()) continue;
-      rows += QString("<tr><td><b>%1</b></td><td>%2 ▸ %3</td></tr>")
-                  .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
-                       menu->text().remove('&'), a->text().remove('&').toHtmlEscaped());
-    }
+    if (menu->menu()) shortcut_rows(*menu->menu(), menu->text().remove('&'), rows);
   }
   return "<h3>Keyboard shortcuts</h3><table cellspacing=6>" + rows +
          "<tr><td><b>Space</b></td><td>Run or pause, also while a number box has the "

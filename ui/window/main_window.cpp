@@ -236,7 +236,14 @@ void MainWindow::wire_simulation() {
   SimulationWorker* worker = sim_.worker();
   connect(worker, &SimulationWorker::status, this, [this](const WorkerStatus& st) {
     status_ = st;
-    readouts_->show(st);
+    if (!shown_running_) {
+      readouts_->show(st);
+      return;
+    }
+    WorkerStatus shown = st;
+    shown.running = true;
+    shown.achieved_factor = shown.requested_factor = *shown_running_;
+    readouts_->show(shown);
   });
   connect(worker, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
   connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
@@ -244,16 +251,17 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
+    run_state_message_ =
+        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 8000);
   });
   connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
-                "Simulation ▸ Run past the end")
-            .arg(t_s, 0, 'g', 6),
-        10000);
+    run_state_message_ = QString(
+                             "The run has reached its duration, %1 s: Reset to run it again, or "
+                             "tick Simulation ▸ Run past the end")
+                             .arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 10000);
   });
 }
 
@@ -299,12 +307,17 @@ double MainWindow::text_scale() const { return arm_->text_scale(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
-  toolbar_->show_running(running);
+  toolbar_->show_running(running || shown_running_.has_value());
   status_.running = running;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
+
+void MainWindow::show_as_running(double factor) {
+  shown_running_ = factor;
+  toolbar_->show_running(true);
+}
 
 void MainWindow::set_plot_window(double seconds) { toolbar_->set_plot_window(seconds); }
 
@@ -370,6 +383,10 @@ const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_restarted(const Scenario& s) {
   leave_replay();  // first: the run it brings back is the one to replace
+  // A new run has not reached its end, nor the lesson's pause: a line saying so is stale.
+  if (!run_state_message_.isEmpty() && statusBar()->currentMessage() == run_state_message_)
+    statusBar()->clearMessage();
+  run_state_message_.clear();
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
   runs_.restarted();

@@ -99,6 +99,10 @@ class MainWindow : public QMainWindow {
   double text_scale() const;
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
+  /// From now on the window looks as it does while running at `factor`× (the toolbar's
+  /// Pause, the status bar's speed) though run_until() drives it: a headless recording shows
+  /// a running workbench, not a paused one.
+  void show_as_running(double factor);
   void set_plot_window(double seconds);
   /// The run's live changes as marked on the plots ("K 10 → 5" at t).
   const std::vector<ChangeMarker>& change_markers() const { return changes_.markers(); }
@@ -194,6 +198,8 @@ class MainWindow : public QMainWindow {
   RunHistories runs_;
   QString failure_;  ///< The last failure of the running simulation, if any.
   WorkerStatus status_;
+  std::optional<double> shown_running_;  ///< show_as_running()'s factor, if set.
+  QString run_state_message_;            ///< The status line a run's end or pause showed.
   int applied_changes_ = 0;
   int restarts_ = 0;
   ScenarioFile* file_ = nullptr;  ///< Where the settings came from or went to.

@@ -17,16 +17,27 @@
 namespace smarm::ui {
 namespace {
 
-// The slider's 0 … 100 is 0.1× … 100×, evenly in log(speed).
-double speed_of(int pos) { return 0.1 * std::pow(1000.0, pos / 100.0); }
+// The slider's positions are these speeds, so that 1× (and every other) is exact.
+constexpr double kSpeeds[] = {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0};
+constexpr int kLastSpeed = static_cast<int>(std::size(kSpeeds)) - 1;
+
+double speed_of(int pos) { return kSpeeds[std::clamp(pos, 0, kLastSpeed)]; }
+
+// The position of the speed nearest `speed` on a log scale.
 int pos_of(double speed) {
-  return static_cast<int>(std::lround(100.0 * std::log10(speed / 0.1) / 3.0));
+  int best = 0;
+  for (int i = 1; i <= kLastSpeed; ++i) {
+    if (std::abs(std::log(kSpeeds[i] / speed)) < std::abs(std::log(kSpeeds[best] / speed)))
+      best = i;
+  }
+  return best;
 }
 
 }  // namespace
 
 QString speed_text(double s) {
-  return s < 1.0 ? QString("%1×").arg(s, 0, 'f', 2) : QString("%1×").arg(s, 0, 'f', s < 10 ? 1 : 0);
+  // The shortest text that shows the factor exactly as set: "0.1×", "1×", "2.5×", "100×".
+  return QString("%1×").arg(QString::number(s, 'g', 3));
 }
 
 RunToolbar::RunToolbar(QAction* record, PlotPanel* plots, ArmView* arm, QWidget* parent)
@@ -54,10 +65,14 @@ RunToolbar::RunToolbar(QAction* record, PlotPanel* plots, ArmView* arm, QWidget*
 
   addWidget(new QLabel(" Speed "));
   speed_ = new QSlider(Qt::Horizontal);
-  speed_->setRange(0, 100);
+  speed_->setRange(0, kLastSpeed);
+  speed_->setPageStep(1);
+  speed_->setTickPosition(QSlider::TicksBelow);
+  speed_->setTickInterval(1);
   speed_->setFixedWidth(150);
   speed_->setValue(pos_of(1.0));
-  speed_->setToolTip("Simulated seconds per real second, 0.1× … 100×");
+  speed_->setToolTip(
+      "Simulated seconds per real second: 0.1×, 0.2×, 0.5×, 1×, 2×, 5×, 10×, 20×, 50×, 100×");
   addWidget(speed_);
   speed_label_ = new QLabel(speed_text(1.0));
   speed_label_->setMinimumWidth(48);

@@ -14,7 +14,7 @@ namespace smarm::ui {
 class ArmView;
 class PlotPanel;
 
-/// A speed factor as the toolbar and the status bar show it: "0.25×", "2.5×", "10×".
+/// A speed factor as the toolbar and the status bar show it: "0.1×", "1×", "2.5×", "100×".
 QString speed_text(double factor);
 
 class RunToolbar : public QToolBar {
@@ -38,9 +38,10 @@ class RunToolbar : public QToolBar {
   /// Shows the simulation running or paused: Run's check, text and icon; Step only while
   /// paused.
   void show_running(bool running);
-  /// The speed set, simulated seconds per real second (0.1 … 100, on a log scale).
+  /// The speed set, simulated seconds per real second: one of 0.1, 0.2, 0.5, 1, 2, 5, 10, 20,
+  /// 50, 100 (the slider's positions).
   double speed() const;
-  /// Sets the speed as the slider would (clamped to 0.1 … 100).
+  /// Sets the slider to the position nearest `factor` (on a log scale).
   void set_speed(double factor);
   /// The plots' time window, s (5 … 3600).
   void set_plot_window(double seconds);

@@ -1,0 +1,113 @@
+// What the window says about itself (issue: lecture-proof, "stale and small"), under Xvfb: the
+// shortcut list has every shortcut, the speed slider sets exact factors, a stale "reached its
+// duration" goes with a restart, and a headless recording looks like a running workbench.
+#include <QAction>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSlider>
+#include <QStatusBar>
+#include <QtTest/QtTest>
+
+#include "core/control/controller_registry.hpp"
+#include "core/scenario/presets.hpp"
+#include "ui/window/main_window.hpp"
+
+using smarm::ui::MainWindow;
+
+namespace {
+
+// Every action with a shortcut in `menu` and its submenus.
+void collect_shortcuts(const QMenu& menu, QList<QAction*>& out) {
+  for (QAction* a : menu.actions()) {
+    if (a->menu())
+      collect_shortcuts(*a->menu(), out);
+    else if (!a->shortcut().isEmpty())
+      out << a;
+  }
+}
+
+QSlider* speed_slider(MainWindow& w) {
+  for (QSlider* s : w.findChildren<QSlider*>())
+    if (s->toolTip().startsWith("Simulated seconds per real second")) return s;
+  return nullptr;
+}
+
+}  // namespace
+
+class PresentationTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void theShortcutListHasEveryShortcutOfEveryMenuAndSubmenu() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    QList<QAction*> actions;
+    for (QAction* m : w.menuBar()->actions())
+      if (m->menu()) collect_shortcuts(*m->menu(), actions);
+    const QString text = w.shortcuts_text();
+    int in_submenus = 0;
+    for (QAction* a : actions) {
+      const QString keys = a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped();
+      QVERIFY2(text.contains("<b>" + keys + "</b>"), qPrintable(keys + " is not listed"));
+      QVERIFY2(text.contains(a->text().remove('&').toHtmlEscaped()), qPrintable(a->text()));
+      if (keys.startsWith("Ctrl+") && keys.size() == 6 && keys[5].isDigit()) ++in_submenus;
+    }
+    QVERIFY2(in_submenus >= 5, "Ctrl+0 … Ctrl+4 (View ▸ Enlarge) are not listed");
+    QVERIFY(text.contains("Double-click"));
+  }
+
+  void theSpeedSliderSetsExactFactors() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    QSlider* s = speed_slider(w);
+    QVERIFY(s);
+    const std::vector<double> expected = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100};
+    QCOMPARE(s->maximum() - s->minimum() + 1, static_cast<int>(expected.size()));
+    for (int pos = s->minimum(); pos <= s->maximum(); ++pos) {
+      s->setValue(pos);
+      QTRY_COMPARE(w.status().requested_factor, expected[static_cast<std::size_t>(pos)]);
+    }
+    w.set_speed(0.98);  // the nearest position: exactly 1×
+    QTRY_COMPARE(w.status().requested_factor, 1.0);
+    const auto labels = s->parentWidget()->findChildren<QLabel*>();
+    bool shown = false;
+    for (QLabel* l : labels) shown = shown || l->text() == QString("1×");
+    QVERIFY2(shown, "the toolbar does not say 1×");
+  }
+
+  void aRestartClearsTheLineThatTheRunReachedItsEnd() {
+    smarm::Scenario s = smarm::load_preset("step");
+    s.duration_s = 1.0;
+    MainWindow w(s, false);
+    w.show();
+    w.set_speed(100.0);
+    w.set_running(true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().contains("reached its duration"),
+                             10000);
+    // Compare mode restarts every run at t = 0: the run has not reached its end any more.
+    w.set_comparison({smarm::default_controller_settings("pid")});
+    QTRY_VERIFY(w.comparing());
+    QTRY_VERIFY(w.restarts() > 0);
+    QVERIFY2(!w.statusBar()->currentMessage().contains("reached its duration"),
+             qPrintable(w.statusBar()->currentMessage()));
+  }
+
+  void aHeadlessRecordingShowsARunningWorkbench() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.show_as_running(5.0);
+    w.run_until(2.0);
+    QApplication::processEvents();
+    QCOMPARE(w.run_action()->text(), QString("Pause"));
+    bool says_paused = false;
+    bool says_speed = false;
+    for (QLabel* l : w.statusBar()->findChildren<QLabel*>()) {
+      says_paused = says_paused || l->text() == "paused";
+      says_speed = says_speed || l->text().startsWith("speed 5×");
+    }
+    QVERIFY(!says_paused);
+    QVERIFY(says_speed);
+  }
+};
+
+QTEST_MAIN(PresentationTest)
+#include "presentation_test.moc"
