@@ -2,6 +2,7 @@
 // shortcut list has every shortcut, the speed slider sets exact factors, a stale "reached its
 // duration" goes with a restart, and a headless recording looks like a running workbench.
 #include <QAction>
+#include <QGroupBox>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -11,6 +12,8 @@
 
 #include "core/control/controller_registry.hpp"
 #include "core/scenario/presets.hpp"
+#include "ui/panels/control_dock.hpp"
+#include "ui/widgets/signal_editor.hpp"
 #include "ui/window/main_window.hpp"
 
 using smarm::ui::MainWindow;
@@ -89,6 +92,26 @@ class PresentationTest : public QObject {
     QTRY_VERIFY(w.restarts() > 0);
     QVERIFY2(!w.statusBar()->currentMessage().contains("reached its duration"),
              qPrintable(w.statusBar()->currentMessage()));
+  }
+
+  // After a scenario with a step reference, one without any shows none, not the step.
+  void aScenarioWithoutAReferenceShowsNoneNotThePreviousOne() {
+    MainWindow w(smarm::load_preset("step"), false);
+    w.show();
+    const smarm::SignalSpec before = w.control_dock()->reference_editor()->spec();
+    QCOMPARE(before.type, smarm::SignalType::step);
+    const int restarts = w.restarts();
+    w.load_preset("paper-hysteresis");
+    QTRY_VERIFY(w.restarts() > restarts);
+    QVERIFY(!w.scenario().reference);
+    const smarm::SignalSpec shown = w.control_dock()->reference_editor()->spec();
+    QCOMPARE(shown.type, smarm::SignalSpec{}.type);
+    QCOMPARE(shown.offset, 0.0);
+    QCOMPARE(shown.amplitude, 0.0);
+    bool says_none = false;
+    for (QGroupBox* b : w.control_dock()->findChildren<QGroupBox*>())
+      says_none = says_none || (b->title().startsWith("Reference θ_d: none"));
+    QVERIFY(says_none);
   }
 
   void aHeadlessRecordingShowsARunningWorkbench() {

@@ -187,8 +187,10 @@ void ControlDock::set_scenario_silently(const Scenario& s) {
     if (!manual_value_->slider()->isSliderDown()) {
       manual_value_->set_value_silently(s.reference->offset);
     }
-  } else if (s.reference) {
-    reference_->set_spec_silently(*s.reference);
+  } else {
+    // A scenario without a reference shows none: not the previous scenario's (the editor at
+    // its defaults, the title saying so), until the user chooses one.
+    reference_->set_spec_silently(s.reference ? *s.reference : SignalSpec{});
   }
   program_->set_spec_silently(s.controller.voltage);
   ambient_->setValue(s.plant.T_amb_C);
@@ -229,12 +231,16 @@ QWidget* ControlDock::highlight(const std::string& key) {
 void ControlDock::update_mode_visibility() {
   const ControllerKind* kind = find_controller_kind(scenario_.controller.type);
   program_box_->setVisible(kind->has_program);
-  reference_box_->setTitle(
-      kind->needs_reference
-          ? "Reference θ_d"
-          : "Reference θ_d (shown only: " +
-                QString::fromUtf8(kind->label.data(), int(kind->label.size())).toLower() +
-                " ignores it)");
+  const QString label = QString::fromUtf8(kind->label.data(), int(kind->label.size())).toLower();
+  if (!scenario_.reference) {
+    reference_box_->setTitle(kind->needs_reference
+                                 ? QString("Reference θ_d: none in this scenario (set one here)")
+                                 : "Reference θ_d: none (" + label + " needs none)");
+  } else {
+    reference_box_->setTitle(kind->needs_reference
+                                 ? QString("Reference θ_d")
+                                 : "Reference θ_d (shown only: " + label + " ignores it)");
+  }
 }
 
 void ControlDock::show_message(const QString& text) {
