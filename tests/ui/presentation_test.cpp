@@ -13,6 +13,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/scenario/presets.hpp"
 #include "ui/panels/control_dock.hpp"
+#include "ui/scene/arm_view.hpp"
 #include "ui/widgets/signal_editor.hpp"
 #include "ui/window/main_window.hpp"
 
@@ -112,6 +113,30 @@ class PresentationTest : public QObject {
     for (QGroupBox* b : w.control_dock()->findChildren<QGroupBox*>())
       says_none = says_none || (b->title().startsWith("Reference θ_d: none"));
     QVERIFY(says_none);
+  }
+
+  // The θ_d ghost is translucent orange, as θ_d is everywhere else (it rendered tan: shaded,
+  // and its alpha blended into the framebuffer's), and the view stays opaque under it.
+  void theTargetGhostIsTranslucentOrange() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.resize(1280, 720);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.run_until(45.0);  // θ 26°, θ_d 15°: the ghost apart from the link
+    QTest::qWait(300);
+    const QImage view = w.arm_view()->grabFramebuffer();
+    int translucent = 0;
+    int orange = 0;
+    for (int y = 0; y < view.height(); ++y) {
+      for (int x = 0; x < view.width(); ++x) {
+        const QColor c = view.pixelColor(x, y);
+        if (c.alpha() != 255) ++translucent;
+        // θ_d's orange (hue 20–40°), mixed with the background but still clearly orange.
+        if (c.hue() >= 20 && c.hue() <= 40 && c.saturationF() > 0.45 && c.valueF() > 0.8) ++orange;
+      }
+    }
+    QCOMPARE(translucent, 0);
+    QVERIFY2(orange > 1500, qPrintable(QString("%1 orange pixels").arg(orange)));
   }
 
   void aHeadlessRecordingShowsARunningWorkbench() {

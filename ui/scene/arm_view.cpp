@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <osg/BlendFunc>
+#include <osg/CullFace>
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -43,6 +44,13 @@ void set_material(osg::Node* node, osg::Vec4 colour) {
   m->setShininess(osg::Material::FRONT_AND_BACK, 30.0f);
   m->setAlpha(osg::Material::FRONT_AND_BACK, colour.a());
   node->getOrCreateStateSet()->setAttributeAndModes(m, osg::StateAttribute::ON);
+}
+
+// Blending that paints a translucent part over what is behind it and leaves the framebuffer
+// opaque: blending alpha too would make the view itself translucent where such a part is, and
+// Qt would then show the window's grey through it (the θ_d ghost came out tan).
+osg::BlendFunc* over() {
+  return new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
 
 osg::Geode* solid(osg::Shape* shape, osg::Vec4 colour) {
@@ -205,7 +213,7 @@ void ArmView::build_scene() {
   glow_ = dynamic_lines(15.0f, osg::Vec4(1.0f, 0.85f, 0.1f, 0.55f));
   osg::StateSet* glow_state = glow_->getOrCreateStateSet();
   glow_state->setMode(GL_BLEND, osg::StateAttribute::ON);
-  glow_state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  glow_state->setAttributeAndModes(over());
   glow_state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
   glow_state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
   wire_ = dynamic_lines(5.0f, osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
@@ -274,12 +282,18 @@ void ArmView::update_scene() {
         solid(new osg::Box(xz(0, -L / 2.0, 2.0), 9.0f, 9.0f, static_cast<float>(L)), carbon));
     link_->addChild(
         solid(new osg::Sphere(xz(0, -L, 2.0), 7.0f), osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f)));
-    osg::Geode* ghost =
-        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)),
-              osg::Vec4(1.0f, 0.55f, 0.1f, 0.3f));
+    // The θ_d orange of the plots and the readout, flat (shading mixed with the background
+    // turns an orange tan), and only its front faces blended (the back ones would darken it).
+    auto* ghost_box = new osg::ShapeDrawable(
+        new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)));
+    ghost_box->setColor(osg::Vec4(0.96f, 0.47f, 0.0f, 0.6f));
+    auto* ghost = new osg::Geode;
+    ghost->addDrawable(ghost_box);
     osg::StateSet* ss = ghost->getOrCreateStateSet();
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    ss->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(over());
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
     ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     ghost_->addChild(ghost);
@@ -289,7 +303,7 @@ void ArmView::update_scene() {
               osg::Vec4(0.45f, 0.45f, 0.5f, 0.35f));
     osg::StateSet* ps = pinned->getOrCreateStateSet();
     ps->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ps->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ps->setAttributeAndModes(over());
     ps->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
     ps->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     overlay_->addChild(pinned);
@@ -316,7 +330,7 @@ void ArmView::update_scene() {
                               c);
       osg::StateSet* st = arm->getOrCreateStateSet();
       st->setMode(GL_BLEND, osg::StateAttribute::ON);
-      st->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+      st->setAttributeAndModes(over());
       st->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
       st->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
       t->addChild(arm);
