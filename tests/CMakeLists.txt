@@ -82,15 +82,49 @@ if(SMARM_BUILD_GUI)
 
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
   find_program(XVFB_RUN xvfb-run REQUIRED)
-  # A QtTest suite of the window: its own executable, run under its own X server. xvfb-run -a
-  # can pick the same display number when two start at once: one at a time.
-  function(smarm_ui_test name target source)
+  # smarm_window_suite(SUITE TARGET SOURCE [SLOW FUNCTION…]): a QtTest suite of the window,
+  # its own executable (with the shared set-ups of ui/window_fixture.hpp), and each of its
+  # test functions a ctest of its own, ui.SUITE.FUNCTION, run alone under its own X server:
+  #   ctest -R 'ui\.workbench\.resetRestoresTheInitialState$'
+  # The functions are listed after each build (QtTest's -functions, offscreen, by
+  # ui/discover_window_tests.cmake), so a new one needs no edit here. SLOW names the
+  # functions that take more than about 5 s (label slow: ctest -LE slow leaves them out);
+  # a name that is not a function fails the build.
+  # In parallel (ctest -j): each test starts looking for a free display at a number of its
+  # own (xvfb-run -n N -a, N = 1000 + 100 × the suite's place + the function's), so two
+  # tests started at once do not race for one display; xvfb-run -a still steps over a
+  # display in use, and retries when its server could not take one.
+  add_library(smarm_window_fixture STATIC ui/window_fixture.cpp)
+  target_link_libraries(smarm_window_fixture PUBLIC smarm_ui Qt5::Test PRIVATE smarm_warnings)
+  set_property(GLOBAL PROPERTY SMARM_WINDOW_SUITES 0)
+  function(smarm_window_suite suite target source)
+    cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "SLOW")
     add_executable(${target} ${source})
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
-    target_link_libraries(${target} PRIVATE smarm_ui smarm_warnings Qt5::Test)
-    add_test(NAME ${name}
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
-    set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+    target_link_libraries(${target} PRIVATE smarm_window_fixture smarm_warnings)
+    get_property(place GLOBAL PROPERTY SMARM_WINDOW_SUITES)
+    math(EXPR next "${place} + 1")
+    set_property(GLOBAL PROPERTY SMARM_WINDOW_SUITES ${next})
+    math(EXPR server_base "1000 + 100 * ${place}")
+    set(ctest_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake)
+    string(REPLACE ";" "," slow "${arg_SLOW}")
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:${target}>
+              -DCTEST_FILE=${ctest_file} -DPREFIX=ui.${suite}. -DXVFB_RUN=${XVFB_RUN}
+              -DSCREEN=1600x1000x24 -DSERVER_BASE=${server_base} -DLABELS=ui -DSLOW=${slow}
+              -DTIMEOUT=180 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/discover_window_tests.cmake
+      COMMENT "Listing the test functions of ${target}"
+      VERBATIM)
+    # ctest reads the list written at the last build (or says the suite is not built).
+    set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake)
+    file(WRITE ${include_file}
+         "if(EXISTS \"${ctest_file}\")\n"
+         "  include(\"${ctest_file}\")\n"
+         "else()\n"
+         "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
   endfunction()
   # Undo over every scenario field: QObjects without a window, so no X server.
   add_executable(smarm_settings_undo_tests ui/settings_undo_test.cpp)
@@ -102,12 +136,12 @@ if(SMARM_BUILD_GUI)
   target_link_libraries(smarm_session_tests PRIVATE smarm_session smarm_warnings GTest::gtest_main)
   gtest_discover_tests(smarm_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
 
-  smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
-  smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
-  smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
-  smarm_ui_test(ui.controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
+  smarm_window_suite(workbench smarm_ui_tests ui/workbench_test.cpp)
+  smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
+  smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
+  smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
-  smarm_ui_test(ui.recording smarm_ui_recording_tests ui/recording_test.cpp)
+  smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
 
   # The headless screenshot of the README: it must be a real picture of the window.

@@ -20,6 +20,7 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/study/compare.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/plots/plot_panel.hpp"
@@ -30,7 +31,7 @@
 
 using smarm::ControllerSettings;
 using smarm::Sample;
-using smarm::ui::MainWindow;
+using smarm::test::TestWindow;
 
 namespace {
 
@@ -57,8 +58,7 @@ class CompareModeTest : public QObject {
  private slots:
   void aCompareListOpensInCompareModeAndEachRunIsThatControllerAlone() {
     const smarm::Scenario preset = smarm::load_preset("compare-step");
-    MainWindow w(preset, false);
-    w.show();
+    TestWindow w(preset);
     QTRY_VERIFY_WITH_TIMEOUT(w.comparing(), 5000);
     QCOMPARE(w.scenario().compare.size(), std::size_t{3});
     QCOMPARE(w.plot_panel()->compared_count(), std::size_t{2});
@@ -118,8 +118,7 @@ class CompareModeTest : public QObject {
   }
 
   void startAddRemoveAndStopFromTheWindow() {
-    MainWindow w(smarm::load_preset("step"), false);
-    w.show();
+    TestWindow w("step");
     QVERIFY(!w.comparing());
     QVERIFY(w.compare_dock()->start_button()->isVisible() ||
             !w.compare_dock()->isVisible());  // the tab may not be the one shown
@@ -157,8 +156,7 @@ class CompareModeTest : public QObject {
   }
 
   void aCompanionsGainAppliesLiveAndUndoes() {
-    MainWindow w(smarm::load_preset("compare-step"), false);
-    w.show();
+    TestWindow w("compare-step");
     QTRY_VERIFY(w.comparing());
     w.run_until(3.0);
     const int restarts = w.restarts();
@@ -182,8 +180,7 @@ class CompareModeTest : public QObject {
   }
 
   void theReferenceAndThePlantApplyToEveryRun() {
-    MainWindow w(smarm::load_preset("compare-step"), false);
-    w.show();
+    TestWindow w("compare-step");
     QTRY_VERIFY(w.comparing());
     w.run_until(10.0);
     w.control_dock()->manual_box()->setChecked(true);
@@ -200,8 +197,7 @@ class CompareModeTest : public QObject {
   }
 
   void undoOfStartingAComparisonIsOneRunAgain() {
-    MainWindow w(smarm::load_preset("step"), false);
-    w.show();
+    TestWindow w("step");
     w.compare_action()->trigger();
     QTRY_VERIFY(w.comparing());
     w.undo();
@@ -212,8 +208,7 @@ class CompareModeTest : public QObject {
   }
 
   void theTableStartsWhereTheScenarioSays() {
-    MainWindow w(smarm::load_preset("compare-tracking"), false);
-    w.show();
+    TestWindow w("compare-tracking");
     QTRY_VERIFY(w.comparing());
     QCOMPARE(w.compare_dock()->metrics_from_s(), 120.0);
     w.run_until(60.0);
@@ -224,8 +219,7 @@ class CompareModeTest : public QObject {
 
   void aComparisonThatCannotRunIsRefusedWithAReason() {
     // The open-loop preset has no reference: a tracking controller cannot join it.
-    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
-    w.show();
+    TestWindow w("paper-hysteresis");
     w.set_comparison({smarm::default_controller_settings("pid")});
     QTRY_VERIFY(w.statusBar()->currentMessage().startsWith("Not applied:"));
     QVERIFY2(w.statusBar()->currentMessage().contains("reference"),
@@ -239,8 +233,7 @@ class CompareModeTest : public QObject {
     smarm::Scenario s = smarm::load_preset("step");
     s.output_rate_hz = 1000.0;
     const double end_s = 660.0;  // 660 000 samples a run: past the history's whole part
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     w.set_comparison({smarm::default_controller_settings("sliding_mode")});
     QTRY_VERIFY(w.comparing());
     w.run_until(end_s);
@@ -284,8 +277,7 @@ class CompareModeTest : public QObject {
     const QString path = dir.filePath("mine.json");
     const QString csv = dir.filePath("mine.csv");
     {
-      MainWindow w(smarm::load_preset("step"), false);
-      w.show();
+      TestWindow w("step");
       w.set_comparison({smarm::default_controller_settings("sliding_mode")});
       QTRY_VERIFY(w.comparing());
       w.run_until(4.0);
@@ -303,7 +295,7 @@ class CompareModeTest : public QObject {
     QVERIFY2(header.find("adaptive.theta_deg") != std::string::npos, header.c_str());
     QVERIFY2(header.find("sliding_mode.theta_deg") != std::string::npos, header.c_str());
     QVERIFY2(header.find("adaptive.beta_hat") != std::string::npos, header.c_str());
-    MainWindow again(smarm::load_preset("step"), false);
+    TestWindow again("step", {.shown = false});
     QString error;
     QVERIFY2(again.open_scenario(path, &error), qPrintable(error));
     QTRY_VERIFY(again.comparing());
@@ -311,5 +303,5 @@ class CompareModeTest : public QObject {
   }
 };
 
-QTEST_MAIN(CompareModeTest)
+SMARM_WINDOW_TEST_MAIN(CompareModeTest)
 #include "compare_mode_test.moc"

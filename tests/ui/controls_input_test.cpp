@@ -18,14 +18,15 @@
 
 #include "core/control/controller_registry.hpp"
 #include "core/scenario/presets.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/widgets/controller_editor.hpp"
 #include "ui/widgets/labeled_slider.hpp"
 #include "ui/window/main_window.hpp"
 
+using smarm::test::TestWindow;
 using smarm::ui::LabeledSlider;
-using smarm::ui::MainWindow;
 
 namespace {
 
@@ -73,10 +74,8 @@ class ControlsInputTest : public QObject {
 
  private slots:
   void theWheelOverTheControllerBoxScrollsThePanelAndChangesNothing() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.resize(1280, 720);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
     QComboBox* type = w.control_dock()->controller_type_box();
     QAbstractScrollArea* area = scroll_area_around(type);
     QVERIFY(area);
@@ -106,10 +105,8 @@ class ControlsInputTest : public QObject {
   }
 
   void theWheelOverTheCompareTabScrollsItAndChangesNothing() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.resize(1280, 720);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
     auto* tabs = w.findChild<QTabWidget*>();
     QVERIFY(tabs);
     for (int i = 0; i < tabs->count(); ++i)
@@ -135,9 +132,8 @@ class ControlsInputTest : public QObject {
   }
 
   void aRefusedNumberSaysWhyAtTheBox() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking");
+    QVERIFY(w.exposed());
     QDoubleSpinBox* K = w.control_dock()->gain_slider("K")->spin_box();
     QLabel* message = w.control_dock()->message_label();
     const struct {
@@ -164,8 +160,7 @@ class ControlsInputTest : public QObject {
   }
 
   void theBoxAndTheSliderShareOneRange() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     LabeledSlider* K = w.control_dock()->gain_slider("K");
     QCOMPARE(K->spin_box()->maximum(), 100.0);  // the slider's end (the registry's slider_max)
     K->set_value(100.0);
@@ -174,7 +169,7 @@ class ControlsInputTest : public QObject {
     // the slider widen together.
     smarm::Scenario s = smarm::load_preset("paper-tracking");
     s.controller.set("K", 500.0);
-    MainWindow from_file(s, false);
+    TestWindow from_file(s, {.shown = false});
     LabeledSlider* K2 = from_file.control_dock()->gain_slider("K");
     QCOMPARE(K2->value(), 500.0);
     QCOMPARE(K2->spin_box()->maximum(), 500.0);
@@ -212,5 +207,5 @@ class ControlsInputTest : public QObject {
   }
 };
 
-QTEST_MAIN(ControlsInputTest)
+SMARM_WINDOW_TEST_MAIN(ControlsInputTest)
 #include "controls_input_test.moc"

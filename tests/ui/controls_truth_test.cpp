@@ -30,6 +30,7 @@
 #include "core/scenario/presets.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/plots/plot_panel.hpp"
@@ -38,6 +39,7 @@
 #include "ui/widgets/signal_editor.hpp"
 #include "ui/window/main_window.hpp"
 
+using smarm::test::TestWindow;
 using smarm::ui::MainWindow;
 using smarm::ui::PlotPanel;
 using smarm::ui::RecordPart;
@@ -75,8 +77,7 @@ class ControlsTruthTest : public QObject {
 
  private slots:
   void aPresetLoadedWhileManualShowsItsOwnReference() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.control_dock()->manual_box()->setChecked(true);
     QTRY_VERIFY(w.scenario().reference->type == smarm::SignalType::constant);
     w.load_preset("step");
@@ -89,21 +90,19 @@ class ControlsTruthTest : public QObject {
   }
 
   void manualStartsAtTheCurrentReference() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(15.0);  // θ_d = 30° + 15° sin(2π 15/60) = 45°
     const double now = 30.0 + 15.0 * std::sin(2.0 * std::numbers::pi * 15.0 / 60.0);
     QCOMPARE(w.history().latest().theta_ref_deg, now);
     const int before = w.applied_changes();
     w.control_dock()->manual_box()->setChecked(true);
-    QTRY_VERIFY(w.applied_changes() > before);
+    QVERIFY(w.applied_since(before));
     QCOMPARE(w.control_dock()->manual_slider()->value(), std::round(now * 10.0) / 10.0);
     QCOMPARE(w.scenario().reference->offset, std::round(now * 10.0) / 10.0);
   }
 
   void oneDragIsOneUndoStepAndTheSliderFollowsUndo() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.control_dock()->manual_box()->setChecked(true);
     QTRY_VERIFY(w.scenario().reference->type == smarm::SignalType::constant);
     const double start = w.scenario().reference->offset;
@@ -133,8 +132,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void aPresetOverUnsavedChangesAsksFirst() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.control_dock()->gain_slider("K")->set_value(4.0);
     QTRY_VERIFY(w.modified());
     QAction* step = preset_action(w, "step");
@@ -159,8 +157,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void aLoadWhilePausedShowsTheNewStart() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(20.0);
     QVERIFY(w.arm_view()->state().temperature_C > 100.0);  // hot at the start-up
     w.load_preset("paper-hysteresis");
@@ -176,8 +173,7 @@ class ControlsTruthTest : public QObject {
     QTemporaryDir dir;
     const QString csv = dir.filePath("run.csv");
     {
-      MainWindow w(smarm::load_preset("step"), false);
-      w.show();
+      TestWindow w("step");
       w.run_until(10.0);
       w.control_dock()->gain_slider("K")->set_value(5.0);
       QTRY_COMPARE(w.change_markers().size(), std::size_t{1});
@@ -214,7 +210,7 @@ class ControlsTruthTest : public QObject {
     QCOMPARE(read.size(), std::size_t{3});
     QCOMPARE(read[0].label, std::string("K 10 → 5"));
     // A replay of the log marks them again.
-    MainWindow w(smarm::load_preset("step"), false);
+    TestWindow w("step", {.shown = false});
     QString error;
     QVERIFY2(w.open_replay(csv, &error), qPrintable(error));
     QCOMPARE(w.plot_panel()->markers(), read);
@@ -223,8 +219,7 @@ class ControlsTruthTest : public QObject {
   void theRunPausesAtTheScenariosDurationUnlessToldToGoOn() {
     smarm::Scenario s = smarm::load_preset("step");
     s.duration_s = 2.0;
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     QVERIFY(!w.run_past_end_action()->isChecked());  // the default
     w.set_speed(10.0);
     w.set_running(true);
@@ -246,8 +241,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void theHysteresisPlotShowsWholeLoopsFittedToTheData() {
-    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
-    w.show();
+    TestWindow w("paper-hysteresis");
     w.run_until(300.0);  // the third rise: the plots' 60 s window shows only part of it
     w.drain_samples();
     smarm::ui::PlotPanel* panel = w.plot_panel();
@@ -267,8 +261,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void theColourBarReachesTheRunsPeak() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(2.0);
     QCOMPARE(w.arm_view()->bar_top(), 200.0);  // the scale a cool wire keeps
     w.run_until(20.0);                         // the start-up reaches about 350 °C
@@ -282,7 +275,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void theWindowFitsTheScreenItOpensOn() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    TestWindow w("paper-tracking", {.shown = false});
     for (const QRect screen :
          {QRect(0, 0, 1280, 720), QRect(1920, 0, 1024, 700), QRect(0, 0, 1920, 1080)}) {
       w.fit_to(screen);
@@ -303,9 +296,8 @@ class ControlsTruthTest : public QObject {
   }
 
   void spaceRunsEvenFromANumberBoxAndEscLeavesIt() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking");
+    QVERIFY(w.exposed());
     QDoubleSpinBox* v_max = w.control_dock()->v_max_box();
     v_max->setFocus();  // (a window manager may not give it: the keys go to the box anyway)
     QTest::keyClick(v_max, Qt::Key_Space);
@@ -323,7 +315,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void helpIsBundledAndListsTheShortcuts() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    TestWindow w("paper-tracking", {.shown = false});
     const QString quick = smarm::ui::quick_start_text();
     QVERIFY(quick.contains("Four demos"));
     QVERIFY(quick.contains("paper-hysteresis") && quick.contains("compare-step"));
@@ -362,9 +354,8 @@ class ControlsTruthTest : public QObject {
     const QString ffprobe = QStandardPaths::findExecutable("ffprobe");
     QVERIFY2(!ffprobe.isEmpty(), "ffprobe is missing: bash packaging/install-deps.sh");
     QTemporaryDir dir;
-    MainWindow w(smarm::load_preset("paper-tracking"), true);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking", {.running = true});
+    QVERIFY(w.exposed());
     QString error;
     // Refused: an unknown format, a hidden part; nothing starts, the button stays up.
     QVERIFY(!w.start_recording({dir.filePath("talk.avi"), RecordPart::window, 10}, &error));
@@ -418,9 +409,8 @@ class ControlsTruthTest : public QObject {
   // Issue 10 §3: any plot enlarged (double-click, View ▸ Enlarge) or popped out into a
   // window of its own, and back.
   void aPlotIsEnlargedOrPoppedOutAndComesBack() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking");
+    QVERIFY(w.exposed());
     w.run_until(20.0);
     PlotPanel* p = w.plot_panel();
     const int before = p->plot(1)->height();
@@ -472,9 +462,8 @@ class ControlsTruthTest : public QObject {
   // (0 → 3.2 V in 60 s, back in 60 s) every arrow on θ–V points to higher V while the
   // voltage rises and to lower V while it falls.
   void theHysteresisPlotShowsWhichWayTheLoopRuns() {
-    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-hysteresis");
+    QVERIFY(w.exposed());
     w.run_until(240.0);
     QTest::qWait(100);
     const auto arrows = w.plot_panel()->xy_arrows();
@@ -630,10 +619,10 @@ class ControlsTruthTest : public QObject {
   // Issue 10 §3: at 1024×700, or with large text, every plot keeps an axis title that fits
   // along its axis (the short one, "T (°C)", where the long one does not).
   void axisTitlesAreNeverCutInASmallWindow() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    TestWindow w("paper-tracking", {.shown = false});
     w.fit_to(QRect(0, 0, 1024, 700));
     w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.exposed());
     auto all_fit = [&w] {
       for (std::size_t i = 0; i < w.plot_panel()->time_plot_count(); ++i) {
         QwtPlot* plot = w.plot_panel()->plot(static_cast<int>(i));
@@ -657,8 +646,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void presentationScalesTheTextAndShowsWhatIsAsked() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(30.0);
     const double base = w.font().pointSizeF();
     // The lines of the plots grow with the text (the curve and its limit lines).
@@ -712,8 +700,7 @@ class ControlsTruthTest : public QObject {
     const auto lessons = MainWindow::builtin_lessons();
     QCOMPARE(lessons.size(), std::size_t{4});
     for (const smarm::Lesson& lesson : lessons) {
-      MainWindow w(smarm::load_preset("paper-tracking"), false);
-      w.show();
+      TestWindow w("paper-tracking");
       w.set_speed(100.0);
       w.open_lesson(lesson);
       QVERIFY(w.lesson_panel()->isVisible());
@@ -729,8 +716,7 @@ class ControlsTruthTest : public QObject {
                        QString::fromStdString(*st.preset));
         }
         if (st.run_to_s) {
-          QTRY_VERIFY_WITH_TIMEOUT(
-              !w.history().empty() && w.history().latest().t_s >= *st.run_to_s - 1e-9, 20000);
+          QVERIFY(w.reached(*st.run_to_s - 1e-9, 20000));
           QTRY_VERIFY(!w.running());
           QCOMPARE(w.history().latest().t_s, *st.run_to_s);  // paused exactly there
         }
@@ -755,8 +741,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void theCursorReadsTheCurvesAndTheWheelZoomsEveryTimeAxis() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(30.0);
     w.drain_samples();
     smarm::ui::PlotPanel* panel = w.plot_panel();
@@ -782,8 +767,7 @@ class ControlsTruthTest : public QObject {
   }
 
   void aNumberOutsideABoxSaysWhyItIsRefused() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     QDoubleSpinBox* v_max = w.control_dock()->v_max_box();
     v_max->setFocus();
     v_max->selectAll();
@@ -803,5 +787,5 @@ class ControlsTruthTest : public QObject {
   }
 };
 
-QTEST_MAIN(ControlsTruthTest)
+SMARM_WINDOW_TEST_MAIN(ControlsTruthTest)
 #include "controls_truth_test.moc"

@@ -14,11 +14,12 @@
 #include <cstdint>
 
 #include "core/scenario/presets.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/media/recorder.hpp"
 #include "ui/window/main_window.hpp"
 
+using smarm::test::TestWindow;
 using smarm::ui::LiveRecorder;
-using smarm::ui::MainWindow;
 using smarm::ui::RecordingRequest;
 using smarm::ui::RecordPart;
 
@@ -147,10 +148,8 @@ class RecordingTest : public QObject {
   // As the teacher did it, four times for each part: Record, let it run, Stop from the
   // toolbar's action (delivered by the event loop, as a click is), and the window goes on.
   void recordingFromTheWindowAndStoppingItKeepsTheWindowAlive() {
-    MainWindow w(smarm::load_preset("paper-tracking"));
-    w.resize(1280, 720);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking", {.running = true, .size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
     QTemporaryDir dir;
     int n = 0;
     for (RecordPart part : {RecordPart::window, RecordPart::plots}) {
@@ -179,5 +178,5 @@ class RecordingTest : public QObject {
   }
 };
 
-QTEST_MAIN(RecordingTest)
+SMARM_WINDOW_TEST_MAIN(RecordingTest)
 #include "recording_test.moc"

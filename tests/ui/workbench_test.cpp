@@ -19,6 +19,7 @@
 #include "core/scenario/presets.hpp"
 #include "core/sim/simulator.hpp"
 #include "smarm_version.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/plots/figure.hpp"
 #include "ui/plots/plot_panel.hpp"
@@ -28,7 +29,7 @@
 #include "ui/window/main_window.hpp"
 
 using smarm::Sample;
-using smarm::ui::MainWindow;
+using smarm::test::TestWindow;
 
 namespace {
 
@@ -48,8 +49,7 @@ class WorkbenchTest : public QObject {
 
  private slots:
   void opensOnThePaperExperimentRunning() {
-    MainWindow w(smarm::load_preset("paper-tracking"));
-    w.show();
+    TestWindow w("paper-tracking", {.running = true});
     QVERIFY(w.running());
     QCOMPARE(QString::fromStdString(w.scenario().name), QString("paper-tracking"));
     QVERIFY(w.width() >= 1280 && w.height() >= 800);
@@ -57,15 +57,14 @@ class WorkbenchTest : public QObject {
   }
 
   void movingTheKSliderChangesTheGainTheSimulationUses() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(100.0);
     const int before = w.applied_changes();
     smarm::ui::LabeledSlider* K = w.control_dock()->gain_slider("K");
     K->slider()->setValue(K->slider()->value() - 150);  // drag it left
     const double new_K = K->value();
     QVERIFY(std::abs(new_K - 10.0) > 1.0);
-    QTRY_VERIFY(w.applied_changes() > before);
+    QVERIFY(w.applied_since(before));
     QCOMPARE(w.scenario().controller["K"], new_K);
     w.run_until(130.0);
     int checked = 0;
@@ -84,8 +83,7 @@ class WorkbenchTest : public QObject {
   // window only redraws, and a rate there (or the 1 fps of a window that was busy running
   // to a time) would read as a slow machine.
   void theFrameRateIsShownWhileRunningOnly() {
-    MainWindow w(smarm::load_preset("step"), false);
-    w.show();
+    TestWindow w("step");
     auto* fps = w.findChild<QLabel*>("frame_rate");
     QVERIFY(fps);
     w.run_until(5.0);
@@ -99,8 +97,7 @@ class WorkbenchTest : public QObject {
   }
 
   void resetRestoresTheInitialState() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(15.0);
     QVERIFY(w.history().latest().temperature_C > 60.0);
     w.reset_action()->trigger();
@@ -116,8 +113,7 @@ class WorkbenchTest : public QObject {
   }
 
   void plotsReceiveSamples() {
-    MainWindow w(smarm::load_preset("paper-hysteresis"), false);
-    w.show();
+    TestWindow w("paper-hysteresis");
     QCOMPARE(w.plot_panel()->plotted_points(), std::size_t{0});
     w.run_until(30.0);
     QCOMPARE(w.plot_panel()->plotted_points(), std::size_t{3001});  // 30 s at 100 Hz
@@ -126,8 +122,7 @@ class WorkbenchTest : public QObject {
   }
 
   void parameterEditorRejectsAnInvalidValueAndKeepsTheOld() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     smarm::ui::ParameterEditor* editor = w.parameter_editor();
     const int row = editor->row_of("A_f_C");
     QVERIFY(row >= 0);
@@ -144,14 +139,13 @@ class WorkbenchTest : public QObject {
     const int before = w.applied_changes();
     editor->table()->item(editor->row_of("T_amb_C"), 1)->setText("30");
     QVERIFY(editor->message().isEmpty());
-    QTRY_VERIFY(w.applied_changes() > before);
+    QVERIFY(w.applied_since(before));
     QCOMPARE(w.scenario().plant.T_amb_C, 30.0);
     QCOMPARE(w.scenario().plant.A_f_C, 98.0);
   }
 
   void invalidGainsAreNotSent() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     const int before = w.applied_changes();
     w.control_dock()->v_max_box()->setValue(0.0);  // V_max ≤ V_min = 0
     QVERIFY(!w.control_dock()->message_label()->isHidden());
@@ -162,8 +156,7 @@ class WorkbenchTest : public QObject {
   }
 
   void manualModeMakesTheReferenceFollowTheSlider() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.control_dock()->manual_box()->setChecked(true);
     w.control_dock()->manual_slider()->set_value(55.0);
     QTRY_VERIFY(w.scenario().reference && w.scenario().reference->offset == 55.0);
@@ -175,8 +168,7 @@ class WorkbenchTest : public QObject {
   void solverFailurePausesAndSaysWhy() {
     smarm::Scenario s = smarm::load_preset("paper-tracking");
     s.solver.max_steps = 3;
-    MainWindow w(s, true);
-    w.show();
+    TestWindow w(s, {.running = true});
     QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 5000);
     QVERIFY(w.run_action()->text() == "Run");
     // The message says when and why, in the status bar (and a dialog).
@@ -184,9 +176,8 @@ class WorkbenchTest : public QObject {
   }
 
   void theArmMovesBetweenTwoSimulatedTimes() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking");
+    QVERIFY(w.exposed());
     w.run_until(0.0);
     QTest::qWait(100);
     const QImage start = w.arm_view()->grabFramebuffer();
@@ -278,8 +269,7 @@ class WorkbenchTest : public QObject {
 
   void savedScenarioLoadsBackToTheSameSimulation() {
     QTemporaryDir dir;
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     // Change what a user would, then save.
     w.control_dock()->gain_slider("K")->set_value(6.0);
     w.control_dock()->manual_box()->setChecked(true);
@@ -303,7 +293,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(ra.size(), rb.size());
     for (std::size_t i = 0; i < ra.size(); ++i) QCOMPARE(ra[i].theta_deg, rb[i].theta_deg);
     // Opening it in a fresh window runs the same.
-    MainWindow w2(smarm::load_preset("step"), false);
+    TestWindow w2("step", {.shown = false});
     QVERIFY(w2.open_scenario(path, &error));
     QTRY_VERIFY(w2.scenario() == loaded);
     QCOMPARE(w2.current_file(), path);
@@ -311,8 +301,7 @@ class WorkbenchTest : public QObject {
 
   void openingABadFileKeepsTheSession() {
     QTemporaryDir dir;
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(5.0);
     const std::size_t samples = w.history().size();
     QFile bad(dir.filePath("bad.json"));
@@ -330,8 +319,7 @@ class WorkbenchTest : public QObject {
 
   void csvExportOfTheVisibleRangeHasExactlyThoseSamples() {
     QTemporaryDir dir;
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.plot_panel()->set_window_s(10.0);
     w.run_until(30.0);
     const auto [t0, t1] = w.plot_panel()->visible_range();
@@ -373,8 +361,7 @@ class WorkbenchTest : public QObject {
     smarm::Scenario s = smarm::load_preset("paper-tracking");
     s.output_rate_hz = 1000.0;
     const double end_s = 660.0;
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     w.run_until(end_s);  // in one call: more than a sample buffer holds
     const smarm::RunHistory& h = w.history();
     QVERIFY(h.thinned());
@@ -414,8 +401,7 @@ class WorkbenchTest : public QObject {
 
   void exportedFiguresAreValidFiles() {
     QTemporaryDir dir;
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(60.0);
     smarm::ui::FigureOptions o;
     o.width_px = 1000;
@@ -460,8 +446,7 @@ class WorkbenchTest : public QObject {
   }
 
   void scrubbingShowsTheArmAtTheLoggedAngle() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(120.0);
     for (double t : {10.0, 47.5, 99.99}) {
       w.scrub_to(t);
@@ -479,13 +464,12 @@ class WorkbenchTest : public QObject {
   void replayPlaysALogThroughTheViewAndPlots() {
     QTemporaryDir dir;
     {
-      MainWindow w(smarm::load_preset("step"), false);
+      TestWindow w("step", {.shown = false});
       w.run_until(20.0);
       QString error;
       QVERIFY(w.export_csv(dir.filePath("run.csv"), false, &error));
     }
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(7.0);  // the run a replay interrupts
     const std::size_t run_samples = w.history().size();
     w.set_speed(100.0);
@@ -508,8 +492,7 @@ class WorkbenchTest : public QObject {
   }
 
   void undoRestoresTheSettingsBeforeAChange() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(20.0);
     QVERIFY(!w.can_undo());
     w.control_dock()->gain_slider("K")->set_value(4.0);
@@ -543,7 +526,7 @@ class WorkbenchTest : public QObject {
   // whatever order they interleave, the new run's history starts at t = 0.
   void resetWhileRunningKeepsTheNewRunsFirstSamples() {
     for (const double speed : {1.0, 100.0}) {
-      MainWindow w(smarm::load_preset("paper-tracking"), true);
+      TestWindow w("paper-tracking", {.running = true, .shown = false});
       w.set_speed(speed);
       w.show();
       for (int round = 0; round < 8; ++round) {
@@ -571,8 +554,7 @@ class WorkbenchTest : public QObject {
   void aSolverFailureIsReported() {
     smarm::Scenario s = smarm::load_preset("paper-tracking");
     s.solver.max_steps = 3;
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     w.run_until(10.0);
     QTRY_VERIFY(!w.last_failure().isEmpty());
     QVERIFY(w.last_failure().contains("t = "));
@@ -582,8 +564,7 @@ class WorkbenchTest : public QObject {
   // The branch-rule switch beside latent heat changes what the simulation runs, live, and a
   // preset that names the rule sets the switch.
   void theBranchRuleSwitchAppliesLive() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(20.0);
     QCheckBox* box = w.control_dock()->stress_rule_box();
     QVERIFY(!box->isChecked());
@@ -600,8 +581,7 @@ class WorkbenchTest : public QObject {
   // A change the simulation refuses is no undo step; redo puts an undone change back; the
   // Edit menu names the change.
   void aRefusedChangeDoesNotShiftTheUndoStackAndRedoWorks() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(10.0);
     w.control_dock()->gain_slider("K")->set_value(4.0);
     QTRY_VERIFY(w.scenario().controller["K"] == 4.0);
@@ -630,8 +610,7 @@ class WorkbenchTest : public QObject {
   // for the same size: the same samples through the same renderer.
   void aWholeRunExportIsTheHeadlessFigure() {
     const smarm::Scenario s = smarm::load_preset("paper-hysteresis");
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     w.run_until(s.duration_s);
     QTemporaryDir dir;
     smarm::ui::FigureOptions o;
@@ -663,8 +642,7 @@ class WorkbenchTest : public QObject {
   }
 
   void pinnedRunIsOverlaidWithAGhostArm() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.run_until(30.0);
     const double theta_at_30 = w.history().latest().theta_deg;
     w.pin_overlay();
@@ -682,5 +660,5 @@ class WorkbenchTest : public QObject {
   }
 };
 
-QTEST_MAIN(WorkbenchTest)
+SMARM_WINDOW_TEST_MAIN(WorkbenchTest)
 #include "workbench_test.moc"
