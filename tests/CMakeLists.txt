@@ -1,5 +1,38 @@
 include(GoogleTest)
 
+# Labels: each test has the label of its part (core, cli, session, plots, ui, layers,
+# cluster, packaging), and a test that takes more than about 5 s on a 2-core machine also
+# has the label slow, so that `ctest -LE slow` gives the quick run (under a minute) and
+# plain ctest everything. The label is given where the test is declared: in LABELS for
+# add_test, in SLOW of smarm_window_suite for a window test function, and in SLOW of
+# smarm_gtest_suite for a GoogleTest case.
+
+# smarm_gtest_suite(TARGET LABEL label [SLOW Suite.Case…] [PROPERTIES …]): the cases of a
+# GoogleTest executable as ctests (gtest_discover_tests) with the label, the SLOW ones with
+# the label slow too (set after the discovered tests are read: gtest_discover_tests cannot
+# give a list-valued property). A SLOW name that is no longer a case shows as a failing test,
+# NAME_IS_NOT_A_TEST.
+function(smarm_gtest_suite target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "SLOW;PROPERTIES")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${arg_LABEL} ${arg_PROPERTIES})
+  if(arg_SLOW)
+    set(text "")
+    foreach(name IN LISTS arg_SLOW)
+      string(APPEND text
+        "list(FIND ${target}_TESTS [==[${name}]==] found)\n"
+        "if(found EQUAL -1)\n"
+        "  add_test([==[${name}_IS_NOT_A_TEST]==] [==[${name}_IS_NOT_A_TEST]==])\n"
+        "else()\n"
+        "  set_tests_properties([==[${name}]==] PROPERTIES LABELS [==[${arg_LABEL};slow]==])\n"
+        "endif()\n")
+    endforeach()
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow.cmake "${text}")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+                 ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow.cmake)
+  endif()
+endfunction()
+
 add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
@@ -49,7 +82,9 @@ add_dependencies(smarm_cli_tests smarm)
 if(SMARM_BUILD_GUI)
   target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI_HAS_FIGURES)
 endif()
-gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+# SLOW: a million samples (1000 s at 1 kHz) streamed to a CSV while the memory is watched:
+# 5 s alone, 7 s beside the other tests.
+smarm_gtest_suite(smarm_cli_tests LABEL cli SLOW CliTest.ALongRunStreamsToItsCsvInConstantMemory)
 
 # smarm's commands as functions (app/smarm), and the values of their options.
 add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
@@ -70,7 +105,7 @@ set_tests_properties(layers.includes layers.planted_wrong_way PROPERTIES LABELS 
 add_test(NAME cluster.slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:smarm>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77
+set_tests_properties(cluster.slurm PROPERTIES LABELS "cluster;slow" TIMEOUT 180 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK slurm)
 
 if(SMARM_BUILD_GUI)
@@ -81,6 +116,12 @@ if(SMARM_BUILD_GUI)
                        PROPERTIES LABELS plots ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
+  # Always with Xvfb's -noreset: a server that resets when its last client leaves signals
+  # xvfb-run (SIGUSR1) again, and when that lands while xvfb-run cleans up, dash's trap
+  # loses the status of its rm: xvfb-run then exits 5 ("problem while cleaning up temporary
+  # directory") instead of with the program's status, and leaves its Xvfb running. Only a
+  # program that failed is hit (the status the trap restores is the program's), which
+  # screenshot_test.cmake and record_test.cmake expect of some runs.
   find_program(XVFB_RUN xvfb-run REQUIRED)
   # smarm_window_suite(SUITE TARGET SOURCE [SLOW FUNCTION…]): a QtTest suite of the window,
   # its own executable (with the shared set-ups of ui/window_fixture.hpp), and each of its
@@ -116,6 +157,9 @@ if(SMARM_BUILD_GUI)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/discover_window_tests.cmake
       COMMENT "Listing the test functions of ${target}"
       VERBATIM)
+    # An edit of the script relinks, and so lists again.
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS
+                 ${CMAKE_CURRENT_SOURCE_DIR}/ui/discover_window_tests.cmake)
     # ctest reads the list written at the last build (or says the suite is not built).
     set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake)
     file(WRITE ${include_file}
@@ -136,12 +180,20 @@ if(SMARM_BUILD_GUI)
   target_link_libraries(smarm_session_tests PRIVATE smarm_session smarm_warnings GTest::gtest_main)
   gtest_discover_tests(smarm_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
 
-  smarm_window_suite(workbench smarm_ui_tests ui/workbench_test.cpp)
-  smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
-  smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
+  # SLOW (the times beside the other tests, ctest -j2): 660 000 samples at 1 kHz run, thinned,
+  # checked against the core's and exported (8 s), the same for two controllers in Compare
+  # mode (11 s); each built-in lesson clicked through to its end (13 s); four recordings of
+  # each part from the window (8 s).
+  smarm_window_suite(workbench smarm_ui_tests ui/workbench_test.cpp
+                     SLOW aLongRunKeepsItsExtremesAndExportsOnlyWholeSamples)
+  smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp
+                     SLOW aLongCompareRunExportsRowsOfOneTime)
+  smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp
+                     SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
-  smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp)
+  smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
+                     SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
 
   # The headless screenshot of the README: it must be a real picture of the window.
@@ -157,20 +209,20 @@ if(SMARM_BUILD_GUI)
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
                    -DFFPROBE=${FFPROBE} -DFFMPEG=${FFMPEG} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/record-test
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/record_test.cmake)
-  set_tests_properties(ui.record PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+  set_tests_properties(ui.record PROPERTIES LABELS "ui;slow" TIMEOUT 300 RESOURCE_LOCK xvfb)
 
   # A signal during --record or --screenshot leaves the old file and no temporary.
   add_test(NAME ui.signals
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/signal_test.sh $<TARGET_FILE:smarm-workbench>
                    ${XVFB_RUN} ${CMAKE_CURRENT_BINARY_DIR}/signal-test)
-  set_tests_properties(ui.signals PROPERTIES LABELS ui TIMEOUT 180 RESOURCE_LOCK xvfb)
+  set_tests_properties(ui.signals PROPERTIES LABELS "ui;slow" TIMEOUT 180 RESOURCE_LOCK xvfb)
 
   # The Debian package: built, unpacked and run; installed with apt, run and purged.
   foreach(mode unpack apt)
     add_test(NAME packaging.deb_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR}
                      ${mode} ${XVFB_RUN})
-    set_tests_properties(packaging.deb_${mode} PROPERTIES LABELS packaging TIMEOUT 300
+    set_tests_properties(packaging.deb_${mode} PROPERTIES LABELS "packaging;slow" TIMEOUT 300
                          SKIP_RETURN_CODE 77 RESOURCE_LOCK "xvfb;dpkg")
   endforeach()
 endif()

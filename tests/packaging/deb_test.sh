@@ -33,7 +33,7 @@ check_programs() {
   "$bin/smarm" run --preset step --duration 5 --png "$work/figure.png" > /dev/null ||
     fail "smarm run --png: the figure plug-in was not found beside the installed smarm"
   is_png "$work/figure.png"
-  "$xvfb" -a -s "-screen 0 1600x1000x24" "$bin/smarm-workbench" --preset step \
+  "$xvfb" -a -s "-noreset -screen 0 1600x1000x24" "$bin/smarm-workbench" --preset step \
     --screenshot "$work/window.png" --at 5 2> "$work/workbench.err" ||
     { cat "$work/workbench.err"; fail "smarm-workbench --screenshot"; }
   is_png "$work/window.png"

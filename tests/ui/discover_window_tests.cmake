@@ -1,6 +1,7 @@
 # Lists the test functions of a window suite (a QtTest executable) and writes a ctest file
 # with one test per function, each run alone under its own X server:
-#   xvfb-run -n SERVER -a -s "-screen 0 …" EXECUTABLE FUNCTION
+#   xvfb-run -n SERVER -a -s "-noreset -screen 0 …" EXECUTABLE FUNCTION
+# (-noreset: tests/CMakeLists.txt says why).
 # Run after the executable is built (smarm_window_suite in tests/CMakeLists.txt), so a new
 # test function becomes a ctest of its own at the next build, with no CMake edit.
 #
@@ -77,7 +78,7 @@ foreach(name IN LISTS functions)
   endif()
   string(APPEND text
     "add_test([==[${PREFIX}${name}]==] [==[${XVFB_RUN}]==] -n ${server} -a "
-    "-s [==[-screen 0 ${SCREEN}]==] [==[${TEST_EXECUTABLE}]==] [==[${name}]==])\n"
+    "-s [==[-noreset -screen 0 ${SCREEN}]==] [==[${TEST_EXECUTABLE}]==] [==[${name}]==])\n"
     "set_tests_properties([==[${PREFIX}${name}]==] PROPERTIES LABELS [==[${test_labels}]==] "
     "TIMEOUT ${TIMEOUT} WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==] "
     "SKIP_REGULAR_EXPRESSION [==[SKIP   : ]==])\n")

@@ -3,7 +3,7 @@
 # and 10 fps is 30 frames), the size, and that the picture moves. Then the refusals: an
 # unknown format, --to before --from, a missing folder, a run that fails; none leaves a file
 # or a temporary.
-set(xvfb ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+set(xvfb ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24")
 file(REMOVE_RECURSE ${DIR})
 file(MAKE_DIRECTORY ${DIR})
 

@@ -2,7 +2,7 @@
 # window's size with a non-trivial picture in it.
 file(REMOVE ${OUT})
 execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
+  COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
           --screenshot ${OUT} --at 90
   RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
@@ -36,14 +36,14 @@ set(failing ${dir}/failing-scenario.json)
 file(WRITE ${failing} "{\"solver\": {\"max_steps\": 3}, \"reference\": {\"type\": \"sine\", \"offset_deg\": 30, \"amplitude_deg\": 15}}")
 file(REMOVE ${OUT})
 execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${WORKBENCH} ${failing}
+  COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} ${failing}
           --screenshot ${OUT} --at 30
   RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 3 OR EXISTS ${OUT})
   message(FATAL_ERROR "a failed run's screenshot: exit ${status} (want 3), file written: ${err}")
 endif()
 # Numbers out of range are refused by name, before any window opens.
-execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${WORKBENCH} --quit-after 1e10
+execute_process(COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --quit-after 1e10
                 RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 2 OR NOT err MATCHES "--quit-after 1e10")
   message(FATAL_ERROR "--quit-after 1e10: exit ${status}: ${err}")

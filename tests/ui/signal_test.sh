@@ -22,7 +22,7 @@ for sig in TERM INT HUP; do
     fi
     name="$(basename "$out")"
     printf 'the old file\n' > "$out"
-    "$xvfb_run" -a -s "-screen 0 1600x1000x24" "$workbench" --preset paper-tracking "${args[@]}" \
+    "$xvfb_run" -a -s "-noreset -screen 0 1600x1000x24" "$workbench" --preset paper-tracking "${args[@]}" \
       2> "$dir/stderr-$sig-$mode" &
     runner=$!
     temporary=""
