@@ -73,7 +73,7 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
-gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+smarm_gtest_suite(smarm_core_tests LABEL core)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
@@ -89,7 +89,7 @@ smarm_gtest_suite(smarm_cli_tests LABEL cli SLOW CliTest.ALongRunStreamsToItsCsv
 # smarm's commands as functions (app/smarm), and the values of their options.
 add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
 target_link_libraries(smarm_command_tests PRIVATE smarm_commands smarm_warnings GTest::gtest_main)
-gtest_discover_tests(smarm_command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+smarm_gtest_suite(smarm_command_tests LABEL cli)
 
 # The layers (cmake/Layers.cmake): every include follows them, and the check refuses a
 # planted wrong-way include.
@@ -112,8 +112,7 @@ if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
   add_executable(smarm_plots_tests ui/history_series_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
-  gtest_discover_tests(smarm_plots_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS plots ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
   # Always with Xvfb's -noreset: a server that resets when its last client leaves signals
@@ -173,12 +172,18 @@ if(SMARM_BUILD_GUI)
   # Undo over every scenario field: QObjects without a window, so no X server.
   add_executable(smarm_settings_undo_tests ui/settings_undo_test.cpp)
   target_link_libraries(smarm_settings_undo_tests PRIVATE smarm_session smarm_warnings GTest::gtest)
-  gtest_discover_tests(smarm_settings_undo_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  smarm_gtest_suite(smarm_settings_undo_tests LABEL ui
+                    PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  # The lesson files are all in the window's resources, as they are on disk: no window.
+  add_executable(smarm_resources_tests ui/bundled_lessons_test.cpp)
+  target_link_libraries(smarm_resources_tests PRIVATE smarm_ui smarm_warnings GTest::gtest_main)
+  target_compile_definitions(smarm_resources_tests PRIVATE
+    SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
+  smarm_gtest_suite(smarm_resources_tests LABEL ui PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
   # The parts of a session that need no window (and no X server).
   add_executable(smarm_session_tests ui/change_log_test.cpp)
   target_link_libraries(smarm_session_tests PRIVATE smarm_session smarm_warnings GTest::gtest_main)
-  gtest_discover_tests(smarm_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
+  smarm_gtest_suite(smarm_session_tests LABEL session)
 
   # SLOW (the times beside the other tests, ctest -j2): 660 000 samples at 1 kHz run, thinned,
   # checked against the core's and exported (8 s), the same for two controllers in Compare
