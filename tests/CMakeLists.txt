@@ -187,10 +187,12 @@ if(SMARM_BUILD_GUI)
 
   # SLOW (the times beside the other tests, ctest -j2): 660 000 samples at 1 kHz run, thinned,
   # checked against the core's and exported (8 s), the same for two controllers in Compare
-  # mode (11 s); each built-in lesson clicked through to its end (13 s); four recordings of
-  # each part from the window (8 s).
+  # mode (11 s); sixteen resets of a running window, each waited out (5 s); each built-in
+  # lesson clicked through to its end (13 s); four recordings of each part from the window
+  # (8 s).
   smarm_window_suite(workbench smarm_ui_tests ui/workbench_test.cpp
-                     SLOW aLongRunKeepsItsExtremesAndExportsOnlyWholeSamples)
+                     SLOW aLongRunKeepsItsExtremesAndExportsOnlyWholeSamples
+                          resetWhileRunningKeepsTheNewRunsFirstSamples)
   smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp
                      SLOW aLongCompareRunExportsRowsOfOneTime)
   smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp
