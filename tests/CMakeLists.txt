@@ -130,10 +130,13 @@ if(SMARM_BUILD_GUI)
   # ui/discover_window_tests.cmake), so a new one needs no edit here. SLOW names the
   # functions that take more than about 5 s (label slow: ctest -LE slow leaves them out);
   # a name that is not a function fails the build.
-  # In parallel (ctest -j): each test starts looking for a free display at a number of its
-  # own (xvfb-run -n N -a, N = 1000 + 100 × the suite's place + the function's), so two
-  # tests started at once do not race for one display; xvfb-run -a still steps over a
-  # display in use, and retries when its server could not take one.
+  # They run in parallel (ctest -j2: the 69 take 55 s, against 95 s one at a time): each
+  # starts looking for a free display at a number of its own (xvfb-run -n N -a, N = 1000 +
+  # 100 × the suite's place + the function's), so two started at once do not try the same
+  # one (xvfb-run -a still steps over a display in use, and retries when its server could
+  # not take one); and each process keeps its settings in a folder of its own
+  # (SMARM_WINDOW_TEST_MAIN), so that one test's presentation or Run past the end does not
+  # reach another's window.
   add_library(smarm_window_fixture STATIC ui/window_fixture.cpp)
   target_link_libraries(smarm_window_fixture PUBLIC smarm_ui Qt5::Test PRIVATE smarm_warnings)
   set_property(GLOBAL PROPERTY SMARM_WINDOW_SUITES 0)
