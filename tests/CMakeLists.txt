@@ -1,5 +1,38 @@
 include(GoogleTest)
 
+# Labels: each test has the label of its part (core, cli, session, plots, ui, layers,
+# cluster, packaging), and a test that takes more than about 5 s on a 2-core machine also
+# has the label slow, so that `ctest -LE slow` gives the quick run (under a minute) and
+# plain ctest everything. The label is given where the test is declared: in LABELS for
+# add_test, in SLOW of smarm_window_suite for a window test function, and in SLOW of
+# smarm_gtest_suite for a GoogleTest case.
+
+# smarm_gtest_suite(TARGET LABEL label [SLOW Suite.Case…] [PROPERTIES …]): the cases of a
+# GoogleTest executable as ctests (gtest_discover_tests) with the label, the SLOW ones with
+# the label slow too (set after the discovered tests are read: gtest_discover_tests cannot
+# give a list-valued property). A SLOW name that is no longer a case shows as a failing test,
+# NAME_IS_NOT_A_TEST.
+function(smarm_gtest_suite target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABEL" "SLOW;PROPERTIES")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${arg_LABEL} ${arg_PROPERTIES})
+  if(arg_SLOW)
+    set(text "")
+    foreach(name IN LISTS arg_SLOW)
+      string(APPEND text
+        "list(FIND ${target}_TESTS [==[${name}]==] found)\n"
+        "if(found EQUAL -1)\n"
+        "  add_test([==[${name}_IS_NOT_A_TEST]==] [==[${name}_IS_NOT_A_TEST]==])\n"
+        "else()\n"
+        "  set_tests_properties([==[${name}]==] PROPERTIES LABELS [==[${arg_LABEL};slow]==])\n"
+        "endif()\n")
+    endforeach()
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow.cmake "${text}")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+                 ${CMAKE_CURRENT_BINARY_DIR}/${target}_slow.cmake)
+  endif()
+endfunction()
+
 add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
@@ -40,7 +73,7 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
-gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+smarm_gtest_suite(smarm_core_tests LABEL core)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
@@ -49,12 +82,14 @@ add_dependencies(smarm_cli_tests smarm)
 if(SMARM_BUILD_GUI)
   target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI_HAS_FIGURES)
 endif()
-gtest_discover_tests(smarm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+# SLOW: a million samples (1000 s at 1 kHz) streamed to a CSV while the memory is watched:
+# 5 s alone, 7 s beside the other tests.
+smarm_gtest_suite(smarm_cli_tests LABEL cli SLOW CliTest.ALongRunStreamsToItsCsvInConstantMemory)
 
 # smarm's commands as functions (app/smarm), and the values of their options.
 add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
 target_link_libraries(smarm_command_tests PRIVATE smarm_commands smarm_warnings GTest::gtest_main)
-gtest_discover_tests(smarm_command_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+smarm_gtest_suite(smarm_command_tests LABEL cli)
 
 # The layers (cmake/Layers.cmake): every include follows them, and the check refuses a
 # planted wrong-way include.
@@ -70,45 +105,106 @@ set_tests_properties(layers.includes layers.planted_wrong_way PROPERTIES LABELS 
 add_test(NAME cluster.slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:smarm>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77
+set_tests_properties(cluster.slurm PROPERTIES LABELS "cluster;slow" TIMEOUT 180 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK slurm)
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
   add_executable(smarm_plots_tests ui/history_series_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
-  gtest_discover_tests(smarm_plots_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS plots ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
   # The window needs an X server for OpenGL; xvfb-run starts one (Mesa renders in software).
+  # Always with Xvfb's -noreset: a server that resets when its last client leaves signals
+  # xvfb-run (SIGUSR1) again, and when that lands while xvfb-run cleans up, dash's trap
+  # loses the status of its rm: xvfb-run then exits 5 ("problem while cleaning up temporary
+  # directory") instead of with the program's status, and leaves its Xvfb running. Only a
+  # program that failed is hit (the status the trap restores is the program's), which
+  # screenshot_test.cmake and record_test.cmake expect of some runs.
   find_program(XVFB_RUN xvfb-run REQUIRED)
-  # A QtTest suite of the window: its own executable, run under its own X server. xvfb-run -a
-  # can pick the same display number when two start at once: one at a time.
-  function(smarm_ui_test name target source)
+  # smarm_window_suite(SUITE TARGET SOURCE [SLOW FUNCTION…]): a QtTest suite of the window,
+  # its own executable (with the shared set-ups of ui/window_fixture.hpp), and each of its
+  # test functions a ctest of its own, ui.SUITE.FUNCTION, run alone under its own X server:
+  #   ctest -R 'ui\.workbench\.resetRestoresTheInitialState$'
+  # The functions are listed after each build (QtTest's -functions, offscreen, by
+  # ui/discover_window_tests.cmake), so a new one needs no edit here. SLOW names the
+  # functions that take more than about 5 s (label slow: ctest -LE slow leaves them out);
+  # a name that is not a function fails the build.
+  # They run in parallel (ctest -j2: the 69 take 55 s, against 95 s one at a time): each
+  # starts looking for a free display at a number of its own (xvfb-run -n N -a, N = 1000 +
+  # 100 × the suite's place + the function's), so two started at once do not try the same
+  # one (xvfb-run -a still steps over a display in use, and retries when its server could
+  # not take one); and each process keeps its settings in a folder of its own
+  # (SMARM_WINDOW_TEST_MAIN), so that one test's presentation or Run past the end does not
+  # reach another's window.
+  add_library(smarm_window_fixture STATIC ui/window_fixture.cpp)
+  target_link_libraries(smarm_window_fixture PUBLIC smarm_ui Qt5::Test PRIVATE smarm_warnings)
+  set_property(GLOBAL PROPERTY SMARM_WINDOW_SUITES 0)
+  function(smarm_window_suite suite target source)
+    cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "SLOW")
     add_executable(${target} ${source})
     set_target_properties(${target} PROPERTIES AUTOMOC ON)
-    target_link_libraries(${target} PRIVATE smarm_ui smarm_warnings Qt5::Test)
-    add_test(NAME ${name}
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:${target}>)
-    set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+    target_link_libraries(${target} PRIVATE smarm_window_fixture smarm_warnings)
+    get_property(place GLOBAL PROPERTY SMARM_WINDOW_SUITES)
+    math(EXPR next "${place} + 1")
+    set_property(GLOBAL PROPERTY SMARM_WINDOW_SUITES ${next})
+    math(EXPR server_base "1000 + 100 * ${place}")
+    set(ctest_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake)
+    string(REPLACE ";" "," slow "${arg_SLOW}")
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:${target}>
+              -DCTEST_FILE=${ctest_file} -DPREFIX=ui.${suite}. -DXVFB_RUN=${XVFB_RUN}
+              -DSCREEN=1600x1000x24 -DSERVER_BASE=${server_base} -DLABELS=ui -DSLOW=${slow}
+              -DTIMEOUT=180 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/discover_window_tests.cmake
+      COMMENT "Listing the test functions of ${target}"
+      VERBATIM)
+    # An edit of the script relinks, and so lists again.
+    set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS
+                 ${CMAKE_CURRENT_SOURCE_DIR}/ui/discover_window_tests.cmake)
+    # ctest reads the list written at the last build (or says the suite is not built).
+    set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake)
+    file(WRITE ${include_file}
+         "if(EXISTS \"${ctest_file}\")\n"
+         "  include(\"${ctest_file}\")\n"
+         "else()\n"
+         "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
   endfunction()
   # Undo over every scenario field: QObjects without a window, so no X server.
   add_executable(smarm_settings_undo_tests ui/settings_undo_test.cpp)
   target_link_libraries(smarm_settings_undo_tests PRIVATE smarm_session smarm_warnings GTest::gtest)
-  gtest_discover_tests(smarm_settings_undo_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ui ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  smarm_gtest_suite(smarm_settings_undo_tests LABEL ui
+                    PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  # The lesson files are all in the window's resources, as they are on disk: no window.
+  add_executable(smarm_resources_tests ui/bundled_lessons_test.cpp)
+  target_link_libraries(smarm_resources_tests PRIVATE smarm_ui smarm_warnings GTest::gtest_main)
+  target_compile_definitions(smarm_resources_tests PRIVATE
+    SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
+  smarm_gtest_suite(smarm_resources_tests LABEL ui PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
   # The parts of a session that need no window (and no X server).
   add_executable(smarm_session_tests ui/change_log_test.cpp)
   target_link_libraries(smarm_session_tests PRIVATE smarm_session smarm_warnings GTest::gtest_main)
-  gtest_discover_tests(smarm_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
+  smarm_gtest_suite(smarm_session_tests LABEL session)
 
-  smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
-  smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
-  smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
-  smarm_ui_test(ui.controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
-  smarm_ui_test(ui.presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
+  # SLOW (the times beside the other tests, ctest -j2): 660 000 samples at 1 kHz run, thinned,
+  # checked against the core's and exported (8 s), the same for two controllers in Compare
+  # mode (11 s); sixteen resets of a running window, each waited out (5 s); each built-in
+  # lesson clicked through to its end (13 s); four recordings of each part from the window
+  # (8 s).
+  smarm_window_suite(workbench smarm_ui_tests ui/workbench_test.cpp
+                     SLOW aLongRunKeepsItsExtremesAndExportsOnlyWholeSamples
+                          resetWhileRunningKeepsTheNewRunsFirstSamples)
+  smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp
+                     SLOW aLongCompareRunExportsRowsOfOneTime)
+  smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp
+                     SLOW everyBuiltInLessonRunsToItsEnd)
+  smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
+  smarm_window_suite(presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
-  smarm_ui_test(ui.recording smarm_ui_recording_tests ui/recording_test.cpp)
+  smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
+                     SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
 
   # The headless screenshot of the README: it must be a real picture of the window.
@@ -124,20 +220,20 @@ if(SMARM_BUILD_GUI)
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
                    -DFFPROBE=${FFPROBE} -DFFMPEG=${FFMPEG} -DDIR=${CMAKE_CURRENT_BINARY_DIR}/record-test
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/ui/record_test.cmake)
-  set_tests_properties(ui.record PROPERTIES LABELS ui TIMEOUT 300 RESOURCE_LOCK xvfb)
+  set_tests_properties(ui.record PROPERTIES LABELS "ui;slow" TIMEOUT 300 RESOURCE_LOCK xvfb)
 
   # A signal during --record or --screenshot leaves the old file and no temporary.
   add_test(NAME ui.signals
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ui/signal_test.sh $<TARGET_FILE:smarm-workbench>
                    ${XVFB_RUN} ${CMAKE_CURRENT_BINARY_DIR}/signal-test)
-  set_tests_properties(ui.signals PROPERTIES LABELS ui TIMEOUT 180 RESOURCE_LOCK xvfb)
+  set_tests_properties(ui.signals PROPERTIES LABELS "ui;slow" TIMEOUT 180 RESOURCE_LOCK xvfb)
 
   # The Debian package: built, unpacked and run; installed with apt, run and purged.
   foreach(mode unpack apt)
     add_test(NAME packaging.deb_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR}
                      ${mode} ${XVFB_RUN})
-    set_tests_properties(packaging.deb_${mode} PROPERTIES LABELS packaging TIMEOUT 300
+    set_tests_properties(packaging.deb_${mode} PROPERTIES LABELS "packaging;slow" TIMEOUT 300
                          SKIP_RETURN_CODE 77 RESOURCE_LOCK "xvfb;dpkg")
   endforeach()
 endif()

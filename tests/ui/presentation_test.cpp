@@ -12,11 +12,13 @@
 
 #include "core/control/controller_registry.hpp"
 #include "core/scenario/presets.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/signal_editor.hpp"
 #include "ui/window/main_window.hpp"
 
+using smarm::test::TestWindow;
 using smarm::ui::MainWindow;
 
 namespace {
@@ -44,7 +46,7 @@ class PresentationTest : public QObject {
 
  private slots:
   void theShortcutListHasEveryShortcutOfEveryMenuAndSubmenu() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    TestWindow w("paper-tracking", {.shown = false});
     QList<QAction*> actions;
     for (QAction* m : w.menuBar()->actions())
       if (m->menu()) collect_shortcuts(*m->menu(), actions);
@@ -61,7 +63,7 @@ class PresentationTest : public QObject {
   }
 
   void theSpeedSliderSetsExactFactors() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    TestWindow w("paper-tracking", {.shown = false});
     QSlider* s = speed_slider(w);
     QVERIFY(s);
     const std::vector<double> expected = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100};
@@ -81,8 +83,7 @@ class PresentationTest : public QObject {
   void aRestartClearsTheLineThatTheRunReachedItsEnd() {
     smarm::Scenario s = smarm::load_preset("step");
     s.duration_s = 1.0;
-    MainWindow w(s, false);
-    w.show();
+    TestWindow w(s);
     w.set_speed(100.0);
     w.set_running(true);
     QTRY_VERIFY_WITH_TIMEOUT(w.statusBar()->currentMessage().contains("reached its duration"),
@@ -97,8 +98,7 @@ class PresentationTest : public QObject {
 
   // After a scenario with a step reference, one without any shows none, not the step.
   void aScenarioWithoutAReferenceShowsNoneNotThePreviousOne() {
-    MainWindow w(smarm::load_preset("step"), false);
-    w.show();
+    TestWindow w("step");
     const smarm::SignalSpec before = w.control_dock()->reference_editor()->spec();
     QCOMPARE(before.type, smarm::SignalType::step);
     const int restarts = w.restarts();
@@ -118,10 +118,8 @@ class PresentationTest : public QObject {
   // The θ_d ghost is translucent orange, as θ_d is everywhere else (it rendered tan: shaded,
   // and its alpha blended into the framebuffer's), and the view stays opaque under it.
   void theTargetGhostIsTranslucentOrange() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.resize(1280, 720);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
     w.run_until(45.0);  // θ 26°, θ_d 15°: the ghost apart from the link
     QTest::qWait(300);
     const QImage view = w.arm_view()->grabFramebuffer();
@@ -140,8 +138,7 @@ class PresentationTest : public QObject {
   }
 
   void aHeadlessRecordingShowsARunningWorkbench() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     w.show_as_running(5.0);
     w.run_until(2.0);
     QApplication::processEvents();
@@ -157,5 +154,5 @@ class PresentationTest : public QObject {
   }
 };
 
-QTEST_MAIN(PresentationTest)
+SMARM_WINDOW_TEST_MAIN(PresentationTest)
 #include "presentation_test.moc"
