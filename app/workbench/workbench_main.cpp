@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
     std::fprintf(
         stderr,
         "smarm-workbench: error: no display (DISPLAY is not set); on a machine without one, "
-        "run it under xvfb-run -a -s '-screen 0 1600x1000x24'\n");
+        "run it under xvfb-run -a -s '-noreset -screen 0 1600x1000x24'\n");
     return 2;
   }
   // Debian's OpenSceneGraph is built for the compatibility profile: keep Qt's default format.

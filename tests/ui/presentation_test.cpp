@@ -8,11 +8,14 @@
 #include <QMenuBar>
 #include <QSlider>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QtTest/QtTest>
 
 #include "core/control/controller_registry.hpp"
 #include "core/scenario/presets.hpp"
+#include "core/sim/metrics.hpp"
 #include "tests/ui/window_fixture.hpp"
+#include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/signal_editor.hpp"
@@ -135,6 +138,26 @@ class PresentationTest : public QObject {
     }
     QCOMPARE(translucent, 0);
     QVERIFY2(orange > 1500, qPrintable(QString("%1 orange pixels").arg(orange)));
+  }
+
+  // The Compare tab's rows are kMetrics' rows marked for it, labelled, in their order: a new
+  // metric reaches the tab as it reaches every other table (docs/architecture.md).
+  void theCompareTabShowsTheMetricsOfKMetrics() {
+    TestWindow w("compare-step");
+    w.set_comparison({smarm::default_controller_settings("pid")});
+    QTRY_VERIFY(w.comparing());
+    QTableWidget* table = w.compare_dock()->metrics_table();
+    int row = 0;
+    for (const smarm::MetricInfo& m : smarm::kMetrics) {
+      if (!m.compared) continue;
+      QVERIFY2(row < table->rowCount(), "the table has fewer rows than kMetrics");
+      const QString header = table->verticalHeaderItem(row)->text();
+      QVERIFY2(header.startsWith(QString::fromUtf8(m.label.data(), int(m.label.size()))),
+               qPrintable(header));
+      ++row;
+    }
+    QCOMPARE(table->rowCount(), row);
+    QVERIFY(row >= 10);
   }
 
   void aHeadlessRecordingShowsARunningWorkbench() {
