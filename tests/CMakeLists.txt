@@ -110,7 +110,7 @@ set_tests_properties(cluster.slurm PROPERTIES LABELS "cluster;slow" TIMEOUT 180 
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
-  add_executable(smarm_plots_tests ui/history_series_test.cpp)
+  add_executable(smarm_plots_tests ui/history_series_test.cpp ui/pop_out_geometry_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
   smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 

@@ -18,6 +18,7 @@
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/signal_editor.hpp"
 #include "ui/window/main_window.hpp"
 
@@ -158,6 +159,32 @@ class PresentationTest : public QObject {
     }
     QCOMPARE(table->rowCount(), row);
     QVERIFY(row >= 10);
+  }
+
+  // A long status line stops where the readouts begin ("Run past thet = 240.00 s" at 720p),
+  // cut with "…", its whole text in the tooltip; at 200 % text too.
+  void aLongStatusLineNeverRunsUnderTheReadouts() {
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
+    for (const double scale : {1.0, 2.0}) {
+      w.set_presentation("both", scale);
+      QApplication::processEvents();
+      const QString long_line =
+          "The run has reached its duration, 240 s: Reset to run it again, or tick Simulation ▸ "
+          "Run past the end";
+      w.statusBar()->showMessage(long_line);
+      auto* bar = qobject_cast<smarm::ui::ElidingStatusBar*>(w.statusBar());
+      QVERIFY(bar);
+      int readouts_left = bar->width();
+      for (QLabel* l : bar->findChildren<QLabel*>())
+        if (l->isVisible()) readouts_left = std::min(readouts_left, l->x());
+      const QString shown = bar->shown_message();
+      QVERIFY2(shown.endsWith(QChar(0x2026)), qPrintable(shown));
+      QVERIFY(bar->message_rect().right() < readouts_left);
+      QVERIFY(bar->fontMetrics().horizontalAdvance(shown) <= bar->message_rect().width());
+      QCOMPARE(bar->toolTip(), long_line);
+      QCOMPARE(w.statusBar()->currentMessage(), long_line);  // what tests and code read
+    }
   }
 
   void aHeadlessRecordingShowsARunningWorkbench() {

@@ -1,10 +1,22 @@
 #include "ui/plots/pop_out_window.hpp"
 
 #include <QBoxLayout>
+#include <QGuiApplication>
+#include <QRect>
+#include <QScreen>
 #include <QSplitter>
 #include <QVBoxLayout>
 
 namespace smarm::ui {
+
+QRect pop_out_geometry(QSize content, const QRect& available) {
+  const QSize wanted(std::max(640, content.width() * 2), std::max(420, content.height() * 2));
+  const QSize room(available.width() * 9 / 10, available.height() * 9 / 10);
+  const QSize size = wanted.boundedTo(room);
+  QRect r(QPoint(0, 0), size);
+  r.moveCenter(available.center());
+  return r;
+}
 
 PopOutWindow::PopOutWindow(QWidget* content, const QString& title)
     : QWidget(nullptr, Qt::Window), content_(content), home_(content->parentWidget()) {
@@ -21,8 +33,10 @@ PopOutWindow::PopOutWindow(QWidget* content, const QString& title)
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(content);
   content->show();
-  // Twice as large as it was, within reason: the point of popping it out.
-  resize(std::max(640, size.width() * 2), std::max(420, size.height() * 2));
+  // Twice as large as it was, within the screen it was on.
+  const QScreen* screen = content->screen() ? content->screen() : QGuiApplication::primaryScreen();
+  setGeometry(
+      pop_out_geometry(size, screen ? screen->availableGeometry() : QRect(0, 0, 1280, 720)));
 }
 
 PopOutWindow::~PopOutWindow() {

@@ -5,7 +5,14 @@
 #include <QPointer>
 #include <QWidget>
 
+class QRect;
+
 namespace smarm::ui {
+
+/// Where a popped-out plot's window goes: twice the plot's size (at least 640×420, the point
+/// of popping it out), within 90 % of the screen's available area `available` (a projector's
+/// 1280×720 included), centred on it.
+QRect pop_out_geometry(QSize content, const QRect& available);
 
 class PopOutWindow : public QWidget {
   Q_OBJECT

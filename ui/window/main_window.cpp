@@ -20,6 +20,7 @@
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/compare_view.hpp"
 #include "ui/window/error_box.hpp"
@@ -52,6 +53,7 @@ ArmState arm_state_of(const Sample& s) {
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
     : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
   base_point_size_ = QApplication::font().pointSizeF();
+  setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
