@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QSlider>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -184,6 +185,28 @@ class PresentationTest : public QObject {
       QVERIFY(bar->fontMetrics().horizontalAdvance(shown) <= bar->message_rect().width());
       QCOMPARE(bar->toolTip(), long_line);
       QCOMPARE(w.statusBar()->currentMessage(), long_line);  // what tests and code read
+    }
+  }
+
+  // The 3D view's banners wrap instead of cutting their text ("…the controller a…" at 720p),
+  // stay inside the view, and repeat their text in a tooltip.
+  void theBannersWrapInsteadOfCuttingTheirText() {
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
+    w.run_until(45.0);  // saturated at 0 V, the controller asking for less
+    for (const double scale : {1.0, 2.0}) {
+      w.set_presentation("both", scale);
+      QTest::qWait(200);
+      (void)w.arm_view()->grabFramebuffer();  // a paint, which lays the banners out
+      const auto& banners = w.arm_view()->banners();
+      QVERIFY(!banners.empty());
+      bool saturated = false;
+      for (const auto& [rect, text] : banners) {
+        QVERIFY2(w.arm_view()->rect().contains(rect), qPrintable(text));
+        saturated = saturated || text.contains(QRegularExpression(
+                                     "^Saturated at 0\\.0 V: the controller asks -?[0-9.]+ V$"));
+      }
+      QVERIFY(saturated);
     }
   }
 

@@ -1,8 +1,10 @@
 #include "ui/scene/arm_view.hpp"
 
 #include <QFontMetrics>
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
@@ -514,26 +516,53 @@ void ArmView::draw_overlay() {
                  .arg(state_.voltage_V, 0, 'f', 1)
                  .arg(state_.command_V, 0, 'f', 1);
   }
-  // One line per warning, stacked from the bottom, each as wide as its text.
+  // One banner per note and warning, stacked from the bottom, each as wide as its text up to
+  // the colour bar, and wrapped onto more lines where it is wider: never cut off.
   QFont wf = font();
   wf.setBold(true);
   wf.setPointSizeF(10.0);
   p.setFont(wf);
-  int y_box = H - 34;
   std::vector<std::pair<QString, QColor>> lines;
   for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
   for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
+  banners_.clear();
+  int banner_bottom = H - 8;
+  const int text_room = std::max(120, W - 70) - 12;  // the text's width in a banner
   for (const auto& [text, colour] : lines) {
-    const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
-    const QRect box(8, y_box, std::min(W - 70, text_w), 26);
+    const QRect text_rect = p.fontMetrics().boundingRect(
+        QRect(0, 0, text_room, 10 * H), static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft, text);
+    const QRect box(8, banner_bottom - text_rect.height() - 8, text_rect.width() + 12,
+                    text_rect.height() + 8);
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
     p.drawRoundedRect(box, 5, 5);
     p.setPen(Qt::white);
-    p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
-               p.fontMetrics().elidedText(text, Qt::ElideRight, box.width() - 10));
-    y_box -= 30;
+    p.drawText(box.adjusted(6, 4, -6, -4),
+               static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft | Qt::AlignVCenter, text);
+    // In the widget's own pixels (the painter is scaled by the text size).
+    banners_.push_back({QRectF(box.x() * text_scale_, box.y() * text_scale_,
+                               box.width() * text_scale_, box.height() * text_scale_)
+                            .toAlignedRect(),
+                        text});
+    banner_bottom = box.top() - 4;
   }
+}
+
+bool ArmView::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip) {
+    // A banner's whole text where the pointer is (also when the view is too small to show it).
+    const QPoint at = static_cast<QHelpEvent*>(e)->pos();
+    for (const auto& [rect, text] : banners_) {
+      if (rect.contains(at)) {
+        QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), text, this, rect);
+        return true;
+      }
+    }
+    QToolTip::hideText();
+    e->ignore();
+    return true;
+  }
+  return QOpenGLWidget::event(e);
 }
 
 QStringList ArmView::warnings() const {

@@ -85,6 +85,9 @@ class ArmView : public QOpenGLWidget {
   bool part_labels() const { return labels_; }
   /// The warnings shown now, top to bottom ("θ_d 95° is beyond the end stop at 85°", …).
   QStringList warnings() const;
+  /// The banners (notes and warnings) as last drawn: where each is, in the widget's pixels,
+  /// and its whole text (a banner wraps rather than cut its text; its tooltip repeats it).
+  const std::vector<std::pair<QRect, QString>>& banners() const { return banners_; }
 
  public slots:
   void reset_view();
@@ -98,6 +101,7 @@ class ArmView : public QOpenGLWidget {
   void mouseMoveEvent(QMouseEvent* e) override;
   void mouseDoubleClickEvent(QMouseEvent* e) override;
   void wheelEvent(QWheelEvent* e) override;
+  bool event(QEvent* e) override;
 
  private:
   void build_scene();
@@ -108,6 +112,7 @@ class ArmView : public QOpenGLWidget {
   std::optional<QPointF> project(const osg::Vec3& world) const;
   bool labels_ = true;
   double text_scale_ = 1.0;
+  std::vector<std::pair<QRect, QString>> banners_;
 
   PlantParameters plant_;
   ArmState state_;
