@@ -248,9 +248,14 @@ AtomicFile::AtomicFile(const std::filesystem::path& target) : target_(target) {
       // The new file gets the old one's permission bits (and owner, where we may), or the
       // usual 0666 less the umask.
       const mode_t mode = exists ? (st.st_mode & 07777) : 0666;
+      // Hidden, and named after the target: as much of its name as leaves room for the 22
+      // characters added within a folder entry's 255 bytes (a name of 234 or more failed).
+      constexpr std::size_t kMaxEntry = 255;
+      constexpr std::size_t kAdded = 22;  // ".", ".", 16 hexadecimal digits, ".tmp"
+      const std::string base = final_.filename().string().substr(0, kMaxEntry - kAdded);
       for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
-        std::string name = ".";  // hidden, and named after the target
-        name.append(final_.filename().string()).append(".").append(random_suffix());
+        std::string name = ".";
+        name.append(base).append(".").append(random_suffix());
         name.append(".tmp");
         temp_ = folder / name;
         // O_EXCL: never an existing file, and never through a link planted at that name.
