@@ -27,6 +27,7 @@ add_executable(smarm_core_tests
   core/simulator_test.cpp
   core/sweep_test.cpp
   core/sweep_plan_test.cpp
+  core/sweep_shard_test.cpp
   core/run_summary_test.cpp
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp
@@ -42,7 +43,7 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp cli/shard_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)
@@ -70,8 +71,14 @@ set_tests_properties(layers.includes layers.planted_wrong_way PROPERTIES LABELS 
 add_test(NAME cluster.slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:smarm>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 180 SKIP_RETURN_CODE 77
+set_tests_properties(cluster.slurm PROPERTIES LABELS cluster TIMEOUT 300 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK slurm)
+# The job script without Slurm: run by bash with the environment of an array's tasks, for
+# the whole array, one task rerun alone, a stepped array and a list.
+add_test(NAME cluster.sbatch_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/sbatch_script_test.sh
+                 $<TARGET_FILE:smarm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.sbatch_script PROPERTIES LABELS cluster TIMEOUT 120)
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
@@ -143,7 +150,7 @@ endif()
 
 # libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.
 if(SMARM_FUZZ)
-  foreach(target scenario override csv_log)
+  foreach(target scenario override csv_log shard)
     add_executable(${target}_fuzz fuzz/${target}_fuzz.cpp fuzz/fuzz_entries.cpp)
     target_link_libraries(${target}_fuzz PRIVATE smarm_core smarm_warnings)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

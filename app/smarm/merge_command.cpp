@@ -8,7 +8,7 @@
 
 #include "app/smarm/exit_status.hpp"
 #include "app/smarm/output_file.hpp"
-#include "core/study/sweep.hpp"
+#include "core/study/sweep_shard.hpp"
 
 namespace smarm::cli {
 

@@ -50,26 +50,39 @@ int parse_jobs(const std::string& text) {
 }
 
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  if (text.empty()) {
+    throw BadInput("--shard \"\": expected K/N (the K-th of N shards) or auto/N, not nothing");
+  }
   if (text == "auto") {
-    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
-    const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
-    const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
-    if (!id || !count) {
-      throw BadInput(
-          "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not in a "
-          "Slurm job array; give --shard K/N)");
+    throw BadInput(
+        "--shard auto: give the number of shards, auto/N (a rerun of some of an array's tasks "
+        "is an array of its own: it cannot tell N)");
+  }
+  if (text.starts_with("auto/")) {
+    std::size_t n = 0;
+    try {
+      n = parse_count("", text.substr(5), 1, 1000000, "");
+    } catch (const BadInput&) {
+      throw BadInput("--shard " + text + ": expected auto/N, N the number of shards (1 … 10^6)");
     }
-    const std::size_t n =
-        parse_count("--shard auto: SLURM_ARRAY_TASK_COUNT", count, 1, 1000000, "a number of tasks");
-    const std::size_t first =
-        min ? parse_count("--shard auto: SLURM_ARRAY_TASK_MIN", min, 0, 10000000, "a task id") : 0;
-    const std::size_t k = parse_count("--shard auto: SLURM_ARRAY_TASK_ID", id, first, first + n - 1,
-                                      "a task id within the array");
-    return {k - first + 1, n};  // the array's tasks in order, whatever its first id
+    // The task's id is the shard's number: whatever part of the array runs (one task rerun,
+    // a stepped array, a list), each task runs the shard it names.
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    if (!id) {
+      throw BadInput("--shard " + text +
+                     ": SLURM_ARRAY_TASK_ID is not set (not in a Slurm job array; give --shard "
+                     "K/N)");
+    }
+    const std::string count = std::to_string(n);
+    const std::size_t k = parse_count(
+        "--shard " + text + ": SLURM_ARRAY_TASK_ID", id, 1, n,
+        "the shard's number, 1 … " + count + " (submit --array=1-" + count + ", or a part of it)");
+    return {k, n};
   }
   const auto slash = text.find('/');
   if (slash == std::string::npos) {
-    throw BadInput("--shard " + text + ": expected K/N (the K-th of N shards, 1 ≤ K ≤ N) or auto");
+    throw BadInput("--shard " + text +
+                   ": expected K/N (the K-th of N shards, 1 ≤ K ≤ N) or auto/N (K from Slurm)");
   }
   try {
     const std::size_t n = parse_count("", text.substr(slash + 1), 1, 1000000, "");

@@ -21,9 +21,10 @@ std::size_t parse_count(const std::string& option, const std::string& text, std:
 /// --jobs: 0 is every core; more than kMaxJobs is capped, with a warning on stderr.
 int parse_jobs(const std::string& text);
 
-/// --shard K/N (the K-th of N, 1 ≤ K ≤ N ≤ 10⁶) as {K, N}, or "auto": from a Slurm job
-/// array's environment (SLURM_ARRAY_TASK_ID, _COUNT and _MIN), its tasks in order whatever
-/// the first id.
+/// --shard K/N (the K-th of N, 1 ≤ K ≤ N ≤ 10⁶) as {K, N}, or "auto/N": K is the Slurm
+/// array task's id (SLURM_ARRAY_TASK_ID, 1 … N), whatever part of the array runs (the
+/// array's count, first id and step say nothing of the split: a rerun of task 17 alone is
+/// an array of one).
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
 
 }  // namespace smarm::cli

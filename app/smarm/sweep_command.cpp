@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
-#include <tuple>
 
 #include <CLI/CLI.hpp>
 
@@ -16,6 +15,7 @@
 #include "core/study/quantile_table.hpp"
 #include "core/study/sweep.hpp"
 #include "core/study/sweep_plan.hpp"
+#include "core/study/sweep_shard.hpp"
 
 namespace smarm::cli {
 
@@ -34,13 +34,13 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& opt) {
       ->type_name("KEY=LAW:…");
   cmd->add_option("--samples", opt.samples, "Monte Carlo draws per grid point")->type_name("N");
   cmd->add_option("--seed", opt.seed,
-                  "Seed of the draws (default 1); a run's draws depend on the seed and its "
-                  "sample number only")
+                  "Seed of the draws (default 1); a run's draws depend on the seed, its "
+                  "sample number and the key only")
       ->type_name("S");
   cmd->add_option("--shard", opt.shard,
-                  "Run the K-th of N contiguous slices of the sweep (auto: from a Slurm job "
-                  "array); smarm merge joins the shards' CSVs")
-      ->type_name("K/N|auto");
+                  "Run the K-th of N contiguous slices of the sweep (auto/N: K is the Slurm "
+                  "job array task's id); smarm merge joins the shards' CSVs")
+      ->type_name("K/N|auto/N");
   add_scenario_changes(*cmd, opt.scenario, "Override a scenario key for every run", "");
   cmd->add_option("--jobs", opt.jobs, "Threads (default 0: all cores; at most 256)")
       ->type_name("N");
@@ -69,7 +69,7 @@ int sweep_command(const SweepOptions& opt) {
   }
   check_sweep_size(plan);
   std::optional<std::pair<std::size_t, std::size_t>> shard;
-  if (!opt.shard.empty()) shard = parse_shard(opt.shard);
+  if (opt.shard) shard = parse_shard(*opt.shard);
   const std::string& from = opt.scenario.metrics_from;
   if (!from.empty() && !(parse_seconds("--metrics-from", from) >= 0.0)) {
     throw BadInput("--metrics-from: must not be negative");
@@ -78,15 +78,19 @@ int sweep_command(const SweepOptions& opt) {
   const double metrics_from_s = metrics_from(opt.scenario, base, !plan.varies("duration_s"));
   OutputFile csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
   Sweep sw(d.doc, d.source, d.base_dir, plan, metrics_from_s);
-  std::size_t first = 0;
-  std::size_t last = sw.size();
-  if (shard) std::tie(first, last) = shard_range(shard->first, shard->second, sw.size());
+  std::optional<ShardHead> head;
+  if (shard) head = shard_head(sw, shard->first, shard->second);
+  const std::size_t first = head ? head->begin : 0;
+  const std::size_t last = head ? head->end : sw.size();
   const int threads =
       static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(jobs), last - first));
-  if (shard) {
+  if (shard && first == last) {
+    std::fprintf(stderr, "sweep: shard %zu/%zu has none of the %zu runs (more shards than runs)\n",
+                 shard->first, shard->second, sw.size());
+  } else if (shard) {
     std::fprintf(stderr, "sweep: shard %zu/%zu, runs %zu … %zu of %zu on %d thread%s\n",
-                 shard->first, shard->second, first, last == 0 ? 0 : last - 1, sw.size(),
-                 std::max(threads, 1), threads == 1 ? "" : "s");
+                 shard->first, shard->second, first, last - 1, sw.size(), threads,
+                 threads == 1 ? "" : "s");
   } else {
     std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
                  threads == 1 ? "" : "s");
@@ -104,11 +108,11 @@ int sweep_command(const SweepOptions& opt) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   die_on_interrupt();
   const SweepTally runs = tally(rows);
-  if (shard) {
-    csv.file->stream() << shard_comment(shard->first, shard->second, first, last, sw.size())
-                       << '\n';
+  if (head) {
+    write_shard_csv(csv.file->stream(), shard_file(sw, rows, *head));
+  } else {
+    write_sweep_csv(csv.file->stream(), sw, rows);
   }
-  write_sweep_csv(csv.file->stream(), sw, rows);
   commit(csv);
   const bool to_file = !csv.file->is_standard_output();
   if (!plan.sampled.empty()) {
@@ -119,7 +123,7 @@ int sweep_command(const SweepOptions& opt) {
   if (stop_flag().load()) {
     if (progress.tty()) std::fprintf(stderr, "\n");
     std::fprintf(stderr, "sweep: interrupted; kept the %zu of %zu runs that finished\n",
-                 runs.finished, rows.size());
+                 runs.finished, last - first);
     return kExitInterrupted;
   }
   std::fprintf(stderr, "sweep: %zu runs, %zu failed, %.1f s (%.0f runs/s)%s%s\n", runs.finished,

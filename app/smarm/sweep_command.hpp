@@ -22,7 +22,7 @@ struct SweepOptions {
   std::vector<std::string> sampled;  ///< --sample KEY=LAW:…
   std::string samples;               ///< --samples N
   std::string seed = "1";
-  std::string shard;  ///< K/N or auto; empty: the whole sweep
+  std::optional<std::string> shard;  ///< K/N or auto/N; none: the whole sweep
   std::string jobs = "0";
   std::optional<std::string> csv;  ///< Empty: standard output.
 };

@@ -4,18 +4,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
 #include <thread>
 
-#include "core/base/file_io.hpp"
 #include "core/base/text.hpp"
+#include "core/io/csv.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/ode_system.hpp"
 #include "core/study/run_summary.hpp"
+#include "core/study/sweep_identity.hpp"
 
 namespace smarm {
 namespace {
@@ -26,12 +26,13 @@ std::string exact(double v) {
   return buf;
 }
 
+// One line, whatever the text: a line break (LF or CR) becomes a space.
 std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string quoted = "\"";
   for (char c : text) {
     if (c == '"') quoted += '"';
-    quoted += c == '\n' ? ' ' : c;
+    quoted += c == '\n' || c == '\r' ? ' ' : c;
   }
   return quoted + "\"";
 }
@@ -54,6 +55,12 @@ Sweep::Sweep(nlohmann::json base, std::string source, std::filesystem::path base
   for (std::size_t i = 0; i < rows_.size(); ++i) rows_[i].grid_values = plan_.values(i);
 }
 
+std::uint64_t Sweep::identity() const {
+  // The scenario as every run reads it before its own values: defaults included, tables
+  // inline.
+  return sweep_identity(scenario_from_json(base_, source_, base_dir_), plan_, metrics_from_s_);
+}
+
 std::vector<std::string> Sweep::keys() const {
   std::vector<std::string> out;
   for (const auto& a : plan_.grid) out.push_back(a.key);
@@ -68,6 +75,9 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
     nlohmann::json doc = base_;
     const std::vector<std::string> columns = keys();
     for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (!std::isfinite(row.grid_values[k])) {
+        throw ScenarioError(source_, columns[k], "the sweep's value is not a finite number");
+      }
       apply_override(doc, columns[k] + "=" + exact(row.grid_values[k]));
     }
     const Scenario scenario = scenario_from_json(doc, source_, base_dir_);
@@ -142,106 +152,45 @@ SweepTally tally(const std::vector<SweepRow>& rows) {
   return t;
 }
 
-void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows) {
-  for (const auto& key : sweep.keys()) out << key << ',';
+std::string sweep_csv_header(const Sweep& sweep) {
+  std::string header;
+  for (const auto& key : sweep.keys()) header.append(key).append(",");
   for (const MetricInfo& m : kMetrics)
-    if (m.reproducible) out << m.name << ',';
-  out << "error\n";
+    if (m.reproducible) header.append(m.name).append(",");
+  return header + "error";
+}
+
+std::string sweep_csv_row(const SweepRow& r) {
+  std::ostringstream out;
+  // A key exactly (the shortest text that reads back as the same double, as a log's time
+  // column): `--set KEY=VALUE` with the row's values reruns the row's run.
+  for (double v : r.grid_values) {
+    write_csv_time(out, v);
+    out << ',';
+  }
   char buf[40];
-  auto put = [&](double v) {
-    if (std::isnan(v)) {
-      out << "nan,";
-      return;
-    }
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    out << buf << ',';
-  };
-  for (const SweepRow& r : rows) {
-    if (!r.finished) continue;
-    for (double v : r.grid_values) put(v);
-    for (const MetricInfo& m : kMetrics) {
-      if (!m.reproducible) continue;  // the file is the same bits on every run
-      if (r.metrics) {
-        put((*r.metrics).*m.member);
+  for (const MetricInfo& m : kMetrics) {
+    if (!m.reproducible) continue;  // the file is the same bits on every run
+    if (r.metrics) {
+      const double v = (*r.metrics).*m.member;
+      if (std::isnan(v)) {
+        out << "nan";
       } else {
-        out << ',';
+        std::snprintf(buf, sizeof buf, "%.10g", v);
+        out << buf;
       }
     }
-    out << csv_field(r.error) << '\n';
+    out << ',';
   }
+  out << csv_field(r.error);
+  return out.str();
 }
 
-std::string shard_comment(std::size_t index, std::size_t count, std::size_t begin, std::size_t end,
-                          std::size_t total) {
-  return "# smarm sweep shard " + std::to_string(index) + "/" + std::to_string(count) + ": runs [" +
-         std::to_string(begin) + ", " + std::to_string(end) + ") of " + std::to_string(total);
-}
-
-void merge_sweep_shards(const std::vector<std::filesystem::path>& shards, std::ostream& out) {
-  struct Part {
-    std::size_t index, count, begin, end, total;
-    std::string header;
-    std::string rows;
-  };
-  std::vector<Part> parts;
-  for (const auto& path : shards) {
-    const std::string where = path.string();
-    std::istringstream in(read_file(path, kMaxLogBytes));
-    std::string first;
-    std::getline(in, first);
-    Part p{};
-    char tail = 0;
-    if (std::sscanf(first.c_str(), "# smarm sweep shard %zu/%zu: runs [%zu, %zu) of %zu%c",
-                    &p.index, &p.count, &p.begin, &p.end, &p.total, &tail) != 5 ||
-        p.count == 0 || p.index == 0 || p.index > p.count || p.begin > p.end || p.end > p.total) {
-      throw std::runtime_error(where +
-                               ": not a shard of a sweep (its first line should read \"# smarm "
-                               "sweep shard K/N: runs [A, B) of TOTAL\"; run smarm sweep "
-                               "--shard K/N)");
-    }
-    if (!std::getline(in, p.header) || p.header.empty()) {
-      throw std::runtime_error(where + ": no header line after the shard line");
-    }
-    std::size_t n = 0;
-    for (std::string line; std::getline(in, line);) {
-      p.rows.append(line).append("\n");
-      ++n;
-    }
-    if (n != p.end - p.begin) {
-      throw std::runtime_error(where + ": shard " + std::to_string(p.index) + "/" +
-                               std::to_string(p.count) + " has " + std::to_string(n) + " of its " +
-                               std::to_string(p.end - p.begin) +
-                               " runs (was it interrupted? run it again)");
-    }
-    parts.push_back(std::move(p));
+void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows) {
+  out << sweep_csv_header(sweep) << '\n';
+  for (const SweepRow& r : rows) {
+    if (r.finished) out << sweep_csv_row(r) << '\n';
   }
-  if (parts.empty()) throw std::runtime_error("give the shards to merge");
-  std::sort(parts.begin(), parts.end(),
-            [](const Part& a, const Part& b) { return a.index < b.index; });
-  const Part& lead = parts.front();
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    const Part& p = parts[i];
-    if (p.count != lead.count || p.total != lead.total || p.header != lead.header) {
-      throw std::runtime_error("shard " + std::to_string(p.index) + "/" + std::to_string(p.count) +
-                               " is from another sweep than shard " + std::to_string(lead.index) +
-                               "/" + std::to_string(lead.count) +
-                               " (its runs, split or columns differ)");
-    }
-    if (i > 0 && p.index == parts[i - 1].index) {
-      throw std::runtime_error("shard " + std::to_string(p.index) + "/" + std::to_string(p.count) +
-                               " is given twice");
-    }
-    if (p.begin != (i == 0 ? 0 : parts[i - 1].end) || p.index != i + 1) {
-      throw std::runtime_error("shard " + std::to_string(i + 1) + "/" + std::to_string(lead.count) +
-                               " is missing");
-    }
-  }
-  if (parts.size() != lead.count || parts.back().end != lead.total) {
-    throw std::runtime_error("shard " + std::to_string(parts.size() + 1) + "/" +
-                             std::to_string(lead.count) + " is missing");
-  }
-  out << lead.header << '\n';
-  for (const Part& p : parts) out << p.rows;
 }
 
 }  // namespace smarm

@@ -3,10 +3,12 @@
 // parallel, one row of metrics per run. A run that fails keeps its row with the
 // error; a stop request ends the sweep after the runs in progress reach their next check,
 // keeping the finished rows. A sweep splits into shards (contiguous runs, drawn the same
-// whatever the split) that merge back into the CSV the whole sweep writes.
+// whatever the split) that merge back into the CSV the whole sweep writes
+// (core/study/sweep_shard.hpp).
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -44,6 +46,9 @@ class Sweep {
   const SweepPlan& plan() const { return plan_; }
   /// The CSV's key columns: the grid's keys, then the sampled keys.
   std::vector<std::string> keys() const;
+  /// sweep_identity() of the sweep (core/study/sweep_identity.hpp), which its shards carry.
+  /// Throws ScenarioError when the base scenario is not valid.
+  std::uint64_t identity() const;
 
   /// Runs the rows in [begin, end) (all by default) on `jobs` threads.
   /// `progress(done, total, failed)` is called from worker threads, serialised. Returns
@@ -72,16 +77,15 @@ struct SweepTally {
 /// Counts the rows of each kind.
 SweepTally tally(const std::vector<SweepRow>& rows);
 
-/// Writes a header (grid keys, the metrics of kMetrics, "error") and the finished rows.
-void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows);
+/// The CSV's header line (no line break): the keys, the metrics of kMetrics but the wall
+/// time, "error".
+std::string sweep_csv_header(const Sweep& sweep);
+/// A finished row's line (no line break): each key's value exactly (the shortest text that
+/// reads back as the same double), the metrics to 10 significant digits ("nan" when
+/// undefined, empty when the run failed), the error (quoted when it holds a comma or a quote).
+std::string sweep_csv_row(const SweepRow& row);
 
-/// The first line of a shard's CSV, which `smarm merge` reads:
-/// "# smarm sweep shard 2/4: runs [100, 200) of 400".
-std::string shard_comment(std::size_t index, std::size_t count, std::size_t begin, std::size_t end,
-                          std::size_t total);
-/// Joins shard CSVs (in any order) into the CSV the whole sweep writes: the header once, the
-/// rows in run order. Throws std::runtime_error naming the file: a shard missing, given
-/// twice or from another sweep, a header that differs, rows missing (an interrupted shard).
-void merge_sweep_shards(const std::vector<std::filesystem::path>& shards, std::ostream& out);
+/// Writes the header and the finished rows, in run order.
+void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows);
 
 }  // namespace smarm

@@ -1,11 +1,14 @@
 #include "core/study/sweep_plan.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <system_error>
 
 #include "core/base/text.hpp"
+#include "core/study/fnv1a.hpp"
 
 namespace smarm {
 namespace {
@@ -45,8 +48,15 @@ GridAxis parse_grid(std::string_view spec) {
     throw ScenarioError(where, axis.key, "N = 1 needs FROM = TO");
   }
   const int count = static_cast<int>(n);
+  const double span = to - from;
   for (int i = 0; i < count; ++i) {
-    axis.values.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+    if (count == 1) {
+      axis.values.push_back(from);
+    } else if (std::isfinite(span)) {
+      axis.values.push_back(from + span * i / (count - 1));
+    } else {  // TO − FROM overflows (1e308:-1e308:3): std::lerp does not
+      axis.values.push_back(std::lerp(from, to, static_cast<double>(i) / (count - 1)));
+    }
   }
   axis.values.back() = to;  // exactly TO, whatever the rounding
   return axis;
@@ -69,7 +79,7 @@ std::vector<double> SweepPlan::values(std::size_t run) const {
     rest /= grid[k].values.size();
   }
   for (std::size_t k = 0; k < sampled.size(); ++k) {
-    out[grid.size() + k] = draw(sampled[k], seed, sample, k);
+    out[grid.size() + k] = draw(sampled[k], seed, sample, draw_stream(sampled[k].key));
   }
   return out;
 }
@@ -92,25 +102,62 @@ std::uint64_t mix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// A uniform number in (0, 1) for (seed, sample, axis, which).
-double uniform01(std::uint64_t seed, std::size_t sample, std::size_t axis, unsigned which) {
-  const std::uint64_t h = mix(
-      mix(mix(mix(seed) ^ static_cast<std::uint64_t>(sample)) ^ static_cast<std::uint64_t>(axis)) ^
-      which);
+// A uniform number in (0, 1) for (seed, sample, stream, which): at least 2⁻⁵⁴ from either end.
+double uniform01(std::uint64_t seed, std::size_t sample, std::uint64_t stream, unsigned which) {
+  const std::uint64_t h =
+      mix(mix(mix(mix(seed) ^ static_cast<std::uint64_t>(sample)) ^ stream) ^ which);
   return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
 }
 
+// The largest |z| Box–Muller gives from uniforms at least 2⁻⁵⁴ from 0: √(−2 ln 2⁻⁵⁴) = 8.652.
+constexpr double kMaxAbsZ = 8.66;
+
 }  // namespace
 
-double draw(const SampleAxis& law, std::uint64_t seed, std::size_t sample, std::size_t axis) {
-  const double u1 = uniform01(seed, sample, axis, 0);
-  if (law.law == SampleAxis::Law::uniform) return law.a + (law.b - law.a) * u1;
+std::uint64_t draw_stream(std::string_view key) { return fnv1a64(key); }
+
+double draw(const SampleAxis& law, std::uint64_t seed, std::size_t sample, std::uint64_t stream) {
+  const double u1 = uniform01(seed, sample, stream, 0);
+  // std::lerp: no overflow where HI − LO would (uniform:-1e308:1e308).
+  if (law.law == SampleAxis::Law::uniform) return std::lerp(law.a, law.b, u1);
   // Box–Muller: a standard normal from two uniforms.
-  const double u2 = uniform01(seed, sample, axis, 1);
+  const double u2 = uniform01(seed, sample, stream, 1);
   const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   if (law.law == SampleAxis::Law::normal) return law.a + law.b * z;
   return law.a * std::exp(law.b * z);  // lognormal: median · e^(σz)
 }
+
+namespace {
+
+// Every draw of the law is a finite number (and a lognormal one positive): Box–Muller's z
+// reaches ±kMaxAbsZ, a uniform draw its ends.
+void check_reach(const SampleAxis& axis, const std::string& where) {
+  switch (axis.law) {
+    case SampleAxis::Law::uniform:
+      if (!std::isfinite(axis.a) || !std::isfinite(axis.b)) {
+        throw ScenarioError(where, axis.key,
+                            "the draws would reach infinity (LO and HI must be finite numbers)");
+      }
+      break;
+    case SampleAxis::Law::normal:
+      if (!std::isfinite(std::abs(axis.a) + kMaxAbsZ * axis.b)) {
+        throw ScenarioError(where, axis.key,
+                            "the draws would reach infinity (MEAN ± 8.66 SD must be finite "
+                            "numbers)");
+      }
+      break;
+    case SampleAxis::Law::lognormal:
+      if (!std::isfinite(axis.a * std::exp(kMaxAbsZ * axis.b)) ||
+          !(axis.a * std::exp(-kMaxAbsZ * axis.b) > 0.0)) {
+        throw ScenarioError(where, axis.key,
+                            "the draws would reach 0 or infinity (MEDIAN·e^(±8.66 SIGMA) must "
+                            "be positive finite numbers)");
+      }
+      break;
+  }
+}
+
+}  // namespace
 
 SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base) {
   const std::string where = "--sample " + std::string(spec);
@@ -141,6 +188,10 @@ SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base) {
     throw ScenarioError(where, axis.key,
                         "is not a numeric key of the scenario (see docs/model.md §7)");
   }
+  if (node->is_number_integer() || node->is_number_unsigned()) {
+    throw ScenarioError(where, axis.key,
+                        "takes whole numbers, and a draw is not one (give it a --grid instead)");
+  }
   const std::string_view params = colon == std::string_view::npos ? "" : rest.substr(colon + 1);
   if (!params.empty() && params.back() == '%' && params.find(':') == std::string_view::npos) {
     double percent = 0.0;
@@ -150,6 +201,19 @@ SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base) {
     }
     const double v = node->get<double>();
     const double f = percent / 100.0;
+    if (v == 0.0) {
+      throw ScenarioError(where, axis.key,
+                          "is 0 in the scenario, and " + num(percent) +
+                              "% of 0 is no spread (give the law's numbers: normal:MEAN:SD, "
+                              "uniform:LO:HI or lognormal:MEDIAN:SIGMA)");
+    }
+    if (axis.law == SampleAxis::Law::lognormal && v < 0.0) {
+      throw ScenarioError(where, axis.key,
+                          "is " + num(v) +
+                              " in the scenario, and a lognormal draw is positive (give "
+                              "normal:" +
+                              num(percent) + "% or uniform:" + num(percent) + "%)");
+    }
     switch (axis.law) {
       case SampleAxis::Law::normal:
         axis.a = v, axis.b = std::abs(v) * f;
@@ -179,6 +243,7 @@ SampleAxis parse_sample(std::string_view spec, const nlohmann::json& base) {
       throw ScenarioError(where, axis.key, "lognormal:MEDIAN:SIGMA needs a positive median");
     }
   }
+  check_reach(axis, where);
   return axis;
 }
 
@@ -199,6 +264,14 @@ SweepPlan plan_sweep(const Scenario& base, const std::vector<std::string>& grid_
     }
     plan.sampled.push_back(axis);
   }
+  // The sampled keys by name (ignoring case), whatever the order of their --sample: each
+  // key draws its own stream, so the sweep, its columns and its identity are those of the
+  // set of laws.
+  std::sort(plan.sampled.begin(), plan.sampled.end(), [](const SampleAxis& x, const SampleAxis& y) {
+    const auto lower = [](unsigned char c) { return std::tolower(c); };
+    return std::lexicographical_compare(x.key.begin(), x.key.end(), y.key.begin(), y.key.end(),
+                                        [&](char p, char q) { return lower(p) < lower(q); });
+  });
   return plan;
 }
 
@@ -225,6 +298,14 @@ void check_grid_keys(const Scenario& base, const std::vector<GridAxis>& axes,
     if (!node || !node->is_number()) {
       throw ScenarioError(where, key,
                           "is not a numeric key of the scenario (see docs/model.md §7)");
+    }
+    if (node->is_number_integer() || node->is_number_unsigned()) {
+      for (const double v : axes[i].values) {
+        if (v != std::floor(v)) {
+          throw ScenarioError(where, key,
+                              "takes whole numbers, and the grid's " + num(v) + " is not one");
+        }
+      }
     }
   }
 }

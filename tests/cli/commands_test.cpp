@@ -1,6 +1,7 @@
 // smarm's commands called as functions, without the binary: what each writes, what it
 // returns, and what it refuses before any work.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "app/smarm/merge_command.hpp"
 #include "app/smarm/replay_command.hpp"
 #include "app/smarm/run_command.hpp"
+#include "app/smarm/signals.hpp"
 #include "app/smarm/sweep_command.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -24,9 +26,11 @@ namespace fs = std::filesystem;
 class Commands : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Named by the process too: another build's tests may run at once on this machine.
     dir_ = fs::temp_directory_path() /
            ("smarm_commands_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -116,6 +120,43 @@ TEST_F(Commands, SweepShardsMergeIntoTheWholeSweep) {
   EXPECT_EQ(read(path("merged.csv")), whole);
   merge.shards = {path("shard3.csv"), path("shard1.csv")};
   EXPECT_EQ(error_of([&] { merge_command(merge); }), "merge: shard 2/3 is missing");
+}
+
+// Issue 30, case 8: an interrupted shard said "kept 3 of 8" for a shard of 4 runs: the
+// count is the shard's. Its file holds the runs that finished, which merge refuses.
+TEST_F(Commands, AnInterruptedShardCountsTheShardsRuns) {
+  SweepOptions opt;
+  opt.scenario.preset = "step";
+  opt.scenario.overrides = {"duration_s=1"};
+  opt.grids = {"controller.K=2:8:8"};
+  opt.shard = "2/2";
+  opt.csv = path("shard2.csv");
+  stop_flag().store(true);  // as a Ctrl-C before the first run ends
+  testing::internal::CaptureStderr();
+  const int status = sweep_command(opt);
+  const std::string err = testing::internal::GetCapturedStderr();
+  stop_flag().store(false);
+  EXPECT_EQ(status, kExitInterrupted);
+  EXPECT_NE(err.find("sweep: interrupted; kept the 0 of 4 runs that finished\n"), std::string::npos)
+      << err;
+  MergeOptions merge;
+  merge.out = path("merged.csv");
+  merge.shards = {path("shard2.csv")};
+  EXPECT_EQ(error_of([&] { merge_command(merge); }),
+            "merge: " + path("shard2.csv") +
+                ":4: shard 2/2 has 0 of its 4 runs (was it interrupted? run it again)");
+}
+
+// Issue 30, case 8: `--shard ""` ran the whole sweep without a word.
+TEST_F(Commands, AnEmptyShardIsRefusedBeforeAnythingRuns) {
+  SweepOptions opt;
+  opt.scenario.preset = "step";
+  opt.grids = {"controller.K=1:2:2"};
+  opt.shard = "";
+  opt.csv = path("s.csv");
+  EXPECT_EQ(error_of([&] { sweep_command(opt); }),
+            "--shard \"\": expected K/N (the K-th of N shards) or auto/N, not nothing");
+  EXPECT_FALSE(fs::exists(path("s.csv")));
 }
 
 TEST_F(Commands, SweepRefusesAPlanBeforeAnythingRuns) {

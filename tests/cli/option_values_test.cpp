@@ -69,29 +69,64 @@ TEST(OptionValues, AShardIsKOfN) {
         << bad;
   }
   EXPECT_EQ(error_of([] { parse_shard("3"); }),
-            "--shard 3: expected K/N (the K-th of N shards, 1 ≤ K ≤ N) or auto");
+            "--shard 3: expected K/N (the K-th of N shards, 1 ≤ K ≤ N) or auto/N (K from Slurm)");
 }
 
-// A Slurm array's tasks in order, whatever its first id: ids 4, 5, 6 are shards 1, 2, 3.
-TEST(OptionValues, AnAutomaticShardIsTheSlurmTasksPlaceInItsArray) {
-  unsetenv("SLURM_ARRAY_TASK_MIN");
-  unsetenv("SLURM_ARRAY_TASK_ID");
-  setenv("SLURM_ARRAY_TASK_COUNT", "3", 1);
-  EXPECT_EQ(error_of([] { parse_shard("auto"); }),
-            "--shard auto: SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are not set (not in a "
-            "Slurm job array; give --shard K/N)");
+// Issue 30, case 3: the shard was the task's place in its array (from _COUNT and _MIN), so
+// the README's rerun of task 17 alone (an array of one: ID 17, COUNT 1, MIN 17) ran the
+// whole sweep as shard 1/1, and a stepped array mapped task 3 to shard 2. The task's id is
+// the shard's number, of the split in N the job script declares, whatever part of the array
+// runs.
+TEST(OptionValues, AnAutomaticShardIsTheTaskIdOfTheDeclaredSplit) {
   using Shard = std::pair<std::size_t, std::size_t>;
-  setenv("SLURM_ARRAY_TASK_ID", "2", 1);  // no first id: the array starts at 0
-  EXPECT_EQ(parse_shard("auto"), Shard(3, 3));
-  setenv("SLURM_ARRAY_TASK_MIN", "4", 1);
-  setenv("SLURM_ARRAY_TASK_ID", "5", 1);
-  EXPECT_EQ(parse_shard("auto"), Shard(2, 3));
-  setenv("SLURM_ARRAY_TASK_ID", "7", 1);
+  const auto array = [](const char* id, const char* count, const char* min, const char* step) {
+    setenv("SLURM_ARRAY_TASK_ID", id, 1);
+    setenv("SLURM_ARRAY_TASK_COUNT", count, 1);
+    setenv("SLURM_ARRAY_TASK_MIN", min, 1);
+    if (step) {
+      setenv("SLURM_ARRAY_TASK_STEP", step, 1);
+    } else {
+      unsetenv("SLURM_ARRAY_TASK_STEP");
+    }
+  };
+  array("17", "1", "17", nullptr);  // sbatch --array=17
+  EXPECT_EQ(parse_shard("auto/20"), Shard(17, 20));
+  array("3", "4", "1", "2");  // sbatch --array=1-7:2
+  EXPECT_EQ(parse_shard("auto/7"), Shard(3, 7));
+  array("9", "2", "3", nullptr);  // sbatch --array=3,9
+  EXPECT_EQ(parse_shard("auto/10"), Shard(9, 10));
+  array("1", "4", "1", nullptr);  // the whole array, --array=1-4
+  EXPECT_EQ(parse_shard("auto/4"), Shard(1, 4));
+  array("5", "5", "1", nullptr);  // a task beyond the declared split
+  EXPECT_EQ(error_of([] { parse_shard("auto/4"); }),
+            "--shard auto/4: SLURM_ARRAY_TASK_ID 5: expected the shard's number, 1 … 4 (submit "
+            "--array=1-4, or a part of it)");
+  array("0", "4", "0", nullptr);  // an array from 0
+  EXPECT_NE(error_of([] { parse_shard("auto/4"); }).find("SLURM_ARRAY_TASK_ID 0: expected"),
+            std::string::npos);
+  // Without the split's size, a task cannot tell its shard.
   EXPECT_EQ(error_of([] { parse_shard("auto"); }),
-            "--shard auto: SLURM_ARRAY_TASK_ID 7: expected a task id within the array");
-  unsetenv("SLURM_ARRAY_TASK_MIN");
+            "--shard auto: give the number of shards, auto/N (a rerun of some of an array's "
+            "tasks is an array of its own: it cannot tell N)");
+  for (const char* bad : {"auto/0", "auto/x", "auto/", "auto/1000001"}) {
+    EXPECT_EQ(
+        error_of([&] { parse_shard(bad); }),
+        "--shard " + std::string(bad) + ": expected auto/N, N the number of shards (1 … 10^6)")
+        << bad;
+  }
   unsetenv("SLURM_ARRAY_TASK_ID");
+  EXPECT_EQ(error_of([] { parse_shard("auto/4"); }),
+            "--shard auto/4: SLURM_ARRAY_TASK_ID is not set (not in a Slurm job array; give "
+            "--shard K/N)");
   unsetenv("SLURM_ARRAY_TASK_COUNT");
+  unsetenv("SLURM_ARRAY_TASK_MIN");
+  unsetenv("SLURM_ARRAY_TASK_STEP");
+}
+
+// Issue 30, case 8: `--shard ""` ran the whole sweep without a word.
+TEST(OptionValues, AnEmptyShardIsRefused) {
+  EXPECT_EQ(error_of([] { parse_shard(""); }),
+            "--shard \"\": expected K/N (the K-th of N shards) or auto/N, not nothing");
 }
 
 }  // namespace

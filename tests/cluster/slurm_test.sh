@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # packaging/slurm/sweep.sbatch on a real Slurm: starts munged (if not running), a one-node
-# slurmctld and slurmd on private ports with a private slurm.conf, submits a 4-task job
-# array with sbatch --wait, merges the shards with smarm merge and compares the result, byte
-# for byte, with the same sweep run unsharded. Stops what it started.
+# slurmctld and slurmd on private ports with a private slurm.conf, and checks, byte for byte
+# against the same sweep run unsharded, the shards merged with smarm merge after: a 4-task
+# job array (sbatch --wait); the README's rerun of one failed task alone (--array=3); a split
+# in 5 run as a stepped array (--array=1-5:2) and a list of the rest (--array=2,4). Stops
+# what it started.
 #   slurm_test.sh SMARM SOURCE_DIR
 # Exit 77 (skipped, with the reason) only where Slurm cannot start here.
 set -euo pipefail
@@ -40,12 +42,26 @@ fi
 
 host=$(hostname -s)
 cpus=$(nproc)
+# Two free ports, not fixed ones: another build's test may run a Slurm of its own at once.
+listening=$(ss -Htln 2> /dev/null | awk '{print $4}' | sed 's/.*://' || true)
+free_port() {
+  local p
+  for _ in $(seq 50); do
+    p=$((20000 + RANDOM % 20000))
+    grep -qx "$p" <<< "$listening" || { echo "$p"; return; }
+  done
+  skip "no free port found"
+}
+ctld_port=$(free_port)
+slurmd_port=$(free_port)
+[ -n "$ctld_port" ] && [ -n "$slurmd_port" ] || skip "no free port found"
+[ "$ctld_port" != "$slurmd_port" ] || slurmd_port=$((ctld_port + 1))
 conf=$work/slurm.conf
 cat > "$conf" << CONF
 ClusterName=smarmtest
 SlurmctldHost=$host
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -82,14 +98,35 @@ done
 sweep_args=(--preset step --set duration_s=5 --grid controller.K=5:10:2
             --sample controller.alpha=uniform:0.5:2 --sample plant.h0_W_per_m2K=normal:10%
             --samples 5 --seed 3 --metrics-from 1)
-SMARM=$smarm sbatch --wait --quiet --array=1-4 --chdir="$work" \
-  "$src/packaging/slurm/sweep.sbatch" "$work/out" "${sweep_args[@]}" \
-  || fail "the job array failed: $(cat "$work"/smarm-sweep-*.log 2>/dev/null | tail -5)"
-shards=("$work"/out/shard-*.csv)
-[ ${#shards[@]} -eq 4 ] || fail "expected 4 shards, found ${#shards[@]}"
-"$smarm" merge "$work/merged.csv" "${shards[@]}"
 "$smarm" sweep "${sweep_args[@]}" --csv "$work/whole.csv" 2> /dev/null > /dev/null
-cmp "$work/merged.csv" "$work/whole.csv" || fail "the merged shards differ from the whole sweep"
-rows=$(($(wc -l < "$work/merged.csv") - 1))
-[ "$rows" -eq 10 ] || fail "the merged sweep has $rows rows, expected 10"
-echo "slurm: 4 array tasks, merged $rows runs, identical to the unsharded sweep"
+rows=$(($(wc -l < "$work/whole.csv") - 1))
+[ "$rows" -eq 10 ] || fail "the whole sweep has $rows rows, expected 10"
+
+# submit SHARDS OUT ARRAY: the sweep's tasks ARRAY of a split in SHARDS, waited for.
+submit() {
+  SMARM=$smarm sbatch --wait --quiet --array="$3" --chdir="$work" \
+    "$src/packaging/slurm/sweep.sbatch" "$1" "$work/$2" "${sweep_args[@]}" \
+    || fail "the job array $3 failed: $(cat "$work"/smarm-sweep-*.log 2> /dev/null | tail -5)"
+}
+# merged OUT N: the shards in OUT, N of them, merge into the whole sweep's CSV.
+merged() {
+  local shards=("$work/$1"/shard-*.csv)
+  [ ${#shards[@]} -eq "$2" ] || fail "$1: expected $2 shards, found ${#shards[@]}"
+  "$smarm" merge "$work/$1.csv" "${shards[@]}" || fail "$1: the shards do not merge"
+  cmp "$work/$1.csv" "$work/whole.csv" || fail "$1: the merged shards differ from the whole sweep"
+}
+
+submit 4 out 1-4
+merged out 4
+# A failed task rerun alone, as the README says: an array of one task (id 3, count 1,
+# min 3) still runs shard 3 of 4.
+rm "$work/out/shard-3.csv"
+submit 4 out 3
+grep -qx "# smarm sweep shard 3/4: runs \[5, 7) of 10" <(head -1 "$work/out/shard-3.csv") \
+  || fail "the rerun of task 3 is not shard 3/4: $(head -1 "$work/out/shard-3.csv")"
+merged out 4
+# A stepped array (ids 1, 3, 5; step 2) and a list (2, 4): each task its own shard of 5.
+submit 5 stepped 1-5:2
+submit 5 stepped 2,4
+merged stepped 5
+echo "slurm: a 4-task array, its task 3 rerun alone, a stepped array and a list of a split in 5: each merged into the $rows runs of the unsharded sweep, byte for byte"

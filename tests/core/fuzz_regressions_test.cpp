@@ -52,5 +52,11 @@ TEST(FuzzRegressions, CsvLogReader) {
             3);
 }
 
+TEST(FuzzRegressions, ShardReader) {
+  EXPECT_GE(replay_folder(kFuzz / "seeds/shard", fuzz::shard) +
+                replay_folder(kFuzz / "regressions/shard", fuzz::shard),
+            4);
+}
+
 }  // namespace
 }  // namespace smarm

@@ -1,8 +1,11 @@
 // Randomized properties over valid plants, references, voltage programs and gains: whatever
 // the draw, a run never fails the solver, never produces NaN or infinity, keeps ξ in [0, 1],
 // σ ≥ 0 and θ within its stops, keeps the phase invariants (docs/model.md §3.2), and ends
-// in bounded wall-clock time. The seeds are fixed: a failure names its draw and repeats.
+// in bounded wall-clock time. Over random sweeps split in random shards: merge accepts
+// exactly the whole shard sets of one sweep, and gives the unsharded sweep's CSV. The seeds
+// are fixed: a failure names its draw and repeats.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
@@ -15,11 +18,13 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "core/scenario/presets.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/ode_system.hpp"
+#include "core/study/sweep_shard.hpp"
 #include "tests/core/phase_invariants.hpp"
 
 namespace smarm {
@@ -191,6 +196,162 @@ TEST(Properties, OpenLoopOnRandomPlantsAndVoltagePrograms) {
     check_properties(s, samples, s.name);
     save_on_failure(s, failures_before);
   }
+}
+
+// A random small sweep: up to two grid axes and two sampled keys over short step runs.
+struct RandomSweep {
+  nlohmann::json doc;
+  SweepPlan plan;
+  double metrics_from_s = 0.0;
+  std::string csv(const ShardHead* shard_of_split = nullptr) const;
+};
+
+RandomSweep random_sweep(Draw& d) {
+  RandomSweep s;
+  s.doc = scenario_to_json(load_preset("step"));
+  s.doc["duration_s"] = d.uniform(0.1, 0.3);
+  const char* grid_keys[] = {"controller.K", "controller.alpha", "controller.Gamma"};
+  const double centre[] = {10.0, 2.0, 0.2};
+  const int first = d.pick(3);
+  for (int i = 0, n = d.pick(3); i < n; ++i) {
+    const int k = (first + i) % 3;
+    const int points = 1 + d.pick(3);
+    const double lo = centre[k] * d.factor(0.5);
+    const double hi = points == 1 ? lo : lo * d.factor(0.5) * 1.5;
+    s.plan.grid.push_back(parse_grid(std::string(grid_keys[k]) + "=" + std::to_string(lo) + ":" +
+                                     std::to_string(hi) + ":" + std::to_string(points)));
+  }
+  const char* laws[] = {"plant.h0_W_per_m2K=normal:10%", "plant.T_amb_C=uniform:5%"};
+  if (s.plan.grid.empty() || d.coin()) {
+    for (int i = 0, n = 1 + d.pick(2); i < n; ++i)
+      s.plan.sampled.push_back(parse_sample(laws[i], s.doc));
+    s.plan.samples = 1 + static_cast<std::size_t>(d.pick(3));
+    s.plan.seed = static_cast<std::uint64_t>(d.pick(1000));
+  }
+  s.metrics_from_s = d.coin() ? 0.0 : 0.05;
+  return s;
+}
+
+// The whole sweep's CSV, or the shard's when given one (head: its index and count).
+std::string RandomSweep::csv(const ShardHead* shard) const {
+  Sweep sw(doc, "step", {}, plan, metrics_from_s);
+  std::atomic<bool> stop{false};
+  std::ostringstream out;
+  if (!shard) {
+    write_sweep_csv(out, sw, sw.run(1, stop));
+    return out.str();
+  }
+  const ShardHead head = shard_head(sw, shard->index, shard->count);
+  write_shard_csv(out, shard_file(sw, sw.run(1, stop, {}, head.begin, head.end), head));
+  return out.str();
+}
+
+std::string shard_text(const RandomSweep& s, std::size_t k, std::size_t n) {
+  ShardHead h;
+  h.index = k;
+  h.count = n;
+  return s.csv(&h);
+}
+
+TEST(Properties, MergeAcceptsExactlyTheWholeShardSetsOfOneSweep) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("smarm_property_shards_" + std::to_string(::getpid()));
+  int accepted = 0;
+  int refused = 0;
+  for (std::uint64_t seed = 201; seed <= 240; ++seed) {
+    Draw d(seed);
+    const RandomSweep s = random_sweep(d);
+    const std::size_t total = s.plan.size();
+    const std::size_t count = 1 + static_cast<std::size_t>(d.pick(static_cast<int>(total) + 2));
+    const std::string what = "seed " + std::to_string(seed) + ": " + std::to_string(total) +
+                             " runs in " + std::to_string(count) + " shards";
+    std::vector<std::string> texts;
+    for (std::size_t k = 1; k <= count; ++k) texts.push_back(shard_text(s, k, count));
+    // One change of the set, or none; whether merge must accept it.
+    bool valid = true;
+    const int change = d.pick(9);
+    const std::size_t victim = static_cast<std::size_t>(d.pick(static_cast<int>(count)));
+    std::string& t = texts[victim];
+    std::vector<std::string> lines;
+    {
+      std::istringstream in(t);
+      for (std::string line; std::getline(in, line);) lines.push_back(line);
+    }
+    auto joined = [](const std::vector<std::string>& l) {
+      std::string out;
+      for (const auto& x : l) out += x + "\n";
+      return out;
+    };
+    const std::size_t rows = lines.size() - 3;
+    if (change == 0) {  // a shard missing
+      texts.erase(texts.begin() + static_cast<std::ptrdiff_t>(victim));
+      valid = false;
+    } else if (change == 1) {  // a shard twice
+      texts.push_back(t);
+      valid = false;
+    } else if (change == 2) {  // a shard cut anywhere
+      t.resize(static_cast<std::size_t>(d.pick(static_cast<int>(t.size()))));
+      valid = false;
+    } else if (change == 3 && rows >= 2) {  // two rows swapped
+      const std::size_t a = 3 + static_cast<std::size_t>(d.pick(static_cast<int>(rows)));
+      std::size_t b = 3 + static_cast<std::size_t>(d.pick(static_cast<int>(rows) - 1));
+      if (b >= a) ++b;
+      std::swap(lines[a], lines[b]);
+      t = joined(lines);
+      valid = false;
+    } else if (change == 4 && rows >= 1) {  // a row dropped
+      lines.erase(lines.begin() + 3 + d.pick(static_cast<int>(rows)));
+      t = joined(lines);
+      valid = false;
+    } else if (change == 5 && count >= 2) {  // a shard of another sweep of the same shape
+      RandomSweep other = s;
+      if (!other.plan.sampled.empty()) {
+        other.plan.seed += 1;
+      } else {
+        other.doc["plant"]["T_amb_C"] = 26.0;
+      }
+      t = shard_text(other, victim + 1, count);
+      valid = false;
+    } else if (change == 6) {  // a shard of another split of the same sweep
+      t = shard_text(s, std::min(victim + 1, count + 1), count + 1);
+      valid = false;
+    } else if (change == 7) {  // CRLF line ends and blank lines after the rows: all there
+      std::string crlf;
+      for (const auto& l : lines) crlf += l + "\r\n";
+      t = crlf + "\r\n\n";
+    }
+    // Written, and given in a random order.
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::vector<std::filesystem::path> files;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      files.push_back(dir / ("shard" + std::to_string(i) + ".csv"));
+      std::ofstream(files.back(), std::ios::binary) << texts[i];
+    }
+    for (std::size_t i = files.size(); i > 1; --i) {
+      std::swap(files[i - 1], files[static_cast<std::size_t>(d.pick(static_cast<int>(i)))]);
+    }
+    std::ostringstream merged;
+    std::string error;
+    try {
+      merge_sweep_shards(files, merged);
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    if (valid) {
+      EXPECT_EQ(error, "") << what << ", change " << change;
+      EXPECT_EQ(merged.str(), s.csv()) << what << ", change " << change;
+      ++accepted;
+    } else {
+      EXPECT_NE(error, "") << what << ", change " << change << ": merged";
+      EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+      ++refused;
+    }
+  }
+  std::filesystem::remove_all(dir);
+  // The draws reach both outcomes.
+  EXPECT_GE(accepted, 5);
+  EXPECT_GE(refused, 15);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -152,6 +153,66 @@ TEST(SweepTally, CountsTheFinishedRunsAndTheFailedOnes) {
   EXPECT_EQ(t.finished, 4u);
   EXPECT_EQ(t.failed, 2u);
   EXPECT_EQ(tally({}).finished, 0u);
+}
+
+// Issue 30, case 7: laws that drew nothing, the impossible or what a key cannot take were
+// accepted, and every row then failed or drew a constant without a word.
+TEST(SweepPlan, RefusesDrawsAKeyCannotTakeBeforeAnythingRuns) {
+  Scenario base = load_preset("step");  // reference.offset_deg = 0
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {}, {"reference.offset_deg=normal:10%"}); }),
+            "--sample reference.offset_deg=normal:10%: reference.offset_deg: is 0 in the "
+            "scenario, and 10% of 0 is no spread (give the law's numbers: normal:MEAN:SD, "
+            "uniform:LO:HI or lognormal:MEDIAN:SIGMA)");
+  EXPECT_NE(error_of([&] {
+              plan_sweep(base, {}, {"reference.offset_deg=uniform:5%"});
+            }).find("is 0 in the scenario"),
+            std::string::npos);
+  base.reference->offset = -5.0;
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {}, {"reference.offset_deg=lognormal:10%"}); }),
+            "--sample reference.offset_deg=lognormal:10%: reference.offset_deg: is -5 in the "
+            "scenario, and a lognormal draw is positive (give normal:10% or uniform:10%)");
+  // normal:10% of a negative value spreads by 10 % of its size.
+  const SweepPlan negative = plan_sweep(base, {}, {"reference.offset_deg=normal:10%"});
+  EXPECT_EQ(negative.sampled[0].a, -5.0);
+  EXPECT_DOUBLE_EQ(negative.sampled[0].b, 0.5);
+  // A key of whole numbers: a draw is not one; a grid of whole values is.
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {}, {"solver.max_steps=normal:10%"}); }),
+            "--sample solver.max_steps=normal:10%: solver.max_steps: takes whole numbers, and a "
+            "draw is not one (give it a --grid instead)");
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {"solver.max_steps=1000:2000:4"}, {}); }),
+            "--grid solver.max_steps=1000:2000:4: solver.max_steps: takes whole numbers, and the "
+            "grid's 1333.33 is not one");
+  EXPECT_EQ(plan_sweep(base, {"solver.max_steps=1000:3000:3"}, {}).grid[0].values,
+            (std::vector<double>{1000, 2000, 3000}));
+}
+
+// Issue 30, case 8: infinite or NaN draws reached the runs as "must be a number, got a
+// string". A law whose draws can overflow is refused; one that cannot draws finite numbers.
+TEST(SweepPlan, RefusesLawsWhoseDrawsReachInfinity) {
+  const Scenario base = load_preset("step");
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {}, {"controller.K=normal:0:1e308"}); }),
+            "--sample controller.K=normal:0:1e308: controller.K: the draws would reach infinity "
+            "(MEAN ± 8.66 SD must be finite numbers)");
+  EXPECT_EQ(error_of([&] { plan_sweep(base, {}, {"controller.K=lognormal:1:100"}); }),
+            "--sample controller.K=lognormal:1:100: controller.K: the draws would reach 0 or "
+            "infinity (MEDIAN·e^(±8.66 SIGMA) must be positive finite numbers)");
+  // Box–Muller's |z| stays below 8.66: 20 000 draws near the limits are all finite.
+  SweepPlan plan = plan_sweep(base, {},
+                              {"controller.K=normal:0:2e307", "controller.alpha=lognormal:1:80",
+                               "controller.Gamma=uniform:-1e308:1e308"});
+  plan.samples = 20000;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    for (const double v : plan.values(i)) ASSERT_TRUE(std::isfinite(v)) << i;
+    ASSERT_GT(plan.values(i)[0], 0.0) << i;  // controller.alpha, the first by name
+  }
+}
+
+// Issue 30, case 8: FROM + (TO − FROM)·i/(N − 1) overflowed for 1e308:-1e308:3.
+TEST(SweepPlan, AGridBetweenHugeValuesOfBothSignsIsFinite) {
+  EXPECT_EQ(parse_grid("controller.K=1e308:-1e308:3").values,
+            (std::vector<double>{1e308, 0.0, -1e308}));
+  EXPECT_EQ(parse_grid("controller.K=-1.7e308:1.7e308:2").values,
+            (std::vector<double>{-1.7e308, 1.7e308}));
 }
 
 }  // namespace

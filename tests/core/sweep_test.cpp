@@ -7,10 +7,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+
+#include <unistd.h>
+
+#include <charconv>
 
 #include "core/scenario/presets.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/study/sweep_shard.hpp"
 
 namespace smarm {
 namespace {
@@ -195,18 +201,19 @@ TEST(Sweep, ShardsMergeIntoTheWholeSweepBitForBit) {
   std::ostringstream expected;
   write_sweep_csv(expected, whole, whole.run(2, stop));
 
-  const auto dir = std::filesystem::temp_directory_path() / "smarm_sweep_shards";
+  // Named by the process too: another build's tests may run at once on this machine.
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("smarm_sweep_shards_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::vector<std::filesystem::path> files;
   for (std::size_t k = 3; k >= 1; --k) {  // any order
     Sweep part(doc, "step", {}, plan, 0.0);
-    const auto [begin, end] = shard_range(k, 3, part.size());
-    const auto& rows = part.run(1, stop, {}, begin, end);
+    const ShardHead head = shard_head(part, k, 3);
+    const auto& rows = part.run(1, stop, {}, head.begin, head.end);
     files.push_back(dir / ("shard" + std::to_string(k) + ".csv"));
     std::ofstream out(files.back());
-    out << shard_comment(k, 3, begin, end, part.size()) << '\n';
-    write_sweep_csv(out, part, rows);
+    write_shard_csv(out, shard_file(part, rows, head));
   }
   std::ostringstream merged;
   merge_sweep_shards(files, merged);
@@ -227,12 +234,114 @@ TEST(Sweep, ShardsMergeIntoTheWholeSweepBitForBit) {
     std::ofstream cut(dir / "cut.csv");
     std::ifstream in(files[1]);
     std::string line;
-    std::getline(in, line), cut << line << '\n';
-    std::getline(in, line), cut << line << '\n';
+    for (int i = 0; i < 3; ++i) std::getline(in, line), cut << line << '\n';  // no row
   }
   EXPECT_NE(error_of({files[0], dir / "cut.csv", files[2]}).find("shard 2/3 has 0 of its"),
             std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// Issue 30, case 7: a key's draws depend on the seed, the sample and the key, not on where
+// its --sample stands: the sweep in either order writes the same bytes.
+TEST(Sweep, ReorderedSampleOptionsWriteTheSameRows) {
+  const Scenario base = load_preset("step");
+  const std::vector<std::string> specs = {"controller.alpha=uniform:0.5:2",
+                                          "plant.h0_W_per_m2K=normal:10%",
+                                          "controller.Gamma=lognormal:0.1:0.3"};
+  auto csv_of = [&](const std::vector<std::string>& samples) {
+    SweepPlan plan = plan_sweep(base, {"controller.K=5:10:2"}, samples);
+    plan.samples = 3;
+    plan.seed = 4;
+    std::atomic<bool> stop{false};
+    Sweep sw(step_doc(1.0), "step", {}, plan, 0.0);
+    std::ostringstream out;
+    write_sweep_csv(out, sw, sw.run(2, stop));
+    return std::pair(out.str(), sw.identity());
+  };
+  const auto [abc, id_abc] = csv_of(specs);
+  const auto [cab, id_cab] = csv_of({specs[2], specs[0], specs[1]});
+  const auto [bca, id_bca] = csv_of({specs[1], specs[2], specs[0]});
+  EXPECT_EQ(cab, abc);
+  EXPECT_EQ(bca, abc);
+  EXPECT_EQ(id_cab, id_abc);  // the same sweep: its shards merge whatever the order
+  // The columns: the grid's keys in their order, then the sampled keys by name.
+  EXPECT_TRUE(
+      abc.starts_with("controller.K,controller.alpha,controller.Gamma,"
+                      "plant.h0_W_per_m2K,rms_error_deg,"))
+      << abc.substr(0, 80);
+  // Alone, a key draws what it draws beside others.
+  SweepPlan alone = plan_sweep(base, {}, {specs[0]});
+  alone.samples = 3;
+  alone.seed = 4;
+  SweepPlan all = plan_sweep(base, {}, specs);
+  all.samples = 3;
+  all.seed = 4;
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(alone.values(k)[0], all.values(k)[0]) << k;
+  EXPECT_EQ(alone.values(1)[0], draw(alone.sampled[0], 4, 1, draw_stream("controller.alpha")));
+}
+
+// Issue 30, case 7: the key columns had 10 significant digits, so a row's run could not be
+// made again. Each is the shortest text that reads back as the run's value.
+TEST(Sweep, KeyColumnsAreExactAndRerunTheRow) {
+  SweepPlan plan;
+  plan.grid = {parse_grid("controller.K=1:2:4")};  // 1, 4/3, 5/3, 2
+  plan.sampled = {parse_sample("controller.alpha=normal:1:0.3", step_doc(1.0))};
+  plan.samples = 2;
+  plan.seed = 11;
+  std::atomic<bool> stop{false};
+  Sweep sw(step_doc(2.0), "step", {}, plan, 0.0);
+  const auto& rows = sw.run(2, stop);
+  std::ostringstream csv;
+  write_sweep_csv(csv, sw, rows);
+  std::istringstream in(csv.str());
+  std::string line;
+  std::getline(in, line);  // the header
+  for (std::size_t i = 0; std::getline(in, line); ++i) {
+    ASSERT_LT(i, rows.size());
+    std::istringstream cells(line);
+    for (std::size_t k = 0; k < 2; ++k) {
+      std::string cell;
+      std::getline(cells, cell, ',');
+      double v = 0.0;
+      const auto [ptr, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      ASSERT_TRUE(ec == std::errc() && ptr == cell.data() + cell.size()) << cell;
+      EXPECT_EQ(v, rows[i].grid_values[k]) << "row " << i << " column " << k << ": " << cell;
+      char shortest[32];
+      const auto end = std::to_chars(shortest, shortest + sizeof shortest, v).ptr;
+      EXPECT_EQ(cell, std::string(shortest, end));
+    }
+  }
+  EXPECT_TRUE(csv.str().find("\n1.3333333333333333,") != std::string::npos) << csv.str();
+  // Row 3 (K = 4/3, the second draw) made again from its CSV text alone: the same run.
+  std::istringstream again(csv.str());
+  for (int i = 0; i <= 4; ++i) std::getline(again, line);
+  const std::string k_text = line.substr(0, line.find(','));
+  const std::string rest = line.substr(k_text.size() + 1);
+  const std::string alpha_text = rest.substr(0, rest.find(','));
+  nlohmann::json doc = step_doc(2.0);
+  apply_override(doc, "controller.K=" + k_text);
+  apply_override(doc, "controller.alpha=" + alpha_text);
+  Sweep single(doc, "step", {}, {parse_grid("controller.Gamma=0.2:0.2:1")}, 0.0);
+  const auto& one = single.run(1, stop);
+  ASSERT_TRUE(one[0].metrics && rows[3].metrics);
+  EXPECT_EQ(one[0].metrics->rms_error_deg, rows[3].metrics->rms_error_deg);
+  EXPECT_EQ(one[0].metrics->energy_J, rows[3].metrics->energy_J);
+  EXPECT_EQ(one[0].metrics->solver_steps, rows[3].metrics->solver_steps);
+}
+
+// Issue 30, case 8: a value that is not a finite number (a sweep built by hand: the parsers
+// refuse them) is the row's error by name, not "must be a number, got a string".
+TEST(Sweep, ARunOfAValueThatIsNotFiniteFailsByName) {
+  std::atomic<bool> stop{false};
+  Sweep sw(step_doc(1.0), "step", {},
+           {GridAxis{"controller.K",
+                     {std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::quiet_NaN(), 5.0}}},
+           0.0);
+  const auto& rows = sw.run(1, stop);
+  EXPECT_EQ(rows[0].error, "step: controller.K: the sweep's value is not a finite number");
+  EXPECT_EQ(rows[1].error, rows[0].error);
+  EXPECT_TRUE(rows[2].error.empty()) << rows[2].error;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "core/io/csv.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/study/sweep_shard.hpp"
 
 namespace smarm::fuzz {
 namespace {
@@ -93,6 +94,31 @@ void csv_log(const std::uint8_t* data, std::size_t size) {
   for (std::size_t i = 0; i < log.samples.size(); ++i) {
     if (again.samples[i].t_s != log.samples[i].t_s) finding("round trip changed a time");
   }
+}
+
+void shard(const std::uint8_t* data, std::size_t size) {
+  ShardFile f;
+  try {
+    f = read_shard(as_text(data, size), "fuzz");
+  } catch (const std::runtime_error&) {
+    return;
+  }
+  // What the reader accepted is a whole shard: written, it reads back as the same shard,
+  // and written again it is the same bytes.
+  std::ostringstream out;
+  write_shard_csv(out, f);
+  ShardFile again;
+  try {
+    again = read_shard(out.str(), "round trip");
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    finding("a shard read and written cannot be read back");
+  }
+  if (!(again == f)) finding("a shard read and written reads back as another");
+  if (f.rows.size() != f.head.end - f.head.begin) finding("a shard with runs missing was read");
+  std::ostringstream twice;
+  write_shard_csv(twice, again);
+  if (twice.str() != out.str()) finding("a shard written twice is not the same bytes");
 }
 
 }  // namespace smarm::fuzz

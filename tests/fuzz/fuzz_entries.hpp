@@ -15,5 +15,8 @@ void scenario_text(const std::uint8_t* data, std::size_t size);
 void overrides(const std::uint8_t* data, std::size_t size);
 /// A CSV log: read it, and when readable, write and read back the same times.
 void csv_log(const std::uint8_t* data, std::size_t size);
+/// A sweep shard's CSV, read as `smarm merge` reads it; when accepted, written and read back
+/// the same, byte for byte.
+void shard(const std::uint8_t* data, std::size_t size);
 
 }  // namespace smarm::fuzz
