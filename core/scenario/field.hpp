@@ -98,5 +98,9 @@ template <class... Callables>
 struct FieldVisitor : Callables... {
   using Callables::operator()...;
 };
+// Spelled out for clang 14 (the fuzzing build), which does not deduce an aggregate's
+// template arguments from its initializers as C++20 lets g++ do.
+template <class... Callables>
+FieldVisitor(Callables...) -> FieldVisitor<Callables...>;
 
 }  // namespace smarm
