@@ -241,6 +241,9 @@ ShardFile read_shard(std::string_view text, const std::string& where) {
   read_identity(line, where, f.head);
   if (!lines.next(line, ended)) throw fail(3, "no header (the shard ends after line 2)");
   if (!ended) throw fail(3, "the header is cut short (no line end): run the shard again");
+  if (line.find('\r') != std::string_view::npos) {
+    throw fail(3, "a carriage return inside the header (not a header the sweep writes)");
+  }
   const auto header = split_cells(line);
   const std::string metrics = metric_columns();
   const auto empty = [](std::string_view cell) { return cell.empty(); };
@@ -268,13 +271,15 @@ ShardFile read_shard(std::string_view text, const std::string& where) {
                  "the last row is cut short (no line end): the shard was interrupted or "
                  "truncated; run it again");
     }
+    if (line.find('\r') != std::string_view::npos) {
+      throw fail(at, "a carriage return inside the row (not a row the sweep writes)");
+    }
     const auto cells = split_cells(line);
     if (!cells) throw fail(at, "a quote out of place (not a row the sweep writes)");
     if (cells->size() != header->size()) {
+      const std::string damaged = " (the row is damaged; run the shard again)";
       throw fail(at, std::to_string(cells->size()) + " cells where the header has " +
-                         std::to_string(header->size()) +
-                         " (the row is damaged; run the shard "
-                         "again)");
+                         std::to_string(header->size()) + damaged);
     }
     std::size_t run = 0;
     std::string_view first = cells->front();

@@ -203,7 +203,7 @@ struct RandomSweep {
   nlohmann::json doc;
   SweepPlan plan;
   double metrics_from_s = 0.0;
-  std::string csv(const ShardHead* shard_of_split = nullptr) const;
+  std::string csv(const ShardHead* shard = nullptr) const;
 };
 
 RandomSweep random_sweep(Draw& d) {
@@ -258,7 +258,7 @@ TEST(Properties, MergeAcceptsExactlyTheWholeShardSetsOfOneSweep) {
                    ("smarm_property_shards_" + std::to_string(::getpid()));
   int accepted = 0;
   int refused = 0;
-  for (std::uint64_t seed = 201; seed <= 240; ++seed) {
+  for (std::uint64_t seed = 201; seed <= 320; ++seed) {
     Draw d(seed);
     const RandomSweep s = random_sweep(d);
     const std::size_t total = s.plan.size();
@@ -350,8 +350,8 @@ TEST(Properties, MergeAcceptsExactlyTheWholeShardSetsOfOneSweep) {
   }
   std::filesystem::remove_all(dir);
   // The draws reach both outcomes.
-  EXPECT_GE(accepted, 5);
-  EXPECT_GE(refused, 15);
+  EXPECT_GE(accepted, 15);
+  EXPECT_GE(refused, 50);
 }
 
 }  // namespace
