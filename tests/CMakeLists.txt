@@ -4,6 +4,7 @@ add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
   core/compare_test.cpp
+  core/compare_colours_test.cpp
   core/lesson_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
@@ -104,6 +105,7 @@ if(SMARM_BUILD_GUI)
 
   smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
+  smarm_ui_test(ui.compare_colours smarm_ui_compare_colours_tests ui/compare_colours_test.cpp)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
   smarm_ui_test(ui.controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)

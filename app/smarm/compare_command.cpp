@@ -37,7 +37,12 @@ int compare_command(const CompareOptions& opt) {
   const double metrics_from_s = metrics_from(opt.scenario, base);
   std::vector<ControllerSettings> controllers;
   for (const auto& spec : opt.controllers) controllers.push_back(parse_controller_spec(spec, base));
-  if (controllers.empty()) controllers = base.compare;
+  // The scenario's own list keeps its colours, so the figure colours each run as the window.
+  std::vector<int> colours;
+  if (controllers.empty()) {
+    controllers = base.compare;
+    colours = compare_colours_of(base);
+  }
   check_comparison(base, controllers);
   // Every output is opened before the runs: a path that cannot be written fails now.
   OpenFigures figures = open_figures(opt.figures, FigureLayout::stacked, FigureKind::comparison);
@@ -45,8 +50,9 @@ int compare_command(const CompareOptions& opt) {
   if (opt.csv) csv = open_output("--csv", *opt.csv);
   FILE* summary_out = on_standard_output(csv) ? stderr : stdout;
 
-  const auto runs = run_comparison(base, controllers, metrics_from_s, &stop_flag());
+  auto runs = run_comparison(base, controllers, metrics_from_s, &stop_flag());
   if (stop_flag().load()) throw Interrupted(0.0);
+  for (std::size_t i = 0; i < colours.size(); ++i) runs[i].colour = colours[i];
   write_figures(figures, runs, base);
   if (csv) {
     write_comparison_csv(csv->file->stream(), runs);

@@ -84,13 +84,15 @@ void write_figures(OpenFigures& open, const std::vector<Sample>& samples,
 void write_figures(OpenFigures& open, const std::vector<ComparedRun>& runs, const Scenario& base) {
   if (open.outputs.empty()) return;
   std::vector<std::vector<Sample>> samples;
-  std::vector<std::string> labels;
+  std::vector<std::string> names;
+  std::vector<int> colours;
   for (const auto& r : runs) {
     samples.push_back(r.samples);
-    labels.push_back(r.label);
+    names.push_back(r.name);
+    colours.push_back(r.colour);
   }
   render_and_commit(open, [&](const std::vector<FigureRequest>& requests) {
-    return load_comparison_renderer()(samples, labels, base, requests);
+    return load_comparison_renderer()(samples, names, colours, base, requests);
   });
 }
 

@@ -28,7 +28,7 @@ OpenFigures open_figures(const FigureOptions& f, FigureLayout default_layout, Fi
 /// Draws a run's figure into the open files and commits them together, so a failure leaves
 /// no figure of this run behind (BadInput naming the first file).
 void write_figures(OpenFigures& open, const std::vector<Sample>& samples, const Scenario& scenario);
-/// The same for a comparison's figure: every run overlaid, labelled.
+/// The same for a comparison's figure: every run overlaid, named and coloured as the run says.
 void write_figures(OpenFigures& open, const std::vector<ComparedRun>& runs, const Scenario& base);
 
 /// The figures' paths, in the order --png, --svg, --pdf.

@@ -68,6 +68,7 @@ std::vector<ControllerKind> build_kinds() {
   kinds.push_back(
       {"adaptive",
        "Adaptive (paper §3)",
+       "Adaptive",
        true,
        false,
        {number("K", "K", "V s/rad", "Gain on the filtered error r = ė + α e (u = β̂ + K r)", 10.0,
@@ -86,6 +87,7 @@ std::vector<ControllerKind> build_kinds() {
        &make<AdaptiveController>});
   kinds.push_back(
       {"pid",
+       "PID",
        "PID",
        true,
        false,
@@ -108,6 +110,7 @@ std::vector<ControllerKind> build_kinds() {
   kinds.push_back(
       {"sliding_mode",
        "Sliding mode",
+       "Sliding mode",
        true,
        false,
        {number("lambda", "λ", "1/s", "Surface s = ė + λ e", 1.0, 0.0, 1e3, 0.05, 20.0, true, 2,
@@ -128,6 +131,7 @@ std::vector<ControllerKind> build_kinds() {
        &make<SlidingModeController>});
   kinds.push_back({"open_loop",
                    "Open loop (voltage program)",
+                   "Open loop",
                    false,
                    true,
                    {},

@@ -1,7 +1,7 @@
 // The kinds of controller, as one table (docs/model.md §4, docs/architecture.md): each row
-// gives the type name, a label, whether it needs a reference, its parameters as data (key,
-// symbol, unit, range, scale, default, tooltip), the names of its states (logged as CSV
-// columns), and a factory. Scenario reading and writing, validation, --set and --grid keys,
+// gives the type name, a label, a short name, whether it needs a reference, its parameters
+// as data (key, symbol, unit, range, scale, default, tooltip), the names of its states (logged
+// as CSV columns), and a factory. Scenario reading and writing, validation, --set and --grid keys,
 // equality, the workbench's controls and undo all follow it. A new controller is its own
 // core/NAME_controller.{hpp,cpp} and one row in controller_registry.cpp.
 #pragma once
@@ -41,8 +41,10 @@ struct ControllerParam {
 };
 
 struct ControllerKind {
-  std::string_view type;  ///< The scenario's controller.type: "adaptive", "open_loop", …
-  std::string_view label;
+  std::string_view type;   ///< The scenario's controller.type: "adaptive", "open_loop", …
+  std::string_view label;  ///< For the controller menu: "Adaptive (paper §3)".
+  /// What a comparison calls a run of it, where an audience reads it: "Adaptive", "PID".
+  std::string_view name;
   bool needs_reference = true;
   bool has_program = false;  ///< Runs a voltage program (open loop).
   std::vector<ControllerParam> params;

@@ -33,6 +33,8 @@ struct FigureRequest {
   std::optional<int> only_time_plot;
   std::string title;    ///< Empty: the scenario's name and description.
   std::string caption;  ///< Text under the plots (may hold several lines).
+  /// No caption band at all, not even a comparison's own (figures for slides, which say it).
+  bool no_caption = false;
 };
 
 /// Draws the stacked figure of a run once per request and returns the encoded files, in
@@ -41,10 +43,13 @@ using FigureRenderer = std::vector<std::string> (*)(const std::vector<Sample>& s
                                                     const Scenario& scenario,
                                                     const std::vector<FigureRequest>& requests);
 
-/// Draws the stacked figure of a comparison (every run overlaid, labelled) once per request.
+/// Draws the stacked figure of a comparison once per request: every run overlaid, named in
+/// the legend by `names` ("PID 2") and drawn in its colour of the comparison palette
+/// (`colours`, Scenario::compare_colours).
 using ComparisonFigureRenderer = std::vector<std::string> (*)(
-    const std::vector<std::vector<Sample>>& runs, const std::vector<std::string>& labels,
-    const Scenario& scenario, const std::vector<FigureRequest>& requests);
+    const std::vector<std::vector<Sample>>& runs, const std::vector<std::string>& names,
+    const std::vector<int>& colours, const Scenario& scenario,
+    const std::vector<FigureRequest>& requests);
 
 /// The name of the plug-in's entry point: `extern "C" FigureRenderer smarm_figure_renderer()`.
 inline constexpr const char* kFigurePluginEntry = "smarm_figure_renderer";

@@ -260,6 +260,19 @@ json parse_json_text(std::string_view text, const std::string& source) {
   }
 }
 
+std::vector<int> compare_colours_of(const Scenario& s) {
+  if (s.compare_colours.size() == s.compare.size()) return s.compare_colours;
+  std::vector<int> in_order(s.compare.size());
+  for (std::size_t i = 0; i < in_order.size(); ++i) in_order[i] = static_cast<int>(i);
+  return in_order;
+}
+
+int free_compare_colour(const std::vector<int>& colours) {
+  int c = 0;
+  while (std::find(colours.begin(), colours.end(), c) != colours.end()) ++c;
+  return c;
+}
+
 void validate(const Scenario& s, const std::string& source) {
   check_fields(s, source);
   if (s.duration_s * s.output_rate_hz > 2e7) {
@@ -298,6 +311,29 @@ void validate(const Scenario& s, const std::string& source) {
     if (find_controller_kind(s.compare[i].type)->needs_reference && !s.reference) {
       throw ScenarioError(source, key,
                           "the " + s.compare[i].type + " controller needs a reference");
+    }
+  }
+  if (!s.compare_colours.empty()) {
+    if (s.compare_colours.size() != s.compare.size()) {
+      throw ScenarioError(source, "compare",
+                          std::to_string(s.compare_colours.size()) + " colours for " +
+                              std::to_string(s.compare.size()) + " controllers");
+    }
+    for (std::size_t i = 0; i < s.compare_colours.size(); ++i) {
+      const std::string key = "compare[" + std::to_string(i) + "].colour";
+      const int c = s.compare_colours[i];
+      if (c < 0 || c >= kCompareColours) {
+        throw ScenarioError(
+            source, key,
+            "must be 0 … " + std::to_string(kCompareColours - 1) + ", got " + std::to_string(c));
+      }
+      for (std::size_t j = 0; j < i; ++j) {
+        if (s.compare_colours[j] == c) {
+          throw ScenarioError(source, key,
+                              "colour " + std::to_string(c) + " is compare[" + std::to_string(j) +
+                                  "]'s already: each entry has a colour of its own");
+        }
+      }
     }
   }
   if (s.reference) check_signal(*s.reference, "reference");
@@ -354,9 +390,27 @@ Scenario scenario_from_json(const json& doc, const std::string& source,
     }
     for (std::size_t i = 0; i < list->size(); ++i) {
       const std::string prefix = "compare[" + std::to_string(i) + "]";
+      // The entry's colour is the list's, not the controller's: read apart, then the rest.
+      json entry = (*list)[i];
+      if (entry.is_object() && entry.contains("colour")) {
+        const json only_colour = {{"colour", entry["colour"]}};
+        StrictReader colour(only_colour, prefix, source);
+        long c = 0;
+        colour.integer("colour", c, 0, kCompareColours - 1);
+        if (s.compare_colours.size() != i) {
+          throw ScenarioError(source, prefix + ".colour",
+                              "give every compare entry a colour, or none (compare[0] has none)");
+        }
+        s.compare_colours.push_back(static_cast<int>(c));
+        entry.erase("colour");
+      } else if (!s.compare_colours.empty()) {
+        throw ScenarioError(source, prefix + ".colour",
+                            "missing: give every compare entry a colour, or none (compare[0] "
+                            "has one)");
+      }
       bool program = false;
-      ControllerSettings c = read_controller((*list)[i], prefix, source, base_dir,
-                                             s.controller.voltage, &program, nullptr);
+      ControllerSettings c =
+          read_controller(entry, prefix, source, base_dir, s.controller.voltage, &program, nullptr);
       s.compare.push_back(std::move(c));
     }
   }
@@ -387,9 +441,11 @@ Scenario load_scenario_file(const std::filesystem::path& path) {
 
 json scenario_to_json(const Scenario& s) {
   json compare = json::array();
-  for (const ControllerSettings& c : s.compare) {
+  for (std::size_t i = 0; i < s.compare.size(); ++i) {
+    const ControllerSettings& c = s.compare[i];
     json j = controller_to_json(c);
     if (!find_controller_kind(c.type)->has_program) j.erase("voltage");
+    if (i < s.compare_colours.size()) j["colour"] = s.compare_colours[i];
     compare.push_back(j);
   }
   json doc = write_fields(s);

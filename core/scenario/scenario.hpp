@@ -37,8 +37,12 @@ struct SolverSettings {
   bool operator==(const SolverSettings&) const = default;
 };
 
+/// The size of the comparison palette: a colour for each entry of the longest compare list.
+inline constexpr int kCompareColours = 4;
+
 /// A member is a field of Fields<Scenario> (core/scenario/scenario_fields.hpp) or a section
-/// of its own (plant, controller, actuator, compare, reference, solver): a test counts them.
+/// of its own (plant, controller, actuator, compare and its colours, reference, solver): a
+/// test counts them.
 struct Scenario {
   std::string name = "untitled";
   std::string description;
@@ -56,6 +60,11 @@ struct Scenario {
   /// The controllers a comparison runs (2 to 4; empty: none named), each on this plant with
   /// this reference: `smarm compare` and the workbench's Compare mode start from them.
   std::vector<ControllerSettings> compare;
+  /// The colour of each compare entry: an index into the comparison palette (0 … 3, each
+  /// entry its own). An entry keeps its colour while it is in the list, so taking one out
+  /// recolours no other (docs/model.md §4.5). Written as each entry's "colour"; empty (a
+  /// file without colours): 0, 1, 2, … in the list's order.
+  std::vector<int> compare_colours;
   std::optional<SignalSpec> reference = SignalSpec{};  ///< θ_d in degrees; none → no target.
   SolverSettings solver;
 
@@ -85,6 +94,13 @@ nlohmann::json scenario_to_json(const Scenario& s);
 void apply_override(nlohmann::json& doc, std::string_view assignment);
 /// The node at a dotted key path ("controller.K") of a scenario document, or nullptr.
 const nlohmann::json* find_key(const nlohmann::json& doc, const std::string& dotted);
+
+/// The colour of each of s.compare's entries (see Scenario::compare_colours): the scenario's
+/// when it gives them, else 0, 1, 2, … in order.
+std::vector<int> compare_colours_of(const Scenario& s);
+/// The colour a controller added to a compare list of `colours` takes: the lowest no entry
+/// has, so no two living entries share one.
+int free_compare_colour(const std::vector<int>& colours);
 
 /// Throws ScenarioError if the scenario is not runnable (also used by the GUI before applying).
 void validate(const Scenario& s, const std::string& source);

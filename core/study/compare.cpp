@@ -86,6 +86,20 @@ std::vector<std::string> comparison_labels(const std::vector<ControllerSettings>
   return labels;
 }
 
+std::vector<std::string> comparison_names(const std::vector<ControllerSettings>& controllers) {
+  std::map<std::string, int> count;
+  for (const auto& c : controllers) ++count[c.type];
+  std::map<std::string, int> seen;
+  std::vector<std::string> names;
+  for (const auto& c : controllers) {
+    const ControllerKind* kind = find_controller_kind(c.type);
+    std::string name = kind ? std::string(kind->name) : c.type;
+    if (count[c.type] > 1) name += " " + std::to_string(++seen[c.type]);
+    names.push_back(std::move(name));
+  }
+  return names;
+}
+
 void check_comparison(const Scenario& base, const std::vector<ControllerSettings>& controllers) {
   if (controllers.size() < kMinCompared || controllers.size() > kMaxCompared) {
     throw ScenarioError("command line", "--controller",
@@ -110,10 +124,13 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
                                         double metrics_from_s, const std::atomic<bool>* stop) {
   check_comparison(base, controllers);
   const auto labels = comparison_labels(controllers);
+  const auto names = comparison_names(controllers);
   std::vector<ComparedRun> runs(controllers.size());
   std::vector<std::thread> threads;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
     runs[i].label = labels[i];
+    runs[i].name = names[i];
+    runs[i].colour = static_cast<int>(i);
     runs[i].controller = controllers[i];
     threads.emplace_back([&, i] {
       ComparedRun& r = runs[i];

@@ -33,11 +33,21 @@ ControllerSettings parse_controller_spec(const std::string& spec, const Scenario
 /// voltage program kept).
 Scenario compared_scenario(const Scenario& base, const ControllerSettings& c);
 
-/// Distinct labels: the type, with "_1", "_2", … where a type appears more than once.
+static_assert(kMaxCompared <= static_cast<std::size_t>(kCompareColours),
+              "a colour for every entry of the longest comparison");
+
+/// Distinct labels: the type, with "_1", "_2", … where a type appears more than once. What
+/// files name the runs by (CSV columns "pid_2.theta_deg", JSON, `smarm compare`'s table).
 std::vector<std::string> comparison_labels(const std::vector<ControllerSettings>& controllers);
+/// Distinct names, for an audience (the window's table and legends, the 3D view, a figure's
+/// legend): the kind's name from the registry, with " 1", " 2", … where a kind appears more
+/// than once ("Adaptive", "PID 1", "Sliding mode", "PID 2").
+std::vector<std::string> comparison_names(const std::vector<ControllerSettings>& controllers);
 
 struct ComparedRun {
-  std::string label;
+  std::string label;  ///< comparison_labels()'s: "pid_2".
+  std::string name;   ///< comparison_names()'s: "PID 2".
+  int colour = 0;     ///< Its colour in the comparison palette (Scenario::compare_colours).
   ControllerSettings controller;
   std::vector<Sample> samples;  ///< Up to the failure, if the run failed.
   std::optional<RunMetrics> metrics;
@@ -51,6 +61,8 @@ void check_comparison(const Scenario& base, const std::vector<ControllerSettings
 
 /// Runs each controller on its own thread. A run that fails keeps its samples so far and its
 /// error; the others go on. `stop` ends the runs at their next check (Interrupted entries).
+/// The runs' colours are 0, 1, 2, … in order (a caller running a scenario's own list gives
+/// them compare_colours_of()).
 std::vector<ComparedRun> run_comparison(const Scenario& base,
                                         const std::vector<ControllerSettings>& controllers,
                                         double metrics_from_s,

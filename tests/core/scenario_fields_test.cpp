@@ -58,6 +58,9 @@ std::set<std::string> keys_of(const json& object) {
 // What a file may contain about a scenario beyond the top level's own fields.
 const std::set<std::string> kSections = {"plant",     "controller", "actuator",
                                          "reference", "solver",     "compare"};
+// Members of Scenario written inside one of those sections: compare_colours, as each compare
+// entry's "colour".
+constexpr std::size_t kInsideSections = 1;
 
 TEST(ScenarioFields, TheMemberCountSeesEveryMember) {
   // Known by hand, so that the counts below mean something.
@@ -88,7 +91,7 @@ TEST(ScenarioFields, EachDescriptionListsEveryMemberAndEveryKeyWritten) {
 
   std::set<std::string> top;
   for (const std::string& key : described_keys<Scenario>()) top.insert(key);
-  EXPECT_EQ(top.size() + kSections.size(), member_count<Scenario>());
+  EXPECT_EQ(top.size() + kSections.size() + kInsideSections, member_count<Scenario>());
   top.insert(kSections.begin(), kSections.end());
   EXPECT_EQ(top, keys_of(doc));
 }
@@ -96,9 +99,10 @@ TEST(ScenarioFields, EachDescriptionListsEveryMemberAndEveryKeyWritten) {
 TEST(ScenarioFields, ChangingAnyOneFieldMakesTheScenarioDiffer) {
   for (const Scenario& base : {Scenario{}, load_preset("compare-tracking")}) {
     const auto changes = every_field_change(base);
-    ASSERT_EQ(changes.size(),
-              member_count<Scenario>() - kSections.size() + member_count<PlantParameters>() +
-                  member_count<ActuatorSettings>() + member_count<SolverSettings>());
+    ASSERT_EQ(changes.size(), member_count<Scenario>() - kSections.size() - kInsideSections +
+                                  member_count<PlantParameters>() +
+                                  member_count<ActuatorSettings>() +
+                                  member_count<SolverSettings>());
     for (const auto& c : changes) {
       ASSERT_NO_THROW(validate(c.changed, c.dotted())) << "the test's change is not valid";
       EXPECT_FALSE(c.changed == base) << c.dotted();

@@ -38,13 +38,6 @@ QString text_of(std::string_view s) {
 // "°" for degrees, as the rest of the window writes them.
 QString unit_of(const MetricInfo& m) { return m.unit == "deg" ? QString("°") : text_of(m.unit); }
 
-// A square of the run's colour, for the row headers and the table's column headers.
-QPixmap swatch(const QColor& c) {
-  QPixmap p(14, 14);
-  p.fill(c);
-  return p;
-}
-
 }  // namespace
 
 CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
@@ -62,9 +55,8 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
       "reference, from t = 0 (Compare ▸ Compare controllers)");
   layout->addWidget(start_);
   connect(start_, &QPushButton::clicked, this, [this] {
-    std::vector<ControllerSettings> all = shown_;
-    if (all.empty()) return;  // the window shows the scenario's controller first
-    emit comparison_requested({next_controller(all)});
+    if (shown_.empty()) return;  // the window shows the scenario's controller first
+    emit comparison_requested({next_controller(shown_)}, {0, 1});
   });
 
   // The metrics first: what a class watches while the runs go.
@@ -96,13 +88,17 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionMode(QAbstractItemView::NoSelection);
   table_->setFocusPolicy(Qt::NoFocus);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  // Each column as wide as its name or its widest number (the dock makes room for four), the
+  // last taking what is left.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   table_->setToolTip(
-      "A column per controller (numbered as below). Bold: the best of the row, the lowest. "
-      "—: not defined for this run (no step reference, or not risen or settled yet)");
+      "A column per controller, headed by its name in its colour. Bold: the best of the row, "
+      "the lowest. —: not defined for this run (no step reference, or not risen or settled "
+      "yet)");
   ml->addWidget(table_);
   layout->addWidget(metrics_box);
 
@@ -124,9 +120,9 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
   connect(add_, &QPushButton::clicked, this, [this] {
     std::vector<ControllerSettings> others(shown_.begin() + 1, shown_.end());
     others.push_back(next_controller(shown_));
-    emit comparison_requested(others);
+    emit comparison_requested(others, colours_with_one_more());
   });
-  connect(stop_, &QPushButton::clicked, this, [this] { emit comparison_requested({}); });
+  connect(stop_, &QPushButton::clicked, this, [this] { emit comparison_requested({}, {}); });
   layout->addStretch(1);
 
   // Show "off" until the window gives the scenario.
@@ -158,13 +154,34 @@ std::vector<ControllerSettings> CompareDock::others_without(std::size_t index) c
   return others;
 }
 
-void CompareDock::set_comparison_silently(const std::vector<ControllerSettings>& all) {
-  const bool same_rows = all.size() == shown_.size() &&
+std::vector<int> CompareDock::colours_without(std::size_t index) const {
+  std::vector<int> colours;
+  for (std::size_t i = 0; i < colours_.size(); ++i) {
+    if (i != index) colours.push_back(colours_[i]);
+  }
+  return colours;
+}
+
+std::vector<int> CompareDock::colours_with_one_more() const {
+  std::vector<int> colours = colours_;
+  colours.push_back(free_compare_colour(colours));
+  return colours;
+}
+
+void CompareDock::set_comparison_silently(const std::vector<ControllerSettings>& all,
+                                          const std::vector<int>& colours) {
+  std::vector<int> assigned = colours;
+  if (assigned.size() != all.size()) {
+    assigned.resize(all.size());
+    for (std::size_t i = 0; i < assigned.size(); ++i) assigned[i] = static_cast<int>(i);
+  }
+  const bool same_rows = all.size() == shown_.size() && assigned == colours_ &&
                          editors_.size() == (all.size() < 2 ? 0 : all.size()) &&
                          std::equal(all.begin(), all.end(), shown_.begin(),
                                     [](const ControllerSettings& a, const ControllerSettings& b) {
                                       return a.type == b.type;
                                     });
+  colours_ = assigned;
   if (!same_rows) {
     rebuild(all);
     return;
@@ -199,18 +216,19 @@ void CompareDock::rebuild(const std::vector<ControllerSettings>& all) {
     table_->setColumnCount(0);
     return;
   }
-  const std::vector<std::string> labels = comparison_labels(all);
+  const std::vector<std::string> names = comparison_names(all);
   table_->setColumnCount(static_cast<int>(all.size()));
   for (std::size_t i = 0; i < all.size(); ++i) {
-    auto* box =
-        new QGroupBox(QString("%1 — %2, %3")
-                          .arg(i + 1)
-                          .arg(QString::fromStdString(labels[i]), comparison_colour_name(i)));
+    const QColor colour = comparison_colour(colours_[i]);
+    const QString name = QString::fromStdString(names[i]);
+    const QString colour_name = comparison_colour_name(colours_[i]);
+    auto* box = new QGroupBox(i == 0 ? QString("%1 (%2), the scenario's own").arg(name, colour_name)
+                                     : QString("%1 (%2)").arg(name, colour_name));
     box->setStyleSheet(QString("QGroupBox { border: 2px solid %1; border-radius: 4px; "
                                "margin-top: 1.2em; padding-top: 2px; } "
                                "QGroupBox::title { subcontrol-origin: margin; left: 8px; "
                                "color: %1; font-weight: bold; }")
-                           .arg(comparison_colour(i).name()));
+                           .arg(colour.name()));
     auto* bl = new QVBoxLayout(box);
     bl->setSpacing(3);
     // Controller 1 may run a voltage program; the others track the reference.
@@ -226,19 +244,29 @@ void CompareDock::rebuild(const std::vector<ControllerSettings>& all) {
       remove = new QPushButton("Remove");
       remove->setToolTip(all.size() == kMinCompared
                              ? QString("Stop comparing: the scenario's controller runs alone")
-                             : QString("Take this controller out; every run restarts at t = 0"));
+                             : QString("Take this controller out; every run restarts at t = 0, "
+                                       "the others in their colours"));
       bl->addWidget(remove, 0, Qt::AlignRight);
       connect(remove, &QPushButton::clicked, this,
-              [this, i] { emit comparison_requested(others_without(i)); });
+              [this, i] { emit comparison_requested(others_without(i), colours_without(i)); });
     }
     editors_.push_back(editor);
     removes_.push_back(remove);
     rows_layout_->addWidget(box);
 
-    // The number and the colour: the rows above name the kinds, which would not fit.
-    auto* header = new QTableWidgetItem(swatch(comparison_colour(i)), QString::number(i + 1));
-    header->setToolTip(QString("%1: %2").arg(QString::fromStdString(labels[i]),
-                                             QString::fromStdString(summary(all[i]))));
+    // The name in the run's colour, as the plots' legends and the 3D view write it; a long
+    // name takes two lines, so that four columns fit the dock.
+    QString heading = name;
+    if (const int space = static_cast<int>(heading.indexOf(' ')); heading.size() > 7 && space > 0) {
+      heading[space] = '\n';
+    }
+    auto* header = new QTableWidgetItem(heading);
+    header->setForeground(colour);
+    QFont bold = header->font();
+    bold.setBold(true);
+    header->setFont(bold);
+    header->setToolTip(
+        QString("%1, %2: %3").arg(name, colour_name, QString::fromStdString(summary(all[i]))));
     table_->setHorizontalHeaderItem(static_cast<int>(i), header);
   }
   set_metrics({});
@@ -298,10 +326,20 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
       item->setFont(f);
     }
   }
-  // The table as tall as its rows: the tab scrolls, not the table.
+  // The table as tall as its rows (the tab scrolls, not the table) and as wide as its columns
+  // (the window widens the dock to it).
   int h = table_->horizontalHeader()->height() + 2 * table_->frameWidth();
   for (int r = 0; r < table_->rowCount(); ++r) h += table_->rowHeight(r);
   table_->setFixedHeight(h);
+  int w = table_->verticalHeader()->sizeHint().width() + 2 * table_->frameWidth();
+  for (int c = 0; c < columns; ++c) {
+    int column_w = table_->horizontalHeader()->sectionSizeHint(c);
+    for (int r = 0; r < table_->rowCount(); ++r) {
+      column_w = std::max(column_w, table_->sizeHintForIndex(table_->model()->index(r, c)).width());
+    }
+    w += column_w;
+  }
+  table_->setMinimumWidth(w);
 }
 
 }  // namespace smarm::ui

@@ -1,7 +1,9 @@
 // The Compare tab (docs/model.md §4.5): two to four controllers on identical plants with the
-// same reference, run in lock step. A row per controller (its colour, its kind and gains,
-// Remove), Add, and a table of the run metrics, a column per controller, with the best of
-// each row in bold. Controller 1 is the scenario's own (the Controls tab edits it too).
+// same reference, run in lock step. A row per controller (its name and colour, its kind and
+// gains, Remove), Add, and a table of the run metrics, a column per controller headed by its
+// name in its colour, with the best of each row in bold. Controller 1 is the scenario's own
+// (the Controls tab edits it too). Each controller keeps its colour while it is in the list
+// (Scenario::compare_colours): removing one recolours no other.
 // The tab only shows and asks: the window applies what it asks and shows the result back.
 #pragma once
 
@@ -28,8 +30,10 @@ class CompareDock : public QWidget {
  public:
   explicit CompareDock(QWidget* parent = nullptr);
 
-  /// Shows the compare list (empty: Compare mode is off) without emitting anything.
-  void set_comparison_silently(const std::vector<ControllerSettings>& all);
+  /// Shows the compare list (one entry: Compare mode is off) with each entry's colour slot
+  /// (empty: 0, 1, 2, … in order), without emitting anything.
+  void set_comparison_silently(const std::vector<ControllerSettings>& all,
+                               const std::vector<int>& colours = {});
   /// The metrics of each controller's run so far (nullopt: no sample in the window yet).
   void set_metrics(const std::vector<std::optional<RunMetrics>>& metrics);
   double metrics_from_s() const;
@@ -44,6 +48,8 @@ class CompareDock : public QWidget {
   QPushButton* start_button() const { return start_; }
   QPushButton* stop_button() const { return stop_; }
   QTableWidget* metrics_table() const { return table_; }
+  /// The colour slot of each entry shown.
+  const std::vector<int>& colours() const { return colours_; }
 
   /// The controller a new row starts with: the first kind that is not compared yet (with its
   /// defaults), else the last row's settings again (to compare gains).
@@ -52,16 +58,23 @@ class CompareDock : public QWidget {
  signals:
   /// Controller `index` of the list (0: the scenario's own) changed.
   void controller_changed(int index, const smarm::ControllerSettings& c);
-  /// A different comparison: the controllers beside the scenario's own (empty: stop).
-  void comparison_requested(const std::vector<smarm::ControllerSettings>& others);
+  /// A different comparison: the controllers beside the scenario's own (empty: stop), and the
+  /// colour slot of every entry, the scenario's own first (those that stay keep theirs; one
+  /// added takes the lowest free).
+  void comparison_requested(const std::vector<smarm::ControllerSettings>& others,
+                            const std::vector<int>& colours);
   void metrics_from_changed(double t_s);
   void refused(const QString& message);
 
  private:
   void rebuild(const std::vector<ControllerSettings>& all);
   std::vector<ControllerSettings> others_without(std::size_t index) const;
+  std::vector<int> colours_without(std::size_t index) const;
+  /// The colours with one more, for a controller added.
+  std::vector<int> colours_with_one_more() const;
 
   std::vector<ControllerSettings> shown_;
+  std::vector<int> colours_;  ///< One per entry of shown_.
   std::vector<ControllerEditor*> editors_;
   std::vector<QPushButton*> removes_;
   QLabel* intro_;

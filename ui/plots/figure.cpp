@@ -267,11 +267,21 @@ QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& sce
   });
 }
 
+QString comparison_caption(const std::vector<QString>& names, const std::vector<int>& colours) {
+  QStringList parts;
+  for (std::size_t i = 0; i < names.size() && i < colours.size(); ++i) {
+    parts << names[i] + " " + comparison_colour_name(colours[i]);
+  }
+  return "The same plant and reference; each controller in its colour: " + parts.join(", ") +
+         ". θ_d dashed orange.";
+}
+
 QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs,
-                                    const std::vector<QString>& labels, const Scenario& scenario,
+                                    const std::vector<QString>& names,
+                                    const std::vector<int>& colours, const Scenario& scenario,
                                     FigureFormat format, const FigureOptions& o) {
-  if (runs.empty() || runs.size() != labels.size()) {
-    throw std::runtime_error("a comparison figure needs a label for each run");
+  if (runs.empty() || runs.size() != names.size() || runs.size() != colours.size()) {
+    throw std::runtime_error("a comparison figure needs a name and a colour for each run");
   }
   std::vector<std::shared_ptr<RunHistory>> histories;
   for (const auto& r : runs) {
@@ -286,30 +296,27 @@ QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs
   panel.set_whole_run(true);
   std::vector<PlotPanel::ComparedTrace> others;
   for (std::size_t i = 1; i < runs.size(); ++i) {
-    others.push_back({histories[i], labels[i], comparison_colour(i)});
+    others.push_back({histories[i], names[i], comparison_colour(colours[i])});
   }
-  panel.set_compared(labels.front(), comparison_colour(0), others);
+  panel.set_compared(names.front(), comparison_colour(colours.front()), others);
   panel.set_figure_resolution(true);
-  QString caption = o.caption;
-  if (caption.isEmpty()) {
-    QStringList parts;
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      parts << labels[i] + " " + comparison_colour_name(i);
-    }
-    caption = "The same plant and reference; each controller in its colour: " + parts.join(", ") +
-              ". θ_d dashed orange.";
-  }
   FigureOptions with = o;
-  with.caption = caption;
+  if (o.no_caption) {
+    with.caption.clear();
+  } else if (o.caption.isEmpty()) {
+    with.caption = comparison_caption(names, colours);
+  }
   const QString title = o.title.isEmpty() ? default_title(scenario) : o.title;
   return render_panel_figure(panel, title, format, with);
 }
 
 void write_comparison_figure(const std::vector<std::vector<Sample>>& runs,
-                             const std::vector<QString>& labels, const Scenario& scenario,
-                             const QString& path, const FigureOptions& o) {
-  write_encoded(
-      path, [&](FigureFormat f) { return render_comparison_figure(runs, labels, scenario, f, o); });
+                             const std::vector<QString>& names, const std::vector<int>& colours,
+                             const Scenario& scenario, const QString& path,
+                             const FigureOptions& o) {
+  write_encoded(path, [&](FigureFormat f) {
+    return render_comparison_figure(runs, names, colours, scenario, f, o);
+  });
 }
 
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,

@@ -28,7 +28,8 @@ struct FigureOptions {
   std::optional<int> only;
   /// For a whole run (render_figure): the stacked time plots, the loops, or both.
   FigureLayout layout = FigureLayout::stacked;
-  QString caption;  ///< Under the plots; empty: none.
+  QString caption;  ///< Under the plots; empty: none (a comparison's: its own, naming colours).
+  bool no_caption = false;  ///< No caption at all, not even a comparison's own (for slides).
   /// For a whole run: its live changes, marked as on the workbench's plots.
   std::vector<ChangeMarker> markers;
 };
@@ -41,16 +42,22 @@ QString default_title(const Scenario& s);
 QByteArray render_figure(const std::vector<Sample>& samples, const Scenario& scenario,
                          FigureFormat format, const FigureOptions& options);
 
+/// A comparison figure's own caption: each run's name and the name of its colour.
+QString comparison_caption(const std::vector<QString>& names, const std::vector<int>& colours);
+
 /// The stacked time plots of a comparison: every run on the same axes, each in its colour
-/// (comparison_colour), labelled in the legend; the caption names the colours.
+/// (comparison_colour(colours[i])), named in the legend ("PID 2"); the caption names the
+/// colours unless the options give one (or none).
 QByteArray render_comparison_figure(const std::vector<std::vector<Sample>>& runs,
-                                    const std::vector<QString>& labels, const Scenario& scenario,
+                                    const std::vector<QString>& names,
+                                    const std::vector<int>& colours, const Scenario& scenario,
                                     FigureFormat format, const FigureOptions& options);
 
 /// The same written to `path` (format by extension) whole or not at all.
 void write_comparison_figure(const std::vector<std::vector<Sample>>& runs,
-                             const std::vector<QString>& labels, const Scenario& scenario,
-                             const QString& path, const FigureOptions& options);
+                             const std::vector<QString>& names, const std::vector<int>& colours,
+                             const Scenario& scenario, const QString& path,
+                             const FigureOptions& options);
 
 /// render_figure() written to `path` (format by extension) whole or not at all.
 void write_figure(const std::vector<Sample>& samples, const Scenario& scenario, const QString& path,

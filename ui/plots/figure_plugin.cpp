@@ -28,6 +28,8 @@ smarm::ui::FigureOptions options_of(const smarm::FigureRequest& r) {
   o.only = r.only_time_plot;
   o.title = QString::fromStdString(r.title);
   o.caption = QString::fromStdString(r.caption);
+  o.no_caption = r.no_caption;
+  if (r.no_caption) o.caption.clear();
   return o;
 }
 
@@ -44,16 +46,17 @@ std::vector<std::string> render(const std::vector<smarm::Sample>& samples,
 }
 
 std::vector<std::string> render_comparison(const std::vector<std::vector<smarm::Sample>>& runs,
-                                           const std::vector<std::string>& labels,
+                                           const std::vector<std::string>& run_names,
+                                           const std::vector<int>& colours,
                                            const smarm::Scenario& scenario,
                                            const std::vector<smarm::FigureRequest>& requests) {
   ensure_application();
   std::vector<QString> names;
-  for (const auto& l : labels) names.push_back(QString::fromStdString(l));
+  for (const auto& n : run_names) names.push_back(QString::fromStdString(n));
   std::vector<std::string> out;
   for (const smarm::FigureRequest& r : requests) {
-    const QByteArray bytes =
-        smarm::ui::render_comparison_figure(runs, names, scenario, r.format, options_of(r));
+    const QByteArray bytes = smarm::ui::render_comparison_figure(runs, names, colours, scenario,
+                                                                 r.format, options_of(r));
     out.emplace_back(bytes.constData(), static_cast<std::size_t>(bytes.size()));
   }
   return out;

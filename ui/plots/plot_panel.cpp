@@ -111,8 +111,8 @@ void PlotPanel::add_decorations(std::size_t i, const PlotSpec& spec) {
   Decorations& d = decorations_[i];
   // Bands first, so the curves are drawn over them.
   if (spec.has(Decoration::transformation_bands)) {
-    d.austenite_band = add_band(plot, QColor(255, 140, 40, 90), Qt::Horizontal);
-    d.martensite_band = add_band(plot, QColor(60, 120, 255, 80), Qt::Horizontal);
+    d.austenite_band = add_band(plot, mark_colour(Mark::austenite_band), Qt::Horizontal);
+    d.martensite_band = add_band(plot, mark_colour(Mark::martensite_band), Qt::Horizontal);
     d.austenite_band->setTitle("A_s…A_f");
     d.martensite_band->setTitle("M_f…M_s");
   }
@@ -124,12 +124,12 @@ void PlotPanel::add_decorations(std::size_t i, const PlotSpec& spec) {
     curves_.push_back({i, &c, curve, series});
   }
   if (spec.has(Decoration::voltage_limit_lines)) {
-    d.v_min_line = add_limit_line(plot, QColor(110, 110, 110), "V_min");
-    d.v_max_line = add_limit_line(plot, QColor(110, 110, 110), "V_max");
+    d.v_min_line = add_limit_line(plot, mark_colour(Mark::voltage_limits), "V_min");
+    d.v_max_line = add_limit_line(plot, mark_colour(Mark::voltage_limits), "V_max");
     d.v_min_line->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
   }
   if (spec.has(Decoration::safe_temperature_line)) {
-    d.T_limit_line = add_limit_line(plot, QColor(200, 0, 0), "safe limit");
+    d.T_limit_line = add_limit_line(plot, mark_colour(Mark::safe_temperature), "safe limit");
   }
   auto* m = new QwtPlotMarker;
   m->setLineStyle(QwtPlotMarker::VLine);
@@ -511,13 +511,22 @@ void PlotPanel::decimate(std::size_t i0, std::size_t i1, double t0_s, double t1_
   for (auto& c : compared_) c->set_range(t0_s, t1_s, xy_whole, budget_of);
 }
 
-// The temperature axis's top, °C: room for the start-up overshoot, but a steady scale
-// otherwise (in steps of 50 °C, at least 200 and the safe limit's).
+// The temperature axis's top, °C: room for the start-up overshoot of every run it draws (its
+// own, pinned and compared ones), but a steady scale otherwise (in steps of 50 °C, at least 200
+// and the safe limit's).
 double PlotPanel::temperature_top() const {
   double T_top = std::max(200.0, std::ceil((safety_.max_temperature_C + 30.0) / 50.0) * 50.0);
+  auto fit = [&T_top](double max_C) {
+    T_top = std::max(T_top, std::ceil(max_C * 1.05 / 50.0) * 50.0);
+  };
+  const auto& specs = time_plot_specs();
   for (const TimeCurve& c : curves_) {
-    if (time_plot_specs()[c.plot].y_range == YRange::temperature)
-      T_top = std::max(T_top, std::ceil(c.series->max_y() * 1.05 / 50.0) * 50.0);
+    if (specs[c.plot].y_range == YRange::temperature) fit(c.series->max_y());
+  }
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (specs[i].y_range != YRange::temperature) continue;
+    for (const auto& o : overlays_) fit(o->max_y(i));
+    for (const auto& c : compared_) fit(c->max_y(i));
   }
   return T_top;
 }
@@ -556,17 +565,25 @@ void PlotPanel::mark_transformation() {
     d.austenite_band->setInterval(at.A_s_C, at.A_f_C);
     d.martensite_band->setInterval(at.M_f_C, at.M_s_C);
   }
-  band_label_->setText(
+  const QString bands =
       QString(
-          "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 MPa. "
-          "Red time zones: command beyond a voltage limit / T over %6 °C; purple: σ over %7 MPa.")
+          "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 "
+          "MPa.")
           .arg(at.A_s_C, 0, 'f', 0)
           .arg(at.A_f_C, 0, 'f', 0)
           .arg(at.M_f_C, 0, 'f', 0)
           .arg(at.M_s_C, 0, 'f', 0)
-          .arg(sigma * 1e-6, 0, 'f', 0)
-          .arg(safety_.max_temperature_C, 0, 'f', 0)
-          .arg(safety_.max_stress_MPa, 0, 'f', 0));
+          .arg(sigma * 1e-6, 0, 'f', 0);
+  // While comparing there are no time zones (update_zones): one run's would read as all's.
+  const QString zones =
+      compared_.empty()
+          ? QString(
+                " Red time zones: command beyond a voltage limit / T over %1 °C; purple: σ "
+                "over %2 MPa.")
+                .arg(safety_.max_temperature_C, 0, 'f', 0)
+                .arg(safety_.max_stress_MPa, 0, 'f', 0)
+          : QString(" No time zones while comparing: each would be one run's.");
+  band_label_->setText(bands + zones);
   band_label_->setWordWrap(true);
   xy_->mark_transformation(at);
 }
@@ -582,15 +599,15 @@ void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
     Decorations& d = decorations_[i];
     if (specs[i].has(Decoration::saturation_zones)) {
       mark_intervals(
-          d.saturation_zones, plots_[i], QColor(230, 60, 60, 45), s, i0, i1,
+          d.saturation_zones, plots_[i], mark_colour(Mark::saturation_zone), s, i0, i1,
           [&](const Sample& x) { return x.command_V > g.v_max_V || x.command_V < g.v_min_V; });
     }
     if (specs[i].has(Decoration::hot_zones)) {
-      mark_intervals(d.hot_zones, plots_[i], QColor(255, 0, 0, 40), s, i0, i1,
+      mark_intervals(d.hot_zones, plots_[i], mark_colour(Mark::hot_zone), s, i0, i1,
                      [&](const Sample& x) { return x.temperature_C > safety_.max_temperature_C; });
     }
     if (specs[i].has(Decoration::stress_zones)) {
-      mark_intervals(d.stress_zones, plots_[i], QColor(150, 0, 200, 35), s, i0, i1,
+      mark_intervals(d.stress_zones, plots_[i], mark_colour(Mark::stress_zone), s, i0, i1,
                      [&](const Sample& x) { return x.stress_MPa > safety_.max_stress_MPa; });
     }
   }

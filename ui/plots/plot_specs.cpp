@@ -1,7 +1,10 @@
 #include "ui/plots/plot_specs.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <stdexcept>
+
+#include "core/scenario/scenario.hpp"
 
 namespace smarm::ui {
 
@@ -67,21 +70,52 @@ double Sample::*curve_member(const CurveSpec& c) {
   return f->member;
 }
 
+QColor mark_colour(Mark m) {
+  switch (m) {
+    case Mark::austenite_band:
+      return QColor(255, 140, 40, 90);
+    case Mark::martensite_band:
+      return QColor(60, 120, 255, 80);
+    case Mark::austenite_lines:
+      return QColor(230, 120, 20);
+    case Mark::martensite_lines:
+      return QColor(40, 90, 220);
+    case Mark::saturation_zone:
+      return QColor(230, 60, 60, 45);
+    case Mark::hot_zone:
+      return QColor(255, 0, 0, 40);
+    case Mark::stress_zone:
+      return QColor(150, 0, 200, 35);
+    case Mark::safe_temperature:
+      return QColor(200, 0, 0);
+    case Mark::voltage_limits:
+      return QColor(110, 110, 110);
+  }
+  return Qt::black;
+}
+
 namespace {
 struct NamedColour {
   QColor colour;
   const char* name;
 };
-const NamedColour kComparison[] = {{QColor(20, 90, 200), "blue"},
-                                   {QColor(210, 40, 40), "red"},
-                                   {QColor(30, 150, 70), "green"},
-                                   {QColor(140, 70, 190), "purple"}};
+// Okabe and Ito, "Color Universal Design" (2008): told apart under every common colour
+// blindness. Their orange, vermilion, yellow and sky blue are left out: the first two are
+// the reference's and the austenite marks' hue, yellow does not read on white, sky blue is
+// the martensite band's.
+const NamedColour kComparison[] = {{QColor(0, 114, 178), "blue"},
+                                   {QColor(0, 158, 115), "green"},
+                                   {QColor(204, 121, 167), "pink"},
+                                   {QColor(0, 0, 0), "black"}};
+static_assert(std::size(kComparison) == static_cast<std::size_t>(kCompareColours));
+
+const NamedColour& named(int slot) {
+  return kComparison[static_cast<std::size_t>(slot) % std::size(kComparison)];
+}
 }  // namespace
 
-QColor comparison_colour(std::size_t i) { return kComparison[i % std::size(kComparison)].colour; }
+QColor comparison_colour(int slot) { return named(slot).colour; }
 
-QString comparison_colour_name(std::size_t i) {
-  return kComparison[i % std::size(kComparison)].name;
-}
+QString comparison_colour_name(int slot) { return named(slot).name; }
 
 }  // namespace smarm::ui

@@ -58,11 +58,33 @@ struct PlotSpec {
 /// Angle, voltage, temperature, martensite fraction: the stacked plots, top to bottom.
 const std::vector<PlotSpec>& time_plot_specs();
 
-/// The colour of the i-th run of a comparison (i < 4), in every plot and the 3D view; none is
-/// the reference's orange.
-QColor comparison_colour(std::size_t i);
-/// Its name, for captions: "blue", "red", …
-QString comparison_colour_name(std::size_t i);
+/// What the plots draw besides the runs' curves, each in a colour of its own.
+enum class Mark {
+  austenite_band,    ///< A_s…A_f on the temperature plot (translucent).
+  martensite_band,   ///< M_f…M_s on the temperature plot (translucent).
+  austenite_lines,   ///< A_s and A_f on the ξ–T plot.
+  martensite_lines,  ///< M_s and M_f on the ξ–T plot.
+  saturation_zone,   ///< Time spans with the command beyond a limit (translucent).
+  hot_zone,          ///< Time spans over the safe temperature (translucent).
+  stress_zone,       ///< Time spans over the safe stress (translucent).
+  safe_temperature,  ///< The safe-temperature line.
+  voltage_limits,    ///< The V_min and V_max lines.
+};
+/// Every mark, for the tests that keep the comparison palette clear of them.
+inline constexpr Mark kMarks[] = {
+    Mark::austenite_band,   Mark::martensite_band,  Mark::austenite_lines,
+    Mark::martensite_lines, Mark::saturation_zone,  Mark::hot_zone,
+    Mark::stress_zone,      Mark::safe_temperature, Mark::voltage_limits};
+/// A mark's colour, with the opacity it is drawn at.
+QColor mark_colour(Mark m);
+
+/// The colour `slot` of the comparison palette (slot < kCompareColours: Scenario::
+/// compare_colours), in every plot, table and the 3D view: Okabe and Ito's colours for
+/// colour-blind viewers (blue, bluish green, reddish purple, black), none near the reference's
+/// orange or any mark's colour (a test measures the distances).
+QColor comparison_colour(int slot);
+/// Its name, for captions and tooltips: "blue", "green", "pink", "black".
+QString comparison_colour_name(int slot);
 
 /// The member a curve plots (its field must be in kSampleFields).
 double Sample::*curve_member(const CurveSpec& c);

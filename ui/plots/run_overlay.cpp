@@ -75,4 +75,8 @@ void RunOverlay::set_xy_mode(XYMode mode) {
 
 QRectF RunOverlay::xy_bounds() const { return xy_ ? xy_->series->boundingRect() : QRectF(); }
 
+double RunOverlay::max_y(std::size_t plot) const {
+  return plot < time_.size() ? time_[plot].series->max_y() : 0.0;
+}
+
 }  // namespace smarm::ui

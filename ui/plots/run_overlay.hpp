@@ -56,6 +56,8 @@ class RunOverlay {
   void set_xy_mode(XYMode mode);
   /// The bounds of its X–Y curve; invalid without one.
   QRectF xy_bounds() const;
+  /// The greatest value it draws now on time plot `plot` (in spec order); 0 when none.
+  double max_y(std::size_t plot) const;
 
  private:
   struct Trace {

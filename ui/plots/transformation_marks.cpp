@@ -4,19 +4,20 @@
 #include <qwt_text.h>
 #include <QPen>
 
+#include "ui/plots/plot_specs.hpp"
 #include "ui/plots/plot_style.hpp"
 
 namespace smarm::ui {
 
 TransformationMarks::TransformationMarks(QwtPlot* plot) {
-  struct Mark {
+  struct Line {
     const char* name;
     QColor colour;
     Qt::Alignment side;  // each pair's labels outside it: the two never overlap
   };
-  const QColor austenite(230, 120, 20);
-  const QColor martensite(40, 90, 220);
-  const Mark marks[] = {{"A_s", austenite, Qt::AlignLeft},
+  const QColor austenite = mark_colour(Mark::austenite_lines);
+  const QColor martensite = mark_colour(Mark::martensite_lines);
+  const Line marks[] = {{"A_s", austenite, Qt::AlignLeft},
                         {"A_f", austenite, Qt::AlignRight},
                         {"M_s", martensite, Qt::AlignRight},
                         {"M_f", martensite, Qt::AlignLeft}};

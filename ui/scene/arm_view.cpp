@@ -415,16 +415,15 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 190));
   const int compared_lines = static_cast<int>(state_.compared.size());
-  p.drawRoundedRect(
-      QRect(4, 4, std::clamp(room + 4, 160, 300),
-            (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
-      6, 6);
+  const QRect readouts(4, 4, std::clamp(room + 4, 160, 300),
+                       (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines);
+  p.drawRoundedRect(readouts, 6, 6);
   p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
   p.setFont(big);
   p.drawText(QPoint(12, 24),
-             state_.own_label.isEmpty()
+             state_.own_name.isEmpty()
                  ? QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1)
-                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_label));
+                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_name));
   if (std::isfinite(state_.theta_ref_deg)) {
     p.setPen(QColor(215, 105, 0));
     p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
@@ -445,7 +444,7 @@ void ArmView::draw_overlay() {
   p.setFont(mid);
   for (const ComparedArm& c : state_.compared) {
     p.setPen(c.colour.darker(115));
-    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.label));
+    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.name));
     y += 18;
   }
 
@@ -489,7 +488,7 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.drawPolygon(tri);
 
-  if (labels_) draw_part_labels(p, W);
+  if (labels_) draw_part_labels(p, W, readouts);
 
   // Warnings, bottom left.
   const QStringList warnings = this->warnings();
@@ -566,7 +565,7 @@ std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
   return QPointF(w.x() / dpr, height() - w.y() / dpr);
 }
 
-void ArmView::draw_part_labels(QPainter& p, int W) {
+void ArmView::draw_part_labels(QPainter& p, int W, const QRectF& readouts) {
   const double r = plant_.coupler_radius_m * kMm;
   const double L = plant_.link_length_m * kMm;
   const double L0 = plant_.fixed_link_length_m * kMm;
@@ -588,6 +587,7 @@ void ArmView::draw_part_labels(QPainter& p, int W) {
   QFont f = font();
   f.setPointSizeF(8.5);
   p.setFont(f);
+  std::vector<QRectF> placed;
   for (const Label& l : labels) {
     auto at = project(l.at);
     if (!at) continue;
@@ -598,10 +598,27 @@ void ArmView::draw_part_labels(QPainter& p, int W) {
     if (text_at.x() + text_w > W - 70) {
       text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
     }
+    // Clear of the readouts (in Compare mode they reach down over the wire) and of the labels
+    // placed before: down, a line at a time, until it is.
+    auto box_at = [&](QPointF at) {
+      return QRectF(
+          p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(at.toPoint()));
+    };
+    auto hidden = [&](const QRectF& b) {
+      return b.intersects(readouts) ||
+             std::any_of(placed.begin(), placed.end(),
+                         [&](const QRectF& other) { return b.intersects(other); });
+    };
+    if (box_at(text_at).intersects(readouts)) {
+      text_at.setY(readouts.bottom() + 4 + p.fontMetrics().ascent());
+    }
+    for (int tries = 0; tries < 8 && hidden(box_at(text_at)); ++tries) {
+      text_at.ry() += p.fontMetrics().height() + 2;
+    }
+    const QRectF box = box_at(text_at);
+    placed.push_back(box);
     p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
     p.drawLine(*at, text_at + QPointF(text_at.x() < at->x() ? text_w : 0, 0));
-    const QRectF box =
-        p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(text_at.toPoint());
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(255, 255, 255, 200));
     p.drawRoundedRect(box, 3, 3);

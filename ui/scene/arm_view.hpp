@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QImage>
 #include <QOpenGLWidget>
+#include <QRectF>
 #include <QStringList>
 #include <limits>
 #include <optional>
@@ -37,7 +38,8 @@ namespace smarm::ui {
 struct ComparedArm {
   double theta_deg = 0.0;
   QColor colour;
-  QString label;  ///< For the readout: "pid".
+  QString label;  ///< The run's label in files (its CSV columns' group): "pid_2".
+  QString name;   ///< What the readout calls it: "PID 2".
 };
 
 struct ArmState {
@@ -54,8 +56,8 @@ struct ArmState {
   double overlay_theta_deg = std::numeric_limits<double>::quiet_NaN();  ///< A pinned run's θ.
   /// Compare mode: the other controllers' arms, each a translucent link in its colour.
   std::vector<ComparedArm> compared{};
-  QColor own_colour{};  ///< Compare mode: this run's colour and label in the readout.
-  QString own_label{};
+  QColor own_colour{};  ///< Compare mode: this run's colour and name in the readout.
+  QString own_name{};
 };
 
 /// Ambient blue to hot red, for the wire and the colour bar.
@@ -103,7 +105,8 @@ class ArmView : public QOpenGLWidget {
   void build_scene();
   void update_scene();
   void draw_overlay();
-  void draw_part_labels(QPainter& p, int logical_width);
+  /// The labels of draw_overlay(), each clear of the colour bar and of `readouts`.
+  void draw_part_labels(QPainter& p, int logical_width, const QRectF& readouts);
   /// Where a point of the scene (mm) is in the widget, or nothing when behind the camera.
   std::optional<QPointF> project(const osg::Vec3& world) const;
   bool labels_ = true;

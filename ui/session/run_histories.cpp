@@ -98,10 +98,15 @@ std::vector<ComparedRun> RunHistories::runs(const Scenario& s,
   const bool with_others = compared(s) > 0;
   const std::vector<std::string> labels =
       with_others ? comparison_labels(s.compare) : std::vector<std::string>{""};
+  const std::vector<std::string> names =
+      with_others ? comparison_names(s.compare) : std::vector<std::string>{""};
+  const std::vector<int> colours = with_others ? compare_colours_of(s) : std::vector<int>{0};
   std::vector<ComparedRun> out;
   for (std::size_t i = 0; i < labels.size(); ++i) {
     ComparedRun r;
     r.label = labels[i];
+    r.name = names[i];
+    r.colour = colours[i];
     r.controller = with_others ? s.compare[i] : s.controller;
     r.samples = chosen(i == 0 ? own_ : *companions_[i - 1]);
     out.push_back(std::move(r));

@@ -12,7 +12,8 @@ namespace smarm::ui {
 
 bool same_settings(const Scenario& a, const Scenario& b) {
   return a.controller == b.controller && a.actuator == b.actuator && a.plant == b.plant &&
-         a.reference == b.reference && a.compare == b.compare;
+         a.reference == b.reference && a.compare == b.compare &&
+         a.compare_colours == b.compare_colours;
 }
 
 namespace {

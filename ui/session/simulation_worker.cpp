@@ -43,9 +43,11 @@ void SimulationWorker::set_comparison_buffers(std::vector<SampleBuffer*> buffers
 Scenario SimulationWorker::current() const {
   Scenario s = sim_->scenario();
   s.compare.clear();
+  s.compare_colours.clear();
   if (!companions_.empty()) {
     s.compare.push_back(s.controller);
     for (const auto& c : companions_) s.compare.push_back(c->scenario().controller);
+    s.compare_colours = colours_;
   }
   return s;
 }
@@ -62,18 +64,25 @@ bool SimulationWorker::comparison_accepts(const Scenario& candidate) {
 }
 
 bool SimulationWorker::build_companions(const Scenario& base,
-                                        const std::vector<ControllerSettings>& others) {
+                                        const std::vector<ControllerSettings>& others,
+                                        const std::vector<int>& colours) {
   if (others.size() > compare_buffers_.size()) {
     emit rejected(
         QString("A comparison runs at most %1 controllers").arg(compare_buffers_.size() + 1));
     return false;
   }
   std::vector<std::unique_ptr<Simulator>> companions;
+  std::vector<int> assigned;
   try {
     if (!others.empty()) {
-      std::vector<ControllerSettings> all{base.controller};
-      all.insert(all.end(), others.begin(), others.end());
-      check_comparison(base, all);
+      Scenario listed = base;
+      listed.compare = {base.controller};
+      listed.compare.insert(listed.compare.end(), others.begin(), others.end());
+      check_comparison(base, listed.compare);  // names the controller that cannot run
+      listed.compare_colours = colours;
+      assigned = compare_colours_of(listed);
+      listed.compare_colours = assigned;
+      validate(listed, "compare");  // what is left to check: the colours
     }
     for (const ControllerSettings& c : others) {
       companions.push_back(std::make_unique<Simulator>(compared_scenario(base, c)));
@@ -83,11 +92,13 @@ bool SimulationWorker::build_companions(const Scenario& base,
     return false;
   }
   companions_ = std::move(companions);
+  colours_ = std::move(assigned);
   return true;
 }
 
-void SimulationWorker::set_comparison(const std::vector<ControllerSettings>& others) {
-  if (!build_companions(sim_->scenario(), others)) return;
+void SimulationWorker::set_comparison(const std::vector<ControllerSettings>& others,
+                                      const std::vector<int>& colours) {
+  if (!build_companions(sim_->scenario(), others, colours)) return;
   // A comparison starts together: the scenario's own run restarts with the others.
   reset();
 }
@@ -271,6 +282,7 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
   Scenario own =
       scenario.compare.empty() ? scenario : compared_scenario(scenario, scenario.compare.front());
   own.compare.clear();
+  own.compare_colours.clear();
   std::unique_ptr<Simulator> sim;
   try {
     sim = std::make_unique<Simulator>(own);
@@ -282,7 +294,7 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
       scenario.compare.empty()
           ? std::vector<ControllerSettings>{}
           : std::vector<ControllerSettings>(scenario.compare.begin() + 1, scenario.compare.end());
-  if (!build_companions(own, others)) return;
+  if (!build_companions(own, others, compare_colours_of(scenario))) return;
   sim_ = std::move(sim);
   restart_companions();
   buffer_->start_run();

@@ -62,8 +62,10 @@ class SimulationWorker : public QObject {
   void apply_settings(const smarm::Scenario& s);
   /// Compare mode: these controllers run beside the scenario's own, each on an identical
   /// plant with the identical reference, in lock step; all restart at t = 0. Empty: back to
-  /// one run (the scenario's goes on).
-  void set_comparison(const std::vector<smarm::ControllerSettings>& others);
+  /// one run (the scenario's goes on). `colours`: each entry's colour slot, the scenario's own
+  /// first (Scenario::compare_colours; empty or of another length: 0, 1, 2, … in order).
+  void set_comparison(const std::vector<smarm::ControllerSettings>& others,
+                      const std::vector<int>& colours = {});
   /// A compared controller's settings, live (index into the list of set_comparison()).
   void set_compared_controller(int index, const smarm::ControllerSettings& c);
 
@@ -96,8 +98,10 @@ class SimulationWorker : public QObject {
   Scenario current() const;
   /// Whether the comparison stays valid with `candidate`'s settings; emits `rejected` if not.
   bool comparison_accepts(const Scenario& candidate);
-  /// Replaces the companions by `others` on `base` (nothing changes on failure, `rejected`).
-  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others);
+  /// Replaces the companions by `others` on `base`, the runs in `colours` (as set_comparison();
+  /// nothing changes on failure, `rejected`).
+  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others,
+                        const std::vector<int>& colours);
   /// Runs the companions up to the main simulator's time, in lock step.
   void advance_companions();
   void restart_companions();
@@ -111,6 +115,7 @@ class SimulationWorker : public QObject {
   SampleBuffer* buffer_;
   std::vector<SampleBuffer*> compare_buffers_;
   std::vector<std::unique_ptr<Simulator>> companions_;
+  std::vector<int> colours_;  ///< Compare mode: each run's colour slot, the own run's first.
   QTimer* timer_ = nullptr;
   QElapsedTimer wall_;
   double last_wall_s_ = 0.0;

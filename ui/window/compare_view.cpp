@@ -21,19 +21,28 @@ CompareView::CompareView(const Scenario& settings, const RunHistories& runs, Plo
 }
 
 bool CompareView::update_plots() {
-  const std::vector<std::string> labels = runs_.compared(settings_) > 0
-                                              ? comparison_labels(settings_.compare)
-                                              : std::vector<std::string>{};
-  if (labels == plotted_) return false;
-  const bool began = plotted_.empty() && !labels.empty();
-  plotted_ = labels;
-  std::vector<PlotPanel::ComparedTrace> others;
-  for (std::size_t i = 1; i < labels.size(); ++i) {
-    others.push_back(
-        {runs_.shared_companion(i - 1), QString::fromStdString(labels[i]), comparison_colour(i)});
+  std::vector<Drawn> drawn;
+  if (runs_.compared(settings_) > 0) {
+    const auto labels = comparison_labels(settings_.compare);
+    const auto names = comparison_names(settings_.compare);
+    const auto colours = compare_colours_of(settings_);
+    for (std::size_t i = 0; i < labels.size(); ++i)
+      drawn.push_back({labels[i], names[i], colours[i]});
   }
-  plots_.set_compared(labels.empty() ? QString() : QString::fromStdString(labels.front()),
-                      comparison_colour(0), std::move(others));
+  if (drawn == plotted_) return false;
+  const bool began = plotted_.empty() && !drawn.empty();
+  plotted_ = drawn;
+  std::vector<PlotPanel::ComparedTrace> others;
+  for (std::size_t i = 1; i < drawn.size(); ++i) {
+    others.push_back({runs_.shared_companion(i - 1), QString::fromStdString(drawn[i].name),
+                      comparison_colour(drawn[i].colour)});
+  }
+  if (drawn.empty()) {
+    plots_.set_compared(QString(), QColor(), {});
+  } else {
+    plots_.set_compared(QString::fromStdString(drawn.front().name),
+                        comparison_colour(drawn.front().colour), std::move(others));
+  }
   update_metrics();
   return began;
 }
@@ -65,14 +74,15 @@ void CompareView::refresh_metrics() {
 void CompareView::add_arms(ArmState& arm, double t_s) const {
   const std::size_t n = runs_.compared(settings_);
   if (n == 0 || plotted_.size() != n + 1) return;
-  arm.own_colour = comparison_colour(0);
-  arm.own_label = QString::fromStdString(plotted_.front());
+  arm.own_colour = comparison_colour(plotted_.front().colour);
+  arm.own_name = QString::fromStdString(plotted_.front().name);
   for (std::size_t k = 0; k < n; ++k) {
     const RunHistory& h = runs_.companion(k);
     if (h.empty()) continue;
     const std::size_t j = std::min(h.size() - 1, h.lower_index(t_s - 1e-9));
-    arm.compared.push_back({h.samples()[j].theta_deg, comparison_colour(k + 1),
-                            QString::fromStdString(plotted_.at(k + 1))});
+    const Drawn& d = plotted_.at(k + 1);
+    arm.compared.push_back({h.samples()[j].theta_deg, comparison_colour(d.colour),
+                            QString::fromStdString(d.label), QString::fromStdString(d.name)});
   }
 }
 

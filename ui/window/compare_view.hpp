@@ -23,8 +23,9 @@ class CompareView {
   CompareView(const Scenario& settings, const RunHistories& runs, PlotPanel& plots,
               CompareDock& dock);
 
-  /// The plots draw the runs of the compare list (nothing more to do when its kinds and size
-  /// are those drawn). Returns true when Compare mode has just begun: its tab is worth showing.
+  /// The plots draw the runs of the compare list, each named and in its colour (nothing more
+  /// to do when those are the ones drawn). Returns true when Compare mode has just begun: its
+  /// tab is worth showing.
   bool update_plots();
   /// The metrics of every run now, from the Compare tab's time on, over whole samples only.
   void update_metrics();
@@ -39,7 +40,14 @@ class CompareView {
   const RunHistories& runs_;
   PlotPanel& plots_;
   CompareDock& dock_;
-  std::vector<std::string> plotted_;  ///< The labels of the compare list the plots draw.
+  /// A run of the compare list as the plots draw it.
+  struct Drawn {
+    std::string label;  ///< As files name it: "pid_2".
+    std::string name;   ///< As the legends and the readouts do: "PID 2".
+    int colour = 0;     ///< Its slot of the comparison palette.
+    bool operator==(const Drawn&) const = default;
+  };
+  std::vector<Drawn> plotted_;  ///< Empty: not comparing.
   QElapsedTimer metrics_clock_;
 };
 

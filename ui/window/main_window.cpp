@@ -332,19 +332,22 @@ void MainWindow::send_plant(const PlantParameters& p) {
   sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
-void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
+                                const std::vector<int>& colours) {
   if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
-  sim_.post([others](SimulationWorker& w) { w.set_comparison(others); });
+  sim_.post([others, colours](SimulationWorker& w) { w.set_comparison(others, colours); });
 }
 
 void MainWindow::show_scenario(const Scenario& s) {
   control_dock()->set_scenario_silently(s);
   compare_dock()->set_comparison_silently(
-      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare,
+      compare_colours_of(s));
   menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
+  settings_->fit_width();  // room for the Compare tab's columns
   parameter_editor()->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
@@ -389,6 +392,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     try {
       Scenario own = s;
       own.compare.clear();
+      own.compare_colours.clear();
       arm_->set_state(arm_state_of(Simulator(own).current_sample()));
     } catch (const std::exception&) {  // the worker accepted it: this does not happen
     }

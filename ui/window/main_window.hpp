@@ -134,8 +134,10 @@ class MainWindow : public QMainWindow {
   // lock step, each on its own identical plant; adding, removing, starting or stopping
   // restarts every run at t = 0.
   bool comparing() const { return scenario_.compare.size() >= kMinCompared; }
-  /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
-  void set_comparison(const std::vector<ControllerSettings>& others);
+  /// Starts comparing the scenario's controller with `others` (empty: stop comparing), each
+  /// entry in its colour slot of `colours`, the scenario's own first (empty: in order).
+  void set_comparison(const std::vector<ControllerSettings>& others,
+                      const std::vector<int>& colours = {});
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
   const RunHistory& compared_history(std::size_t i) const { return runs_.companion(i); }
 

@@ -85,12 +85,14 @@ QString RunExport::run_figure(const QString& path, FigureOptions options, const 
     throw std::runtime_error((path + ": there are no samples to draw yet").toStdString());
   if (runs_.compared(settings) > 0) {
     std::vector<std::vector<Sample>> samples;
-    std::vector<QString> labels;
+    std::vector<QString> names;
+    std::vector<int> colours;
     for (ComparedRun& r : runs_.runs(settings, std::nullopt, false)) {
       samples.push_back(std::move(r.samples));
-      labels.push_back(QString::fromStdString(r.label));
+      names.push_back(QString::fromStdString(r.name));
+      colours.push_back(r.colour);
     }
-    write_comparison_figure(samples, labels, settings, path, options);
+    write_comparison_figure(samples, names, colours, settings, path, options);
   } else {
     write_figure(runs_.own().samples(), drawn, path, options);
   }
