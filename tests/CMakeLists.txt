@@ -11,6 +11,7 @@ add_executable(smarm_core_tests
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
   core/paper_captions_test.cpp
+  core/paper_figures_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
@@ -106,6 +107,10 @@ if(SMARM_BUILD_GUI)
   smarm_ui_test(ui.workbench smarm_ui_tests ui/workbench_test.cpp)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
   smarm_ui_test(ui.compare_colours smarm_ui_compare_colours_tests ui/compare_colours_test.cpp)
+  # The paper's figures as drawn by `smarm paper` (the binary and its plug-in).
+  smarm_ui_test(ui.paper_figures smarm_ui_paper_tests ui/paper_figures_test.cpp)
+  target_compile_definitions(smarm_ui_paper_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
+  add_dependencies(smarm_ui_paper_tests smarm smarm_figures)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
   smarm_ui_test(ui.controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)

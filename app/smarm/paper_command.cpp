@@ -45,6 +45,9 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& opt) {
   cmd->add_option("--format", opt.formats, "png, svg, pdf or a list: png,svg (default png)")
       ->type_name("LIST");
   cmd->add_option("--size", opt.size, "Figure size in pixels (default 1200x800)")->type_name("WxH");
+  cmd->add_flag("--no-caption", opt.no_caption,
+                "Leave out the captions under the plots, for slides that say it themselves (the "
+                "plots take their room; summary.json keeps the numbers)");
   return cmd;
 }
 
@@ -82,19 +85,24 @@ int paper_command(const PaperOptions& opt) {
   const auto trk_samples = Simulator(trk).run_to_end();
   const HysteresisFigures h = measure_hysteresis(hys_samples, hys);
   const TrackingFigures t = measure_tracking(trk_samples, trk);
+  const VoltageFigures v = measure_voltage(trk_samples, trk);
 
-  // summary.json: each figure's entry holds the figures measured of the run it draws.
-  nlohmann::json summary = {{"smarm_version", kVersionString}};
+  // summary.json: each figure's entry holds the numbers of that figure, as its caption quotes.
+  nlohmann::json summary = paper_summary(h, t, v);
+  summary["smarm_version"] = kVersionString;
   std::size_t k = 0;
-  for (const PaperFigure& figure : paper_figures(h, t)) {
+  for (const PaperFigure& figure : paper_figures(h, t, v)) {
     const bool tracking = figure.run == PaperRun::tracking;
-    summary[std::string(figure.name)] = tracking ? to_json(t) : to_json(h);
     std::vector<FigureRequest> requests;
     for (const auto& [ext, format] : formats) {
       FigureRequest r = figure.request;
       r.format = format;
       r.width_px = size->first;
       r.height_px = size->second;
+      if (opt.no_caption) {
+        r.caption.clear();
+        r.no_caption = true;
+      }
       requests.push_back(r);
     }
     const auto encoded = load_figure_renderer()(tracking ? trk_samples : hys_samples,

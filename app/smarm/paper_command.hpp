@@ -1,6 +1,6 @@
 // `smarm paper OUTDIR`: the paper's experiments, one file per figure of the paper (Figs 4-6)
-// and format, titled and captioned (core/study/paper_captions.hpp), and summary.json with
-// the figures measured.
+// and format, titled and captioned (core/study/paper_captions.hpp; --no-caption: without),
+// and summary.json with the figures measured.
 #pragma once
 
 #include <string>
@@ -16,6 +16,7 @@ struct PaperOptions {
   std::string dir;              ///< Created if missing.
   std::string formats = "png";  ///< png, svg, pdf or a list: png,svg.
   std::string size = "1200x800";
+  bool no_caption = false;  ///< The figures without their captions (for slides).
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.

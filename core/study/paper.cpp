@@ -81,24 +81,43 @@ HysteresisFigures measure_hysteresis(std::span<const Sample> s, const Scenario& 
 TrackingFigures measure_tracking(std::span<const Sample> s, const Scenario& sc) {
   TrackingFigures t;
   t.from_s = std::min(120.0, sc.duration_s / 2.0);
+  t.startup_s = std::min(t.startup_s, sc.duration_s);
   const RunMetrics m = compute_metrics(s, t.from_s);
   t.rms_error_deg = m.rms_error_deg;
   t.max_error_deg = m.max_error_deg;
-  t.voltage_min_V = std::numeric_limits<double>::infinity();
-  t.voltage_max_V = -std::numeric_limits<double>::infinity();
-  bool startup = true;
   for (const Sample& x : s) {
-    t.voltage_min_V = std::min(t.voltage_min_V, x.voltage_V);
-    t.voltage_max_V = std::max(t.voltage_max_V, x.voltage_V);
-    if (startup && x.voltage_V >= sc.actuator.v_max_V) {
-      t.startup_saturated_s = x.t_s;
-    } else if (x.t_s > 0.0) {
-      startup = false;
-    }
-    if (x.t_s < 60.0) t.peak_temperature_C = std::max(t.peak_temperature_C, x.temperature_C);
+    if (x.t_s < t.startup_s) t.peak_temperature_C = std::max(t.peak_temperature_C, x.temperature_C);
   }
-  t.saturated_fraction = compute_metrics(s, 0.0).saturated_fraction;
   return t;
+}
+
+VoltageFigures measure_voltage(std::span<const Sample> s, const Scenario& sc) {
+  VoltageFigures v;
+  v.v_min_limit_V = sc.actuator.v_min_V;
+  v.v_max_limit_V = sc.actuator.v_max_V;
+  v.startup_s = std::min(v.startup_s, sc.duration_s);
+  v.voltage_min_V = std::numeric_limits<double>::infinity();
+  v.voltage_max_V = -std::numeric_limits<double>::infinity();
+  for (const Sample& x : s) {
+    v.voltage_min_V = std::min(v.voltage_min_V, x.voltage_V);
+    v.voltage_max_V = std::max(v.voltage_max_V, x.voltage_V);
+  }
+  const double middle_V = 0.5 * (v.v_min_limit_V + v.v_max_limit_V);
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const Sample& a = s[i - 1];
+    const Sample& b = s[i];
+    if (a.t_s >= v.startup_s) break;
+    // The part of this step inside the start-up.
+    const double share = std::clamp((v.startup_s - a.t_s) / (b.t_s - a.t_s), 0.0, 1.0);
+    const double saturated = share * (b.saturated_time_s - a.saturated_time_s);
+    if (0.5 * (a.voltage_V + b.voltage_V) > middle_V) {
+      v.startup_at_max_s += saturated;
+    } else {
+      v.startup_at_min_s += saturated;
+    }
+  }
+  v.saturated_fraction = s.empty() ? 0.0 : compute_metrics(s, 0.0).saturated_fraction;
+  return v;
 }
 
 nlohmann::json to_json(const HysteresisFigures& h) {
@@ -117,11 +136,19 @@ nlohmann::json to_json(const TrackingFigures& t) {
   return {{"metrics_from_s", t.from_s},
           {"rms_error_deg", number(t.rms_error_deg)},
           {"max_error_deg", number(t.max_error_deg)},
-          {"voltage_min_V", number(t.voltage_min_V)},
-          {"voltage_max_V", number(t.voltage_max_V)},
-          {"startup_saturated_s", t.startup_saturated_s},
-          {"saturated_fraction", number(t.saturated_fraction)},
+          {"startup_s", t.startup_s},
           {"startup_peak_temperature_C", number(t.peak_temperature_C)}};
+}
+
+nlohmann::json to_json(const VoltageFigures& v) {
+  return {{"v_min_limit_V", v.v_min_limit_V},
+          {"v_max_limit_V", v.v_max_limit_V},
+          {"voltage_min_V", number(v.voltage_min_V)},
+          {"voltage_max_V", number(v.voltage_max_V)},
+          {"saturated_fraction", number(v.saturated_fraction)},
+          {"startup_s", v.startup_s},
+          {"startup_at_max_s", number(v.startup_at_max_s)},
+          {"startup_at_min_s", number(v.startup_at_min_s)}};
 }
 
 }  // namespace smarm

@@ -421,6 +421,45 @@ TEST_F(CliTest, PaperWritesEveryFigureOfThePaperAndASummaryThatMatchesTheRuns) {
   expect_one_line(smarm("paper " + path("x") + " --format gif"), 2, "--format gif");
 }
 
+// Each figure's entry of summary.json holds that figure's numbers (Fig. 6's are not Fig. 5's
+// again), and Fig. 6's time at each voltage limit in the first minute is what the CSV of the
+// same run shows, counted row by row.
+TEST_F(CliTest, PaperSummaryGivesEachFigureItsOwnNumbersAsTheCsvCountsThem) {
+  if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
+  const Result r = smarm("paper " + path("figs") + " --size 300x200");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(path("figs/summary.json"));
+  const auto summary = nlohmann::json::parse(in);
+  const auto& fig5 = summary["fig5-tracking"];
+  const auto& fig6 = summary["fig6-voltage"];
+  EXPECT_NE(fig5, fig6);
+  EXPECT_TRUE(fig5.contains("rms_error_deg"));
+  EXPECT_FALSE(fig6.contains("rms_error_deg")) << fig6.dump();
+  EXPECT_FALSE(fig5.contains("voltage_max_V")) << fig5.dump();
+  ASSERT_EQ(smarm("run --preset paper-tracking --csv " + path("t.csv")).status, 0);
+  const auto rows = read_csv(path("t.csv"));
+  const auto& header = rows.front();
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t t = column("t_s");
+  const std::size_t v = column("voltage_V");
+  ASSERT_LT(v, header.size());
+  double at_max = 0.0;
+  double at_min = 0.0;
+  const double dt = std::stod(rows[2][t]) - std::stod(rows[1][t]);
+  for (std::size_t i = 1; i < rows.size() && std::stod(rows[i][t]) < 60.0 - 1e-9; ++i) {
+    if (std::stod(rows[i][v]) == 10.0) at_max += dt;
+    if (std::stod(rows[i][v]) == 0.0) at_min += dt;
+  }
+  EXPECT_EQ(fig6["startup_s"], 60.0);
+  ASSERT_TRUE(fig6["startup_at_max_s"].is_number()) << fig6.dump();
+  ASSERT_TRUE(fig6["startup_at_min_s"].is_number()) << fig6.dump();
+  EXPECT_NEAR(fig6["startup_at_max_s"].get<double>(), at_max, 3 * dt);
+  EXPECT_NEAR(fig6["startup_at_min_s"].get<double>(), at_min, 3 * dt);
+  EXPECT_GT(at_max, 15.0);  // not the 0.81 s of the first span alone
+}
+
 TEST_F(CliTest, FiguresTakeALayout) {
   if (!kHasFigures) GTEST_SKIP() << "smarm was built without the workbench (no figures)";
   for (const char* layout : {"stacked", "xy", "both"}) {

@@ -150,6 +150,9 @@ HysteresisFigure::HysteresisFigure(const std::vector<Sample>& s, const Scenario&
   };
   add_loops(plots_[0].get(), s, &Sample::voltage_V, &Sample::theta_deg, starts,
             range(&Sample::voltage_V), range(&Sample::theta_deg), plot_w_px, plot_h_px);
+  // Which shade is which cycle: top left, where the loop leaves the plot empty (low V, high θ:
+  // the arm does not stay up without heat).
+  if (cycles_ > 1) add_legend(plots_[0].get(), Qt::AlignTop | Qt::AlignLeft, 1);
   // A at the heating stress, M at the cooling one.
   const TransformationTemperatures heating =
       transformation_temperatures(scenario.plant, stress_heating_MPa_ * 1e6);

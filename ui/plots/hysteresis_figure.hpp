@@ -1,5 +1,6 @@
 // The hysteresis loops of a whole run, for figures (docs/model.md §8, "Figures"): θ against
-// V and ξ against T over every cycle (shaded from light to dark, first cycle to last), with
+// V and ξ against T over every cycle (shaded from light to dark, first cycle to last, which
+// the θ–V plot's legend numbers "cycle 1" … when there are several), with
 // arrows that show the direction of travel, the transformation temperatures marked on ξ–T
 // (shifted by the stress the wire carried while it transformed, heating and cooling apart),
 // each axis ranged to the data.

@@ -109,9 +109,9 @@ QwtPlotZoneItem* add_band(QwtPlot* plot, QColor colour, Qt::Orientation orientat
   return z;
 }
 
-void add_legend(QwtPlot* plot) {
+QwtPlotLegendItem* add_legend(QwtPlot* plot, Qt::Alignment where, int columns) {
   auto* legend = new QwtPlotLegendItem;
-  legend->setAlignment(Qt::AlignTop | Qt::AlignRight);
+  legend->setAlignment(where);
   legend->setBackgroundBrush(QColor(255, 255, 255, 200));
   legend->setBorderPen(QPen(QColor(200, 200, 200)));
   legend->setBorderRadius(3);
@@ -121,8 +121,9 @@ void add_legend(QwtPlot* plot) {
   QFont f = legend->font();
   f.setPointSizeF(kNotePt);
   legend->setFont(f);
-  legend->setMaxColumns(4);
+  legend->setMaxColumns(static_cast<uint>(columns));
   legend->attach(plot);
+  return legend;
 }
 
 QwtText note_text(const QString& text, QColor colour) {

@@ -11,6 +11,7 @@
 class QWidget;
 class QwtPlot;
 class QwtPlotCurve;
+class QwtPlotLegendItem;
 class QwtPlotMarker;
 class QwtPlotZoneItem;
 class QwtText;
@@ -48,8 +49,10 @@ QwtPlotMarker* add_limit_line(QwtPlot* plot, QColor colour, const QString& label
 /// A filled band behind the curves (horizontal: a range of y; vertical: of x); attached.
 QwtPlotZoneItem* add_band(QwtPlot* plot, QColor colour, Qt::Orientation orientation);
 
-/// The legend inside the canvas, top right, on a translucent white box; attached.
-void add_legend(QwtPlot* plot);
+/// The legend inside the canvas (top right unless `where` says), on a translucent white box,
+/// `columns` entries a row at most; attached.
+QwtPlotLegendItem* add_legend(QwtPlot* plot, Qt::Alignment where = Qt::AlignTop | Qt::AlignRight,
+                              int columns = 4);
 
 /// Text written on a plot (a line's label, a note) at kNotePt in `colour`.
 QwtText note_text(const QString& text, QColor colour);
