@@ -37,12 +37,14 @@ add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
   core/compare_test.cpp
+  core/compare_colours_test.cpp
   core/lesson_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
   core/paper_captions_test.cpp
+  core/paper_figures_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
@@ -205,6 +207,11 @@ if(SMARM_BUILD_GUI)
                           resetWhileRunningKeepsTheNewRunsFirstSamples)
   smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp
                      SLOW aLongCompareRunExportsRowsOfOneTime)
+  smarm_window_suite(compare_colours smarm_ui_compare_colours_tests ui/compare_colours_test.cpp)
+  # The paper's figures as drawn by `smarm paper` (the binary and its plug-in).
+  smarm_window_suite(paper_figures smarm_ui_paper_tests ui/paper_figures_test.cpp)
+  target_compile_definitions(smarm_ui_paper_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
+  add_dependencies(smarm_ui_paper_tests smarm smarm_figures)
   smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp
                      SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
