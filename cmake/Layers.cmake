@@ -5,7 +5,8 @@
 # Qt or OpenSceneGraph headers where the table does not allow them.
 #
 # A row: "FOLDER : LAYERS IT MAY INCLUDE : EXTERNAL HEADERS IT MAY INCLUDE".
-# External: qt (Qt and Qwt), osg (OpenSceneGraph and OpenGL), av (FFmpeg), sundials, eigen.
+# External: qt (Qt and Qwt), osg (OpenSceneGraph and OpenGL), av (FFmpeg), sundials, eigen,
+# md4c (the Markdown parser).
 set(SMARM_LAYER_TABLE
   # The core: no Qt, no OpenSceneGraph (the command line and CI use it alone).
   "core/base     : : "
@@ -16,6 +17,7 @@ set(SMARM_LAYER_TABLE
   "core/sim      : core/base core/model core/control core/solve core/scenario : "
   "core/io       : core/base core/model core/control core/scenario core/sim : "
   "core/study    : core/base core/model core/control core/solve core/scenario core/sim core/io : "
+  "core/lesson   : core/base core/model core/control core/scenario core/sim : md4c"
   # The workbench: each part over the core; the window over every part.
   "ui/plots      : core/* : qt"
   "ui/scene      : core/* : qt osg"

@@ -77,4 +77,16 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+/// What a message quotes of someone's input: at most `max_chars` characters of `text` (whole
+/// UTF-8 sequences), made printable, with "…" when it was cut. A megabyte line becomes a
+/// few dozen characters, so an error stays one short line (and a dialog showing it, quick).
+inline std::string excerpt(std::string_view text, std::size_t max_chars = 40) {
+  std::size_t end = 0;
+  for (std::size_t chars = 0; end < text.size(); ++end) {
+    const bool continuation = (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80;
+    if (!continuation && chars++ == max_chars) break;
+  }
+  return printable(text.substr(0, end)) + (end < text.size() ? "…" : "");
+}
+
 }  // namespace smarm

@@ -1,4 +1,4 @@
-# Scenarios: parsing, validation, presets, the command line's documents, lessons.
+# Scenarios: parsing, validation, presets, the command line's documents.
 
 # resources/presets/*.json become string literals in the library, regenerated whenever a
 # preset file changes.
@@ -13,6 +13,6 @@ add_custom_command(
   VERBATIM)
 
 smarm_layer(core/scenario
-  SOURCES lesson.cpp presets.cpp scenario.cpp scenario_document.cpp scenario_error.cpp
+  SOURCES presets.cpp scenario.cpp scenario_document.cpp scenario_error.cpp
           strict_reader.cpp ${SMARM_PRESETS_CPP}
   PUBLIC_LINK nlohmann_json::nlohmann_json)

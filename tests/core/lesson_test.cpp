@@ -1,6 +1,6 @@
 // Lessons (docs/lessons.md): the built-in ones read and check, and a bad lesson is refused
 // with the step and key that is wrong.
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +39,7 @@ TEST(Lesson, ABadLessonNamesTheStepAndTheKey) {
             "l.json: steps[0]: the first step must load a preset or a scenario");
   EXPECT_EQ(error_of(R"({"title": "t", "steps": [{"text": "x", "preset": "step", "wait": 1}]})"),
             "l.json: steps[0].wait: unknown key (a step takes text, preset, scenario, set, "
-            "run_to_s, highlight)");
+            "run_to_s, highlight, pin, expect)");
   EXPECT_NE(error_of(R"({"title": "t", "steps": [{"text": "x", "preset": "nope"}]})")
                 .find("steps[0].preset"),
             std::string::npos);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_io.hpp"
+#include "core/lesson/lesson.hpp"
 
 namespace smarm::ui {
 
@@ -35,6 +36,15 @@ Scenario ScenarioFile::save(const QString& path, const Scenario& current) {
 void ScenarioFile::opened_preset(const Scenario& s) {
   saved_ = s;
   path_.clear();
+}
+
+void ScenarioFile::lesson_applied(const std::vector<std::string>& set) {
+  try {
+    saved_ = apply_assignments(saved_, set, "lesson");
+  } catch (const std::exception&) {
+    // The saved settings are of another kind than the lesson's (the user switched the
+    // controller): they stay, and the difference shows as the user's.
+  }
 }
 
 QStringList ScenarioFile::recent() const { return QSettings().value("recentFiles").toStringList(); }

@@ -5,6 +5,8 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <string>
+#include <vector>
 
 #include "core/scenario/scenario.hpp"
 
@@ -23,6 +25,11 @@ class ScenarioFile : public QObject {
   Scenario save(const QString& path, const Scenario& s);
   /// A preset (not a file) replaced the settings: Save will ask where.
   void opened_preset(const Scenario& s);
+  /// A lesson's step loaded `s`: as a preset does, it is what counts as unchanged.
+  void opened_lesson(const Scenario& s) { opened_preset(s); }
+  /// A lesson's step set these "KEY=VALUE" assignments live: they are not the user's edits,
+  /// so they apply to what counts as unchanged too (the user's own edits still show).
+  void lesson_applied(const std::vector<std::string>& set);
 
   const QString& path() const { return path_; }
   const Scenario& saved() const { return saved_; }

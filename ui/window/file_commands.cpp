@@ -4,7 +4,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "ui/panels/export_dialog.hpp"
 #include "ui/window/error_box.hpp"
 #include "ui/window/main_window.hpp"

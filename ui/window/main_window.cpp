@@ -141,7 +141,13 @@ void MainWindow::build_layout() {
   lesson_dock->hide();
   addDockWidget(Qt::LeftDockWidgetArea, settings_);
 
-  lessons_ = new LessonRunner(sim_, scenario_, lesson_panel_, lesson_dock, this);
+  lessons_ = new LessonRunner(
+      sim_, scenario_, *file_,
+      [this]() -> const RunHistory& {
+        drain_samples();
+        return runs_.own();
+      },
+      lesson_panel_, lesson_dock, this);
   connect(lessons_, &LessonRunner::step_started, this, [this] {
     set_running(false);
     statusBar()->clearMessage();  // "Paused at …" belonged to the step before
@@ -149,9 +155,16 @@ void MainWindow::build_layout() {
   connect(lessons_, &LessonRunner::run_requested, this, [this] { set_running(true); });
   connect(lessons_, &LessonRunner::highlight_requested, this,
           [this](const std::optional<std::string>& key) {
-            control_dock()->highlight(key.value_or(""));
+            QWidget* marked = control_dock()->highlight(key.value_or(""));
             if (key) settings_->show_tab(SettingsDock::Tab::controls);
+            if (marked) settings_->scroll_to(marked);
           });
+  connect(lessons_, &LessonRunner::pin_requested, this, [this] {
+    drain_samples();
+    clear_overlays();
+    pin_overlay();
+  });
+  connect(lessons_, &LessonRunner::unpin_requested, this, &MainWindow::clear_overlays);
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
 
   export_ = std::make_unique<RunExport>(runs_, *plots_);
@@ -244,6 +257,7 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
+    lessons_->reached(t_s);
     statusBar()->showMessage(
         QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
   });

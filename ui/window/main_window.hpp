@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
 #include "core/study/compare.hpp"

@@ -1,5 +1,6 @@
 #include "ui/window/settings_dock.hpp"
 
+#include <QLayout>
 #include <QScrollArea>
 #include <QStyle>
 #include <QTabWidget>
@@ -39,6 +40,17 @@ SettingsDock::SettingsDock(QWidget* parent)
 }
 
 void SettingsDock::show_tab(Tab tab) { tabs_->setCurrentIndex(static_cast<int>(tab)); }
+
+void SettingsDock::scroll_to(QWidget* control) {
+  for (QWidget* p = control->parentWidget(); p; p = p->parentWidget()) {
+    if (auto* area = qobject_cast<QScrollArea*>(p)) {
+      // Once the tab shown has its layout: before, the control has no place to scroll to.
+      if (area->widget()->layout()) area->widget()->layout()->activate();
+      area->ensureWidgetVisible(control, 0, 8);
+      return;
+    }
+  }
+}
 
 void SettingsDock::fit_width() {
   const int scrollbar = style()->pixelMetric(QStyle::PM_ScrollBarExtent);

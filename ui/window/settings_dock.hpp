@@ -24,6 +24,8 @@ class SettingsDock : public QDockWidget {
   ParameterEditor* parameters() const { return parameters_; }
   CompareDock* compare() const { return compare_; }
   void show_tab(Tab tab);
+  /// Scrolls the tab that holds `control` so that the control is in view.
+  void scroll_to(QWidget* control);
   /// Never narrower than its controls, at the font it has now (a spin box is never clipped).
   void fit_width();
 
