@@ -5,6 +5,8 @@ add_executable(smarm_core_tests
   core/changes_test.cpp
   core/compare_test.cpp
   core/lesson_test.cpp
+  core/lesson_expectation_test.cpp
+  core/lesson_safety_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
