@@ -2,6 +2,9 @@ add_executable(smarm_bench simulator_bench.cpp)
 target_link_libraries(smarm_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
 
 if(SMARM_BUILD_GUI)
+  # Opening the worst lessons the reader accepts: read, checked, shown (no display needed).
+  add_executable(smarm_lesson_bench lesson_bench.cpp)
+  target_link_libraries(smarm_lesson_bench PRIVATE smarm_panels smarm_warnings benchmark::benchmark)
   add_executable(smarm_plot_bench plot_bench.cpp)
   target_link_libraries(smarm_plot_bench PRIVATE smarm_plots smarm_warnings benchmark::benchmark)
 endif()

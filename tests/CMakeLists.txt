@@ -7,6 +7,7 @@ add_executable(smarm_core_tests
   core/lesson_test.cpp
   core/lesson_expectation_test.cpp
   core/lesson_safety_test.cpp
+  core/lesson_property_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
@@ -108,6 +109,7 @@ if(SMARM_BUILD_GUI)
   smarm_ui_test(ui.compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp)
   smarm_ui_test(ui.controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp)
   smarm_ui_test(ui.controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
+  smarm_ui_test(ui.lessons smarm_ui_lesson_tests ui/lesson_window_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
   smarm_ui_test(ui.recording smarm_ui_recording_tests ui/recording_test.cpp)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
@@ -145,7 +147,7 @@ endif()
 
 # libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.
 if(SMARM_FUZZ)
-  foreach(target scenario override csv_log)
+  foreach(target scenario override csv_log lesson_json lesson_markdown)
     add_executable(${target}_fuzz fuzz/${target}_fuzz.cpp fuzz/fuzz_entries.cpp)
     target_link_libraries(${target}_fuzz PRIVATE smarm_core smarm_warnings)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

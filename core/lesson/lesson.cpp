@@ -148,8 +148,13 @@ Lesson lesson_from_json(const json& doc, const std::string& source, bool markdow
         const std::string key = "set[" + std::to_string(k) + "]";
         if (!(*set)[k].is_string()) r.fail(key, "must be a \"KEY=VALUE\" string");
         step.set.push_back((*set)[k].get<std::string>());
+        Scenario after;
+        try {
+          after = apply_assignments(*running, step.set, source + ": " + at + ".set");
+        } catch (const ScenarioError& e) {
+          r.fail(key, "\"" + excerpt(step.set.back()) + "\": " + excerpt(e.reason(), 160));
+        }
         if (!step.loads()) {
-          const Scenario after = apply_assignments(*running, step.set, source + ": " + at + ".set");
           if (!same_but_live_parts(*running, after)) {
             r.fail(key, "\"" + excerpt(step.set.back()) +
                             "\" takes effect only with preset or scenario (a live change "

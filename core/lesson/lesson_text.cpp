@@ -359,6 +359,9 @@ class Sanitizer {
       tag += "\"";
     }
     out_ += tag + ">";
+    if (rule.name == "img" && ++images_ > kMaxStepImages) {
+      refuse("more than " + std::to_string(kMaxStepImages) + " images");
+    }
     if (rule.is_void) return;
     open_.push_back(&rule);
     if (rule.name == "table") ++tables_;
@@ -402,6 +405,7 @@ class Sanitizer {
   std::string out_;
   std::vector<const TagRule*> open_;
   int tables_ = 0;
+  int images_ = 0;
 };
 
 void append_output(const MD_CHAR* text, MD_SIZE size, void* out) {

@@ -13,12 +13,15 @@ namespace smarm {
 
 /// A step's text, at most, bytes (as written).
 inline constexpr std::size_t kMaxStepTextBytes = 16u << 10;
-/// Elements inside one another, at most; tables inside tables.
+/// Elements inside one another, at most; tables inside one another (1: no table in a table:
+/// Qt lays out a table in a table of 1,200 cells in half a second).
 inline constexpr int kMaxTextNesting = 24;
-inline constexpr int kMaxTableNesting = 2;
+inline constexpr int kMaxTableNesting = 1;
 /// A table cell's colspan and rowspan, an image's width and height (px), at most.
 inline constexpr int kMaxCellSpan = 16;
 inline constexpr int kMaxImageSide_px = 2000;
+/// Images in a step's text, at most.
+inline constexpr int kMaxStepImages = 16;
 
 /// The text (HTML, or Markdown when `markdown`: GitHub's dialect, inline HTML kept) as
 /// checked HTML: only the tags of docs/lessons.md, with only their attributes (a `style` of

@@ -52,5 +52,26 @@ TEST(FuzzRegressions, CsvLogReader) {
             3);
 }
 
+// The built-in lessons are seeds too.
+TEST(FuzzRegressions, LessonReaders) {
+  EXPECT_GE(replay_folder(kFuzz / "seeds/lesson_json", fuzz::lesson_json) +
+                replay_folder(kFuzz / "regressions/lesson_json", fuzz::lesson_json) +
+                replay_folder(kFuzz / "seeds/lesson_markdown", fuzz::lesson_markdown) +
+                replay_folder(kFuzz / "regressions/lesson_markdown", fuzz::lesson_markdown),
+            2);
+  int builtin = 0;
+  for (const auto& f : fs::directory_iterator(SMARM_LESSONS_DIR)) {
+    std::ifstream in(f.path(), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    SCOPED_TRACE(f.path().string());
+    (f.path().extension() == ".md" ? fuzz::lesson_markdown : fuzz::lesson_json)(
+        reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    ++builtin;
+  }
+  EXPECT_EQ(builtin, 4);
+}
+
 }  // namespace
 }  // namespace smarm

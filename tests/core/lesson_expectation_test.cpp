@@ -87,8 +87,8 @@ TEST(LessonExpectation, NamesTheControllersStates) {
 
 TEST(LessonExpectation, NaNNeverHolds) {
   const std::vector<Sample> s = {at(std::nan(""), 0)};
-  for (const char* c : {"theta_deg > 0", "theta_deg < 0", "theta_deg == 0 ± 1e300",
-                        "abs(theta_deg) >= 0"}) {
+  for (const char* c :
+       {"theta_deg > 0", "theta_deg < 0", "theta_deg == 0 ± 1e300", "abs(theta_deg) >= 0"}) {
     EXPECT_FALSE(on(c, s).holds) << c;
   }
   EXPECT_FALSE(on("theta_deg > 0", {}).holds);  // no samples: nothing to bear it out
@@ -165,8 +165,8 @@ TEST(LessonExpectation, EveryBuiltInLessonsClaimsHold) {
       }
       for (std::size_t k = 0; k < st.expect.size(); ++k) {
         EXPECT_TRUE(runs[i].outcomes[k].holds)
-            << entry.path().filename() << " step " << i + 1 << ": " << st.expect[k].text()
-            << " (" << runs[i].outcomes[k].lhs << ", " << runs[i].outcomes[k].rhs << ")";
+            << entry.path().filename() << " step " << i + 1 << ": " << st.expect[k].text() << " ("
+            << runs[i].outcomes[k].lhs << ", " << runs[i].outcomes[k].rhs << ")";
       }
     }
   }

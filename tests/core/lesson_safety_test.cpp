@@ -55,7 +55,8 @@ std::string html_error_of(const std::string& text, bool markdown = false) {
 }
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() / ("smarm-lesson-test-" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("smarm-lesson-test-" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -77,8 +78,11 @@ TEST(LessonSafety, ErrorsQuoteAFewDozenCharacters) {
         markdown_error_of(kHead + "preset: step\nhighlight: " + long_value + "\n\nx\n"),
         markdown_error_of(kHead + "preset: step\npin: " + long_value + "\n\nx\n"),
         json_error_of({{"title", "t"},
-                       {"steps", {{{"text", "x"}, {"preset", "step"}, {"run_to_s", 1},
-                                   {"expect", "theta_deg > " + long_value}}}}})}) {
+                       {"steps",
+                        {{{"text", "x"},
+                          {"preset", "step"},
+                          {"run_to_s", 1},
+                          {"expect", "theta_deg > " + long_value}}}}})}) {
     EXPECT_LT(e.size(), 300u) << e.substr(0, 300);
   }
 }
@@ -164,9 +168,10 @@ TEST(LessonSafety, AByteOrderMarkIsSkipped) {
 }
 
 TEST(LessonSafety, ALiveChangeOfWhatOnlyALoadSetsIsRefused) {
-  EXPECT_EQ(markdown_error_of(kHead + "preset: step\n\nx\n---\nset: duration_s=90\nrun_to_s: 80\n\ny\n"),
-            "l.md: steps[1].set[0]: \"duration_s=90\" takes effect only with preset or "
-            "scenario (a live change sets controller., actuator., plant. and reference keys)");
+  EXPECT_EQ(
+      markdown_error_of(kHead + "preset: step\n\nx\n---\nset: duration_s=90\nrun_to_s: 80\n\ny\n"),
+      "l.md: steps[1].set[0]: \"duration_s=90\" takes effect only with preset or "
+      "scenario (a live change sets controller., actuator., plant. and reference keys)");
 }
 
 TEST(LessonSafety, PinNeedsARunSoFar) {
@@ -193,12 +198,11 @@ TEST(LessonText, TheHtmlShownIsCheckedAndWellNested) {
 
 TEST(LessonText, WhatTheViewerCannotShowQuicklyIsRefused) {
   std::string tables;
-  for (int i = 0; i < 3; ++i) tables += "<table><tr><td>";
-  EXPECT_EQ(html_error_of(tables), "tables nested deeper than 2");
+  for (int i = 0; i < 2; ++i) tables += "<table><tr><td>";
+  EXPECT_EQ(html_error_of(tables), "tables nested deeper than 1");
   std::string bold;
   for (int i = 0; i < 30; ++i) bold += "<b>";
-  EXPECT_EQ(html_error_of(bold),
-            "elements nested deeper than 24");
+  EXPECT_EQ(html_error_of(bold), "elements nested deeper than 24");
   EXPECT_EQ(html_error_of("<table><tr><td rowspan=1000000>x"),
             "rowspan=\"1000000\": a whole number from 1 to 16 is required");
   EXPECT_EQ(html_error_of("<img src=a.png width=100000>"),
@@ -216,8 +220,11 @@ TEST(LessonText, WhatTheViewerCannotShowQuicklyIsRefused) {
             std::string::npos);
   EXPECT_EQ(html_error_of("<p onclick=x>y"),
             "<p onclick>: not an attribute a lesson may use there (style, align, class, title)");
+  std::string images;
+  for (int i = 0; i <= kMaxStepImages; ++i) images += "![](a.png) ";
+  EXPECT_EQ(html_error_of(images, true), "more than 16 images");
   // Markdown's inline HTML is checked the same way.
-  EXPECT_EQ(html_error_of("a " + tables, true), "tables nested deeper than 2");
+  EXPECT_EQ(html_error_of("a " + tables, true), "tables nested deeper than 1");
 }
 
 }  // namespace

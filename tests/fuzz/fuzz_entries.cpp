@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/csv.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/scenario/scenario.hpp"
 
@@ -34,7 +36,45 @@ void check_round_trip(Scenario s) {
   if (!(again == s)) finding("scenario_to_json / scenario_from_json do not round-trip");
 }
 
+// Every refusal is one line naming the source; an accepted lesson written as JSON and read
+// back has the same steps.
+void check_lesson(const std::function<Lesson()>& read, bool markdown) {
+  Lesson l;
+  try {
+    l = read();
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    if (what.rfind("fuzz", 0) != 0 || what.find('\n') != std::string::npos) {
+      finding("a lesson's refusal is not one line naming the file");
+    }
+    if (what.size() > 2000) finding("a lesson's refusal quotes too much");
+    return;
+  }
+  Lesson again;
+  try {
+    again = lesson_from_json(lesson_to_json(l), "round trip", markdown);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    finding("an accepted lesson, written as JSON, is refused");
+  }
+  if (!(again.steps == l.steps) || again.title != l.title || again.summary != l.summary) {
+    finding("lesson_to_json / lesson_from_json do not round-trip");
+  }
+}
+
 }  // namespace
+
+void lesson_json(const std::uint8_t* data, std::size_t size) {
+  check_lesson(
+      [&] { return lesson_from_json(parse_json_text(as_text(data, size), "fuzz"), "fuzz"); },
+      false);
+}
+
+void lesson_markdown(const std::uint8_t* data, std::size_t size) {
+  // No folder: a scenario: line names a file of the working folder.
+  check_lesson([&] { return lesson_from_markdown(std::string(as_text(data, size)), "fuzz"); },
+               true);
+}
 
 void scenario_text(const std::uint8_t* data, std::size_t size) {
   Scenario s;

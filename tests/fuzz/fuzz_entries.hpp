@@ -15,5 +15,10 @@ void scenario_text(const std::uint8_t* data, std::size_t size);
 void overrides(const std::uint8_t* data, std::size_t size);
 /// A CSV log: read it, and when readable, write and read back the same times.
 void csv_log(const std::uint8_t* data, std::size_t size);
+/// A JSON lesson's text: read and check it, and when accepted, write it and read back the
+/// same steps.
+void lesson_json(const std::uint8_t* data, std::size_t size);
+/// A Markdown lesson's text, the same way.
+void lesson_markdown(const std::uint8_t* data, std::size_t size);
 
 }  // namespace smarm::fuzz

@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-QImage placeholder() {
+QImage make_placeholder() {
   QImage img(180, 24, QImage::Format_ARGB32_Premultiplied);
   img.fill(QColor("#eeeeee"));
   QPainter p(&img);
@@ -28,9 +28,14 @@ QImage placeholder() {
   return img;
 }
 
-// Decodes at most kMaxLessonImagePixels of a common format (the header says the size before
-// anything is allocated for the pixels).
-QImage decoded(const QByteArray& bytes, QString* why) {
+const QImage& placeholder() {
+  static const QImage img = make_placeholder();
+  return img;
+}
+
+// Decodes an image of a common format within the side and the pixels left (the header says
+// the size before anything is allocated for the pixels).
+QImage decoded(const QByteArray& bytes, long long& pixels_left, QString* why) {
   QBuffer buffer;
   buffer.setData(bytes);
   buffer.open(QIODevice::ReadOnly);
@@ -42,13 +47,23 @@ QImage decoded(const QByteArray& bytes, QString* why) {
     return {};
   }
   const QSize size = reader.size();
-  if (!size.isValid() ||
-      static_cast<long long>(size.width()) * size.height() > kMaxLessonImagePixels) {
-    *why = QString("larger than %1 × %1 pixels").arg(4096);
+  if (!size.isValid() || size.width() > kMaxLessonImageSide_px ||
+      size.height() > kMaxLessonImageSide_px) {
+    *why = QString("larger than %1 × %1 pixels").arg(kMaxLessonImageSide_px);
+    return {};
+  }
+  const long long pixels = static_cast<long long>(size.width()) * size.height();
+  if (pixels > pixels_left) {
+    *why = QString("the step's images together are over %1 million pixels")
+               .arg(kMaxLessonImagePixels >> 20);
     return {};
   }
   QImage img = reader.read();
-  if (img.isNull()) *why = "cannot be decoded (" + reader.errorString() + ")";
+  if (img.isNull()) {
+    *why = "cannot be decoded (" + reader.errorString() + ")";
+  } else {
+    pixels_left -= pixels;
+  }
   return img;
 }
 
@@ -67,6 +82,8 @@ QVariant LessonDocument::loadResource(int type, const QUrl& name) {
     notes_ << QString::fromStdString(excerpt(name.toString().toStdString())) + ": " + why;
     img = placeholder();
   }
+  // Kept: an image named many times is read (or refused) once.
+  addResource(type, name, img);
   return img;
 }
 
@@ -93,7 +110,7 @@ QImage LessonDocument::image(const QUrl& name, QString* why) const {
       *why = "no such image in the lesson's folder";
       return {};
     }
-    return decoded(f.readAll(), why);
+    return decoded(f.readAll(), pixels_left_, why);
   }
   if (!scheme.isEmpty() && scheme != "file") {
     *why = "not a file of the lesson's folder (remote and data: images are not shown)";
@@ -127,7 +144,7 @@ QImage LessonDocument::image(const QUrl& name, QString* why) const {
     *why = QString::fromStdString(what);
     return {};
   }
-  return decoded(QByteArray(bytes.data(), static_cast<int>(bytes.size())), why);
+  return decoded(QByteArray(bytes.data(), static_cast<int>(bytes.size())), pixels_left_, why);
 }
 
 }  // namespace smarm::ui

@@ -13,7 +13,9 @@
 namespace smarm::ui {
 
 inline constexpr std::size_t kMaxLessonImageBytes = 8u << 20;
-inline constexpr long long kMaxLessonImagePixels = 4096LL * 4096LL;
+inline constexpr int kMaxLessonImageSide_px = 2048;
+/// Pixels of all the images of a step together, at most (decoding is what takes the time).
+inline constexpr long long kMaxLessonImagePixels = 8LL << 20;
 
 class LessonDocument : public QTextDocument {
   Q_OBJECT
@@ -35,6 +37,7 @@ class LessonDocument : public QTextDocument {
 
   QString folder_;
   QStringList notes_;
+  mutable long long pixels_left_ = kMaxLessonImagePixels;  ///< Not decoded yet.
 };
 
 }  // namespace smarm::ui

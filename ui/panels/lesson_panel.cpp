@@ -43,6 +43,7 @@ LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
   });
   layout->addWidget(text_, 1);
   notes_ = new QLabel;
+  notes_->setObjectName("lesson_notes");
   notes_->setWordWrap(true);
   notes_->setStyleSheet("color: #8a5a00;");
   notes_->hide();
@@ -104,6 +105,7 @@ void LessonPanel::show_step(const Lesson* lesson, std::size_t index) {
   doc->setTextWidth(text_->viewport()->width());
   doc->documentLayout()->documentSize();
   const QStringList& notes = doc->notes();
+  notes_->setToolTip(notes.join("\n"));
   notes_->setText(
       notes.isEmpty()
           ? QString()

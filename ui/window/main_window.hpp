@@ -150,6 +150,8 @@ class MainWindow : public QMainWindow {
   const std::optional<Lesson>& lesson() const { return lessons_->lesson(); }
   std::size_t lesson_step() const { return lessons_->step(); }
   LessonPanel* lesson_panel() const { return lesson_panel_; }
+  /// The claims of the lesson's step as they came out at its end (empty until then).
+  const std::vector<Expectation::Outcome>& lesson_checks() const { return lessons_->outcomes(); }
   /// The built-in lessons, from the program's resources.
   static std::vector<Lesson> builtin_lessons();
 
