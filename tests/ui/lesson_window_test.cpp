@@ -10,6 +10,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextBrowser>
@@ -242,39 +243,42 @@ More.
   // At 1280×720 the step's text shows more than a few lines and the marked control is
   // scrolled into view.
   void at720pTheTextIsReadableAndTheMarkedControlInView() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.fit_to(QRect(0, 0, 1280, 720));
-    w.show();
-    w.set_speed(100.0);
-    const smarm::Lesson lesson = builtin("3.");
-    w.open_lesson(lesson);
-    for (std::size_t i = 1; i < lesson.steps.size(); ++i) {
-      QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 30000);
-      w.lesson_next();
-    }
-    QVERIFY(lesson.steps.back().highlight);
-    QTest::qWait(200);
-    QTextBrowser* text = w.lesson_panel()->text();
-    const int lines = text->viewport()->height() / text->fontMetrics().lineSpacing();
-    QVERIFY2(lines >= 8, qPrintable(QString::number(lines)));
-    QWidget* marked = w.control_dock()->highlighted();
-    QVERIFY(marked);
-    QScrollArea* area = nullptr;
-    for (QWidget* p = marked->parentWidget(); p && !area; p = p->parentWidget()) {
-      area = qobject_cast<QScrollArea*>(p);
-    }
-    QVERIFY(area);
-    const QRect in_view(marked->mapTo(area->viewport(), QPoint(0, 0)), marked->size());
-    QVERIFY2(area->viewport()->rect().contains(in_view),
-             qPrintable(QString("%1,%2 %3x%4 in %5x%6")
-                            .arg(in_view.x())
-                            .arg(in_view.y())
-                            .arg(in_view.width())
-                            .arg(in_view.height())
-                            .arg(area->viewport()->width())
-                            .arg(area->viewport()->height())));
-    if (const QByteArray shots = qgetenv("SMARM_LESSON_SHOTS"); !shots.isEmpty()) {
-      w.render_window().save(QString(shots) + "/lesson3-last.png");
+    // Lesson 3 marks Γ, high in the tab; lesson 4's third step marks latent heat, low in it.
+    for (const auto& [prefix, last] : {std::pair{"3.", 3}, std::pair{"4.", 2}}) {
+      MainWindow w(smarm::load_preset("paper-tracking"), false);
+      w.fit_to(QRect(0, 0, 1280, 720));
+      w.show();
+      w.set_speed(100.0);
+      const smarm::Lesson lesson = builtin(prefix);
+      w.open_lesson(lesson);
+      for (int i = 1; i <= last; ++i) {
+        QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 30000);
+        w.lesson_next();
+      }
+      QVERIFY(lesson.steps[static_cast<std::size_t>(last)].highlight);
+      QTest::qWait(200);
+      QTextBrowser* text = w.lesson_panel()->text();
+      const int lines = text->viewport()->height() / text->fontMetrics().lineSpacing();
+      QVERIFY2(lines >= 8, qPrintable(QString::number(lines)));
+      QWidget* marked = w.control_dock()->highlighted();
+      QVERIFY(marked);
+      QScrollArea* area = nullptr;
+      for (QWidget* p = marked->parentWidget(); p && !area; p = p->parentWidget()) {
+        area = qobject_cast<QScrollArea*>(p);
+      }
+      QVERIFY(area);
+      QCOMPARE(area->horizontalScrollBar()->value(), 0);  // not shifted sideways
+      const QRect in_view(marked->mapTo(area->viewport(), QPoint(0, 0)), marked->size());
+      // In view from top to bottom, its start (a check box's box, a slider's label) shown.
+      QVERIFY2(in_view.top() >= 0 && in_view.bottom() < area->viewport()->height() &&
+                   in_view.left() >= 0 && in_view.left() < area->viewport()->width() / 2,
+               qPrintable(QString("%1,%2 %3x%4 in %5x%6")
+                              .arg(in_view.x())
+                              .arg(in_view.y())
+                              .arg(in_view.width())
+                              .arg(in_view.height())
+                              .arg(area->viewport()->width())
+                              .arg(area->viewport()->height())));
     }
   }
 };

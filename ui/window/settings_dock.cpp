@@ -46,7 +46,9 @@ void SettingsDock::scroll_to(QWidget* control) {
     if (auto* area = qobject_cast<QScrollArea*>(p)) {
       // Once the tab shown has its layout: before, the control has no place to scroll to.
       if (area->widget()->layout()) area->widget()->layout()->activate();
-      area->ensureWidgetVisible(control, 0, 8);
+      // Vertically only: the tab does not scroll sideways (a wide control would shift it).
+      const QPoint at = control->mapTo(area->widget(), QPoint(0, 0));
+      area->ensureVisible(0, at.y() + control->height() / 2, 0, control->height() / 2 + 8);
       return;
     }
   }
