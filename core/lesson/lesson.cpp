@@ -73,9 +73,24 @@ std::string text_of(StrictReader& r, const json* v, std::string_view key, std::s
   return s;
 }
 
+Lesson read_lesson(const json& doc, const std::string& source, bool markdown);
+
 }  // namespace
 
 Lesson lesson_from_json(const json& doc, const std::string& source, bool markdown) {
+  try {
+    return read_lesson(doc, source, markdown);
+  } catch (const ScenarioError& e) {
+    // The strict reader names an unknown key as written, and a scenario's messages quote
+    // its values: a key of a megabyte would make a message (and a dialog) of a megabyte.
+    if (e.key().size() <= 80 && e.reason().size() <= 400) throw;
+    throw ScenarioError(e.where(), excerpt(e.key(), 60), excerpt(e.reason(), 300));
+  }
+}
+
+namespace {
+
+Lesson read_lesson(const json& doc, const std::string& source, bool markdown) {
   StrictReader top(doc, "", source, "a lesson is a JSON object");
   const json* title = top.find("title");
   const json* summary = top.find("summary");
@@ -213,6 +228,8 @@ Lesson lesson_from_json(const json& doc, const std::string& source, bool markdow
   }
   return lesson;
 }
+
+}  // namespace
 
 json lesson_to_json(const Lesson& lesson) {
   json steps = json::array();

@@ -98,5 +98,8 @@ template <class... Callables>
 struct FieldVisitor : Callables... {
   using Callables::operator()...;
 };
+// Spelled out for clang 14 (the fuzzing build), which deduces no aggregate's arguments.
+template <class... Callables>
+FieldVisitor(Callables...) -> FieldVisitor<Callables...>;
 
 }  // namespace smarm

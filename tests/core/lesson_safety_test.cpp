@@ -87,6 +87,14 @@ TEST(LessonSafety, ErrorsQuoteAFewDozenCharacters) {
   }
 }
 
+TEST(LessonSafety, AHugeUnknownKeyIsQuotedShort) {
+  const std::string key(1u << 20, 'k');
+  const std::string e =
+      json_error_of({{"title", "t"}, {"steps", {{{"text", "x"}, {"preset", "step"}, {key, 1}}}}});
+  EXPECT_LT(e.size(), 200u) << e.substr(0, 200);
+  EXPECT_EQ(e.rfind("l.json: steps[0].kkkk", 0), 0u) << e.substr(0, 200);
+}
+
 TEST(LessonSafety, AFileBeyondTheLimitIsRefusedNamingIt) {
   const fs::path dir = temp_dir();
   const fs::path big = dir / "big.md";
