@@ -36,6 +36,7 @@ endfunction()
 add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
+  core/chunking_test.cpp
   core/compare_test.cpp
   core/lesson_test.cpp
   core/controller_registry_test.cpp

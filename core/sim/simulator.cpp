@@ -140,8 +140,13 @@ class Simulator::Impl final : public OdeSystem {
       }
       // The solver steps as far as its error control allows and the times inside a step are
       // interpolated: up to the next output time, the target or the next breakpoint, or
-      // the event the step found, whichever comes first.
-      const double tout = std::min({t_sample, t_target, segment_end_});
+      // the event the step found, whichever comes first. A target within rounding of the
+      // next output time or breakpoint is that time: stopping a rounding error short of it
+      // would give the sample or the restart there the state of another instant, and a run
+      // cut there would be another run.
+      const double next_stop = std::min(t_sample, segment_end_);
+      const double tout =
+          same_instant(t_target, next_stop) ? next_stop : std::min(next_stop, t_target);
       const double reached = integrator_->reached();
       // An event found at tout is handled before the sample there (as CVODE reports it).
       if (root_pending_ ? tout < reached : tout <= reached) {
@@ -152,8 +157,13 @@ class Simulator::Impl final : public OdeSystem {
         integrator_->interpolate(t_, y_);
         handle_roots(integrator_->root_directions());
       } else {
-        const double tstop = std::isfinite(segment_end_) ? segment_end_ : tout + 1e9;
-        root_pending_ = integrator_->step(tout, tstop) == CvodeIntegrator::Result::root;
+        // The step is aimed past the target: CVODE sizes its first step after a restart by
+        // the distance to the time it is given, so aiming at the target would make a run cut
+        // into calls elsewhere another run. Aimed at the next output time or breakpoint, the
+        // samples and the state at any time are the same bits however the calls cut the run
+        // (a live change at t applies to the same state; docs/model.md §6).
+        const double tstop = std::isfinite(segment_end_) ? segment_end_ : next_stop + 1e9;
+        root_pending_ = integrator_->step(next_stop, tstop) == CvodeIntegrator::Result::root;
         continue;
       }
       if (t_ >= segment_end_) {
