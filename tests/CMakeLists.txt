@@ -54,6 +54,7 @@ add_executable(smarm_core_tests
   core/scenario_document_test.cpp
   core/run_history_test.cpp
   core/scenario_test.cpp
+  core/session_file_test.cpp
   core/scenario_fields_test.cpp
   core/strict_reader_test.cpp
   core/signal_test.cpp
