@@ -25,6 +25,11 @@ bool ChangeLog::record(const Scenario& before, const Scenario& after, double t_s
   return true;
 }
 
+void ChangeLog::restore(std::vector<ChangeMarker> markers) {
+  clear();
+  markers_ = std::move(markers);
+}
+
 void ChangeLog::clear() {
   markers_.clear();
   fields_.clear();

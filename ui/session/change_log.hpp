@@ -31,6 +31,8 @@ class ChangeLog {
               Clock::time_point now = Clock::now());
   /// A new run: no markers.
   void clear();
+  /// A session's run: its markers as they were saved (the next change is a marker of its own).
+  void restore(std::vector<ChangeMarker> markers);
   const std::vector<ChangeMarker>& markers() const { return markers_; }
 
  private:

@@ -8,10 +8,25 @@
 namespace smarm::ui {
 
 QString PinnedRuns::pin(const RunHistory& run, const Scenario& s) {
-  runs_.push_back(std::make_shared<RunHistory>(run));
-  if (runs_.size() > kMax) runs_.erase(runs_.begin());
   const QString what = QString::fromStdString(summary(s.controller));
-  return QString("run %1: %2").arg(++pinned_).arg(what);
+  const QString label = QString("run %1: %2").arg(++pinned_).arg(what);
+  runs_.push_back(std::make_shared<RunHistory>(run));
+  labels_.push_back(label);
+  if (runs_.size() > kMax) {
+    runs_.erase(runs_.begin());
+    labels_.erase(labels_.begin());
+  }
+  return label;
+}
+
+void PinnedRuns::restore(std::vector<std::pair<QString, RunHistory>> runs, long pins_made) {
+  clear();
+  const std::size_t skip = runs.size() > kMax ? runs.size() - kMax : 0;
+  for (std::size_t i = skip; i < runs.size(); ++i) {
+    labels_.push_back(runs[i].first);
+    runs_.push_back(std::make_shared<RunHistory>(std::move(runs[i].second)));
+  }
+  pinned_ = std::max(pins_made, static_cast<long>(runs.size()));
 }
 
 double PinnedRuns::latest_theta_at(double t_s) const {

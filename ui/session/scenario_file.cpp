@@ -37,6 +37,11 @@ void ScenarioFile::opened_preset(const Scenario& s) {
   path_.clear();
 }
 
+void ScenarioFile::restore(const QString& path, const Scenario& saved) {
+  saved_ = saved;
+  path_ = path;
+}
+
 QStringList ScenarioFile::recent() const { return QSettings().value("recentFiles").toStringList(); }
 
 void ScenarioFile::add_recent(const QString& path) {

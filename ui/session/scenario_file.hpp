@@ -23,6 +23,9 @@ class ScenarioFile : public QObject {
   Scenario save(const QString& path, const Scenario& s);
   /// A preset (not a file) replaced the settings: Save will ask where.
   void opened_preset(const Scenario& s);
+  /// A session's: its settings came from (or went to) `path` ("" for none), where `saved`
+  /// was saved.
+  void restore(const QString& path, const Scenario& saved);
 
   const QString& path() const { return path_; }
   const Scenario& saved() const { return saved_; }

@@ -53,6 +53,14 @@ class SimulationThread {
   }
   /// Runs the simulation as fast as it can to t_s, pauses it, and returns when it is there.
   void run_until(double t_s);
+  /// Runs f(worker) on the simulation thread between two chunks and returns when it is done:
+  /// a consistent look at the run (a session's journal and time) or a session's replay.
+  template <typename F>
+  void call(F&& f) {
+    SimulationWorker* w = worker_;
+    QMetaObject::invokeMethod(
+        w, [w, &f] { f(*w); }, Qt::BlockingQueuedConnection);
+  }
 
  private:
   SampleBuffer buffer_{kBufferSamples};

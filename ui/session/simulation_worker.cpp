@@ -62,11 +62,16 @@ bool SimulationWorker::comparison_accepts(const Scenario& candidate) {
 }
 
 bool SimulationWorker::build_companions(const Scenario& base,
-                                        const std::vector<ControllerSettings>& others) {
-  if (others.size() > compare_buffers_.size()) {
-    emit rejected(
-        QString("A comparison runs at most %1 controllers").arg(compare_buffers_.size() + 1));
+                                        const std::vector<ControllerSettings>& others,
+                                        QString* refusal) {
+  auto refuse = [&](const QString& why) {
+    if (refusal) *refusal = why;
+    emit rejected(why);
     return false;
+  };
+  if (others.size() > compare_buffers_.size()) {
+    return refuse(
+        QString("A comparison runs at most %1 controllers").arg(compare_buffers_.size() + 1));
   }
   std::vector<std::unique_ptr<Simulator>> companions;
   try {
@@ -79,8 +84,7 @@ bool SimulationWorker::build_companions(const Scenario& base,
       companions.push_back(std::make_unique<Simulator>(compared_scenario(base, c)));
     }
   } catch (const std::exception& e) {
-    emit rejected(QString::fromUtf8(e.what()));
-    return false;
+    return refuse(QString::fromUtf8(e.what()));
   }
   companions_ = std::move(companions);
   return true;
@@ -97,15 +101,8 @@ void SimulationWorker::set_compared_controller(int index, const ControllerSettin
   Scenario candidate = current();
   candidate.compare[static_cast<std::size_t>(index) + 1] = c;
   if (!comparison_accepts(candidate)) return;
-  try {
-    companions_[static_cast<std::size_t>(index)]->set_controller(c);
-  } catch (const ScenarioError& e) {
-    emit rejected(QString::fromUtf8(e.what()));
-    return;
-  } catch (const std::exception& e) {
-    pause_on(e);
-  }
-  emit applied(current(), sim_->time_s());
+  apply(LiveChange{LiveChangeKind::compared_controller, 0.0, candidate,
+                   static_cast<std::size_t>(index)});
 }
 
 void SimulationWorker::advance_companions() {
@@ -129,11 +126,6 @@ void SimulationWorker::restart_companions() {
     companions_[i]->reset();
     compare_buffers_[i]->start_run();
   }
-}
-
-template <typename F>
-void SimulationWorker::on_companions(F&& change) {
-  for (auto& c : companions_) change(*c);
 }
 
 void SimulationWorker::start_timer() {
@@ -261,11 +253,21 @@ void SimulationWorker::reset() {
   }
   buffer_->start_run();
   achieved_ = 0.0;
+  start_journal();
   emit restarted(current());
   emit_status();
 }
 
-void SimulationWorker::load_scenario(const Scenario& scenario) {
+void SimulationWorker::start_journal() {
+  journal_ = {current(), {}};
+  journal_full_ = false;
+  to_replay_.clear();
+  replayed_ = 0;
+}
+
+void SimulationWorker::load_scenario(const Scenario& scenario) { load(scenario); }
+
+bool SimulationWorker::load(const Scenario& scenario, QString* refusal) {
   // A compare list makes its first controller the scenario's own and runs the others beside
   // it; a scenario without one ends a comparison.
   Scenario own =
@@ -275,60 +277,81 @@ void SimulationWorker::load_scenario(const Scenario& scenario) {
   try {
     sim = std::make_unique<Simulator>(own);
   } catch (const std::exception& e) {  // ScenarioError, or the first restart failing
+    if (refusal) *refusal = QString::fromUtf8(e.what());
     emit rejected(QString::fromUtf8(e.what()));
-    return;
+    return false;
   }
   const std::vector<ControllerSettings> others =
       scenario.compare.empty()
           ? std::vector<ControllerSettings>{}
           : std::vector<ControllerSettings>(scenario.compare.begin() + 1, scenario.compare.end());
-  if (!build_companions(own, others)) return;
+  if (!build_companions(own, others, refusal)) return false;
   sim_ = std::move(sim);
   restart_companions();
   buffer_->start_run();
   achieved_ = 0.0;
+  start_journal();
   emit restarted(current());
   emit_status();
+  return true;
 }
 
-template <typename F>
-void SimulationWorker::apply(F&& change) {
+bool SimulationWorker::apply(LiveChange change, bool announce) {
   try {
-    change(*sim_);
+    apply_change(*sim_, companions_, change);
   } catch (const ScenarioError& e) {
     emit rejected(QString::fromUtf8(e.what()));
-    return;
+    return false;
   } catch (const std::exception& e) {
     pause_on(e);  // the restart at the change failed; the settings did change
   }
-  emit applied(current(), sim_->time_s());
+  // What the run has now, at the time it changed: what a replay applies there.
+  change.t_s = sim_->time_s();
+  change.after = current();
+  if (journal_.changes.size() < kMaxLiveChanges) {
+    journal_.changes.push_back(std::move(change));
+  } else {
+    journal_full_ = true;
+  }
+  if (announce) emit applied(current(), sim_->time_s());
+  return true;
+}
+
+bool SimulationWorker::begin_replay(const RunJournal& journal, QString* refusal) {
+  running_ = false;
+  if (!load(journal.start, refusal)) return false;
+  to_replay_ = journal.changes;
+  replayed_ = 0;
+  return true;
+}
+
+void SimulationWorker::replay_until(double t_s) {
+  while (replayed_ < to_replay_.size() && to_replay_[replayed_].t_s <= t_s) {
+    const LiveChange& c = to_replay_[replayed_++];
+    run_until(c.t_s);
+    if (!apply(c, false)) return;
+  }
+  run_until(t_s);
 }
 
 void SimulationWorker::set_actuator(const ActuatorSettings& a) {
   Scenario candidate = current();
   candidate.actuator = a;
   if (!comparison_accepts(candidate)) return;
-  apply([&](Simulator& s) {
-    s.set_actuator(a);
-    on_companions([&](Simulator& c) { c.set_actuator(a); });
-  });
+  apply(LiveChange{LiveChangeKind::actuator, 0.0, candidate, 0});
 }
 
 void SimulationWorker::set_plant_parameters(const PlantParameters& p) {
-  apply([&](Simulator& s) {
-    s.set_plant_parameters(p);
-    on_companions([&](Simulator& c) { c.set_plant_parameters(p); });
-  });
+  Scenario candidate = current();
+  candidate.plant = p;
+  apply(LiveChange{LiveChangeKind::plant, 0.0, candidate, 0});
 }
 
 void SimulationWorker::set_reference(const SignalSpec& reference) {
   Scenario candidate = current();
   candidate.reference = reference;
   if (!comparison_accepts(candidate)) return;
-  apply([&](Simulator& s) {
-    s.set_reference(reference);
-    on_companions([&](Simulator& c) { c.set_reference(reference); });
-  });
+  apply(LiveChange{LiveChangeKind::reference, 0.0, candidate, 0});
 }
 
 void SimulationWorker::set_controller(const ControllerSettings& c) {
@@ -336,7 +359,7 @@ void SimulationWorker::set_controller(const ControllerSettings& c) {
   candidate.controller = c;
   if (!candidate.compare.empty()) candidate.compare.front() = c;
   if (!comparison_accepts(candidate)) return;
-  apply([&](Simulator& s) { s.set_controller(c); });
+  apply(LiveChange{LiveChangeKind::controller, 0.0, candidate, 0});
 }
 
 void SimulationWorker::apply_settings(const Scenario& p) {
@@ -354,22 +377,9 @@ void SimulationWorker::apply_settings(const Scenario& p) {
     candidate.compare.front() = p.controller;
   }
   if (!comparison_accepts(candidate)) return;
-  apply([&](Simulator& sim) {
-    // Gains alone keep the controller's state; a different type is switched bumplessly.
-    if (!(sim.scenario().actuator == p.actuator)) sim.set_actuator(p.actuator);
-    if (!(sim.scenario().controller == p.controller)) sim.set_controller(p.controller);
-    sim.set_plant_parameters(p.plant);
-    sim.set_reference(p.reference);
-    for (std::size_t i = 0; i < companions_.size(); ++i) {
-      Simulator& c = *companions_[i];
-      if (!(c.scenario().actuator == p.actuator)) c.set_actuator(p.actuator);
-      if (same_comparison && !(c.scenario().controller == p.compare[i + 1])) {
-        c.set_controller(p.compare[i + 1]);
-      }
-      c.set_plant_parameters(p.plant);
-      c.set_reference(p.reference);
-    }
-  });
+  // Gains alone keep the controller's state; a different type is switched bumplessly
+  // (apply_change sets only what differs).
+  apply(LiveChange{LiveChangeKind::settings, 0.0, candidate, 0});
 }
 
 void SimulationWorker::emit_status() {

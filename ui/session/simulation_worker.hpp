@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "core/scenario/scenario.hpp"
+#include "core/sim/run_journal.hpp"
 #include "core/sim/simulator.hpp"
 #include "ui/session/sample_buffer.hpp"
 
@@ -39,6 +40,22 @@ class SimulationWorker : public QObject {
   /// Where the compared controllers' samples go (Compare mode): one buffer each, at most
   /// kMaxCompared − 1, owned by the caller. Call before the thread starts.
   void set_comparison_buffers(std::vector<SampleBuffer*> buffers);
+
+  // Sessions (docs/sessions.md); call on the worker thread (SimulationThread::call).
+  /// The run since it started: its first settings and every live change at its time.
+  const RunJournal& journal() const { return journal_; }
+  /// Whether the run has had more than kMaxLiveChanges changes (the journal stopped there).
+  bool journal_full() const { return journal_full_; }
+  double time_s() const { return sim_->time_s(); }
+  /// The settings now run, with the compare list in Compare mode.
+  Scenario settings() const { return current(); }
+  /// Starts the journal's run again from t = 0 (`restarted`), paused; false (with the
+  /// reason in `refusal` and `rejected`) when its settings are refused. replay_until() then
+  /// runs it on.
+  bool begin_replay(const RunJournal& journal, QString* refusal = nullptr);
+  /// Runs the replayed run to t_s as fast as it can, applying each of its changes when it
+  /// reaches the change's time (no `applied`: the window restores the session's markers).
+  void replay_until(double t_s);
 
  public slots:
   void start_timer();  ///< Call once on the worker thread.
@@ -88,8 +105,14 @@ class SimulationWorker : public QObject {
   void emit_status();
   /// Pauses and reports a failure (with the simulated time for a solver failure).
   void pause_on(const std::exception& e);
-  template <typename F>
-  void apply(F&& change);
+  /// Applies a live change (apply_change) from the current time and journals it; `applied`
+  /// unless it is refused (`rejected`). Returns whether the settings changed.
+  bool apply(LiveChange change, bool announce = true);
+  /// The simulator and companions on `scenario`, at t = 0; false (with `rejected`, and the
+  /// reason in `refusal`) if refused.
+  bool load(const Scenario& scenario, QString* refusal = nullptr);
+  /// A new run starts its journal from the settings now.
+  void start_journal();
 
   /// The settings now run, with the compare list (the scenario's own controller first) in
   /// Compare mode: what `restarted` and `applied` report.
@@ -97,13 +120,11 @@ class SimulationWorker : public QObject {
   /// Whether the comparison stays valid with `candidate`'s settings; emits `rejected` if not.
   bool comparison_accepts(const Scenario& candidate);
   /// Replaces the companions by `others` on `base` (nothing changes on failure, `rejected`).
-  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others);
+  bool build_companions(const Scenario& base, const std::vector<ControllerSettings>& others,
+                        QString* refusal = nullptr);
   /// Runs the companions up to the main simulator's time, in lock step.
   void advance_companions();
   void restart_companions();
-  /// The same change on every companion (plant, reference, actuator: the shared parts).
-  template <typename F>
-  void on_companions(F&& change);
 
   std::unique_ptr<Simulator> sim_;
   bool run_past_end_ = false;
@@ -118,6 +139,10 @@ class SimulationWorker : public QObject {
   bool running_ = false;
   double achieved_ = 0.0;
   std::vector<Sample> scratch_;
+  RunJournal journal_;
+  bool journal_full_ = false;
+  std::vector<LiveChange> to_replay_;  ///< The changes replay_until() has still to apply.
+  std::size_t replayed_ = 0;
 };
 
 }  // namespace smarm::ui

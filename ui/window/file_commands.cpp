@@ -6,6 +6,7 @@
 
 #include "core/scenario/lesson.hpp"
 #include "ui/panels/export_dialog.hpp"
+#include "ui/session/last_folders.hpp"
 #include "ui/window/error_box.hpp"
 #include "ui/window/main_window.hpp"
 
@@ -27,8 +28,10 @@ bool FileCommands::settle_unsaved(const QString& what) {
   if (answer == QMessageBox::Save) {
     QString path = window_.current_file();
     if (path.isEmpty()) {
-      path = QFileDialog::getSaveFileName(&window_, "Save scenario", name + ".json",
+      path = QFileDialog::getSaveFileName(&window_, "Save scenario",
+                                          in_last_folder(FileKind::scenario, name + ".json"),
                                           "Scenarios (*.json)");
+      remember_folder(FileKind::scenario, path);
     }
     QString error;
     if (path.isEmpty() || !window_.save_scenario(path, &error)) {
@@ -41,10 +44,11 @@ bool FileCommands::settle_unsaved(const QString& what) {
 
 void FileCommands::open() {
   if (!settle_unsaved("opening another")) return;
-  const QString path = QFileDialog::getOpenFileName(&window_, "Open scenario",
-                                                    QFileInfo(window_.current_file()).path(),
-                                                    "Scenarios (*.json);;All files (*)");
+  const QString path =
+      QFileDialog::getOpenFileName(&window_, "Open scenario", last_folder(FileKind::scenario),
+                                   "Scenarios (*.json);;All files (*)");
   if (path.isEmpty()) return;
+  remember_folder(FileKind::scenario, path);
   QString error;
   if (!window_.open_scenario(path, &error)) show_error(&window_, "Cannot open the scenario", error);
 }
@@ -59,10 +63,13 @@ void FileCommands::save(bool ask_where) {
   QString path = window_.current_file();
   if (ask_where || path.isEmpty()) {
     const QString suggestion =
-        path.isEmpty() ? QString::fromStdString(window_.scenario().name) + ".json" : path;
+        path.isEmpty() ? in_last_folder(FileKind::scenario,
+                                        QString::fromStdString(window_.scenario().name) + ".json")
+                       : path;
     path =
         QFileDialog::getSaveFileName(&window_, "Save scenario", suggestion, "Scenarios (*.json)");
     if (path.isEmpty()) return;
+    remember_folder(FileKind::scenario, path);
     if (QFileInfo(path).suffix().isEmpty()) path += ".json";
   }
   QString error;
@@ -71,9 +78,12 @@ void FileCommands::save(bool ask_where) {
 
 void FileCommands::export_csv(bool visible_only) {
   QString path = QFileDialog::getSaveFileName(
-      &window_, "Export CSV", QString::fromStdString(window_.scenario().name) + ".csv",
+      &window_, "Export CSV",
+      in_last_folder(FileKind::csv_export,
+                     QString::fromStdString(window_.scenario().name) + ".csv"),
       "CSV (*.csv)");
   if (path.isEmpty()) return;
+  remember_folder(FileKind::csv_export, path);
   if (QFileInfo(path).suffix().isEmpty()) path += ".csv";
   QString error;
   if (!window_.export_csv(path, visible_only, &error)) {
@@ -82,9 +92,11 @@ void FileCommands::export_csv(bool visible_only) {
 }
 
 void FileCommands::export_figure() {
-  const auto e =
-      ask_figure_export(&window_, QString::fromStdString(window_.scenario().name) + ".png");
+  const auto e = ask_figure_export(
+      &window_, in_last_folder(FileKind::figure_export,
+                               QString::fromStdString(window_.scenario().name) + ".png"));
   if (!e) return;
+  remember_folder(FileKind::figure_export, e->path);
   QString error;
   const bool ok = e->whole_run ? window_.export_run_figure(e->path, e->options, &error)
                                : window_.export_figure(e->path, e->options, &error);
@@ -92,23 +104,52 @@ void FileCommands::export_figure() {
 }
 
 void FileCommands::replay() {
-  const QString path = QFileDialog::getOpenFileName(&window_, "Replay a CSV log", QString(),
-                                                    "CSV logs (*.csv);;All files (*)");
+  const QString path =
+      QFileDialog::getOpenFileName(&window_, "Replay a CSV log", last_folder(FileKind::replay),
+                                   "CSV logs (*.csv);;All files (*)");
   if (path.isEmpty()) return;
+  remember_folder(FileKind::replay, path);
   QString error;
   if (!window_.open_replay(path, &error)) show_error(&window_, "Cannot replay the log", error);
 }
 
 void FileCommands::open_lesson_file() {
-  const QString path = QFileDialog::getOpenFileName(&window_, "Open a lesson", QString(),
-                                                    "Lessons (*.json *.md);;All files (*)");
+  const QString path =
+      QFileDialog::getOpenFileName(&window_, "Open a lesson", last_folder(FileKind::lesson),
+                                   "Lessons (*.json *.md);;All files (*)");
   if (path.isEmpty()) return;
+  remember_folder(FileKind::lesson, path);
   try {
     const Lesson l = load_lesson_file(path.toStdString());
     if (settle_unsaved("starting the lesson")) window_.open_lesson(l);
   } catch (const std::exception& e) {
     show_error(&window_, "Cannot open the lesson", QString::fromUtf8(e.what()));
   }
+}
+
+void FileCommands::open_session() {
+  if (!settle_unsaved("opening a session")) return;
+  const QString path =
+      QFileDialog::getOpenFileName(&window_, "Open session", last_folder(FileKind::session),
+                                   "Sessions (*.smarm-session);;All files (*)");
+  if (path.isEmpty()) return;
+  remember_folder(FileKind::session, path);
+  QString error;
+  if (!window_.open_session(path, &error)) show_error(&window_, "Cannot open the session", error);
+}
+
+void FileCommands::save_session() {
+  const QString base = QFileInfo(window_.current_file()).completeBaseName();
+  const QString name =
+      (base.isEmpty() ? QString::fromStdString(window_.scenario().name) : base) + ".smarm-session";
+  QString path = QFileDialog::getSaveFileName(&window_, "Save session",
+                                              in_last_folder(FileKind::session, name),
+                                              "Sessions (*.smarm-session)");
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += ".smarm-session";
+  remember_folder(FileKind::session, path);
+  QString error;
+  if (!window_.save_session(path, &error)) show_error(&window_, "Cannot save the session", error);
 }
 
 }  // namespace smarm::ui

@@ -1,6 +1,7 @@
 // The commands that ask first: which file to open, save, export to or replay (the window's
 // own function then does it, and a failure is shown with its reason), and whether to save
-// the changes that are not saved before they are replaced.
+// the changes that are not saved before they are replaced. Each dialog opens in the folder
+// its kind last chose a file in (ui/session/last_folders.hpp).
 #pragma once
 
 #include <QString>
@@ -32,6 +33,9 @@ class FileCommands {
   void replay();
   /// Help ▸ Lessons ▸ Open a lesson file… (after settling unsaved changes).
   void open_lesson_file();
+  /// File ▸ Open session… (after settling unsaved changes) and File ▸ Save session….
+  void open_session();
+  void save_session();
 
  private:
   MainWindow& window_;

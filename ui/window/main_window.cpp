@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "core/scenario/presets.hpp"
 #include "ui/panels/compare_dock.hpp"
@@ -29,6 +30,7 @@
 #include "ui/window/replay_view.hpp"
 #include "ui/window/run_export.hpp"
 #include "ui/window/widget_picture.hpp"
+#include "ui/window/window_layout.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -84,6 +86,9 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   show_scenario(scenario_);
   const QScreen* screen = QGuiApplication::primaryScreen();
   fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
+  restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  // The layout remembers where the lesson dock goes, not a lesson: none is open yet.
+  if (auto* lesson_dock = findChild<QDockWidget*>("lesson")) lesson_dock->hide();
 
   wire_simulation();
   sim_.start();
@@ -99,6 +104,7 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
 
 MainWindow::~MainWindow() {
   frame_timer_->stop();
+  save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
   plots_->close_pop_outs();  // their plots go back, to be deleted with the window
 }
 
@@ -106,6 +112,7 @@ void MainWindow::build_layout() {
   arm_ = new ArmView;
   plots_ = new PlotPanel(&runs_.own());
   auto* left = new QSplitter(Qt::Vertical);
+  left->setObjectName("scene_side");
   scene_side_ = left;
   left->addWidget(arm_);
   left->addWidget(plots_->xy_widget());
@@ -123,6 +130,8 @@ void MainWindow::build_layout() {
   connect(scrubber_, &HistoryScrubber::live_requested, this, &MainWindow::resume_live);
   connect(scrubber_, &HistoryScrubber::play_toggled, this, &MainWindow::set_replay_playing);
   auto* centre = new QSplitter(Qt::Horizontal);
+  centre->setObjectName("centre");
+  centre_ = centre;
   centre->addWidget(left);
   centre->addWidget(plot_side_);
   centre->setStretchFactor(0, 4);
@@ -251,8 +260,11 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
+    const bool asked = pause_at_ && std::abs(t_s - *pause_at_) <= 1e-9 * std::max(1.0, t_s);
+    pause_at_.reset();
     run_state_message_ =
-        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
+        asked ? QString("Paused at t = %1 s, as Simulation ▸ Pause at… asked").arg(t_s, 0, 'g', 9)
+              : QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
     statusBar()->showMessage(run_state_message_, 8000);
   });
   connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
@@ -313,6 +325,31 @@ void MainWindow::set_running(bool running) {
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
+
+bool MainWindow::pause_at(double t_s, QString* error) {
+  // On the output grid, so the sample at that time is the last one drawn.
+  const double rate = scenario_.output_rate_hz;
+  const double t = std::round(t_s * rate) / rate;
+  QString why;
+  if (!std::isfinite(t_s) || t_s < 0.0) {
+    why = "the time must be a number of seconds, 0 or more";
+  } else if (t <= status_.sim_time_s) {
+    why = QString("t = %1 s is not after the run's time now, %2 s")
+              .arg(t, 0, 'g', 9)
+              .arg(status_.sim_time_s, 0, 'g', 9);
+  }
+  if (!why.isEmpty()) {
+    if (error) *error = why;
+    return false;
+  }
+  pause_at_ = t;
+  sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });
+  statusBar()->showMessage(QString("The run pauses at t = %1 s%2")
+                               .arg(t, 0, 'g', 9)
+                               .arg(status_.running ? "" : " (press Run)"),
+                           8000);
+  return true;
+}
 
 void MainWindow::show_as_running(double factor) {
   shown_running_ = factor;

@@ -30,7 +30,12 @@
 #include "ui/window/settings_dock.hpp"
 #include "ui/window/window_menus.hpp"
 
+class QSplitter;
 class QTimer;
+
+namespace smarm {
+struct Session;
+}
 
 namespace smarm::ui {
 
@@ -122,6 +127,20 @@ class MainWindow : public QMainWindow {
                          QString* error = nullptr);
   /// The scenario differs from the one last opened or saved.
   bool modified() const;
+
+  // Sessions (docs/sessions.md): File ▸ Save session… and Open session….
+  /// Writes the scenario and the run so far (its live changes at their times, markers,
+  /// pinned runs, compare list, view) into one file, whole or not at all.
+  bool save_session(const QString& path, QString* error = nullptr);
+  /// Re-simulates a session's run to its saved time (blocking) and shows it there, paused,
+  /// as it was shown: Run continues it exactly. On a refusal nothing changes.
+  bool open_session(const QString& path, QString* error = nullptr);
+  /// Simulation ▸ Pause at…: the run pauses at t_s rounded to the output grid (its sample
+  /// there is the last drawn). False with the reason when that is not after the run's time.
+  bool pause_at(double t_s, QString* error = nullptr);
+  /// The time Pause at… asked for and the run has not reached yet.
+  std::optional<double> pause_requested() const { return pause_at_; }
+  const PinnedRuns& pinned() const { return pinned_; }
   const QString& current_file() const;
 
   // History: scrub through the run so far, replay a log, pin runs as overlays.
@@ -189,6 +208,11 @@ class MainWindow : public QMainWindow {
   void update_arm();
   void update_scrubber();
   void leave_replay();
+  /// The session of the run now (the journal and time from the worker); throws
+  /// std::runtime_error when the run cannot be saved as one.
+  Session session();
+  /// Shows an opened session's run, re-simulated and now at `now`'s settings, as it was.
+  void show_session(const Session& s, const Scenario& now);
   /// The change markers of the run shown: the simulation's, or the replayed log's.
   const std::vector<ChangeMarker>& shown_changes() const;
   void closeEvent(QCloseEvent* e) override;
@@ -206,7 +230,8 @@ class MainWindow : public QMainWindow {
   SettingsUndo* undo_ = nullptr;  ///< Undo and redo of applied changes.
   ChangeLog changes_;             ///< The run's live changes, marked on the plots.
   PinnedRuns pinned_;
-  std::optional<double> cursor_;  ///< The time looked back at (nothing: live).
+  std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
+  std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
   double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
@@ -214,6 +239,7 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots_ = nullptr;
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
+  QSplitter* centre_ = nullptr;    ///< The scene side beside the plot side.
   HistoryScrubber* scrubber_ = nullptr;
   SettingsDock* settings_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;

@@ -19,9 +19,11 @@
 #include "ui/scene/arm_view.hpp"
 #include "ui/session/scenario_file.hpp"
 #include "ui/session/simulation_thread.hpp"
+#include "ui/window/error_box.hpp"
 #include "ui/window/file_commands.hpp"
 #include "ui/window/help_text.hpp"
 #include "ui/window/main_window.hpp"
+#include "ui/window/pause_at_dialog.hpp"
 #include "ui/window/run_toolbar.hpp"
 
 namespace smarm::ui {
@@ -56,6 +58,15 @@ std::vector<MenuItem> WindowMenus::table() {
                   .shortcut = QKeySequence::SaveAs,
                   .triggered = [files] { files->save(true); }},
                  {},
+                 {.text = "Open sess&ion…",
+                  .tip = "A saved session: the run re-simulated to where it was saved, paused, "
+                         "as it was shown; Run continues it",
+                  .triggered = [files] { files->open_session(); }},
+                 {.text = "Save sessio&n…",
+                  .tip = "The scenario and the run so far (its changes, markers, compared and "
+                         "pinned runs, view) in one file, to continue later exactly",
+                  .triggered = [files] { files->save_session(); }},
+                 {},
                  {.text = "Export CSV: &whole run…",
                   .shortcut = QKeySequence("Ctrl+E"),
                   .triggered = [files] { files->export_csv(false); }},
@@ -84,6 +95,10 @@ std::vector<MenuItem> WindowMenus::table() {
        .items = {{.shared = bar.run()},
                  {.shared = bar.step()},
                  {.shared = bar.reset()},
+                 {.text = "Pause &at…",
+                  .tip = "Pause the run at a simulated time you give (its sample there is the "
+                         "last drawn)",
+                  .triggered = [this] { pause_at(); }},
                  {},
                  {.text = "Run past the &end",
                   .tip = "Off: the run pauses at the scenario's duration (duration_s). On: it "
@@ -250,6 +265,12 @@ void WindowMenus::rebuild_recent() {
     connect(a, &QAction::triggered, this, [this, path] { parts_.files->open_recent(path); });
   }
   recent_->setEnabled(!recent.isEmpty());
+}
+
+void WindowMenus::pause_at() {
+  const auto t = ask_pause_time(&window_, window_.status().sim_time_s);
+  QString error;
+  if (t && !window_.pause_at(*t, &error)) show_error(&window_, "Cannot pause there", error);
 }
 
 void WindowMenus::copy_plots() {

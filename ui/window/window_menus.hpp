@@ -48,6 +48,8 @@ class WindowMenus : public QObject {
   std::vector<MenuItem> lesson_items();
   void rebuild_recent();
   void copy_plots();
+  /// Simulation ▸ Pause at…: asks the time, and the window pauses there.
+  void pause_at();
 
   MainWindow& window_;
   Parts parts_;

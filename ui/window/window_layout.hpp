@@ -1,0 +1,20 @@
+// The window's layout between launches (QSettings "layout/…"): its size and place, where its
+// docks and toolbar are and how wide, and the sizes of its splitters (each known by its
+// objectName). View ▸ Show and the text size are remembered by set_presentation().
+#pragma once
+
+#include <initializer_list>
+
+class QMainWindow;
+class QSplitter;
+
+namespace smarm::ui {
+
+/// Remembers the layout of `window` and of `splitters`.
+void save_window_layout(const QMainWindow& window,
+                        std::initializer_list<const QSplitter*> splitters);
+/// Puts back the layout last remembered (nothing before the first time, or when it was
+/// saved by a window of another layout version).
+void restore_window_layout(QMainWindow& window, std::initializer_list<QSplitter*> splitters);
+
+}  // namespace smarm::ui
