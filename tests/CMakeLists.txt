@@ -204,6 +204,7 @@ if(SMARM_BUILD_GUI)
                      SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   smarm_window_suite(presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
+  smarm_window_suite(sessions smarm_ui_sessions_tests ui/sessions_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)

@@ -30,6 +30,7 @@ SimulationWorker::SimulationWorker(const Scenario& scenario, SampleBuffer* buffe
     return true;
   }();
   (void)registered;
+  start_journal();
 }
 
 SimulationWorker::~SimulationWorker() = default;
