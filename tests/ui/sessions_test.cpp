@@ -3,8 +3,8 @@
 // that never stopped; a run paused at a time stops exactly there; the layout, the text size
 // and each file dialog's folder come back in the next window.
 #include <QAction>
-#include <QCheckBox>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QInputDialog>
@@ -21,11 +21,11 @@
 #include "core/base/file_io.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/io/session_file.hpp"
+#include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/plots/plot_panel.hpp"
 #include "ui/session/last_folders.hpp"
 #include "ui/widgets/labeled_slider.hpp"
-#include "tests/ui/window_fixture.hpp"
 
 using smarm::Sample;
 using smarm::test::TestWindow;
@@ -57,9 +57,9 @@ QString difference(const std::vector<Sample>& a, const std::vector<Sample>& b, d
     for (const smarm::SampleField& f : smarm::kSampleFields) {
       const double p = x[i].*f.member;
       const double q = y[i].*f.member;
-      const bool same = tolerance > 0.0 ? std::abs(p - q) <= tolerance || (p != p && q != q)
-                                        : std::bit_cast<std::uint64_t>(p) ==
-                                              std::bit_cast<std::uint64_t>(q);
+      const bool same = tolerance > 0.0
+                            ? std::abs(p - q) <= tolerance || (p != p && q != q)
+                            : std::bit_cast<std::uint64_t>(p) == std::bit_cast<std::uint64_t>(q);
       if (!same) {
         return QString("%1 at t = %2: %3 vs %4")
             .arg(QString::fromUtf8(f.column.data(), static_cast<int>(f.column.size())))
@@ -194,9 +194,9 @@ class SessionsTest : public QObject {
     QVERIFY2(b.open_session(path, &error), qPrintable(error));
     QVERIFY(b.comparing());
     QCOMPARE(b.scenario().compare, a.scenario().compare);
-    QCOMPARE(difference(samples_of(a.compared_history(0)), samples_of(b.compared_history(0)), -1.0,
-                        4.0),
-             QString());
+    QCOMPARE(
+        difference(samples_of(a.compared_history(0)), samples_of(b.compared_history(0)), -1.0, 4.0),
+        QString());
     QCOMPARE(b.pinned().size(), std::size_t{1});
     QCOMPARE(b.pinned().labels(), a.pinned().labels());
     QCOMPARE(b.pinned().runs()[0]->size(), a.pinned().runs()[0]->size());
