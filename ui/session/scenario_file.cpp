@@ -47,6 +47,11 @@ void ScenarioFile::lesson_applied(const std::vector<std::string>& set) {
   }
 }
 
+void ScenarioFile::restore(const QString& path, const Scenario& saved) {
+  saved_ = saved;
+  path_ = path;
+}
+
 QStringList ScenarioFile::recent() const { return QSettings().value("recentFiles").toStringList(); }
 
 void ScenarioFile::add_recent(const QString& path) {

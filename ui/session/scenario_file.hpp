@@ -30,6 +30,9 @@ class ScenarioFile : public QObject {
   /// A lesson's step set these "KEY=VALUE" assignments live: they are not the user's edits,
   /// so they apply to what counts as unchanged too (the user's own edits still show).
   void lesson_applied(const std::vector<std::string>& set);
+  /// A session's: its settings came from (or went to) `path` ("" for none), where `saved`
+  /// was saved.
+  void restore(const QString& path, const Scenario& saved);
 
   const QString& path() const { return path_; }
   const Scenario& saved() const { return saved_; }
