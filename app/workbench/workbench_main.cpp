@@ -156,7 +156,7 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   const int frames = std::max(1, static_cast<int>(std::lround(frames_exact)));
   const QString out = cli.value(opts.record);
 
-  smarm::ui::MainWindow window(scenario, /*start_running=*/false);
+  smarm::ui::MainWindow window(scenario, {.running = false, .remembered_layout = false});
   window.set_plot_window(window_s);
   window.set_speed(speed);
   window.show_as_running(speed);  // the frames show a running workbench, not a paused one
@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "smarm-workbench: error: --screenshot %s\n", e.what());
       return 2;
     }
-    smarm::ui::MainWindow window(scenario, /*start_running=*/false);
+    smarm::ui::MainWindow window(scenario, {.running = false, .remembered_layout = false});
     window.set_plot_window(*window_s);
     window.show();
     if (!size->isEmpty()) window.resize(*size);

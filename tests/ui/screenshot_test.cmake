@@ -1,5 +1,27 @@
 # Runs `smarm-workbench --screenshot` under Xvfb and checks that it wrote a PNG of the
 # window's size with a non-trivial picture in it.
+get_filename_component(dir ${OUT} DIRECTORY)
+# Settings of their own: a headless picture neither depends on the layout the last window left
+# nor changes it. A screenshot at 1280x720 first: were its size remembered, the next one
+# (without --size, on a 1600x1000 screen) would be 1280x720 too.
+set(config ${dir}/screenshot-config)
+file(REMOVE_RECURSE ${config})
+set(ENV{XDG_CONFIG_HOME} ${config})
+file(REMOVE ${OUT})
+execute_process(
+  COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
+          --screenshot ${OUT} --at 1 --size 1280x720
+  RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "smarm-workbench --screenshot --size 1280x720 exited with ${status}")
+endif()
+file(GLOB_RECURSE written ${config}/*.conf)
+foreach(f ${written})
+  file(STRINGS ${f} layout REGEX "^\\[layout\\]")
+  if(layout)
+    message(FATAL_ERROR "--screenshot saved the window's layout in ${f}")
+  endif()
+endforeach()
 file(REMOVE ${OUT})
 execute_process(
   COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
@@ -31,7 +53,6 @@ endif()
 message(STATUS "screenshot ${width}x${height}, ${size} bytes")
 
 # A run that fails before --at gives no picture and a failure status, not an empty window.
-get_filename_component(dir ${OUT} DIRECTORY)
 set(failing ${dir}/failing-scenario.json)
 file(WRITE ${failing} "{\"solver\": {\"max_steps\": 3}, \"reference\": {\"type\": \"sine\", \"offset_deg\": 30, \"amplitude_deg\": 15}}")
 file(REMOVE ${OUT})

@@ -53,7 +53,14 @@ ArmState arm_state_of(const Sample& s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
+    : MainWindow(scenario, Opening{.running = start_running}, parent) {}
+
+MainWindow::MainWindow(const Scenario& scenario, Opening opening, QWidget* parent)
+    : QMainWindow(parent),
+      scenario_(scenario),
+      sim_(scenario),
+      runs_(sim_),
+      remembered_layout_(opening.remembered_layout) {
   base_point_size_ = QApplication::font().pointSizeF();
   setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
@@ -88,7 +95,9 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   show_scenario(scenario_);
   const QScreen* screen = QGuiApplication::primaryScreen();
   fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
-  restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  if (remembered_layout_) {
+    restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  }
   // The layout remembers where the lesson dock goes, not a lesson: none is open yet.
   if (auto* lesson_dock = findChild<QDockWidget*>("lesson")) lesson_dock->hide();
 
@@ -101,12 +110,13 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
   frame_timer_->start(kFrameInterval_ms);
-  set_running(start_running);
+  set_running(opening.running);
 }
 
 MainWindow::~MainWindow() {
   frame_timer_->stop();
-  save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  if (remembered_layout_)
+    save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
   plots_->close_pop_outs();  // their plots go back, to be deleted with the window
 }
 

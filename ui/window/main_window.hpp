@@ -53,9 +53,18 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// How a window opens.
+  struct Opening {
+    bool running = true;  ///< Running from the start (else paused at t = 0).
+    /// The last window's size and layout put back, and this one's kept when it closes
+    /// (docs/sessions.md). False for the headless --screenshot and --record, whose pictures
+    /// must neither depend on the last interactive window nor change the next one's.
+    bool remembered_layout = true;
+  };
   /// Opens on the scenario, running unless `start_running` is false.
   explicit MainWindow(const Scenario& scenario, bool start_running = true,
                       QWidget* parent = nullptr);
+  MainWindow(const Scenario& scenario, Opening opening, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
@@ -237,6 +246,7 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
+  bool remembered_layout_ = true;
   double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
   ArmView* arm_ = nullptr;
