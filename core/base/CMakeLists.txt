@@ -1,2 +1,2 @@
 # Text, units and files: what every layer uses.
-smarm_layer(core/base SOURCES file_io.cpp)
+smarm_layer(core/base SOURCES equation.cpp file_io.cpp)

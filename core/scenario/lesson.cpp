@@ -51,6 +51,7 @@ Lesson lesson_from_json(const json& doc, const std::string& source) {
     const json* set = r.find("set");
     const json* run_to_s = r.find("run_to_s");
     const json* highlight = r.find("highlight");
+    const json* open = r.find("open");
     r.finish("unknown key (a step takes " + r.asked() + ")");
     LessonStep step;
     if (!text || !text->is_string()) r.fail("text", "a string is required");
@@ -96,6 +97,11 @@ Lesson lesson_from_json(const json& doc, const std::string& source) {
     if (highlight) {
       if (!highlight->is_string()) r.fail("highlight", "must be a scenario key");
       step.highlight = highlight->get<std::string>();
+    }
+    if (open) {
+      if (!open->is_string() || *open != "model")
+        r.fail("open", "must be \"model\" (Help ▸ Model)");
+      step.open = open->get<std::string>();
     }
     lesson.steps.push_back(std::move(step));
   }
@@ -182,8 +188,8 @@ Lesson lesson_from_markdown(const std::string& text, const std::string& source,
         continue;
       }
       const auto kv = key_value(trimmed(line));
-      static const std::vector<std::string> keys = {"preset", "scenario", "set", "run_to_s",
-                                                    "highlight"};
+      static const std::vector<std::string> keys = {"preset",   "scenario",  "set",
+                                                    "run_to_s", "highlight", "open"};
       if (kv && std::find(keys.begin(), keys.end(), kv->first) != keys.end()) {
         const auto& [key, value] = *kv;
         if (key == "set") {

@@ -23,6 +23,7 @@ struct LessonStep {
   std::vector<std::string> set;          ///< "KEY=VALUE" assignments, applied live, in order.
   std::optional<double> run_to_s;        ///< Runs (at the chosen speed) to this time, pauses.
   std::optional<std::string> highlight;  ///< A scenario key whose control is marked.
+  std::optional<std::string> open;       ///< A window to open: "model" (Help ▸ Model).
 };
 
 struct Lesson {

@@ -1,2 +1,2 @@
 # A run: the simulator, its samples, the history the window keeps, the metrics.
-smarm_layer(core/sim SOURCES metrics.cpp run_history.cpp simulator.cpp)
+smarm_layer(core/sim SOURCES metrics.cpp model_readout.cpp run_history.cpp simulator.cpp)

@@ -39,7 +39,7 @@ TEST(Lesson, ABadLessonNamesTheStepAndTheKey) {
             "l.json: steps[0]: the first step must load a preset or a scenario");
   EXPECT_EQ(error_of(R"({"title": "t", "steps": [{"text": "x", "preset": "step", "wait": 1}]})"),
             "l.json: steps[0].wait: unknown key (a step takes text, preset, scenario, set, "
-            "run_to_s, highlight)");
+            "run_to_s, highlight, open)");
   EXPECT_NE(error_of(R"({"title": "t", "steps": [{"text": "x", "preset": "nope"}]})")
                 .find("steps[0].preset"),
             std::string::npos);
@@ -124,6 +124,27 @@ TEST(Lesson, ABadMarkdownLessonNamesTheLine) {
   EXPECT_NE(markdown_error_of("---\ntitle: t\n---\nscenario: /nonexistent.json\n\nx\n")
                 .find("l.md:4: scenario: "),
             std::string::npos);
+}
+
+// A step can open Help ▸ Model (docs/lessons.md), and only that: any other window or value
+// is refused naming the step and the key.
+TEST(Lesson, AStepCanOpenTheModel) {
+  const Lesson js =
+      lesson_from_json(json::parse(R"({"title": "t", "steps": [{"preset": "step", "text": "x"},
+                                              {"open": "model", "text": "y"}]})"),
+                       "l.json");
+  EXPECT_FALSE(js.steps[0].open.has_value());
+  EXPECT_EQ(js.steps[1].open, "model");
+  const Lesson md =
+      lesson_from_markdown("---\ntitle: t\n---\npreset: step\nopen: model\n\nx\n", "l.md");
+  EXPECT_EQ(md.steps[0].open, "model");
+  EXPECT_EQ(
+      error_of(R"({"title": "t", "steps": [{"preset": "step", "open": "plots", "text": "x"}]})"),
+      "l.json: steps[0].open: must be \"model\" (Help ▸ Model)");
+  EXPECT_EQ(error_of(R"({"title": "t", "steps": [{"preset": "step", "open": true, "text": "x"}]})"),
+            "l.json: steps[0].open: must be \"model\" (Help ▸ Model)");
+  EXPECT_EQ(markdown_error_of("---\ntitle: t\n---\npreset: step\nopen: Model\n\nx\n"),
+            "l.md: steps[0].open: must be \"model\" (Help ▸ Model)");
 }
 
 TEST(Lesson, AssignmentsApplyInOrder) {
