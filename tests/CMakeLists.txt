@@ -39,19 +39,23 @@ add_executable(smarm_core_tests
   core/compare_test.cpp
   core/lesson_test.cpp
   core/controller_registry_test.cpp
+  core/control_law_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
+  core/model_equations_test.cpp
   core/paper_captions_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
   core/sliding_mode_controller_test.cpp
   core/plant_test.cpp
+  core/plant_quantities_test.cpp
   core/property_test.cpp
   core/quantile_table_test.cpp
   core/scenario_document_test.cpp
   core/run_history_test.cpp
+  core/sampled_phase_memory_test.cpp
   core/scenario_test.cpp
   core/scenario_fields_test.cpp
   core/strict_reader_test.cpp

@@ -41,6 +41,10 @@ std::string equation_html(std::string_view text) {
   out.reserve(text.size() + 16);
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    if (c == ' ' && i + 1 < text.size() && text[i + 1] == ' ') {
+      out += "&nbsp;";  // the spaces between two formulas on one line are kept
+      continue;
+    }
     const bool starts_subscript = c == '_' && i > 0 && i + 1 < text.size() &&
                                   subscript_byte(static_cast<unsigned char>(text[i + 1])) &&
                                   !ends_subscript(text.substr(i + 1));

@@ -27,7 +27,8 @@ struct EquationGroup {
   std::vector<Equation> equations;
 };
 
-/// The markup as HTML: &, < and > escaped, `X_abc` as X<sub>abc</sub>.
+/// The markup as HTML: &, < and > escaped, `X_abc` as X<sub>abc</sub>, and a run of spaces
+/// kept (each but the last as &nbsp;).
 std::string equation_html(std::string_view text);
 
 }  // namespace smarm

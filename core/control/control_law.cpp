@@ -17,8 +17,8 @@ const Equation kSaturation = {"",
                               {"V", "u", "V_min", "V_max"},
                               "the actuator: the excess u − V drives any anti-windup"};
 const Equation kError = {"(14)",
-                         "e = θ_d − θ,   ė = θ̇_d − ω",
-                         {"e", "θ_d", "θ", "ė", "θ̇_d", "ω"},
+                         "e = θ_d − θ,   ė = dθ_d/dt − ω",
+                         {"e", "θ_d", "θ", "ė", "dθ_d/dt", "ω"},
                          "θ in radians inside the law: gains are per radian"};
 
 EquationGroup adaptive(const ControllerSettings& c) {
@@ -126,7 +126,7 @@ std::vector<LawQuantity> law_quantities(const ControllerSettings& c, const Contr
   // like a number.
   const double e = in.theta_ref_rad - in.theta_rad;
   const double e_rate = in.theta_ref_rate_rad_s - in.omega_rad_s;
-  const LawQuantity ref_rate = {"θ̇_d", "deg/s", "rate of the reference",
+  const LawQuantity ref_rate = {"dθ_d/dt", "deg/s", "rate of the reference",
                                 in.theta_ref_rate_rad_s * kDeg};
   const LawQuantity error_rate = {"ė", "deg/s", "rate of the error", e_rate * kDeg};
   if (c.type == "adaptive") {

@@ -32,7 +32,7 @@ struct LawQuantity {
 };
 
 /// The law's inner quantities at `in` with the controller state `x` (the kind's states, in
-/// order): the reference's rate θ̇_d and ė (deg/s), and r (adaptive), m and D (pid), s and
+/// order): the reference's rate dθ_d/dt and ė (deg/s), and r (adaptive), m and D (pid), s and
 /// sat(s/φ) (sliding mode), in docs/model.md §4's units. Without a reference they are NaN.
 /// Empty for open loop.
 std::vector<LawQuantity> law_quantities(const ControllerSettings& c, const ControllerInput& in,

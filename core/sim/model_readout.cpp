@@ -50,6 +50,16 @@ std::vector<Quantity> plant_list(const Scenario& s, const Sample& sample,
   return out;
 }
 
+// The actuator's keys as docs/model.md §4 describes them; the key follows, to find it in a
+// scenario file.
+std::string actuator_description(std::string_view key) {
+  const std::string what = key == "v_min_V"              ? "lower voltage limit"
+                           : key == "v_max_V"            ? "upper voltage limit"
+                           : key == "anti_windup_time_s" ? "tracking time of the anti-windup"
+                                                         : "actuator setting";
+  return what + " (actuator." + std::string(key) + ")";
+}
+
 std::vector<Quantity> control_list(const Scenario& s, const Sample& sample, bool own_state) {
   std::vector<Quantity> out;
   const ControllerKind& kind = *find_controller_kind(s.controller.type);
@@ -60,7 +70,7 @@ std::vector<Quantity> control_list(const Scenario& s, const Sample& sample, bool
   }
   Fields<ActuatorSettings>::visit([&](const auto& field) {
     out.push_back({std::string(field.symbol), std::string(field.unit),
-                   "actuator setting " + std::string(field.key), s.actuator.*field.member,
+                   actuator_description(field.key), s.actuator.*field.member,
                    QuantitySource::parameter});
   });
   const auto symbols = control_state_symbols(kind.type);
@@ -69,8 +79,8 @@ std::vector<Quantity> control_list(const Scenario& s, const Sample& sample, bool
     if (own_state) state[i] = sample.controller_state[i];
     out.push_back({std::string(i < symbols.size() ? symbols[i] : kind.states[i]),
                    std::string(kind.state_units[i]),
-                   "the law's state " + std::string(kind.states[i]), state[i],
-                   QuantitySource::sample});
+                   "the law's state (the CSV's column " + std::string(kind.states[i]) + ")",
+                   state[i], QuantitySource::sample});
   }
   ControllerInput in;
   in.t_s = sample.t_s;

@@ -40,7 +40,7 @@ TEST(ControlLaw, AdaptiveFilteredErrorIsEquation15) {
   const ControllerSettings c = default_controller_settings("adaptive");  // K 10, α 2
   const std::vector<double> x = {1.5};                                   // β̂, V
   const auto q = by_symbol(law_quantities(c, an_input(), x));
-  EXPECT_NEAR(q.at("θ̇_d"), 0.02 * units::kDegPerRad, 1e-12);
+  EXPECT_NEAR(q.at("dθ_d/dt"), 0.02 * units::kDegPerRad, 1e-12);
   EXPECT_NEAR(q.at("ė"), -0.03 * units::kDegPerRad, 1e-12);
   EXPECT_NEAR(q.at("r"), -0.03 + 2.0 * 0.2, 1e-15);  // 0.37 rad/s
   // u = β̂ + K r (eq. 20) is the controller's command: 1.5 + 3.7 V.

@@ -27,6 +27,7 @@ TEST(EquationMarkup, WritesSubscriptsAndEscapesHtml) {
   EXPECT_EQ(equation_html("b_s + c"), "b<sub>s</sub> + c");
   EXPECT_EQ(equation_html("ε_L²"), "ε<sub>L</sub>²");
   EXPECT_EQ(equation_html("a < b & c > d"), "a &lt; b &amp; c &gt; d");
+  EXPECT_EQ(equation_html("a,   b"), "a,&nbsp;&nbsp; b");  // two formulas on one line
   // An underscore that subscripts nothing stays as it is.
   EXPECT_EQ(equation_html("_x a_ b_(c)"), "_x a_ b_(c)");
 }

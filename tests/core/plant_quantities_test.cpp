@@ -139,8 +139,7 @@ TEST(PlantQuantities, TheTableNamesEveryMemberOnce) {
   std::vector<double PlantQuantities::*> members;  // member pointers have no order: compare
   std::set<std::string_view> symbols;
   for (const PlantQuantityInfo& info : plant_quantity_table()) {
-    EXPECT_EQ(std::find(members.begin(), members.end(), info.member), members.end())
-        << info.symbol;
+    EXPECT_EQ(std::find(members.begin(), members.end(), info.member), members.end()) << info.symbol;
     members.push_back(info.member);
     EXPECT_TRUE(symbols.insert(info.symbol).second) << info.symbol;
   }

@@ -125,7 +125,7 @@ TEST(StrictReader, LessonsRefuseUnknownKeysBeforeAnythingElse) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
               "l.json: steps[0].txt: unknown key (a step takes text, preset, scenario, set, "
-              "run_to_s, highlight)");
+              "run_to_s, highlight, open)");
   }
 }
 
