@@ -210,6 +210,7 @@ if(SMARM_BUILD_GUI)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
+  smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot

@@ -1,4 +1,5 @@
-# The window's panels and dialogs: the Controls and Compare tabs, the lesson panel, export.
+# The window's panels and dialogs: the Controls and Compare tabs, the lesson panel, export,
+# Help ▸ Model.
 smarm_layer(ui/panels
-  SOURCES compare_dock.cpp control_dock.cpp export_dialog.cpp lesson_panel.cpp
+  SOURCES compare_dock.cpp control_dock.cpp export_dialog.cpp lesson_panel.cpp model_view.cpp
   PUBLIC_LINK Qt5::Widgets)

@@ -104,6 +104,7 @@ void LessonRunner::enter(std::size_t i, bool live) {
     return;
   }
   emit highlight_requested(steps[i].highlight);
+  if (steps[i].open) emit open_requested(*steps[i].open);
   if (live && steps[i].run_to_s) {
     const double t = *steps[i].run_to_s;
     sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });

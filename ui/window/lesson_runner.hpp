@@ -49,6 +49,8 @@ class LessonRunner : public QObject {
   void run_requested();
   /// The control of a scenario key to mark (nothing: none, and no tab to show).
   void highlight_requested(const std::optional<std::string>& key);
+  /// The step opens a window: "model" (Help ▸ Model).
+  void open_requested(const std::string& window);
   /// The step's settings were refused: nothing of it was carried out.
   void refused(const QString& message);
 

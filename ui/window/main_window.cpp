@@ -19,6 +19,7 @@
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
+#include "ui/panels/model_view.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/compare_view.hpp"
@@ -153,6 +154,15 @@ void MainWindow::build_layout() {
             if (key) settings_->show_tab(SettingsDock::Tab::controls);
           });
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
+  connect(lessons_, &LessonRunner::open_requested, this, [this](const std::string& window) {
+    if (window == "model") show_model();
+  });
+  model_view_ = new ModelView({.scenario = [this]() -> const Scenario& {
+                                 return replaying() ? replay_->log().scenario : scenario_;
+                               },
+                               .history = [this]() -> const RunHistory& { return runs_.own(); },
+                               .cursor = [this] { return cursor_; }},
+                              this);
 
   export_ = std::make_unique<RunExport>(runs_, *plots_);
   replay_ = std::make_unique<ReplayView>(runs_, *plots_, *arm_, *scrubber_);
@@ -266,6 +276,12 @@ void MainWindow::wire_simulation() {
 }
 
 QString MainWindow::shortcuts_text() const { return keyboard_shortcuts_text(*menuBar()); }
+
+void MainWindow::show_model() {
+  model_view_->show();
+  model_view_->raise();
+  model_view_->activateWindow();
+}
 
 std::vector<Lesson> MainWindow::builtin_lessons() { return LessonRunner::builtin(); }
 void MainWindow::open_lesson(const Lesson& lesson) { lessons_->open(lesson); }
@@ -592,6 +608,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     }
   }
   if (files_->settle_unsaved("closing")) {
+    model_view_->close();  // the equations go with the workbench they describe
     e->accept();
   } else {
     e->ignore();

@@ -41,6 +41,7 @@ class ControlDock;
 class FileCommands;
 class HistoryScrubber;
 class LessonPanel;
+class ModelView;
 class ParameterEditor;
 class RunExport;
 
@@ -145,6 +146,11 @@ class MainWindow : public QMainWindow {
 
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
+  /// Help ▸ Model (docs/model.md §3.7): opens the equations with their present values, or
+  /// brings them to the front.
+  void show_model();
+  ModelView* model_view() const { return model_view_; }
+  QAction* model_action() const { return menus_->model(); }
 
   // Lessons (docs/lessons.md): Help ▸ Lessons, a step at a time.
   void open_lesson(const Lesson& lesson);
@@ -218,6 +224,7 @@ class MainWindow : public QMainWindow {
   SettingsDock* settings_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;
   LessonRunner* lessons_ = nullptr;
+  ModelView* model_view_ = nullptr;
   RecordingControl* recording_ = nullptr;
   RunToolbar* toolbar_ = nullptr;
   WindowMenus* menus_ = nullptr;

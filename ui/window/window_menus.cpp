@@ -131,6 +131,11 @@ std::vector<MenuItem> WindowMenus::table() {
             .triggered =
                 [this] { show_help(&window_, "Keyboard shortcuts", window_.shortcuts_text()); }},
            {.text = "&Lessons", .items = lesson_items(), .tips_shown = true},
+           {.text = "&Model",
+            .shortcut = QKeySequence("Ctrl+M"),
+            .tip = "The equations the core integrates, each symbol with its unit and present value",
+            .triggered = [this] { window_.show_model(); },
+            .keep = &model_},
            {},
            {.text = "&About SMArm Workbench", .triggered = [this] {
               QMessageBox::about(&window_, "About SMArm Workbench", about_text());

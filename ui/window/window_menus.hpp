@@ -36,6 +36,8 @@ class WindowMenus : public QObject {
 
   /// Compare ▸ Compare controllers; its check mark follows what runs, not the click.
   QAction* compare() const { return compare_; }
+  /// Help ▸ Model.
+  QAction* model() const { return model_; }
   /// Simulation ▸ Run past the end (remembered).
   QAction* run_past_end() const { return run_past_end_; }
   /// Checks the entries of View ▸ Show and View ▸ Text and line size that these are.
@@ -53,6 +55,7 @@ class WindowMenus : public QObject {
   Parts parts_;
   QAction* compare_ = nullptr;
   QAction* run_past_end_ = nullptr;
+  QAction* model_ = nullptr;
   QMenu* recent_ = nullptr;
   QActionGroup* shown_ = nullptr;
   QActionGroup* sized_ = nullptr;
