@@ -37,7 +37,11 @@ add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
   core/compare_test.cpp
+  core/compare_colours_test.cpp
   core/lesson_test.cpp
+  core/lesson_expectation_test.cpp
+  core/lesson_safety_test.cpp
+  core/lesson_property_test.cpp
   core/controller_registry_test.cpp
   core/control_law_test.cpp
   core/csv_test.cpp
@@ -45,6 +49,7 @@ add_executable(smarm_core_tests
   core/file_io_test.cpp
   core/model_equations_test.cpp
   core/paper_captions_test.cpp
+  core/paper_figures_test.cpp
   core/parameters_test.cpp
   core/phase_test.cpp
   core/pid_controller_test.cpp
@@ -64,6 +69,7 @@ add_executable(smarm_core_tests
   core/simulator_test.cpp
   core/sweep_test.cpp
   core/sweep_plan_test.cpp
+  core/sweep_shard_test.cpp
   core/run_summary_test.cpp
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp
@@ -79,7 +85,7 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 smarm_gtest_suite(smarm_core_tests LABEL core)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp cli/shard_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)
@@ -109,12 +115,18 @@ set_tests_properties(layers.includes layers.planted_wrong_way PROPERTIES LABELS 
 add_test(NAME cluster.slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:smarm>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(cluster.slurm PROPERTIES LABELS "cluster;slow" TIMEOUT 180 SKIP_RETURN_CODE 77
+set_tests_properties(cluster.slurm PROPERTIES LABELS "cluster;slow" TIMEOUT 300 SKIP_RETURN_CODE 77
                      RESOURCE_LOCK slurm)
+# The job script without Slurm: run by bash with the environment of an array's tasks, for
+# the whole array, one task rerun alone, a stepped array and a list.
+add_test(NAME cluster.sbatch_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/sbatch_script_test.sh
+                 $<TARGET_FILE:smarm> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.sbatch_script PROPERTIES LABELS cluster TIMEOUT 120)
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
-  add_executable(smarm_plots_tests ui/history_series_test.cpp)
+  add_executable(smarm_plots_tests ui/history_series_test.cpp ui/pop_out_geometry_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
   smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
@@ -202,10 +214,18 @@ if(SMARM_BUILD_GUI)
                           resetWhileRunningKeepsTheNewRunsFirstSamples)
   smarm_window_suite(compare_mode smarm_ui_compare_tests ui/compare_mode_test.cpp
                      SLOW aLongCompareRunExportsRowsOfOneTime)
+  smarm_window_suite(compare_colours smarm_ui_compare_colours_tests ui/compare_colours_test.cpp)
+  # The paper's figures as drawn by `smarm paper` (the binary and its plug-in).
+  smarm_window_suite(paper_figures smarm_ui_paper_tests ui/paper_figures_test.cpp)
+  target_compile_definitions(smarm_ui_paper_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
+  add_dependencies(smarm_ui_paper_tests smarm smarm_figures)
   smarm_window_suite(controls_truth smarm_ui_controls_tests ui/controls_truth_test.cpp
                      SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   smarm_window_suite(presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
+  # Each built-in lesson walked in the window, its claims checked at each step (12 s).
+  smarm_window_suite(lessons smarm_ui_lesson_tests ui/lesson_window_test.cpp
+                     SLOW everyBuiltInClaimHoldsInTheWindow)
   find_program(FFPROBE ffprobe REQUIRED)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
@@ -245,7 +265,7 @@ endif()
 
 # libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.
 if(SMARM_FUZZ)
-  foreach(target scenario override csv_log)
+  foreach(target scenario override csv_log shard lesson_json lesson_markdown)
     add_executable(${target}_fuzz fuzz/${target}_fuzz.cpp fuzz/fuzz_entries.cpp)
     target_link_libraries(${target}_fuzz PRIVATE smarm_core smarm_warnings)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

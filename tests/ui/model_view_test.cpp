@@ -13,7 +13,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/model_view.hpp"

@@ -21,6 +21,7 @@
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/panels/model_view.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/compare_view.hpp"
 #include "ui/window/error_box.hpp"
@@ -53,6 +54,7 @@ ArmState arm_state_of(const Sample& s) {
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
     : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
   base_point_size_ = QApplication::font().pointSizeF();
+  setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
@@ -142,7 +144,13 @@ void MainWindow::build_layout() {
   lesson_dock->hide();
   addDockWidget(Qt::LeftDockWidgetArea, settings_);
 
-  lessons_ = new LessonRunner(sim_, scenario_, lesson_panel_, lesson_dock, this);
+  lessons_ = new LessonRunner(
+      sim_, scenario_, *file_,
+      [this]() -> const RunHistory& {
+        drain_samples();
+        return runs_.own();
+      },
+      lesson_panel_, lesson_dock, this);
   connect(lessons_, &LessonRunner::step_started, this, [this] {
     set_running(false);
     statusBar()->clearMessage();  // "Paused at …" belonged to the step before
@@ -150,9 +158,16 @@ void MainWindow::build_layout() {
   connect(lessons_, &LessonRunner::run_requested, this, [this] { set_running(true); });
   connect(lessons_, &LessonRunner::highlight_requested, this,
           [this](const std::optional<std::string>& key) {
-            control_dock()->highlight(key.value_or(""));
+            QWidget* marked = control_dock()->highlight(key.value_or(""));
             if (key) settings_->show_tab(SettingsDock::Tab::controls);
+            if (marked) settings_->scroll_to(marked);
           });
+  connect(lessons_, &LessonRunner::pin_requested, this, [this] {
+    drain_samples();
+    clear_overlays();
+    pin_overlay();
+  });
+  connect(lessons_, &LessonRunner::unpin_requested, this, &MainWindow::clear_overlays);
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
   connect(lessons_, &LessonRunner::open_requested, this, [this](const std::string& window) {
     if (window == "model") show_model();
@@ -261,6 +276,7 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
+    lessons_->reached(t_s);
     run_state_message_ =
         QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
     statusBar()->showMessage(run_state_message_, 8000);
@@ -361,19 +377,22 @@ void MainWindow::send_plant(const PlantParameters& p) {
   sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
-void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
+                                const std::vector<int>& colours) {
   if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
-  sim_.post([others](SimulationWorker& w) { w.set_comparison(others); });
+  sim_.post([others, colours](SimulationWorker& w) { w.set_comparison(others, colours); });
 }
 
 void MainWindow::show_scenario(const Scenario& s) {
   control_dock()->set_scenario_silently(s);
   compare_dock()->set_comparison_silently(
-      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare,
+      compare_colours_of(s));
   menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
+  settings_->fit_width();  // room for the Compare tab's columns
   parameter_editor()->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
@@ -422,6 +441,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     try {
       Scenario own = s;
       own.compare.clear();
+      own.compare_colours.clear();
       arm_->set_state(arm_state_of(Simulator(own).current_sample()));
     } catch (const std::exception&) {  // the worker accepted it: this does not happen
     }

@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
 #include "core/study/compare.hpp"
@@ -139,8 +139,10 @@ class MainWindow : public QMainWindow {
   // lock step, each on its own identical plant; adding, removing, starting or stopping
   // restarts every run at t = 0.
   bool comparing() const { return scenario_.compare.size() >= kMinCompared; }
-  /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
-  void set_comparison(const std::vector<ControllerSettings>& others);
+  /// Starts comparing the scenario's controller with `others` (empty: stop comparing), each
+  /// entry in its colour slot of `colours`, the scenario's own first (empty: in order).
+  void set_comparison(const std::vector<ControllerSettings>& others,
+                      const std::vector<int>& colours = {});
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
   const RunHistory& compared_history(std::size_t i) const { return runs_.companion(i); }
 
@@ -160,6 +162,8 @@ class MainWindow : public QMainWindow {
   const std::optional<Lesson>& lesson() const { return lessons_->lesson(); }
   std::size_t lesson_step() const { return lessons_->step(); }
   LessonPanel* lesson_panel() const { return lesson_panel_; }
+  /// The claims of the lesson's step as they came out at its end (empty until then).
+  const std::vector<Expectation::Outcome>& lesson_checks() const { return lessons_->outcomes(); }
   /// The built-in lessons, from the program's resources.
   static std::vector<Lesson> builtin_lessons();
 

@@ -1,5 +1,6 @@
 #include "ui/window/settings_dock.hpp"
 
+#include <QLayout>
 #include <QScrollArea>
 #include <QStyle>
 #include <QTabWidget>
@@ -39,6 +40,19 @@ SettingsDock::SettingsDock(QWidget* parent)
 }
 
 void SettingsDock::show_tab(Tab tab) { tabs_->setCurrentIndex(static_cast<int>(tab)); }
+
+void SettingsDock::scroll_to(QWidget* control) {
+  for (QWidget* p = control->parentWidget(); p; p = p->parentWidget()) {
+    if (auto* area = qobject_cast<QScrollArea*>(p)) {
+      // Once the tab shown has its layout: before, the control has no place to scroll to.
+      if (area->widget()->layout()) area->widget()->layout()->activate();
+      // Vertically only: the tab does not scroll sideways (a wide control would shift it).
+      const QPoint at = control->mapTo(area->widget(), QPoint(0, 0));
+      area->ensureVisible(0, at.y() + control->height() / 2, 0, control->height() / 2 + 8);
+      return;
+    }
+  }
+}
 
 void SettingsDock::fit_width() {
   const int scrollbar = style()->pixelMetric(QStyle::PM_ScrollBarExtent);
