@@ -14,16 +14,30 @@
 namespace smarm::ui {
 namespace {
 
-// Qt's text layout places combining accents badly (a hat beside β, a dot under θ, or none):
-// the spacing accents after the letter read better (β̂ as βˆ, θ̇ as θ˙).
-QString spaced_accents(QString text) {
+// Qt's text layout places a combining accent beside an upright letter (a hat after β, a dot
+// under θ). In the sans-serif text an italic letter takes it over itself, as the settings
+// dock's β̂ is drawn; in the equations' serif the italic loses it, so there the spacing
+// accent follows the letter instead (β̂ as βˆ).
+QString serif_accents(QString text) {
   text.replace(QChar(0x0302), QChar(0x02C6));
   text.replace(QChar(0x0307), QChar(0x02D9));
   return text;
 }
 
+QString sans_accents(QString text) {
+  static const QRegularExpression kAccented("(.[\\x{0302}\\x{0307}])");
+  text.replace(kAccented, "<i>\\1</i>");
+  return text;
+}
+
+// The markup as HTML for the equations' serif (an equation, a symbol).
 QString html(const std::string& markup) {
-  return spaced_accents(QString::fromStdString(equation_html(markup)));
+  return serif_accents(QString::fromStdString(equation_html(markup)));
+}
+
+// The markup as HTML for the sans-serif text (a note, a description).
+QString sans_html(const std::string& markup) {
+  return sans_accents(QString::fromStdString(equation_html(markup)));
 }
 
 QString superscript(const QString& digits) {
@@ -55,13 +69,13 @@ QString capitalized(QString text) {
 // Greek letter's subscript (θ_d), written as in the equations; and the CSV's "nan" is the
 // view's "—".
 QString description_html(const Quantity& q) {
-  if (q.source == QuantitySource::derived) return capitalized(html(q.description));
+  if (q.source == QuantitySource::derived) return capitalized(sans_html(q.description));
   static const QRegularExpression kGreekSubscript("([\\x{0370}-\\x{03FF}])_([A-Za-z0-9]+)");
   static const QRegularExpression kNan("\\bnan\\b");
   QString d = QString::fromStdString(q.description).toHtmlEscaped();
   d.replace(kGreekSubscript, "\\1<sub>\\2</sub>");
   d.replace(kNan, "—");
-  return capitalized(spaced_accents(d));
+  return capitalized(sans_accents(d));
 }
 
 QString unit_html(const std::string& unit) {
@@ -246,7 +260,7 @@ QString ModelView::html_of(const ModelReadout& r, const Sample& s, bool scrubbed
       out += QString("<tr><td class=\"eq\">%1</td><td class=\"no\">%2</td></tr>")
                  .arg(html(e.text), QString::fromStdString(e.number));
       if (!e.note.empty()) {
-        out += QString("<tr><td class=\"note\" colspan=\"2\">%1</td></tr>").arg(html(e.note));
+        out += QString("<tr><td class=\"note\" colspan=\"2\">%1</td></tr>").arg(sans_html(e.note));
       }
       for (const std::string& sym : e.symbols) {
         if (std::find(listed.begin(), listed.end(), sym) == listed.end()) listed.push_back(sym);
