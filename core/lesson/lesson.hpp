@@ -45,6 +45,7 @@ struct LessonStep {
   std::optional<std::string> highlight;  ///< A scenario key whose control is marked.
   bool pin = false;                 ///< First pins the run so far as an overlay (the window's Pin).
   std::vector<Expectation> expect;  ///< Claims about the run where the step ends.
+  std::optional<std::string> open;  ///< A window to open: "model" (Help ▸ Model).
 
   bool loads() const { return preset || scenario; }
   bool operator==(const LessonStep&) const = default;
@@ -70,8 +71,8 @@ Lesson lesson_from_json(const nlohmann::json& doc, const std::string& source,
 /// Reads a Markdown lesson (docs/lessons.md): an optional UTF-8 byte order mark, a front
 /// matter of `title:` and `summary:` between `---` lines, then steps separated by `---`
 /// lines, each opening with `key: value` lines (preset, scenario, set, run_to_s, highlight,
-/// pin, expect) before its text. A `scenario:` names a scenario file, relative to `folder`.
-/// Checked as lesson_from_json() checks; a malformed line is named by its number
+/// pin, expect, open) before its text. A `scenario:` names a scenario file, relative to
+/// `folder`. Checked as lesson_from_json() checks; a malformed line is named by its number
 /// ("lesson.md:7: …").
 Lesson lesson_from_markdown(const std::string& text, const std::string& source,
                             const std::filesystem::path& folder = {});

@@ -46,6 +46,7 @@ class ControlDock;
 class FileCommands;
 class HistoryScrubber;
 class LessonPanel;
+class ModelView;
 class ParameterEditor;
 class RunExport;
 
@@ -54,7 +55,7 @@ class MainWindow : public QMainWindow {
 
  public:
   /// How a window opens.
-  struct Opening {
+  struct StartUp {
     bool running = true;  ///< Running from the start (else paused at t = 0).
     /// The last window's size and layout put back, and this one's kept when it closes
     /// (docs/sessions.md). False for the headless --screenshot and --record, whose pictures
@@ -64,7 +65,7 @@ class MainWindow : public QMainWindow {
   /// Opens on the scenario, running unless `start_running` is false.
   explicit MainWindow(const Scenario& scenario, bool start_running = true,
                       QWidget* parent = nullptr);
-  MainWindow(const Scenario& scenario, Opening opening, QWidget* parent = nullptr);
+  MainWindow(const Scenario& scenario, StartUp start_up, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
@@ -175,6 +176,11 @@ class MainWindow : public QMainWindow {
 
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
+  /// Help ▸ Model (docs/model.md §3.7): opens the equations with their present values, or
+  /// brings them to the front.
+  void show_model();
+  ModelView* model_view() const { return model_view_; }
+  QAction* model_action() const { return menus_->model(); }
 
   // Lessons (docs/lessons.md): Help ▸ Lessons, a step at a time.
   void open_lesson(const Lesson& lesson);
@@ -258,6 +264,7 @@ class MainWindow : public QMainWindow {
   SettingsDock* settings_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;
   LessonRunner* lessons_ = nullptr;
+  ModelView* model_view_ = nullptr;
   RecordingControl* recording_ = nullptr;
   RunToolbar* toolbar_ = nullptr;
   WindowMenus* menus_ = nullptr;
