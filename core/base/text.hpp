@@ -77,4 +77,16 @@ inline std::string printable(std::string_view text) {
   return out;
 }
 
+/// How a message quotes text it did not write (a key, a name, a token of a file): at most
+/// `max_bytes` of it, cut before a character that would not fit, printable(), and "…" when
+/// cut. A stranger's megabyte-long key still makes a one-line message, and a NUL byte in it
+/// shows as \x00 instead of ending the message there.
+inline std::string excerpt(std::string_view text, std::size_t max_bytes = 40) {
+  if (text.size() <= max_bytes) return printable(text);
+  std::size_t cut = max_bytes;
+  // Back to the first byte of a character (continuation bytes are 10xxxxxx).
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return printable(text.substr(0, cut)) + "…";
+}
+
 }  // namespace smarm

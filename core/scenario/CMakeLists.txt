@@ -13,6 +13,6 @@ add_custom_command(
   VERBATIM)
 
 smarm_layer(core/scenario
-  SOURCES lesson.cpp presets.cpp scenario.cpp scenario_document.cpp scenario_error.cpp
-          strict_reader.cpp ${SMARM_PRESETS_CPP}
+  SOURCES json_text.cpp lesson.cpp presets.cpp scenario.cpp scenario_document.cpp
+          scenario_error.cpp strict_reader.cpp ${SMARM_PRESETS_CPP}
   PUBLIC_LINK nlohmann_json::nlohmann_json)

@@ -30,8 +30,9 @@ void read_fields(StrictReader& r, Section& s) {
         r.string(f.key, name);
         const auto value = f.parse(name);
         if (!value) {
+          const std::string quoted = "'" + excerpt(name) + "'";
           r.fail(f.key,
-                 "unknown " + std::string(f.symbol) + " '" + name + "' (known: " + f.known() + ")");
+                 "unknown " + std::string(f.symbol) + " " + quoted + " (known: " + f.known() + ")");
         }
         s.*f.member = *value;
       }});

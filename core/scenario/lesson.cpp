@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/base/file_io.hpp"
+#include "core/scenario/json_text.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/scenario/strict_reader.hpp"
 
@@ -234,13 +235,7 @@ Lesson load_lesson_file(const std::filesystem::path& path) {
   if (path.extension() == ".md") {
     return lesson_from_markdown(text, path.string(), path.parent_path());
   }
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError(path.string(), "", std::string("malformed JSON: ") + e.what());
-  }
-  return lesson_from_json(doc, path.string());
+  return lesson_from_json(parse_json_text(text, path.string()), path.string());
 }
 
 }  // namespace smarm

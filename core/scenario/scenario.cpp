@@ -25,7 +25,7 @@ SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_v
   r.string("type", type);
   const auto t = signal_type_from_string(type);
   if (!t) {
-    r.fail("type", "unknown signal type '" + type +
+    r.fail("type", "unknown signal type '" + excerpt(type) +
                        "' (known: constant, step, sine, square, triangle, ramp, chirp, table)");
   }
   s.type = *t;
@@ -141,8 +141,8 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
   r.string("type", type);
   const ControllerKind* kind = find_controller_kind(type);
   if (!kind) {
-    r.fail("type",
-           "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
+    r.fail("type", "unknown controller type '" + excerpt(type) +
+                       "' (known: " + controller_type_list() + ")");
   }
   ControllerSettings c = default_controller_settings(type);
   c.voltage = voltage;
@@ -165,7 +165,7 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
         if (it == p.choices.end()) {
           std::string known;
           for (auto choice : p.choices) known += (known.empty() ? "" : ", ") + std::string(choice);
-          r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
+          r.fail(p.key, "unknown choice '" + excerpt(name) + "' (known: " + known + ")");
         }
         value = static_cast<double>(it - p.choices.begin());
         break;
@@ -229,36 +229,6 @@ void drop_other_kinds_parameters(json& controller, const json& new_type) {
 }
 
 }  // namespace
-
-json parse_json_text(std::string_view text, const std::string& source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into line and column.
-    std::size_t line = 1;
-    std::size_t column = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string what = e.what();
-    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
-    // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
-    if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
-                        "malformed JSON: " + printable(what));
-  } catch (const json::exception& e) {
-    // E.g. a number beyond the range of a double (1e400).
-    std::string what = e.what();
-    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw ScenarioError(source, "", "malformed JSON: " + what);
-  }
-}
 
 void validate(const Scenario& s, const std::string& source) {
   check_fields(s, source);
@@ -442,7 +412,19 @@ void apply_override(json& doc, std::string_view assignment) {
         }
       }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
-      if (parsed.is_discarded()) parsed = json(value);
+      if (parsed.is_discarded()) {
+        parsed = json(value);
+      } else if (parsed.is_structured()) {
+        // An object or array is read as a file's would be: a key given twice is refused.
+        try {
+          parsed = parse_json_text(value, "--set " + text);
+        } catch (const ScenarioError& e) {
+          const std::string& inner = e.key();
+          throw ScenarioError("--set " + text,
+                              inner.starts_with('[') ? path + inner : join_key(path, inner),
+                              e.reason());
+        }
+      }
       if (path == "controller.type") drop_other_kinds_parameters(*node, parsed);
       (*node)[part] = parsed;
       return;

@@ -15,6 +15,7 @@
 #include "core/control/signal.hpp"
 #include "core/model/parameters.hpp"
 #include "core/scenario/figure_layout.hpp"
+#include "core/scenario/json_text.hpp"  // parse_json_text(), for every reader of scenarios
 #include "core/scenario/scenario_error.hpp"
 
 namespace smarm {
@@ -62,9 +63,6 @@ struct Scenario {
   /// Every member: what the window's modified mark and undo compare.
   bool operator==(const Scenario&) const = default;
 };
-
-/// Parses JSON text; a syntax error becomes ScenarioError("source:line:column", "", …).
-nlohmann::json parse_json_text(std::string_view text, const std::string& source);
 
 /// Builds and validates a scenario. `base_dir` resolves relative table files.
 Scenario scenario_from_json(const nlohmann::json& doc, const std::string& source,

@@ -7,7 +7,9 @@
 namespace smarm {
 
 /// Bad input: where (file, or file:line:column), which key (dotted path, may be empty), why.
-/// what() is "where: key: reason" ("where: reason" without a key).
+/// what() is "where: key: reason" ("where: reason" without a key), printable on one line:
+/// control bytes and bytes that are not UTF-8 escaped, a key longer than a few dozen bytes
+/// cut (key() is the key as given).
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string where, std::string key, std::string reason);

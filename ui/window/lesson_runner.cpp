@@ -6,6 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/scenario/json_text.hpp"
 #include "core/scenario/presets.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/session/simulation_thread.hpp"
@@ -30,9 +31,10 @@ std::vector<Lesson> LessonRunner::builtin() {
     if (!f.open(QIODevice::ReadOnly)) continue;
     const std::string text = f.readAll().toStdString();
     try {
-      out.push_back(name.endsWith(".md")
-                        ? lesson_from_markdown(text, name.toStdString())
-                        : lesson_from_json(nlohmann::json::parse(text), name.toStdString()));
+      out.push_back(
+          name.endsWith(".md")
+              ? lesson_from_markdown(text, name.toStdString())
+              : lesson_from_json(parse_json_text(text, name.toStdString()), name.toStdString()));
     } catch (const std::exception&) {  // a test reads every built-in lesson
     }
   }
