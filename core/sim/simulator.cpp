@@ -503,7 +503,12 @@ std::size_t Simulator::stream_to_end(const std::function<void(const Sample&)>& s
   while (impl_->time_s() < end && !same_instant(impl_->time_s(), end)) {
     // Blocks end on the output grid, so the solver stops where it would anyway.
     const double grid = std::floor(impl_->time_s() * rate + 1e-9);
-    impl_->advance_to(std::min(end, (grid + static_cast<double>(kStreamBlock)) / rate), block);
+    try {
+      impl_->advance_to(std::min(end, (grid + static_cast<double>(kStreamBlock)) / rate), block);
+    } catch (...) {
+      for (const Sample& s : block) sink(s);  // the samples before a failure are the run's
+      throw;
+    }
     for (const Sample& s : block) sink(s);
     count += block.size();
     if (!block.empty()) last_t = block.back().t_s;

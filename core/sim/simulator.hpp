@@ -56,7 +56,8 @@ class Simulator {
   /// The same run, each sample handed to `sink` as it is made and then dropped: constant
   /// memory whatever the run's length (in blocks of kStreamBlock samples ending on the
   /// output grid, as run_to_end() does, so the samples are the same bits). Returns the
-  /// number of samples.
+  /// number of samples. When the run fails (SolverError, Interrupted), `sink` has had every
+  /// sample made before the failure when the error is thrown.
   std::size_t stream_to_end(const std::function<void(const Sample&)>& sink,
                             const std::function<void(double t_s)>& progress = {});
   static constexpr std::size_t kStreamBlock = 4096;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/io/csv.hpp"
+#include "core/solve/ode_system.hpp"
 #include "core/study/run_summary.hpp"
 
 namespace smarm {
@@ -22,7 +24,7 @@ ControllerSettings parse_controller_spec(const std::string& spec, const Scenario
   if (!find_controller_kind(type)) {
     throw ScenarioError(
         where, "controller.type",
-        "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
+        "unknown controller type '" + excerpt(type) + "' (known: " + controller_type_list() + ")");
   }
   ControllerSettings start = default_controller_settings(type);
   start.voltage = base.controller.voltage;
@@ -47,6 +49,7 @@ ControllerSettings parse_controller_spec(const std::string& spec, const Scenario
   if (colon == std::string::npos) return start;
   // KEY=VALUE,… as --set would give them, so the values read and are checked the same way.
   nlohmann::json doc = scenario_to_json(compared_scenario(base, start));
+  std::set<std::string> given;
   std::size_t begin = colon + 1;
   while (begin <= spec.size()) {
     const auto comma = spec.find(',', begin);
@@ -54,10 +57,18 @@ ControllerSettings parse_controller_spec(const std::string& spec, const Scenario
     if (item.empty() || item.find('=') == std::string::npos || item.front() == '=') {
       throw ScenarioError(where, "", "expected TYPE:KEY=VALUE,KEY=VALUE (e.g. pid:Kp=2,Ki=0.5)");
     }
+    const std::string key = "controller." + item.substr(0, item.find('='));
     if (item.starts_with("type=")) {
       throw ScenarioError(where, "controller.type", "the type is the part before ':'");
     }
-    apply_override(doc, "controller." + item);
+    if (!given.insert(key).second) {
+      throw ScenarioError(where, key, "given twice: which value is meant?");
+    }
+    try {
+      apply_override(doc, "controller." + item);
+    } catch (const ScenarioError& e) {  // it names "--set …", which was not given
+      throw ScenarioError(where, e.key(), e.reason());
+    }
     if (comma == std::string::npos) break;
     begin = comma + 1;
   }
@@ -120,9 +131,12 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
       Simulator sim(compared_scenario(base, controllers[i]));
       sim.set_stop_flag(stop);
       try {
-        r.samples = sim.run_to_end();
+        // Streamed, so that a failure keeps the samples made before it (docs/model.md §8).
+        sim.stream_to_end([&r](const Sample& s) { r.samples.push_back(s); });
       } catch (const Interrupted& e) {
         r.error = "interrupted at t = " + num(e.t_s()) + " s";
+      } catch (const SolverError& e) {
+        r.error = "solver failed at t = " + num(e.t_s()) + " s: " + e.what();
       } catch (const std::exception& e) {
         r.error = e.what();
       }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -152,6 +153,94 @@ TEST(Compare, ControllersFromTheCommandLine) {
       << error("pid:Kp=-1");
   EXPECT_NE(error("pid:Kp").find("TYPE:KEY=VALUE"), std::string::npos);
   EXPECT_NE(error("pid:").find("TYPE:KEY=VALUE"), std::string::npos);
+}
+
+// A --controller is its own option: its errors name it, not the --set it is read as, and a
+// key it gives twice is refused rather than the last one winning.
+TEST(Compare, AControllerSpecIsRefusedAsItself) {
+  const Scenario s = load_preset("compare-step");
+  auto error = [&](const std::string& spec) {
+    try {
+      parse_controller_spec(spec, s);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error("pid:Kp=1e309"), "--controller pid:Kp=1e309: controller.Kp: number out of range");
+  EXPECT_EQ(error("pid:Kp=1,Kp=2"),
+            "--controller pid:Kp=1,Kp=2: controller.Kp: given twice: which value is meant?");
+  EXPECT_EQ(error("pid:Kp=1,Ki=2,Kp=1"),
+            "--controller pid:Kp=1,Ki=2,Kp=1: controller.Kp: given twice: which value is meant?");
+  EXPECT_EQ(error("pid:Kp=1,Ki=2"), "no error");
+}
+
+// A run that fails keeps its samples up to the failure, which are the samples its run would
+// have had there, and the CSV leaves only the cells after the failure empty (docs/model.md
+// §8). The error gives the simulated time, as `smarm run`'s does.
+TEST(Compare, AFailedRunKeepsItsSamplesUpToTheFailure) {
+  Scenario s = load_preset("compare-step");
+  s.duration_s = 5.0;
+  s.solver.max_steps = 150;  // too few for the PID's first seconds
+  const auto runs = run_comparison(s, s.compare, 0.0);
+  ASSERT_EQ(runs.size(), 3u);
+  const ComparedRun& pid = runs[1];
+  ASSERT_EQ(pid.label, "pid");
+  const std::string prefix = "solver failed at t = ";
+  ASSERT_TRUE(pid.error.starts_with(prefix)) << pid.error;
+  const double failed_at = std::stod(pid.error.substr(prefix.size()));
+  ASSERT_GT(failed_at, 0.5) << pid.error;
+  ASSERT_LT(failed_at, 5.0) << pid.error;
+  EXPECT_NE(pid.error.find("solver.max_steps"), std::string::npos) << pid.error;
+  // Every output time up to the failure, 10 ms apart from t = 0, and not one after it.
+  ASSERT_FALSE(pid.samples.empty());
+  for (std::size_t i = 0; i < pid.samples.size(); ++i) {
+    ASSERT_NEAR(pid.samples[i].t_s, 0.01 * static_cast<double>(i), 1e-12) << i;
+  }
+  EXPECT_LE(pid.samples.back().t_s, failed_at + 1e-9);
+  EXPECT_GT(pid.samples.back().t_s, failed_at - 0.01);
+  // The step limit only stops the solver: before it, the run is the run without the limit.
+  Scenario unlimited = compared_scenario(s, pid.controller);
+  unlimited.solver.max_steps = SolverSettings{}.max_steps;
+  const auto whole = Simulator(unlimited).run_to_end();
+  ASSERT_GT(whole.size(), pid.samples.size());
+  for (std::size_t i = 0; i < pid.samples.size(); ++i) {
+    ASSERT_EQ(pid.samples[i].theta_deg, whole[i].theta_deg) << i;
+    ASSERT_EQ(pid.samples[i].voltage_V, whole[i].voltage_V) << i;
+  }
+  for (const std::size_t other : {0u, 2u}) {
+    EXPECT_TRUE(runs[other].error.empty()) << runs[other].label << ": " << runs[other].error;
+    EXPECT_EQ(runs[other].samples.size(), 501u) << runs[other].label;
+  }
+
+  std::ostringstream out;
+  write_comparison_csv(out, runs);
+  std::istringstream in(out.str());
+  std::string line;
+  std::getline(in, line);  // the header
+  const std::size_t per_run = kSampleFields.size() - 2;
+  const std::size_t pid_first = 2 + per_run + 1;  // after adaptive's group and its β̂
+  const std::size_t pid_cells = per_run + 2;      // and the PID's two states
+  std::size_t row = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    cells.resize(2 + 3 * per_run + 1 + 2 + 1);  // a trailing empty cell is not read back
+    for (std::size_t c = pid_first; c < pid_first + pid_cells; ++c) {
+      if (row < pid.samples.size()) {
+        ASSERT_FALSE(cells[c].empty()) << "row " << row << ", cell " << c;
+      } else {
+        ASSERT_TRUE(cells[c].empty()) << "row " << row << ", cell " << c << ": " << cells[c];
+      }
+    }
+    if (row < pid.samples.size()) {
+      EXPECT_NEAR(std::stod(cells[pid_first]), pid.samples[row].theta_deg, 1e-6) << row;
+    }
+    EXPECT_FALSE(cells[2].empty()) << "adaptive ran to the end, row " << row;
+    ++row;
+  }
+  EXPECT_EQ(row, 501u);
 }
 
 TEST(Compare, TwoToFourControllers) {
