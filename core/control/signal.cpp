@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -40,6 +41,16 @@ bool parse_number(std::string_view s, double& out) {
   if (s.front() == '+') s.remove_prefix(1);
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
+}
+
+// Whether a table may go from time a to time b, s: by at least kMinSignalTime_s. The times
+// are decimals read into doubles, each within half an ulp of what was written, so two written
+// 1 ms apart may differ by a little less (0.009 − 0.008 is 0.000999…9992 in binary). The step
+// is measured to the rounding the three numbers carry: a few ulps of the largest.
+bool table_step_allowed(double a, double b) {
+  const double rounding = 4.0 * std::numeric_limits<double>::epsilon() *
+                          std::max({std::abs(a), std::abs(b), kMinSignalTime_s});
+  return b - a >= kMinSignalTime_s - rounding;
 }
 
 }  // namespace
@@ -96,7 +107,7 @@ std::optional<std::string> check(const SignalSpec& s) {
       for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!std::isfinite(s.points[i].first) || !std::isfinite(s.points[i].second))
           return "points[" + std::to_string(i) + "]: must be finite numbers";
-        if (i > 0 && !(s.points[i].first - s.points[i - 1].first >= kMinSignalTime_s))
+        if (i > 0 && !table_step_allowed(s.points[i - 1].first, s.points[i].first))
           return "points[" + std::to_string(i) + "]: times must increase by at least " + floor +
                  " (" + num(s.points[i].first) + " s after " + num(s.points[i - 1].first) + " s)";
       }
@@ -112,6 +123,8 @@ std::vector<std::pair<double, double>> parse_table_csv(std::string_view text) {
   std::vector<std::pair<double, double>> points;
   int line_no = 0;
   bool seen_data = false;
+  // A spreadsheet's "CSV UTF-8" starts with a byte order mark: not part of the first line.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   while (!text.empty()) {
     const auto nl = text.find('\n');
     std::string_view line = trim(text.substr(0, nl));

@@ -95,6 +95,8 @@ bool CsvLog::has_column(std::string_view name) const {
 
 namespace {
 
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
@@ -154,6 +156,8 @@ CsvLog read_csv_log(std::istream& in) {
   std::vector<const SampleField*> field;  // per column: the field it fills, or none
   while (read_line(in, line, line_no + 1)) {
     ++line_no;
+    // A spreadsheet's "CSV UTF-8" starts with a byte order mark: it is not part of a name.
+    if (line_no == 1 && line.starts_with(kUtf8Bom)) line.erase(0, kUtf8Bom.size());
     if (line.empty() || line == "\r" || line.front() == '#') continue;
     log.columns = split_csv_line(line);
     break;

@@ -40,6 +40,27 @@ TEST(Csv, EveryFieldOfTheTableRoundTrips) {
   }
 }
 
+// A log saved by a spreadsheet as "CSV UTF-8" opens with a byte order mark; its first column
+// is still t_s.
+TEST(Csv, ALogWithAByteOrderMarkReadsAsWithout) {
+  const std::vector<Sample> in = {distinct_sample(0.0), distinct_sample(0.5)};
+  std::ostringstream out;
+  write_csv(out, in);
+  std::istringstream plain(out.str());
+  std::istringstream marked("\xEF\xBB\xBF" + out.str());
+  const CsvLog a = read_csv_log(plain);
+  const CsvLog b = read_csv_log(marked);
+  EXPECT_EQ(b.columns, a.columns);
+  ASSERT_EQ(b.samples.size(), 2u);
+  EXPECT_EQ(b.samples[1].t_s, 0.5);
+  EXPECT_EQ(b.samples[1].theta_deg, a.samples[1].theta_deg);
+  // Only at the very start: elsewhere the three bytes are a cell that is not a number.
+  std::istringstream late(
+      "t_s,theta_deg\n\xEF\xBB\xBF"
+      "0,1\n");
+  EXPECT_THROW(read_csv_log(late), std::runtime_error);
+}
+
 TEST(Csv, AbsentColumnsReadAsNan) {
   std::istringstream in("t_s,theta_deg,unknown\n0,1,5\n1,2,6\n");
   const CsvLog log = read_csv_log(in);

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace smarm {
 namespace {
@@ -21,6 +23,10 @@ SignalSpec spec(SignalType type, double offset, double amplitude, double period 
   s.period_s = period;
   s.start_s = start;
   return s;
+}
+
+std::vector<std::pair<double, double>> pts_of(std::vector<std::pair<double, double>> p) {
+  return p;
 }
 
 // The rate must be the derivative of the value wherever the signal is smooth.
@@ -149,6 +155,12 @@ TEST(Signal, TableCsvParsing) {
   }
   EXPECT_THROW(parse_table_csv("0,1\n0,2\n"), std::runtime_error);  // time does not increase
   EXPECT_THROW(parse_table_csv("# nothing\n"), std::runtime_error);
+  // A spreadsheet's "CSV UTF-8" opens with a byte order mark: the header is still a header,
+  // a first row still a row.
+  EXPECT_EQ(parse_table_csv("\xEF\xBB\xBFtime_s,value\n0,1\n2,3\n"), pts_of({{0, 1}, {2, 3}}));
+  EXPECT_EQ(parse_table_csv("\xEF\xBB\xBF"
+                            "0,1\n2,3\n"),
+            pts_of({{0, 1}, {2, 3}}));
 }
 
 TEST(Signal, CheckRejectsUnusableSpecs) {
@@ -179,6 +191,35 @@ TEST(Signal, TimesBelowTheFloorAreRefused) {
   EXPECT_NE(check(table)->find("at least"), std::string::npos);
   table.points = {{0.0, 0.0}, {kMinSignalTime_s, 1.0}};
   EXPECT_FALSE(check(table));
+}
+
+// Points written 1 ms apart are 1 ms apart, whatever rounding the decimals take on the way
+// into doubles (0.009 − 0.008 is 0.000999…9992): every such table is accepted, near t = 0
+// and far from it; a pair closer than 1 ms, or out of order, is still refused.
+TEST(Signal, TablePointsOneMillisecondApartAreAccepted) {
+  for (const double start : {0.0, 1.0, 997.0, 86399.0, 999990.0}) {
+    std::string text = "time_s,value\n";
+    for (int i = 0; i <= 1000; ++i) {
+      char row[64];
+      std::snprintf(row, sizeof row, "%.3f,%d\n", start + 0.001 * i, i % 7);
+      text += row;
+    }
+    SignalSpec table = spec(SignalType::table, 0, 0);
+    table.points = parse_table_csv(text);
+    ASSERT_EQ(table.points.size(), 1001u);
+    EXPECT_FALSE(check(table)) << "from " << start << " s: " << *check(table);
+  }
+  SignalSpec table = spec(SignalType::table, 0, 0);
+  table.points = {{0.008, 8.0}, {0.009, 9.0}};
+  EXPECT_FALSE(check(table)) << *check(table);
+  table.points = {{0.008, 8.0}, {0.0089, 9.0}};  // 0.9 ms
+  EXPECT_EQ(check(table),
+            "points[1]: times must increase by at least 0.001 s (0.0089 s after 0.008 s)");
+  table.points = {{0.0, 0.0}, {0.009, 9.0}, {0.008, 8.0}};  // back in time
+  EXPECT_EQ(check(table),
+            "points[2]: times must increase by at least 0.001 s (0.008 s after 0.009 s)");
+  table.points = {{0.0, 0.0}, {kMinSignalTime_s - 1e-12, 1.0}};
+  EXPECT_TRUE(check(table)) << "a picosecond short is short";
 }
 
 // A breakpoint lies strictly after the time asked about, even where start + τ rounds.
