@@ -4,6 +4,7 @@
 // model specification. docs/model.md lists every field with its scenario key and unit.
 #pragma once
 
+#include <limits>
 #include <numbers>
 #include <span>
 #include <string>
@@ -84,7 +85,8 @@ struct ParameterError {
   std::string message;  ///< The rule, e.g. "must be greater than plant.A_s_C (88)".
 };
 
-/// Returns every rule the plant parameters break (empty when they are usable).
+/// Returns every rule the plant parameters break (empty when they are usable): each
+/// number's rule and plausible range, and the rules between them.
 std::vector<ParameterError> validate(const PlantParameters& p);
 
 /// The rule of one parameter alone (validate() adds the rules between parameters).
@@ -104,6 +106,12 @@ struct PlantParameterInfo {
   double PlantParameters::*member;  ///< Field in PlantParameters.
   double to_si;  ///< Scenario value × to_si = stored value (π/180 for degrees, else 1).
   PlantRule rule = PlantRule::any;  ///< On the scenario value; every one must be finite.
+  /// The plausible range of the scenario value, closed (docs/model.md §2): generously
+  /// around every wire and arm the model describes, and far inside what a double holds, so
+  /// that 1e308 is refused here instead of overflowing inside the solver. The rule is
+  /// checked first (a negative length is "must be positive").
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
 };
 
 /// All numeric plant parameters, in documentation order. `latent_heat` (a bool) and

@@ -1,14 +1,21 @@
 // Parameters: defaults against docs/model.md §2, and validate() against every rule it names.
 #include "core/model/parameters.hpp"
 #include "core/control/controller_registry.hpp"
+#include "core/scenario/presets.hpp"
+#include "core/sim/simulator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <set>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace smarm {
 namespace {
@@ -150,6 +157,136 @@ TEST(Parameters, RejectsVoltageLimitsOutOfOrder) {
   a = {};
   a.anti_windup_time_s = 0.0;
   EXPECT_EQ(check(a)->key, "anti_windup_time_s");
+}
+
+// 1e308 °C is no ambient temperature: refused by validate() (so by a scenario, --set and the
+// window's parameter editor alike), not left to overflow inside the solver.
+TEST(Parameters, RefusesPhysicallyAbsurdValues) {
+  PlantParameters p;
+  p.T_amb_C = 1e308;
+  auto errors = validate(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors.front().field, "plant.T_amb_C");
+  EXPECT_EQ(errors.front().message, "must be at most 1500 °C (got 1e+308)");
+  p = {};
+  p.wire_area_m2 = 1e-300;
+  errors = validate(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors.front().message, "must be at least 1e-12 m² (got 1e-300)");
+  p = {};
+  p.Theta_Pa_per_K = -1e300;
+  errors = validate(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors.front().message, "must be at least -1e+09 Pa/K (got -1e+300)");
+  // A value that breaks its rule is told the rule only: one error for one value.
+  p = {};
+  p.wire_length_m = -1e300;
+  errors = validate(p);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors.front().message, "must be positive (got -1e+300)");
+}
+
+// Each range is closed: at an end, no error names the value (an order between parameters
+// still may: A_s at 1500 °C leaves no room for A_f); a step beyond it is refused, naming it.
+// The spec's every default lies a decade or more inside (docs/model.md §2).
+TEST(Parameters, EveryRangeIsClosedAndHoldsTheSpecsDefaultsWellInside) {
+  const PlantParameters defaults;
+  for (const auto& info : plant_parameter_table()) {
+    const std::string key = "plant." + std::string(info.key);
+    const double d = defaults.*info.member / info.to_si;
+    ASSERT_LT(info.min, info.max) << key;
+    if (std::isfinite(info.max) && info.max > 0.0) {
+      EXPECT_LE(d * 10.0, info.max) << key;
+    }
+    if (info.min > 0.0) {
+      EXPECT_GE(d, info.min * 10.0) << key;
+    }
+    if (std::isfinite(info.min) && info.min < 0.0) {
+      EXPECT_GE(d * 10.0, info.min) << key;
+    }
+    for (const double edge : {info.min, info.max}) {
+      if (!std::isfinite(edge)) continue;
+      PlantParameters p;
+      p.*info.member = edge * info.to_si;
+      EXPECT_FALSE(names(validate(p), key)) << key << " = " << edge;
+      const double beyond =
+          std::nextafter(edge, edge == info.max ? HUGE_VAL : -HUGE_VAL) * info.to_si;
+      p.*info.member = beyond;
+      EXPECT_TRUE(names(validate(p), key)) << key << " = " << beyond;
+    }
+  }
+}
+
+// What the ranges accept, the solver integrates: the step preset with one parameter at an end
+// of its range runs 2 s to a finite state.
+TEST(Parameters, EveryEndOfEveryRangeIntegrates) {
+  const Scenario step = load_preset("step");
+  for (const auto& info : plant_parameter_table()) {
+    for (const double edge : {info.min, info.max}) {
+      if (!std::isfinite(edge)) continue;
+      Scenario s = step;
+      s.duration_s = 2.0;
+      s.plant.*info.member = edge * info.to_si;
+      // A_s at 1500 °C leaves A_f no room: an end that breaks an order is not a plant.
+      if (!validate(s.plant).empty()) continue;
+      const std::string what = std::string(info.key) + " = " + std::to_string(edge);
+      std::vector<Sample> samples;
+      ASSERT_NO_THROW(samples = Simulator(s).run_to_end()) << what;
+      ASSERT_EQ(samples.size(), 201u) << what;
+      EXPECT_TRUE(std::isfinite(samples.back().theta_deg)) << what;
+      EXPECT_TRUE(std::isfinite(samples.back().temperature_C)) << what;
+      EXPECT_TRUE(std::isfinite(samples.back().stress_MPa)) << what;
+    }
+  }
+}
+
+// docs/model.md §2 gives each range, in its "range" column, as the table has it.
+TEST(Parameters, TheModelDocumentGivesEveryRange) {
+  std::ifstream in(SMARM_DOCS_DIR "/model.md");
+  ASSERT_TRUE(in) << "cannot read docs/model.md";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  const std::size_t section = text.find("## 2. Parameters");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t section_end = text.find("\n## 3.", section);
+  // The numbers of a cell ("> −273.15 … 1500": −273.15 and 1500).
+  auto numbers = [](const std::string& cell) {
+    std::string ascii;  // "−" (U+2212) as "-"
+    for (std::size_t i = 0; i < cell.size(); ++i) {
+      const bool minus = cell.compare(i, 3, "−") == 0;
+      ascii += minus ? '-' : cell[i];
+      if (minus) i += 2;
+    }
+    std::vector<double> found;
+    std::stringstream words(ascii);
+    for (std::string w; words >> w;) {
+      char* end = nullptr;
+      const double v = std::strtod(w.c_str(), &end);
+      if (end == w.c_str() + w.size()) found.push_back(v);
+    }
+    return found;
+  };
+  for (const auto& info : plant_parameter_table()) {
+    const std::string cell = "| `" + std::string(info.key) + "` |";
+    const std::size_t row = text.find(cell, section);
+    ASSERT_TRUE(row != std::string::npos && row < section_end) << info.key;
+    const std::size_t begin = text.rfind('\n', row) + 1;
+    const std::string line = text.substr(begin, text.find('\n', row) - begin);
+    // | symbol | key | unit | default | range | meaning |
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string c; std::getline(cs, c, '|');) cells.push_back(c);
+    ASSERT_GE(cells.size(), 6u) << line;
+    const std::string range = cells[5];
+    const std::vector<double> given = numbers(range);
+    for (const double bound : {info.min, info.max}) {
+      if (std::isfinite(bound)) {
+        EXPECT_NE(std::find(given.begin(), given.end(), bound), given.end())
+            << info.key << ": the range column '" << range << "' lacks " << bound;
+      }
+    }
+  }
 }
 
 TEST(Parameters, TableCoversEveryNumericFieldOnce) {

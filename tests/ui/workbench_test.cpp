@@ -149,6 +149,23 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.scenario().plant.A_f_C, 98.0);
   }
 
+  // Issue 30 §8: 1e308 °C passes no check of its own kind, but is no ambient temperature:
+  // the editor refuses it by the parameter table's range, before the solver ever sees it.
+  void parameterEditorRefusesAPhysicallyAbsurdValue() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    smarm::ui::ParameterEditor* editor = w.parameter_editor();
+    const int row = editor->row_of("T_amb_C");
+    QVERIFY(row >= 0);
+    const int before = w.applied_changes();
+    editor->table()->item(row, 1)->setText("1e308");
+    QCOMPARE(editor->message(), QString("plant.T_amb_C: must be at most 1500 °C (got 1e+308)"));
+    QCOMPARE(editor->table()->item(row, 1)->text(), QString("25"));
+    QTest::qWait(100);
+    QCOMPARE(w.applied_changes(), before);
+    QCOMPARE(w.scenario().plant.T_amb_C, 25.0);
+  }
+
   void invalidGainsAreNotSent() {
     MainWindow w(smarm::load_preset("paper-tracking"), false);
     w.show();
