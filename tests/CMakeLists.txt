@@ -4,6 +4,7 @@ add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
   core/compare_test.cpp
+  core/json_text_test.cpp
   core/lesson_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
@@ -42,7 +43,7 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 gtest_discover_tests(smarm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp)
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)

@@ -1,5 +1,6 @@
 #include "app/smarm/figure_outputs.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <tuple>
 
@@ -58,6 +59,11 @@ OpenFigures open_figures(const FigureOptions& f, FigureLayout default_layout, Fi
       {&f.pdf, "--pdf", ".pdf", FigureFormat::pdf}};
   for (const auto& [path, option, ext, format] : wanted) {
     if (path->empty()) continue;
+    // ".png" has no extension to std::filesystem: it is a hidden file's whole name.
+    if (std::filesystem::path(*path).filename() == ext) {
+      throw BadInput(std::string(option) + " " + *path + ": a file name is needed before " + ext +
+                     ", e.g. figure" + ext);
+    }
     if (figure_format_for(*path) != format) {
       throw BadInput(std::string(option) + " " + *path + ": the file name must end in " + ext);
     }

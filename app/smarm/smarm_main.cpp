@@ -72,6 +72,19 @@ int main(int argc, char** argv) {
   MergeOptions merge;
   CLI::App* merge_cmd = add_merge_command(app, merge);
 
+  // Without a command CLI11 says only that a subcommand is required: the messages name them.
+  std::string commands;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "smarm: unknown command '%s' (commands: %s; smarm --help)\n",
+                 smarm::excerpt(argv[1]).c_str(), commands.c_str());
+    return kExitBadInput;
+  }
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -81,7 +94,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "smarm: error: " << e.what() << " (see smarm --help)\n";
+    const std::string see = app.get_subcommands().empty()
+                                ? "commands: " + commands + "; smarm --help"
+                                : "see smarm --help";
+    std::cerr << "smarm: error: " << e.what() << " (" << see << ")\n";
     return kExitBadInput;
   }
 

@@ -2,11 +2,13 @@
 // returns, and what it refuses before any work.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/smarm/compare_command.hpp"
 #include "app/smarm/exit_status.hpp"
@@ -153,6 +155,117 @@ TEST_F(Commands, CompareReportsAFailedRunWithItsStatus) {
   opt.controllers = {"pid"};
   EXPECT_NE(error_of([&] { compare_command(opt); }).find("a comparison runs 2 to 4 controllers"),
             std::string::npos);
+}
+
+// Issue 30 §4: the controller that fails keeps its samples up to the failure, in the CSV as
+// in the table, and its message gives the simulated time as `smarm run`'s does.
+TEST_F(Commands, CompareKeepsAFailedRunsSamplesUpToTheFailure) {
+  CompareOptions opt;
+  opt.scenario.preset = "compare-step";
+  opt.scenario.duration = "5";
+  opt.scenario.overrides = {"solver.max_steps=150"};
+  opt.csv = path("c.csv");
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(compare_command(opt), kExitSolverFailed);
+  const std::string out = testing::internal::GetCapturedStdout();
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(out.find("  pid failed: solver failed at t = "), std::string::npos) << out;
+  EXPECT_TRUE(err.starts_with("smarm: pid failed: solver failed at t = ")) << err;
+  std::istringstream csv(read(path("c.csv")));
+  std::string header;
+  std::getline(csv, header);
+  std::size_t column = 0;  // of pid.theta_deg
+  for (std::size_t at = 0; at < header.find("pid.theta_deg"); ++at) column += header[at] == ',';
+  std::vector<std::string> pid_theta;
+  for (std::string line; std::getline(csv, line);) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; c <= column; ++c) std::getline(cells, cell, ',');
+    pid_theta.push_back(cell);
+  }
+  ASSERT_EQ(pid_theta.size(), 501u);  // 5 s at 100 Hz, both ends
+  const std::size_t kept = static_cast<std::size_t>(
+      std::count_if(pid_theta.begin(), pid_theta.end(), [](const auto& c) { return !c.empty(); }));
+  EXPECT_GT(kept, 100u) << "the first second at least ran";
+  EXPECT_LT(kept, 501u);
+  for (std::size_t i = 0; i < pid_theta.size(); ++i) {
+    EXPECT_EQ(pid_theta[i].empty(), i >= kept) << "row " << i << ": filled up to the failure only";
+  }
+  // The time the message gives is the last row's that has the PID's samples.
+  const std::string prefix = "smarm: pid failed: solver failed at t = ";
+  const double failed_at = std::stod(err.substr(prefix.size()));
+  EXPECT_NEAR(0.01 * static_cast<double>(kept - 1), failed_at, 0.01) << err;
+}
+
+// Issue 30 §8: a --controller names itself in its errors, and a key it gives twice is refused.
+TEST_F(Commands, CompareRefusesAControllerSpecByItsOwnName) {
+  CompareOptions opt;
+  opt.scenario.preset = "compare-step";
+  opt.controllers = {"pid:Kp=1e309", "adaptive"};
+  EXPECT_EQ(error_of([&] { compare_command(opt); }),
+            "--controller pid:Kp=1e309: controller.Kp: number out of range");
+  opt.controllers = {"pid:Kp=1,Kp=2", "adaptive"};
+  EXPECT_EQ(error_of([&] { compare_command(opt); }),
+            "--controller pid:Kp=1,Kp=2: controller.Kp: given twice: which value is meant?");
+}
+
+// Issue 30 §8: what a scenario file says twice, a number beyond a double, a key with a NUL
+// byte and a physically absurd value are each refused with the file, line and key.
+TEST_F(Commands, RunRefusesWhatAFileCannotMean) {
+  auto refused = [&](const std::string& name, const std::string& text) {
+    std::ofstream(path(name), std::ios::binary) << text;
+    RunOptions opt;
+    opt.scenario.file = path(name);
+    return error_of([&] { run_command(opt); });
+  };
+  EXPECT_EQ(refused("twice.json", R"({"duration_s": 1, "duration_s": 2})"),
+            path("twice.json") +
+                ":1:19: duration_s: given twice in one object (first on line 1): only one of "
+                "them could count");
+  EXPECT_EQ(refused("huge.json", "{\n  \"plant\": {\n    \"T_amb_C\": 1e309\n  }\n}"),
+            path("huge.json") +
+                ":3:16: plant.T_amb_C: number out of range: 1e309 is beyond a double (about "
+                "±1.8e308)");
+  EXPECT_EQ(refused("nul.json", R"({"plant": {"T_amb_\u0000evil": 1}})"),
+            path("nul.json") + ": plant.T_amb_\\x00evil: unknown key");
+  EXPECT_EQ(refused("hot.json", R"({"plant": {"T_amb_C": 1e308}})"),
+            path("hot.json") + ": plant.T_amb_C: must be at most 1500 °C (got 1e+308)");
+  RunOptions opt;
+  opt.scenario.preset = "step";
+  opt.scenario.overrides = {"plant.T_amb_C=1e308"};
+  EXPECT_EQ(error_of([&] { run_command(opt); }),
+            "--set plant.T_amb_C=1e308: plant.T_amb_C: must be at most 1500 °C (got 1e+308)");
+}
+
+// Issue 30 §8: a table of points 1 ms apart, as written, runs.
+TEST_F(Commands, ATableOfPointsOneMillisecondApartRuns) {
+  std::string points;
+  for (int i = 0; i <= 20; ++i) {
+    points += (i ? ", [" : "[") + std::string(i < 10 ? "0.00" : "0.0") + std::to_string(i) + ", " +
+              std::to_string(i) + "]";
+  }
+  std::ofstream(path("table.json"))
+      << R"({"duration_s": 0.1, "reference": {"type": "table", "points": [)" << points << "]}}";
+  RunOptions opt;
+  opt.scenario.file = path("table.json");
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(error_of([&] { EXPECT_EQ(run_command(opt), 0); }), "no error");
+  testing::internal::GetCapturedStdout();
+}
+
+// Issue 30 §8: ".png" is a name that is only the extension.
+TEST_F(Commands, AFigureNameThatIsOnlyTheExtensionIsRefusedSayingSo) {
+  RunOptions opt;
+  opt.scenario.preset = "step";
+  opt.figures.png = ".png";
+  EXPECT_EQ(error_of([&] { run_command(opt); }),
+            "--png .png: a file name is needed before .png, e.g. figure.png");
+  opt.figures.png.clear();
+  opt.figures.svg = path(".svg");
+  EXPECT_EQ(error_of([&] { run_command(opt); }),
+            "--svg " + path(".svg") + ": a file name is needed before .svg, e.g. figure.svg");
+  EXPECT_FALSE(fs::exists(path(".svg")));
 }
 
 TEST_F(Commands, ReplayNeedsAFigureToDraw) {
