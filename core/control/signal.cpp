@@ -80,6 +80,11 @@ std::optional<std::string> check(const SignalSpec& s) {
                          {s.sweep_time_s, "sweep_time_s"}}) {
     if (!std::isfinite(v)) return std::string(name) + ": must be a finite number";
   }
+  const std::string within = "must be within ±" + num(kMaxSignalValue);
+  for (auto [v, name] : {std::pair{s.offset, "offset"}, {s.amplitude, "amplitude"}}) {
+    if (std::abs(v) > kMaxSignalValue)
+      return std::string(name) + ": " + within + " (got " + num(v) + ")";
+  }
   const std::string floor = num(kMinSignalTime_s) + " s";
   switch (s.type) {
     case SignalType::sine:
@@ -107,6 +112,9 @@ std::optional<std::string> check(const SignalSpec& s) {
       for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!std::isfinite(s.points[i].first) || !std::isfinite(s.points[i].second))
           return "points[" + std::to_string(i) + "]: must be finite numbers";
+        if (std::abs(s.points[i].second) > kMaxSignalValue)
+          return "points[" + std::to_string(i) + "]: the value " + within + " (got " +
+                 num(s.points[i].second) + ")";
         if (i > 0 && !table_step_allowed(s.points[i - 1].first, s.points[i].first))
           return "points[" + std::to_string(i) + "]: times must increase by at least " + floor +
                  " (" + num(s.points[i].first) + " s after " + num(s.points[i - 1].first) + " s)";

@@ -50,6 +50,12 @@ inline constexpr double kMinSignalTime_s = 1e-3;
 /// The highest chirp frequency, Hz (one period per kMinSignalTime_s).
 inline constexpr double kMaxSignalFrequency_Hz = 1.0 / kMinSignalTime_s;
 
+/// The largest offset, amplitude or table value a signal may have, in its owner's unit
+/// (degrees, volts): a million degrees is 2800 turns of the arm and a million volts no
+/// wire's supply, and far beyond it (1e308) the controller's arithmetic overflows inside
+/// the solver.
+inline constexpr double kMaxSignalValue = 1e6;
+
 /// Returns what is wrong with the spec ("period_s: must be positive"), or nothing.
 std::optional<std::string> check(const SignalSpec& spec);
 

@@ -17,6 +17,15 @@ namespace {
 
 using nlohmann::json;
 
+// What check(SignalSpec) says ("offset: must be …") as the file's key and the reason: the
+// offset and amplitude keys carry the owner's unit (offset_deg, amplitude_V).
+std::pair<std::string, std::string> signal_error(const std::string& err, std::string_view unit) {
+  const auto colon = err.find(':');
+  std::string key = err.substr(0, colon);
+  if (key == "offset" || key == "amplitude") key += "_" + std::string(unit);
+  return {key, err.substr(colon + 2)};
+}
+
 SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_view unit,
                        const std::string& source, const std::filesystem::path& base_dir) {
   StrictReader r(obj, prefix, source);
@@ -69,8 +78,8 @@ SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_v
   }
   r.finish();
   if (auto err = check(s)) {
-    const auto colon = err->find(':');
-    r.fail(err->substr(0, colon), err->substr(colon + 2));
+    const auto [key, reason] = signal_error(*err, unit);
+    r.fail(key, reason);
   }
   return s;
 }
@@ -249,10 +258,10 @@ void validate(const Scenario& s, const std::string& source) {
     throw ScenarioError(source, "reference",
                         "the " + s.controller.type + " controller needs a reference");
   }
-  auto check_signal = [&](const SignalSpec& sig, const std::string& key) {
+  auto check_signal = [&](const SignalSpec& sig, const std::string& key, std::string_view unit) {
     if (auto err = check(sig)) {
-      const auto colon = err->find(':');
-      throw ScenarioError(source, key + "." + err->substr(0, colon), err->substr(colon + 2));
+      const auto [field, reason] = signal_error(*err, unit);
+      throw ScenarioError(source, key + "." + field, reason);
     }
   };
   if (!s.compare.empty() && (s.compare.size() < 2 || s.compare.size() > 4)) {
@@ -270,8 +279,8 @@ void validate(const Scenario& s, const std::string& source) {
                           "the " + s.compare[i].type + " controller needs a reference");
     }
   }
-  if (s.reference) check_signal(*s.reference, "reference");
-  check_signal(s.controller.voltage, "controller.voltage");
+  if (s.reference) check_signal(*s.reference, "reference", "deg");
+  check_signal(s.controller.voltage, "controller.voltage", "V");
 }
 
 Scenario scenario_from_json(const json& doc, const std::string& source,

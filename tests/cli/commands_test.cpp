@@ -236,6 +236,15 @@ TEST_F(Commands, RunRefusesWhatAFileCannotMean) {
   opt.scenario.overrides = {"plant.T_amb_C=1e308"};
   EXPECT_EQ(error_of([&] { run_command(opt); }),
             "--set plant.T_amb_C=1e308: plant.T_amb_C: must be at most 1500 °C (got 1e+308)");
+  // The reference of 1e308° failed inside CVODE too; it is named by its key, with its unit.
+  opt.scenario.overrides = {"reference.offset_deg=1e308"};
+  EXPECT_EQ(error_of([&] { run_command(opt); }),
+            "--set reference.offset_deg=1e308: reference.offset_deg: must be within ±1e+06 (got "
+            "1e+308)");
+  EXPECT_EQ(
+      refused("volts.json", R"({"controller": {"type": "open_loop", "voltage": {)"
+                            R"("type": "sine", "amplitude_V": -1e9}}})"),
+      path("volts.json") + ": controller.voltage.amplitude_V: must be within ±1e+06 (got -1e+09)");
 }
 
 // Issue 30 §8: a table of points 1 ms apart, as written, runs.

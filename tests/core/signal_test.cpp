@@ -222,6 +222,21 @@ TEST(Signal, TablePointsOneMillisecondApartAreAccepted) {
   EXPECT_TRUE(check(table)) << "a picosecond short is short";
 }
 
+// 1e308° is no reference (the solver failed on it at t = 0): an offset, an amplitude or a
+// table value beyond a million in the owner's unit is refused; a million is kept.
+TEST(Signal, ValuesBeyondAMillionAreRefused) {
+  SignalSpec sine = spec(SignalType::sine, 1e6, -1e6);
+  EXPECT_FALSE(check(sine));
+  sine.offset = 1e308;
+  EXPECT_EQ(check(sine), "offset: must be within ±1e+06 (got 1e+308)");
+  sine.offset = 0.0;
+  sine.amplitude = -2e6;
+  EXPECT_EQ(check(sine), "amplitude: must be within ±1e+06 (got -2e+06)");
+  SignalSpec table = spec(SignalType::table, 0, 0);
+  table.points = {{0.0, 0.0}, {1.0, 1e7}};
+  EXPECT_EQ(check(table), "points[1]: the value must be within ±1e+06 (got 1e+07)");
+}
+
 // A breakpoint lies strictly after the time asked about, even where start + τ rounds.
 TEST(Signal, NextBreakpointIsStrictlyLater) {
   SignalSpec r = spec(SignalType::ramp, 0, 1, 10.0, 0.3);
