@@ -417,7 +417,9 @@ void apply_override(json& doc, std::string_view assignment) {
       if (looks_like_json_number(value)) {
         const double numeric = std::strtod(value.c_str(), nullptr);
         if (!std::isfinite(numeric)) {
-          throw ScenarioError("--set " + text, path, "number out of range");
+          throw ScenarioError("--set " + text, path,
+                              "number out of range: " + excerpt(value, 30) +
+                                  " is beyond a double (about ±1.8e308)");
         }
       }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);

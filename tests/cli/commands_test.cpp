@@ -204,7 +204,8 @@ TEST_F(Commands, CompareRefusesAControllerSpecByItsOwnName) {
   opt.scenario.preset = "compare-step";
   opt.controllers = {"pid:Kp=1e309", "adaptive"};
   EXPECT_EQ(error_of([&] { compare_command(opt); }),
-            "--controller pid:Kp=1e309: controller.Kp: number out of range");
+            "--controller pid:Kp=1e309: controller.Kp: number out of range: 1e309 is beyond a "
+            "double (about ±1.8e308)");
   opt.controllers = {"pid:Kp=1,Kp=2", "adaptive"};
   EXPECT_EQ(error_of([&] { compare_command(opt); }),
             "--controller pid:Kp=1,Kp=2: controller.Kp: given twice: which value is meant?");
@@ -236,6 +237,11 @@ TEST_F(Commands, RunRefusesWhatAFileCannotMean) {
   opt.scenario.overrides = {"plant.T_amb_C=1e308"};
   EXPECT_EQ(error_of([&] { run_command(opt); }),
             "--set plant.T_amb_C=1e308: plant.T_amb_C: must be at most 1500 °C (got 1e+308)");
+  // A number beyond a double says so on the command line as in a file.
+  opt.scenario.overrides = {"plant.T_amb_C=1e309"};
+  EXPECT_EQ(error_of([&] { run_command(opt); }),
+            "--set plant.T_amb_C=1e309: plant.T_amb_C: number out of range: 1e309 is beyond a "
+            "double (about ±1.8e308)");
   // The reference of 1e308° failed inside CVODE too; it is named by its key, with its unit.
   opt.scenario.overrides = {"reference.offset_deg=1e308"};
   EXPECT_EQ(error_of([&] { run_command(opt); }),

@@ -167,7 +167,9 @@ TEST(Compare, AControllerSpecIsRefusedAsItself) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(error("pid:Kp=1e309"), "--controller pid:Kp=1e309: controller.Kp: number out of range");
+  EXPECT_EQ(error("pid:Kp=1e309"),
+            "--controller pid:Kp=1e309: controller.Kp: number out of range: 1e309 is beyond a "
+            "double (about ±1.8e308)");
   EXPECT_EQ(error("pid:Kp=1,Kp=2"),
             "--controller pid:Kp=1,Kp=2: controller.Kp: given twice: which value is meant?");
   EXPECT_EQ(error("pid:Kp=1,Ki=2,Kp=1"),
