@@ -1,13 +1,16 @@
 #include "ui/scene/arm_view.hpp"
 
 #include <QFontMetrics>
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <osg/BlendFunc>
+#include <osg/CullFace>
 #include <osg/Depth>
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -43,6 +46,13 @@ void set_material(osg::Node* node, osg::Vec4 colour) {
   m->setShininess(osg::Material::FRONT_AND_BACK, 30.0f);
   m->setAlpha(osg::Material::FRONT_AND_BACK, colour.a());
   node->getOrCreateStateSet()->setAttributeAndModes(m, osg::StateAttribute::ON);
+}
+
+// Blending that paints a translucent part over what is behind it and leaves the framebuffer
+// opaque: blending alpha too would make the view itself translucent where such a part is, and
+// Qt would then show the window's grey through it (the θ_d ghost came out tan).
+osg::BlendFunc* over() {
+  return new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
 
 osg::Geode* solid(osg::Shape* shape, osg::Vec4 colour) {
@@ -205,7 +215,7 @@ void ArmView::build_scene() {
   glow_ = dynamic_lines(15.0f, osg::Vec4(1.0f, 0.85f, 0.1f, 0.55f));
   osg::StateSet* glow_state = glow_->getOrCreateStateSet();
   glow_state->setMode(GL_BLEND, osg::StateAttribute::ON);
-  glow_state->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+  glow_state->setAttributeAndModes(over());
   glow_state->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
   glow_state->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
   wire_ = dynamic_lines(5.0f, osg::Vec4(0.2f, 0.4f, 0.9f, 1.0f));
@@ -274,12 +284,18 @@ void ArmView::update_scene() {
         solid(new osg::Box(xz(0, -L / 2.0, 2.0), 9.0f, 9.0f, static_cast<float>(L)), carbon));
     link_->addChild(
         solid(new osg::Sphere(xz(0, -L, 2.0), 7.0f), osg::Vec4(0.85f, 0.62f, 0.2f, 1.0f)));
-    osg::Geode* ghost =
-        solid(new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)),
-              osg::Vec4(1.0f, 0.55f, 0.1f, 0.3f));
+    // The θ_d orange of the plots and the readout, flat (shading mixed with the background
+    // turns an orange tan), and only its front faces blended (the back ones would darken it).
+    auto* ghost_box = new osg::ShapeDrawable(
+        new osg::Box(xz(0, -L / 2.0, 2.0), 10.0f, 10.0f, static_cast<float>(L)));
+    ghost_box->setColor(osg::Vec4(0.96f, 0.47f, 0.0f, 0.6f));
+    auto* ghost = new osg::Geode;
+    ghost->addDrawable(ghost_box);
     osg::StateSet* ss = ghost->getOrCreateStateSet();
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF);
+    ss->setAttributeAndModes(new osg::CullFace(osg::CullFace::BACK));
     ss->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ss->setAttributeAndModes(over());
     ss->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
     ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     ghost_->addChild(ghost);
@@ -289,7 +305,7 @@ void ArmView::update_scene() {
               osg::Vec4(0.45f, 0.45f, 0.5f, 0.35f));
     osg::StateSet* ps = pinned->getOrCreateStateSet();
     ps->setMode(GL_BLEND, osg::StateAttribute::ON);
-    ps->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+    ps->setAttributeAndModes(over());
     ps->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
     ps->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
     overlay_->addChild(pinned);
@@ -316,7 +332,7 @@ void ArmView::update_scene() {
                               c);
       osg::StateSet* st = arm->getOrCreateStateSet();
       st->setMode(GL_BLEND, osg::StateAttribute::ON);
-      st->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+      st->setAttributeAndModes(over());
       st->setAttributeAndModes(new osg::Depth(osg::Depth::LESS, 0.0, 1.0, false));
       st->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
       t->addChild(arm);
@@ -415,16 +431,15 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.setBrush(QColor(255, 255, 255, 190));
   const int compared_lines = static_cast<int>(state_.compared.size());
-  p.drawRoundedRect(
-      QRect(4, 4, std::clamp(room + 4, 160, 300),
-            (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines),
-      6, 6);
+  const QRect readouts(4, 4, std::clamp(room + 4, 160, 300),
+                       (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines);
+  p.drawRoundedRect(readouts, 6, 6);
   p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
   p.setFont(big);
   p.drawText(QPoint(12, 24),
-             state_.own_label.isEmpty()
+             state_.own_name.isEmpty()
                  ? QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1)
-                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_label));
+                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_name));
   if (std::isfinite(state_.theta_ref_deg)) {
     p.setPen(QColor(215, 105, 0));
     p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
@@ -445,7 +460,7 @@ void ArmView::draw_overlay() {
   p.setFont(mid);
   for (const ComparedArm& c : state_.compared) {
     p.setPen(c.colour.darker(115));
-    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.label));
+    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.name));
     y += 18;
   }
 
@@ -489,7 +504,7 @@ void ArmView::draw_overlay() {
   p.setPen(Qt::NoPen);
   p.drawPolygon(tri);
 
-  if (labels_) draw_part_labels(p, W);
+  if (labels_) draw_part_labels(p, W, readouts);
 
   // Warnings, bottom left.
   const QStringList warnings = this->warnings();
@@ -500,26 +515,53 @@ void ArmView::draw_overlay() {
                  .arg(state_.voltage_V, 0, 'f', 1)
                  .arg(state_.command_V, 0, 'f', 1);
   }
-  // One line per warning, stacked from the bottom, each as wide as its text.
+  // One banner per note and warning, stacked from the bottom, each as wide as its text up to
+  // the colour bar, and wrapped onto more lines where it is wider: never cut off.
   QFont wf = font();
   wf.setBold(true);
   wf.setPointSizeF(10.0);
   p.setFont(wf);
-  int y_box = H - 34;
   std::vector<std::pair<QString, QColor>> lines;
   for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
   for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
+  banners_.clear();
+  int banner_bottom = H - 8;
+  const int text_room = std::max(120, W - 70) - 12;  // the text's width in a banner
   for (const auto& [text, colour] : lines) {
-    const int text_w = p.fontMetrics().horizontalAdvance(text) + 16;
-    const QRect box(8, y_box, std::min(W - 70, text_w), 26);
+    const QRect text_rect = p.fontMetrics().boundingRect(
+        QRect(0, 0, text_room, 10 * H), static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft, text);
+    const QRect box(8, banner_bottom - text_rect.height() - 8, text_rect.width() + 12,
+                    text_rect.height() + 8);
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
     p.drawRoundedRect(box, 5, 5);
     p.setPen(Qt::white);
-    p.drawText(box.adjusted(6, 0, -4, 0), Qt::AlignVCenter | Qt::AlignLeft,
-               p.fontMetrics().elidedText(text, Qt::ElideRight, box.width() - 10));
-    y_box -= 30;
+    p.drawText(box.adjusted(6, 4, -6, -4),
+               static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft | Qt::AlignVCenter, text);
+    // In the widget's own pixels (the painter is scaled by the text size).
+    banners_.push_back({QRectF(box.x() * text_scale_, box.y() * text_scale_,
+                               box.width() * text_scale_, box.height() * text_scale_)
+                            .toAlignedRect(),
+                        text});
+    banner_bottom = box.top() - 4;
   }
+}
+
+bool ArmView::event(QEvent* e) {
+  if (e->type() == QEvent::ToolTip) {
+    // A banner's whole text where the pointer is (also when the view is too small to show it).
+    const QPoint at = static_cast<QHelpEvent*>(e)->pos();
+    for (const auto& [rect, text] : banners_) {
+      if (rect.contains(at)) {
+        QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), text, this, rect);
+        return true;
+      }
+    }
+    QToolTip::hideText();
+    e->ignore();
+    return true;
+  }
+  return QOpenGLWidget::event(e);
 }
 
 QStringList ArmView::warnings() const {
@@ -566,7 +608,7 @@ std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
   return QPointF(w.x() / dpr, height() - w.y() / dpr);
 }
 
-void ArmView::draw_part_labels(QPainter& p, int W) {
+void ArmView::draw_part_labels(QPainter& p, int W, const QRectF& readouts) {
   const double r = plant_.coupler_radius_m * kMm;
   const double L = plant_.link_length_m * kMm;
   const double L0 = plant_.fixed_link_length_m * kMm;
@@ -588,6 +630,7 @@ void ArmView::draw_part_labels(QPainter& p, int W) {
   QFont f = font();
   f.setPointSizeF(8.5);
   p.setFont(f);
+  std::vector<QRectF> placed;
   for (const Label& l : labels) {
     auto at = project(l.at);
     if (!at) continue;
@@ -598,10 +641,27 @@ void ArmView::draw_part_labels(QPainter& p, int W) {
     if (text_at.x() + text_w > W - 70) {
       text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
     }
+    // Clear of the readouts (in Compare mode they reach down over the wire) and of the labels
+    // placed before: down, a line at a time, until it is.
+    auto box_at = [&](QPointF at) {
+      return QRectF(
+          p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(at.toPoint()));
+    };
+    auto hidden = [&](const QRectF& b) {
+      return b.intersects(readouts) ||
+             std::any_of(placed.begin(), placed.end(),
+                         [&](const QRectF& other) { return b.intersects(other); });
+    };
+    if (box_at(text_at).intersects(readouts)) {
+      text_at.setY(readouts.bottom() + 4 + p.fontMetrics().ascent());
+    }
+    for (int tries = 0; tries < 8 && hidden(box_at(text_at)); ++tries) {
+      text_at.ry() += p.fontMetrics().height() + 2;
+    }
+    const QRectF box = box_at(text_at);
+    placed.push_back(box);
     p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
     p.drawLine(*at, text_at + QPointF(text_at.x() < at->x() ? text_w : 0, 0));
-    const QRectF box =
-        p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(text_at.toPoint());
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(255, 255, 255, 200));
     p.drawRoundedRect(box, 3, 3);

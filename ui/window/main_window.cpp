@@ -20,6 +20,7 @@
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/compare_view.hpp"
 #include "ui/window/error_box.hpp"
@@ -52,6 +53,7 @@ ArmState arm_state_of(const Sample& s) {
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
     : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
   base_point_size_ = QApplication::font().pointSizeF();
+  setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
@@ -236,7 +238,14 @@ void MainWindow::wire_simulation() {
   SimulationWorker* worker = sim_.worker();
   connect(worker, &SimulationWorker::status, this, [this](const WorkerStatus& st) {
     status_ = st;
-    readouts_->show(st);
+    if (!shown_running_) {
+      readouts_->show(st);
+      return;
+    }
+    WorkerStatus shown = st;
+    shown.running = true;
+    shown.achieved_factor = shown.requested_factor = *shown_running_;
+    readouts_->show(shown);
   });
   connect(worker, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
   connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
@@ -244,16 +253,17 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
+    run_state_message_ =
+        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 8000);
   });
   connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
-                "Simulation ▸ Run past the end")
-            .arg(t_s, 0, 'g', 6),
-        10000);
+    run_state_message_ = QString(
+                             "The run has reached its duration, %1 s: Reset to run it again, or "
+                             "tick Simulation ▸ Run past the end")
+                             .arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 10000);
   });
 }
 
@@ -299,12 +309,17 @@ double MainWindow::text_scale() const { return arm_->text_scale(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
-  toolbar_->show_running(running);
+  toolbar_->show_running(running || shown_running_.has_value());
   status_.running = running;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
+
+void MainWindow::show_as_running(double factor) {
+  shown_running_ = factor;
+  toolbar_->show_running(true);
+}
 
 void MainWindow::set_plot_window(double seconds) { toolbar_->set_plot_window(seconds); }
 
@@ -332,19 +347,22 @@ void MainWindow::send_plant(const PlantParameters& p) {
   sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
-void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
+                                const std::vector<int>& colours) {
   if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
-  sim_.post([others](SimulationWorker& w) { w.set_comparison(others); });
+  sim_.post([others, colours](SimulationWorker& w) { w.set_comparison(others, colours); });
 }
 
 void MainWindow::show_scenario(const Scenario& s) {
   control_dock()->set_scenario_silently(s);
   compare_dock()->set_comparison_silently(
-      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare,
+      compare_colours_of(s));
   menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
+  settings_->fit_width();  // room for the Compare tab's columns
   parameter_editor()->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
@@ -370,6 +388,10 @@ const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_restarted(const Scenario& s) {
   leave_replay();  // first: the run it brings back is the one to replace
+  // A new run has not reached its end, nor the lesson's pause: a line saying so is stale.
+  if (!run_state_message_.isEmpty() && statusBar()->currentMessage() == run_state_message_)
+    statusBar()->clearMessage();
+  run_state_message_.clear();
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
   runs_.restarted();
@@ -389,6 +411,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     try {
       Scenario own = s;
       own.compare.clear();
+      own.compare_colours.clear();
       arm_->set_state(arm_state_of(Simulator(own).current_sample()));
     } catch (const std::exception&) {  // the worker accepted it: this does not happen
     }
