@@ -40,6 +40,9 @@ add_executable(smarm_core_tests
   core/json_text_test.cpp
   core/compare_colours_test.cpp
   core/lesson_test.cpp
+  core/lesson_expectation_test.cpp
+  core/lesson_safety_test.cpp
+  core/lesson_property_test.cpp
   core/controller_registry_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
@@ -218,6 +221,9 @@ if(SMARM_BUILD_GUI)
                      SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   smarm_window_suite(presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
+  # Each built-in lesson walked in the window, its claims checked at each step (12 s).
+  smarm_window_suite(lessons smarm_ui_lesson_tests ui/lesson_window_test.cpp
+                     SLOW everyBuiltInClaimHoldsInTheWindow)
   find_program(FFPROBE ffprobe REQUIRED)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
@@ -256,7 +262,7 @@ endif()
 
 # libFuzzer targets (clang only): ./build-fuzz/tests/scenario_fuzz CORPUS…, or .ci/fuzz.
 if(SMARM_FUZZ)
-  foreach(target scenario override csv_log shard)
+  foreach(target scenario override csv_log shard lesson_json lesson_markdown)
     add_executable(${target}_fuzz fuzz/${target}_fuzz.cpp fuzz/fuzz_entries.cpp)
     target_link_libraries(${target}_fuzz PRIVATE smarm_core smarm_warnings)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)

@@ -5,7 +5,7 @@
 namespace smarm {
 namespace {
 
-// The longest key a message quotes, bytes: every key the project defines fits
+// The longest key a message quotes, characters: every key the project defines fits
 // ("steps[12].scenario.compare[3].voltage.start_frequency_Hz"); a stranger's is cut.
 constexpr std::size_t kMaxQuotedKey = 64;
 

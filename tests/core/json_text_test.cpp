@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/scenario.hpp"
 
 namespace smarm {

@@ -1,8 +1,8 @@
 // The lessons the window offers are the files of resources/lessons/: each is compiled into
 // the window's resources (`:/lessons/NAME`, byte for byte) and read by
-// MainWindow::builtin_lessons(), and the resources hold no other. A lesson file left out of
-// resources/resources.qrc fails here, where every other test would pass without it. No
-// window, no display.
+// MainWindow::builtin_lessons(), and the resources hold no other. A lesson file the resources
+// leave out (ui/window/CMakeLists.txt lists them) fails here, where every other test would pass
+// without it. No window, no display.
 #include <gtest/gtest.h>
 
 #include <QByteArray>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "ui/window/bundled_resources.hpp"
 #include "ui/window/main_window.hpp"
 
