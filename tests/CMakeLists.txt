@@ -36,6 +36,7 @@ endfunction()
 add_executable(smarm_core_tests
   core/convergence_test.cpp
   core/changes_test.cpp
+  core/chunking_test.cpp
   core/compare_test.cpp
   core/json_text_test.cpp
   core/compare_colours_test.cpp
@@ -59,6 +60,7 @@ add_executable(smarm_core_tests
   core/scenario_document_test.cpp
   core/run_history_test.cpp
   core/scenario_test.cpp
+  core/session_file_test.cpp
   core/scenario_fields_test.cpp
   core/strict_reader_test.cpp
   core/signal_test.cpp
@@ -224,6 +226,7 @@ if(SMARM_BUILD_GUI)
   # Each built-in lesson walked in the window, its claims checked at each step (12 s).
   smarm_window_suite(lessons smarm_ui_lesson_tests ui/lesson_window_test.cpp
                      SLOW everyBuiltInClaimHoldsInTheWindow)
+  smarm_window_suite(sessions smarm_ui_sessions_tests ui/sessions_test.cpp)
   find_program(FFPROBE ffprobe REQUIRED)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
