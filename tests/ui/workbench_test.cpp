@@ -147,8 +147,7 @@ class WorkbenchTest : public QObject {
   // Issue 30 §8: 1e308 °C passes no check of its own kind, but is no ambient temperature:
   // the editor refuses it by the parameter table's range, before the solver ever sees it.
   void parameterEditorRefusesAPhysicallyAbsurdValue() {
-    MainWindow w(smarm::load_preset("paper-tracking"), false);
-    w.show();
+    TestWindow w("paper-tracking");
     smarm::ui::ParameterEditor* editor = w.parameter_editor();
     const int row = editor->row_of("T_amb_C");
     QVERIFY(row >= 0);
