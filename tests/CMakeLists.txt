@@ -38,6 +38,7 @@ add_executable(smarm_core_tests
   core/changes_test.cpp
   core/chunking_test.cpp
   core/compare_test.cpp
+  core/json_text_test.cpp
   core/compare_colours_test.cpp
   core/lesson_test.cpp
   core/lesson_expectation_test.cpp
@@ -87,7 +88,8 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 smarm_gtest_suite(smarm_core_tests LABEL core)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp cli/shard_cli_test.cpp)
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
+                               cli/shard_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -42,6 +43,16 @@ bool parse_number(std::string_view s, double& out) {
   return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
 }
 
+// Whether a table may go from time a to time b, s: by at least kMinSignalTime_s. The times
+// are decimals read into doubles, each within half an ulp of what was written, so two written
+// 1 ms apart may differ by a little less (0.009 − 0.008 is 0.000999…9992 in binary). The step
+// is measured to the rounding the three numbers carry: a few ulps of the largest.
+bool table_step_allowed(double a, double b) {
+  const double rounding = 4.0 * std::numeric_limits<double>::epsilon() *
+                          std::max({std::abs(a), std::abs(b), kMinSignalTime_s});
+  return b - a >= kMinSignalTime_s - rounding;
+}
+
 }  // namespace
 
 std::string_view to_string(SignalType t) {
@@ -68,6 +79,11 @@ std::optional<std::string> check(const SignalSpec& s) {
                          {s.end_frequency_Hz, "end_frequency_Hz"},
                          {s.sweep_time_s, "sweep_time_s"}}) {
     if (!std::isfinite(v)) return std::string(name) + ": must be a finite number";
+  }
+  const std::string within = "must be within ±" + num(kMaxSignalValue);
+  for (auto [v, name] : {std::pair{s.offset, "offset"}, {s.amplitude, "amplitude"}}) {
+    if (std::abs(v) > kMaxSignalValue)
+      return std::string(name) + ": " + within + " (got " + num(v) + ")";
   }
   const std::string floor = num(kMinSignalTime_s) + " s";
   switch (s.type) {
@@ -96,7 +112,10 @@ std::optional<std::string> check(const SignalSpec& s) {
       for (std::size_t i = 0; i < s.points.size(); ++i) {
         if (!std::isfinite(s.points[i].first) || !std::isfinite(s.points[i].second))
           return "points[" + std::to_string(i) + "]: must be finite numbers";
-        if (i > 0 && !(s.points[i].first - s.points[i - 1].first >= kMinSignalTime_s))
+        if (std::abs(s.points[i].second) > kMaxSignalValue)
+          return "points[" + std::to_string(i) + "]: the value " + within + " (got " +
+                 num(s.points[i].second) + ")";
+        if (i > 0 && !table_step_allowed(s.points[i - 1].first, s.points[i].first))
           return "points[" + std::to_string(i) + "]: times must increase by at least " + floor +
                  " (" + num(s.points[i].first) + " s after " + num(s.points[i - 1].first) + " s)";
       }
@@ -112,6 +131,8 @@ std::vector<std::pair<double, double>> parse_table_csv(std::string_view text) {
   std::vector<std::pair<double, double>> points;
   int line_no = 0;
   bool seen_data = false;
+  // A spreadsheet's "CSV UTF-8" starts with a byte order mark: not part of the first line.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   while (!text.empty()) {
     const auto nl = text.find('\n');
     std::string_view line = trim(text.substr(0, nl));

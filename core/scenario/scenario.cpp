@@ -17,6 +17,15 @@ namespace {
 
 using nlohmann::json;
 
+// What check(SignalSpec) says ("offset: must be …") as the file's key and the reason: the
+// offset and amplitude keys carry the owner's unit (offset_deg, amplitude_V).
+std::pair<std::string, std::string> signal_error(const std::string& err, std::string_view unit) {
+  const auto colon = err.find(':');
+  std::string key = err.substr(0, colon);
+  if (key == "offset" || key == "amplitude") key += "_" + std::string(unit);
+  return {key, err.substr(colon + 2)};
+}
+
 SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_view unit,
                        const std::string& source, const std::filesystem::path& base_dir) {
   StrictReader r(obj, prefix, source);
@@ -25,7 +34,7 @@ SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_v
   r.string("type", type);
   const auto t = signal_type_from_string(type);
   if (!t) {
-    r.fail("type", "unknown signal type '" + type +
+    r.fail("type", "unknown signal type '" + excerpt(type) +
                        "' (known: constant, step, sine, square, triangle, ramp, chirp, table)");
   }
   s.type = *t;
@@ -69,8 +78,8 @@ SignalSpec read_signal(const json& obj, const std::string& prefix, std::string_v
   }
   r.finish();
   if (auto err = check(s)) {
-    const auto colon = err->find(':');
-    r.fail(err->substr(0, colon), err->substr(colon + 2));
+    const auto [key, reason] = signal_error(*err, unit);
+    r.fail(key, reason);
   }
   return s;
 }
@@ -141,8 +150,8 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
   r.string("type", type);
   const ControllerKind* kind = find_controller_kind(type);
   if (!kind) {
-    r.fail("type",
-           "unknown controller type '" + type + "' (known: " + controller_type_list() + ")");
+    r.fail("type", "unknown controller type '" + excerpt(type) +
+                       "' (known: " + controller_type_list() + ")");
   }
   ControllerSettings c = default_controller_settings(type);
   c.voltage = voltage;
@@ -165,7 +174,7 @@ ControllerSettings read_controller(const json& obj, const std::string& prefix,
         if (it == p.choices.end()) {
           std::string known;
           for (auto choice : p.choices) known += (known.empty() ? "" : ", ") + std::string(choice);
-          r.fail(p.key, "unknown choice '" + name + "' (known: " + known + ")");
+          r.fail(p.key, "unknown choice '" + excerpt(name) + "' (known: " + known + ")");
         }
         value = static_cast<double>(it - p.choices.begin());
         break;
@@ -230,36 +239,6 @@ void drop_other_kinds_parameters(json& controller, const json& new_type) {
 
 }  // namespace
 
-json parse_json_text(std::string_view text, const std::string& source) {
-  try {
-    return json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    // Turn the byte offset into line and column.
-    std::size_t line = 1;
-    std::size_t column = 1;
-    const std::size_t end = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    for (std::size_t i = 0; i < end; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    std::string what = e.what();
-    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2:
-    // syntax error while parsing value - invalid literal; last read: 'x'"; keep the reason.
-    if (const auto p = what.find("syntax error"); p != std::string::npos) what = what.substr(p);
-    throw ScenarioError(source + ":" + std::to_string(line) + ":" + std::to_string(column), "",
-                        "malformed JSON: " + printable(what));
-  } catch (const json::exception& e) {
-    // E.g. a number beyond the range of a double (1e400).
-    std::string what = e.what();
-    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw ScenarioError(source, "", "malformed JSON: " + what);
-  }
-}
-
 std::vector<int> compare_colours_of(const Scenario& s) {
   if (s.compare_colours.size() == s.compare.size()) return s.compare_colours;
   std::vector<int> in_order(s.compare.size());
@@ -292,10 +271,10 @@ void validate(const Scenario& s, const std::string& source) {
     throw ScenarioError(source, "reference",
                         "the " + s.controller.type + " controller needs a reference");
   }
-  auto check_signal = [&](const SignalSpec& sig, const std::string& key) {
+  auto check_signal = [&](const SignalSpec& sig, const std::string& key, std::string_view unit) {
     if (auto err = check(sig)) {
-      const auto colon = err->find(':');
-      throw ScenarioError(source, key + "." + err->substr(0, colon), err->substr(colon + 2));
+      const auto [field, reason] = signal_error(*err, unit);
+      throw ScenarioError(source, key + "." + field, reason);
     }
   };
   if (!s.compare.empty() && (s.compare.size() < 2 || s.compare.size() > 4)) {
@@ -336,8 +315,8 @@ void validate(const Scenario& s, const std::string& source) {
       }
     }
   }
-  if (s.reference) check_signal(*s.reference, "reference");
-  check_signal(s.controller.voltage, "controller.voltage");
+  if (s.reference) check_signal(*s.reference, "reference", "deg");
+  check_signal(s.controller.voltage, "controller.voltage", "V");
 }
 
 Scenario scenario_from_json(const json& doc, const std::string& source,
@@ -494,11 +473,25 @@ void apply_override(json& doc, std::string_view assignment) {
       if (looks_like_json_number(value)) {
         const double numeric = std::strtod(value.c_str(), nullptr);
         if (!std::isfinite(numeric)) {
-          throw ScenarioError("--set " + text, path, "number out of range");
+          throw ScenarioError("--set " + text, path,
+                              "number out of range: " + excerpt(value, 30) +
+                                  " is beyond a double (about ±1.8e308)");
         }
       }
       json parsed = json::parse(value, nullptr, /*allow_exceptions=*/false);
-      if (parsed.is_discarded()) parsed = json(value);
+      if (parsed.is_discarded()) {
+        parsed = json(value);
+      } else if (parsed.is_structured()) {
+        // An object or array is read as a file's would be: a key given twice is refused.
+        try {
+          parsed = parse_json_text(value, "--set " + text);
+        } catch (const ScenarioError& e) {
+          const std::string& inner = e.key();
+          throw ScenarioError("--set " + text,
+                              inner.starts_with('[') ? path + inner : join_key(path, inner),
+                              e.reason());
+        }
+      }
       if (path == "controller.type") drop_other_kinds_parameters(*node, parsed);
       (*node)[part] = parsed;
       return;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/scenario/json_text.hpp"
 #include "core/scenario/presets.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/session/scenario_file.hpp"
