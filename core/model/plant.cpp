@@ -183,6 +183,7 @@ Plant::Signs Plant::signs(const PlantState& x, double voltage_V,
 
 void Plant::settle_phase(PlantState& x, double voltage_V, std::span<const int> crossed) {
   PhaseMemory& ph = modes_.phase;
+  modes_.held_back_heating = modes_.held_back_cooling = false;
   // A few rounds at most: a release, then a jump, then following from the jump's end. The
   // crossings hold until a jump moves the state (after it, every sign is read afresh).
   for (int round = 0; round < 4; ++round) {
@@ -204,21 +205,32 @@ void Plant::settle_phase(PlantState& x, double voltage_V, std::span<const int> c
     }
     const bool reached_heating = s.take_A > 0 || (s.take_A == 0 && s.rate_A > 0);
     const bool reached_cooling = s.take_M < 0 || (s.take_M == 0 && s.rate_M < 0);
-    const bool heat = reached_heating && s.drive_heating > 0;
-    const bool cool = !heat && reached_cooling && s.drive_cooling > 0;
-    if (heat || cool) {
-      const Direction d = heat ? Direction::heating : Direction::cooling;
-      const bool past = heat ? s.take_A > 0 : s.take_M < 0;
-      if (past) {
-        jump(d, x);  // then on the branch, at its take-over point: follow if it moves on
-        crossed = {};
-        continue;
+    bool jumped = false;
+    for (const Direction d : {Direction::heating, Direction::cooling}) {
+      const bool heating = d == Direction::heating;
+      const bool acts =
+          heating ? reached_heating && s.drive_heating > 0 : reached_cooling && s.drive_cooling > 0;
+      if (!acts) continue;
+      if (!(heating ? s.take_A > 0 : s.take_M < 0)) {  // at its take-over point: follow
+        ph.start(d);
+        ph.following = true;
+        x.xi = martensite_fraction(x);
+        modes_.pending_heating = modes_.pending_cooling = false;
+        return;
       }
-      ph.start(d);
-      ph.following = true;
-      x.xi = martensite_fraction(x);
-      modes_.pending_heating = modes_.pending_cooling = false;
-      return;
+      const Landing l = landing(d, x);
+      if (held_back(d, l, crossed)) {
+        (heating ? modes_.held_back_heating : modes_.held_back_cooling) = true;
+        continue;  // ξ holds; the other branch may still act (under the stress rule)
+      }
+      jump(d, l, x);  // then on the branch, at its take-over point: follow if it moves on
+      crossed = {};
+      jumped = true;
+      break;
+    }
+    if (jumped) {
+      modes_.held_back_heating = modes_.held_back_cooling = false;
+      continue;
     }
     modes_.pending_heating = reached_heating;
     modes_.pending_cooling = reached_cooling;
@@ -228,12 +240,11 @@ void Plant::settle_phase(PlantState& x, double voltage_V, std::span<const int> c
   x.xi = martensite_fraction(x);
 }
 
-void Plant::jump(Direction d, PlantState& x) {
+Plant::Landing Plant::landing(Direction d, const PlantState& x) const {
   // ξ moves at once to ξ⁺ = branch(T⁺, σ⁺), along the instant's path at fixed ε: dσ = Ω(ξ) dξ
   // + Θ dT (eq. 9), and, with latent heat, m c_p dT = ΔH(σ) V_w dξ (docs/model.md §3.3).
-  PhaseMemory& ph = modes_.phase;
-  ph.start(d);
-  const double scale = d == Direction::heating ? ph.xi_M : ph.xi_A;
+  const PhaseMemory& ph = modes_.phase;
+  const double scale = ph.scale(d);
   const double xi0 = ph.xi;
   const double mc = p_.wire_mass_kg() * p_.c_p_J_per_kgK;
   const bool slack = modes_.slack;
@@ -315,11 +326,42 @@ void Plant::jump(Direction d, PlantState& x) {
   }
   const double xi1 = 0.5 * (lo + hi);
   const Point end = path(xi1);
-  x.T_C = end.T;
-  x.sigma_Pa = end.sigma;
-  x.latent_J += p_.latent_heat ? end.latent : 0.0;
-  x.xi = xi1;
-  ph.hold(xi1);
+  return {xi1, end.T, end.sigma, p_.latent_heat ? end.latent : 0.0};
+}
+
+double Plant::landing_past_K(Direction d, const Landing& l) const {
+  // After the jump, the other branch's scale is reset to ξ⁺ (it did not move ξ last): its
+  // take-over point is the start of its range, M_s or A_s, unless ξ⁺ is at its end.
+  PhaseMemory after = modes_.phase;
+  after.start(d);
+  after.hold(l.xi);
+  const Direction other = d == Direction::heating ? Direction::cooling : Direction::heating;
+  const double t = take_over_C(p_, after, other);
+  if (!std::isfinite(t)) return -1.0;  // the other branch can never act on it
+  const double x = shifted_temperature_C(p_, other, l.T_C, l.sigma_Pa);
+  return d == Direction::heating ? t - x : x - t;
+}
+
+bool Plant::held_back(Direction d, const Landing& l, std::span<const int> crossed) const {
+  // A branch that moved ξ last goes on along its own curve, as if it had been followed: the
+  // rule is for a jump that starts a phase (its scale reset), the one a turn can undo.
+  if (modes_.phase.last_moved == d) return false;
+  const Switch sw = d == Direction::heating ? Switch::heating_landing : Switch::cooling_landing;
+  const int c = crossed.empty() ? 0 : crossed[static_cast<std::size_t>(index(sw))];
+  if (c != 0) return c > 0;
+  // Within the take-over tolerance the landing counts as at the other branch's take-over
+  // point, where the wire's next turn follows that branch on from it: no jump back.
+  return landing_past_K(d, l) > kAtTakeOver_K;
+}
+
+void Plant::jump(Direction d, const Landing& l, PlantState& x) {
+  PhaseMemory& ph = modes_.phase;
+  ph.start(d);
+  x.T_C = l.T_C;
+  x.sigma_Pa = l.sigma_Pa;
+  x.latent_J += l.latent_J;
+  x.xi = l.xi;
+  ph.hold(l.xi);
 }
 
 void Plant::settle_slack(PlantState& x, double voltage_V, int crossed) {
@@ -399,6 +441,13 @@ void Plant::switching_functions(const PlantState& x, double voltage_V, std::span
       set_level(Switch::heating_drive, drive(Direction::heating, x, voltage_V));
     if (modes_.pending_cooling)
       set_level(Switch::cooling_drive, drive(Direction::cooling, x, voltage_V));
+    // A jump held back waits for its landing to come out of the other branch's range.
+    for (const Direction d : {Direction::heating, Direction::cooling}) {
+      const bool heating = d == Direction::heating;
+      if (!(heating ? modes_.held_back_heating : modes_.held_back_cooling)) continue;
+      set(heating ? Switch::heating_landing : Switch::cooling_landing,
+          landing_past_K(d, landing(d, x)));
+    }
   }
   if (modes_.slack) {
     PlantModes taut = modes_;
@@ -431,6 +480,8 @@ void Plant::on_events(std::span<const int> crossed, PlantState& x, double voltag
       case Switch::cooling_take_over:
       case Switch::heating_end:
       case Switch::cooling_end:
+      case Switch::heating_landing:
+      case Switch::cooling_landing:
         break;  // the phase is settled below, from all its crossings at once
     }
   }

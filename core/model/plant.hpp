@@ -25,6 +25,26 @@ struct PlantState {
   double latent_J = 0.0;  ///< Latent heat released so far, ∫ ΔH(σ) V_w dξ (negative: absorbed).
 };
 
+/// The switching functions, each a root the simulator locates (docs/model.md §6).
+enum class Switch {
+  heating_drive,      ///< The wire turns to heating / from it (by the branch rule).
+  cooling_drive,      ///< … to cooling / from it.
+  heating_rate,       ///< dx_A/dt: the heating branch turns back (release).
+  cooling_rate,       ///< dx_M/dt: the cooling branch turns back.
+  heating_take_over,  ///< x_A reaches the heating branch's take-over point while holding.
+  cooling_take_over,  ///< x_M reaches the cooling branch's take-over point while holding.
+  heating_end,        ///< x_A reaches A_f while following: ξ = 0.
+  cooling_end,        ///< x_M reaches M_f while following: ξ = 1.
+  slack,              ///< σ reaches 0 (taut) / the taut stress rate turns positive (slack).
+  lower_stop,         ///< θ − θ_min.
+  upper_stop,         ///< θ − θ_max.
+  /// While a heating jump is held back: how far (K) its landing would be past the cooling
+  /// branch's take-over point (docs/model.md §3.3); the jump is made where it reaches 0.
+  heating_landing,
+  cooling_landing,  ///< … a cooling jump's landing past the heating branch's take-over point.
+};
+inline constexpr int kNumSwitches = 13;
+
 enum class Contact { none, lower, upper };
 
 /// Discrete plant state.
@@ -34,10 +54,15 @@ struct PlantModes {
   /// not heating (cooling): it jumps there as soon as it is.
   bool pending_heating = false;
   bool pending_cooling = false;
+  /// The heating (cooling) branch is pending and driven, but its jump would land past the
+  /// other branch's take-over point, where the next turn of the wire would undo it: it is
+  /// held back, ξ holding, until the landing's margin reaches zero (docs/model.md §3.3).
+  bool held_back_heating = false;
+  bool held_back_cooling = false;
   bool slack = false;  ///< σ is held at 0: a wire cannot push.
   Contact contact = Contact::none;
   /// The direction (±1) in which each drive and rate switching function last crossed zero.
-  std::array<int, 11> last_crossing{};
+  std::array<int, kNumSwitches> last_crossing{};
 };
 
 /// Time derivatives and the quantities computed on the way to them.
@@ -52,22 +77,6 @@ struct PlantRates {
   double wire_torque_Nm = 0.0;
   double stop_torque_Nm = 0.0;
 };
-
-/// The switching functions, each a root the simulator locates (docs/model.md §6).
-enum class Switch {
-  heating_drive,      ///< The wire turns to heating / from it (by the branch rule).
-  cooling_drive,      ///< … to cooling / from it.
-  heating_rate,       ///< dx_A/dt: the heating branch turns back (release).
-  cooling_rate,       ///< dx_M/dt: the cooling branch turns back.
-  heating_take_over,  ///< x_A reaches the heating branch's take-over point while holding.
-  cooling_take_over,  ///< x_M reaches the cooling branch's take-over point while holding.
-  heating_end,        ///< x_A reaches A_f while following: ξ = 0.
-  cooling_end,        ///< x_M reaches M_f while following: ξ = 1.
-  slack,              ///< σ reaches 0 (taut) / the taut stress rate turns positive (slack).
-  lower_stop,         ///< θ − θ_min.
-  upper_stop,         ///< θ − θ_max.
-};
-inline constexpr int kNumSwitches = 11;
 
 class Plant {
  public:
@@ -122,7 +131,17 @@ class Plant {
   Level branch_rate(Direction d, const PlantState& x, double voltage_V) const;
   Signs signs(const PlantState& x, double voltage_V, std::span<const int> crossed) const;
   void settle_phase(PlantState& x, double voltage_V, std::span<const int> crossed);
-  void jump(Direction d, PlantState& x);
+  /// Where a jump of branch `d` from x would end (docs/model.md §3.3), without making it.
+  struct Landing {
+    double xi, T_C, sigma_Pa, latent_J;
+  };
+  Landing landing(Direction d, const PlantState& x) const;
+  /// How far a landing is past the other branch's take-over point, K (in shifted
+  /// temperature): > 0 where the wire's next turn would undo the jump at once.
+  double landing_past_K(Direction d, const Landing& l) const;
+  /// Whether branch `d`'s jump to `l` is held back (the landing past the other branch).
+  bool held_back(Direction d, const Landing& l, std::span<const int> crossed) const;
+  void jump(Direction d, const Landing& l, PlantState& x);
   void settle_slack(PlantState& x, double voltage_V, int crossed);
   void settle_contact(const PlantState& x, double voltage_V, int lower_crossed, int upper_crossed);
 
