@@ -381,7 +381,16 @@ void Plant::settle_slack(PlantState& x, double voltage_V, int crossed) {
   }
   PlantModes taut = modes_;
   taut.slack = false;
-  modes_.slack = rates_in(taut, x, voltage_V).dsigma_Pa_per_s <= 0.0;
+  const PlantRates r = rates_in(taut, x, voltage_V);
+  double rate = r.dsigma_Pa_per_s;
+  if (rate == 0.0) {
+    // Exactly at rest (an arm resting on a stop, an unpowered wire at ambient): the stress
+    // rate starts from zero the way the strain rate does, ε̈ = −r ω̇ / l0 (eq. 11). An arm
+    // settling into a stop stretches the wire from its first instant; read as slack, the
+    // wire let it sink and then flipped between slack and taut on the rounding of ω.
+    rate = -r.domega_rad_per_s2;
+  }
+  modes_.slack = rate <= 0.0;
   x.sigma_Pa = 0.0;
 }
 
