@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/base/units.hpp"
 #include "core/model/thermal.hpp"
@@ -467,6 +468,23 @@ void Plant::switching_functions(const PlantState& x, double voltage_V, std::span
   }
   set(Switch::lower_stop, x.theta_rad - p_.theta_min_rad);
   set(Switch::upper_stop, x.theta_rad - p_.theta_max_rad);
+}
+
+void Plant::side_exact_zeros(const PlantState& x, double voltage_V, std::span<double> g) const {
+  if (modes_.phase.following) return;
+  // A release leaves ξ exactly at the take-over point of the branch that moved it. Where x
+  // then moves slower than its own rounding (a wire parked at a stationary temperature under
+  // an arm at rest), x − x* is exactly 0 for a while, and CVODE takes an exact zero for a
+  // root: it found one a rounding unit of t after each restart. A zero that x is moving
+  // away from, back to the side the modes were decided for, is on that side; one it moves
+  // through is left alone (docs/model.md §6).
+  auto side = [&](Switch sw, Direction d, int decided) {
+    double& v = g[static_cast<std::size_t>(index(sw))];
+    if (v != 0.0 || sign(branch_rate(d, x, voltage_V).value) != decided) return;
+    v = decided * std::numeric_limits<double>::min();
+  };
+  side(Switch::heating_take_over, Direction::heating, modes_.pending_heating ? 1 : -1);
+  side(Switch::cooling_take_over, Direction::cooling, modes_.pending_cooling ? -1 : 1);
 }
 
 void Plant::on_events(std::span<const int> crossed, PlantState& x, double voltage_V) {

@@ -101,6 +101,12 @@ class Plant {
 
   /// The values of the switching functions (constant 1 where a function does not apply).
   void switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const;
+  /// Where x sits exactly at a take-over point (its function in `g`, from
+  /// switching_functions(), is exactly 0) and moves back to the side the modes were decided
+  /// for, puts it on that side: a graze at the rounding level, not a crossing. CVODE takes
+  /// an exact zero for a root, except for a function it waits on, exactly zero where it
+  /// (re)started; the simulator leaves those as they are.
+  void side_exact_zeros(const PlantState& x, double voltage_V, std::span<double> g) const;
   /// Some switching functions crossed zero: `crossed[i]` is +1 (upwards), −1 (downwards) or
   /// 0 for each Switch. Updates every mode at x under V (the input after the event) and may
   /// move x: σ onto 0 when the wire goes slack, (ξ, T, σ) to a branch when ξ jumps.

@@ -1,6 +1,7 @@
 #include "core/sim/simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -106,6 +107,19 @@ class Simulator::Impl final : public OdeSystem {
     const double u = controller_->command_V(in, xc);
     const double V = applied_voltage(u);
     plant_.switching_functions(plant_state(y), V, g.first(Plant::kNumSwitches));
+    // CVODE waits on a function exactly zero where it (re)starts until it moves away; once
+    // it has, an exact zero is a root to CVODE, and the plant says which of its zeros are
+    // a graze instead (docs/model.md §6).
+    const auto plant_g = g.first(Plant::kNumSwitches);
+    if (t == restart_s_) {
+      for (std::size_t i = 0; i < waiting_.size(); ++i) waiting_[i] = plant_g[i] == 0.0;
+    } else {
+      for (std::size_t i = 0; i < waiting_.size(); ++i)
+        waiting_[i] = waiting_[i] && plant_g[i] == 0.0;
+      plant_.side_exact_zeros(plant_state(y), V, plant_g);
+      for (std::size_t i = 0; i < waiting_.size(); ++i)
+        if (waiting_[i]) plant_g[i] = 0.0;
+    }
     g[kRootVmax] = u - scenario_.actuator.v_max_V;
     g[kRootVmin] = u - scenario_.actuator.v_min_V;
     controller_->roots(in, xc, u - V, g.subspan(kRootController));
@@ -393,6 +407,7 @@ class Simulator::Impl final : public OdeSystem {
 
   // Restarts the solver from (t_, y_), forgetting any step it took beyond t_.
   void restart() {
+    restart_s_ = t_;
     integrator_->reinit(t_, y_);
     root_pending_ = false;
     ++restarts_;
@@ -461,6 +476,10 @@ class Simulator::Impl final : public OdeSystem {
   std::optional<Signal> reference_;
   std::unique_ptr<CvodeIntegrator> integrator_;
   bool root_pending_ = false;  ///< The last step found an event at integrator_->reached().
+  double restart_s_ = kNaN;    ///< Where CVODE last (re)started.
+  /// The plant's switching functions CVODE still waits on: exactly zero where it restarted
+  /// and at every evaluation since.
+  std::array<bool, Plant::kNumSwitches> waiting_{};
   std::vector<double> y_;
   double t_ = 0.0;
   double segment_end_ = kInf;
