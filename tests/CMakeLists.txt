@@ -25,6 +25,7 @@ add_executable(smarm_core_tests
   core/signal_test.cpp
   core/signal_corners_test.cpp
   core/simulator_test.cpp
+  core/sliding_regimes_test.cpp
   core/sweep_test.cpp
   core/sweep_plan_test.cpp
   core/run_summary_test.cpp
