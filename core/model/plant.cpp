@@ -388,7 +388,8 @@ void Plant::settle_slack(PlantState& x, double voltage_V, int crossed) {
     // Exactly at rest (an arm resting on a stop, an unpowered wire at ambient): the stress
     // rate starts from zero the way the strain rate does, ε̈ = −r ω̇ / l0 (eq. 11). An arm
     // settling into a stop stretches the wire from its first instant; read as slack, the
-    // wire let it sink and then flipped between slack and taut on the rounding of ω.
+    // wire let it sink and then flipped between slack and taut on the rounding of ω
+    // (docs/model.md §3.4).
     rate = -r.domega_rad_per_s2;
   }
   modes_.slack = rate <= 0.0;
