@@ -14,12 +14,14 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "core/scenario/presets.hpp"
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/compare_view.hpp"
 #include "ui/window/error_box.hpp"
@@ -29,6 +31,7 @@
 #include "ui/window/replay_view.hpp"
 #include "ui/window/run_export.hpp"
 #include "ui/window/widget_picture.hpp"
+#include "ui/window/window_layout.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -50,8 +53,16 @@ ArmState arm_state_of(const Sample& s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
+    : MainWindow(scenario, Opening{.running = start_running}, parent) {}
+
+MainWindow::MainWindow(const Scenario& scenario, Opening opening, QWidget* parent)
+    : QMainWindow(parent),
+      scenario_(scenario),
+      sim_(scenario),
+      runs_(sim_),
+      remembered_layout_(opening.remembered_layout) {
   base_point_size_ = QApplication::font().pointSizeF();
+  setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
       [this](const Scenario& s, bool restart) {
@@ -84,6 +95,11 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   show_scenario(scenario_);
   const QScreen* screen = QGuiApplication::primaryScreen();
   fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
+  if (remembered_layout_) {
+    restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  }
+  // The layout remembers where the lesson dock goes, not a lesson: none is open yet.
+  if (auto* lesson_dock = findChild<QDockWidget*>("lesson")) lesson_dock->hide();
 
   wire_simulation();
   sim_.start();
@@ -94,11 +110,13 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
   frame_timer_->start(kFrameInterval_ms);
-  set_running(start_running);
+  set_running(opening.running);
 }
 
 MainWindow::~MainWindow() {
   frame_timer_->stop();
+  if (remembered_layout_)
+    save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
   plots_->close_pop_outs();  // their plots go back, to be deleted with the window
 }
 
@@ -106,6 +124,7 @@ void MainWindow::build_layout() {
   arm_ = new ArmView;
   plots_ = new PlotPanel(&runs_.own());
   auto* left = new QSplitter(Qt::Vertical);
+  left->setObjectName("scene_side");
   scene_side_ = left;
   left->addWidget(arm_);
   left->addWidget(plots_->xy_widget());
@@ -123,6 +142,8 @@ void MainWindow::build_layout() {
   connect(scrubber_, &HistoryScrubber::live_requested, this, &MainWindow::resume_live);
   connect(scrubber_, &HistoryScrubber::play_toggled, this, &MainWindow::set_replay_playing);
   auto* centre = new QSplitter(Qt::Horizontal);
+  centre->setObjectName("centre");
+  centre_ = centre;
   centre->addWidget(left);
   centre->addWidget(plot_side_);
   centre->setStretchFactor(0, 4);
@@ -141,7 +162,13 @@ void MainWindow::build_layout() {
   lesson_dock->hide();
   addDockWidget(Qt::LeftDockWidgetArea, settings_);
 
-  lessons_ = new LessonRunner(sim_, scenario_, lesson_panel_, lesson_dock, this);
+  lessons_ = new LessonRunner(
+      sim_, scenario_, *file_,
+      [this]() -> const RunHistory& {
+        drain_samples();
+        return runs_.own();
+      },
+      lesson_panel_, lesson_dock, this);
   connect(lessons_, &LessonRunner::step_started, this, [this] {
     set_running(false);
     statusBar()->clearMessage();  // "Paused at …" belonged to the step before
@@ -149,9 +176,16 @@ void MainWindow::build_layout() {
   connect(lessons_, &LessonRunner::run_requested, this, [this] { set_running(true); });
   connect(lessons_, &LessonRunner::highlight_requested, this,
           [this](const std::optional<std::string>& key) {
-            control_dock()->highlight(key.value_or(""));
+            QWidget* marked = control_dock()->highlight(key.value_or(""));
             if (key) settings_->show_tab(SettingsDock::Tab::controls);
+            if (marked) settings_->scroll_to(marked);
           });
+  connect(lessons_, &LessonRunner::pin_requested, this, [this] {
+    drain_samples();
+    clear_overlays();
+    pin_overlay();
+  });
+  connect(lessons_, &LessonRunner::unpin_requested, this, &MainWindow::clear_overlays);
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
 
   export_ = std::make_unique<RunExport>(runs_, *plots_);
@@ -236,7 +270,14 @@ void MainWindow::wire_simulation() {
   SimulationWorker* worker = sim_.worker();
   connect(worker, &SimulationWorker::status, this, [this](const WorkerStatus& st) {
     status_ = st;
-    readouts_->show(st);
+    if (!shown_running_) {
+      readouts_->show(st);
+      return;
+    }
+    WorkerStatus shown = st;
+    shown.running = true;
+    shown.achieved_factor = shown.requested_factor = *shown_running_;
+    readouts_->show(shown);
   });
   connect(worker, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
   connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
@@ -244,16 +285,21 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6), 8000);
+    lessons_->reached(t_s);
+    const bool asked = pause_at_ && std::abs(t_s - *pause_at_) <= 1e-9 * std::max(1.0, t_s);
+    pause_at_.reset();
+    run_state_message_ =
+        asked ? QString("Paused at t = %1 s, as Simulation ▸ Pause at… asked").arg(t_s, 0, 'g', 9)
+              : QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 8000);
   });
   connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
     set_running(false);
-    statusBar()->showMessage(
-        QString("The run has reached its duration, %1 s: Reset to run it again, or tick "
-                "Simulation ▸ Run past the end")
-            .arg(t_s, 0, 'g', 6),
-        10000);
+    run_state_message_ = QString(
+                             "The run has reached its duration, %1 s: Reset to run it again, or "
+                             "tick Simulation ▸ Run past the end")
+                             .arg(t_s, 0, 'g', 6);
+    statusBar()->showMessage(run_state_message_, 10000);
   });
 }
 
@@ -299,12 +345,42 @@ double MainWindow::text_scale() const { return arm_->text_scale(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
-  toolbar_->show_running(running);
+  toolbar_->show_running(running || shown_running_.has_value());
   status_.running = running;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
+
+bool MainWindow::pause_at(double t_s, QString* error) {
+  // On the output grid, so the sample at that time is the last one drawn.
+  const double rate = scenario_.output_rate_hz;
+  const double t = std::round(t_s * rate) / rate;
+  QString why;
+  if (!std::isfinite(t_s) || t_s < 0.0) {
+    why = "the time must be a number of seconds, 0 or more";
+  } else if (t <= status_.sim_time_s) {
+    why = QString("t = %1 s is not after the run's time now, %2 s")
+              .arg(t, 0, 'g', 9)
+              .arg(status_.sim_time_s, 0, 'g', 9);
+  }
+  if (!why.isEmpty()) {
+    if (error) *error = why;
+    return false;
+  }
+  pause_at_ = t;
+  sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });
+  statusBar()->showMessage(QString("The run pauses at t = %1 s%2")
+                               .arg(t, 0, 'g', 9)
+                               .arg(status_.running ? "" : " (press Run)"),
+                           8000);
+  return true;
+}
+
+void MainWindow::show_as_running(double factor) {
+  shown_running_ = factor;
+  toolbar_->show_running(true);
+}
 
 void MainWindow::set_plot_window(double seconds) { toolbar_->set_plot_window(seconds); }
 
@@ -332,19 +408,22 @@ void MainWindow::send_plant(const PlantParameters& p) {
   sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
-void MainWindow::set_comparison(const std::vector<ControllerSettings>& others) {
+void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
+                                const std::vector<int>& colours) {
   if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
   }
-  sim_.post([others](SimulationWorker& w) { w.set_comparison(others); });
+  sim_.post([others, colours](SimulationWorker& w) { w.set_comparison(others, colours); });
 }
 
 void MainWindow::show_scenario(const Scenario& s) {
   control_dock()->set_scenario_silently(s);
   compare_dock()->set_comparison_silently(
-      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare);
+      s.compare.empty() ? std::vector<ControllerSettings>{s.controller} : s.compare,
+      compare_colours_of(s));
   menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
+  settings_->fit_width();  // room for the Compare tab's columns
   parameter_editor()->set_parameters_silently(s.plant);
   plots_->set_scenario(s);
   arm_->set_plant(s.plant);
@@ -370,6 +449,10 @@ const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_restarted(const Scenario& s) {
   leave_replay();  // first: the run it brings back is the one to replace
+  // A new run has not reached its end, nor the lesson's pause: a line saying so is stale.
+  if (!run_state_message_.isEmpty() && statusBar()->currentMessage() == run_state_message_)
+    statusBar()->clearMessage();
+  run_state_message_.clear();
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
   runs_.restarted();
@@ -389,6 +472,7 @@ void MainWindow::on_restarted(const Scenario& s) {
     try {
       Scenario own = s;
       own.compare.clear();
+      own.compare_colours.clear();
       arm_->set_state(arm_state_of(Simulator(own).current_sample()));
     } catch (const std::exception&) {  // the worker accepted it: this does not happen
     }

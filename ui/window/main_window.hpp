@@ -8,7 +8,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/scenario/lesson.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_history.hpp"
 #include "core/study/compare.hpp"
@@ -30,7 +30,12 @@
 #include "ui/window/settings_dock.hpp"
 #include "ui/window/window_menus.hpp"
 
+class QSplitter;
 class QTimer;
+
+namespace smarm {
+struct Session;
+}
 
 namespace smarm::ui {
 
@@ -48,9 +53,18 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// How a window opens.
+  struct Opening {
+    bool running = true;  ///< Running from the start (else paused at t = 0).
+    /// The last window's size and layout put back, and this one's kept when it closes
+    /// (docs/sessions.md). False for the headless --screenshot and --record, whose pictures
+    /// must neither depend on the last interactive window nor change the next one's.
+    bool remembered_layout = true;
+  };
   /// Opens on the scenario, running unless `start_running` is false.
   explicit MainWindow(const Scenario& scenario, bool start_running = true,
                       QWidget* parent = nullptr);
+  MainWindow(const Scenario& scenario, Opening opening, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
@@ -99,6 +113,10 @@ class MainWindow : public QMainWindow {
   double text_scale() const;
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
+  /// From now on the window looks as it does while running at `factor`× (the toolbar's
+  /// Pause, the status bar's speed) though run_until() drives it: a headless recording shows
+  /// a running workbench, not a paused one.
+  void show_as_running(double factor);
   void set_plot_window(double seconds);
   /// The run's live changes as marked on the plots ("K 10 → 5" at t).
   const std::vector<ChangeMarker>& change_markers() const { return changes_.markers(); }
@@ -118,6 +136,20 @@ class MainWindow : public QMainWindow {
                          QString* error = nullptr);
   /// The scenario differs from the one last opened or saved.
   bool modified() const;
+
+  // Sessions (docs/sessions.md): File ▸ Save session… and Open session….
+  /// Writes the scenario and the run so far (its live changes at their times, markers,
+  /// pinned runs, compare list, view) into one file, whole or not at all.
+  bool save_session(const QString& path, QString* error = nullptr);
+  /// Re-simulates a session's run to its saved time (blocking) and shows it there, paused,
+  /// as it was shown: Run continues it exactly. On a refusal nothing changes.
+  bool open_session(const QString& path, QString* error = nullptr);
+  /// Simulation ▸ Pause at…: the run pauses at t_s rounded to the output grid (its sample
+  /// there is the last drawn). False with the reason when that is not after the run's time.
+  bool pause_at(double t_s, QString* error = nullptr);
+  /// The time Pause at… asked for and the run has not reached yet.
+  std::optional<double> pause_requested() const { return pause_at_; }
+  const PinnedRuns& pinned() const { return pinned_; }
   const QString& current_file() const;
 
   // History: scrub through the run so far, replay a log, pin runs as overlays.
@@ -134,8 +166,10 @@ class MainWindow : public QMainWindow {
   // lock step, each on its own identical plant; adding, removing, starting or stopping
   // restarts every run at t = 0.
   bool comparing() const { return scenario_.compare.size() >= kMinCompared; }
-  /// Starts comparing the scenario's controller with `others` (empty: stop comparing).
-  void set_comparison(const std::vector<ControllerSettings>& others);
+  /// Starts comparing the scenario's controller with `others` (empty: stop comparing), each
+  /// entry in its colour slot of `colours`, the scenario's own first (empty: in order).
+  void set_comparison(const std::vector<ControllerSettings>& others,
+                      const std::vector<int>& colours = {});
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
   const RunHistory& compared_history(std::size_t i) const { return runs_.companion(i); }
 
@@ -150,6 +184,8 @@ class MainWindow : public QMainWindow {
   const std::optional<Lesson>& lesson() const { return lessons_->lesson(); }
   std::size_t lesson_step() const { return lessons_->step(); }
   LessonPanel* lesson_panel() const { return lesson_panel_; }
+  /// The claims of the lesson's step as they came out at its end (empty until then).
+  const std::vector<Expectation::Outcome>& lesson_checks() const { return lessons_->outcomes(); }
   /// The built-in lessons, from the program's resources.
   static std::vector<Lesson> builtin_lessons();
 
@@ -185,6 +221,11 @@ class MainWindow : public QMainWindow {
   void update_arm();
   void update_scrubber();
   void leave_replay();
+  /// The session of the run now (the journal and time from the worker); throws
+  /// std::runtime_error when the run cannot be saved as one.
+  Session session();
+  /// Shows an opened session's run, re-simulated and now at `now`'s settings, as it was.
+  void show_session(const Session& s, const Scenario& now);
   /// The change markers of the run shown: the simulation's, or the replayed log's.
   const std::vector<ChangeMarker>& shown_changes() const;
   void closeEvent(QCloseEvent* e) override;
@@ -194,20 +235,25 @@ class MainWindow : public QMainWindow {
   RunHistories runs_;
   QString failure_;  ///< The last failure of the running simulation, if any.
   WorkerStatus status_;
+  std::optional<double> shown_running_;  ///< show_as_running()'s factor, if set.
+  QString run_state_message_;            ///< The status line a run's end or pause showed.
   int applied_changes_ = 0;
   int restarts_ = 0;
   ScenarioFile* file_ = nullptr;  ///< Where the settings came from or went to.
   SettingsUndo* undo_ = nullptr;  ///< Undo and redo of applied changes.
   ChangeLog changes_;             ///< The run's live changes, marked on the plots.
   PinnedRuns pinned_;
-  std::optional<double> cursor_;  ///< The time looked back at (nothing: live).
+  std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
+  std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
+  bool remembered_layout_ = true;
   double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
   QWidget* scene_side_ = nullptr;  ///< The 3D view and the X–Y plot.
   QWidget* plot_side_ = nullptr;   ///< The time plots and the history.
+  QSplitter* centre_ = nullptr;    ///< The scene side beside the plot side.
   HistoryScrubber* scrubber_ = nullptr;
   SettingsDock* settings_ = nullptr;
   LessonPanel* lesson_panel_ = nullptr;
