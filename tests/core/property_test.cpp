@@ -58,9 +58,9 @@ PlantParameters random_plant(Draw& d) {
         &p.b_s_Nms_per_rad, &p.c_Nms_per_rad, &p.link_mass_kg, &p.link_length_m}) {
     *v *= d.factor(0.3);
   }
-  // The stress coefficients move together, as in the paper (C_A = C_M). Far apart, a stress
-  // of (A_f − M_s)/(1/C_M − 1/C_A) puts the wire past both branches' ends at once, and the
-  // temperature rule flips it between them at every turn of T (docs/model.md §3.2).
+  // The stress coefficients move together, as in the paper (C_A = C_M). Drawn apart, with
+  // C_A > C_M the ranges overlap at high stress and a jump can be held back (docs/model.md
+  // §3.2, §3.3): sliding_regimes_test.cpp searches those draws.
   p.C_A_Pa_per_K *= d.factor(0.3);
   p.C_M_Pa_per_K = p.C_A_Pa_per_K * d.factor(0.02);
   // Transformation temperatures moved together and apart, in their order.
