@@ -1,4 +1,4 @@
-add_executable(smarm_bench simulator_bench.cpp)
+add_executable(smarm_bench simulator_bench.cpp history_bench.cpp)
 target_link_libraries(smarm_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
 
 if(SMARM_BUILD_GUI)

@@ -10,7 +10,6 @@
 
 #include "core/scenario/presets.hpp"
 #include "core/sim/metrics.hpp"
-#include "core/sim/run_history.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/cvode_integrator.hpp"
 
@@ -113,38 +112,10 @@ void BM_CvodeFloor(benchmark::State& state) {
 
 }  // namespace
 
-// The window's history at 100× (a frame of 167 samples, 1.67 s at 100 Hz) from empty to
-// full and on, through its thinning: the mean time an append takes, and the longest (a pause
-// the window would show; docs/performance.md, "Memory").
-void BM_HistoryAppendAt100x(benchmark::State& state) {
-  double longest_ms = 0.0;
-  long frames = 0;
-  for (auto _ : state) {
-    smarm::RunHistory history;
-    std::vector<smarm::Sample> frame(167);
-    long n = 0;
-    for (int f = 0; f < 8000; ++f) {  // 1.3 million samples, twice the capacity
-      for (smarm::Sample& s : frame) {
-        s.t_s = 0.01 * static_cast<double>(n);
-        s.theta_deg = std::sin(0.001 * static_cast<double>(n++));
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      history.append(frame);
-      const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - t0;
-      longest_ms = std::max(longest_ms, took.count());
-      ++frames;
-    }
-    benchmark::DoNotOptimize(history.size());
-  }
-  state.counters["longest_append_ms"] = longest_ms;
-  state.counters["frames"] = static_cast<double>(frames);
-}
-
 BENCHMARK(BM_PaperTracking)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperHysteresis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperTrackingStreamed)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractiveFrame100x)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CvodeFloor)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_HistoryAppendAt100x)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
