@@ -20,10 +20,9 @@ std::uint64_t new_generation() {
   return next.fetch_add(1, std::memory_order_relaxed);
 }
 
-}  // namespace
-
-std::vector<Sample> keep_block_extremes(std::span<const Sample> samples, std::size_t block) {
-  std::vector<Sample> kept;
+/// keep_block_extremes, onto the end of `kept`.
+void append_block_extremes(std::span<const Sample> samples, std::size_t block,
+                           std::vector<Sample>& kept) {
   if (block == 0) block = 1;
   std::vector<std::size_t> picks;
   picks.reserve(kMaxKeptPerBlock);
@@ -45,6 +44,19 @@ std::vector<Sample> keep_block_extremes(std::span<const Sample> samples, std::si
     picks.erase(std::unique(picks.begin(), picks.end()), picks.end());
     for (std::size_t i : picks) kept.push_back(samples[i]);
   }
+}
+
+/// Thinning work each appended sample earns, in samples thinned. Between two commits a batch
+/// of b samples arrives, and the work then is to thin the next batch (b) and at most once to
+/// thin the thinned part again (its share, under 2b + 2 blocks): 5b covers both once a batch
+/// is two blocks (kMinCapacity), so a commit normally finds it all done.
+constexpr std::size_t kWorkPerSample = 5;
+
+}  // namespace
+
+std::vector<Sample> keep_block_extremes(std::span<const Sample> samples, std::size_t block) {
+  std::vector<Sample> kept;
+  append_block_extremes(samples, block, kept);
   return kept;
 }
 
@@ -53,9 +65,20 @@ RunHistory::RunHistory(std::size_t capacity)
 
 RunHistory::RunHistory(const RunHistory& other)
     : capacity_(other.capacity_),
-      samples_(other.samples_),
-      whole_begin_(other.whole_begin_),
-      generation_(new_generation()) {}
+      thinned_(other.thinned_),
+      thinned_size_(other.thinned_size_),
+      coarser_(other.coarser_),
+      coarsened_(other.coarsened_),
+      coarsening_(other.coarsening_),
+      whole_size_(other.whole_size_),
+      staged_chunks_(other.staged_chunks_),
+      credit_(other.credit_),
+      generation_(new_generation()) {
+  chunks_.reserve(other.chunks_.size() - other.first_chunk_);
+  for (std::size_t c = other.first_chunk_; c < other.chunks_.size(); ++c) {
+    chunks_.push_back(std::make_unique<SampleChunk>(*other.chunks_[c]));
+  }
+}
 
 RunHistory& RunHistory::operator=(const RunHistory& other) {
   // Copy, then swap in: a failed copy leaves this history as it was.
@@ -65,8 +88,17 @@ RunHistory& RunHistory::operator=(const RunHistory& other) {
 
 RunHistory::RunHistory(RunHistory&& other) noexcept
     : capacity_(other.capacity_),
-      samples_(std::move(other.samples_)),
-      whole_begin_(other.whole_begin_),
+      thinned_(std::move(other.thinned_)),
+      thinned_size_(other.thinned_size_),
+      coarser_(std::move(other.coarser_)),
+      coarsened_(other.coarsened_),
+      coarsening_(other.coarsening_),
+      chunks_(std::move(other.chunks_)),
+      first_chunk_(other.first_chunk_),
+      whole_size_(other.whole_size_),
+      staged_chunks_(other.staged_chunks_),
+      spare_(std::move(other.spare_)),
+      credit_(other.credit_),
       generation_(other.generation_) {
   other.clear();
 }
@@ -74,76 +106,161 @@ RunHistory::RunHistory(RunHistory&& other) noexcept
 RunHistory& RunHistory::operator=(RunHistory&& other) noexcept {
   if (this != &other) {
     capacity_ = other.capacity_;
-    samples_ = std::move(other.samples_);
-    whole_begin_ = other.whole_begin_;
+    thinned_ = std::move(other.thinned_);
+    thinned_size_ = other.thinned_size_;
+    coarser_ = std::move(other.coarser_);
+    coarsened_ = other.coarsened_;
+    coarsening_ = other.coarsening_;
+    chunks_ = std::move(other.chunks_);
+    first_chunk_ = other.first_chunk_;
+    whole_size_ = other.whole_size_;
+    staged_chunks_ = other.staged_chunks_;
+    spare_ = std::move(other.spare_);
+    credit_ = other.credit_;
     generation_ = other.generation_;
     other.clear();
   }
   return *this;
 }
 
+RunHistory::~RunHistory() = default;
+
 void RunHistory::append(std::span<const Sample> samples) {
-  const std::less<const Sample*> before;
-  if (!samples.empty() && !before(samples.data(), samples_.data()) &&
-      before(samples.data(), samples_.data() + samples_.size())) {
-    // Its own samples: copied first, for the vector may move them.
+  if (!samples.empty() && (holds(&samples.front()) || holds(&samples.back()))) {
+    // Its own samples: copied first, for a commit lets their chunk go and reuses it.
     const std::vector<Sample> copy(samples.begin(), samples.end());
-    append(copy);
+    append(std::span<const Sample>(copy));
     return;
   }
-  const std::size_t needed = samples_.size() + samples.size();
-  if (needed > samples_.capacity() && needed > kBlock * 8) {
-    // Past a few thousand samples, room for the whole capacity at once (address space: the
-    // pages are touched as samples arrive). Doubling a vector of hundreds of thousands of
-    // samples copies them all, a pause of a tenth of a second in the window.
-    samples_.reserve(std::max(needed, capacity_ + capacity_ / 10));
+  while (!samples.empty()) {
+    // A piece at a time, each filling the last chunk at most, so a commit comes as soon as
+    // the whole part is full.
+    const std::size_t n = std::min(samples.size(), kBlock - whole_size_ % kBlock);
+    push_piece(samples.first(n));
+    samples = samples.subspan(n);
   }
-  samples_.insert(samples_.end(), samples.begin(), samples.end());
-  if (samples_.size() - whole_begin_ > whole_capacity()) thin();
+}
+
+void RunHistory::append(const SampleView& samples) {
+  const std::vector<Sample> copy = samples.copy();
+  append(std::span<const Sample>(copy));
 }
 
 void RunHistory::clear() {
-  samples_.clear();
-  whole_begin_ = 0;
+  thinned_.clear();
+  thinned_size_ = 0;
+  coarser_.clear();
+  coarsened_ = 0;
+  coarsening_ = false;
+  chunks_.clear();
+  first_chunk_ = 0;
+  whole_size_ = 0;
+  staged_chunks_ = 0;
+  spare_.clear();
+  credit_ = 0;
   generation_ = new_generation();
 }
 
-void RunHistory::thin() {
-  // A tenth of the capacity more than needed at once, so a full history does not thin (and
-  // shift) at every frame.
-  const std::size_t whole = samples_.size() - whole_begin_;
-  const std::size_t chunk = std::min(whole, whole - whole_capacity() + capacity_ / 10);
-  const auto last = samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_ + chunk);
-  const std::vector<Sample> thinned =
-      keep_block_extremes(std::span(samples_).subspan(whole_begin_, chunk), kBlock);
-  if (whole_begin_ + thinned.size() <= capacity_ / 5) {
-    // Mostly: the thinned part grows by the chunk's extremes, where the chunk was.
-    std::copy(thinned.begin(), thinned.end(),
-              samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
-    whole_begin_ += thinned.size();
-  } else {
-    // Over its share, the thinned part is thinned again, coarser; each pass keeps at most a
-    // tenth of it (kBlock ≥ 10 × kMaxKeptPerBlock), and its share is several blocks.
-    std::vector<Sample> older(samples_.begin(),
-                              samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
-    older.insert(older.end(), thinned.begin(), thinned.end());
-    while (older.size() > capacity_ / 5) older = keep_block_extremes(older, kBlock);
-    std::copy(older.begin(), older.end(), samples_.begin());
-    whole_begin_ = older.size();
-  }
-  // The newer samples moved down once, after the thinned part: the vector shrinks, nothing is
-  // reallocated.
-  const auto kept_end =
-      std::move(last, samples_.end(), samples_.begin() + static_cast<std::ptrdiff_t>(whole_begin_));
-  samples_.erase(kept_end, samples_.end());
-  generation_ = new_generation();
+std::size_t RunHistory::held_samples() const {
+  return (chunks_.size() - first_chunk_ + spare_.size()) * kBlock + thinned_.capacity() +
+         coarser_.capacity();
 }
 
 std::size_t RunHistory::lower_index(double t_s) const {
-  return static_cast<std::size_t>(
-      std::lower_bound(samples_.begin(), samples_.end(), t_s,
-                       [](const Sample& s, double t) { return s.t_s < t; }) -
-      samples_.begin());
+  const SampleView s = samples();
+  return std::lower_bound(s.begin(), s.end(), t_s,
+                          [](const Sample& x, double t) { return x.t_s < t; })
+      .index();
+}
+
+std::size_t RunHistory::batch_chunks() const {
+  // A tenth of the capacity at a time, so the indices do not change at every frame (a plot
+  // caches its buckets by index).
+  return std::max<std::size_t>(1, capacity_ / 10 / kBlock);
+}
+
+void RunHistory::push_piece(std::span<const Sample> piece) {
+  if (whole_size_ % kBlock == 0) {  // the last chunk is full (or there is none)
+    if (spare_.empty()) {
+      chunks_.push_back(std::make_unique<SampleChunk>());
+    } else {
+      chunks_.push_back(std::move(spare_.back()));
+      spare_.pop_back();
+    }
+  }
+  std::copy(piece.begin(), piece.end(),
+            chunks_.back()->begin() + static_cast<std::ptrdiff_t>(whole_size_ % kBlock));
+  whole_size_ += piece.size();
+  credit_ += kWorkPerSample * piece.size();
+  while (credit_ >= kBlock && work_one()) credit_ -= kBlock;
+  // Nothing to do now: no saving up for a burst later.
+  credit_ = std::min(credit_, kBlock);
+  if (whole_size_ > whole_capacity()) commit();
+}
+
+bool RunHistory::work_one() {
+  // First the thinned part thinned again, if the next commit needs it; then the next batch of
+  // whole samples thinned after it.
+  if (coarsening_ && coarsened_ < thinned_size_) {
+    if (coarser_.capacity() < thinned_share()) coarser_.reserve(thinned_share());
+    const std::size_t n = std::min(kBlock, thinned_size_ - coarsened_);
+    append_block_extremes(std::span(thinned_).subspan(coarsened_, n), kBlock, coarser_);
+    coarsened_ += n;
+    return true;
+  }
+  const std::size_t batch = batch_chunks();
+  // Only chunks the next commit lets go: a short run thins nothing.
+  const bool due = whole_size_ + batch * kBlock > whole_capacity();
+  if (due && staged_chunks_ < batch && (staged_chunks_ + 1) * kBlock <= whole_size_) {
+    std::vector<Sample>& into = coarsening_ ? coarser_ : thinned_;
+    if (into.capacity() < thinned_share()) into.reserve(thinned_share());
+    append_block_extremes(*chunks_[first_chunk_ + staged_chunks_], kBlock, into);
+    ++staged_chunks_;
+    return true;
+  }
+  return false;
+}
+
+void RunHistory::commit() {
+  // What the appends left undone (one large append; the least capacity): done now.
+  while (work_one()) {
+  }
+  if (coarsening_) {
+    thinned_.swap(coarser_);
+    coarser_.clear();
+    coarsened_ = 0;
+  }
+  thinned_size_ = thinned_.size();
+  // The batch's chunks go, a pointer each; the rest stay where they are.
+  const std::size_t batch = batch_chunks();
+  for (std::size_t c = 0; c < batch; ++c) spare_.push_back(std::move(chunks_[first_chunk_ + c]));
+  first_chunk_ += batch;
+  whole_size_ -= batch * kBlock;
+  staged_chunks_ = 0;
+  if (first_chunk_ >= chunks_.size() - first_chunk_) {
+    chunks_.erase(chunks_.begin(), chunks_.begin() + static_cast<std::ptrdiff_t>(first_chunk_));
+    first_chunk_ = 0;
+  }
+  // The next commit adds at most a batch's extremes: if they would not fit in the share, the
+  // thinned part is thinned again before it (to a tenth or less: kBlock ≥ 10 × kMaxKeptPerBlock).
+  coarsening_ = thinned_size_ + batch * kMaxKeptPerBlock > thinned_share();
+  generation_ = new_generation();
+}
+
+bool RunHistory::holds(const Sample* p) const {
+  const std::less<const Sample*> before;
+  auto within = [&](const Sample* first, std::size_t n) {
+    return n > 0 && !before(p, first) && before(p, first + n);
+  };
+  if (within(thinned_.data(), thinned_.size()) || within(coarser_.data(), coarser_.size())) {
+    return true;
+  }
+  for (const auto* pool : {&chunks_, &spare_}) {
+    for (const auto& c : *pool) {
+      if (c && within(c->data(), kBlock)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace smarm

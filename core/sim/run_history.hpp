@@ -5,14 +5,21 @@
 // part is thinned again when it passes its share: memory stays bounded however long the run,
 // and every logged quantity keeps its least and greatest value over the whole run, so a plot
 // of the history has the envelope of the run (docs/performance.md, "Memory").
+//
+// The thinning is done a block at a time as samples arrive, out of sight, and shown at once
+// when the whole part is full: no append moves the whole part or thins more than a few blocks
+// (the window appends a frame at a time on its GUI thread), and the indices of kept samples
+// change only then, a tenth of the capacity apart.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
 #include "core/sim/sample.hpp"
+#include "core/sim/sample_view.hpp"
 
 namespace smarm {
 
@@ -31,8 +38,9 @@ inline constexpr std::size_t kMaxKeptPerBlock = 2 + 2 * kExtremeChannels;
 
 class RunHistory {
  public:
-  /// The block keep_block_extremes thins by: at least ten times the samples it can keep.
-  static constexpr std::size_t kBlock = 512;
+  /// The block keep_block_extremes thins by: at least ten times the samples it can keep. It
+  /// is the chunk whole samples are stored in, so the oldest go a chunk at a time.
+  static constexpr std::size_t kBlock = kSampleChunk;
   static_assert(kBlock >= 10 * kMaxKeptPerBlock);
 
   /// The least capacity: the thinned part's share is then several blocks, which thinning
@@ -48,40 +56,74 @@ class RunHistory {
   /// The one moved from is left empty, with a new generation.
   RunHistory(RunHistory&& other) noexcept;
   RunHistory& operator=(RunHistory&& other) noexcept;
+  ~RunHistory();
 
+  /// Appends samples, in time order after those kept. The work is a few blocks' thinning per
+  /// block appended, whatever the history holds (one huge append is thinned at once).
   void append(std::span<const Sample> samples);
+  /// Appends a view's samples (this history's own among them: they are copied first).
+  void append(const SampleView& samples);
   void clear();
 
   /// Every sample kept, in time order: the thinned older part, then the whole latest part.
-  const std::vector<Sample>& samples() const { return samples_; }
-  /// The latest samples, every one of them as the simulator made it.
-  std::span<const Sample> whole_samples() const {
-    return std::span(samples_).subspan(whole_begin_);
+  SampleView samples() const {
+    return {thinned_.data(), thinned_size_, chunks_.data() + first_chunk_, whole_size_};
   }
-  /// Whether older samples were thinned (the run is longer than the capacity).
-  bool thinned() const { return whole_begin_ > 0; }
+  /// The latest samples, every one of them as the simulator made it.
+  SampleView whole_samples() const {
+    return {nullptr, 0, chunks_.data() + first_chunk_, whole_size_};
+  }
+  /// Whether older samples were thinned (the run is longer than the whole part holds).
+  bool thinned() const { return thinned_size_ > 0; }
   std::size_t capacity() const { return capacity_; }
-  /// The most whole samples kept once the history is full.
+  /// The most whole samples kept; once the history is full, more than this less a tenth of
+  /// the capacity.
   std::size_t whole_capacity() const { return capacity_ - capacity_ / 5; }
+  /// The samples the history has room for, used or not (its memory over sizeof(Sample)):
+  /// whatever the run's length, at most the capacity and a fifth, plus two blocks.
+  std::size_t held_samples() const;
 
-  bool empty() const { return samples_.empty(); }
-  std::size_t size() const { return samples_.size(); }
-  const Sample& latest() const { return samples_.back(); }
+  bool empty() const { return size() == 0; }
+  std::size_t size() const { return thinned_size_ + whole_size_; }
+  const Sample& latest() const { return samples().back(); }
 
   /// Index of the first sample with t ≥ t_s.
   std::size_t lower_index(double t_s) const;
 
   /// Changes whenever a sample already kept may have moved or changed (clear, thinning, a
-  /// copy), never on an append, and is never the same for two histories that differ in a
-  /// kept sample: what a reader may cache by index is valid while it stays the same.
+  /// copy), never on an append that does not fill the whole part, and is never the same for
+  /// two histories that differ in a kept sample: what a reader may cache by index is valid
+  /// while it stays the same.
   std::uint64_t generation() const { return generation_; }
 
  private:
-  void thin();
+  std::size_t batch_chunks() const;
+  std::size_t thinned_share() const { return capacity_ / 5; }
+  void push_piece(std::span<const Sample> piece);
+  bool work_one();
+  void commit();
+  bool holds(const Sample* p) const;
 
   std::size_t capacity_;
-  std::vector<Sample> samples_;
-  std::size_t whole_begin_ = 0;  ///< samples_[whole_begin_, end) are whole.
+  /// thinned_[0, thinned_size_) is the thinned part; after it, the next commit's thinned
+  /// samples as they are made.
+  std::vector<Sample> thinned_;
+  std::size_t thinned_size_ = 0;
+  /// When coarsening_: the thinned part thinned again (block by block, coarsened_ samples of
+  /// it so far), then the next commit's thinned samples; it replaces thinned_ at that commit.
+  std::vector<Sample> coarser_;
+  std::size_t coarsened_ = 0;
+  bool coarsening_ = false;
+  /// The whole samples: chunks_[first_chunk_, end), the last one filled to whole_size_.
+  std::vector<std::unique_ptr<SampleChunk>> chunks_;
+  std::size_t first_chunk_ = 0;
+  std::size_t whole_size_ = 0;
+  /// Whole chunks from the first already thinned for the next commit.
+  std::size_t staged_chunks_ = 0;
+  /// Chunks let go at a commit, kept for the samples to come.
+  std::vector<std::unique_ptr<SampleChunk>> spare_;
+  /// Work earned by the samples appended and not yet spent, in samples thinned.
+  std::size_t credit_ = 0;
   std::uint64_t generation_;
 };
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -42,7 +43,8 @@ double channel_of(const Sample& s, std::size_t c) {
 struct Range {
   double lo = kNaN, hi = kNaN;
 };
-std::vector<Range> ranges(std::span<const Sample> samples) {
+template <class Samples>
+std::vector<Range> ranges(const Samples& samples) {
   std::vector<Range> r(kExtremeChannels);
   for (const Sample& s : samples) {
     for (std::size_t c = 0; c < kExtremeChannels; ++c) {
@@ -197,6 +199,173 @@ TEST(RunHistory, OneHugeAppendIsThinnedAtOnce) {
   EXPECT_LE(h.size(), h.capacity());
   EXPECT_EQ(h.latest().t_s, run.back().t_s);
   expect_same_ranges(ranges(run), ranges(h.samples()));
+}
+
+// Every quantity of sample i from a fixed pseudo-random sequence: each thinned block keeps
+// nearly its most samples, so the thinned part passes its share and is thinned again often.
+Sample noisy(long i) {
+  std::uint64_t x = 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(i + 1);
+  auto next = [&x] {
+    x ^= x >> 31;
+    x *= 0xBF58476D1CE4E5B9ULL;
+    x ^= x >> 29;
+    return static_cast<double>(x >> 11) * 0x1p-53;
+  };
+  Sample s = smooth(i);
+  for (std::size_t f = 1; f < kNumSampleFields; ++f) s.*kSampleFields[f].member = next();
+  s.controller_state = {next(), next(), next(), kNaN};
+  return s;
+}
+
+// Whether two samples are the same, every field and state (NaN the same as NaN).
+bool same(const Sample& a, const Sample& b) {
+  auto eq = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  for (const SampleField& f : kSampleFields) {
+    if (!eq(a.*f.member, b.*f.member)) return false;
+  }
+  for (std::size_t k = 0; k < kMaxControllerStates; ++k) {
+    if (!eq(a.controller_state[k], b.controller_state[k])) return false;
+  }
+  return a.controller_kind == b.controller_kind;
+}
+
+// Checks a history against every sample appended to it, by brute force.
+void expect_true_to(const RunHistory& h, const std::vector<Sample>& all) {
+  const SampleView kept = h.samples();
+  ASSERT_LE(h.size(), h.capacity());
+  ASSERT_EQ(kept.size(), h.size());
+  // Memory: the capacity and a fifth, and two blocks, however long the run.
+  ASSERT_LE(h.held_samples(), h.capacity() + h.capacity() / 5 + 2 * RunHistory::kBlock);
+  // The whole part is the latest samples exactly; once thinning began, as many as the whole
+  // part holds less a tenth of the capacity.
+  const SampleView whole = h.whole_samples();
+  ASSERT_LE(whole.size(), h.whole_capacity());
+  if (h.thinned()) {
+    ASSERT_GE(whole.size(), h.whole_capacity() - h.capacity() / 10);
+  } else {
+    ASSERT_EQ(whole.size(), all.size());
+  }
+  ASSERT_LE(h.size() - whole.size(), h.capacity() / 5);
+  const std::size_t offset = all.size() - whole.size();
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    ASSERT_TRUE(same(whole[k], all[offset + k])) << "whole sample " << k;
+    ASSERT_EQ(&whole[k], &kept[h.size() - whole.size() + k]);
+  }
+  // Every kept sample is one appended, as it was made (sample i has t = i / 100 s), in
+  // strictly increasing time, the first one among them.
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const auto i = static_cast<std::size_t>(std::lround(kept[k].t_s * 100.0));
+    ASSERT_LT(i, all.size());
+    ASSERT_TRUE(same(kept[k], all[i])) << "kept sample " << k;
+    if (k > 0) {
+      ASSERT_LT(kept[k - 1].t_s, kept[k].t_s) << "kept sample " << k;
+    }
+  }
+  if (!all.empty()) {
+    ASSERT_EQ(kept.front().t_s, all.front().t_s);
+  }
+  // Every quantity's least and greatest over the whole run.
+  expect_same_ranges(ranges(all), ranges(kept));
+  // lower_index as a scan finds it, at kept times and between them.
+  for (std::size_t k = 0; k < kept.size(); k += 1 + kept.size() / 50) {
+    for (const double t : {kept[k].t_s, kept[k].t_s + 0.005}) {
+      std::size_t scan = 0;
+      while (scan < kept.size() && kept[scan].t_s < t) ++scan;
+      ASSERT_EQ(h.lower_index(t), scan) << "t = " << t;
+    }
+  }
+}
+
+TEST(RunHistory, ManyThinningPassesKeepEveryExtremeTheOrderAndTheLatestSamplesExactly) {
+  // Twenty capacities of samples that keep the most a block can, in frames of every size from
+  // one sample to several blocks: the whole part fills about two hundred times, and the
+  // thinned part passes its share and is thinned again several times. Spikes early on must
+  // survive all of it.
+  RunHistory h(RunHistory::kMinCapacity);
+  std::vector<Sample> all;
+  std::uint64_t generation = h.generation();
+  long generations = 0, thinned_again = 0;
+  std::size_t thinned_part = 0;
+  const long total = 20 * static_cast<long>(h.capacity());
+  for (long i = 0, frame = 0; i < total; ++frame) {
+    const SampleView before = h.samples();
+    const std::vector<Sample> was(before.begin(), before.end());
+    const long n = std::min<long>(total - i, frame % 7 == 0 ? 1 : 1 + (frame * 389) % 1900);
+    std::vector<Sample> samples;
+    for (long k = 0; k < n; ++k, ++i) {
+      Sample s = noisy(i);
+      // Out of the noise's [0, 1), each in a quantity of its own; some at the ends of
+      // 512-sample stretches, where blocks of any power-of-two size begin and end.
+      if (i == 3) s.voltage_V = 12.5;
+      if (i == 511) s.theta_deg = -4.0;
+      if (i == 512) s.omega_deg_s = 9.0;
+      if (i == 1023) s.stress_MPa = 5.0;
+      if (i == 2047) s.martensite = 2.0;
+      if (i == 4095) s.command_V = -2.0;
+      if (i == 5000) s.controller_state[2] = -7.0;
+      if (i == 10239) s.energy_J = 3.0;
+      if (i == 30001) s.temperature_C = -3.0;
+      samples.push_back(s);
+    }
+    all.insert(all.end(), samples.begin(), samples.end());
+    h.append(samples);
+    SCOPED_TRACE("after " + std::to_string(all.size()) + " samples");
+    expect_true_to(h, all);
+    if (HasFatalFailure()) return;
+    // The thinned part shrinks only when thinned again.
+    if (h.size() - h.whole_samples().size() < thinned_part) ++thinned_again;
+    thinned_part = h.size() - h.whole_samples().size();
+    if (h.generation() == generation) {
+      // An append that keeps the generation keeps every index: what a plot cached holds.
+      ASSERT_GE(h.size(), was.size());
+      for (std::size_t k = 0; k < was.size(); ++k) ASSERT_TRUE(same(h.samples()[k], was[k]));
+    } else {
+      generation = h.generation();
+      ++generations;
+    }
+  }
+  EXPECT_TRUE(h.thinned());
+  EXPECT_GE(thinned_again, 3);
+  // The indices change about once a tenth of the capacity, not at every frame.
+  EXPECT_LE(generations, total / static_cast<long>(h.capacity() / 10 - RunHistory::kBlock) + 1);
+  EXPECT_GE(generations, total / static_cast<long>(h.capacity()));
+}
+
+TEST(RunHistory, OneSampleAtATimeTheWholePartFillsExactlyThenThins) {
+  RunHistory h(RunHistory::kMinCapacity);
+  std::vector<Sample> all;
+  for (long i = 0; i < 3 * static_cast<long>(h.capacity()); ++i) {
+    all.push_back(noisy(i));
+    h.append(std::span(&all.back(), 1));
+    // Up to the whole part's capacity every sample is kept whole; one more starts thinning.
+    ASSERT_EQ(h.thinned(), all.size() > h.whole_capacity()) << all.size();
+    if (all.size() % 97 == 0 || all.size() == h.whole_capacity() + 1) {
+      SCOPED_TRACE("after " + std::to_string(all.size()) + " samples");
+      expect_true_to(h, all);
+      if (HasFatalFailure()) return;
+    }
+  }
+}
+
+TEST(RunHistory, ACopyMidThinningGoesOnAsTheOriginalWould) {
+  // Copied and moved at every stage of the thinning out of sight, a history goes on to keep
+  // the same samples as one never copied.
+  RunHistory h(RunHistory::kMinCapacity);
+  std::vector<Sample> all;
+  for (long i = 0; i < 8 * static_cast<long>(h.capacity()); i += 300) {
+    std::vector<Sample> frame;
+    for (long k = i; k < i + 300; ++k) frame.push_back(noisy(k));
+    all.insert(all.end(), frame.begin(), frame.end());
+    RunHistory copy(h);
+    copy.append(frame);
+    h.append(frame);
+    ASSERT_EQ(copy.size(), h.size());
+    for (std::size_t k = 0; k < h.size(); ++k) ASSERT_TRUE(same(copy.samples()[k], h.samples()[k]));
+    RunHistory moved(std::move(copy));
+    EXPECT_TRUE(copy.empty());
+    h = std::move(moved);
+  }
+  expect_true_to(h, all);
 }
 
 }  // namespace

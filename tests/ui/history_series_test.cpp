@@ -36,7 +36,8 @@ struct Extent {
 };
 
 // The least and greatest time and θ of samples [b, e), NaN θ left out.
-Extent extent_of(const std::vector<Sample>& s, std::size_t b, std::size_t e) {
+template <class Samples>
+Extent extent_of(const Samples& s, std::size_t b, std::size_t e) {
   Extent r;
   for (std::size_t i = b; i < e; ++i) {
     if (!std::isfinite(s[i].theta_deg)) continue;

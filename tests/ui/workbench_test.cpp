@@ -372,7 +372,7 @@ class WorkbenchTest : public QObject {
     std::vector<Sample> all;
     sim.advance_to(end_s, all);
     QCOMPARE(h.latest().t_s, all.back().t_s);
-    auto extremes = [](std::span<const Sample> v, double Sample::*m) {
+    auto extremes = [](const auto& v, double Sample::*m) {
       auto [lo, hi] = std::minmax_element(
           v.begin(), v.end(), [m](const Sample& a, const Sample& b) { return a.*m < b.*m; });
       return std::pair{(*lo).*m, (*hi).*m};

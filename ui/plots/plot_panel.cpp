@@ -33,7 +33,7 @@ constexpr std::size_t kFigureBuckets = 1000;
 // Sets n zones of the pool to the time intervals where pred holds, hiding the rest.
 template <typename Pred>
 void mark_intervals(std::vector<QwtPlotZoneItem*>& pool, QwtPlot* plot, QColor color,
-                    const std::vector<Sample>& s, std::size_t i0, std::size_t i1, Pred pred) {
+                    const SampleView& s, std::size_t i0, std::size_t i1, Pred pred) {
   std::size_t used = 0;
   std::size_t i = i0;
   while (i < i1) {

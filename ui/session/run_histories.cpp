@@ -89,7 +89,7 @@ std::vector<ComparedRun> RunHistories::runs(const Scenario& s,
   const double from = whole_only ? whole_from_s(s) : -std::numeric_limits<double>::infinity();
   auto chosen = [&](const RunHistory& h) {
     std::vector<Sample> out;
-    for (const Sample& x : whole_only ? h.whole_samples() : std::span(h.samples())) {
+    for (const Sample& x : whole_only ? h.whole_samples() : h.samples()) {
       if (x.t_s < from) continue;
       if (!range || (x.t_s >= range->first && x.t_s <= range->second)) out.push_back(x);
     }

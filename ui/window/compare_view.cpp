@@ -55,7 +55,9 @@ void CompareView::update_metrics() {
   auto metrics_of = [from, whole_from](const RunHistory& h) -> std::optional<RunMetrics> {
     try {
       // Over whole samples only: the thinned older part is no uniform grid to integrate on.
-      return compute_metrics(h.whole_samples(), std::max(from, whole_from));
+      MetricsAccumulator metrics(std::max(from, whole_from));
+      for (const Sample& x : h.whole_samples()) metrics.add(x);
+      return metrics.result();
     } catch (const std::invalid_argument&) {  // no sample in the window yet
       return std::nullopt;
     }

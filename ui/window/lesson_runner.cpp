@@ -95,11 +95,11 @@ void LessonRunner::check() {
   if (st.expect.empty()) return;
   const RunHistory& h = history_();
   const auto [from, to] = step_span(*lesson_, step_);
-  const auto& all = h.samples();
+  const SampleView all = h.samples();
   std::size_t first = h.empty() ? 0 : h.lower_index(from - 1e-9);
   std::size_t last = first;
   while (last < all.size() && all[last].t_s <= to + 1e-9) ++last;
-  const std::span<const Sample> samples(all.data() + first, last - first);
+  const std::vector<Sample> samples = all.copy(first, last);
   outcomes_.clear();
   for (const Expectation& e : st.expect) outcomes_.push_back(e.evaluate(samples));
   panel_->show_checks(outcomes_);

@@ -94,7 +94,7 @@ QString RunExport::run_figure(const QString& path, FigureOptions options, const 
     }
     write_comparison_figure(samples, names, colours, settings, path, options);
   } else {
-    write_figure(runs_.own().samples(), drawn, path, options);
+    write_figure(runs_.own().samples().copy(), drawn, path, options);
   }
   return "Exported the figure of the whole run to " + path;
 }
