@@ -44,9 +44,11 @@ add_executable(smarm_core_tests
   core/lesson_safety_test.cpp
   core/lesson_property_test.cpp
   core/controller_registry_test.cpp
+  core/control_law_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
+  core/model_equations_test.cpp
   core/paper_captions_test.cpp
   core/paper_figures_test.cpp
   core/parameters_test.cpp
@@ -54,10 +56,12 @@ add_executable(smarm_core_tests
   core/pid_controller_test.cpp
   core/sliding_mode_controller_test.cpp
   core/plant_test.cpp
+  core/plant_quantities_test.cpp
   core/property_test.cpp
   core/quantile_table_test.cpp
   core/scenario_document_test.cpp
   core/run_history_test.cpp
+  core/sampled_phase_memory_test.cpp
   core/scenario_test.cpp
   core/session_file_test.cpp
   core/scenario_fields_test.cpp
@@ -229,6 +233,7 @@ if(SMARM_BUILD_GUI)
   smarm_window_suite(recording smarm_ui_recording_tests ui/recording_test.cpp
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
+  smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot

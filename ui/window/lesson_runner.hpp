@@ -65,6 +65,8 @@ class LessonRunner : public QObject {
   void pin_requested();
   /// Back to before a step that pinned: its overlay goes.
   void unpin_requested();
+  /// The step opens a window: "model" (Help ▸ Model).
+  void open_requested(const std::string& window);
   /// The step's settings were refused: nothing of it was carried out.
   void refused(const QString& message);
 
