@@ -6,13 +6,13 @@
 
 namespace smarm::test {
 
-TestWindow::TestWindow(const Scenario& scenario, test::Opening opening)
+TestWindow::TestWindow(const Scenario& scenario, Opening opening)
     : MainWindow(scenario, opening.running) {
   if (opening.size) resize(*opening.size);
   if (opening.shown) show();
 }
 
-TestWindow::TestWindow(std::string_view preset, test::Opening opening)
+TestWindow::TestWindow(std::string_view preset, Opening opening)
     : TestWindow(smarm::load_preset(preset), opening) {}
 
 bool TestWindow::exposed() { return QTest::qWaitForWindowExposed(this); }

@@ -36,8 +36,8 @@ struct Opening {
 /// the waits below return false when the time runs out, for QVERIFY to report.
 class TestWindow : public ui::MainWindow {
  public:
-  explicit TestWindow(const Scenario& scenario, test::Opening opening = {});
-  explicit TestWindow(std::string_view preset, test::Opening opening = {});
+  explicit TestWindow(const Scenario& scenario, Opening opening = {});
+  explicit TestWindow(std::string_view preset, Opening opening = {});
 
   /// Waits (up to 5 s) until the window is on screen: grabbing its pixels, typing into it or
   /// measuring its layout needs it.
