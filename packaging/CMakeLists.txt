@@ -80,7 +80,9 @@ paper Adaptive Control of Robotic arm with Hysteretic Joint.
 
 smarm-workbench shows it live: a 3D view of the arm, plots of angle, voltage,
 temperature and martensite fraction, and controls applied while it runs.
-smarm runs it headless for scripts, sweeps, CSV logs and the paper's figures.")
+smarm runs it headless for scripts, sweeps, CSV logs and the paper's figures.
+
+The solver is SUNDIALS' CVODE, ${SMARM_CVODE_BUILD}.")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://smarm-workbench.github.io/")

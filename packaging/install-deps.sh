@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config clang-format
+  build-essential dpkg-dev cmake ninja-build pkg-config clang-format
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libmd4c-html0-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
@@ -24,12 +24,17 @@ done
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Debian's SUNDIALS source, for the optimised CVODE the build makes of it (cmake/Cvode.cmake).
+# Without it the build links Debian's own library, slower but the same numbers' code.
+if ! bash "$(dirname "${BASH_SOURCE[0]}")/fetch-cvode-source.sh"; then
+  echo "install-deps: warning: no SUNDIALS source; the build will link Debian's libsundials" >&2
+fi

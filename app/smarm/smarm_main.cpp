@@ -20,6 +20,7 @@
 #include "core/base/file_io.hpp"
 #include "core/base/text.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/solve/cvode_integrator.hpp"
 #include "core/solve/ode_system.hpp"
 #include "smarm_version.hpp"
 
@@ -53,7 +54,8 @@ int main(int argc, char** argv) {
   using namespace smarm::cli;
   clean_up_on_signals();
   CLI::App app{"smarm: simulate the SMA-actuated arm and its adaptive controller, headless"};
-  app.set_version_flag("--version", std::string("smarm ") + smarm::kVersionString);
+  app.set_version_flag("--version", std::string("smarm ") + smarm::kVersionString + "\n" +
+                                        smarm::numerics_description());
   app.require_subcommand(1);
   app.footer(kFooter);
 

@@ -14,11 +14,18 @@
 #include "core/base/file_io.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/solve/cvode_integrator.hpp"
 #include "smarm_version.hpp"
 #include "ui/media/video_encoder.hpp"
 #include "ui/window/main_window.hpp"
 
 namespace {
+
+// --version: the release, and the numerical libraries linked (which CVODE: cmake/Cvode.cmake).
+QString version_text() {
+  return QString::fromUtf8(smarm::kVersionString) + "\n" +
+         QString::fromStdString(smarm::numerics_description());
+}
 
 // The command line, shared by the text-only path (--help, --version) and the window.
 struct Options {
@@ -210,7 +217,7 @@ int main(int argc, char** argv) {
     // Help and version need no display.
     QCoreApplication core(argc, argv);
     QCoreApplication::setApplicationName("smarm-workbench");
-    QCoreApplication::setApplicationVersion(smarm::kVersionString);
+    QCoreApplication::setApplicationVersion(version_text());
     QCommandLineParser cli;
     opts.add_to(cli);
     cli.process(core);
@@ -229,7 +236,7 @@ int main(int argc, char** argv) {
   Q_INIT_RESOURCE(resources);  // the icon, compiled into the static ui library
   QApplication::setApplicationName("smarm-workbench");
   QApplication::setOrganizationName("SMArm");
-  QApplication::setApplicationVersion(smarm::kVersionString);
+  QApplication::setApplicationVersion(version_text());
   QApplication::setWindowIcon(QIcon(":/icons/smarm.svg"));
 
   QCommandLineParser cli;

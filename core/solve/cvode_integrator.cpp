@@ -311,6 +311,10 @@ void CvodeIntegrator::Callbacks::error(int code, const char* /*module*/, const c
 }
 
 std::string sundials_version() { return SUNDIALS_VERSION; }
+std::string cvode_build() { return SMARM_CVODE_BUILD; }
+std::string numerics_description() {
+  return "CVODE " + sundials_version() + " (" + cvode_build() + "), Eigen " + eigen_version();
+}
 
 std::string eigen_version() {
   return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +

@@ -15,6 +15,12 @@ namespace smarm {
 /// The versions of the numerical libraries this build links: SUNDIALS (CVODE) and Eigen (the
 /// Newton matrix's LU), "6.4.1" and "3.4.0" (the About box and --version name them).
 std::string sundials_version();
+/// Which CVODE is linked and how it was built, one line (cmake/Cvode.cmake): "bundled: CVODE
+/// of Debian's sundials 6.4.1+dfsg1-3 source, static, built with GNU 12.2.0 -O3 -DNDEBUG" or
+/// "system: Debian's libsundials-dev 6.4.1, shared".
+std::string cvode_build();
+/// The numerical libraries in one line, for --version: "CVODE 6.4.1 (bundled: …), Eigen 3.4.0".
+std::string numerics_description();
 std::string eigen_version();
 
 struct IntegratorSettings {

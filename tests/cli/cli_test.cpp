@@ -195,6 +195,25 @@ TEST_F(CliTest, TextSummaryAndListings) {
   EXPECT_NE(smarm("--help").out.find("Examples"), std::string::npos);
 }
 
+// --version names the CVODE linked (docs/performance.md, "CVODE"), and says the truth: a
+// bundled one is in the binary, so the dynamic loader finds no libsundials in it; Debian's
+// is a shared library it loads.
+TEST_F(CliTest, VersionSaysWhichCvodeIsLinked) {
+  const Result v = smarm("--version");
+  ASSERT_EQ(v.status, 0);
+  const auto line = v.out.find("\nCVODE 6.4.");
+  ASSERT_NE(line, std::string::npos) << v.out;
+  const bool bundled =
+      v.out.find("(bundled: CVODE of Debian's sundials 6.4.", line) != std::string::npos;
+  const bool system =
+      v.out.find("(system: Debian's libsundials-dev 6.4.", line) != std::string::npos;
+  ASSERT_NE(bundled, system) << v.out;
+  EXPECT_NE(v.out.find("Eigen 3.4", line), std::string::npos) << v.out;
+  const Result ldd = run_smarm_with_prefix("ldd ", "", dir_);
+  ASSERT_EQ(ldd.status, 0) << ldd.err;
+  EXPECT_EQ(ldd.out.find("libsundials_cvode") != std::string::npos, system) << ldd.out;
+}
+
 TEST_F(CliTest, ScenarioFileRuns) {
   write(
       "s.json",

@@ -27,6 +27,16 @@ is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a 
 check_programs() {
   local bin="$1"
   "$bin/smarm" --version | grep -q '^smarm [0-9]' || fail "smarm --version"
+  # Which CVODE it holds, and a package that depends on Debian's only where it links it.
+  local cvode
+  cvode="$("$bin/smarm" --version | grep '^CVODE 6\.4')" || fail "smarm --version names no CVODE"
+  if [[ "$cvode" == *"(bundled:"* ]]; then
+    ! dpkg-deb -f "$deb" Depends | grep -q libsundials ||
+      fail "CVODE is bundled, yet the package depends on libsundials"
+  else
+    dpkg-deb -f "$deb" Depends | grep -q libsundials-cvode ||
+      fail "CVODE is Debian's, yet the package does not depend on it"
+  fi
   "$bin/smarm" presets | grep -q paper-tracking || fail "smarm presets"
   "$bin/smarm" run --preset step --json > "$work/run.json" || fail "smarm run --preset step"
   grep -q '"rms_error_deg"' "$work/run.json" || fail "smarm run printed no summary"

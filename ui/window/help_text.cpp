@@ -33,7 +33,7 @@ QString about_text() {
              "<li>Qt %2 (LGPL-3.0), the Qt Company and contributors</li>"
              "<li>Qwt %3 (Qwt License 1.0: LGPL-2.1 with exceptions), Uwe Rathmann</li>"
              "<li>OpenSceneGraph %4 (OpenSceneGraph Public License: LGPL-2.1 with exceptions)</li>"
-             "<li>SUNDIALS %5, CVODE (BSD-3-Clause), Lawrence Livermore National Security</li>"
+             "<li>SUNDIALS %5, CVODE (BSD-3-Clause), Lawrence Livermore National Security; %8</li>"
              "<li>Eigen %7 (MPL-2.0), for the solver's Newton matrix (its LU)</li>"
              "<li>nlohmann/json %6 (MIT), Niels Lohmann</li>"
              "<li>CLI11 (BSD-3-Clause), in the command-line tool smarm</li></ul>")
@@ -44,7 +44,8 @@ QString about_text() {
                .arg(NLOHMANN_JSON_VERSION_MAJOR)
                .arg(NLOHMANN_JSON_VERSION_MINOR)
                .arg(NLOHMANN_JSON_VERSION_PATCH),
-           QString::fromStdString(smarm::eigen_version()));
+           QString::fromStdString(smarm::eigen_version()),
+           QString::fromStdString(smarm::cvode_build()).toHtmlEscaped());
 }
 
 QString quick_start_text() {
