@@ -124,7 +124,8 @@ set_tests_properties(cluster.sbatch_script PROPERTIES LABELS cluster TIMEOUT 120
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
-  add_executable(smarm_plots_tests ui/history_series_test.cpp ui/pop_out_geometry_test.cpp)
+  add_executable(smarm_plots_tests ui/history_series_test.cpp ui/pop_out_geometry_test.cpp
+                                   ui/tick_fit_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
   smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 
@@ -221,6 +222,8 @@ if(SMARM_BUILD_GUI)
                      SLOW everyBuiltInLessonRunsToItsEnd)
   smarm_window_suite(controls_input smarm_ui_input_tests ui/controls_input_test.cpp)
   smarm_window_suite(presentation smarm_ui_presentation_tests ui/presentation_test.cpp)
+  # Text and line size at 1280×720: the layout reflows, every text scales, nothing covers.
+  smarm_window_suite(text_size smarm_ui_text_size_tests ui/text_size_test.cpp)
   # Each built-in lesson walked in the window, its claims checked at each step (12 s).
   smarm_window_suite(lessons smarm_ui_lesson_tests ui/lesson_window_test.cpp
                      SLOW everyBuiltInClaimHoldsInTheWindow)

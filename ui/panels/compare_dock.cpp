@@ -1,6 +1,7 @@
 #include "ui/panels/compare_dock.hpp"
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -326,6 +327,16 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
       item->setFont(f);
     }
   }
+  fit_table();
+}
+
+void CompareDock::changeEvent(QEvent* e) {
+  QWidget::changeEvent(e);
+  if (e->type() == QEvent::FontChange) fit_table();  // a text size of its own: back to 100 % too
+}
+
+void CompareDock::fit_table() {
+  const int columns = table_->columnCount();
   // The table as tall as its rows (the tab scrolls, not the table) and as wide as its columns
   // (the window widens the dock to it).
   int h = table_->horizontalHeader()->height() + 2 * table_->frameWidth();

@@ -66,8 +66,13 @@ class CompareDock : public QWidget {
   void metrics_from_changed(double t_s);
   void refused(const QString& message);
 
+ protected:
+  void changeEvent(QEvent* e) override;
+
  private:
   void rebuild(const std::vector<ControllerSettings>& all);
+  /// The table as tall as its rows and as wide as its columns, at the font it has now.
+  void fit_table();
   std::vector<ControllerSettings> others_without(std::size_t index) const;
   std::vector<int> colours_without(std::size_t index) const;
   /// The colours with one more, for a controller added.

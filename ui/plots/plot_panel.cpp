@@ -9,17 +9,20 @@
 #include <qwt_text.h>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
 #include "core/base/units.hpp"
 #include "core/model/transformation_temperatures.hpp"
+#include "ui/plots/change_line.hpp"
 #include "ui/plots/plot_magnifier.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/plot_zoomer.hpp"
 #include "ui/plots/pop_out_window.hpp"
 #include "ui/plots/run_overlay.hpp"
+#include "ui/plots/tick_fit.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -57,6 +60,7 @@ PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
   xy_ = new XYPlot(history_);
   connect(xy_, &XYPlot::mode_chosen, this, &PlotPanel::set_xy_mode);
   connect(xy_, &XYPlot::whole_run_chosen, this, &PlotPanel::set_xy_whole_run);
+  xy_->plot()->canvas()->installEventFilter(this);  // its numbers fit its size
   set_scenario(scenario_);
 }
 
@@ -87,6 +91,8 @@ void PlotPanel::build_time_plots() {
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
   band_label_ = new QLabel(this);
   band_label_->setStyleSheet("color: #555; font-size: 8pt;");
+  band_label_->setMinimumWidth(40);  // cut to its width at large text, not the other way
+  band_label_->installEventFilter(this);
   layout->addWidget(band_label_);
   align_axes();
 }
@@ -154,14 +160,27 @@ void PlotPanel::add_mouse(std::size_t i, const PlotSpec& spec) {
   new PlotMagnifier(plot->canvas(), [this, plot] { inspect(plot); });
 }
 
-void PlotPanel::align_axes() {
+bool PlotPanel::align_axes() {
+  // The widest numbers of any time plot set the left axis of all, so that their canvases line
+  // up; measured without the minimum set before (extent() includes it), so that the axes
+  // follow their numbers and a smaller text gets its narrower axes back.
+  std::vector<double> before;
+  for (QwtPlot* p : plots_) {
+    QwtAbstractScaleDraw* draw = p->axisWidget(QwtPlot::yLeft)->scaleDraw();
+    before.push_back(draw->minimumExtent());
+    draw->setMinimumExtent(0.0);
+  }
   int extent = 0;
   for (QwtPlot* p : plots_) {
     QwtScaleWidget* w = p->axisWidget(QwtPlot::yLeft);
     extent = std::max(extent, static_cast<int>(w->scaleDraw()->extent(w->font())));
   }
-  for (QwtPlot* p : plots_)
-    p->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
+  bool changed = false;
+  for (std::size_t i = 0; i < plots_.size(); ++i) {
+    plots_[i]->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
+    changed = changed || before[i] != extent + 4.0;
+  }
+  return changed;
 }
 
 void PlotPanel::set_enlarged(std::optional<std::size_t> index) {
@@ -180,6 +199,9 @@ void PlotPanel::arrange_time_plots() {
     if (!away) plots_[i]->setVisible(!enlarged_ || *enlarged_ == i);
     const bool titled = away || (enlarged_ ? *enlarged_ == i : i + 1 == plots_.size());
     set_axis_title(plots_[i], QwtPlot::xBottom, titled ? "time (s)" : QString(), text_scale_);
+    // At large text the plots share the time numbers under the lowest one: the room of the
+    // others' goes to their curves.
+    plots_[i]->enableAxis(QwtPlot::xBottom, titled || text_scale_ <= 1.0);
   }
 }
 
@@ -221,6 +243,21 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
   if (e->type() == QEvent::Resize) {
     for (std::size_t i = 0; i < plots_.size(); ++i)
       if (watched == plots_[i]->axisWidget(QwtPlot::yLeft)) fit_axis_title(i);
+    if (watched == band_label_) show_band_text();
+    const bool canvas = (xy_ && watched == xy_->plot()->canvas()) ||
+                        std::any_of(plots_.begin(), plots_.end(),
+                                    [watched](const QwtPlot* p) { return watched == p->canvas(); });
+    if (canvas && !refit_pending_) {
+      // A plot's numbers and its limit lines' room follow its canvas's size: once the layout
+      // has settled (a replot inside it would lay it out again).
+      refit_pending_ = true;
+      QTimer::singleShot(0, this, [this] {
+        refit_pending_ = false;
+        apply_y_ranges(last_T_top_);
+        fit_tick_counts(xy_->plot());
+        for (QwtPlot* p : every_plot()) p->replot();
+      });
+    }
     return false;
   }
   if (e->type() == QEvent::MouseButtonDblClick &&
@@ -375,7 +412,9 @@ void PlotPanel::set_text_scale(double scale) {
   f.setPointSizeF(kNotePt * text_scale_);
   band_label_->setFont(f);
   band_label_->setStyleSheet("color: #555;");
+  show_band_text();
   for (std::size_t i = 0; i < plots_.size(); ++i) fit_axis_title(i);
+  arrange_time_plots();
   align_axes();
   refresh();
 }
@@ -390,18 +429,10 @@ void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
   markers_ = markers;
   for (std::size_t p = 0; p < plots_.size(); ++p) {
     for (const ChangeMarker& c : markers_) {
-      auto* m = new QwtPlotMarker;
-      m->setLineStyle(QwtPlotMarker::VLine);
-      m->setLinePen(QPen(QColor(90, 60, 140, 200), 1.2 * text_scale_, Qt::DashLine));
-      m->setXValue(c.t_s);
-      m->setZ(40);
-      if (p == 0) {  // the label once, on the angle plot, reading upwards beside the line
-        QwtText text = note_text(QString::fromStdString(c.label), QColor(90, 60, 140));
-        text.setBackgroundBrush(QColor(255, 255, 255, 200));
-        m->setLabel(text);
-        m->setLabelOrientation(Qt::Vertical);
-        m->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
-      }
+      // The label once, on the angle plot, reading upwards beside the line.
+      auto* m = new ChangeLine(c.t_s, 1.2 * text_scale_,
+                               p == 0 ? QString::fromStdString(c.label) : QString(),
+                               kNotePt * text_scale_);
       m->attach(plots_[p]);
       marker_lines_.push_back(m);
     }
@@ -477,6 +508,13 @@ void PlotPanel::refresh() {
   update_cursor_lines();
   update_xy(T_top);
   for (QwtPlot* plot : every_plot()) plot->replot();
+  // The numbers of the new scales may want wider (or allow narrower) axes.
+  if (align_axes()) {
+    for (QwtPlot* plot : plots_) {
+      plot->updateLayout();
+      plot->replot();
+    }
+  }
 }
 
 // The time range to show, s: where a zoom or pan left it while paused; else the window
@@ -531,24 +569,71 @@ double PlotPanel::temperature_top() const {
   return T_top;
 }
 
+// As many numbers on each axis of `plot` as have room at this text size: a short or narrow
+// plot at large text gets fewer, never overlapping ones.
+void PlotPanel::fit_tick_counts(QwtPlot* plot) {
+  const QFontMetrics y_font(plot->axisFont(QwtPlot::yLeft));
+  plot->setAxisMaxMajor(
+      QwtPlot::yLeft,
+      fitted_max_major(plot->canvas()->height(), tick_room(y_font.height(), y_font.height())));
+  const QFontMetrics x_font(plot->axisFont(QwtPlot::xBottom));
+  const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
+  const double widest = std::max(std::abs(x.minValue()), std::abs(x.maxValue()));
+  const QString longest = QString::number(widest, 'f', widest < 10.0 ? 1 : 0);
+  plot->setAxisMaxMajor(
+      QwtPlot::xBottom,
+      fitted_max_major(plot->canvas()->width(),
+                       tick_room(x_font.horizontalAdvance(longest + "0"), x_font.height())));
+}
+
 void PlotPanel::apply_y_ranges(double T_top) {
+  last_T_top_ = T_top;
   const auto& specs = time_plot_specs();
   const ActuatorSettings& g = scenario_.actuator;
   for (std::size_t i = 0; i < specs.size(); ++i) {
+    QwtPlot* plot = plots_[i];
+    const QFontMetrics y_font(plot->axisFont(QwtPlot::yLeft));
+    const double height_px = plot->canvas()->height();
+    const double y_room = tick_room(y_font.height(), y_font.height());
+    fit_tick_counts(plot);
+    auto fixed = [&](double lo, double hi) {
+      plot->setAxisScale(QwtPlot::yLeft, lo, hi,
+                         fitted_step(hi - lo, specs[i].y_step, height_px, y_room));
+    };
     switch (specs[i].y_range) {
       case YRange::fixed:
+        fixed(specs[i].y_min, specs[i].y_max);
         break;
       case YRange::stops:
-        plots_[i]->setAxisScale(QwtPlot::yLeft, scenario_.plant.theta_min_rad * kDeg - 5.0,
-                                scenario_.plant.theta_max_rad * kDeg + 5.0, specs[i].y_step);
+        fixed(scenario_.plant.theta_min_rad * kDeg - 5.0,
+              scenario_.plant.theta_max_rad * kDeg + 5.0);
         break;
       case YRange::voltage_limits: {
-        const double margin = 0.05 * (g.v_max_V - g.v_min_V);
-        plots_[i]->setAxisScale(QwtPlot::yLeft, g.v_min_V - margin, g.v_max_V + margin);
+        // V_max's label above its line and V_min's under it, inside the canvas; on a plot too
+        // short for that (large text), both inside the limits.
+        Decorations& d = decorations_[i];
+        const double label_px =
+            (d.v_max_line ? d.v_max_line->label().textSize().height() + d.v_max_line->spacing()
+                          : 0.0) +
+            6.0;
+        const bool outside = 4.0 * label_px <= height_px;
+        const double range = g.v_max_V - g.v_min_V;
+        const double margin =
+            outside ? std::max(0.05 * range, label_px * range / (height_px - 2.0 * label_px))
+                    : 0.05 * range;
+        if (d.v_max_line && d.v_min_line) {
+          d.v_max_line->setLabelAlignment(Qt::AlignLeft |
+                                          (outside ? Qt::AlignTop : Qt::AlignBottom));
+          d.v_min_line->setLabelAlignment(Qt::AlignLeft |
+                                          (outside ? Qt::AlignBottom : Qt::AlignTop));
+        }
+        plot->setAxisScale(
+            QwtPlot::yLeft, g.v_min_V - margin, g.v_max_V + margin,
+            fitted_step(range + 2.0 * margin, nice_step(range / 5.0), height_px, y_room));
         break;
       }
       case YRange::temperature:
-        plots_[i]->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
+        plot->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
         break;
     }
   }
@@ -583,9 +668,22 @@ void PlotPanel::mark_transformation() {
                 .arg(safety_.max_temperature_C, 0, 'f', 0)
                 .arg(safety_.max_stress_MPa, 0, 'f', 0)
           : QString(" No time zones while comparing: each would be one run's.");
-  band_label_->setText(bands + zones);
-  band_label_->setWordWrap(true);
+  band_text_ = bands + zones;
+  show_band_text();
   xy_->mark_transformation(at);
+}
+
+// The caption under the plots: whole, wrapped, at 100 %; at larger text one line cut with "…"
+// and whole in its tooltip, so that its lines do not take the plots' height.
+void PlotPanel::show_band_text() {
+  const bool large = text_scale_ > 1.0;
+  band_label_->setWordWrap(!large);
+  band_label_->setToolTip(large ? band_text_ : QString());
+  const QString shown =
+      large ? band_label_->fontMetrics().elidedText(band_text_, Qt::ElideRight,
+                                                    std::max(40, band_label_->width() - 4))
+            : band_text_;
+  if (band_label_->text() != shown) band_label_->setText(shown);
 }
 
 // Time spans with the command saturated, the wire too hot or too stressed; none while
@@ -626,6 +724,7 @@ void PlotPanel::update_xy(double T_top) {
   for (const auto& c : compared_) others.push_back(c->xy_bounds());
   const ActuatorSettings& g = scenario_.actuator;
   xy_->fit_axes(others, {g.v_min_V, g.v_max_V}, T_top);
+  fit_tick_counts(xy_->plot());
   const auto& s = history_->samples();
   if (s.empty()) {
     xy_->mark_present(nullptr);

@@ -146,14 +146,17 @@ class PlotPanel : public QWidget {
   std::pair<double, double> time_window() const;
   void decimate(std::size_t i0, std::size_t i1, double t0_s, double t1_s);
   double temperature_top() const;
+  void fit_tick_counts(QwtPlot* plot);
   void apply_y_ranges(double T_top);
   void mark_transformation();
+  void show_band_text();
   void update_zones(std::size_t i0, std::size_t i1);
   void update_cursor_lines();
   void update_xy(double T_top);
   // Compare mode's look of the panel's own run:
   void restyle_own_run(const QString& primary_label, const std::optional<QColor>& primary);
-  void align_axes();
+  /// True when the axes' width changed.
+  bool align_axes();
   void arrange_time_plots();
   void fit_axis_title(std::size_t i);
   void inspect(QwtPlot* source);
@@ -187,11 +190,14 @@ class PlotPanel : public QWidget {
   std::vector<QwtPlotZoomer*> zoomers_;
   XYPlot* xy_ = nullptr;  ///< Placed by the window, apart from the time plots.
   QLabel* band_label_ = nullptr;
+  QString band_text_;  ///< The caption's whole text.
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
   std::vector<QwtPlotMarker*> marker_lines_;
   double text_scale_ = 1.0;
+  double last_T_top_ = 200.0;   ///< The temperature axis's top at the last refresh, °C.
+  bool refit_pending_ = false;  ///< A canvas was resized: the axes fit it once laid out.
   bool figure_resolution_ = false;
   std::optional<std::size_t> enlarged_;
   std::vector<QPointer<QWidget>> pop_outs_;            ///< Per plot (the last: the X–Y plot).

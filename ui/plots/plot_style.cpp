@@ -12,6 +12,7 @@
 
 #include "ui/plots/fixed_scale_draw.hpp"
 #include "ui/plots/segment_curve.hpp"
+#include "ui/plots/tick_fit.hpp"
 
 namespace smarm::ui {
 
@@ -23,6 +24,7 @@ QwtPlot* make_plot(const QString& x_title, const QString& y_title, QWidget* pare
   for (int axis : {QwtPlot::yLeft, QwtPlot::xBottom}) {
     plot->setAxisFont(axis, f);
     plot->setAxisScaleDraw(axis, new FixedScaleDraw);
+    plot->setAxisScaleEngine(axis, new FittedScaleEngine);
   }
   if (!x_title.isEmpty()) set_axis_title(plot, QwtPlot::xBottom, x_title);
   if (!y_title.isEmpty()) set_axis_title(plot, QwtPlot::yLeft, y_title);
@@ -61,6 +63,16 @@ void scale_plot_text(QwtPlot* plot, double text_scale) {
     QFont f = legend->font();
     f.setPointSizeF(kNotePt * text_scale);
     legend->setFont(f);
+  }
+  // The labels of limit lines, transformation marks and change markers ("V_max", "K 10 → 5").
+  for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotMarker)) {
+    auto* marker = static_cast<QwtPlotMarker*>(item);
+    QwtText label = marker->label();
+    if (label.isEmpty()) continue;
+    QFont f = label.font();
+    f.setPointSizeF(kNotePt * text_scale);
+    label.setFont(f);
+    marker->setLabel(label);
   }
 }
 

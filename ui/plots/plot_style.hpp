@@ -31,7 +31,8 @@ QwtPlot* make_plot(const QString& x_title, const QString& y_title, QWidget* pare
 /// Sets an axis title at kTitlePt × text_scale, not bold; empty hides it.
 void set_axis_title(QwtPlot* plot, int axis, const QString& text, double text_scale = 1.0);
 
-/// Sets every text of `plot` to its size at `text_scale`: axis numbers and titles, legends.
+/// Sets every text of `plot` to its size at `text_scale`: axis numbers and titles, legends,
+/// the labels of its lines and marks.
 void scale_plot_text(QwtPlot* plot, double text_scale);
 
 /// Multiplies the width of every curve and marker line on `plot` by `ratio` (so lines grow

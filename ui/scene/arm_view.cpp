@@ -1,6 +1,5 @@
 #include "ui/scene/arm_view.hpp"
 
-#include <QFontMetrics>
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -115,18 +114,6 @@ double ArmView::bar_top() const {
   return std::max(kBarTop_C, std::ceil(state_.bar_top_C / 50.0) * 50.0);
 }
 
-QColor temperature_colour(double T_C, double cold_C, double hot_C) {
-  const double f = std::clamp((T_C - cold_C) / std::max(1.0, hot_C - cold_C), 0.0, 1.0);
-  // Blue → violet → red, at constant-ish lightness so that every step reads.
-  const QColor stops[] = {QColor(40, 100, 235), QColor(150, 70, 200), QColor(230, 35, 35)};
-  const double x = f * 2.0;
-  const int i = std::min(1, static_cast<int>(x));
-  const double w = x - i;
-  auto mix = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * w)); };
-  return {mix(stops[i].red(), stops[i + 1].red()), mix(stops[i].green(), stops[i + 1].green()),
-          mix(stops[i].blue(), stops[i + 1].blue())};
-}
-
 ArmView::ArmView(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 260);
@@ -146,6 +133,7 @@ ArmView::~ArmView() {
 void ArmView::set_plant(const PlantParameters& p) {
   plant_ = p;
   geometry_dirty_ = true;
+  frame_camera();  // the link's length and its end stops decide what must be in view
   update();
 }
 
@@ -161,6 +149,8 @@ void ArmView::set_safety_limits(double max_temperature_C, double max_stress_MPa)
 }
 
 void ArmView::reset_view() {
+  at_home_ = true;
+  frame_camera();
   if (manipulator_) manipulator_->home(0.0);
   update();
 }
@@ -172,18 +162,62 @@ void ArmView::initializeGL() {
                                                    static_cast<int>(height() * dpr));
   viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
   viewer_->getCamera()->setClearColor(osg::Vec4(0.93f, 0.95f, 0.98f, 1.0f));
-  viewer_->getCamera()->setProjectionMatrixAsPerspective(
-      30.0, std::max(1.0, static_cast<double>(width()) / std::max(1, height())), 10.0, 5000.0);
   manipulator_ = new osgGA::TrackballManipulator;
   manipulator_->setAllowThrow(false);
   viewer_->setCameraManipulator(manipulator_, false);
   build_scene();
   viewer_->setSceneData(root_);
-  // A little from the left and above, so the joint's depth reads.
-  manipulator_->setHomePosition(osg::Vec3d(-190, -520, 150), osg::Vec3d(-15, 0, -45),
-                                osg::Vec3d(0, 0, 1));
+  frame_camera();
   manipulator_->home(0.0);
   viewer_->realize();
+}
+
+void ArmView::frame_camera() {
+  if (!viewer_ || width() <= 0 || height() <= 0) return;
+  // A vertical field of 30°, the scene's centre moved to the middle of the area left of the
+  // colour bar's strip (which grows with the text): the frustum's sides are off-centre.
+  const double w = width();
+  const double u = std::clamp((w - kColourBarStripPx * text_scale_) / w, 0.4, 1.0);
+  constexpr double kNear = 10.0;
+  constexpr double kFar = 5000.0;
+  const double top = kNear * std::tan(15.0 * kRadPerDeg);
+  const double half = top * w / height();
+  const osg::Matrixd projection =
+      osg::Matrixd::frustum(-half * u, half * (2.0 - u), -top, top, kNear, kFar);
+  viewer_->getCamera()->setProjectionMatrix(projection);
+  if (!at_home_ || !manipulator_) return;
+  // Home: a little from the left and above, so the joint's depth reads, and far enough that
+  // every place the link can be (between its end stops), the base and the wheel are in that
+  // area, with a margin.
+  const osg::Vec3d centre(-15, 0, -45);
+  const osg::Vec3d up(0, 0, 1);
+  osg::Vec3d away = osg::Vec3d(-190, -520, 150) - centre;
+  const double nearest = away.normalize();
+  const double r = plant_.coupler_radius_m * kMm;
+  const double L = plant_.link_length_m * kMm;
+  const double L0 = plant_.fixed_link_length_m * kMm;
+  std::vector<osg::Vec3> reach;
+  for (const double x : {-L0 - 19.0, -L0 - 5.0})
+    for (const double y : {-35.0, 35.0})
+      for (const double z : {-55.0, 55.0}) reach.push_back(xz(x, z, y));
+  reach.push_back(xz(-L0 + 14.0, r + 24.0, -8.0));
+  const double lo = plant_.theta_min_rad / kRadPerDeg;
+  const double hi = plant_.theta_max_rad / kRadPerDeg;
+  for (int i = 0; i <= 8; ++i) {
+    const double theta = lo + (hi - lo) * i / 8.0;
+    for (const double y : {-7.0, 14.0}) reach.push_back(xz(0, -L - 7.0, y) * rotation_of(theta));
+  }
+  auto fits = [&](double distance) {
+    const osg::Matrixd m = osg::Matrixd::lookAt(centre + away * distance, centre, up) * projection;
+    return std::all_of(reach.begin(), reach.end(), [&](const osg::Vec3& p) {
+      const osg::Vec3d ndc = osg::Vec3d(p) * m;  // divided by w
+      return ndc.x() >= -0.96 && ndc.x() <= 2.0 * u - 1.0 - 0.04 && std::abs(ndc.y()) <= 0.96;
+    });
+  };
+  double distance = nearest;
+  for (int i = 0; i < 40 && !fits(distance); ++i) distance *= 1.05;
+  manipulator_->setHomePosition(centre + away * distance, centre, up);
+  manipulator_->home(0.0);
 }
 
 void ArmView::resizeGL(int w, int h) {
@@ -194,8 +228,7 @@ void ArmView::resizeGL(int w, int h) {
   window_->resized(0, 0, pw, ph);
   window_->getEventQueue()->windowResize(0, 0, pw, ph);
   viewer_->getCamera()->setViewport(0, 0, pw, ph);
-  viewer_->getCamera()->setProjectionMatrixAsPerspective(
-      30.0, static_cast<double>(pw) / std::max(1, ph), 10.0, 5000.0);
+  frame_camera();
 }
 
 void ArmView::build_scene() {
@@ -404,154 +437,28 @@ void ArmView::paintGL() {
 }
 
 void ArmView::draw_overlay() {
-  QPainter p(this);
-  p.setRenderHint(QPainter::Antialiasing);
-  // Presentation: the readouts, the bar and the notes all larger, laid out in a widget
-  // `text_scale_` times smaller.
-  p.scale(text_scale_, text_scale_);
-  const int W = static_cast<int>(width() / text_scale_);
-  const int H = static_cast<int>(height() / text_scale_);
-  QFont big = font();
-  big.setPointSizeF(12.5);
-  big.setBold(true);
-  QFont small = font();
-  small.setPointSizeF(9.0);
-
-  // Readouts, top left, on a light panel so they read over the model, left of the colour
-  // bar (at x = W − 58 and its labels): in a narrow view V goes to the line of t.
-  const QString T_sigma = QString("T = %1 °C   σ = %2 MPa")
-                              .arg(state_.temperature_C, 0, 'f', 1)
-                              .arg(state_.stress_MPa, 0, 'f', 0);
-  const QString volts = QString("V = %1 V").arg(state_.voltage_V, 0, 'f', 2);
-  const QString time = QString("t = %1 s").arg(state_.t_s, 0, 'f', 1);
-  const QFontMetrics small_metrics(small);
-  const int room = W - 62 - 12;  // from the text's left to the bar
-  const bool one_line =
-      small_metrics.horizontalAdvance(T_sigma + "   " + volts) <= std::min(room, 288);
-  p.setPen(Qt::NoPen);
-  p.setBrush(QColor(255, 255, 255, 190));
-  const int compared_lines = static_cast<int>(state_.compared.size());
-  const QRect readouts(4, 4, std::clamp(room + 4, 160, 300),
-                       (std::isfinite(state_.overlay_theta_deg) ? 106 : 88) + 18 * compared_lines);
-  p.drawRoundedRect(readouts, 6, 6);
-  p.setPen(state_.own_colour.isValid() ? state_.own_colour : QColor(20, 90, 200));
-  p.setFont(big);
-  p.drawText(QPoint(12, 24),
-             state_.own_name.isEmpty()
-                 ? QString("θ = %1°").arg(state_.theta_deg, 0, 'f', 1)
-                 : QString("θ = %1°  %2").arg(state_.theta_deg, 0, 'f', 1).arg(state_.own_name));
-  if (std::isfinite(state_.theta_ref_deg)) {
-    p.setPen(QColor(215, 105, 0));
-    p.drawText(QPoint(12, 46), QString("θ_d = %1°").arg(state_.theta_ref_deg, 0, 'f', 1));
-  }
-  p.setFont(small);
-  p.setPen(QColor(40, 40, 40));
-  p.drawText(QPoint(12, 68), one_line ? T_sigma + "   " + volts : T_sigma);
-  p.drawText(QPoint(12, 86), one_line ? time : volts + "   " + time);
-  if (std::isfinite(state_.overlay_theta_deg)) {
-    p.setPen(QColor(100, 100, 110));
-    p.drawText(QPoint(12, 104),
-               QString("pinned run: θ = %1°").arg(state_.overlay_theta_deg, 0, 'f', 1));
-  }
-  // The compared runs' angles, each in its colour, under the rest.
-  int y = std::isfinite(state_.overlay_theta_deg) ? 122 : 104;
-  QFont mid = big;
-  mid.setPointSizeF(10.5);
-  p.setFont(mid);
-  for (const ComparedArm& c : state_.compared) {
-    p.setPen(c.colour.darker(115));
-    p.drawText(QPoint(12, y), QString("θ = %1°  %2").arg(c.theta_deg, 0, 'f', 1).arg(c.name));
-    y += 18;
-  }
-
-  // Colour bar with °C labels, right edge.
-  const int bar_w = 14;
-  const int top = 30;
-  const int bottom = H - 40;
-  const int x = W - bar_w - 44;
-  const double cold = plant_.T_amb_C;
-  const double hot = bar_top();
-  QLinearGradient grad(0, bottom, 0, top);
-  for (int i = 0; i <= 10; ++i) {
-    grad.setColorAt(i / 10.0, temperature_colour(cold + (hot - cold) * i / 10.0, cold, hot));
-  }
-  p.fillRect(QRect(x, top, bar_w, bottom - top), grad);
-  p.setPen(QColor(90, 90, 90));
-  p.setBrush(Qt::NoBrush);
-  p.drawRect(QRect(x, top, bar_w, bottom - top));
-  auto y_of = [&](double T) {
-    return bottom -
-           static_cast<int>((std::clamp(T, cold, hot) - cold) / (hot - cold) * (bottom - top));
-  };
-  p.setFont(small);
-  std::vector<double> ticks{cold};
-  const double step = hot > 300.0 ? 100.0 : 50.0;
-  for (double T = step; T <= hot + 1e-9; T += step) ticks.push_back(T);
-  for (double T : ticks) {
-    if (T < cold || (T != cold && T - cold < 0.06 * (hot - cold))) continue;
-    const int y = y_of(T);
-    p.drawLine(x + bar_w, y, x + bar_w + 4, y);
-    p.drawText(QPoint(x + bar_w + 6, y + 4), QString("%1").arg(T, 0, 'f', 0));
-  }
-  p.drawText(QPoint(x - 8, top - 10), "wire °C");
-  // Safe limit and the current temperature on the bar.
-  p.setPen(QPen(QColor(200, 0, 0), 2));
-  p.drawLine(x - 4, y_of(max_temperature_C_), x + bar_w + 4, y_of(max_temperature_C_));
-  const int yt = y_of(state_.temperature_C);
-  QPolygon tri;
-  tri << QPoint(x - 2, yt) << QPoint(x - 10, yt - 5) << QPoint(x - 10, yt + 5);
-  p.setBrush(Qt::black);
-  p.setPen(Qt::NoPen);
-  p.drawPolygon(tri);
-
-  if (labels_) draw_part_labels(p, W, readouts);
-
-  // Warnings, bottom left.
-  const QStringList warnings = this->warnings();
+  OverlayContent c{.state = state_,
+                   .cold_C = plant_.T_amb_C,
+                   .hot_C = bar_top(),
+                   .max_temperature_C = max_temperature_C_,
+                   .notes = {},
+                   .warnings = warnings(),
+                   .parts = labels_ ? part_labels_now() : std::vector<PartLabel>{}};
   // A note, not a warning: the actuator saturates (the paper's start-up sits at 10 V).
-  QStringList notes;
   if (std::isfinite(state_.command_V) && std::abs(state_.command_V - state_.voltage_V) > 1e-3) {
-    notes << QString("Saturated at %1 V: the controller asks %2 V")
-                 .arg(state_.voltage_V, 0, 'f', 1)
-                 .arg(state_.command_V, 0, 'f', 1);
+    c.notes << QString("Saturated at %1 V: the controller asks %2 V")
+                   .arg(state_.voltage_V, 0, 'f', 1)
+                   .arg(state_.command_V, 0, 'f', 1);
   }
-  // One banner per note and warning, stacked from the bottom, each as wide as its text up to
-  // the colour bar, and wrapped onto more lines where it is wider: never cut off.
-  QFont wf = font();
-  wf.setBold(true);
-  wf.setPointSizeF(10.0);
-  p.setFont(wf);
-  std::vector<std::pair<QString, QColor>> lines;
-  for (const QString& n : notes) lines.emplace_back(n, QColor(30, 90, 170, 215));
-  for (const QString& w : warnings) lines.emplace_back("⚠ " + w, QColor(200, 20, 20, 225));
-  banners_.clear();
-  int banner_bottom = H - 8;
-  const int text_room = std::max(120, W - 70) - 12;  // the text's width in a banner
-  for (const auto& [text, colour] : lines) {
-    const QRect text_rect = p.fontMetrics().boundingRect(
-        QRect(0, 0, text_room, 10 * H), static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft, text);
-    const QRect box(8, banner_bottom - text_rect.height() - 8, text_rect.width() + 12,
-                    text_rect.height() + 8);
-    p.setPen(Qt::NoPen);
-    p.setBrush(colour);
-    p.drawRoundedRect(box, 5, 5);
-    p.setPen(Qt::white);
-    p.drawText(box.adjusted(6, 4, -6, -4),
-               static_cast<int>(Qt::TextWordWrap) | Qt::AlignLeft | Qt::AlignVCenter, text);
-    // In the widget's own pixels (the painter is scaled by the text size).
-    banners_.push_back({QRectF(box.x() * text_scale_, box.y() * text_scale_,
-                               box.width() * text_scale_, box.height() * text_scale_)
-                            .toAlignedRect(),
-                        text});
-    banner_bottom = box.top() - 4;
-  }
+  QPainter p(this);
+  drawn_ = paint_arm_overlay(p, size(), text_scale_, font(), c);
 }
 
 bool ArmView::event(QEvent* e) {
   if (e->type() == QEvent::ToolTip) {
     // A banner's whole text where the pointer is (also when the view is too small to show it).
     const QPoint at = static_cast<QHelpEvent*>(e)->pos();
-    for (const auto& [rect, text] : banners_) {
+    for (const auto& [rect, text] : drawn_.banners) {
       if (rect.contains(at)) {
         QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), text, this, rect);
         return true;
@@ -589,6 +496,7 @@ QStringList ArmView::warnings() const {
 
 void ArmView::set_text_scale(double scale) {
   text_scale_ = std::clamp(scale, 1.0, 2.5);
+  frame_camera();  // the colour bar's strip grows with the text
   update();
 }
 
@@ -600,74 +508,45 @@ void ArmView::set_part_labels(bool on) {
 std::optional<QPointF> ArmView::project(const osg::Vec3& world) const {
   const osg::Camera* cam = viewer_ ? viewer_->getCamera() : nullptr;
   if (!cam || !cam->getViewport()) return std::nullopt;
-  const osg::Vec3d eye = world * cam->getViewMatrix();
+  // The manipulator's view, which the camera takes only at the next frame.
+  const osg::Matrixd view = manipulator_ ? manipulator_->getInverseMatrix() : cam->getViewMatrix();
+  const osg::Vec3d eye = world * view;
   if (eye.z() >= 0.0) return std::nullopt;  // behind the camera
-  const osg::Vec3d w = world * (cam->getViewMatrix() * cam->getProjectionMatrix() *
-                                cam->getViewport()->computeWindowMatrix());
+  const osg::Vec3d w =
+      world * (view * cam->getProjectionMatrix() * cam->getViewport()->computeWindowMatrix());
   const double dpr = devicePixelRatioF();
   return QPointF(w.x() / dpr, height() - w.y() / dpr);
 }
 
-void ArmView::draw_part_labels(QPainter& p, int W, const QRectF& readouts) {
+std::vector<PartLabel> ArmView::part_labels_now() const {
   const double r = plant_.coupler_radius_m * kMm;
   const double L = plant_.link_length_m * kMm;
   const double L0 = plant_.fixed_link_length_m * kMm;
   auto turned = [](const osg::Vec3& v, double theta_deg) { return v * rotation_of(theta_deg); };
-  struct Label {
+  struct Part {
     osg::Vec3 at;
     QString text;
-    QPointF offset;  ///< From the point to the text, px.
+    QPointF offset;
   };
-  std::vector<Label> labels = {
+  std::vector<Part> parts = {
       {xz(-L0 * 0.45, r + 0.5, -11.0), "SMA wire", {-20, -16}},
       {xz(0, 0, 0), "torsion spring, couplers", {14, 30}},
       {turned(xz(0, -r - 26.0, -14.0), plant_.theta_max_rad / kRadPerDeg), "end stop", {10, 4}},
       {turned(xz(0, -L * 0.75, 2.0), state_.theta_deg), "moving link (θ)", {12, 0}},
   };
   if (std::isfinite(state_.theta_ref_deg)) {
-    labels.push_back({turned(xz(0, -L, 14.0), state_.theta_ref_deg), "θ_d (target)", {10, 14}});
+    parts.push_back({turned(xz(0, -L, 14.0), state_.theta_ref_deg), "θ_d (target)", {10, 14}});
   }
-  QFont f = font();
-  f.setPointSizeF(8.5);
-  p.setFont(f);
-  std::vector<QRectF> placed;
-  for (const Label& l : labels) {
-    auto at = project(l.at);
-    if (!at) continue;
-    *at /= text_scale_;  // the painter is scaled
-    QPointF text_at = *at + l.offset;
-    const int text_w = p.fontMetrics().horizontalAdvance(l.text);
-    // Clear of the colour bar on the right: such a label goes to the left of its part.
-    if (text_at.x() + text_w > W - 70) {
-      text_at.setX(at->x() - std::abs(l.offset.x()) - text_w);
-    }
-    // Clear of the readouts (in Compare mode they reach down over the wire) and of the labels
-    // placed before: down, a line at a time, until it is.
-    auto box_at = [&](QPointF at) {
-      return QRectF(
-          p.fontMetrics().boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(at.toPoint()));
-    };
-    auto hidden = [&](const QRectF& b) {
-      return b.intersects(readouts) ||
-             std::any_of(placed.begin(), placed.end(),
-                         [&](const QRectF& other) { return b.intersects(other); });
-    };
-    if (box_at(text_at).intersects(readouts)) {
-      text_at.setY(readouts.bottom() + 4 + p.fontMetrics().ascent());
-    }
-    for (int tries = 0; tries < 8 && hidden(box_at(text_at)); ++tries) {
-      text_at.ry() += p.fontMetrics().height() + 2;
-    }
-    const QRectF box = box_at(text_at);
-    placed.push_back(box);
-    p.setPen(QPen(QColor(60, 60, 70, 160), 1.0));
-    p.drawLine(*at, text_at + QPointF(text_at.x() < at->x() ? text_w : 0, 0));
-    p.setPen(Qt::NoPen);
-    p.setBrush(QColor(255, 255, 255, 200));
-    p.drawRoundedRect(box, 3, 3);
-    p.setPen(QColor(40, 40, 50));
-    p.drawText(text_at, l.text);
+  std::vector<PartLabel> out;
+  for (const Part& part : parts) {
+    if (const auto at = project(part.at)) out.push_back({*at, part.text, part.offset});
   }
+  return out;
+}
+
+std::optional<QPointF> ArmView::link_tip() const {
+  const double L = plant_.link_length_m * kMm;
+  return project(xz(0, -L, 2.0) * rotation_of(state_.theta_deg));
 }
 
 namespace {
@@ -692,6 +571,7 @@ static std::pair<float, float> device_point(const QMouseEvent* e, double dpr) {
 
 void ArmView::mousePressEvent(QMouseEvent* e) {
   if (!window_) return;
+  at_home_ = false;  // the user moves the camera: a resize keeps where they put it
   const auto [x, y] = device_point(e, devicePixelRatioF());
   window_->getEventQueue()->mouseButtonPress(x, y, osg_button(e->button()));
   update();
@@ -715,6 +595,7 @@ void ArmView::mouseDoubleClickEvent(QMouseEvent*) { reset_view(); }
 
 void ArmView::wheelEvent(QWheelEvent* e) {
   if (!window_) return;
+  at_home_ = false;
   window_->getEventQueue()->mouseScroll(e->angleDelta().y() > 0
                                             ? osgGA::GUIEventAdapter::SCROLL_UP
                                             : osgGA::GUIEventAdapter::SCROLL_DOWN);

@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "core/model/parameters.hpp"
+#include "ui/scene/arm_overlay.hpp"
+#include "ui/scene/arm_state.hpp"
 
 namespace osg {
 class Geometry;
@@ -32,36 +34,6 @@ class Viewer;
 }  // namespace osgViewer
 
 namespace smarm::ui {
-
-/// What the view shows of one instant.
-/// Compare mode: another controller's arm, drawn translucent in its colour.
-struct ComparedArm {
-  double theta_deg = 0.0;
-  QColor colour;
-  QString label;  ///< The run's label in files (its CSV columns' group): "pid_2".
-  QString name;   ///< What the readout calls it: "PID 2".
-};
-
-struct ArmState {
-  double theta_deg = 0.0;
-  double theta_ref_deg = 0.0;  ///< NaN: no reference, no ghost.
-  double temperature_C = 25.0;
-  double stress_MPa = 0.0;
-  double voltage_V = 0.0;
-  double command_V = 0.0;  ///< What the controller asks; beyond a limit, a note says so.
-  double t_s = 0.0;
-  /// The colour bar's top, °C: at least 200, the run's peak rounded up (so that a 350 °C
-  /// start-up is on the scale, not clipped).
-  double bar_top_C = 200.0;
-  double overlay_theta_deg = std::numeric_limits<double>::quiet_NaN();  ///< A pinned run's θ.
-  /// Compare mode: the other controllers' arms, each a translucent link in its colour.
-  std::vector<ComparedArm> compared{};
-  QColor own_colour{};  ///< Compare mode: this run's colour and name in the readout.
-  QString own_name{};
-};
-
-/// Ambient blue to hot red, for the wire and the colour bar.
-QColor temperature_colour(double T_C, double cold_C, double hot_C);
 
 class ArmView : public QOpenGLWidget {
   Q_OBJECT
@@ -89,7 +61,12 @@ class ArmView : public QOpenGLWidget {
   QStringList warnings() const;
   /// The banners (notes and warnings) as last drawn: where each is, in the widget's pixels,
   /// and its whole text (a banner wraps rather than cut its text; its tooltip repeats it).
-  const std::vector<std::pair<QRect, QString>>& banners() const { return banners_; }
+  const std::vector<std::pair<QRect, QString>>& banners() const { return drawn_.banners; }
+  /// Where the readouts, the colour bar, the parts' names and the banners were last drawn.
+  const OverlayLayout& overlay() const { return drawn_; }
+  /// Where the tip of the moving link (the centre of its ball) is in the widget now, px;
+  /// nothing before the view is set up.
+  std::optional<QPointF> link_tip() const;
 
  public slots:
   void reset_view();
@@ -109,13 +86,17 @@ class ArmView : public QOpenGLWidget {
   void build_scene();
   void update_scene();
   void draw_overlay();
-  /// The labels of draw_overlay(), each clear of the colour bar and of `readouts`.
-  void draw_part_labels(QPainter& p, int logical_width, const QRectF& readouts);
+  /// The parts draw_overlay() names: where each is and its name.
+  std::vector<PartLabel> part_labels_now() const;
+  /// The projection and, while the view is at its home, the camera's distance: the arm at
+  /// every angle between its end stops in the area left of the colour bar.
+  void frame_camera();
   /// Where a point of the scene (mm) is in the widget, or nothing when behind the camera.
   std::optional<QPointF> project(const osg::Vec3& world) const;
   bool labels_ = true;
   double text_scale_ = 1.0;
-  std::vector<std::pair<QRect, QString>> banners_;
+  OverlayLayout drawn_;  ///< Where the overlay was last drawn.
+  bool at_home_ = true;  ///< The camera has not been moved since the last reset.
 
   PlantParameters plant_;
   ArmState state_;

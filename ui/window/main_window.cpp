@@ -28,6 +28,7 @@
 #include "ui/window/file_commands.hpp"
 #include "ui/window/history_scrubber.hpp"
 #include "ui/window/number_box_keys.hpp"
+#include "ui/window/presentation.hpp"
 #include "ui/window/replay_view.hpp"
 #include "ui/window/run_export.hpp"
 #include "ui/window/widget_picture.hpp"
@@ -54,7 +55,6 @@ ArmState arm_state_of(const Sample& s) {
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
     : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
-  base_point_size_ = QApplication::font().pointSizeF();
   setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
@@ -142,6 +142,7 @@ void MainWindow::build_layout() {
   setCentralWidget(centre);
 
   settings_ = new SettingsDock(this);
+  presentation_ = new Presentation({this, settings_, arm_, plots_, {centre, left}});
   lesson_panel_ = new LessonPanel;
   auto* lesson_dock = new QDockWidget("Lesson", this);
   lesson_dock->setObjectName("lesson");
@@ -316,22 +317,16 @@ void MainWindow::fit_to(const QRect& available) {
 
 void MainWindow::set_presentation(const QString& parts, double text_scale) {
   shown_parts_ = parts == "plots" || parts == "scene" ? parts : QString("both");
-  const double scale = std::clamp(text_scale, 1.0, 2.5);
   scene_side_->setVisible(shown_parts_ != "plots");
   plot_side_->setVisible(shown_parts_ != "scene");
-  arm_->set_text_scale(scale);
-  plots_->set_text_scale(scale);
-  // The menus and the dock too: the base font of the window, scaled.
-  QFont f = QApplication::font();
-  f.setPointSizeF(base_point_size_ * scale);
-  setFont(f);
-  settings_->fit_width();
+  presentation_->set_text_scale(text_scale);
   QSettings().setValue("presentation/show", shown_parts_);
-  QSettings().setValue("presentation/text_scale", scale);
-  menus_->show_presentation(shown_parts_, scale);
+  QSettings().setValue("presentation/text_scale", presentation_->text_scale());
+  menus_->show_presentation(shown_parts_, presentation_->text_scale());
 }
 
-double MainWindow::text_scale() const { return arm_->text_scale(); }
+double MainWindow::text_scale() const { return presentation_->text_scale(); }
+QAction* MainWindow::show_settings_action() const { return presentation_->show_settings(); }
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted

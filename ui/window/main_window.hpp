@@ -47,6 +47,7 @@ class FileCommands;
 class HistoryScrubber;
 class LessonPanel;
 class ParameterEditor;
+class Presentation;
 class RunExport;
 
 class MainWindow : public QMainWindow {
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
   void set_presentation(const QString& parts, double text_scale);
   const QString& shown_parts() const { return shown_parts_; }
   double text_scale() const;
+  /// View ▸ Show settings (F9): the settings dock, which collapses at large text.
+  QAction* show_settings_action() const;
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   /// From now on the window looks as it does while running at `factor`× (the toolbar's
@@ -237,7 +240,6 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
-  double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
@@ -246,6 +248,7 @@ class MainWindow : public QMainWindow {
   QSplitter* centre_ = nullptr;    ///< The scene side beside the plot side.
   HistoryScrubber* scrubber_ = nullptr;
   SettingsDock* settings_ = nullptr;
+  Presentation* presentation_ = nullptr;  ///< The text size, and the layout that follows it.
   LessonPanel* lesson_panel_ = nullptr;
   LessonRunner* lessons_ = nullptr;
   RecordingControl* recording_ = nullptr;

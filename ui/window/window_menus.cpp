@@ -229,6 +229,7 @@ std::vector<MenuItem> WindowMenus::view_items() {
            .shortcut = QKeySequence(Qt::Key_F11),
            .toggled = [this](bool on) { on ? window_.showFullScreen() : window_.showNormal(); }},
           {.text = "&Show", .items = shown, .choice = &shown_},
+          {.shortcut = QKeySequence(Qt::Key_F9), .shared = window_.show_settings_action()},
           {.text = "&Text and line size", .items = sizes, .choice = &sized_},
           {.text = "&Enlarge a plot", .items = enlarge, .choice = &enlarged_},
           {.text = "&Pop out a plot", .items = pop, .tips_shown = true}};
