@@ -423,7 +423,7 @@ class TextSizeTest : public QObject {
       w.set_presentation("both", scale);
       settle();
       QDockWidget* dock = settings_dock(w);
-      if (!dock->isVisible()) w.show_settings_action()->trigger();
+      if (!dock->isVisible()) view_menu_action(w, "Show settings")->trigger();  // F9
       settle();
       QVERIFY(dock->isVisible());
       QVERIFY(w.findChild<QDockWidget*>("lesson")->isVisible());
