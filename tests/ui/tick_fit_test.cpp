@@ -12,9 +12,9 @@ TEST(TickFit, AStepThatFitsIsKept) {
 }
 
 TEST(TickFit, ATooDenseStepGrowsAlongOneTwoFive) {
-  // 7 numbers do not fit on 100 px at 30 px each (3 do): 15 → 20 (5 numbers) → 50 (2).
+  // 7 numbers do not fit on 100 px 30 px apart (4 do): 15 → 20 (5 numbers) → 50 (2).
   EXPECT_DOUBLE_EQ(fitted_step(90.0, 15.0, 100.0, 30.0), 50.0);
-  // ξ: −0.05 … 1.05 in 0.25 steps, 5 numbers; room for 3: 0.5 (0, 0.5, 1).
+  // ξ: −0.05 … 1.05 in 0.25 steps, 5 numbers; room for 4: 0.5 (0, 0.5, 1).
   EXPECT_DOUBLE_EQ(fitted_step(1.1, 0.25, 98.0, 30.0), 0.5);
 }
 
@@ -22,6 +22,11 @@ TEST(TickFit, NeverFewerThanTwoNumbers) {
   // Room for one number only: 1 (0 and 1), the largest step that still leaves two.
   EXPECT_DOUBLE_EQ(fitted_step(1.1, 0.25, 20.0, 30.0), 1.0);
   EXPECT_EQ(fitted_max_major(20.0, 30.0), 2);
+}
+
+TEST(TickFit, RoomIsTheLabelAndAGap) {
+  EXPECT_DOUBLE_EQ(tick_room(14.0, 14.0), 17.5);
+  EXPECT_DOUBLE_EQ(tick_room(30.0, 4.0), 32.0);  // 2 px at least
 }
 
 TEST(TickFit, ALaidOutAxisOnly) {

@@ -8,7 +8,7 @@
 namespace smarm::ui {
 
 double tick_room(double label_extent_px, double line_height_px) {
-  return label_extent_px + 0.5 * line_height_px;
+  return label_extent_px + std::max(2.0, 0.25 * line_height_px);
 }
 
 double nice_step(double rough) {
@@ -22,9 +22,10 @@ double nice_step(double rough) {
 
 double fitted_step(double range, double step, double length_px, double room_px) {
   if (!(range > 0.0) || !(step > 0.0) || !(length_px > 0.0) || !(room_px > 0.0)) return step;
-  // The numbers of a step are range / step + 1; they fit when each has room_px. Up the 1-2-5
+  // The numbers of a step are range / step + 1; n of them fit when the n − 1 gaps between
+  // them each have room_px. Up the 1-2-5
   // ladder from the step (0.25 → 0.5 → 1 → 2 …), never so far that fewer than two are left.
-  const double most = std::max(2.0, std::floor(length_px / room_px));
+  const double most = std::max(2.0, std::floor(length_px / room_px) + 1.0);
   double s = step;
   for (int i = 0; i < 60; ++i) {
     if (std::floor(range / s + 1e-9) + 1.0 <= most) return s;

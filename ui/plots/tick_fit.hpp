@@ -8,8 +8,8 @@
 namespace smarm::ui {
 
 /// The spacing each axis number needs along its axis, px: its extent along the axis (a line's
-/// height on a vertical axis, the widest number's width on a horizontal one) and a gap of
-/// half a line.
+/// height on a vertical axis, the widest number's width on a horizontal one) and a gap of a
+/// quarter of a line (2 px at least).
 double tick_room(double label_extent_px, double line_height_px);
 
 /// The smallest of 1, 2 and 5 times a power of ten that is at least `rough` (> 0).

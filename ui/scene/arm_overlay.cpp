@@ -41,6 +41,7 @@ struct Line {
 struct Readouts {
   std::vector<Line> lines;
   QRect box;
+  bool cut = false;  ///< A line is wider than the panel (it is drawn cut with "…").
 };
 
 Readouts lay_out_readouts(const ArmState& s, const QFont& family, int right) {
@@ -96,6 +97,7 @@ Readouts lay_out_readouts(const ArmState& s, const QFont& family, int right) {
     height += m.height() + 2;
   }
   r.box = QRect(kMargin, kMargin, std::min(width + 16, right - kMargin), height + 10);
+  r.cut = width + 16 > r.box.width();
   return r;
 }
 
@@ -221,8 +223,10 @@ std::vector<std::pair<QRect, QString>> paint_part_labels(QPainter& p, const Over
       return QRectF(m.boundingRect(l.text).adjusted(-3, -1, 3, 1).translated(baseline.toPoint()));
     };
     auto free = [&](const QRectF& b) {
+      // A pixel apart, so that the scaled rectangles (rounded out) do not touch either.
+      const QRectF apart = b.adjusted(-1, -1, 1, 1);
       return view.contains(b) && std::none_of(taken.begin(), taken.end(),
-                                              [&](const QRectF& t) { return b.intersects(t); });
+                                              [&](const QRectF& t) { return apart.intersects(t); });
     };
     const QPointF right_side = at + l.offset;
     const QPointF left_side(at.x() - std::abs(l.offset.x()) - text_w, at.y() + l.offset.y());
@@ -269,7 +273,8 @@ QColor temperature_colour(double T_C, double cold_C, double hot_C) {
 OverlayLayout paint_arm_overlay(QPainter& p, QSize size, double text_scale, const QFont& font,
                                 const OverlayContent& content) {
   // At the text scale, unless the readouts and the banners would then not both fit in the
-  // view's height (a short view at 250 % in Compare mode): then as large as they fit.
+  // view's height, or a readout would be cut (a small view at large text in Compare mode):
+  // then as large as they fit.
   const QFont banner_font = sized(font, 10.0, true);
   double s = std::clamp(text_scale, 1.0, 2.5);
   int W = 0;
@@ -284,7 +289,7 @@ OverlayLayout paint_arm_overlay(QPainter& p, QSize size, double text_scale, cons
     readouts = lay_out_readouts(content.state, font, bar.left() - kMargin);
     banners = lay_out_banners(content, banner_font, bar.left() - kMargin, H);
     const int banners_top = banners.empty() ? H : banners.back().first.top();
-    if (s <= 1.0 || readouts.box.bottom() + 4 < banners_top) break;
+    if (s <= 1.0 || (readouts.box.bottom() + 4 < banners_top && !readouts.cut)) break;
     s = std::max(1.0, s - 0.05);
   }
   p.save();

@@ -207,16 +207,41 @@ void ArmView::frame_camera() {
     const double theta = lo + (hi - lo) * i / 8.0;
     for (const double y : {-7.0, 14.0}) reach.push_back(xz(0, -L - 7.0, y) * rotation_of(theta));
   }
-  auto fits = [&](double distance) {
-    const osg::Matrixd m = osg::Matrixd::lookAt(centre + away * distance, centre, up) * projection;
-    return std::all_of(reach.begin(), reach.end(), [&](const osg::Vec3& p) {
+  // The reach's box on screen (normalised device coordinates) seen from `eye` towards `at`.
+  const double margin = 0.03;
+  const double usable_right = 2.0 * u - 1.0 - margin;
+  auto box = [&](const osg::Vec3d& at, double distance) {
+    const osg::Matrixd m = osg::Matrixd::lookAt(at + away * distance, at, up) * projection;
+    QRectF r;
+    for (const osg::Vec3& p : reach) {
       const osg::Vec3d ndc = osg::Vec3d(p) * m;  // divided by w
-      return ndc.x() >= -0.96 && ndc.x() <= 2.0 * u - 1.0 - 0.04 && std::abs(ndc.y()) <= 0.96;
-    });
+      r = r.united(QRectF(ndc.x(), ndc.y(), 1e-9, 1e-9));
+    }
+    return r;
   };
+  auto fits = [&](const QRectF& r) {
+    return r.left() >= -1.0 + margin && r.right() <= usable_right && r.top() >= -1.0 + margin &&
+           r.bottom() <= 1.0 - margin;
+  };
+  // As near as the home view was, or farther until the box fits the area; then turned so that
+  // it is in the middle of the area (a pan: the camera and its centre moved together).
+  const osg::Vec3d right = (-away ^ up) / (-away ^ up).length();
+  const osg::Vec3d cam_up = right ^ -away;
+  osg::Vec3d at = centre;
   double distance = nearest;
-  for (int i = 0; i < 40 && !fits(distance); ++i) distance *= 1.05;
-  manipulator_->setHomePosition(centre + away * distance, centre, up);
+  for (int i = 0; i < 40; ++i) {
+    const QRectF r = box(at, distance);
+    if (r.width() <= usable_right + 1.0 - margin && r.height() <= 2.0 - 2.0 * margin) {
+      // NDC to mm at the centre's depth, across and up.
+      const double across = distance * half / kNear;
+      const double upward = distance * top / kNear;
+      at += right * ((r.center().x() - 0.5 * (usable_right - 1.0 + margin)) * across) +
+            cam_up * (r.center().y() * upward);
+      if (fits(box(at, distance))) break;
+    }
+    distance *= 1.03;
+  }
+  manipulator_->setHomePosition(at + away * distance, at, up);
   manipulator_->home(0.0);
 }
 
