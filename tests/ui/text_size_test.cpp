@@ -194,6 +194,11 @@ class TextSizeTest : public QObject {
       PlotPanel* panel = w.plot_panel();
       for (int i = PlotPanel::kXYPlot; i < static_cast<int>(panel->time_plot_count()); ++i) {
         QwtPlot* plot = panel->plot(i);
+        // Its left axis's title whole along the axis (Qwt cuts a longer one).
+        const QwtText title = plot->axisTitle(QwtPlot::yLeft);
+        QVERIFY2(QFontMetrics(title.font()).horizontalAdvance(title.text()) <=
+                     plot->axisWidget(QwtPlot::yLeft)->height(),
+                 qPrintable(QString("plot %1 at %2: %3").arg(i).arg(scale).arg(title.text())));
         for (const int axis : {QwtPlot::yLeft, QwtPlot::xBottom}) {
           if (!plot->axisEnabled(axis)) continue;  // at large text only the lowest has time
           const auto rects = tick_label_rects(plot, axis);

@@ -255,6 +255,7 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
         refit_pending_ = false;
         apply_y_ranges(last_T_top_);
         fit_tick_counts(xy_->plot());
+        xy_->fit_titles(text_scale_);
         for (QwtPlot* p : every_plot()) p->replot();
       });
     }
@@ -413,6 +414,7 @@ void PlotPanel::set_text_scale(double scale) {
   band_label_->setFont(f);
   band_label_->setStyleSheet("color: #555;");
   show_band_text();
+  xy_->fit_titles(text_scale_);
   for (std::size_t i = 0; i < plots_.size(); ++i) fit_axis_title(i);
   arrange_time_plots();
   align_axes();

@@ -3,13 +3,17 @@
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
+#include <qwt_scale_widget.h>
 #include <qwt_symbol.h>
+#include <qwt_text.h>
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/plot_zoomer.hpp"
@@ -69,6 +73,28 @@ XYPlot::XYPlot(const RunHistory* history, QWidget* parent) : QWidget(parent), hi
 
 XYPlot::~XYPlot() = default;
 
+void XYPlot::fit_titles(double text_scale) {
+  text_scale_ = text_scale;
+  const bool theta_v = mode_ == XYMode::theta_vs_voltage;
+  // The long title where it fits along its axis, else the short one: Qwt cuts a title longer
+  // than its axis ("le θ (d" on a short plot at large text).
+  auto fit = [&](int axis, const QString& long_title, const QString& short_title) {
+    QFont f = plot_->axisFont(axis);
+    f.setPointSizeF(kTitlePt * text_scale);
+    const QWidget* scale = plot_->axisWidget(axis);
+    const int length = axis == QwtPlot::yLeft ? scale->height() : scale->width();
+    const bool fits = length <= 0 || QFontMetrics(f).horizontalAdvance(long_title) + 8 <= length;
+    const QString& wanted = fits ? long_title : short_title;
+    const QwtText now = plot_->axisTitle(axis);
+    if (now.text() != wanted || std::abs(now.font().pointSizeF() - f.pointSizeF()) > 0.01) {
+      set_axis_title(plot_, axis, wanted, text_scale);
+    }
+  };
+  fit(QwtPlot::xBottom, theta_v ? "voltage V (V)" : "temperature T (°C)",
+      theta_v ? "V (V)" : "T (°C)");
+  fit(QwtPlot::yLeft, theta_v ? "angle θ (deg)" : "martensite ξ (–)", theta_v ? "θ (°)" : "ξ");
+}
+
 void XYPlot::set_mode(XYMode mode) {
   mode_ = mode;
   {
@@ -76,14 +102,11 @@ void XYPlot::set_mode(XYMode mode) {
     choice_->setCurrentIndex(mode == XYMode::theta_vs_voltage ? 0 : 1);
   }
   if (mode == XYMode::theta_vs_voltage) {
-    set_axis_title(plot_, QwtPlot::xBottom, "voltage V (V)");
-    set_axis_title(plot_, QwtPlot::yLeft, "angle θ (deg)");
     plot_->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
   } else {
-    set_axis_title(plot_, QwtPlot::xBottom, "temperature T (°C)");
-    set_axis_title(plot_, QwtPlot::yLeft, "martensite ξ (–)");
     plot_->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
   }
+  fit_titles(text_scale_);
   const XYFields f = xy_fields(mode);
   series_ = new HistorySeries(history_, f.x, f.y);
   curve_->setData(series_);  // the curve owns and deletes the previous series

@@ -48,6 +48,9 @@ class XYPlot : public QWidget {
   XYMode mode() const { return mode_; }
   /// Plots `mode`'s fields with its axis titles and y range; the choice follows silently.
   void set_mode(XYMode mode);
+  /// The axis titles at `text_scale`, each the short one ("θ (°)") where the long one does not
+  /// fit along its axis.
+  void fit_titles(double text_scale);
   bool whole_run() const { return whole_run_; }
   /// The choice follows silently; the span itself is the caller's set_range().
   void set_whole_run(bool whole);
@@ -76,6 +79,7 @@ class XYPlot : public QWidget {
  private:
   const RunHistory* history_;
   XYMode mode_ = XYMode::theta_vs_voltage;
+  double text_scale_ = 1.0;
   bool whole_run_ = true;
   QComboBox* choice_ = nullptr;
   QComboBox* span_ = nullptr;
