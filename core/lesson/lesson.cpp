@@ -122,6 +122,7 @@ Lesson read_lesson(const json& doc, const std::string& source, bool markdown) {
     const json* highlight = r.find("highlight");
     const json* pin = r.find("pin");
     const json* expect = r.find("expect");
+    const json* open = r.find("open");
     r.finish("unknown key (a step takes " + r.asked() + ")");
     LessonStep step;
     step.text = text_of(r, text, "text", kMaxStepTextBytes);
@@ -224,6 +225,12 @@ Lesson read_lesson(const json& doc, const std::string& source, bool markdown) {
         }
       }
     }
+    if (open) {
+      if (!open->is_string() || *open != "model") {
+        r.fail("open", "must be \"model\" (Help ▸ Model)");
+      }
+      step.open = open->get<std::string>();
+    }
     lesson.steps.push_back(std::move(step));
   }
   return lesson;
@@ -241,6 +248,7 @@ json lesson_to_json(const Lesson& lesson) {
     if (st.run_to_s) s["run_to_s"] = *st.run_to_s;
     if (st.highlight) s["highlight"] = *st.highlight;
     if (st.pin) s["pin"] = true;
+    if (st.open) s["open"] = *st.open;
     if (!st.expect.empty()) {
       json e = json::array();
       for (const Expectation& x : st.expect) e.push_back(x.text());

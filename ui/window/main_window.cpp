@@ -20,6 +20,7 @@
 #include "ui/panels/compare_dock.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/panels/lesson_panel.hpp"
+#include "ui/panels/model_view.hpp"
 #include "ui/scene/arm_view.hpp"
 #include "ui/widgets/eliding_status_bar.hpp"
 #include "ui/widgets/parameter_editor.hpp"
@@ -54,7 +55,14 @@ ArmState arm_state_of(const Sample& s) {
 }  // namespace
 
 MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario), sim_(scenario), runs_(sim_) {
+    : MainWindow(scenario, StartUp{.running = start_running}, parent) {}
+
+MainWindow::MainWindow(const Scenario& scenario, StartUp start_up, QWidget* parent)
+    : QMainWindow(parent),
+      scenario_(scenario),
+      sim_(scenario),
+      runs_(sim_),
+      remembered_layout_(start_up.remembered_layout) {
   setStatusBar(new ElidingStatusBar);  // before anything writes to it
   file_ = new ScenarioFile(scenario, this);
   undo_ = new SettingsUndo(
@@ -88,7 +96,9 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   show_scenario(scenario_);
   const QScreen* screen = QGuiApplication::primaryScreen();
   fit_to(screen ? screen->availableGeometry() : QRect(0, 0, 1440, 880));
-  restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  if (remembered_layout_) {
+    restore_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  }
   // The layout remembers where the lesson dock goes, not a lesson: none is open yet.
   if (auto* lesson_dock = findChild<QDockWidget*>("lesson")) lesson_dock->hide();
 
@@ -101,12 +111,13 @@ MainWindow::MainWindow(const Scenario& scenario, bool start_running, QWidget* pa
   frame_timer_ = new QTimer(this);
   connect(frame_timer_, &QTimer::timeout, this, &MainWindow::on_frame);
   frame_timer_->start(kFrameInterval_ms);
-  set_running(start_running);
+  set_running(start_up.running);
 }
 
 MainWindow::~MainWindow() {
   frame_timer_->stop();
-  save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
+  if (remembered_layout_)
+    save_window_layout(*this, {centre_, static_cast<QSplitter*>(scene_side_)});
   plots_->close_pop_outs();  // their plots go back, to be deleted with the window
 }
 
@@ -178,6 +189,15 @@ void MainWindow::build_layout() {
   });
   connect(lessons_, &LessonRunner::unpin_requested, this, &MainWindow::clear_overlays);
   connect(lessons_, &LessonRunner::refused, this, &MainWindow::on_rejected);
+  connect(lessons_, &LessonRunner::open_requested, this, [this](const std::string& window) {
+    if (window == "model") show_model();
+  });
+  model_view_ = new ModelView({.scenario = [this]() -> const Scenario& {
+                                 return replaying() ? replay_->log().scenario : scenario_;
+                               },
+                               .history = [this]() -> const RunHistory& { return runs_.own(); },
+                               .cursor = [this] { return cursor_; }},
+                              this);
 
   export_ = std::make_unique<RunExport>(runs_, *plots_);
   replay_ = std::make_unique<ReplayView>(runs_, *plots_, *arm_, *scrubber_);
@@ -295,6 +315,12 @@ void MainWindow::wire_simulation() {
 }
 
 QString MainWindow::shortcuts_text() const { return keyboard_shortcuts_text(*menuBar()); }
+
+void MainWindow::show_model() {
+  model_view_->show();
+  model_view_->raise();
+  model_view_->activateWindow();
+}
 
 std::vector<Lesson> MainWindow::builtin_lessons() { return LessonRunner::builtin(); }
 void MainWindow::open_lesson(const Lesson& lesson) { lessons_->open(lesson); }
@@ -644,6 +670,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     }
   }
   if (files_->settle_unsaved("closing")) {
+    model_view_->close();  // the equations go with the workbench they describe
     e->accept();
   } else {
     e->ignore();

@@ -46,6 +46,7 @@ class ControlDock;
 class FileCommands;
 class HistoryScrubber;
 class LessonPanel;
+class ModelView;
 class ParameterEditor;
 class Presentation;
 class RunExport;
@@ -54,9 +55,18 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// How a window opens.
+  struct StartUp {
+    bool running = true;  ///< Running from the start (else paused at t = 0).
+    /// The last window's size and layout put back, and this one's kept when it closes
+    /// (docs/sessions.md). False for the headless --screenshot and --record, whose pictures
+    /// must neither depend on the last interactive window nor change the next one's.
+    bool remembered_layout = true;
+  };
   /// Opens on the scenario, running unless `start_running` is false.
   explicit MainWindow(const Scenario& scenario, bool start_running = true,
                       QWidget* parent = nullptr);
+  MainWindow(const Scenario& scenario, StartUp start_up, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   /// Runs the simulation to t_s as fast as it can (blocking), pauses, and draws the result.
@@ -169,6 +179,11 @@ class MainWindow : public QMainWindow {
 
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
+  /// Help ▸ Model (docs/model.md §3.7): opens the equations with their present values, or
+  /// brings them to the front.
+  void show_model();
+  ModelView* model_view() const { return model_view_; }
+  QAction* model_action() const { return menus_->model(); }
 
   // Lessons (docs/lessons.md): Help ▸ Lessons, a step at a time.
   void open_lesson(const Lesson& lesson);
@@ -240,6 +255,7 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
+  bool remembered_layout_ = true;
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
@@ -251,6 +267,7 @@ class MainWindow : public QMainWindow {
   Presentation* presentation_ = nullptr;  ///< The text size, and the layout that follows it.
   LessonPanel* lesson_panel_ = nullptr;
   LessonRunner* lessons_ = nullptr;
+  ModelView* model_view_ = nullptr;
   RecordingControl* recording_ = nullptr;
   RunToolbar* toolbar_ = nullptr;
   WindowMenus* menus_ = nullptr;
