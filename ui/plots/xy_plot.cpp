@@ -46,15 +46,12 @@ XYPlot::XYPlot(const RunHistory* history, QWidget* parent) : QWidget(parent), hi
   span_ = new QComboBox;
   // Narrower than their longest entry when they must be (large text in a narrow view): the
   // row never holds the 3D view's side wider than the window gives it.
-  for (QComboBox* box : {choice_, span_}) {
-    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    box->setMinimumContentsLength(4);
-  }
+  for (QComboBox* box : {choice_, span_}) box->setMinimumWidth(48);
   span_->addItem("whole run");
   span_->addItem("visible time");
   span_->setToolTip(
       "Over the whole run (every cycle of the loop) or over the time plots' visible range");
-  row->addWidget(span_, 1);
+  row->addWidget(span_);
   connect(span_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this](int i) { emit whole_run_chosen(i == 0); });
   v->addLayout(row);
