@@ -48,6 +48,7 @@ class HistoryScrubber;
 class LessonPanel;
 class ModelView;
 class ParameterEditor;
+class Presentation;
 class RunExport;
 
 class MainWindow : public QMainWindow {
@@ -112,6 +113,8 @@ class MainWindow : public QMainWindow {
   void set_presentation(const QString& parts, double text_scale);
   const QString& shown_parts() const { return shown_parts_; }
   double text_scale() const;
+  /// View ▸ Show settings (F9): the settings dock, which collapses at large text.
+  QAction* show_settings_action() const;
   /// Sets the speed factor as the toolbar slider would.
   void set_speed(double factor);
   /// From now on the window looks as it does while running at `factor`× (the toolbar's
@@ -253,7 +256,6 @@ class MainWindow : public QMainWindow {
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
   bool remembered_layout_ = true;
-  double base_point_size_ = 9.0;  ///< The application's font size, scaled by text_scale().
 
   ArmView* arm_ = nullptr;
   PlotPanel* plots_ = nullptr;
@@ -262,6 +264,7 @@ class MainWindow : public QMainWindow {
   QSplitter* centre_ = nullptr;    ///< The scene side beside the plot side.
   HistoryScrubber* scrubber_ = nullptr;
   SettingsDock* settings_ = nullptr;
+  Presentation* presentation_ = nullptr;  ///< The text size, and the layout that follows it.
   LessonPanel* lesson_panel_ = nullptr;
   LessonRunner* lessons_ = nullptr;
   ModelView* model_view_ = nullptr;
