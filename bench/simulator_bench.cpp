@@ -13,6 +13,7 @@
 #include "core/sim/run_history.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/cvode_integrator.hpp"
+#include "core/study/verify.hpp"
 
 namespace {
 
@@ -47,6 +48,19 @@ void BM_PaperTrackingStreamed(benchmark::State& state) {
     smarm::MetricsAccumulator metrics(120.0);
     sim.stream_to_end([&metrics](const smarm::Sample& x) { metrics.add(x); });
     benchmark::DoNotOptimize(metrics.result().rms_error_deg);
+  }
+}
+
+// The same run with --verify's four perturbations, all on this thread: its CPU time over
+// BM_PaperTrackingStreamed's is what --verify costs (issue 24 allows 5×).
+void BM_PaperTrackingVerified(benchmark::State& state) {
+  const smarm::Scenario s = smarm::load_preset("paper-tracking");
+  for (auto _ : state) {
+    smarm::Simulator sim(s);
+    smarm::MetricsAccumulator metrics(120.0);
+    sim.stream_to_end([&metrics](const smarm::Sample& x) { metrics.add(x); });
+    const smarm::Verdict v = smarm::verify_run(s, metrics.result(), 120.0, {}, 1);
+    benchmark::DoNotOptimize(v.figures.data());
   }
 }
 
@@ -144,6 +158,7 @@ BENCHMARK(BM_PaperTracking)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperHysteresis)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperTrackingStreamed)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperTrackingVerified)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_InteractiveFrame100x)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CvodeFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HistoryAppendAt100x)->Unit(benchmark::kMillisecond);

@@ -72,6 +72,7 @@ add_executable(smarm_core_tests
   core/sundials_kernels_test.cpp
   core/thermal_test.cpp
   core/transformation_temperatures_test.cpp
+  core/verify_test.cpp
   core/fuzz_regressions_test.cpp
   fuzz/fuzz_entries.cpp)
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main
@@ -81,9 +82,14 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
-smarm_gtest_suite(smarm_core_tests LABEL core)
+# SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each.
+smarm_gtest_suite(smarm_core_tests LABEL core SLOW
+                  VerifySlow.TheTwoCellsAHairDecidesAreSensitive
+                  VerifySlow.ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust
+                  VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp cli/shard_cli_test.cpp)
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/robustness_test.cpp cli/shard_cli_test.cpp
+                               cli/verify_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_cli_tests smarm)

@@ -17,7 +17,8 @@ add_library(smarm_commands STATIC
   run_command.cpp
   scenario_options.cpp
   signals.cpp
-  sweep_command.cpp)
+  sweep_command.cpp
+  verify_options.cpp)
 target_link_libraries(smarm_commands PUBLIC smarm_core CLI11::CLI11 PRIVATE smarm_warnings)
 add_dependencies(smarm_commands smarm_layer_check smarm_version_header)
 # main() and the dispatch, nothing else.

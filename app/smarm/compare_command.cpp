@@ -29,12 +29,14 @@ CLI::App* add_compare_command(CLI::App& app, CompareOptions& opt) {
   cmd->add_flag("--json", opt.json, "Print the table as JSON");
   add_metrics_from(*cmd, opt.scenario);
   add_figure_options(*cmd, opt.figures, FigureKind::comparison);
+  add_verify_options(*cmd, opt.verify);
   return cmd;
 }
 
 int compare_command(const CompareOptions& opt) {
   const Scenario base = build_scenario(opt.scenario);
   const double metrics_from_s = metrics_from(opt.scenario, base);
+  const std::optional<VerifySettings> verify = verify_settings(opt.verify);
   std::vector<ControllerSettings> controllers;
   for (const auto& spec : opt.controllers) controllers.push_back(parse_controller_spec(spec, base));
   // The scenario's own list keeps its colours, so the figure colours each run as the window.
@@ -52,6 +54,10 @@ int compare_command(const CompareOptions& opt) {
 
   auto runs = run_comparison(base, controllers, metrics_from_s, &stop_flag());
   if (stop_flag().load()) throw Interrupted(0.0);
+  if (verify) {
+    const int threads = static_cast<int>(runs.size()) * verify->perturbations;
+    verify_comparison(base, runs, metrics_from_s, *verify, threads, &stop_flag());
+  }
   for (std::size_t i = 0; i < colours.size(); ++i) runs[i].colour = colours[i];
   write_figures(figures, runs, base);
   if (csv) {

@@ -9,6 +9,7 @@
 
 #include "app/smarm/figure_options.hpp"
 #include "app/smarm/scenario_options.hpp"
+#include "app/smarm/verify_options.hpp"
 
 namespace CLI {
 class App;
@@ -23,6 +24,7 @@ struct CompareOptions {
   std::optional<std::string> csv;        ///< Where the samples go ("-": standard output).
   bool json = false;                     ///< The table as JSON instead of text.
   std::vector<std::string> controllers;  ///< TYPE[:KEY=VALUE,…]; none: the scenario's list.
+  VerifyOptions verify;
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.

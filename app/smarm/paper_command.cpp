@@ -16,6 +16,7 @@
 #include "core/sim/simulator.hpp"
 #include "core/study/paper.hpp"
 #include "core/study/paper_captions.hpp"
+#include "core/study/paper_verify.hpp"
 #include "smarm_version.hpp"
 
 namespace smarm::cli {
@@ -48,6 +49,7 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& opt) {
   cmd->add_flag("--no-caption", opt.no_caption,
                 "Leave out the captions under the plots, for slides that say it themselves (the "
                 "plots take their room; summary.json keeps the numbers)");
+  add_verify_options(*cmd, opt.verify);
   return cmd;
 }
 
@@ -58,6 +60,7 @@ int paper_command(const PaperOptions& opt) {
     throw BadInput("--size " + opt.size + ": expected WIDTHxHEIGHT in pixels (100 … 20000)");
   }
   const auto formats = parse_formats(opt.formats);
+  const std::optional<VerifySettings> verify = verify_settings(opt.verify);
   std::error_code ec;
   if (fs::exists(opt.dir, ec) && !fs::is_directory(opt.dir, ec)) {
     throw BadInput(opt.dir + ": is not a folder");
@@ -89,6 +92,13 @@ int paper_command(const PaperOptions& opt) {
 
   // summary.json: each figure's entry holds the numbers of that figure, as its caption quotes.
   nlohmann::json summary = paper_summary(h, t, v);
+  // Verified before the version is added: every number of the figures, measured again.
+  std::optional<Verdict> verdict;
+  if (verify) {
+    verdict = verify_paper(hys, trk, summary, *verify, verify->perturbations);
+    nlohmann::json spreads = verdict_json(*verdict);
+    summary["verify"] = spreads;
+  }
   summary["smarm_version"] = kVersionString;
   std::size_t k = 0;
   for (const PaperFigure& figure : paper_figures(h, t, v)) {
@@ -114,6 +124,15 @@ int paper_command(const PaperOptions& opt) {
   commit(summary_file);
   for (const auto& f : files) std::printf("wrote %s\n", f.path.c_str());
   std::printf("wrote %s\n", summary_file.path.c_str());
+  if (verdict) {
+    for (const FigureSpread& f : verdict->figures) {
+      if (f.spread() > 0.0) {
+        std::printf("  %-42s %s %s\n", f.name.c_str(), value_with_spread(f).c_str(),
+                    f.unit.c_str());
+      }
+    }
+    std::printf("verdict: %s\n", verdict_text(*verdict).c_str());
+  }
   return 0;
 }
 

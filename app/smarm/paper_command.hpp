@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "app/smarm/verify_options.hpp"
+
 namespace CLI {
 class App;
 }
@@ -17,6 +19,7 @@ struct PaperOptions {
   std::string formats = "png";  ///< png, svg, pdf or a list: png,svg.
   std::string size = "1200x800";
   bool no_caption = false;  ///< The figures without their captions (for slides).
+  VerifyOptions verify;     ///< Each number of summary.json with its spread.
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.

@@ -1,7 +1,9 @@
 #include "app/smarm/run_command.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/study/run_summary.hpp"
+#include "core/study/verify.hpp"
 
 namespace smarm::cli {
 
@@ -29,18 +32,33 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& opt) {
   cmd->add_flag("--json", opt.json, "Print the summary as one JSON object");
   add_metrics_from(*cmd, opt.scenario);
   add_figure_options(*cmd, opt.figures, FigureKind::run);
+  add_verify_options(*cmd, opt.verify);
   return cmd;
 }
 
 int run_command(const RunOptions& opt) {
   const Scenario scenario = build_scenario(opt.scenario);
   const double metrics_from_s = metrics_from(opt.scenario, scenario);
+  const std::optional<VerifySettings> verify = verify_settings(opt.verify);
   // Every output is opened before the run: a path that cannot be written fails now.
   OpenFigures figures = open_figures(opt.figures, scenario.figure_layout, FigureKind::run);
   std::optional<OutputFile> csv;
   if (opt.csv) csv = open_output("--csv", *opt.csv);
   FILE* summary_out = on_standard_output(csv) ? stderr : stdout;
 
+  // The perturbed runs go on beside the run itself, a thread each.
+  // If the run fails, `abandon` stops them before the future waits for them.
+  std::atomic<bool> abandon{false};
+  std::future<std::vector<PerturbedRun>> perturbed;
+  if (verify) {
+    perturbed = std::async(std::launch::async, [&] {
+      return run_perturbations(scenario, metrics_from_s, *verify, verify->perturbations, &abandon);
+    });
+  }
+  struct Abandon {
+    std::atomic<bool>& flag;
+    ~Abandon() { flag = true; }
+  } abandon_on_exit{abandon};
   const auto start = std::chrono::steady_clock::now();
   Simulator sim(scenario);
   // The samples stream through the metrics and into the CSV as they are made: memory stays
@@ -68,6 +86,7 @@ int run_command(const RunOptions& opt) {
   write_figures(figures, samples, scenario);
   if (csv) commit(*csv);
   RunSummary summary = summarize(scenario, metrics, sim.stats(), wall_ms);
+  if (verify) summary.verdict = verdict_of(summary.metrics, perturbed.get(), scenario, *verify);
   if (csv && !on_standard_output(csv)) summary.csv = *opt.csv;
   summary.figures = figure_paths(figures);
   const std::string text =

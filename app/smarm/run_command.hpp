@@ -7,6 +7,7 @@
 
 #include "app/smarm/figure_options.hpp"
 #include "app/smarm/scenario_options.hpp"
+#include "app/smarm/verify_options.hpp"
 
 namespace CLI {
 class App;
@@ -20,13 +21,15 @@ struct RunOptions {
   FigureOptions figures;
   std::optional<std::string> csv;  ///< Where the samples go ("-": standard output).
   bool json = false;               ///< The summary as one JSON object instead of text.
+  VerifyOptions verify;
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.
 CLI::App* add_run_command(CLI::App& app, RunOptions& opt);
 
-/// Runs the scenario, streaming its samples into the metrics and the CSV, then writes the
-/// figure and prints the summary (on standard error when the samples go to standard output).
+/// Runs the scenario, streaming its samples into the metrics and the CSV (with --verify, its
+/// perturbations on threads of their own meanwhile), then writes the figure and prints the
+/// summary (on standard error when the samples go to standard output).
 /// Returns the exit status; throws BadInput, ScenarioError or SolverError.
 int run_command(const RunOptions& opt);
 

@@ -48,6 +48,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& opt) {
       ->type_name("OUT.csv");
   add_metrics_from(*cmd, opt.scenario,
                    "Metrics over t >= S only (default: the scenario's metrics_from_s, 0)");
+  add_verify_options(*cmd, opt.verify);
   return cmd;
 }
 
@@ -70,6 +71,12 @@ int sweep_command(const SweepOptions& opt) {
   check_sweep_size(plan);
   std::optional<std::pair<std::size_t, std::size_t>> shard;
   if (opt.shard) shard = parse_shard(*opt.shard);
+  const std::optional<VerifySettings> verify = verify_settings(opt.verify);
+  if (verify && shard) {
+    throw BadInput(
+        "--verify with --shard: a shard's CSV has no spread columns (run the sweep "
+        "whole)");
+  }
   const std::string& from = opt.scenario.metrics_from;
   if (!from.empty() && !(parse_seconds("--metrics-from", from) >= 0.0)) {
     throw BadInput("--metrics-from: must not be negative");
@@ -78,6 +85,7 @@ int sweep_command(const SweepOptions& opt) {
   const double metrics_from_s = metrics_from(opt.scenario, base, !plan.varies("duration_s"));
   OutputFile csv = opt.csv ? open_output("--csv", *opt.csv) : open_output("", "-");
   Sweep sw(d.doc, d.source, d.base_dir, plan, metrics_from_s);
+  sw.set_verify(verify);
   std::optional<ShardHead> head;
   if (shard) head = shard_head(sw, shard->first, shard->second);
   const std::size_t first = head ? head->begin : 0;
@@ -92,7 +100,9 @@ int sweep_command(const SweepOptions& opt) {
                  shard->first, shard->second, first, last - 1, sw.size(), threads,
                  threads == 1 ? "" : "s");
   } else {
-    std::fprintf(stderr, "sweep: %zu runs on %d thread%s\n", sw.size(), threads,
+    const std::string each =
+        verify ? ", each with " + std::to_string(verify->perturbations) + " perturbations" : "";
+    std::fprintf(stderr, "sweep: %zu runs%s on %d thread%s\n", sw.size(), each.c_str(), threads,
                  threads == 1 ? "" : "s");
   }
   SweepProgress progress;
@@ -126,8 +136,10 @@ int sweep_command(const SweepOptions& opt) {
                  runs.finished, last - first);
     return kExitInterrupted;
   }
-  std::fprintf(stderr, "sweep: %zu runs, %zu failed, %.1f s (%.0f runs/s)%s%s\n", runs.finished,
-               runs.failed, wall_s,
+  const std::string sensitive =
+      verify ? ", " + std::to_string(runs.sensitive) + " sensitive" : std::string();
+  std::fprintf(stderr, "sweep: %zu runs, %zu failed%s, %.1f s (%.0f runs/s)%s%s\n", runs.finished,
+               runs.failed, sensitive.c_str(), wall_s,
                wall_s > 0.0 ? static_cast<double>(runs.finished) / wall_s : 0.0,
                to_file ? ", wrote " : "", to_file ? csv.path.c_str() : "");
   return 0;

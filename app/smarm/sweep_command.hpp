@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/smarm/scenario_options.hpp"
+#include "app/smarm/verify_options.hpp"
 
 namespace CLI {
 class App;
@@ -25,6 +26,7 @@ struct SweepOptions {
   std::optional<std::string> shard;  ///< K/N or auto/N; none: the whole sweep
   std::string jobs = "0";
   std::optional<std::string> csv;  ///< Empty: standard output.
+  VerifyOptions verify;
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.

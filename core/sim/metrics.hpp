@@ -51,6 +51,9 @@ struct MetricInfo {
   /// A row of the window's Compare tab (the solver's counters and a share that repeats a
   /// time are not).
   bool compared = true;
+  /// A figure of the model, whose spread --verify reports and judges (core/study/verify.hpp);
+  /// the solver's work and the wall time are not: they differ under any perturbation.
+  bool verified = true;
 };
 
 inline constexpr auto kMetrics = std::to_array<MetricInfo>({
@@ -126,7 +129,8 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
      .description = "CVODE's internal steps over the whole run",
      .member = &RunMetrics::solver_steps,
      .whole_number = true,
-     .compared = false},
+     .compared = false,
+     .verified = false},
     {.name = "solver_events",
      .unit = "",
      .label = "Solver events",
@@ -134,7 +138,8 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
      .description = "mode changes (root events) over the whole run",
      .member = &RunMetrics::solver_events,
      .whole_number = true,
-     .compared = false},
+     .compared = false,
+     .verified = false},
     {.name = "wall_time_ms",
      .unit = "ms",
      .label = "Wall time",
@@ -142,7 +147,8 @@ inline constexpr auto kMetrics = std::to_array<MetricInfo>({
      .description = "wall-clock time of the run",
      .member = &RunMetrics::wall_time_ms,
      .reproducible = false,
-     .compared = false},
+     .compared = false,
+     .verified = false},
 });
 
 /// The band a step's settling time is measured to, deg.

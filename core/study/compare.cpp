@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <map>
 #include <thread>
 
@@ -158,15 +159,43 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
   return runs;
 }
 
+void verify_comparison(const Scenario& base, std::vector<ComparedRun>& runs, double metrics_from_s,
+                       const VerifySettings& v, int threads, const std::atomic<bool>* stop) {
+  std::vector<std::future<std::vector<PerturbedRun>>> perturbed(runs.size());
+  const int each = std::max(1, threads / std::max<int>(1, static_cast<int>(runs.size())));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!runs[i].metrics) continue;
+    perturbed[i] = std::async(std::launch::async, [&, i] {
+      return run_perturbations(compared_scenario(base, runs[i].controller), metrics_from_s, v, each,
+                               stop);
+    });
+  }
+  bool interrupted = false;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!perturbed[i].valid()) continue;
+    try {
+      runs[i].verdict = verdict_of(*runs[i].metrics, perturbed[i].get(),
+                                   compared_scenario(base, runs[i].controller), v);
+    } catch (const Interrupted&) {
+      interrupted = true;  // the others are collected before reporting it
+    }
+  }
+  if (interrupted) throw Interrupted(0.0);
+}
+
 std::string comparison_table(const Scenario& base, const std::vector<ComparedRun>& runs,
                              double metrics_from_s) {
   std::string out = base.name + ": " + std::to_string(runs.size()) + " controllers, " +
                     num(base.duration_s) + " s (metrics over t >= " + num(metrics_from_s) + " s)\n";
-  char cell[64];
+  const bool verified = std::any_of(runs.begin(), runs.end(),
+                                    [](const ComparedRun& r) { return r.verdict.has_value(); });
+  // A value ± its spread takes more room (and '±' is two bytes for one column).
+  const int width = verified ? 25 : 14;
+  char cell[96];
   std::snprintf(cell, sizeof cell, "  %-20s %-6s", "", "");
   out += cell;
   for (const auto& r : runs) {
-    std::snprintf(cell, sizeof cell, " %14s", r.label.c_str());
+    std::snprintf(cell, sizeof cell, " %*s", width, r.label.c_str());
     out += cell;
   }
   out += "\n";
@@ -179,15 +208,34 @@ std::string comparison_table(const Scenario& base, const std::vector<ComparedRun
       std::string value = "failed";
       if (r.metrics) {
         const double v = (*r.metrics).*m.member;
-        value = m.whole_number ? std::to_string(static_cast<long long>(v)) : num(v);
+        const FigureSpread* f = r.verdict ? r.verdict->find(m.name) : nullptr;
+        value = f                ? value_with_spread(*f)
+                : m.whole_number ? std::to_string(static_cast<long long>(v))
+                                 : num(v);
       }
-      std::snprintf(cell, sizeof cell, " %14s", value.c_str());
+      const bool plus_minus = value.find("±") != std::string::npos;
+      std::snprintf(cell, sizeof cell, " %*s", width + (plus_minus ? 1 : 0), value.c_str());
+      out += cell;
+    }
+    out += "\n";
+  }
+  if (verified) {
+    std::snprintf(cell, sizeof cell, "  %-20s %-6s", "verdict", "");
+    out += cell;
+    for (const auto& r : runs) {
+      std::snprintf(cell, sizeof cell, " %*s", width,
+                    !r.verdict            ? "failed"
+                    : r.verdict->robust() ? "robust"
+                                          : "sensitive");
       out += cell;
     }
     out += "\n";
   }
   for (const auto& r : runs) {
     if (!r.error.empty()) out += "  " + r.label + " failed: " + r.error + "\n";
+    if (r.verdict && !r.verdict->robust()) {
+      out += "  " + r.label + ": " + verdict_text(*r.verdict) + "\n";
+    }
   }
   for (const auto& r : runs) {
     out += "  " + (r.label == r.controller.type ? "" : r.label + " = ") + summary(r.controller, 6) +
@@ -209,6 +257,7 @@ nlohmann::json comparison_json(const Scenario& base, const std::vector<ComparedR
       const double v = r.metrics ? (*r.metrics).*m.member : std::nan("");
       j[std::string(m.name)] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
     }
+    if (r.verdict) j["verify"] = verdict_json(*r.verdict);
     list.push_back(j);
   }
   return {{"scenario", base.name},

@@ -17,6 +17,7 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/sample.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/study/verify.hpp"
 
 namespace smarm {
 
@@ -53,6 +54,7 @@ struct ComparedRun {
   std::optional<RunMetrics> metrics;
   std::string error;  ///< Non-empty when the run failed.
   SolverStats stats;
+  std::optional<Verdict> verdict;  ///< With --verify (verify_comparison()), of a run that ran.
 };
 
 /// Checks the list (kMinCompared … kMaxCompared controllers, each valid for the scenario):
@@ -68,11 +70,19 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
                                         double metrics_from_s,
                                         const std::atomic<bool>* stop = nullptr);
 
-/// The metrics of kMetrics, a row each, a column per controller.
+/// Verifies each run that did not fail (core/study/verify.hpp): the perturbations of every
+/// compared scenario, all in parallel on up to `threads` threads in all. Throws Interrupted
+/// when `stop` ends them.
+void verify_comparison(const Scenario& base, std::vector<ComparedRun>& runs, double metrics_from_s,
+                       const VerifySettings& v, int threads,
+                       const std::atomic<bool>* stop = nullptr);
+
+/// The metrics of kMetrics, a row each, a column per controller; with verdicts each value ±
+/// its spread, a verdict row, and a line naming each sensitive run's metrics.
 std::string comparison_table(const Scenario& base, const std::vector<ComparedRun>& runs,
                              double metrics_from_s);
 /// {"scenario", "duration_s", "metrics_from_s", "controllers": [{"label", "controller" (its
-/// scenario object), "error", metrics…}]}.
+/// scenario object), "error", metrics…, and with a verdict "verify" (verdict_json())}]}.
 nlohmann::json comparison_json(const Scenario& base, const std::vector<ComparedRun>& runs,
                                double metrics_from_s);
 /// t_s and theta_ref_deg once, then per controller a group of its columns named

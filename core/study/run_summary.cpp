@@ -42,11 +42,15 @@ std::string summary_text(const RunSummary& s) {
   char line[160];
   for (const MetricInfo& m : kMetrics) {
     const double v = s.metrics.*m.member;
-    const std::string value = m.whole_number ? std::to_string(static_cast<long long>(v)) : num(v);
+    const FigureSpread* spread = s.verdict ? s.verdict->find(m.name) : nullptr;
+    const std::string value = spread           ? value_with_spread(*spread)
+                              : m.whole_number ? std::to_string(static_cast<long long>(v))
+                                               : num(v);
     std::snprintf(line, sizeof line, "  %-20s %12s %s\n", std::string(m.name).c_str(),
                   value.c_str(), std::string(m.unit).c_str());
     out += line;
   }
+  if (s.verdict) out += "  verdict: " + verdict_text(*s.verdict) + "\n";
   if (s.csv) out += "  wrote " + *s.csv + "\n";
   for (const auto& f : s.figures) out += "  wrote " + f + "\n";
   return out;
@@ -79,6 +83,7 @@ nlohmann::json summary_json(const RunSummary& s) {
                    {"events", w.events},
                    {"restarts", w.restarts},
                    {"warnings", w.warnings}};
+  if (s.verdict) out["verify"] = verdict_json(*s.verdict);
   if (s.csv) out["csv"] = *s.csv;
   return out;
 }

@@ -13,6 +13,7 @@
 #include "core/sim/metrics.hpp"
 #include "core/sim/sample.hpp"
 #include "core/sim/simulator.hpp"
+#include "core/study/verify.hpp"
 
 namespace smarm {
 
@@ -25,6 +26,7 @@ struct RunSummary {
   SolverStats solver;                ///< CVODE's work over the whole run.
   std::optional<std::string> csv;    ///< Where the samples went, if a file.
   std::vector<std::string> figures;  ///< Figures written.
+  std::optional<Verdict> verdict;    ///< With --verify: each metric's spread, robust or not.
 };
 
 /// Copies the solver's figures (CVODE's internal steps and the mode changes handled, over the
@@ -39,12 +41,14 @@ RunSummary summarize(const Scenario& scenario, std::span<const Sample> samples,
 RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics,
                      const SolverStats& stats, double wall_time_ms);
 
-/// A header line, one line per metric (name, value, unit), then the files written.
+/// A header line, one line per metric (name, value, unit; with a verdict the value ± its
+/// spread), the verdict, then the files written.
 std::string summary_text(const RunSummary& s);
 /// One JSON object: scenario, duration_s, metrics_from_s, every metric (null where NaN),
 /// samples, solver (CVODE's work: steps, rhs_evals, jacobian_evals, jacobian_rhs_evals,
 /// newton_iters, newton_failures, error_test_failures, linear_setups, switching_evals,
-/// events, restarts, warnings), and csv when a file was written.
+/// events, restarts, warnings), verify (verdict_json()) with a verdict, and csv when a file
+/// was written.
 nlohmann::json summary_json(const RunSummary& s);
 
 }  // namespace smarm

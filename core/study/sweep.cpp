@@ -91,6 +91,9 @@ void Sweep::run_one(std::size_t index, const std::atomic<bool>& stop) {
     sim.stream_to_end([&metrics](const Sample& s) { metrics.add(s); });
     row.metrics = metrics.result();
     set_solver_figures(*row.metrics, sim.stats());
+    if (verify_) {
+      row.verdict = verify_run(scenario, *row.metrics, metrics_from_s_, *verify_, 1, &stop);
+    }
   } catch (const Interrupted&) {
     return;  // not finished: the row is left out
   } catch (const ScenarioError& e) {
@@ -148,6 +151,7 @@ SweepTally tally(const std::vector<SweepRow>& rows) {
   for (const SweepRow& r : rows) {
     t.finished += r.finished;
     t.failed += r.finished && !r.error.empty();
+    t.sensitive += r.finished && r.verdict && !r.verdict->robust();
   }
   return t;
 }
@@ -157,10 +161,17 @@ std::string sweep_csv_header(const Sweep& sweep) {
   for (const auto& key : sweep.keys()) header.append(key).append(",");
   for (const MetricInfo& m : kMetrics)
     if (m.reproducible) header.append(m.name).append(",");
+  if (sweep.verify()) {
+    for (const MetricInfo& m : kMetrics)
+      if (m.reproducible && m.verified) header.append(m.name).append("_spread,");
+    header.append("robust,");
+  }
   return header + "error";
 }
 
-std::string sweep_csv_row(const SweepRow& r) {
+std::string sweep_csv_row(const SweepRow& r) { return sweep_csv_row(r, false); }
+
+std::string sweep_csv_row(const SweepRow& r, bool verified) {
   std::ostringstream out;
   // A key exactly (the shortest text that reads back as the same double, as a log's time
   // column): `--set KEY=VALUE` with the row's values reruns the row's run.
@@ -182,6 +193,26 @@ std::string sweep_csv_row(const SweepRow& r) {
     }
     out << ',';
   }
+  if (verified) {
+    for (const MetricInfo& m : kMetrics) {
+      if (!m.reproducible || !m.verified) continue;
+      const FigureSpread* f = r.verdict ? r.verdict->find(m.name) : nullptr;
+      if (f) {
+        const double v = f->spread();
+        if (std::isnan(v)) {
+          out << "nan";
+        } else if (std::isinf(v)) {
+          out << "inf";
+        } else {
+          std::snprintf(buf, sizeof buf, "%.10g", v);
+          out << buf;
+        }
+      }
+      out << ',';
+    }
+    if (r.verdict) out << (r.verdict->robust() ? '1' : '0');
+    out << ',';
+  }
   out << csv_field(r.error);
   return out.str();
 }
@@ -189,7 +220,7 @@ std::string sweep_csv_row(const SweepRow& r) {
 void write_sweep_csv(std::ostream& out, const Sweep& sweep, const std::vector<SweepRow>& rows) {
   out << sweep_csv_header(sweep) << '\n';
   for (const SweepRow& r : rows) {
-    if (r.finished) out << sweep_csv_row(r) << '\n';
+    if (r.finished) out << sweep_csv_row(r, sweep.verify().has_value()) << '\n';
   }
 }
 
