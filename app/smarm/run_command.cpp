@@ -86,6 +86,7 @@ int run_command(const RunOptions& opt) {
   write_figures(figures, samples, scenario);
   if (csv) commit(*csv);
   RunSummary summary = summarize(scenario, metrics, sim.stats(), wall_ms);
+  summary.grazings = sim.grazings();
   if (verify) summary.verdict = verdict_of(summary.metrics, perturbed.get(), scenario, *verify);
   if (csv && !on_standard_output(csv)) summary.csv = *opt.csv;
   summary.figures = figure_paths(figures);

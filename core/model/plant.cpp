@@ -373,6 +373,29 @@ void Plant::settle_contact(const PlantState& x, double voltage_V, int lower_cros
   }
 }
 
+GrazingGaps Plant::grazing_gaps(const PlantState& x, double voltage_V) const {
+  GrazingGaps g;
+  const PhaseMemory& ph = modes_.phase;
+  auto relative = [](const Level& l) { return l.scale > 0.0 ? l.value / l.scale : l.value; };
+  const bool heating = ph.following ? ph.branch == Direction::heating : modes_.pending_heating;
+  const bool cooling = ph.following ? ph.branch == Direction::cooling : modes_.pending_cooling;
+  if (heating) g.heating_drive = relative(drive(Direction::heating, x, voltage_V));
+  if (cooling) g.cooling_drive = relative(drive(Direction::cooling, x, voltage_V));
+  if (!ph.following) {
+    const double t_A = take_over_C(p_, ph, Direction::heating);
+    const double t_M = take_over_C(p_, ph, Direction::cooling);
+    if (std::isfinite(t_A) && !modes_.pending_heating) {
+      g.heating_take_over_K =
+          shifted_temperature_C(p_, Direction::heating, x.T_C, x.sigma_Pa) - t_A;
+    }
+    if (std::isfinite(t_M) && !modes_.pending_cooling) {
+      g.cooling_take_over_K =
+          shifted_temperature_C(p_, Direction::cooling, x.T_C, x.sigma_Pa) - t_M;
+    }
+  }
+  return g;
+}
+
 void Plant::switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const {
   std::fill(g.begin(), g.end(), 1.0);  // a function that does not apply never crosses
   const PhaseMemory& ph = modes_.phase;

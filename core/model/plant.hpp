@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <span>
 
 #include "core/model/parameters.hpp"
@@ -69,6 +70,20 @@ enum class Switch {
 };
 inline constexpr int kNumSwitches = 11;
 
+/// How near the phase is to a decision a hair could tip (docs/model.md §10): the switching
+/// functions of the branch rule that apply now, each NaN where it does not.
+struct GrazingGaps {
+  /// The drive of each branch (§3.2, the net heat input under the paper's rule) over the size
+  /// of the terms it is the balance of, while that branch follows or is pending: its sign
+  /// decides a release or a jump.
+  double heating_drive = std::numeric_limits<double>::quiet_NaN();
+  double cooling_drive = std::numeric_limits<double>::quiet_NaN();
+  /// x − x* of each branch that is not pending, while ξ holds, K: reaching zero makes the
+  /// branch follow, or pending.
+  double heating_take_over_K = std::numeric_limits<double>::quiet_NaN();
+  double cooling_take_over_K = std::numeric_limits<double>::quiet_NaN();
+};
+
 class Plant {
  public:
   static constexpr int kNumSwitches = smarm::kNumSwitches;
@@ -103,6 +118,9 @@ class Plant {
   /// How far, relative to the terms it balances, a drive or branch rate that has crossed zero
   /// must come back before it counts as crossing again (`solver.switch_hysteresis`).
   void set_switch_hysteresis(double relative) { switch_hysteresis_ = relative; }
+
+  /// The gaps at x under V with the present modes (for the simulator's GrazingWatch).
+  GrazingGaps grazing_gaps(const PlantState& x, double voltage_V) const;
 
   /// ΔH(σ) V_w: the latent heat of transforming the whole wire at stress σ, J (eq. 6).
   double latent_heat_J(double sigma_Pa) const;

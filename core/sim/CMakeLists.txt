@@ -1,2 +1,3 @@
 # A run: the simulator, its samples, the history the window keeps, the metrics.
-smarm_layer(core/sim SOURCES metrics.cpp run_history.cpp run_journal.cpp simulator.cpp)
+smarm_layer(core/sim SOURCES grazing_watch.cpp metrics.cpp run_history.cpp run_journal.cpp
+                             simulator.cpp)

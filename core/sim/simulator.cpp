@@ -10,6 +10,7 @@
 #include "core/control/controller_registry.hpp"
 #include "core/control/signal.hpp"
 #include "core/model/plant.hpp"
+#include "core/sim/grazing_watch.hpp"
 #include "core/solve/cvode_integrator.hpp"
 
 namespace smarm {
@@ -164,6 +165,7 @@ class Simulator::Impl final : public OdeSystem {
         // (a live change at t applies to the same state; docs/model.md §6).
         const double tstop = std::isfinite(segment_end_) ? segment_end_ : next_stop + 1e9;
         root_pending_ = integrator_->step(next_stop, tstop) == CvodeIntegrator::Result::root;
+        watch_step();
         continue;
       }
       if (t_ >= segment_end_) {
@@ -201,6 +203,8 @@ class Simulator::Impl final : public OdeSystem {
   Sample current_sample() const { return sample_at(t_, y_); }
   double time_s() const { return t_; }
   const Scenario& scenario() const { return scenario_; }
+
+  const GrazingLog& grazings() const { return grazing_.log(); }
 
   SolverStats stats() const {
     SolverStats s = retired_;
@@ -377,6 +381,7 @@ class Simulator::Impl final : public OdeSystem {
     window_start_s_ = -1.0;
     events_in_window_ = 0;
     integrator_.reset();
+    grazing_.clear();
     y_.assign(static_cast<std::size_t>(size()), 0.0);
     store_plant_state(plant_.initial_state());
     controller_->initial_state(std::span<double>(y_).subspan(kController));
@@ -398,7 +403,20 @@ class Simulator::Impl final : public OdeSystem {
     PlantState x = plant_state(y_);
     plant_.settle_modes(x, V);
     store_plant_state(x);
+    grazing_.restart();
     restart();
+  }
+
+  // The switching functions of the branch rule at the end of the step just taken, for the
+  // near-grazings (docs/model.md §10). Reads the step's end, changes nothing.
+  void watch_step() {
+    const double t = integrator_->reached();
+    step_end_.resize(y_.size());
+    integrator_->interpolate(t, step_end_);
+    const ControllerInput in = input(t, step_end_);
+    const double u =
+        controller_->command_V(in, std::span<const double>(step_end_).subspan(kController));
+    grazing_.add(t, plant_.grazing_gaps(plant_state(step_end_), applied_voltage(u)));
   }
 
   // Restarts the solver from (t_, y_), forgetting any step it took beyond t_.
@@ -461,6 +479,7 @@ class Simulator::Impl final : public OdeSystem {
       plant_.settle_modes(x, V);
     }
     store_plant_state(x);
+    grazing_.restart();
     restart();
   }
 
@@ -471,6 +490,8 @@ class Simulator::Impl final : public OdeSystem {
   std::optional<Signal> reference_;
   std::unique_ptr<CvodeIntegrator> integrator_;
   bool root_pending_ = false;  ///< The last step found an event at integrator_->reached().
+  GrazingWatch grazing_;
+  std::vector<double> step_end_;  ///< The state at the end of the last step (watch_step()).
   std::vector<double> y_;
   double t_ = 0.0;
   double segment_end_ = kInf;
@@ -545,6 +566,7 @@ double Simulator::time_s() const { return impl_->time_s(); }
 Sample Simulator::current_sample() const { return impl_->current_sample(); }
 const Scenario& Simulator::scenario() const { return impl_->scenario(); }
 SolverStats Simulator::stats() const { return impl_->stats(); }
+const GrazingLog& Simulator::grazings() const { return impl_->grazings(); }
 void Simulator::reset() { impl_->reset(); }
 void Simulator::set_stop_flag(const std::atomic<bool>* stop) { impl_->stop_ = stop; }
 void Simulator::set_plant_parameters(const PlantParameters& p) { impl_->set_plant_parameters(p); }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/scenario/scenario.hpp"
+#include "core/sim/grazing_watch.hpp"
 #include "core/sim/sample.hpp"
 #include "core/solve/cvode_integrator.hpp"
 
@@ -66,6 +67,9 @@ class Simulator {
   Sample current_sample() const;
   const Scenario& scenario() const;
   SolverStats stats() const;
+  /// The near-grazings since t = 0 (docs/model.md §10): each turn of a switching function of
+  /// the branch rule within a hair of zero, found at the solver's steps.
+  const GrazingLog& grazings() const;
 
   /// Back to t = 0 and the initial state, keeping the current settings.
   void reset();

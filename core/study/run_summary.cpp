@@ -1,5 +1,6 @@
 #include "core/study/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,12 @@
 #include "core/base/text.hpp"
 
 namespace smarm {
+namespace {
+
+// The text summary names the first few grazings' times (the JSON lists them all).
+constexpr std::size_t kGrazingTimesShown = 8;
+
+}  // namespace
 
 void set_solver_figures(RunMetrics& metrics, const SolverStats& stats) {
   metrics.solver_steps = static_cast<double>(stats.steps);
@@ -50,6 +57,20 @@ std::string summary_text(const RunSummary& s) {
                   value.c_str(), std::string(m.unit).c_str());
     out += line;
   }
+  if (s.grazings && s.grazings->count > 0) {
+    // The first few times: where a teacher can look for the instant a hair decided.
+    std::string times;
+    const auto& listed = s.grazings->listed;
+    for (std::size_t i = 0; i < listed.size() && i < kGrazingTimesShown; ++i) {
+      times += (i ? ", " : "") + num(listed[i].t_s);
+    }
+    if (static_cast<long>(std::min(listed.size(), kGrazingTimesShown)) < s.grazings->count) {
+      times += ", …";
+    }
+    std::snprintf(line, sizeof line, "  %-20s %12ld at t = %s s\n", "grazings", s.grazings->count,
+                  times.c_str());
+    out += line;
+  }
   if (s.verdict) out += "  verdict: " + verdict_text(*s.verdict) + "\n";
   if (s.csv) out += "  wrote " + *s.csv + "\n";
   for (const auto& f : s.figures) out += "  wrote " + f + "\n";
@@ -83,9 +104,29 @@ nlohmann::json summary_json(const RunSummary& s) {
                    {"events", w.events},
                    {"restarts", w.restarts},
                    {"warnings", w.warnings}};
+  if (s.grazings) out["grazings"] = grazings_json(*s.grazings);
   if (s.verdict) out["verify"] = verdict_json(*s.verdict);
   if (s.csv) out["csv"] = *s.csv;
   return out;
+}
+
+nlohmann::json grazings_json(const GrazingLog& g) {
+  nlohmann::json by_kind = nlohmann::json::object();
+  for (std::size_t k = 0; k < kGrazingKinds; ++k) {
+    by_kind[std::string(to_string(static_cast<GrazingKind>(k)))] = g.by_kind[k];
+  }
+  nlohmann::json times = nlohmann::json::array();
+  nlohmann::json listed = nlohmann::json::array();
+  for (const Grazing& x : g.listed) {
+    times.push_back(x.t_s);
+    listed.push_back(
+        {{"t_s", x.t_s}, {"kind", to_string(x.kind)}, {"turns", x.turns}, {"gap", x.gap}});
+  }
+  return {{"count", g.count},
+          {"turns", g.turns},
+          {"by_kind", by_kind},
+          {"times_s", times},
+          {"listed", listed}};
 }
 
 }  // namespace smarm

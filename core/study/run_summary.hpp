@@ -27,6 +27,8 @@ struct RunSummary {
   std::optional<std::string> csv;    ///< Where the samples went, if a file.
   std::vector<std::string> figures;  ///< Figures written.
   std::optional<Verdict> verdict;    ///< With --verify: each metric's spread, robust or not.
+  /// The run's near-grazings (Simulator::grazings(), docs/model.md §10), where known.
+  std::optional<GrazingLog> grazings;
 };
 
 /// Copies the solver's figures (CVODE's internal steps and the mode changes handled, over the
@@ -42,13 +44,17 @@ RunSummary summarize(const Scenario& scenario, const MetricsAccumulator& metrics
                      const SolverStats& stats, double wall_time_ms);
 
 /// A header line, one line per metric (name, value, unit; with a verdict the value ± its
-/// spread), the verdict, then the files written.
+/// spread), the near-grazings (their number and first times) where there are any, the
+/// verdict, then the files written.
 std::string summary_text(const RunSummary& s);
 /// One JSON object: scenario, duration_s, metrics_from_s, every metric (null where NaN),
 /// samples, solver (CVODE's work: steps, rhs_evals, jacobian_evals, jacobian_rhs_evals,
 /// newton_iters, newton_failures, error_test_failures, linear_setups, switching_evals,
-/// events, restarts, warnings), verify (verdict_json()) with a verdict, and csv when a file
-/// was written.
+/// events, restarts, warnings), grazings (grazings_json()) where known, verify
+/// (verdict_json()) with a verdict, and csv when a file was written.
 nlohmann::json summary_json(const RunSummary& s);
+/// {"count", "turns", "by_kind": {kind: count}, "times_s": [the listed ones' times],
+/// "listed": [{"t_s", "kind", "turns", "gap"}]}: at most kMaxListedGrazings listed.
+nlohmann::json grazings_json(const GrazingLog& g);
 
 }  // namespace smarm

@@ -118,6 +118,36 @@ TEST_F(Verify, PaperGivesEveryNumberOfItsSummaryASpread) {
   EXPECT_NE(r.out.find("verdict: "), std::string::npos) << r.out;
 }
 
+// The paper's rule grazes (docs/model.md §10: the outcome decided after t = 135 s), the
+// stress-shifted rule, which needs no jump, does not; the JSON lists when.
+TEST_F(Verify, RunListsTheGrazingsTimes) {
+  const Result r = smarm("run --preset paper-tracking --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto g = nlohmann::json::parse(r.out)["grazings"];
+  ASSERT_TRUE(g.is_object()) << r.out;
+  EXPECT_GE(g["count"].get<long>(), 1);
+  const auto& times = g["times_s"];
+  EXPECT_LE(times.size(), 100u);
+  EXPECT_EQ(times.size(), std::min<std::size_t>(100, g["count"].get<std::size_t>()));
+  bool around_135 = false;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (i > 0) {
+      EXPECT_LT(times[i - 1].get<double>(), times[i].get<double>());
+    }
+    around_135 |= times[i].get<double>() > 125.0 && times[i].get<double>() < 140.0;
+    EXPECT_EQ(g["listed"][i]["t_s"], times[i]);
+  }
+  EXPECT_TRUE(around_135) << g.dump();
+  const Result text = smarm("run --preset paper-tracking");
+  EXPECT_NE(text.out.find("  grazings "), std::string::npos) << text.out;
+
+  const Result stress = smarm("run --preset paper-tracking-stress-rule --json");
+  ASSERT_EQ(stress.status, 0) << stress.err;
+  EXPECT_EQ(nlohmann::json::parse(stress.out)["grazings"]["count"], 0);
+  EXPECT_EQ(smarm("run --preset paper-tracking-stress-rule").out.find("grazings"),
+            std::string::npos);
+}
+
 TEST_F(Verify, BadVerifyOptionsGetOneLine) {
   expect_one_line(smarm("run --preset step --verify=65"), 2, "--verify 65: expected 0 … 64");
   expect_one_line(smarm("run --preset step --verify=x"), 2, "--verify x");
