@@ -127,8 +127,8 @@ Lesson lesson_from_markdown(const std::string& text, const std::string& source,
         continue;
       }
       const auto kv = key_value(trimmed(line));
-      static const std::vector<std::string> keys = {"preset",    "scenario", "set",   "run_to_s",
-                                                    "highlight", "pin",      "expect"};
+      static const std::vector<std::string> keys = {"preset",    "scenario", "set",    "run_to_s",
+                                                    "highlight", "pin",      "expect", "open"};
       if (kv && std::find(keys.begin(), keys.end(), kv->first) != keys.end()) {
         const auto& [key, value] = *kv;
         if (key == "set" || key == "expect") {
