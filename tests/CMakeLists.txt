@@ -78,6 +78,7 @@ add_executable(smarm_core_tests
   core/transformation_temperatures_test.cpp
   core/verify_test.cpp
   core/grazing_watch_test.cpp
+  core/sweep_map_test.cpp
   core/fuzz_regressions_test.cpp
   fuzz/fuzz_entries.cpp)
 target_link_libraries(smarm_core_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main

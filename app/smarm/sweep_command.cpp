@@ -12,8 +12,11 @@
 #include "app/smarm/output_file.hpp"
 #include "app/smarm/progress.hpp"
 #include "app/smarm/signals.hpp"
+#include "core/base/file_io.hpp"
+#include "core/io/figure_plugin.hpp"
 #include "core/study/quantile_table.hpp"
 #include "core/study/sweep.hpp"
+#include "core/study/sweep_map.hpp"
 #include "core/study/sweep_plan.hpp"
 #include "core/study/sweep_shard.hpp"
 
@@ -49,6 +52,11 @@ CLI::App* add_sweep_command(CLI::App& app, SweepOptions& opt) {
   add_metrics_from(*cmd, opt.scenario,
                    "Metrics over t >= S only (default: the scenario's metrics_from_s, 0)");
   add_verify_options(*cmd, opt.verify);
+  cmd->add_option("--map", opt.map,
+                  "Draw a two-axis grid as a heat map of METRIC (png, svg or pdf by the "
+                  "extension), the cells --verify finds sensitive hatched")
+      ->expected(2)
+      ->type_name("METRIC OUT.png");
   return cmd;
 }
 
@@ -76,6 +84,27 @@ int sweep_command(const SweepOptions& opt) {
     throw BadInput(
         "--verify with --shard: a shard's CSV has no spread columns (run the sweep "
         "whole)");
+  }
+  // A map's file and the plug-in that draws it are checked before anything runs.
+  std::optional<OutputFile> map_file;
+  HeatMapRenderer draw_map = nullptr;
+  std::optional<FigureFormat> map_format;
+  if (!opt.map.empty()) {
+    const std::string& metric = opt.map[0];
+    if (shard) throw BadInput("--map with --shard: a shard holds part of the grid (map the merge)");
+    try {
+      check_sweep_map(plan, metric);
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(e.what());
+    }
+    map_format = figure_format_for(opt.map[1]);
+    if (!map_format) throw BadInput("--map " + opt.map[1] + ": expected a .png, .svg or .pdf file");
+    try {
+      draw_map = load_heat_map_renderer();
+    } catch (const FileError& e) {
+      throw BadInput(std::string("--map: ") + e.what());
+    }
+    map_file = open_output("--map", opt.map[1]);
   }
   const std::string& from = opt.scenario.metrics_from;
   if (!from.empty() && !(parse_seconds("--metrics-from", from) >= 0.0)) {
@@ -123,6 +152,14 @@ int sweep_command(const SweepOptions& opt) {
   } else {
     write_sweep_csv(csv.file->stream(), sw, rows);
   }
+  if (map_file && !stop_flag().load()) {
+    FigureRequest request;
+    request.format = *map_format;
+    request.width_px = 1400;
+    request.height_px = 1100;
+    map_file->file->write(draw_map(sweep_heat_map(sw, rows, base, opt.map[0]), request));
+    commit(*map_file);
+  }
   commit(csv);
   const bool to_file = !csv.file->is_standard_output();
   if (!plan.sampled.empty()) {
@@ -138,6 +175,7 @@ int sweep_command(const SweepOptions& opt) {
   }
   const std::string sensitive =
       verify ? ", " + std::to_string(runs.sensitive) + " sensitive" : std::string();
+  if (map_file) std::fprintf(stderr, "sweep: wrote the map %s\n", map_file->path.c_str());
   std::fprintf(stderr, "sweep: %zu runs, %zu failed%s, %.1f s (%.0f runs/s)%s%s\n", runs.finished,
                runs.failed, sensitive.c_str(), wall_s,
                wall_s > 0.0 ? static_cast<double>(runs.finished) / wall_s : 0.0,

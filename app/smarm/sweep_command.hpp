@@ -27,6 +27,7 @@ struct SweepOptions {
   std::string jobs = "0";
   std::optional<std::string> csv;  ///< Empty: standard output.
   VerifyOptions verify;
+  std::vector<std::string> map;  ///< --map METRIC OUT: empty, or the metric and the file.
 };
 
 /// Declares the command and its options on `app`, to fill `opt`.

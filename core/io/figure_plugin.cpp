@@ -96,4 +96,16 @@ ComparisonFigureRenderer load_comparison_renderer() {
   return entry();
 }
 
+HeatMapRenderer load_heat_map_renderer() {
+  load_figure_renderer();  // throws saying where it looked
+  std::lock_guard lock(g_plugin_mutex);
+  using Entry = HeatMapRenderer (*)();
+  auto entry = reinterpret_cast<Entry>(dlsym(g_plugin, kHeatMapPluginEntry));
+  if (!entry) {
+    throw FileError("the plotting plug-in " + std::string(kFigurePluginFile) + " has no " +
+                    kHeatMapPluginEntry + " (an older build?)");
+  }
+  return entry();
+}
+
 }  // namespace smarm

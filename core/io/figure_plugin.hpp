@@ -51,11 +51,33 @@ using ComparisonFigureRenderer = std::vector<std::string> (*)(
     const std::vector<int>& colours, const Scenario& scenario,
     const std::vector<FigureRequest>& requests);
 
+/// A two-axis sweep as a heat map (`smarm sweep --map`): a cell per grid point, coloured by
+/// one metric, with the axes, their units and a colour bar; sensitive cells (--verify) hatched.
+struct HeatMap {
+  std::string title;
+  std::string caption;
+  std::string x_label;      ///< The first grid key, with its unit: "controller.K (V/rad)".
+  std::string y_label;      ///< The second.
+  std::string value_label;  ///< The metric, with its unit: "rms_error_deg (deg)".
+  std::vector<double> x;    ///< The first axis's values, in grid order.
+  std::vector<double> y;
+  /// value[i * y.size() + j] at (x[i], y[j]) (the sweep's order: the last axis fastest);
+  /// NaN where the run failed or the metric is undefined (drawn grey).
+  std::vector<double> value;
+  std::vector<char> hatched;  ///< Per cell as `value`: sensitive under --verify.
+  bool verified = false;      ///< Whether cells were judged at all (the legend says so).
+};
+
+/// Draws a heat map once; returns the encoded file. Throws std::runtime_error when it cannot.
+using HeatMapRenderer = std::string (*)(const HeatMap& map, const FigureRequest& request);
+
 /// The name of the plug-in's entry point: `extern "C" FigureRenderer smarm_figure_renderer()`.
 inline constexpr const char* kFigurePluginEntry = "smarm_figure_renderer";
 inline constexpr const char* kFigurePluginFile = "libsmarm_figures.so";
 /// The comparison's: `extern "C" ComparisonFigureRenderer smarm_comparison_renderer()`.
 inline constexpr const char* kComparisonPluginEntry = "smarm_comparison_renderer";
+/// The heat map's: `extern "C" HeatMapRenderer smarm_heat_map_renderer()`.
+inline constexpr const char* kHeatMapPluginEntry = "smarm_heat_map_renderer";
 
 /// Loads the plug-in (once): from $SMARM_FIGURE_PLUGIN, else beside the executable (the build
 /// tree), else where it is installed relative to it (bin/../lib/smarm/). Throws FileError saying
@@ -63,5 +85,7 @@ inline constexpr const char* kComparisonPluginEntry = "smarm_comparison_renderer
 FigureRenderer load_figure_renderer();
 /// The comparison's renderer from the same plug-in.
 ComparisonFigureRenderer load_comparison_renderer();
+/// The heat map's renderer from the same plug-in.
+HeatMapRenderer load_heat_map_renderer();
 
 }  // namespace smarm

@@ -148,6 +148,54 @@ TEST_F(Verify, RunListsTheGrazingsTimes) {
             std::string::npos);
 }
 
+// A PNG's width and height, from its IHDR chunk (big-endian, at bytes 16 and 20).
+std::pair<int, int> png_size(const std::string& bytes) {
+  const auto word = [&](std::size_t at) {
+    int v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v * 256 + static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return {word(16), word(20)};
+}
+
+TEST_F(Verify, ASweepDrawsItsMapWithTheSensitiveCellsCounted) {
+  if (!kHasFigures) GTEST_SKIP() << "built without the figure plug-in";
+  const std::string png = path("map.png");
+  const Result r = smarm(
+      "sweep --preset paper-tracking --set duration_s=150 --metrics-from 120 --grid "
+      "controller.K=10:16.21052632:2 --grid controller.Gamma=0.1:0.2:2 --verify --jobs 2 "
+      "--map rms_error_deg " +
+      png + " --csv " + path("rows.csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string bytes = head(png, 64);
+  ASSERT_GE(bytes.size(), 24u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+  EXPECT_EQ(png_size(bytes), (std::pair<int, int>{1400, 1100}));
+  EXPECT_NE(r.err.find("wrote the map " + png), std::string::npos) << r.err;
+  // SVG by the extension, and without --verify.
+  const Result svg = smarm(
+      "sweep --preset step --set duration_s=2 --grid controller.K=2:4:2 --grid "
+      "controller.Gamma=1:2:2 --map max_error_deg " +
+      path("map.svg") + " --csv " + path("rows2.csv"));
+  ASSERT_EQ(svg.status, 0) << svg.err;
+  EXPECT_NE(head(path("map.svg"), 200).find("<svg"), std::string::npos);
+}
+
+TEST_F(Verify, AMapIsRefusedBeforeAnythingRunsWhenItCannotBeDrawn) {
+  const std::string grid = "sweep --preset step --grid controller.K=2:4:2 ";
+  expect_one_line(smarm(grid + "--map rms_error_deg " + path("m.png")), 2,
+                  "needs exactly two --grid axes");
+  expect_one_line(smarm(grid + "--grid controller.Gamma=1:2:2 --map rms " + path("m.png")), 2,
+                  "--map rms: not a metric");
+  expect_one_line(
+      smarm(grid + "--grid controller.Gamma=1:2:2 --map rms_error_deg " + path("m.txt")), 2,
+      "expected a .png, .svg or .pdf file");
+  expect_one_line(smarm(grid + "--grid controller.Gamma=1:2:2 --map rms_error_deg " +
+                        path("m.png") + " --shard 1/2"),
+                  2, "--map with --shard");
+  EXPECT_FALSE(fs::exists(path("m.png")));
+}
+
 TEST_F(Verify, BadVerifyOptionsGetOneLine) {
   expect_one_line(smarm("run --preset step --verify=65"), 2, "--verify 65: expected 0 … 64");
   expect_one_line(smarm("run --preset step --verify=x"), 2, "--verify x");

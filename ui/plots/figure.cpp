@@ -170,6 +170,16 @@ QByteArray encode(FigureFormat format, const FigureOptions& o, const QString& ti
 
 }  // namespace
 
+QByteArray encode_figure(FigureFormat format, const FigureOptions& options, const QString& title,
+                         const std::function<void(QPainter&, const QRectF&)>& paint) {
+  return encode(format, options, title, paint);
+}
+
+QRectF paint_figure_frame(QPainter& p, const QRectF& target, const QString& title,
+                          const QString& caption) {
+  return paint_frame(p, target, title, caption);
+}
+
 QString default_title(const Scenario& s) {
   QString t = QString::fromStdString(s.name);
   if (!s.description.empty()) t += " — " + QString::fromStdString(s.description);

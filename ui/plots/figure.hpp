@@ -6,7 +6,10 @@
 
 #include <QByteArray>
 #include <QImage>
+#include <QPainter>
+#include <QRectF>
 #include <QString>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -33,6 +36,16 @@ struct FigureOptions {
   /// For a whole run: its live changes, marked as on the workbench's plots.
   std::vector<ChangeMarker> markers;
 };
+
+/// Paints a figure with `paint` (the whole target, in the format's units) and encodes it at the
+/// options' size and resolution: what every figure here and the heat map share. Throws
+/// std::runtime_error when it cannot encode.
+QByteArray encode_figure(FigureFormat format, const FigureOptions& options, const QString& title,
+                         const std::function<void(QPainter&, const QRectF&)>& paint);
+/// Paints a figure's white ground, its title band on top and its caption band at the bottom;
+/// returns the room left between them.
+QRectF paint_figure_frame(QPainter& p, const QRectF& target, const QString& title,
+                          const QString& caption);
 
 /// The scenario's name and description, as a figure's title.
 QString default_title(const Scenario& s);

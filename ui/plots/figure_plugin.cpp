@@ -4,6 +4,7 @@
 
 #include "core/io/figure_plugin.hpp"
 #include "ui/plots/figure.hpp"
+#include "ui/plots/heat_map_figure.hpp"
 
 namespace {
 
@@ -62,7 +63,17 @@ std::vector<std::string> render_comparison(const std::vector<std::vector<smarm::
   return out;
 }
 
+std::string render_heat_map(const smarm::HeatMap& map, const smarm::FigureRequest& request) {
+  ensure_application();
+  const QByteArray bytes = smarm::ui::render_heat_map(map, request.format, options_of(request));
+  return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+}
+
 }  // namespace
+
+extern "C" __attribute__((visibility("default"))) smarm::HeatMapRenderer smarm_heat_map_renderer() {
+  return &render_heat_map;
+}
 
 extern "C" __attribute__((visibility("default"))) smarm::ComparisonFigureRenderer
 smarm_comparison_renderer() {
