@@ -412,7 +412,7 @@ class Simulator::Impl final : public OdeSystem {
   void watch_step() {
     const double t = integrator_->reached();
     step_end_.resize(y_.size());
-    integrator_->interpolate(t, step_end_);
+    integrator_->peek(t, step_end_);
     const ControllerInput in = input(t, step_end_);
     const double u =
         controller_->command_V(in, std::span<const double>(step_end_).subspan(kController));

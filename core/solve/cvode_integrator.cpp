@@ -253,6 +253,10 @@ CvodeIntegrator::Result CvodeIntegrator::step(double tout, double tstop) {
 
 void CvodeIntegrator::interpolate(double t, std::span<double> y) {
   steps_since_output_ = 0;
+  peek(t, y);
+}
+
+void CvodeIntegrator::peek(double t, std::span<double> y) const {
   check(CVodeGetDky(h_->mem.get(), t, 0, h_->interpolated.get()), "CVodeGetDky");
   const double* data = N_VGetArrayPointer(h_->interpolated.get());
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];

@@ -64,6 +64,9 @@ class CvodeIntegrator {
   /// reached()), from CVODE's interpolating polynomial: the same values CVODE returns when
   /// asked to stop at t.
   void interpolate(double t, std::span<double> y);
+  /// The same values, for a look at the state that is not an output (the simulator's
+  /// grazing watch): it does not count as reaching an output for solver.max_steps.
+  void peek(double t, std::span<double> y) const;
   /// The time the last step reached (after a root, the root's time): the solution is known
   /// up to here.
   double reached() const { return reached_; }
