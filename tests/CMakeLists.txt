@@ -91,6 +91,12 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
 # SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each.
+# GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> under -O2 with the
+# sanitizers (a std::function in its automaton's states); the test's own code is clean.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(core/model_equations_test.cpp PROPERTIES COMPILE_OPTIONS
+                              -Wno-maybe-uninitialized)
+endif()
 smarm_gtest_suite(smarm_core_tests LABEL core SLOW
                   VerifySlow.TheTwoCellsAHairDecidesAreSensitive
                   VerifySlow.ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust
