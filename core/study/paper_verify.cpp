@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <atomic>
 #include <optional>
-#include <system_error>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/worker_threads.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/study/paper.hpp"
 #include "core/study/paper_captions.hpp"
@@ -37,16 +36,7 @@ Verdict verify_paper(const Scenario& hysteresis, const Scenario& tracking,
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::min(threads, n); ++j) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // no more threads: the ones running share the work
-    }
-  }
-  worker();
-  for (auto& t : pool) t.join();
+  run_on_threads(std::min(threads, n), worker);
   std::vector<std::vector<NamedFigure>> runs{json_figures(base)};
   std::vector<std::string> failures;
   for (int k = 0; k < n; ++k) {

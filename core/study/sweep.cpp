@@ -6,10 +6,9 @@
 #include <cstdio>
 #include <mutex>
 #include <sstream>
-#include <system_error>
-#include <thread>
 
 #include "core/base/text.hpp"
+#include "core/base/worker_threads.hpp"
 #include "core/io/csv.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/simulator.hpp"
@@ -133,16 +132,7 @@ const std::vector<SweepRow>& Sweep::run(
     }
   };
   const int n = std::max(1, std::min<int>(jobs, static_cast<int>(total)));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < n; ++j) {
-    try {
-      threads.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // the system gives no more threads: the ones running share the work
-    }
-  }
-  worker();
-  for (auto& t : threads) t.join();
+  run_on_threads(n, worker);
   return rows_;
 }
 

@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <limits>
 #include <mutex>
-#include <system_error>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/text.hpp"
+#include "core/base/worker_threads.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/sim/simulator.hpp"
 #include "core/solve/ode_system.hpp"
@@ -198,16 +197,7 @@ std::vector<PerturbedRun> run_perturbations(const Scenario& base, double metrics
       }
     }
   };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < std::min(threads, n); ++j) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // no more threads: the ones running share the work
-    }
-  }
-  worker();
-  for (auto& t : pool) t.join();
+  run_on_threads(std::min(threads, n), worker);
   if (interrupted) throw Interrupted(0.0);
   return out;
 }
