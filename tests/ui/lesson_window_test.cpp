@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <QAbstractButton>
 #include <QAction>
+#include <QDockWidget>
 #include <QImage>
 #include <QLabel>
 #include <QMenuBar>
@@ -35,6 +36,29 @@ smarm::Lesson builtin(const char* prefix) {
     if (l.title.rfind(prefix, 0) == 0) return l;
   }
   return {};
+}
+
+// Empty when `marked` is in view in its scroll area from top to bottom, its start (a check
+// box's box, a slider's label) shown and the tab not shifted sideways; else where it is.
+QString out_of_view(QWidget* marked) {
+  QScrollArea* area = nullptr;
+  for (QWidget* p = marked->parentWidget(); p && !area; p = p->parentWidget()) {
+    area = qobject_cast<QScrollArea*>(p);
+  }
+  if (!area) return "not in a scroll area";
+  if (area->horizontalScrollBar()->value() != 0) return "the tab is shifted sideways";
+  const QRect in_view(marked->mapTo(area->viewport(), QPoint(0, 0)), marked->size());
+  if (in_view.top() >= 0 && in_view.bottom() < area->viewport()->height() && in_view.left() >= 0 &&
+      in_view.left() < area->viewport()->width() / 2) {
+    return {};
+  }
+  return QString("%1,%2 %3x%4 in %5x%6")
+      .arg(in_view.x())
+      .arg(in_view.y())
+      .arg(in_view.width())
+      .arg(in_view.height())
+      .arg(area->viewport()->width())
+      .arg(area->viewport()->height());
 }
 
 // Waits until the step shown has checked its claims (the run reached the step's end).
@@ -263,24 +287,47 @@ More.
       QVERIFY2(lines >= 8, qPrintable(QString::number(lines)));
       QWidget* marked = w.control_dock()->highlighted();
       QVERIFY(marked);
-      QScrollArea* area = nullptr;
-      for (QWidget* p = marked->parentWidget(); p && !area; p = p->parentWidget()) {
-        area = qobject_cast<QScrollArea*>(p);
-      }
-      QVERIFY(area);
-      QCOMPARE(area->horizontalScrollBar()->value(), 0);  // not shifted sideways
-      const QRect in_view(marked->mapTo(area->viewport(), QPoint(0, 0)), marked->size());
-      // In view from top to bottom, its start (a check box's box, a slider's label) shown.
-      QVERIFY2(in_view.top() >= 0 && in_view.bottom() < area->viewport()->height() &&
-                   in_view.left() >= 0 && in_view.left() < area->viewport()->width() / 2,
-               qPrintable(QString("%1,%2 %3x%4 in %5x%6")
-                              .arg(in_view.x())
-                              .arg(in_view.y())
-                              .arg(in_view.width())
-                              .arg(in_view.height())
-                              .arg(area->viewport()->width())
-                              .arg(area->viewport()->height())));
+      const QString where = out_of_view(marked);
+      QVERIFY2(where.isEmpty(), qPrintable(where));
     }
+  }
+
+  // The docks settle after the step that marks a control (the lesson's text, the window's
+  // height shared between docks): the marked control stays in view through it, and once the
+  // user scrolls the tab, it is theirs.
+  void theMarkedControlStaysInViewWhileTheDocksSettle() {
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.fit_to(QRect(0, 0, 1280, 720));
+    w.show();
+    w.set_speed(100.0);
+    const smarm::Lesson lesson = builtin("4.");
+    w.open_lesson(lesson);
+    for (int i = 1; i <= 2; ++i) {
+      QTRY_VERIFY_WITH_TIMEOUT(!w.running(), 30000);
+      w.lesson_next();
+    }
+    QWidget* marked = w.control_dock()->highlighted();
+    QVERIFY(marked);
+    QTRY_VERIFY(out_of_view(marked).isEmpty());
+    // The lesson's dock takes most of the height the docks share, as a longer step would.
+    auto* lesson_dock = w.findChild<QDockWidget*>("lesson");
+    auto* settings = w.findChild<QDockWidget*>("settings");
+    QVERIFY(lesson_dock && settings);
+    const int settings_height = settings->height();
+    w.resizeDocks({lesson_dock, settings}, {520, 120}, Qt::Vertical);
+    QTRY_VERIFY(settings->height() < settings_height - 50);  // the docks' layout took it in
+    QTRY_VERIFY2(out_of_view(marked).isEmpty(), qPrintable(out_of_view(marked)));
+    // The user scrolls to the top: the tab stays there through the next resize.
+    QScrollArea* area = nullptr;
+    for (QWidget* p = marked->parentWidget(); p && !area; p = p->parentWidget()) {
+      area = qobject_cast<QScrollArea*>(p);
+    }
+    QVERIFY(area);
+    area->verticalScrollBar()->triggerAction(QAbstractSlider::SliderToMinimum);
+    QCOMPARE(area->verticalScrollBar()->value(), 0);
+    w.resizeDocks({lesson_dock, settings}, {420, 220}, Qt::Vertical);
+    QTest::qWait(100);
+    QCOMPARE(area->verticalScrollBar()->value(), 0);
   }
 };
 

@@ -180,7 +180,7 @@ void MainWindow::build_layout() {
           [this](const std::optional<std::string>& key) {
             QWidget* marked = control_dock()->highlight(key.value_or(""));
             if (key) settings_->show_tab(SettingsDock::Tab::controls);
-            if (marked) settings_->scroll_to(marked);
+            settings_->scroll_to(marked);
           });
   connect(lessons_, &LessonRunner::pin_requested, this, [this] {
     drain_samples();
