@@ -63,6 +63,10 @@ struct Options {
                           "The window's size for --screenshot and --record, WIDTHxHEIGHT pixels "
                           "(default: fitted to the screen), e.g. 1280x720 for a projector",
                           "WxH"};
+  QCommandLineOption text_size{"text-size",
+                               "Text and line size for --screenshot and --record, 100 … 250 %, as "
+                               "View ▸ Text and line size (default 100)",
+                               "PERCENT", "100"};
 
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
@@ -79,7 +83,7 @@ struct Options {
     cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
                               "[FILE]");
     cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window, record, from,
-                    to, fps, part, size});
+                    to, fps, part, size, text_size});
   }
 };
 
@@ -136,7 +140,8 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   const auto fps = number_option(cli, opts.fps, smarm::ui::kMinVideoFps, smarm::ui::kMaxVideoFps,
                                  "a frame rate of 1 … 60 fps");
   const auto size = size_option(cli, opts.size);
-  if (!from || !to || !fps || !size) return 2;
+  const auto text = number_option(cli, opts.text_size, 100.0, 250.0, "a text size of 100 … 250 %");
+  if (!from || !to || !fps || !size || !text) return 2;
   if (!(*to > *from)) {
     std::fprintf(stderr, "smarm-workbench: error: --to %s: must be after --from %s\n",
                  qPrintable(cli.value(opts.to)), qPrintable(cli.value(opts.from)));
@@ -169,15 +174,8 @@ int record_video(const smarm::Scenario& scenario, const QCommandLineParser& cli,
   window.show_as_running(speed);  // the frames show a running workbench, not a paused one
   window.show();
   if (!size->isEmpty()) window.resize(*size);
+  window.set_presentation("both", *text / 100.0);  // reflowed for the size it has
   settle();
-  if (!window.shows(*part)) {
-    std::fprintf(stderr,
-                 "smarm-workbench: error: --record-part %s: %s is hidden by the saved View ▸ "
-                 "Show setting (choose Plots and 3D view in the window)\n",
-                 qPrintable(cli.value(opts.part)),
-                 qPrintable(smarm::ui::record_part_label(*part).toLower()));
-    return 2;
-  }
   try {
     // The file is checked (and its temporary made) before the run.
     auto video =
@@ -243,7 +241,7 @@ int main(int argc, char** argv) {
   opts.add_to(cli);
   cli.process(app);
   const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window, record, from, to,
-               fps, part, window_size] = opts;
+               fps, part, window_size, text_size] = opts;
 
   smarm::Scenario scenario;
   try {
@@ -263,7 +261,8 @@ int main(int argc, char** argv) {
   if (cli.isSet(screenshot)) {
     const auto t = number_option(cli, at, 0.0, 1e6, "seconds in [0, 1e6]");
     const auto size = size_option(cli, window_size);
-    if (!t || !size) return 2;
+    const auto text = number_option(cli, text_size, 100.0, 250.0, "a text size of 100 … 250 %");
+    if (!t || !size || !text) return 2;
     const QString out_path = cli.value(screenshot);
     std::unique_ptr<smarm::AtomicFile> out;
     try {
@@ -276,6 +275,7 @@ int main(int argc, char** argv) {
     window.set_plot_window(*window_s);
     window.show();
     if (!size->isEmpty()) window.resize(*size);
+    window.set_presentation("both", *text / 100.0);  // reflowed for the size it has
     window.run_until(*t);
     settle();
     if (!window.last_failure().isEmpty()) {

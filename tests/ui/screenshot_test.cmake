@@ -63,6 +63,23 @@ execute_process(
 if(NOT status EQUAL 3 OR EXISTS ${OUT})
   message(FATAL_ERROR "a failed run's screenshot: exit ${status} (want 3), file written: ${err}")
 endif()
+# At a projector's size and 200 % text, as a teacher's slide: a picture of the window's size.
+file(REMOVE ${OUT})
+execute_process(
+  COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
+          --screenshot ${OUT} --at 5 --size 1280x720 --text-size 200
+  RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT EXISTS ${OUT})
+  message(FATAL_ERROR "--screenshot --text-size 200: exit ${status}: ${err}")
+endif()
+execute_process(
+  COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --preset paper-tracking
+          --screenshot ${dir}/never.png --text-size 300
+  RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 2 OR NOT err MATCHES "--text-size 300: expected a text size of 100" OR
+   EXISTS ${dir}/never.png)
+  message(FATAL_ERROR "--text-size 300: exit ${status}: ${err}")
+endif()
 # Numbers out of range are refused by name, before any window opens.
 execute_process(COMMAND ${XVFB_RUN} -a -s "-noreset -screen 0 1600x1000x24" ${WORKBENCH} --quit-after 1e10
                 RESULT_VARIABLE status ERROR_VARIABLE err)

@@ -21,6 +21,7 @@
 #include "core/base/file_io.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/io/session_file.hpp"
+#include "core/scenario/presets.hpp"
 #include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
 #include "ui/plots/plot_panel.hpp"
@@ -356,6 +357,27 @@ class SessionsTest : public QObject {
     QCOMPARE(smarm::ui::last_folder(smarm::ui::FileKind::lesson),
              QDir(dir.filePath("logs")).absolutePath());
     QCOMPARE(smarm::ui::last_folder(smarm::ui::FileKind::figure_export), QString());
+  }
+
+  // A headless picture (--screenshot, --record) is at 100 % whatever the last window chose,
+  // and the text size it is given goes no further.
+  void aWindowWithoutTheRememberedLayoutIgnoresAndKeepsTheTextSize() {
+    {
+      TestWindow a("step");
+      QVERIFY(a.exposed());
+      a.set_presentation("plots", 2.0);
+    }
+    {
+      smarm::ui::MainWindow headless(smarm::load_preset("step"),
+                                     {.running = false, .remembered_layout = false});
+      headless.show();
+      QCOMPARE(headless.text_scale(), 1.0);
+      headless.set_presentation("both", 1.5);
+      QCOMPARE(headless.text_scale(), 1.5);
+    }
+    TestWindow b("step");
+    QVERIFY(b.exposed());
+    QCOMPARE(b.text_scale(), 2.0);  // the interactive window's, not the headless one's
   }
 };
 

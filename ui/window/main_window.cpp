@@ -223,8 +223,12 @@ void MainWindow::build_bars() {
                                    .undo = undo_->stack(),
                                    .file = file_,
                                    .sim = &sim_});
-  set_presentation(QSettings().value("presentation/show", "both").toString(),
-                   QSettings().value("presentation/text_scale", 1.0).toDouble());
+  if (remembered_layout_) {
+    set_presentation(QSettings().value("presentation/show", "both").toString(),
+                     QSettings().value("presentation/text_scale", 1.0).toDouble());
+  } else {
+    set_presentation("both", 1.0);
+  }
 
   readouts_ = std::make_unique<RunReadouts>(statusBar());
   statusBar()->addPermanentWidget(recording_->status_label());
@@ -346,8 +350,10 @@ void MainWindow::set_presentation(const QString& parts, double text_scale) {
   scene_side_->setVisible(shown_parts_ != "plots");
   plot_side_->setVisible(shown_parts_ != "scene");
   presentation_->set_text_scale(text_scale);
-  QSettings().setValue("presentation/show", shown_parts_);
-  QSettings().setValue("presentation/text_scale", presentation_->text_scale());
+  if (remembered_layout_) {
+    QSettings().setValue("presentation/show", shown_parts_);
+    QSettings().setValue("presentation/text_scale", presentation_->text_scale());
+  }
   menus_->show_presentation(shown_parts_, presentation_->text_scale());
 }
 

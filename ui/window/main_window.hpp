@@ -58,9 +58,10 @@ class MainWindow : public QMainWindow {
   /// How a window opens.
   struct StartUp {
     bool running = true;  ///< Running from the start (else paused at t = 0).
-    /// The last window's size and layout put back, and this one's kept when it closes
-    /// (docs/sessions.md). False for the headless --screenshot and --record, whose pictures
-    /// must neither depend on the last interactive window nor change the next one's.
+    /// The last window's size, layout and presentation (View ▸ Show, text size) put back, and
+    /// this one's kept when it closes (docs/sessions.md). False for the headless --screenshot and
+    /// --record, whose pictures must neither depend on the last interactive window nor change the
+    /// next one's.
     bool remembered_layout = true;
   };
   /// Opens on the scenario, running unless `start_running` is false.
@@ -109,7 +110,7 @@ class MainWindow : public QMainWindow {
   /// Sizes and places the window inside `available` (a screen's available geometry).
   void fit_to(const QRect& available);
   /// View ▸ Show and Text and line size: "both", "plots" or "scene", and a text scale 1 … 2.5
-  /// (remembered).
+  /// (remembered, unless the window opened without the remembered layout).
   void set_presentation(const QString& parts, double text_scale);
   const QString& shown_parts() const { return shown_parts_; }
   double text_scale() const;
