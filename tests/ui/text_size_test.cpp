@@ -16,6 +16,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QScrollArea>
@@ -25,9 +26,11 @@
 #include <cmath>
 
 #include "core/control/controller_registry.hpp"
+#include "core/lesson/lesson.hpp"
 #include "core/scenario/presets.hpp"
 #include "tests/ui/window_fixture.hpp"
 #include "ui/panels/control_dock.hpp"
+#include "ui/panels/lesson_panel.hpp"
 #include "ui/plots/change_line.hpp"
 #include "ui/plots/plot_panel.hpp"
 #include "ui/plots/plot_style.hpp"
@@ -386,6 +389,66 @@ class TextSizeTest : public QObject {
         QVERIFY2(!banner.intersects(o.readouts) && !banner.intersects(o.colour_bar),
                  qPrintable(why + " " + where));
       }
+    }
+  }
+
+  // The arm is never under its own readouts nor under a note: at every text size the link's
+  // tip, at either end stop, is clear of both (at 200 % they once covered most of the arm).
+  void theArmIsClearOfTheReadoutsAndNotes() {
+    for (const char* preset : {"paper-tracking", "compare-step"}) {
+      TestWindow w(preset, {.size = k720p});
+      QVERIFY(w.exposed());
+      if (std::string_view(preset) == "compare-step") QTRY_VERIFY(w.comparing());
+      for (const double scale : {1.0, 1.5, 2.0, 2.5}) {
+        w.set_presentation("both", scale);
+        settle();
+        smarm::ui::ArmState a = w.arm_view()->state();
+        a.command_V = a.voltage_V + 5.0;  // a saturation note shown
+        for (const double theta :
+             {w.scenario().plant.theta_min_rad, w.scenario().plant.theta_max_rad}) {
+          a.theta_deg = theta * 180.0 / M_PI;
+          w.arm_view()->set_state(a);
+          (void)w.arm_view()->grabFramebuffer();  // lays the overlay out, frames the camera
+          (void)w.arm_view()->grabFramebuffer();  // drawn in the camera framed for it
+          const auto& o = w.arm_view()->overlay();
+          const auto tip = w.arm_view()->link_tip();
+          QVERIFY(tip && !o.banners.empty());
+          const QRectF ball(*tip - QPointF(6, 6), QSizeF(12, 12));
+          QString where = QString("%1 at %2, θ %3°: tip %4,%5, readouts %6")
+                              .arg(preset)
+                              .arg(scale)
+                              .arg(a.theta_deg)
+                              .arg(tip->x())
+                              .arg(tip->y())
+                              .arg(text_of(o.readouts));
+          QVERIFY2(!ball.intersects(QRectF(o.readouts)), qPrintable(where));
+          for (const auto& [banner, why] : o.banners)
+            QVERIFY2(!ball.intersects(QRectF(banner)), qPrintable(where + ", " + why));
+        }
+      }
+    }
+  }
+
+  // A lesson's title (larger) and the controls' notes (smaller) follow the text size too.
+  void titlesAndNotesGrowWithTheText() {
+    TestWindow w("paper-tracking", {.size = k720p});
+    QVERIFY(w.exposed());
+    const smarm::Lesson lesson = MainWindow::builtin_lessons().front();
+    w.open_lesson(lesson);
+    QLabel* title = nullptr;
+    for (QLabel* l : w.lesson_panel()->findChildren<QLabel*>())
+      if (l->text() == QString::fromStdString(lesson.title)) title = l;
+    QLabel* note = nullptr;
+    for (QLabel* l : w.control_dock()->findChildren<QLabel*>())
+      if (l->text().startsWith("Off: the paper's rule")) note = l;
+    QVERIFY(title && note);
+    for (const double scale : {2.0, 1.5, 1.0}) {
+      w.set_presentation("both", scale);
+      settle();
+      const double base = QApplication::font().pointSizeF();
+      QCOMPARE(title->font().pointSizeF(), base * 1.1);
+      QVERIFY(title->font().bold());
+      QCOMPARE(note->font().pointSizeF(), base * 0.9);
     }
   }
 

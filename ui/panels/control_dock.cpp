@@ -13,6 +13,7 @@
 
 #include "ui/widgets/controller_editor.hpp"
 #include "ui/widgets/labeled_slider.hpp"
+#include "ui/widgets/relative_font.hpp"
 #include "ui/widgets/signal_editor.hpp"
 #include "ui/widgets/wheel_guard.hpp"
 
@@ -82,7 +83,8 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
       "Off: the paper's rule, the sign of dT/dt. The paper's "
       "tracking depends on this choice.");
   rule_note->setWordWrap(true);
-  rule_note->setStyleSheet("color: #555555; font-size: 9pt;");
+  rule_note->setStyleSheet("color: #555555;");
+  keep_font_relative(rule_note, 0.9);
   safe_T_ =
       make_spin_box(30.0, 1000.0, 0, " °C", "The wire and the temperature plot warn above this");
   safe_sigma_ = make_spin_box(1.0, 5000.0, 0, " MPa",

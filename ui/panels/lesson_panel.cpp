@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "ui/panels/lesson_document.hpp"
+#include "ui/widgets/relative_font.hpp"
 
 namespace smarm::ui {
 
@@ -26,10 +27,7 @@ LessonPanel::LessonPanel(QWidget* parent) : QWidget(parent) {
   layout->setSpacing(3);
   title_ = new QLabel;
   title_->setWordWrap(true);
-  QFont f = title_->font();
-  f.setBold(true);
-  f.setPointSizeF(f.pointSizeF() * 1.1);
-  title_->setFont(f);
+  keep_font_relative(title_, 1.1, true);
   layout->addWidget(title_);
   counter_ = new QLabel;
   counter_->setStyleSheet("color: #555555;");

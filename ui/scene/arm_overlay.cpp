@@ -273,15 +273,21 @@ QColor temperature_colour(double T_C, double cold_C, double hot_C) {
 OverlayLayout paint_arm_overlay(QPainter& p, QSize size, double text_scale, const QFont& font,
                                 const OverlayContent& content) {
   // At the text scale, unless the readouts and the banners would then not both fit in the
-  // view's height, or a readout would be cut (a small view at large text in Compare mode):
-  // then as large as they fit.
+  // view's height, a readout would be cut (a small view at large text in Compare mode), or
+  // the arm would be left less than two fifths of the view below or beside the readouts:
+  // then as large as they fit. The room a note of two lines takes ("Saturated at …", the most
+  // frequent) is kept for it, shown or not, so that the text does not jump when one comes.
   const QFont banner_font = sized(font, 10.0, true);
+  OverlayContent typical;
+  typical.notes << "Saturated at 10.0 V: the controller asks 12.3 V";
   double s = std::clamp(text_scale, 1.0, 2.5);
   int W = 0;
   int H = 0;
   QRect bar;
   Readouts readouts;
   std::vector<std::pair<QRect, QString>> banners;
+  QRect below;
+  QRect beside;
   for (;;) {
     W = static_cast<int>(size.width() / s);
     H = static_cast<int>(size.height() / s);
@@ -289,7 +295,16 @@ OverlayLayout paint_arm_overlay(QPainter& p, QSize size, double text_scale, cons
     readouts = lay_out_readouts(content.state, font, bar.left() - kMargin);
     banners = lay_out_banners(content, banner_font, bar.left() - kMargin, H);
     const int banners_top = banners.empty() ? H : banners.back().first.top();
-    if (s <= 1.0 || (readouts.box.bottom() + 4 < banners_top && !readouts.cut)) break;
+    const int kept_top =
+        std::min(banners_top,
+                 lay_out_banners(typical, banner_font, bar.left() - kMargin, H).back().first.top());
+    below = QRect(QPoint(kMargin, readouts.box.bottom() + 6),
+                  QPoint(bar.left() - kMargin, kept_top - 4));
+    beside = QRect(QPoint(readouts.box.right() + 6, kMargin),
+                   QPoint(bar.left() - kMargin, kept_top - 4));
+    const bool arm_has_room = below.height() >= 0.4 * H || beside.width() >= 0.4 * W;
+    if (s <= 1.0 || (readouts.box.bottom() + 4 < banners_top && !readouts.cut && arm_has_room))
+      break;
     s = std::max(1.0, s - 0.05);
   }
   p.save();
@@ -305,6 +320,8 @@ OverlayLayout paint_arm_overlay(QPainter& p, QSize size, double text_scale, cons
   p.restore();
   out.readouts = scaled(readouts.box, s);
   out.colour_bar = scaled(bar, s);
+  out.arm_below = scaled(below, s);
+  out.arm_beside = scaled(beside, s);
   for (const auto& [box, text] : banners) out.banners.push_back({scaled(box, s), text});
   return out;
 }

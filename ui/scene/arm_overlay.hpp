@@ -47,6 +47,10 @@ struct OverlayContent {
 struct OverlayLayout {
   QRect readouts;
   QRect colour_bar;  ///< With its numbers, title and the temperature's pointer.
+  /// Where the arm may go, clear of the readouts, the bar and a two-line note: below the
+  /// readouts and beside them (the camera takes the one that shows the arm larger).
+  QRect arm_below;
+  QRect arm_beside;
   std::vector<std::pair<QRect, QString>> labels;   ///< The parts' names shown.
   std::vector<std::pair<QRect, QString>> banners;  ///< Notes and warnings, whole text.
 };

@@ -6,6 +6,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <osg/BlendFunc>
@@ -219,28 +220,52 @@ void ArmView::frame_camera() {
     }
     return r;
   };
-  auto fits = [&](const QRectF& r) {
-    return r.left() >= -1.0 + margin && r.right() <= usable_right && r.top() >= -1.0 + margin &&
-           r.bottom() <= 1.0 - margin;
-  };
-  // As near as the home view was, or farther until the box fits the area; then turned so that
-  // it is in the middle of the area (a pan: the camera and its centre moved together).
+  // As near as the home view was, or farther until the box fits the area (x from left to
+  // right, y from bottom to top, device coordinates); then turned so that it is in the middle
+  // of the area (a pan: the camera and its centre moved together).
   const osg::Vec3d right = (-away ^ up) / (-away ^ up).length();
   const osg::Vec3d cam_up = right ^ -away;
-  osg::Vec3d at = centre;
-  double distance = nearest;
-  for (int i = 0; i < 40; ++i) {
-    const QRectF r = box(at, distance);
-    if (r.width() <= usable_right + 1.0 - margin && r.height() <= 2.0 - 2.0 * margin) {
-      // NDC to mm at the centre's depth, across and up.
-      const double across = distance * half / kNear;
-      const double upward = distance * top / kNear;
-      at += right * ((r.center().x() - 0.5 * (usable_right - 1.0 + margin)) * across) +
-            cam_up * (r.center().y() * upward);
-      if (fits(box(at, distance))) break;
+  struct Framing {
+    osg::Vec3d at;
+    double distance;
+  };
+  auto frame_in = [&](double left, double right_edge, double bottom, double top_edge) {
+    osg::Vec3d at = centre;
+    double distance = nearest;
+    for (int i = 0; i < 60; ++i) {
+      const QRectF r = box(at, distance);
+      if (r.width() <= right_edge - left && r.height() <= top_edge - bottom) {
+        // NDC to mm at the centre's depth, across and up.
+        const double across = distance * half / kNear;
+        const double upward = distance * top / kNear;
+        at += right * ((r.center().x() - 0.5 * (left + right_edge)) * across) +
+              cam_up * ((r.center().y() - 0.5 * (bottom + top_edge)) * upward);
+        const QRectF moved = box(at, distance);
+        if (moved.left() >= left && moved.right() <= right_edge && moved.top() >= bottom &&
+            moved.bottom() <= top_edge)
+          break;
+      }
+      distance *= 1.03;
     }
-    distance *= 1.03;
+    return Framing{at, distance};
+  };
+  // The overlay's readouts (top left) and notes (bottom left) cover what is under them: the
+  // arm goes in the area it leaves below the readouts or beside them, whichever shows it
+  // larger (at the default text both leave it about as large as the whole area did).
+  auto ndc_of = [&](const QRect& r) {
+    return std::array<double, 4>{-1.0 + 2.0 * r.left() / w, -1.0 + 2.0 * (r.right() + 1) / w,
+                                 1.0 - 2.0 * (r.bottom() + 1) / height(),
+                                 1.0 - 2.0 * r.top() / height()};
+  };
+  std::optional<Framing> best;
+  for (const QRect& area : {framed_below_, framed_beside_}) {
+    if (area.width() < 0.25 * w || area.height() < 0.25 * height()) continue;
+    const auto [l, r, b, t] = ndc_of(area);
+    const Framing f = frame_in(l, std::min(r, usable_right), b, t);
+    if (!best || f.distance < best->distance) best = f;
   }
+  if (!best) best = frame_in(-1.0 + margin, usable_right, -1.0 + margin, 1.0 - margin);
+  const auto& [at, distance] = *best;
   manipulator_->setHomePosition(at + away * distance, at, up);
   manipulator_->home(0.0);
 }
@@ -477,6 +502,18 @@ void ArmView::draw_overlay() {
   }
   QPainter p(this);
   drawn_ = paint_arm_overlay(p, size(), text_scale_, font(), c);
+  // The camera keeps the arm in the area the overlay leaves: framed again when it changes
+  // (the digits of a readout changing its width by a few pixels do not move the camera).
+  auto moved = [](const QRect& a, const QRect& b) {
+    return std::abs(a.left() - b.left()) > 24 || std::abs(a.right() - b.right()) > 24 ||
+           a.top() != b.top() || a.bottom() != b.bottom();
+  };
+  if (moved(drawn_.arm_below, framed_below_) || moved(drawn_.arm_beside, framed_beside_)) {
+    framed_below_ = drawn_.arm_below;
+    framed_beside_ = drawn_.arm_beside;
+    frame_camera();
+    update();
+  }
 }
 
 bool ArmView::event(QEvent* e) {

@@ -89,13 +89,16 @@ class ArmView : public QOpenGLWidget {
   /// The parts draw_overlay() names: where each is and its name.
   std::vector<PartLabel> part_labels_now() const;
   /// The projection and, while the view is at its home, the camera's distance: the arm at
-  /// every angle between its end stops in the area left of the colour bar.
+  /// every angle between its end stops in the area the overlay leaves (left of the colour
+  /// bar, clear of the readouts and a note).
   void frame_camera();
   /// Where a point of the scene (mm) is in the widget, or nothing when behind the camera.
   std::optional<QPointF> project(const osg::Vec3& world) const;
   bool labels_ = true;
   double text_scale_ = 1.0;
   OverlayLayout drawn_;  ///< Where the overlay was last drawn.
+  QRect framed_below_;   ///< The overlay's areas for the arm the camera was framed in.
+  QRect framed_beside_;
   bool at_home_ = true;  ///< The camera has not been moved since the last reset.
 
   PlantParameters plant_;
