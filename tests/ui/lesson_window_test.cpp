@@ -244,6 +244,8 @@ More.
   }
 
   // Lesson 4 shows its before and after: its step pins the run before it as an overlay.
+  // (Each of its runs is 120 s at 100×, a second or two; the waits allow for a machine busy
+  // with other work, on which the window's real-time runs fall far behind.)
   void lessonFourPinsItsBeforeRun() {
     const smarm::Lesson lesson = builtin("4.");
     QVERIFY(lesson.steps.size() >= 3);
@@ -253,13 +255,13 @@ More.
     w.set_speed(100.0);
     w.open_lesson(lesson);
     w.lesson_next();
-    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s == 120.0, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s == 120.0, 60000);
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{0});
     w.lesson_next();
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{1});
     QTRY_VERIFY_WITH_TIMEOUT(
         w.scenario().plant.latent_heat && !w.history().empty() && w.history().latest().t_s == 120.0,
-        30000);
+        60000);
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{1});
     w.lesson_back();  // before the pin: its overlay goes
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{0});

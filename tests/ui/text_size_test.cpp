@@ -14,13 +14,16 @@
 
 #include <QAbstractItemView>
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPainter>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QStyleOptionButton>
 #include <QTabWidget>
 #include <QtTest/QtTest>
 #include <cmath>
@@ -35,6 +38,7 @@
 #include "ui/plots/plot_panel.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/scene/arm_view.hpp"
+#include "ui/widgets/controller_editor.hpp"
 #include "ui/window/main_window.hpp"
 
 using smarm::test::TestWindow;
@@ -426,6 +430,60 @@ class TextSizeTest : public QObject {
             QVERIFY2(!ball.intersects(QRectF(banner)), qPrintable(where + ", " + why));
         }
       }
+    }
+  }
+
+  // "Projection of β̂": its hat is shown beside the β, not floating a line above it (where a
+  // check box, which clips its text to one line, cut it off), at every text size: the text
+  // drawn unclipped has no ink above the font's ascent, and the box on screen shows all of it.
+  void aCheckBoxShowsTheHatOfBeta() {
+    TestWindow w("paper-tracking", {.size = k720p});
+    QVERIFY(w.exposed());
+    QCheckBox* box =
+        w.control_dock()->findChild<smarm::ui::ControllerEditor*>()->flag_box("projection");
+    QVERIFY(box && box->text().contains(QString::fromUtf8("β")));
+    auto dark_rows = [](const QImage& image) {
+      const QImage g = image.convertToFormat(QImage::Format_Grayscale8);
+      std::vector<int> n(static_cast<std::size_t>(g.height()), 0);
+      for (int y = 0; y < g.height(); ++y) {
+        const uchar* row = g.constScanLine(y);
+        n[static_cast<std::size_t>(y)] =
+            static_cast<int>(std::count_if(row, row + g.width(), [](uchar v) { return v < 140; }));
+      }
+      return n;
+    };
+    for (const double scale : {1.0, 2.0}) {
+      w.set_presentation("both", scale);
+      settle();
+      const QFontMetrics m(box->font());
+      const int baseline = m.height() + m.ascent();
+      QImage alone(m.horizontalAdvance(box->text()) + 40, 3 * m.height(), QImage::Format_RGB32);
+      alone.fill(Qt::white);
+      {
+        QPainter p(&alone);
+        p.setFont(box->font());
+        p.setPen(Qt::black);
+        p.drawText(20, baseline, box->text());
+      }
+      const std::vector<int> rows = dark_rows(alone);
+      int above = 0;
+      for (int y = 0; y < baseline - m.ascent(); ++y) above += rows[static_cast<std::size_t>(y)];
+      QVERIFY2(above == 0,
+               qPrintable(QString("at %1: %2 dark px above the line").arg(scale).arg(above)));
+      // As many lines of pixels with ink on screen as drawn alone: none cut off.
+      auto inked = [](const std::vector<int>& r) {
+        return std::count_if(r.begin(), r.end(), [](int v) { return v > 0; });
+      };
+      QStyleOptionButton opt;
+      opt.initFrom(box);
+      const QRect text_area = box->style()->subElementRect(QStyle::SE_CheckBoxContents, &opt, box);
+      const auto shown = inked(dark_rows(box->grab().toImage().copy(text_area)));
+      const auto expected = inked(rows);
+      QVERIFY2(std::abs(shown - expected) <= 1,
+               qPrintable(QString("at %1: ink on %2 lines of pixels on screen, %3 drawn alone")
+                              .arg(scale)
+                              .arg(shown)
+                              .arg(expected)));
     }
   }
 

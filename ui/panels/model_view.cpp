@@ -11,18 +11,16 @@
 #include <cmath>
 #include <limits>
 
+#include "ui/widgets/spacing_accents.hpp"
+
 namespace smarm::ui {
 namespace {
 
 // Qt's text layout places a combining accent beside an upright letter (a hat after β, a dot
-// under θ). In the sans-serif text an italic letter takes it over itself, as the settings
-// dock's β̂ is drawn; in the equations' serif the italic loses it, so there the spacing
-// accent follows the letter instead (β̂ as βˆ).
-QString serif_accents(QString text) {
-  text.replace(QChar(0x0302), QChar(0x02C6));
-  text.replace(QChar(0x0307), QChar(0x02D9));
-  return text;
-}
+// under θ). In the sans-serif text an italic letter takes it over itself; in the equations'
+// serif the italic loses it, so there the spacing accent follows the letter instead (β̂ as
+// βˆ, ui/widgets/spacing_accents.hpp).
+QString serif_accents(const QString& text) { return spacing_accents(text); }
 
 QString sans_accents(QString text) {
   static const QRegularExpression kAccented("(.[\\x{0302}\\x{0307}])");

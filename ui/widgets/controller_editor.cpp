@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "ui/widgets/labeled_slider.hpp"
+#include "ui/widgets/spacing_accents.hpp"
 
 namespace smarm::ui {
 
@@ -126,7 +127,7 @@ void ControllerEditor::rebuild() {
         break;
       }
       case ParamKind::flag: {
-        auto* b = new QCheckBox(symbol);
+        auto* b = new QCheckBox(spacing_accents(symbol));  // "Projection of βˆ": the hat shown
         b->setToolTip(tip);
         b->setChecked(value != 0.0);
         connect(b, &QCheckBox::toggled, this, [this, k](bool on) { on_param(k, on ? 1.0 : 0.0); });
