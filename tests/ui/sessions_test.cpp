@@ -359,6 +359,24 @@ class SessionsTest : public QObject {
     QCOMPARE(smarm::ui::last_folder(smarm::ui::FileKind::figure_export), QString());
   }
 
+  // A status the worker sent before it took Run (queued while Run was pressed) does not
+  // make the window think it is paused; the worker's own stop (Pause at…) is still taken.
+  void aStatusSentBeforeRunDoesNotPauseTheWindow() {
+    TestWindow w("step");
+    QVERIFY(w.exposed());
+    w.set_running(false);
+    QTRY_VERIFY(!w.status().running && w.status().running_requests > 0);
+    const smarm::ui::WorkerStatus stale = w.status();  // "paused", as sent before Run
+    w.set_running(true);
+    emit w.worker()->status(stale);  // arrives after the click, as a queued one would
+    QVERIFY(w.running());
+    QTRY_VERIFY(w.status().sim_time_s > stale.sim_time_s + 0.1);
+    QVERIFY(w.running());
+    QString error;
+    QVERIFY2(w.pause_at(w.status().sim_time_s + 0.5, &error), qPrintable(error));
+    QTRY_VERIFY(!w.running());  // the worker stopped itself: taken
+  }
+
   // A headless picture (--screenshot, --record) is at 100 % whatever the last window chose,
   // and the text size it is given goes no further.
   void aWindowWithoutTheRememberedLayoutIgnoresAndKeepsTheTextSize() {

@@ -151,6 +151,7 @@ void SimulationWorker::start_timer() {
 
 void SimulationWorker::set_running(bool running) {
   running_ = running;
+  ++running_requests_;
   last_wall_s_ = wall_.isValid() ? wall_.nsecsElapsed() * 1e-9 : 0.0;
   emit_status();
 }
@@ -401,6 +402,7 @@ void SimulationWorker::emit_status() {
   st.requested_factor = speed_;
   st.solver_steps = sim_->stats().steps;
   st.running = running_;
+  st.running_requests = running_requests_;
   emit status(st);
 }
 

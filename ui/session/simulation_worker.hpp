@@ -25,6 +25,9 @@ struct WorkerStatus {
   double requested_factor = 1.0;
   long solver_steps = 0;
   bool running = false;
+  /// How many set_running() calls the worker had taken when it sent this: a status sent
+  /// before it took the window's latest Run or Pause does not say whether it runs.
+  long running_requests = 0;
 };
 
 class SimulationWorker : public QObject {
@@ -141,6 +144,7 @@ class SimulationWorker : public QObject {
   double last_wall_s_ = 0.0;
   double speed_ = 1.0;
   bool running_ = false;
+  long running_requests_ = 0;  ///< set_running() calls taken.
   double achieved_ = 0.0;
   std::vector<Sample> scratch_;
   RunJournal journal_;

@@ -284,12 +284,16 @@ void MainWindow::wire_settings() {
 void MainWindow::wire_simulation() {
   SimulationWorker* worker = sim_.worker();
   connect(worker, &SimulationWorker::status, this, [this](const WorkerStatus& st) {
+    // Sent before the worker took the latest Run or Pause: whether it runs is what the
+    // window asked, not what the status says.
+    const bool asked = status_.running;
     status_ = st;
+    if (st.running_requests < running_requests_) status_.running = asked;
     if (!shown_running_) {
-      readouts_->show(st);
+      readouts_->show(status_);
       return;
     }
-    WorkerStatus shown = st;
+    WorkerStatus shown = status_;
     shown.running = true;
     shown.achieved_factor = shown.requested_factor = *shown_running_;
     readouts_->show(shown);
@@ -364,6 +368,7 @@ void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
   toolbar_->show_running(running || shown_running_.has_value());
   status_.running = running;
+  ++running_requests_;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
 }
 

@@ -103,6 +103,8 @@ class MainWindow : public QMainWindow {
   QAction* run_past_end_action() const { return menus_->run_past_end(); }
   bool running() const { return status_.running; }
   const WorkerStatus& status() const { return status_; }
+  /// The simulation's worker (on its own thread; its signals reach the window queued).
+  SimulationWorker* worker() const { return sim_.worker(); }
   double frames_per_second() const { return readouts_->frames_per_second(); }
   /// Why the simulation last paused on a failure (solver, memory); empty when it has not
   /// since the run started.
@@ -256,6 +258,7 @@ class MainWindow : public QMainWindow {
   std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
   QString shown_parts_ = "both";
+  long running_requests_ = 0;  ///< set_running() calls posted to the worker.
   bool remembered_layout_ = true;
 
   ArmView* arm_ = nullptr;
