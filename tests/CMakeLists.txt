@@ -100,6 +100,7 @@ endif()
 smarm_gtest_suite(smarm_core_tests LABEL core SLOW
                   VerifySlow.TheTwoCellsAHairDecidesAreSensitive
                   VerifySlow.ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust
+                  VerifySlow.TheRegimesThatDoNotConvergeAreFlagged
                   VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp

@@ -234,6 +234,25 @@ TEST(VerifySlow, ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust) {
   EXPECT_LT(solver.find("max_error_deg")->spread(), 0.01) << verdict_text(solver);
 }
 
+// The two regimes the issue found outside the convergence table (docs/model.md §10): latent
+// heat at a 40 s period, where the tightest tolerances differ by 0.55° and the solver's own
+// perturbations move the RMS error by 0.3°, and 30 °C air, where CVODE's lazier step rule is
+// 0.15° from the limit. Neither converges as the spec asks (0.1°): both must be flagged.
+TEST(VerifySlow, TheRegimesThatDoNotConvergeAreFlagged) {
+  Scenario latent = load_preset("paper-tracking");
+  latent.plant.latent_heat = true;
+  latent.reference->period_s = 40.0;
+  const Verdict solver_only = verify(latent, 120.0, {.perturbations = 2});
+  EXPECT_FALSE(solver_only.robust()) << verdict_text(solver_only);
+  EXPECT_GT(solver_only.find("rms_error_deg")->spread(), 0.1) << verdict_text(solver_only);
+  Scenario air = load_preset("paper-tracking");
+  air.plant.T_amb_C = 30.0;
+  const Verdict v = verify(air, 120.0);
+  EXPECT_FALSE(v.robust()) << verdict_text(v);
+  const auto names = v.sensitive();
+  EXPECT_NE(std::find(names.begin(), names.end(), "rms_error_deg"), names.end()) << verdict_text(v);
+}
+
 // A small grid of the gain plane about the paper's point, twice: the same verdicts and
 // spreads; and each row's verdict is the verdict of that run alone.
 TEST(VerifySlow, ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes) {
