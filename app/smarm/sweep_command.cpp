@@ -80,11 +80,6 @@ int sweep_command(const SweepOptions& opt) {
   std::optional<std::pair<std::size_t, std::size_t>> shard;
   if (opt.shard) shard = parse_shard(*opt.shard);
   const std::optional<VerifySettings> verify = verify_settings(opt.verify);
-  if (verify && shard) {
-    throw BadInput(
-        "--verify with --shard: a shard's CSV has no spread columns (run the sweep "
-        "whole)");
-  }
   // A map's file and the plug-in that draws it are checked before anything runs.
   std::optional<OutputFile> map_file;
   HeatMapRenderer draw_map = nullptr;

@@ -57,7 +57,8 @@ Sweep::Sweep(nlohmann::json base, std::string source, std::filesystem::path base
 std::uint64_t Sweep::identity() const {
   // The scenario as every run reads it before its own values: defaults included, tables
   // inline.
-  return sweep_identity(scenario_from_json(base_, source_, base_dir_), plan_, metrics_from_s_);
+  return sweep_identity(scenario_from_json(base_, source_, base_dir_), plan_, metrics_from_s_,
+                        verify_);
 }
 
 std::vector<std::string> Sweep::keys() const {

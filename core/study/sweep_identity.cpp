@@ -30,7 +30,8 @@ const char* law_name(SampleAxis::Law law) {
 
 }  // namespace
 
-std::uint64_t sweep_identity(const Scenario& base, const SweepPlan& plan, double metrics_from_s) {
+std::uint64_t sweep_identity(const Scenario& base, const SweepPlan& plan, double metrics_from_s,
+                             const std::optional<VerifySettings>& verify) {
   // One line per part, each starting with its name: no two different sweeps write the same
   // text (a key holds no space or line break; the JSON holds no line break).
   std::ostringstream text;
@@ -55,6 +56,8 @@ std::uint64_t sweep_identity(const Scenario& base, const SweepPlan& plan, double
   for (const MetricInfo& m : kMetrics)
     if (m.reproducible) text << ' ' << m.name;
   text << '\n';
+  // Only a verified sweep has this line: the identities of the others stay as they were.
+  if (verify) text << "verify " << verify->perturbations << " seed " << verify->seed << '\n';
   return fnv1a64(text.str());
 }
 

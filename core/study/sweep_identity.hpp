@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/scenario/scenario.hpp"
 #include "core/study/sweep_plan.hpp"
+#include "core/study/verify.hpp"
 
 namespace smarm {
 
@@ -20,8 +22,10 @@ inline constexpr int kSweepFormat = 2;
 /// The FNV-1a 64 digest of: kSweepFormat; the scenario `base` as JSON (after --set, every
 /// key written, tables inline, keys sorted); each grid axis's key and values; each sampled
 /// key's law and numbers; the number of draws and the seed; `metrics_from_s`; the CSV's
-/// columns. Numbers enter as their shortest exact text.
-std::uint64_t sweep_identity(const Scenario& base, const SweepPlan& plan, double metrics_from_s);
+/// columns; with `verify` (`--verify`), its perturbations and seed, whose spreads and verdicts
+/// the rows then carry. Numbers enter as their shortest exact text.
+std::uint64_t sweep_identity(const Scenario& base, const SweepPlan& plan, double metrics_from_s,
+                             const std::optional<VerifySettings>& verify = std::nullopt);
 
 /// An identity as 16 lower-case hexadecimal digits.
 std::string identity_text(std::uint64_t identity);

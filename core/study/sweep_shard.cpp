@@ -112,11 +112,17 @@ bool is_key_cell(std::string_view cell) {
   return is_number(cell, v) && std::isfinite(v);
 }
 
-// The end of every sweep's header: the metrics this smarm writes, then the error.
-std::string metric_columns() {
+// The end of every sweep's header: the metrics this smarm writes, with --verify their
+// spreads and the verdict, then the error.
+std::string metric_columns(bool verified) {
   std::string columns;
   for (const MetricInfo& m : kMetrics)
     if (m.reproducible) columns.append(",").append(m.name);
+  if (verified) {
+    for (const MetricInfo& m : kMetrics)
+      if (m.reproducible && m.verified) columns.append(",").append(m.name).append("_spread");
+    columns.append(",robust");
+  }
   return columns + ",error";
 }
 
@@ -208,7 +214,7 @@ ShardHead shard_head(const Sweep& sweep, std::size_t index, std::size_t count) {
 ShardFile shard_file(const Sweep& sweep, const std::vector<SweepRow>& rows, const ShardHead& head) {
   ShardFile f{head, sweep_csv_header(sweep), {}};
   for (std::size_t i = head.begin; i < head.end && i < rows.size(); ++i) {
-    if (rows[i].finished) f.rows.push_back({i, sweep_csv_row(rows[i])});
+    if (rows[i].finished) f.rows.push_back({i, sweep_csv_row(rows[i], sweep.verify().has_value())});
   }
   return f;
 }
@@ -245,16 +251,16 @@ ShardFile read_shard(std::string_view text, const std::string& where) {
     throw fail(3, "a carriage return inside the header (not a header the sweep writes)");
   }
   const auto header = split_cells(line);
-  const std::string metrics = metric_columns();
+  const std::string metrics = metric_columns(line.ends_with(metric_columns(true)));
   const auto empty = [](std::string_view cell) { return cell.empty(); };
   if (!header || !line.starts_with("run,") || !line.ends_with(metrics) ||
       line.size() < 4 + 1 + metrics.size() || std::any_of(header->begin(), header->end(), empty)) {
     throw fail(3,
-               "expected the header: run, the keys, then the metrics and error as this smarm "
-               "writes them; got " +
+               "expected the header: run, the keys, then the metrics (and with --verify their "
+               "spreads) and error as this smarm writes them; got " +
                    quoted(line));
   }
-  // run, then the keys, then the metrics and the error.
+  // run, then the keys, then the metrics (their spreads, the verdict) and the error.
   const std::size_t keys =
       header->size() - 1 -
       static_cast<std::size_t>(std::count(metrics.begin(), metrics.end(), ','));

@@ -8,9 +8,9 @@
 //
 // the shard's place in the split, the sweep's identity (core/study/sweep_identity.hpp), the
 // whole sweep's header after a `run` column, and each run's row (write_sweep_csv's) after
-// its number. Merging checks that every shard is of the same sweep and split, holds each of
-// its runs exactly once and in order, whole, and refuses anything else with one line naming
-// the file and the line.
+// its number; a verified sweep's (--verify) with its spread columns and verdict. Merging checks
+// that every shard is of the same sweep and split, holds each of its runs exactly once and in
+// order, whole, and refuses anything else with one line naming the file and the line.
 #pragma once
 
 #include <cstddef>

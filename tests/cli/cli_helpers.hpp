@@ -103,4 +103,12 @@ inline std::string head(const std::string& file, std::size_t n) {
   return bytes;
 }
 
+/// The whole of a file's bytes.
+inline std::string read_file(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 }  // namespace smarm::cli_testing

@@ -201,8 +201,33 @@ TEST_F(Verify, BadVerifyOptionsGetOneLine) {
   expect_one_line(smarm("run --preset step --verify=x"), 2, "--verify x");
   expect_one_line(smarm("run --preset step --verify-seed 3"), 2, "--verify-seed 3: needs --verify");
   expect_one_line(smarm("run --preset step --verify --verify-seed -1"), 2, "--verify-seed -1");
-  expect_one_line(smarm("sweep --preset step --grid controller.K=1:2:2 --verify --shard 1/2"), 2,
-                  "--verify with --shard");
+}
+
+// A verified sweep on a cluster: its shards carry the spreads and verdicts, merge into the
+// very file the whole verified sweep writes, and do not merge with an unverified shard.
+TEST_F(Verify, AVerifiedSweepsShardsMergeIntoTheWholeVerifiedSweep) {
+  const std::string sweep =
+      "sweep --preset step --set duration_s=2 --grid controller.K=2:8:3 --jobs 1 --verify ";
+  ASSERT_EQ(smarm(sweep + "--shard 1/2 --csv " + path("v1.csv")).status, 0);
+  ASSERT_EQ(smarm(sweep + "--shard 2/2 --csv " + path("v2.csv")).status, 0);
+  const Result merged =
+      smarm("merge " + path("m.csv") + " " + path("v2.csv") + " " + path("v1.csv"));
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  const Result whole = smarm(sweep + "--csv " + path("whole.csv"));
+  ASSERT_EQ(whole.status, 0) << whole.err;
+  const std::string text = read_file(path("m.csv"));
+  EXPECT_EQ(text, read_file(path("whole.csv")));
+  EXPECT_NE(text.find(",rms_error_deg_spread,"), std::string::npos) << text;
+  EXPECT_NE(text.find(",robust,error\n"), std::string::npos) << text;
+  // The same grid unverified is another sweep.
+  ASSERT_EQ(smarm("sweep --preset step --set duration_s=2 --grid controller.K=2:8:3 --jobs 1 "
+                  "--shard 2/2 --csv " +
+                  path("u2.csv"))
+                .status,
+            0);
+  expect_one_line(smarm("merge " + path("n.csv") + " " + path("v1.csv") + " " + path("u2.csv")), 2,
+                  path("u2.csv") + ":2: from another sweep than " + path("v1.csv"));
+  EXPECT_FALSE(fs::exists(path("n.csv")));
 }
 
 }  // namespace

@@ -293,6 +293,14 @@ TEST(SweepIdentity, ChangesWithWhatDecidesTheRowsOnly) {
   Scenario warmer = base;
   warmer.plant.T_amb_C += 1e-9;
   EXPECT_NE(sweep_identity(warmer, s.plan, 0.0), id);
+  // A verified sweep's rows carry spreads: another identity, and another for each N and seed.
+  const std::uint64_t verified = sweep_identity(base, s.plan, 0.0, VerifySettings{4, 1});
+  EXPECT_NE(verified, id);
+  EXPECT_NE(sweep_identity(base, s.plan, 0.0, VerifySettings{2, 1}), verified);
+  EXPECT_NE(sweep_identity(base, s.plan, 0.0, VerifySettings{4, 2}), verified);
+  Sweep checked(s.doc, "step", {}, s.plan, 0.0);
+  checked.set_verify(VerifySettings{4, 1});
+  EXPECT_EQ(checked.identity(), verified);
   EXPECT_EQ(identity_text(0x0123456789abcdefULL), "0123456789abcdef");
   EXPECT_EQ(identity_text(1), "0000000000000001");
 }
