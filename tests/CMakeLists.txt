@@ -48,6 +48,7 @@ add_executable(smarm_core_tests
   core/control_law_test.cpp
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
+  core/jacobian_test.cpp
   core/file_io_test.cpp
   core/model_equations_test.cpp
   core/paper_captions_test.cpp

@@ -36,6 +36,19 @@ void AdaptiveController::derivatives(const ControllerInput& in, std::span<const 
   if (anti_windup_) dx[0] -= excess_V / actuator_.anti_windup_time_s;
 }
 
+void AdaptiveController::partials(const ControllerInput& /*in*/, std::span<const double> /*x*/,
+                                  double /*excess_V*/, ControllerPartials& out) const {
+  // u = β̂ + K (ė + α e) with e = θ_d − θ, ė = θ̇_d − ω (eq. 14, 15, 20).
+  out.du_dtheta = -K_ * alpha_;
+  out.du_domega = -K_;
+  out.du_dx[0] = 1.0;
+  if (held_ != Held::no) return;  // projected: β̂ holds
+  // dβ̂/dt = r/Γ [− (u − V)/T_t] (eq. 21, §4.1).
+  out.ddx_dtheta[0] = -alpha_ / Gamma_;
+  out.ddx_domega[0] = -1.0 / Gamma_;
+  if (anti_windup_) out.ddx_dexcess[0] = -1.0 / actuator_.anti_windup_time_s;
+}
+
 void AdaptiveController::bumpless(const ControllerInput& in, double V_now,
                                   std::span<double> x) const {
   x[0] = V_now - K_ * filtered_error(in);  // u = β̂ + K r = V_now

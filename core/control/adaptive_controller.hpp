@@ -17,6 +17,9 @@ class AdaptiveController final : public Controller {
   double command_V(const ControllerInput& in, std::span<const double> x) const override;
   void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                    std::span<double> dx) const override;
+  bool has_partials() const override { return true; }
+  void partials(const ControllerInput& in, std::span<const double> x, double excess_V,
+                ControllerPartials& out) const override;
   void bumpless(const ControllerInput& in, double V_now, std::span<double> x) const override;
   int num_roots() const override { return 3; }
   void roots(const ControllerInput& in, std::span<const double> x, double excess_V,

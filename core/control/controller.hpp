@@ -4,6 +4,7 @@
 // tells the controller by how much (for anti-windup). docs/model.md §4.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 
@@ -21,6 +22,20 @@ struct ControllerInput {
 
 enum class Saturation { none, low, high };
 
+/// A law's command and state derivatives differentiated at fixed modes, for the solver's
+/// Jacobian (docs/model.md §4.7): with respect to θ (rad), ω (rad/s), the law's own states
+/// and the saturation excess u − V (V), which the simulator chains through the actuator.
+struct ControllerPartials {
+  static constexpr int kMaxStates = 4;
+  double du_dtheta = 0.0;  ///< V/rad
+  double du_domega = 0.0;  ///< V s/rad
+  std::array<double, kMaxStates> du_dx{};
+  std::array<double, kMaxStates> ddx_dtheta{};                      ///< ∂ẋ_i/∂θ
+  std::array<double, kMaxStates> ddx_domega{};                      ///< ∂ẋ_i/∂ω
+  std::array<double, kMaxStates> ddx_dexcess{};                     ///< ∂ẋ_i/∂(u − V)
+  std::array<std::array<double, kMaxStates>, kMaxStates> ddx_dx{};  ///< [i][j]: ∂ẋ_i/∂x_j
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -34,6 +49,13 @@ class Controller {
   /// command is beyond a limit.
   virtual void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                            std::span<double> dx) const = 0;
+  /// Whether partials() gives the law's derivatives; without them the solver forms its
+  /// Jacobian by differences.
+  virtual bool has_partials() const { return false; }
+  /// The derivatives of command_V() and derivatives() at (in, x, excess_V) with the present
+  /// modes (docs/model.md §4.7); `out` starts zeroed.
+  virtual void partials(const ControllerInput& /*in*/, std::span<const double> /*x*/,
+                        double /*excess_V*/, ControllerPartials& /*out*/) const {}
   /// Next time after t_s at which the command itself (not through θ) is discontinuous.
   virtual std::optional<double> next_breakpoint(double /*t_s*/) const { return std::nullopt; }
 

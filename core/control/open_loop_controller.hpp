@@ -19,6 +19,8 @@ class OpenLoopController final : public Controller {
   }
   void derivatives(const ControllerInput&, std::span<const double>, double,
                    std::span<double>) const override {}
+  /// The command is the program's alone: no derivative with respect to the state.
+  bool has_partials() const override { return true; }
   std::optional<double> next_breakpoint(double t_s) const override {
     return program_.next_breakpoint(t_s);
   }

@@ -47,6 +47,21 @@ void PidController::derivatives(const ControllerInput& in, std::span<const doubl
   dx[1] = (measured(in) - x[1]) / Tf_;
 }
 
+void PidController::partials(const ControllerInput& /*in*/, std::span<const double> /*x*/,
+                             double /*excess_V*/, ControllerPartials& out) const {
+  // u = K_p e + I + K_d (m − x_f)/T_f, m = −θ or e, e = θ_d − θ (§4.2).
+  const double m_theta = -1.0;  // ∂m/∂θ either way
+  out.du_dtheta = -Kp_ + Kd_ * m_theta / Tf_;
+  out.du_dx[0] = 1.0;
+  out.du_dx[1] = -Kd_ / Tf_;
+  // dI/dt = K_i e [− (u − V)/T_t], 0 while clamped; dx_f/dt = (m − x_f)/T_f.
+  if (held_ == 0.0) out.ddx_dtheta[0] = -Ki_;
+  if (anti_windup_ == AntiWindup::back_calculation)
+    out.ddx_dexcess[0] = -1.0 / actuator_.anti_windup_time_s;
+  out.ddx_dtheta[1] = m_theta / Tf_;
+  out.ddx_dx[1][1] = -1.0 / Tf_;
+}
+
 void PidController::bumpless(const ControllerInput& in, double V_now, std::span<double> x) const {
   x[1] = measured(in);             // no derivative term at the switch
   x[0] = V_now - Kp_ * error(in);  // the integral takes the rest

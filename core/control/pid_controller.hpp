@@ -21,6 +21,9 @@ class PidController final : public Controller {
   double command_V(const ControllerInput& in, std::span<const double> x) const override;
   void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                    std::span<double> dx) const override;
+  bool has_partials() const override { return true; }
+  void partials(const ControllerInput& in, std::span<const double> x, double excess_V,
+                ControllerPartials& out) const override;
   void bumpless(const ControllerInput& in, double V_now, std::span<double> x) const override;
   int num_roots() const override { return 1; }
   void roots(const ControllerInput& in, std::span<const double> x, double excess_V,

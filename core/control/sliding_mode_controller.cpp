@@ -33,6 +33,18 @@ void SlidingModeController::derivatives(const ControllerInput& /*in*/, std::span
   dx[0] = -x[0] / transfer_s_;
 }
 
+void SlidingModeController::partials(const ControllerInput& in, std::span<const double> /*x*/,
+                                     double /*excess_V*/, ControllerPartials& out) const {
+  // u = u_eq + k sat(s/φ) + b, s = ė + λ e (§4.3): sat is linear inside the layer, flat
+  // outside it (its corners are events, so a mode lies on one side).
+  const double s = surface(in) / phi_;
+  const double slope = s > -1.0 && s < 1.0 ? k_ / phi_ : 0.0;
+  out.du_dtheta = -slope * lambda_;
+  out.du_domega = -slope;
+  out.du_dx[0] = 1.0;
+  out.ddx_dx[0][0] = -1.0 / transfer_s_;  // db/dt = −b/T_b
+}
+
 void SlidingModeController::bumpless(const ControllerInput& in, double V_now,
                                      std::span<double> x) const {
   x[0] = 0.0;

@@ -19,6 +19,9 @@ class SlidingModeController final : public Controller {
   double command_V(const ControllerInput& in, std::span<const double> x) const override;
   void derivatives(const ControllerInput& in, std::span<const double> x, double excess_V,
                    std::span<double> dx) const override;
+  bool has_partials() const override { return true; }
+  void partials(const ControllerInput& in, std::span<const double> x, double excess_V,
+                ControllerPartials& out) const override;
   /// b = V_now − (u_eq + k sat(s/φ)): the first command is the voltage applied now.
   void bumpless(const ControllerInput& in, double V_now, std::span<double> x) const override;
   int num_roots() const override { return 2; }

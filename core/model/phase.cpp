@@ -29,7 +29,11 @@ BranchValue xi_heating(const PlantParameters& p, double xi_M, double T_C, double
   const double b_A = -a_A / p.C_A_Pa_per_K;
   const double phi = a_A * (T_C - p.A_s_C) + b_A * sigma_Pa;  // eq. (7)
   const double s = std::sin(phi);
-  return {xi_M / 2.0 * (std::cos(phi) + 1.0), -xi_M / 2.0 * s * a_A, -xi_M / 2.0 * s * b_A};
+  const double c = std::cos(phi);
+  const double half = xi_M / 2.0;
+  // ∂²ξ/∂v∂w = −ξ_M/2 cos φ · ∂φ/∂v ∂φ/∂w (docs/model.md §3.8).
+  return {half * (c + 1.0),      -half * s * a_A,       -half * s * b_A,
+          -half * c * a_A * a_A, -half * c * a_A * b_A, -half * c * b_A * b_A};
 }
 
 BranchValue xi_cooling(const PlantParameters& p, double xi_A, double T_C, double sigma_Pa) {
@@ -40,8 +44,10 @@ BranchValue xi_cooling(const PlantParameters& p, double xi_A, double T_C, double
   const double b_M = -a_M / p.C_M_Pa_per_K;
   const double phi = a_M * (T_C - p.M_f_C) + b_M * sigma_Pa;  // eq. (8)
   const double s = std::sin(phi);
+  const double c = std::cos(phi);
   const double half = (1.0 - xi_A) / 2.0;
-  return {half * std::cos(phi) + (1.0 + xi_A) / 2.0, -half * s * a_M, -half * s * b_M};
+  return {half * c + (1.0 + xi_A) / 2.0, -half * s * a_M,       -half * s * b_M,
+          -half * c * a_M * a_M,         -half * c * a_M * b_M, -half * c * b_M * b_M};
 }
 
 BranchValue branch_value(const PlantParameters& p, Direction d, double scale, double T_C,

@@ -23,6 +23,11 @@ struct BranchValue {
   double xi = 0.0;
   double dxi_dT = 0.0;      ///< 1/K
   double dxi_dsigma = 0.0;  ///< 1/Pa
+  /// The second partial derivatives, for the solver's Jacobian (docs/model.md §3.8): 1/K²,
+  /// 1/(K Pa), 1/Pa².
+  double d2xi_dT2 = 0.0;
+  double d2xi_dTdsigma = 0.0;
+  double d2xi_dsigma2 = 0.0;
 };
 
 /// Eq. (7): heating branch, ξ = ξ_M/2 {cos[a_A (T − A_s) + b_A σ] + 1}, clamped outside

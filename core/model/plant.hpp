@@ -79,6 +79,17 @@ struct PlantRates {
   double stop_torque_Nm = 0.0;
 };
 
+/// The partial derivatives of the plant's rates at fixed modes, for the solver's Jacobian
+/// (docs/model.md §3.8). Rows: dT/dt (K/s), dσ/dt (Pa/s), dω/dt (rad/s²) and the latent power
+/// ΔH(σ) V_w dξ/dt (W); columns: T (°C), σ (Pa), θ (rad), ω (rad/s) and the applied voltage V
+/// (V). dθ/dt = ω needs no row.
+struct PlantRatePartials {
+  enum Row { dT, dsigma, domega, latent, kRows };
+  enum Column { T, sigma, theta, omega, voltage, kColumns };
+  std::array<std::array<double, kColumns>, kRows> d{};
+  double operator()(Row r, Column c) const { return d[r][c]; }
+};
+
 /// How near the phase is to a decision a hair could tip (docs/model.md §10): the switching
 /// functions of the branch rule that apply now, each NaN where it does not.
 struct GrazingGaps {
@@ -113,6 +124,10 @@ class Plant {
 
   double martensite_fraction(const PlantState& x) const;
   PlantRates rates(const PlantState& x, double voltage_V) const;
+  /// ∂rates/∂(T, σ, θ, ω, V) at x under V with the present modes (docs/model.md §3.8). Where
+  /// a rate has a corner at x (σ = 0 of a slack wire, a stop's push at 0) it is the derivative
+  /// on the side the rate's own formula takes there.
+  PlantRatePartials rate_partials(const PlantState& x, double voltage_V) const;
 
   /// The values of the switching functions (constant 1 where a function does not apply).
   void switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const;

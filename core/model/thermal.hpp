@@ -13,4 +13,7 @@ double convection_W_per_m2K(const PlantParameters& p, double T_C);
 /// sign of dT/dt, so it also decides heating against cooling.
 double net_heating_power_W(const PlantParameters& p, double voltage_V, double T_C);
 
+/// ∂/∂T of net_heating_power_W: −A_w (h0 + 3 h2 T² − 2 h2 T T_amb), W/K (docs/model.md §3.8).
+double net_heating_power_dT_W_per_K(const PlantParameters& p, double T_C);
+
 }  // namespace smarm

@@ -102,6 +102,70 @@ class Simulator::Impl final : public OdeSystem {
     controller_->derivatives(in, xc, u - V, ydot.subspan(kController));
   }
 
+  bool has_jacobian() const override { return controller_->has_partials(); }
+
+  // ∂f/∂y of rhs() at fixed modes (docs/model.md §3.8, §4.7): the plant's partials and the
+  // law's, chained through u → V (dV/du = 1 inside the limits, 0 at one) and the excess u − V.
+  void jacobian(double t, std::span<const double> y, std::span<const double> /*f*/,
+                std::span<double> J) override {
+    using P = PlantRatePartials;
+    const ControllerInput in = input(t, y);
+    const auto xc = y.subspan(kController);
+    const double u = controller_->command_V(in, xc);
+    const double V = applied_voltage(u);
+    ControllerPartials c;
+    controller_->partials(in, xc, u - V, c);
+    const PlantRatePartials pp = plant_.rate_partials(plant_state(y), V);
+    const ActuatorSettings& a = scenario_.actuator;
+    const double dV_du = sat_ == Saturation::none && u > a.v_min_V && u < a.v_max_V ? 1.0 : 0.0;
+    const int n = size();
+    const int nc = controller_->state_size();
+    std::fill(J.begin(), J.end(), 0.0);
+    auto at = [&](int row, int col) -> double& {
+      return J[static_cast<std::size_t>(row + n * col)];
+    };
+    // ∂u/∂y_j for every column.
+    auto du = [&](int col) {
+      if (col == kTheta) return c.du_dtheta;
+      if (col == kOmega) return c.du_domega;
+      if (col >= kController) return c.du_dx[static_cast<std::size_t>(col - kController)];
+      return 0.0;
+    };
+    // The plant's inputs per column: T, σ (MPa in y, Pa in the plant), θ, ω.
+    auto plant_column = [&](int col) {
+      if (col == kT) return static_cast<int>(P::T);
+      if (col == kSigma) return static_cast<int>(P::sigma);
+      if (col == kTheta) return static_cast<int>(P::theta);
+      if (col == kOmega) return static_cast<int>(P::omega);
+      return -1;
+    };
+    const double R = plant_.parameters().wire_resistance_ohm();
+    for (int col = 0; col < n; ++col) {
+      const int pc = plant_column(col);
+      const double scale = col == kSigma ? kPaPerMPa : 1.0;  // ∂/∂σ_MPa = 10⁶ ∂/∂σ_Pa
+      const double dV = dV_du * du(col);
+      auto plant = [&](P::Row row) {
+        return (pc >= 0 ? pp.d[row][static_cast<std::size_t>(pc)] * scale : 0.0) +
+               pp.d[row][P::voltage] * dV;
+      };
+      at(kT, col) = plant(P::dT);
+      at(kSigma, col) = plant(P::dsigma) / kPaPerMPa;
+      at(kOmega, col) = plant(P::domega);
+      at(kLatent, col) = plant(P::latent);
+      at(kEnergy, col) = 2.0 * V / R * dV;
+      const double dexcess = du(col) - dV;
+      for (int i = 0; i < nc; ++i) {
+        const auto ci = static_cast<std::size_t>(i);
+        double v = c.ddx_dexcess[ci] * dexcess;
+        if (col == kTheta) v += c.ddx_dtheta[ci];
+        if (col == kOmega) v += c.ddx_domega[ci];
+        if (col >= kController) v += c.ddx_dx[ci][static_cast<std::size_t>(col - kController)];
+        at(kController + i, col) = v;
+      }
+    }
+    at(kTheta, kOmega) = 1.0;  // dθ/dt = ω
+  }
+
   void roots(double t, std::span<const double> y, std::span<double> g) override {
     const ControllerInput in = input(t, y);
     const auto xc = y.subspan(kController);
@@ -220,6 +284,8 @@ class Simulator::Impl final : public OdeSystem {
 
   const GrazingLog& grazings() const { return grazing_.log(); }
 
+  const std::vector<double>& state() const { return y_; }
+
   SolverStats stats() const {
     SolverStats s = retired_;
     s += integrator_->counters();
@@ -337,10 +403,15 @@ class Simulator::Impl final : public OdeSystem {
     in.t_s = ts;
     in.theta_rad = y[kTheta];
     in.omega_rad_s = y[kOmega];
-    const Signal::ValueAndRate ref =
-        reference_ ? reference_->value_and_rate(ts) : Signal::ValueAndRate{kNaN, kNaN};
-    in.theta_ref_rad = ref.value;
-    in.theta_ref_rate_rad_s = ref.rate;
+    // The solver asks again and again at one time (a step's Newton iterations, then its
+    // switching functions at its end): the last time's value is kept (the same numbers).
+    if (!(ts == reference_at_s_)) {
+      reference_at_s_ = ts;
+      reference_value_ =
+          reference_ ? reference_->value_and_rate(ts) : Signal::ValueAndRate{kNaN, kNaN};
+    }
+    in.theta_ref_rad = reference_value_.value;
+    in.theta_ref_rate_rad_s = reference_value_.rate;
     return in;
   }
 
@@ -365,6 +436,7 @@ class Simulator::Impl final : public OdeSystem {
 
   void build_reference() {
     reference_.reset();
+    reference_at_s_ = kNaN;
     if (scenario_.reference) reference_.emplace(*scenario_.reference, units::kRadPerDeg);
   }
 
@@ -426,7 +498,7 @@ class Simulator::Impl final : public OdeSystem {
   void watch_step() {
     const double t = integrator_->reached();
     step_end_.resize(y_.size());
-    integrator_->peek(t, step_end_);
+    integrator_->reached_state(step_end_);
     const ControllerInput in = input(t, step_end_);
     const double u =
         controller_->command_V(in, std::span<const double>(step_end_).subspan(kController));
@@ -503,6 +575,8 @@ class Simulator::Impl final : public OdeSystem {
   std::unique_ptr<Controller> controller_;
   int kind_index_ = -1;  ///< of the controller in controller_kinds()
   std::optional<Signal> reference_;
+  mutable double reference_at_s_ = kNaN;  ///< The time of reference_value_ (input()).
+  mutable Signal::ValueAndRate reference_value_{kNaN, kNaN};
   std::unique_ptr<CvodeIntegrator> integrator_;
   bool root_pending_ = false;  ///< The last step found an event at integrator_->reached().
   double restart_s_ = kNaN;    ///< Where CVODE last (re)started.
@@ -590,6 +664,18 @@ double Simulator::time_s() const { return impl_->time_s(); }
 Sample Simulator::current_sample() const { return impl_->current_sample(); }
 const Scenario& Simulator::scenario() const { return impl_->scenario(); }
 SolverStats Simulator::stats() const { return impl_->stats(); }
+std::vector<double> Simulator::solver_state() const { return impl_->state(); }
+void Simulator::solver_rhs(std::span<const double> y, std::span<double> f) {
+  impl_->rhs(impl_->time_s(), y, f);
+}
+bool Simulator::solver_jacobian(std::span<const double> y, std::span<double> J) {
+  if (!impl_->has_jacobian()) return false;
+  std::vector<double> f(y.size());
+  impl_->rhs(impl_->time_s(), y, f);
+  impl_->jacobian(impl_->time_s(), y, f, J);
+  return true;
+}
+
 const GrazingLog& Simulator::grazings() const { return impl_->grazings(); }
 void Simulator::reset() { impl_->reset(); }
 void Simulator::set_stop_flag(const std::atomic<bool>* stop) { impl_->stop_ = stop; }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -71,6 +72,15 @@ class Simulator {
   /// The near-grazings since t = 0 (docs/model.md §10): each turn of a switching function of
   /// the branch rule within a hair of zero, found at the solver's steps.
   const GrazingLog& grazings() const;
+
+  /// The system the solver integrates, at the current time and modes (docs/model.md §3.8,
+  /// §4.7), for the tests that hold its Jacobian to differences: the integrated state now
+  /// (the plant's seven numbers, then the law's states), the right-hand side f at a state y
+  /// of that size, and ∂f/∂y there, column-major (false, J untouched, where the law has no
+  /// partials and the solver uses differences).
+  std::vector<double> solver_state() const;
+  void solver_rhs(std::span<const double> y, std::span<double> f);
+  bool solver_jacobian(std::span<const double> y, std::span<double> J);
 
   /// Back to t = 0 and the initial state, keeping the current settings.
   void reset();

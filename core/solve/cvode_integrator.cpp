@@ -114,6 +114,8 @@ struct CvodeIntegrator::Handles {
 struct CvodeIntegrator::Callbacks {
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* self_ptr);
   static int root(sunrealtype t, N_Vector y, sunrealtype* g, void* self_ptr);
+  static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* self_ptr,
+                      N_Vector tmp1, N_Vector tmp2, N_Vector tmp3);
   static void error(int code, const char* module, const char* function, char* msg, void* self_ptr);
 };
 
@@ -173,6 +175,9 @@ void CvodeIntegrator::set_settings(const IntegratorSettings& s) {
   check(CVodeSStolerances(mem, s.rtol, s.atol), "CVodeSStolerances");
   check(CVodeSetMaxStep(mem, s.max_step), "CVodeSetMaxStep");
   check(CVodeSetEtaFixedStepBounds(mem, 0.0, s.step_growth), "CVodeSetEtaFixedStepBounds");
+  // The system's own Jacobian, or (null) CVODE's by differences.
+  const bool own = s.analytic_jacobian && system_.has_jacobian();
+  check(CVodeSetJacFn(mem, own ? &Callbacks::jacobian : nullptr), "CVodeSetJacFn");
   // max_steps is counted by step(): CVODE's own bound is per call, and a call is one step.
 }
 
@@ -262,6 +267,11 @@ void CvodeIntegrator::peek(double t, std::span<double> y) const {
   for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];
 }
 
+void CvodeIntegrator::reached_state(std::span<double> y) const {
+  const double* data = N_VGetArrayPointer(h_->y.get());
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = data[i];
+}
+
 long CvodeIntegrator::steps() const { return counters().steps; }
 
 long CvodeIntegrator::rhs_evals() const { return counters().rhs_evals; }
@@ -298,6 +308,28 @@ int CvodeIntegrator::Callbacks::root(sunrealtype t, N_Vector y, sunrealtype* g, 
   } catch (...) {
     self->pending_exception_ = "unknown exception in a switching function";
     return -1;
+  }
+  return 0;
+}
+
+int CvodeIntegrator::Callbacks::jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J,
+                                         void* self_ptr, N_Vector /*tmp1*/, N_Vector /*tmp2*/,
+                                         N_Vector /*tmp3*/) {
+  auto* self = static_cast<CvodeIntegrator*>(self_ptr);
+  const auto n = static_cast<std::size_t>(self->system_.size());
+  std::span<double> jv(SUNDenseMatrix_Data(J), n * n);
+  try {
+    self->system_.jacobian(t, std::span<const double>(N_VGetArrayPointer(y), n),
+                           std::span<const double>(N_VGetArrayPointer(fy), n), jv);
+  } catch (const std::exception& e) {
+    self->pending_exception_ = e.what();
+    return -1;
+  } catch (...) {
+    self->pending_exception_ = "unknown exception in the Jacobian";
+    return -1;
+  }
+  for (double d : jv) {
+    if (!std::isfinite(d)) return 1;  // recoverable, as a right-hand side's
   }
   return 0;
 }

@@ -31,6 +31,9 @@ struct IntegratorSettings {
   /// A step grows when the error test allows this factor or more (CVODE's default waits for
   /// 1.5, to spare factorisations, which Eigen's LU makes cheap here): docs/model.md §6.
   double step_growth = 1.1;
+  /// Take the system's own Jacobian where it has one (OdeSystem::has_jacobian); otherwise,
+  /// or when false, CVODE forms it by differences of the right-hand side.
+  bool analytic_jacobian = true;
 };
 
 /// CVODE's work, summed over restarts (CVodeReInit zeroes CVODE's own counters).
@@ -38,7 +41,8 @@ struct IntegratorCounters {
   long steps = 0;               ///< Internal steps.
   long rhs_evals = 0;           ///< Right-hand sides for the steps (Newton iterations).
   long jacobian_evals = 0;      ///< Jacobians formed.
-  long jacobian_rhs_evals = 0;  ///< Right-hand sides spent forming them by differences.
+  long jacobian_rhs_evals = 0;  ///< Right-hand sides spent forming them by differences (0
+                                ///< with the system's own Jacobian).
   long newton_iters = 0;        ///< Nonlinear (Newton) iterations.
   long newton_failures = 0;     ///< Newton convergence failures.
   long error_test_failures = 0;
@@ -73,6 +77,10 @@ class CvodeIntegrator {
   /// The same values, for a look at the state that is not an output (the simulator's
   /// grazing watch): it does not count as reaching an output for solver.max_steps.
   void peek(double t, std::span<double> y) const;
+  /// The solution at reached(), as the last step returned it: the values peek(reached())
+  /// gives, without evaluating the polynomial (the end of a step is its first coefficient;
+  /// a root's or a stop time's state CVODE has interpolated already).
+  void reached_state(std::span<double> y) const;
   /// The time the last step reached (after a root, the root's time): the solution is known
   /// up to here.
   double reached() const { return reached_; }

@@ -15,6 +15,12 @@ class OdeSystem {
   /// May throw; integrators must not let the exception cross C code.
   virtual void rhs(double t, std::span<const double> y, std::span<double> ydot) = 0;
   virtual void roots(double t, std::span<const double> y, std::span<double> g) = 0;
+  /// Whether jacobian() gives ∂f/∂y; without it the integrator forms it by differences.
+  virtual bool has_jacobian() const { return false; }
+  /// ∂f/∂y at (t, y), column-major into `J` of size() × size() numbers, J[i + n j] = ∂f_i/∂y_j,
+  /// every entry written; `f` is f(t, y). May throw, as rhs() may.
+  virtual void jacobian(double /*t*/, std::span<const double> /*y*/, std::span<const double> /*f*/,
+                        std::span<double> /*J*/) {}
 };
 
 /// The integrator could not go on: at which simulated time, and why.
