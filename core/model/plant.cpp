@@ -241,6 +241,18 @@ void Plant::settle_phase(PlantState& x, double voltage_V, std::span<const int> c
   x.xi = martensite_fraction(x);
 }
 
+double Plant::take_over_point(Direction d) const {
+  // A pure function of the phase memory (its scale for d and its held ξ), which changes only
+  // at events: the switching functions ask for it at every evaluation, an acos each.
+  const PhaseMemory& ph = modes_.phase;
+  TakeOverMemo& memo = take_over_memo_[d == Direction::heating ? 0 : 1];
+  const double scale = ph.scale(d);
+  if (!(memo.scale == scale && memo.xi == ph.xi)) {
+    memo = {scale, ph.xi, take_over_C(p_, d, scale, ph.xi)};
+  }
+  return memo.point_C;
+}
+
 Plant::Landing Plant::landing(Direction d, const PlantState& x) const {
   // ξ moves at once to ξ⁺ = branch(T⁺, σ⁺), along the instant's path at fixed ε: dσ = Ω(ξ) dξ
   // + Θ dT (eq. 9), and, with latent heat, m c_p dT = ΔH(σ) V_w dξ (docs/model.md §3.3).
@@ -435,8 +447,8 @@ GrazingGaps Plant::grazing_gaps(const PlantState& x, double voltage_V) const {
   if (heating) g.heating_drive = relative(drive(Direction::heating, x, voltage_V));
   if (cooling) g.cooling_drive = relative(drive(Direction::cooling, x, voltage_V));
   if (!ph.following) {
-    const double t_A = take_over_C(p_, ph, Direction::heating);
-    const double t_M = take_over_C(p_, ph, Direction::cooling);
+    const double t_A = take_over_point(Direction::heating);
+    const double t_M = take_over_point(Direction::cooling);
     if (std::isfinite(t_A) && !modes_.pending_heating) {
       g.heating_take_over_K =
           shifted_temperature_C(p_, Direction::heating, x.T_C, x.sigma_Pa) - t_A;
@@ -467,8 +479,8 @@ void Plant::switching_functions(const PlantState& x, double voltage_V, std::span
   } else {
     // Holding: only the take-over points matter, and the drive of a branch that is past its
     // take-over point. Where nothing can transform, no reversal of dT/dt is an event.
-    const double t_A = take_over_C(p_, ph, Direction::heating);
-    const double t_M = take_over_C(p_, ph, Direction::cooling);
+    const double t_A = take_over_point(Direction::heating);
+    const double t_M = take_over_point(Direction::cooling);
     if (std::isfinite(t_A)) set(Switch::heating_take_over, x_A - t_A);
     if (std::isfinite(t_M)) set(Switch::cooling_take_over, x_M - t_M);
     if (modes_.pending_heating)
@@ -559,6 +571,7 @@ void Plant::settle_modes(PlantState& x, double voltage_V) {
 void Plant::set_parameters(const PlantParameters& p, PlantState& x, double voltage_V) {
   const double xi_now = martensite_fraction(x);
   p_ = p;
+  take_over_memo_ = {};
   modes_.phase.hold(xi_now);  // then the new parameters' branches decide from here
   settle_modes(x, voltage_V);
 }

@@ -184,8 +184,18 @@ class Plant {
   void settle_slack(PlantState& x, double voltage_V, int crossed);
   void settle_contact(const PlantState& x, double voltage_V, int lower_crossed, int upper_crossed);
 
+  /// The take-over point of branch `d` for the present memory, take_over_C's value, kept
+  /// while the memory's scale and held ξ stay (docs/model.md §3.2).
+  double take_over_point(Direction d) const;
+  struct TakeOverMemo {
+    double scale = std::numeric_limits<double>::quiet_NaN();
+    double xi = std::numeric_limits<double>::quiet_NaN();
+    double point_C = 0.0;
+  };
+
   PlantParameters p_;
   PlantModes modes_;
+  mutable std::array<TakeOverMemo, 2> take_over_memo_{};
   double switch_hysteresis_ = 1e-11;
 };
 
