@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <string>
@@ -74,6 +75,71 @@ TEST(CvodeIntegrator, RefusesAStateLargerThanItsLinearSolver) {
     FAIL() << "a state of 17 numbers was accepted";
   } catch (const smarm::SolverError& e) {
     EXPECT_NE(std::string(e.what()).find("17"), std::string::npos) << e.what();
+  }
+}
+
+// The same oscillators with their Jacobian, the constant matrix of the rates above.
+class OscillatorsWithJacobian final : public smarm::OdeSystem {
+ public:
+  explicit OscillatorsWithJacobian(int n) : plain_(n), n_(n) {}
+  int size() const override { return n_; }
+  int num_roots() const override { return 0; }
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    plain_.rhs(t, y, ydot);
+  }
+  void roots(double, std::span<const double>, std::span<double>) override {}
+  bool has_jacobian() const override { return true; }
+  void jacobian(double, std::span<const double>, std::span<const double>,
+                std::span<double> J) override {
+    ++calls;
+    std::fill(J.begin(), J.end(), 0.0);
+    auto at = [&](int i, int j) -> double& { return J[static_cast<std::size_t>(i + n_ * j)]; };
+    for (int p = 0; 2 * p + 1 < n_; ++p) {
+      at(2 * p, 2 * p) = at(2 * p + 1, 2 * p + 1) = -DampedOscillators::rate(p);
+      at(2 * p, 2 * p + 1) = DampedOscillators::frequency(p);
+      at(2 * p + 1, 2 * p) = -DampedOscillators::frequency(p);
+    }
+    if (n_ % 2 == 1) at(n_ - 1, n_ - 1) = -3.0;
+  }
+  std::vector<double> exact(double t) const { return plain_.exact(t); }
+  long calls = 0;
+
+ private:
+  DampedOscillators plain_;
+  int n_;
+};
+
+// A system with its own Jacobian gets it called (CVodeSetJacFn) and spends no right-hand side
+// on differences; with analytic_jacobian off, CVODE forms it by differences again. Either way
+// the solution is the closed form.
+TEST(CvodeIntegrator, TakesTheSystemsOwnJacobianWhereItHasOne) {
+  for (const bool analytic : {true, false}) {
+    for (int n : {3, 8, 11}) {
+      OscillatorsWithJacobian system(n);
+      smarm::IntegratorSettings settings;
+      settings.rtol = 1e-10;
+      settings.atol = 1e-12;
+      settings.analytic_jacobian = analytic;
+      smarm::CvodeIntegrator cvode(system, settings);
+      cvode.reinit(0.0, std::vector<double>(static_cast<std::size_t>(n), 1.0));
+      while (cvode.reached() < 2.5) cvode.step(2.5, 10.0);
+      std::vector<double> y(static_cast<std::size_t>(n));
+      cvode.interpolate(2.5, y);
+      const std::vector<double> exact = system.exact(2.5);
+      for (int i = 0; i < n; ++i) {
+        EXPECT_NEAR(y[static_cast<std::size_t>(i)], exact[static_cast<std::size_t>(i)], 1e-8)
+            << "size " << n << ", state " << i;
+      }
+      const smarm::IntegratorCounters c = cvode.counters();
+      EXPECT_GT(c.jacobian_evals, 0);
+      if (analytic) {
+        EXPECT_EQ(system.calls, c.jacobian_evals) << n;
+        EXPECT_EQ(c.jacobian_rhs_evals, 0) << n;
+      } else {
+        EXPECT_EQ(system.calls, 0) << n;
+        EXPECT_EQ(c.jacobian_rhs_evals, n * c.jacobian_evals) << n;
+      }
+    }
   }
 }
 
