@@ -68,11 +68,10 @@ TEST_F(CliTest, RunsAPresetAndTheCsvMatchesTheSummary) {
 }
 
 // --json reports CVODE's work, and the counts hang together as BDF with Newton iteration and
-// the model's own Jacobian make them: every step takes at least one Newton iteration, each
-// iteration one right-hand side; a Jacobian costs no right-hand side (it is the model's
-// analytic one, docs/model.md §3.8; by differences it cost one per state); the switching
-// functions are evaluated at least at the end of every step; every event restarts the solver,
-// and so does the start.
+// a Jacobian by differences make them: every step takes at least one Newton iteration, each
+// iteration one right-hand side; a Jacobian costs one right-hand side per state (seven of the
+// plant's and the adaptive law's one); the switching functions are evaluated at least at the
+// end of every step; every event restarts the solver, and so does the start.
 TEST_F(CliTest, JsonReportsTheSolversWork) {
   const Result r = smarm("run --preset step --json");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -88,7 +87,7 @@ TEST_F(CliTest, JsonReportsTheSolversWork) {
   EXPECT_GE(n("newton_iters"), n("steps"));
   EXPECT_GE(n("rhs_evals"), n("newton_iters"));
   EXPECT_GT(n("jacobian_evals"), 0);
-  EXPECT_EQ(n("jacobian_rhs_evals"), 0);
+  EXPECT_EQ(n("jacobian_rhs_evals"), 8 * n("jacobian_evals"));
   EXPECT_GE(n("linear_setups"), n("jacobian_evals"));
   EXPECT_GE(n("switching_evals"), n("steps"));
   EXPECT_GT(n("events"), 0);
