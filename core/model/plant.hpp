@@ -79,6 +79,17 @@ struct PlantRates {
   double stop_torque_Nm = 0.0;
 };
 
+/// The partial derivatives of the plant's rates at fixed modes, for the solver's Jacobian
+/// (docs/model.md §3.8). Rows: dT/dt (K/s), dσ/dt (Pa/s), dω/dt (rad/s²) and the latent power
+/// ΔH(σ) V_w dξ/dt (W); columns: T (°C), σ (Pa), θ (rad), ω (rad/s) and the applied voltage V
+/// (V). dθ/dt = ω needs no row.
+struct PlantRatePartials {
+  enum Row { dT, dsigma, domega, latent, kRows };
+  enum Column { T, sigma, theta, omega, voltage, kColumns };
+  std::array<std::array<double, kColumns>, kRows> d{};
+  double operator()(Row r, Column c) const { return d[r][c]; }
+};
+
 /// How near the phase is to a decision a hair could tip (docs/model.md §10): the switching
 /// functions of the branch rule that apply now, each NaN where it does not.
 struct GrazingGaps {
@@ -113,6 +124,10 @@ class Plant {
 
   double martensite_fraction(const PlantState& x) const;
   PlantRates rates(const PlantState& x, double voltage_V) const;
+  /// ∂rates/∂(T, σ, θ, ω, V) at x under V with the present modes (docs/model.md §3.8). Where
+  /// a rate has a corner at x (σ = 0 of a slack wire, a stop's push at 0) it is the derivative
+  /// on the side the rate's own formula takes there.
+  PlantRatePartials rate_partials(const PlantState& x, double voltage_V) const;
 
   /// The values of the switching functions (constant 1 where a function does not apply).
   void switching_functions(const PlantState& x, double voltage_V, std::span<double> g) const;
@@ -169,8 +184,18 @@ class Plant {
   void settle_slack(PlantState& x, double voltage_V, int crossed);
   void settle_contact(const PlantState& x, double voltage_V, int lower_crossed, int upper_crossed);
 
+  /// The take-over point of branch `d` for the present memory, take_over_C's value, kept
+  /// while the memory's scale and held ξ stay (docs/model.md §3.2).
+  double take_over_point(Direction d) const;
+  struct TakeOverMemo {
+    double scale = std::numeric_limits<double>::quiet_NaN();
+    double xi = std::numeric_limits<double>::quiet_NaN();
+    double point_C = 0.0;
+  };
+
   PlantParameters p_;
   PlantModes modes_;
+  mutable std::array<TakeOverMemo, 2> take_over_memo_{};
   double switch_hysteresis_ = 1e-11;
 };
 
