@@ -35,6 +35,10 @@ struct SolverSettings {
   /// before that counts, relative to the terms it is the balance of: above rounding noise,
   /// and decades below anything that decides an outcome (docs/model.md §6).
   double switch_hysteresis = 1e-11;
+  /// The model's own Jacobian (docs/model.md §3.8, §4.7) for CVODE's Newton iteration, not
+  /// differences. Off by default: it rounds differently, and an unconverged outcome (a PID's
+  /// clamping on a saturating step, docs/performance.md) then comes out the other way.
+  bool analytic_jacobian = false;
   bool operator==(const SolverSettings&) const = default;
 };
 

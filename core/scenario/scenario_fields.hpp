@@ -60,6 +60,7 @@ struct Fields<SolverSettings> {
     // Exactly 1 would be CVODE's "use the default" (1.5), not "always grow".
     v(NumberField<S>{"step_growth", &S::step_growth, "step growth", "1",
                      Range{.lo = 1.0, .lo_open = true, .hi = 10.0, .text = "in (1, 10]"}});
+    v(FlagField<S>{"analytic_jacobian", &S::analytic_jacobian, "analytic Jacobian"});
   }
 };
 

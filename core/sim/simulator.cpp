@@ -66,14 +66,14 @@ int kind_index(std::string_view type) {
 }  // namespace
 
 IntegratorSettings integrator_settings(const SolverSettings& s) {
-  // The model's analytic Jacobian (docs/model.md §3.8, §4.7) is there and tested, but CVODE
-  // forms the Jacobian by differences: with the analytic one the Newton iteration rounds
+  // The model's analytic Jacobian (docs/model.md §3.8, §4.7) only when asked: by default
+  // CVODE forms it by differences. With the analytic one the Newton iteration rounds
   // differently, and a PID's clamping anti-windup on a saturating step then takes the
   // outcome its tighter-tolerance runs take (12.1° of overshoot, not 9.1°), which
   // PidController.AntiWindupCutsTheOvershootOfASaturatingStep does not allow. It saved 1.6 %
   // of the instructions (docs/performance.md, "Issue 25's targets").
   IntegratorSettings out{s.rtol, s.atol, s.max_step_s, s.max_steps, s.step_growth};
-  out.analytic_jacobian = false;
+  out.analytic_jacobian = s.analytic_jacobian;
   return out;
 }
 

@@ -224,5 +224,36 @@ TEST(SystemJacobian, MatchesDifferencesAlongRunsOfEveryLaw) {
   check_along_run(latent, 24, "adaptive, stress rule, latent heat");
 }
 
+// solver.analytic_jacobian: CVODE then spends no right-hand side on differences, and the run
+// is as converged as the default's (within 0.01° RMS of a tight-tolerance run).
+TEST(SystemJacobian, OnRequestCvodeTakesItAndTheRunStaysConverged) {
+  Scenario s = load_preset("paper-tracking");
+  auto theta_of = [](const Scenario& sc, SolverStats* stats) {
+    Simulator sim(sc);
+    std::vector<double> out;
+    for (const Sample& x : sim.run_to_end()) out.push_back(x.theta_deg);
+    if (stats) *stats = sim.stats();
+    return out;
+  };
+  SolverStats by_differences;
+  (void)theta_of(s, &by_differences);
+  EXPECT_GT(by_differences.jacobian_rhs_evals, 0);
+  s.solver.analytic_jacobian = true;
+  SolverStats analytic;
+  const std::vector<double> theta = theta_of(s, &analytic);
+  EXPECT_GT(analytic.jacobian_evals, 0);
+  EXPECT_EQ(analytic.jacobian_rhs_evals, 0);
+  Scenario tight = load_preset("paper-tracking");
+  tight.solver.rtol = 1e-10;
+  tight.solver.atol = 1e-12;
+  tight.solver.max_step_s = 0.005;
+  const std::vector<double> limit = theta_of(tight, nullptr);
+  ASSERT_EQ(theta.size(), limit.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < theta.size(); ++i)
+    sum += (theta[i] - limit[i]) * (theta[i] - limit[i]);
+  EXPECT_LT(std::sqrt(sum / static_cast<double>(theta.size())), 0.01);
+}
+
 }  // namespace
 }  // namespace smarm
