@@ -50,6 +50,8 @@ include(Cvode)  # SUNDIALS::cvode …, built here optimised or Debian's (cmake/C
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
+# The fit's optimiser (docs/identification.md says why this one).
+find_package(Ceres 2.1 REQUIRED)
 
 if(SMARM_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg OpenGL Test)

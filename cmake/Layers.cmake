@@ -6,7 +6,7 @@
 #
 # A row: "FOLDER : LAYERS IT MAY INCLUDE : EXTERNAL HEADERS IT MAY INCLUDE".
 # External: qt (Qt and Qwt), osg (OpenSceneGraph and OpenGL), av (FFmpeg), sundials, eigen,
-# md4c (the Markdown parser).
+# md4c (the Markdown parser), ceres (Ceres Solver, the fit's optimiser).
 set(SMARM_LAYER_TABLE
   # The core: no Qt, no OpenSceneGraph (the command line and CI use it alone).
   "core/base     : : "
@@ -18,6 +18,7 @@ set(SMARM_LAYER_TABLE
   "core/io       : core/base core/model core/control core/scenario core/sim : "
   "core/study    : core/base core/model core/control core/solve core/scenario core/sim core/io : "
   "core/lesson   : core/base core/model core/control core/scenario core/sim : md4c"
+  "core/fit      : core/base core/model core/control core/scenario core/sim core/io : eigen ceres"
   # The workbench: each part over the core; the window over every part.
   "ui/plots      : core/* : qt"
   "ui/scene      : core/* : qt osg"

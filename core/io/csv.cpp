@@ -232,6 +232,7 @@ CsvLog read_csv_log(std::istream& in) {
       throw std::runtime_error("line " + std::to_string(line_no) + ": t_s does not increase");
     }
     log.samples.push_back(s);
+    log.lines.push_back(line_no);
   }
   if (log.samples.empty()) throw std::runtime_error("no data rows");
   return log;

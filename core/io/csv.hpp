@@ -52,6 +52,7 @@ std::vector<std::string_view> controller_state_columns(std::span<const Sample> s
 /// A run read back from a CSV log.
 struct CsvLog {
   std::vector<Sample> samples;
+  std::vector<long> lines;           ///< The file's line of each sample (from 1), for messages.
   std::vector<std::string> columns;  ///< The header as written.
   /// The controller-state columns found (names some kind's `states` has). A row is given
   /// the first kind all of whose states it has numbers for.
