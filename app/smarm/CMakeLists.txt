@@ -6,6 +6,7 @@
 add_library(smarm_commands STATIC
   compare_command.cpp
   figure_options.cpp
+  fit_command.cpp
   figure_outputs.cpp
   merge_command.cpp
   option_values.cpp

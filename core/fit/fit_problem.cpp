@@ -91,6 +91,27 @@ FitProblem::FitProblem(const Scenario& base, FitData data, std::vector<FitParame
   base_.actuator.v_max_V = std::max(base_.actuator.v_max_V, *vmax);
   base_.duration_s = std::max(data_.t_s.back(), kMinSignalTime_s);
   base_.metrics_from_s = 0.0;
+  // The log's own rate (its median step), so that `smarm run` of the fitted scenario gives
+  // its samples at the log's times.
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < data_.t_s.size(); ++i)
+    steps.push_back(data_.t_s[i] - data_.t_s[i - 1]);
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  if (!steps.empty()) base_.output_rate_hz = std::min(1e4, 1.0 / steps[steps.size() / 2]);
+}
+
+std::vector<Sample> FitProblem::samples(std::span<const double> values) const {
+  Simulator sim(scenario_at(values));
+  std::vector<Sample> grid, out;
+  out.reserve(data_.t_s.size());
+  for (const double t : data_.t_s) {
+    sim.advance_to(t, grid);
+    grid.clear();
+    out.push_back(sim.current_sample());
+    out.back().t_s = t + data_.t0_s;
+  }
+  return out;
 }
 
 Scenario FitProblem::scenario_at(std::span<const double> values) const {

@@ -57,6 +57,9 @@ class FitProblem {
   /// raised.
   std::optional<std::vector<std::vector<double>>> simulate(
       std::span<const double> values, const std::atomic<bool>* stop = nullptr) const;
+  /// Every quantity at every sample of the data (the log's times, from 0), at `values`.
+  /// Throws SolverError, ScenarioError on values that make no valid plant.
+  std::vector<Sample> samples(std::span<const double> values) const;
 
  private:
   Scenario base_;
