@@ -49,6 +49,7 @@ add_executable(smarm_core_tests
   core/csv_test.cpp
   core/cvode_integrator_test.cpp
   core/file_io_test.cpp
+  core/fit_test.cpp
   core/model_equations_test.cpp
   core/paper_captions_test.cpp
   core/paper_figures_test.cpp
@@ -90,7 +91,8 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
-# SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each.
+# SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each;
+# the fit's coverage, twenty fits.
 # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> under -O2 with the
 # sanitizers (a std::function in its automaton's states); the test's own code is clean.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -100,7 +102,8 @@ endif()
 smarm_gtest_suite(smarm_core_tests LABEL core SLOW
                   VerifySlow.TheTwoCellsAHairDecidesAreSensitive
                   VerifySlow.ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust
-                  VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes)
+                  VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes
+                  FitSlow.IntervalsCoverTheTruthInEighteenOfTwentyRepeats)
 
 add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
                                cli/shard_cli_test.cpp cli/verify_cli_test.cpp)

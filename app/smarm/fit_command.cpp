@@ -188,6 +188,13 @@ int fit_command(const FitOptions& opt) {
     Scenario shown = problem->scenario_at(result.values());
     shown.name = "fit of " + opt.log;
     shown.description = "measured, fitted and their difference";
+    for (auto& [file, request] : figures.outputs) {
+      if (request.caption.empty()) {
+        request.caption =
+            "The log (measured), the model at the fitted values (fitted) and "
+            "measured − fitted (residual), each output on its own axes.";
+      }
+    }
     write_figures(figures, figure_runs(log, *problem, result), shown);
   }
   if (opt.json) {

@@ -10,6 +10,7 @@
 #include <random>
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 #include <Eigen/Dense>
 
 #include "core/base/text.hpp"
@@ -163,12 +164,33 @@ class SimulationCost final : public ceres::CostFunction {
     std::copy(r0.begin(), r0.end(), residuals);
     if (!jacobian) return true;
     const std::size_t m = r0.size();
+    // A step that makes no valid plant (A_s stepped past A_f) is taken the other way.
+    std::vector<double> h(n_);
+    std::vector<Point> again;
+    std::vector<std::size_t> which;
     for (std::size_t j = 0; j < n_; ++j) {
-      const auto& o = out[(cached ? 0 : 1) + j];
+      h[j] = u[j] + kStep <= 1.0 ? kStep : -kStep;
+      if (!out[(cached ? 0 : 1) + j]) {
+        h[j] = -h[j];
+        Point v = u;
+        v[j] += h[j];
+        again.push_back(v);
+        which.push_back(j);
+      }
+    }
+    std::vector<std::optional<Outputs>> retried;
+    try {
+      if (!again.empty()) retried = runs_.run(again);
+    } catch (const Interrupted&) {
+      return false;
+    }
+    for (std::size_t j = 0; j < n_; ++j) {
+      const auto at = std::find(which.begin(), which.end(), j);
+      const auto& o = at == which.end() ? out[(cached ? 0 : 1) + j]
+                                        : retried[static_cast<std::size_t>(at - which.begin())];
       if (!o) return false;
       const std::vector<double> r = residuals_.of(*o);
-      const double h = u[j] + kStep <= 1.0 ? kStep : -kStep;
-      for (std::size_t i = 0; i < m; ++i) jacobians[0][i * n_ + j] = (r[i] - r0[i]) / h;
+      for (std::size_t i = 0; i < m; ++i) jacobians[0][i * n_ + j] = (r[i] - r0[i]) / h[j];
     }
     return true;
   }
@@ -218,6 +240,9 @@ void check_stop(const FitSettings& s) {
 }  // namespace
 
 FitResult fit(const FitProblem& problem, const FitSettings& settings) {
+  // Ceres reports through glog on standard error; the fit reports what matters itself.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { FLAGS_minloglevel = google::GLOG_FATAL; });
   const auto started = std::chrono::steady_clock::now();
   const FitData& data = problem.data();
   const auto& params = problem.parameters();
