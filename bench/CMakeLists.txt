@@ -1,5 +1,8 @@
 add_executable(smarm_bench simulator_bench.cpp history_bench.cpp)
 target_link_libraries(smarm_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
+# The fit of issue 26: six parameters, a 480 s log at 100 Hz (docs/identification.md).
+add_executable(smarm_fit_bench fit_bench.cpp)
+target_link_libraries(smarm_fit_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
 
 if(SMARM_BUILD_GUI)
   # Opening the worst lessons the reader accepts: read, checked, shown (no display needed).

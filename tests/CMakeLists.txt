@@ -105,7 +105,7 @@ smarm_gtest_suite(smarm_core_tests LABEL core SLOW
                   VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes
                   FitSlow.IntervalsCoverTheTruthInEighteenOfTwentyRepeats)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/fit_cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
                                cli/shard_cli_test.cpp cli/verify_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
