@@ -30,7 +30,8 @@ TEST(Scenario, PresetsAreThePapersRuns) {
   std::vector<std::string> names;
   for (const auto& p : presets()) names.emplace_back(p.name);
   EXPECT_EQ(names,
-            (std::vector<std::string>{"compare-step", "compare-tracking", "paper-hysteresis",
+            (std::vector<std::string>{"compare-step", "compare-tracking", "identify-cooling",
+                                      "identify-hysteresis", "paper-hysteresis",
                                       "paper-tracking-stress-rule", "paper-tracking", "step"}));
   // The stress-rule variant is the paper's run with only the branch rule changed.
   Scenario stress = load_preset("paper-tracking-stress-rule");

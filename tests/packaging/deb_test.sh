@@ -38,6 +38,15 @@ check_programs() {
       fail "CVODE is Debian's, yet the package does not depend on it"
   fi
   "$bin/smarm" presets | grep -q paper-tracking || fail "smarm presets"
+  # smarm fit holds Ceres (linked statically, as Debian's libceres-dev links it): the package
+  # depends on what Ceres needs at run time.
+  dpkg-deb -f "$deb" Depends | grep -q libgoogle-glog ||
+    fail "the package does not depend on glog, which Ceres needs"
+  "$bin/smarm" run --preset identify-cooling --csv "$work/cooling.csv" > /dev/null ||
+    fail "smarm run --preset identify-cooling"
+  "$bin/smarm" fit "$work/cooling.csv" --param plant.h0_W_per_m2K --fit-to temperature_C \
+    --json > "$work/fit.json" || fail "smarm fit"
+  grep -q '"plant.h0_W_per_m2K"' "$work/fit.json" || fail "smarm fit printed no result"
   "$bin/smarm" run --preset step --json > "$work/run.json" || fail "smarm run --preset step"
   grep -q '"rms_error_deg"' "$work/run.json" || fail "smarm run printed no summary"
   "$bin/smarm" run --preset step --duration 5 --png "$work/figure.png" > /dev/null ||
