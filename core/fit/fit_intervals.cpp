@@ -68,8 +68,7 @@ double profile_half_width(const Point& u, std::size_t j, double c0, const FitRun
 
 }  // namespace
 
-void describe_optimum(const FitProblem& problem, const std::vector<double>& u,
-                      const std::vector<double>& /*sigma*/, const FitRuns& runs,
+void describe_optimum(const FitProblem& problem, const std::vector<double>& u, const FitRuns& runs,
                       const FitResiduals& residuals, FitResult& result) {
   const auto& params = problem.parameters();
   const std::size_t n = u.size();

@@ -23,10 +23,9 @@ using FitResiduals = std::function<std::vector<double>(const std::vector<std::ve
 /// bounds a profile interval.
 inline constexpr double kChi2_95_1 = 3.841458820694124;
 
-/// Fills result.estimates, result.correlation and result.warnings for the optimum `u` (scaled),
-/// `sigma` being the noise each output's residual was divided by.
-void describe_optimum(const FitProblem& problem, const std::vector<double>& u,
-                      const std::vector<double>& sigma, const FitRuns& runs,
+/// Fills result.estimates, result.correlation and result.warnings for the optimum `u`
+/// (scaled), the residuals divided by each output's noise as the fit last weighed them.
+void describe_optimum(const FitProblem& problem, const std::vector<double>& u, const FitRuns& runs,
                       const FitResiduals& residuals, FitResult& result);
 
 }  // namespace smarm

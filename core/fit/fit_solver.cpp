@@ -11,7 +11,6 @@
 
 #include <ceres/ceres.h>
 #include <glog/logging.h>
-#include <Eigen/Dense>
 
 #include "core/base/text.hpp"
 #include "core/base/worker_threads.hpp"
@@ -329,7 +328,7 @@ FitResult fit(const FitProblem& problem, const FitSettings& settings) {
   // Intervals, correlations and warnings at the optimum (fit_intervals.cpp).
   report("interval", summary.final_cost);
   describe_optimum(
-      problem, u, residuals.sigma(), [&](const std::vector<Point>& p) { return runs.run(p); },
+      problem, u, [&](const std::vector<Point>& p) { return runs.run(p); },
       [&](const Outputs& o) { return residuals.of(o); }, result);
   check_stop(settings);
   const auto rms = residuals.rms(at_u);

@@ -69,6 +69,7 @@ case "$mode" in
              usr/share/icons/hicolor/48x48/apps/org.smarm.Workbench.png \
              usr/share/man/man1/smarm.1.gz usr/share/man/man1/smarm-workbench.1.gz \
              usr/share/doc/smarm/copyright usr/share/doc/smarm/model.md \
+             usr/share/doc/smarm/identification.md usr/share/smarm/presets/identify-cooling.json \
              usr/share/smarm/presets/paper-tracking.json; do
       [ -f "$work/root/$f" ] || fail "the package lacks $f"
     done
