@@ -256,6 +256,8 @@ if(SMARM_BUILD_GUI)
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
   smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
+  # File ▸ Fit to a log… (issue 26): a fit of one parameter, Apply and its undo, Cancel.
+  smarm_window_suite(fit smarm_ui_fit_tests ui/fit_dialog_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot

@@ -193,7 +193,6 @@ class SimulationCost final : public ceres::CostFunction {
     }
     return true;
   }
-  void forget() { cache_.reset(); }
 
  private:
   Runs& runs_;

@@ -6,7 +6,9 @@
 
 #include "core/lesson/lesson.hpp"
 #include "ui/panels/export_dialog.hpp"
+#include "ui/panels/fit_dialog.hpp"
 #include "ui/session/last_folders.hpp"
+#include "ui/widgets/parameter_editor.hpp"
 #include "ui/window/error_box.hpp"
 #include "ui/window/main_window.hpp"
 
@@ -150,6 +152,15 @@ void FileCommands::save_session() {
   remember_folder(FileKind::session, path);
   QString error;
   if (!window_.save_session(path, &error)) show_error(&window_, "Cannot save the session", error);
+}
+
+void FileCommands::fit_to_log() {
+  auto* dialog = new FitDialog(window_.scenario(), &window_);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  // The fitted plant goes the way an edit of the Plant parameters tab goes.
+  QObject::connect(dialog, &FitDialog::apply_requested, window_.parameter_editor(),
+                   &ParameterEditor::parameters_changed);
+  dialog->show();
 }
 
 }  // namespace smarm::ui

@@ -31,6 +31,9 @@ class FileCommands {
   void export_figure();
   /// File ▸ Replay a CSV log….
   void replay();
+  /// File ▸ Fit to a log…: the fit dialog (ui/panels/fit_dialog.hpp) on the scenario now; its
+  /// Apply sends the fitted plant as the Plant parameters tab does, one undoable change.
+  void fit_to_log();
   /// Help ▸ Lessons ▸ Open a lesson file… (after settling unsaved changes).
   void open_lesson_file();
   /// File ▸ Open session… (after settling unsaved changes) and File ▸ Save session….

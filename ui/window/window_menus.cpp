@@ -81,6 +81,10 @@ std::vector<MenuItem> WindowMenus::table() {
                  {.shared = parts_.record},  // "Record video…" from the toolbar
                  {},
                  {.text = "&Replay a CSV log…", .triggered = [files] { files->replay(); }},
+                 {.text = "Fit to a lo&g…",
+                  .tip = "Fit plant parameters so the model matches a measured log, each value "
+                         "with its 95 % interval (docs/identification.md)",
+                  .triggered = [files] { files->fit_to_log(); }},
                  {},
                  {.text = "&Quit",
                   .shortcut = QKeySequence::Quit,
