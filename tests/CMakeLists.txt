@@ -50,6 +50,7 @@ add_executable(smarm_core_tests
   core/cvode_integrator_test.cpp
   core/jacobian_test.cpp
   core/file_io_test.cpp
+  core/fit_test.cpp
   core/model_equations_test.cpp
   core/paper_captions_test.cpp
   core/paper_figures_test.cpp
@@ -91,7 +92,8 @@ target_compile_definitions(smarm_core_tests PRIVATE
   SMARM_PRESETS_DIR="${PROJECT_SOURCE_DIR}/resources/presets"
   SMARM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   SMARM_LESSONS_DIR="${PROJECT_SOURCE_DIR}/resources/lessons")
-# SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each.
+# SLOW: --verify on the paper's runs and the issue's cells, five runs of 150–240 s each;
+# the fit's coverage, twenty fits.
 # GCC 12's -Wmaybe-uninitialized misfires inside libstdc++'s <regex> under -O2 with the
 # sanitizers (a std::function in its automaton's states); the test's own code is clean.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
@@ -102,9 +104,10 @@ smarm_gtest_suite(smarm_core_tests LABEL core SLOW
                   VerifySlow.TheTwoCellsAHairDecidesAreSensitive
                   VerifySlow.ThePaperRunsSpreadLittleAndTheStressRuleRunIsRobust
                   VerifySlow.TheRegimesThatDoNotConvergeAreFlagged
-                  VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes)
+                  VerifySlow.ASweepsVerdictsAreTheSameTwiceAndTheSingleRunsOnes
+                  FitSlow.IntervalsCoverTheTruthInEighteenOfTwentyRepeats)
 
-add_executable(smarm_cli_tests cli/cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
+add_executable(smarm_cli_tests cli/cli_test.cpp cli/fit_cli_test.cpp cli/messages_test.cpp cli/robustness_test.cpp
                                cli/shard_cli_test.cpp cli/verify_cli_test.cpp)
 target_link_libraries(smarm_cli_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_cli_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
@@ -255,6 +258,8 @@ if(SMARM_BUILD_GUI)
                      SLOW recordingFromTheWindowAndStoppingItKeepsTheWindowAlive)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
   smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
+  # File ▸ Fit to a log… (issue 26): a fit of one parameter, Apply and its undo, Cancel.
+  smarm_window_suite(fit smarm_ui_fit_tests ui/fit_dialog_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
