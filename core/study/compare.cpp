@@ -174,14 +174,15 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
 }
 
 void verify_comparison(const Scenario& base, std::vector<ComparedRun>& runs, double metrics_from_s,
-                       const VerifySettings& v, int threads, const std::atomic<bool>* stop) {
+                       const VerifySettings& v, int threads, const std::atomic<bool>* stop,
+                       std::atomic<int>* finished) {
   std::vector<std::future<std::vector<PerturbedRun>>> perturbed(runs.size());
   const int each = std::max(1, threads / std::max<int>(1, static_cast<int>(runs.size())));
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (!runs[i].metrics) continue;
     perturbed[i] = std::async(std::launch::async, [&, i] {
       return run_perturbations(compared_scenario(base, runs[i].controller), metrics_from_s, v, each,
-                               stop);
+                               stop, finished);
     });
   }
   bool interrupted = false;

@@ -72,10 +72,11 @@ std::vector<ComparedRun> run_comparison(const Scenario& base,
 
 /// Verifies each run that did not fail (core/study/verify.hpp): the perturbations of every
 /// compared scenario, all in parallel on up to `threads` threads in all. Throws Interrupted
-/// when `stop` ends them.
+/// when `stop` ends them; `finished`, when given, counts each perturbed run as it ends.
 void verify_comparison(const Scenario& base, std::vector<ComparedRun>& runs, double metrics_from_s,
                        const VerifySettings& v, int threads,
-                       const std::atomic<bool>* stop = nullptr);
+                       const std::atomic<bool>* stop = nullptr,
+                       std::atomic<int>* finished = nullptr);
 
 /// The metrics of kMetrics, a row each, a column per controller; with verdicts each value ±
 /// its spread, a verdict row, and a line naming each sensitive run's metrics.

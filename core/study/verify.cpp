@@ -171,7 +171,8 @@ Verdict spread_of(const std::vector<std::vector<NamedFigure>>& runs, const Verif
 
 std::vector<PerturbedRun> run_perturbations(const Scenario& base, double metrics_from_s,
                                             const VerifySettings& v, int threads,
-                                            const std::atomic<bool>* stop) {
+                                            const std::atomic<bool>* stop,
+                                            std::atomic<int>* finished) {
   const int n = std::clamp(v.perturbations, 0, kMaxPerturbations);
   std::vector<PerturbedRun> out(static_cast<std::size_t>(n));
   std::atomic<int> next{0};
@@ -195,6 +196,7 @@ std::vector<PerturbedRun> run_perturbations(const Scenario& base, double metrics
       } catch (const std::exception& e) {
         r.error = perturbation_text(base, k) + ": " + e.what();
       }
+      if (finished) ++*finished;
     }
   };
   run_on_threads(std::min(threads, n), worker);

@@ -104,10 +104,12 @@ struct PerturbedRun {
 };
 /// Runs the perturbations of `base` on up to `threads` threads (each its own Simulator), the
 /// metrics over t ≥ metrics_from_s. `stop` interrupts them (Interrupted is thrown after the
-/// threads have ended).
+/// threads have ended); `finished`, when given, counts each perturbed run as it ends (a
+/// window's progress).
 std::vector<PerturbedRun> run_perturbations(const Scenario& base, double metrics_from_s,
                                             const VerifySettings& v, int threads,
-                                            const std::atomic<bool>* stop = nullptr);
+                                            const std::atomic<bool>* stop = nullptr,
+                                            std::atomic<int>* finished = nullptr);
 /// The verdict on a run whose metrics are `base_metrics`, from its perturbed runs.
 Verdict verdict_of(const RunMetrics& base_metrics, const std::vector<PerturbedRun>& runs,
                    const Scenario& base, const VerifySettings& v);

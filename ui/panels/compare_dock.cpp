@@ -1,5 +1,6 @@
 #include "ui/panels/compare_dock.hpp"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -7,16 +8,20 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalBlocker>
+#include <QStringList>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/base/text.hpp"
 #include "core/control/controller_registry.hpp"
 #include "core/study/compare.hpp"
+#include "core/study/verify.hpp"
 #include "ui/plots/plot_specs.hpp"
 #include "ui/widgets/controller_editor.hpp"
 #include "ui/widgets/wheel_guard.hpp"
@@ -38,6 +43,46 @@ QString text_of(std::string_view s) {
 
 // "°" for degrees, as the rest of the window writes them.
 QString unit_of(const MetricInfo& m) { return m.unit == "deg" ? QString("°") : text_of(m.unit); }
+
+// A sensitive figure or run (docs/model.md §10): amber, as the plots' near-grazing marks.
+const QColor kSensitiveBackground(255, 214, 120);
+const QColor kRobustText(20, 110, 50);
+
+// How far a figure's spread may go and still be robust, in its unit.
+double allowed_spread(const FigureSpread& f) {
+  return std::max(kRelativeSpread * std::abs(f.value), kAbsoluteSpread);
+}
+
+// A verified figure's tooltip: its range over the runs, and whether that is within what the
+// verdict allows.
+QString spread_tooltip(const FigureSpread& f, const MetricInfo& row) {
+  const QString unit = unit_of(row);
+  if (f.undefined_somewhere) {
+    return QString("%1: defined in some of the perturbed runs only: sensitive (docs/model.md §10)")
+        .arg(text_of(row.label));
+  }
+  return QString(
+             "%1 %2, from %3 to %4 over the run and its perturbations: spread %5, %6 the "
+             "%7 allowed (max of 1 % and 0.01): %8")
+      .arg(QString::number(f.value, 'g', 8), unit, QString::number(f.low, 'g', 6),
+           QString::number(f.high, 'g', 6), QString::number(f.spread(), 'g', 3),
+           f.sensitive() ? QString("above") : QString("below"),
+           QString::number(allowed_spread(f), 'g', 3),
+           f.sensitive() ? QString("sensitive, the figure turns on a hair (docs/model.md §10)")
+                         : QString("robust"))
+      .simplified();
+}
+
+// The labels of a verdict's sensitive metrics, as the table's rows name them.
+QStringList sensitive_labels(const Verdict& v) {
+  QStringList out;
+  for (const std::string& name : v.sensitive()) {
+    const auto it = std::find_if(kMetrics.begin(), kMetrics.end(),
+                                 [&](const MetricInfo& m) { return m.name == name; });
+    out << (it == kMetrics.end() ? QString::fromStdString(name) : text_of(it->label));
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -76,6 +121,17 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
       "metrics_from_s");
   from_row->addRow("From t =", from_);
   ml->addLayout(from_row);
+  verify_ = new QCheckBox("Verify: each figure ± its spread");
+  verify_->setToolTip(
+      "Make each run again from t = 0 with these settings, and under 4 small perturbations "
+      "(tighter tolerances, the other step rule, 10⁻⁶ jitters of every parameter and gain), on a "
+      "thread of its own, as smarm compare --verify: each figure shows its spread, and amber "
+      "marks a sensitive one, which turns on a hair (docs/model.md §10)");
+  ml->addWidget(verify_);
+  connect(verify_, &QCheckBox::toggled, this, [this](bool on) {
+    show_table();
+    emit verify_toggled(on);
+  });
   connect(from_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &CompareDock::metrics_from_changed);
   const std::vector<const MetricInfo*> metrics = compared_metrics();
@@ -101,6 +157,15 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
       "the lowest. —: not defined for this run (no step reference, or not risen or settled "
       "yet)");
   ml->addWidget(table_);
+  verify_progress_ = new QProgressBar;
+  verify_progress_->setTextVisible(true);
+  verify_progress_->setFormat("%v of %m runs");
+  verify_progress_->setVisible(false);
+  ml->addWidget(verify_progress_);
+  verify_note_ = new QLabel;
+  verify_note_->setWordWrap(true);
+  verify_note_->setVisible(false);
+  ml->addWidget(verify_note_);
   layout->addWidget(metrics_box);
 
   rows_ = new QWidget;
@@ -213,6 +278,7 @@ void CompareDock::rebuild(const std::vector<ControllerSettings>& all) {
   add_->setEnabled(all.size() < kMaxCompared);
   stop_->setVisible(comparing);
   table_->parentWidget()->setVisible(comparing);
+  verified_.reset();  // of other columns: the window verifies the new comparison
   if (!comparing) {
     table_->setColumnCount(0);
     return;
@@ -274,8 +340,95 @@ void CompareDock::rebuild(const std::vector<ControllerSettings>& all) {
 }
 
 void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metrics) {
+  live_ = metrics;
+  show_table();
+}
+
+bool CompareDock::verifying() const { return verify_->isChecked(); }
+
+void CompareDock::show_verify_progress(int done, int total) {
+  verified_.reset();
+  verify_busy_ = true;
+  // No total yet (the settings are settling): a busy bar.
+  verify_progress_->setRange(0, std::max(0, total));
+  verify_progress_->setValue(std::clamp(done, 0, std::max(0, total)));
+  verify_progress_->setVisible(verifying());
+  verify_note_->setText(
+      QString("Verifying: each run again from t = 0 with these settings, then under %1 "
+              "perturbations, on a thread of its own. The table shows the live figures until "
+              "then; a change of the comparison starts it again.")
+          .arg(VerifySettings{}.perturbations));
+  verify_note_->setStyleSheet(QString());
+  verify_note_->setVisible(verifying());
+  show_table();
+}
+
+void CompareDock::set_verified(const std::vector<ComparedRun>& runs, double duration_s) {
+  verified_ = runs;
+  verify_busy_ = false;
+  verify_progress_->setVisible(false);
+  const VerifySettings v;
+  QString note = QString(
+                     "Verified (docs/model.md §10): each run made again from t = 0 to %1 s "
+                     "with the settings now (live changes made during the run are not in "
+                     "it), and under %2 perturbations: tolerances ten times tighter, the "
+                     "other step rule, and 10⁻⁶ jitters of every parameter and gain (seed "
+                     "%3). Each figure ± its spread; amber: a spread above max(1 %, 0.01), a "
+                     "figure that turns on a hair.")
+                     .arg(duration_s, 0, 'g', 6)
+                     .arg(v.perturbations)
+                     .arg(static_cast<qulonglong>(v.seed));
+  const std::vector<std::string> names = comparison_names(shown_);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const QString name =
+        i < names.size() ? QString::fromStdString(names[i]) : QString::fromStdString(runs[i].name);
+    if (!runs[i].metrics) {
+      note += QString("\n%1: the run failed: %2").arg(name, QString::fromStdString(runs[i].error));
+    } else if (runs[i].verdict && !runs[i].verdict->robust()) {
+      QStringList why = sensitive_labels(*runs[i].verdict);
+      for (const std::string& f : runs[i].verdict->failures) why << QString::fromStdString(f);
+      note += QString("\n%1 is sensitive: %2.").arg(name, why.join(", "));
+    }
+  }
+  verify_note_->setText(note);
+  verify_note_->setStyleSheet(QString());
+  verify_note_->setVisible(verifying());
+  show_table();
+}
+
+void CompareDock::show_verify_failure(const QString& message) {
+  verified_.reset();
+  verify_busy_ = false;
+  verify_progress_->setVisible(false);
+  verify_note_->setText(message + " (the table shows the live figures)");
+  verify_note_->setStyleSheet("color: #a00;");
+  verify_note_->setVisible(verifying());
+  show_table();
+}
+
+void CompareDock::clear_verified() {
+  verified_.reset();
+  verify_busy_ = false;
+  verify_progress_->setVisible(false);
+  verify_note_->clear();
+  verify_note_->setVisible(false);
+  show_table();
+}
+
+void CompareDock::show_table() {
   const int columns = table_->columnCount();
   const std::vector<const MetricInfo*> rows = compared_metrics();
+  const bool verified =
+      verifying() && verified_ && static_cast<int>(verified_->size()) == columns && columns > 0;
+  verify_progress_->setVisible(verifying() && verify_busy_);
+  verify_note_->setVisible(verifying() && !verify_note_->text().isEmpty());
+  // Verify's verdict row under the metrics' rows.
+  table_->setRowCount(static_cast<int>(rows.size()) + (verified ? 1 : 0));
+  std::vector<std::optional<RunMetrics>> metrics = live_;
+  if (verified) {
+    metrics.clear();
+    for (const ComparedRun& r : *verified_) metrics.push_back(r.metrics);
+  }
   for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
     const MetricInfo& row = *rows[static_cast<std::size_t>(r)];
     double RunMetrics::*member = row.member;
@@ -321,13 +474,60 @@ void CompareDock::set_metrics(const std::vector<std::optional<RunMetrics>>& metr
           std::isfinite(v)
               ? QString("%1 %2").arg(QString::number(v, 'g', 8), unit_of(row)).trimmed()
               : QString("not defined for this run"));
+      item->setBackground(QBrush());
+      // Verified: the value ± its spread, as smarm compare --verify prints it.
+      const ComparedRun* run = verified ? &(*verified_)[static_cast<std::size_t>(c)] : nullptr;
+      if (run && !run->metrics) {
+        item->setText("failed");
+        item->setToolTip(QString::fromStdString(run->error));
+      } else if (const FigureSpread* f =
+                     run && run->verdict ? run->verdict->find(row.name) : nullptr;
+                 f && std::isfinite(v)) {
+        item->setText(QString::fromStdString(value_with_spread(*f)));
+        item->setToolTip(spread_tooltip(*f, row));
+        if (f->sensitive()) item->setBackground(kSensitiveBackground);
+      }
       QFont f = item->font();
       // Equal to the best as shown: ties for the best are all bold.
       f.setBold(has_best && std::isfinite(v) && shown(v) == shown(best));
       item->setFont(f);
     }
   }
+  if (verified) show_verdicts(*verified_);
   fit_table();
+}
+
+void CompareDock::show_verdicts(const std::vector<ComparedRun>& runs) {
+  const int r = table_->rowCount() - 1;
+  table_->setVerticalHeaderItem(r, new QTableWidgetItem("Verdict"));
+  for (int c = 0; c < static_cast<int>(runs.size()); ++c) {
+    const ComparedRun& run = runs[static_cast<std::size_t>(c)];
+    auto* item = new QTableWidgetItem;
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    QFont f = item->font();
+    f.setBold(true);
+    item->setFont(f);
+    if (!run.metrics || !run.verdict) {
+      item->setText("failed");
+      item->setToolTip(QString::fromStdString(run.error));
+    } else if (run.verdict->robust()) {
+      item->setText("robust");
+      item->setForeground(kRobustText);
+      item->setToolTip(
+          QString("Robust: every figure's spread over %1 perturbations is below max(1 %, 0.01)")
+              .arg(run.verdict->perturbations));
+    } else {
+      item->setText("sensitive");
+      item->setBackground(kSensitiveBackground);
+      QStringList why = sensitive_labels(*run.verdict);
+      for (const std::string& failure : run.verdict->failures)
+        why << QString::fromStdString(failure);
+      item->setToolTip(QString("Sensitive: %1. A 10⁻⁶ change moves these by more than max(1 %, "
+                               "0.01): the outcome turns on a hair (docs/model.md §10)")
+                           .arg(why.join(", ")));
+    }
+    table_->setItem(r, c, item);
+  }
 }
 
 void CompareDock::changeEvent(QEvent* e) {

@@ -3,7 +3,7 @@
 smarm_layer(ui/plots
   SOURCES change_line.cpp direction_arrows.cpp figure.cpp fixed_scale_draw.cpp
           heat_map_figure.cpp history_series.cpp hysteresis_figure.cpp plot_magnifier.cpp
-          plot_panel.cpp plot_specs.cpp plot_style.cpp plot_zoomer.cpp pop_out_window.cpp
+          grazing_marks.cpp plot_panel.cpp plot_specs.cpp plot_style.cpp plot_zoomer.cpp pop_out_window.cpp
           run_overlay.cpp segment_curve.cpp tick_fit.cpp
           transformation_marks.cpp xy_plot.cpp
   PUBLIC_LINK Qt5::Widgets Qt5::Gui Qt5::Svg Qwt::Qwt)

@@ -17,6 +17,7 @@
 #include "core/base/units.hpp"
 #include "core/model/transformation_temperatures.hpp"
 #include "ui/plots/change_line.hpp"
+#include "ui/plots/grazing_marks.hpp"
 #include "ui/plots/plot_magnifier.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/plot_zoomer.hpp"
@@ -57,6 +58,7 @@ void mark_intervals(std::vector<QwtPlotZoneItem*>& pool, QwtPlot* plot, QColor c
 PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
     : QWidget(parent), history_(history) {
   build_time_plots();
+  grazing_marks_ = std::make_unique<GrazingMarks>(plots_);
   xy_ = new XYPlot(history_);
   connect(xy_, &XYPlot::mode_chosen, this, &PlotPanel::set_xy_mode);
   connect(xy_, &XYPlot::whole_run_chosen, this, &PlotPanel::set_xy_whole_run);
@@ -256,6 +258,7 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
         apply_y_ranges(last_T_top_);
         fit_tick_counts(xy_->plot());
         xy_->fit_titles(text_scale_);
+        grazing_marks_->set_text_scale(text_scale_);
         for (QwtPlot* p : every_plot()) p->replot();
       });
     }
@@ -441,6 +444,14 @@ void PlotPanel::set_markers(const std::vector<ChangeMarker>& markers) {
   }
   refresh();
 }
+
+void PlotPanel::set_grazings(std::vector<double> times_s) {
+  if (times_s == grazings()) return;
+  grazing_marks_->set_times(std::move(times_s));
+  refresh();
+}
+
+const std::vector<double>& PlotPanel::grazings() const { return grazing_marks_->times(); }
 
 void PlotPanel::add_overlay(std::shared_ptr<const RunHistory> run, const QString& label) {
   if (overlays_.size() == kMaxOverlays) overlays_.erase(overlays_.begin());

@@ -29,6 +29,7 @@ class QLabel;
 
 namespace smarm::ui {
 
+class GrazingMarks;
 class RunOverlay;
 
 /// The time plots and the X–Y plot of one run (the window's, or a figure's), with the runs
@@ -81,6 +82,10 @@ class PlotPanel : public QWidget {
   void set_text_scale(double scale);
   double text_scale() const { return text_scale_; }
   const std::vector<ChangeMarker>& markers() const { return markers_; }
+  /// The run's near-grazings (docs/model.md §10, Simulator::grazings()): an amber triangle on
+  /// the time axis of every time plot at each time, s (GrazingMarks). Empty: none.
+  void set_grazings(std::vector<double> times_s);
+  const std::vector<double>& grazings() const;
 
   /// Pins a run as a faded overlay (at most kMaxOverlays; the oldest goes).
   void add_overlay(std::shared_ptr<const RunHistory> run, const QString& label);
@@ -195,6 +200,7 @@ class PlotPanel : public QWidget {
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
   std::vector<QwtPlotMarker*> marker_lines_;
+  std::unique_ptr<GrazingMarks> grazing_marks_;
   double text_scale_ = 1.0;
   double last_T_top_ = 200.0;   ///< The temperature axis's top at the last refresh, °C.
   bool refit_pending_ = false;  ///< A canvas was resized: the axes fit it once laid out.

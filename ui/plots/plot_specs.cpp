@@ -90,6 +90,8 @@ QColor mark_colour(Mark m) {
       return QColor(200, 0, 0);
     case Mark::voltage_limits:
       return QColor(110, 110, 110);
+    case Mark::near_grazing:  // amber, as the Compare tab marks a sensitive run
+      return QColor(230, 160, 0);
   }
   return Qt::black;
 }

@@ -69,12 +69,13 @@ enum class Mark {
   stress_zone,       ///< Time spans over the safe stress (translucent).
   safe_temperature,  ///< The safe-temperature line.
   voltage_limits,    ///< The V_min and V_max lines.
+  near_grazing,      ///< The triangles on the time axis at the run's near-grazings.
 };
 /// Every mark, for the tests that keep the comparison palette clear of them.
 inline constexpr Mark kMarks[] = {
-    Mark::austenite_band,   Mark::martensite_band,  Mark::austenite_lines,
-    Mark::martensite_lines, Mark::saturation_zone,  Mark::hot_zone,
-    Mark::stress_zone,      Mark::safe_temperature, Mark::voltage_limits};
+    Mark::austenite_band,  Mark::martensite_band, Mark::austenite_lines, Mark::martensite_lines,
+    Mark::saturation_zone, Mark::hot_zone,        Mark::stress_zone,     Mark::safe_temperature,
+    Mark::voltage_limits,  Mark::near_grazing};
 /// A mark's colour, with the opacity it is drawn at.
 QColor mark_colour(Mark m);
 

@@ -27,6 +27,7 @@ SimulationWorker::SimulationWorker(const Scenario& scenario, SampleBuffer* buffe
     qRegisterMetaType<SignalSpec>();
     qRegisterMetaType<ControllerSettings>();
     qRegisterMetaType<std::vector<ControllerSettings>>();
+    qRegisterMetaType<std::vector<double>>();
     return true;
   }();
   (void)registered;
@@ -395,7 +396,20 @@ void SimulationWorker::apply_settings(const Scenario& p) {
   apply(LiveChange{LiveChangeKind::settings, 0.0, candidate, 0});
 }
 
+void SimulationWorker::emit_grazings() {
+  const std::vector<Grazing>& listed = sim_->grazings().listed;
+  // A new run's list starts again: one as long as the last one sent is a different list.
+  const bool same = listed.size() == grazings_sent_.size() &&
+                    std::equal(listed.begin(), listed.end(), grazings_sent_.begin(),
+                               [](const Grazing& g, double t_s) { return g.t_s == t_s; });
+  if (same) return;
+  grazings_sent_.clear();
+  for (const Grazing& g : listed) grazings_sent_.push_back(g.t_s);
+  emit grazed(grazings_sent_);
+}
+
 void SimulationWorker::emit_status() {
+  emit_grazings();
   WorkerStatus st;
   st.sim_time_s = sim_->time_s();
   st.achieved_factor = running_ ? achieved_ : 0.0;

@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "core/scenario/scenario.hpp"
 #include "core/sim/run_journal.hpp"
@@ -103,11 +104,17 @@ class SimulationWorker : public QObject {
   void stopped_at(double t_s);
   /// A change was applied (gains, parameters, reference): what the simulator now runs.
   void applied(const smarm::Scenario& scenario, double t_s);
+  /// The times of the run's near-grazings so far (docs/model.md §10: Simulator::grazings(),
+  /// the first kMaxListedGrazings), s: sent before a status when they changed, and empty when
+  /// a new run starts.
+  void grazed(const std::vector<double>& times_s);
 
  private:
   void tick();
   void advance(double target_s);
   void emit_status();
+  /// `grazed` when the run's listed grazings are not the ones last sent.
+  void emit_grazings();
   /// Pauses and reports a failure (with the simulated time for a solver failure).
   void pause_on(const std::exception& e);
   /// Applies a live change (apply_change) from the current time and journals it; `applied`
@@ -145,6 +152,7 @@ class SimulationWorker : public QObject {
   double speed_ = 1.0;
   bool running_ = false;
   long running_requests_ = 0;  ///< set_running() calls taken.
+  std::vector<double> grazings_sent_;
   double achieved_ = 0.0;
   std::vector<Sample> scratch_;
   RunJournal journal_;
@@ -162,3 +170,4 @@ Q_DECLARE_METATYPE(smarm::PlantParameters)
 Q_DECLARE_METATYPE(smarm::SignalSpec)
 Q_DECLARE_METATYPE(smarm::ControllerSettings)
 Q_DECLARE_METATYPE(std::vector<smarm::ControllerSettings>)
+Q_DECLARE_METATYPE(std::vector<double>)

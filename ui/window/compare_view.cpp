@@ -1,5 +1,6 @@
 #include "ui/window/compare_view.hpp"
 
+#include <QThread>
 #include <algorithm>
 #include <optional>
 #include <stdexcept>
@@ -16,9 +17,27 @@ namespace smarm::ui {
 
 CompareView::CompareView(const Scenario& settings, const RunHistories& runs, PlotPanel& plots,
                          CompareDock& dock)
-    : settings_(settings), runs_(runs), plots_(plots), dock_(dock) {
+    : settings_(settings),
+      runs_(runs),
+      plots_(plots),
+      dock_(dock),
+      verifier_(std::make_unique<ComparisonVerifier>()) {
   metrics_clock_.start();
+  settle_clock_.start();
+  // Every core but the one the simulation runs on (at least one).
+  verifier_->set_threads(QThread::idealThreadCount() - 1);
+  ComparisonVerifier* v = verifier_.get();
+  QObject::connect(v, &ComparisonVerifier::progress, &dock_, &CompareDock::show_verify_progress);
+  QObject::connect(v, &ComparisonVerifier::failed, &dock_, &CompareDock::show_verify_failure);
+  QObject::connect(v, &ComparisonVerifier::finished, &dock_,
+                   [this](const std::vector<ComparedRun>& verified) {
+                     if (asked_) dock_.set_verified(verified, asked_->scenario.duration_s);
+                   });
+  QObject::connect(&dock_, &CompareDock::verify_toggled, v, [this] { update_verification(); });
 }
+
+// The verifier's thread ends before the dock it reports to.
+CompareView::~CompareView() { verifier_->cancel(); }
 
 bool CompareView::update_plots() {
   std::vector<Drawn> drawn;
@@ -71,6 +90,35 @@ void CompareView::update_metrics() {
 
 void CompareView::refresh_metrics() {
   if (runs_.compared(settings_) > 0 && metrics_clock_.elapsed() > 500) update_metrics();
+  update_verification();
+}
+
+void CompareView::update_verification() {
+  if (!dock_.verifying() || settings_.compare.size() < kMinCompared) {
+    if (asked_ || wanted_) {
+      verifier_->cancel();
+      asked_.reset();
+      wanted_.reset();
+      dock_.clear_verified();
+    }
+    return;
+  }
+  const VerifyRequest want{settings_, dock_.metrics_from_s()};
+  if (asked_ == want) return;
+  if (wanted_ != want) {
+    // Changed: what was verified is stale now, and what is verifying is cancelled.
+    wanted_ = want;
+    settle_clock_.restart();
+    if (asked_) {
+      verifier_->cancel();
+      asked_.reset();
+    }
+    dock_.show_verify_progress(0, 0);
+    return;
+  }
+  if (settle_clock_.elapsed() < kVerifySettle_ms) return;
+  asked_ = want;
+  verifier_->start(want);
 }
 
 void CompareView::add_arms(ArmState& arm, double t_s) const {

@@ -302,6 +302,10 @@ void MainWindow::wire_simulation() {
   connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
   connect(worker, &SimulationWorker::failed, this, &MainWindow::on_failed);
   connect(worker, &SimulationWorker::rejected, this, &MainWindow::on_rejected);
+  connect(worker, &SimulationWorker::grazed, this, [this](const std::vector<double>& times_s) {
+    grazings_ = times_s;
+    if (!replaying()) plots_->set_grazings(times_s);
+  });
   connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
     set_running(false);
     lessons_->reached(t_s);
@@ -664,7 +668,7 @@ void MainWindow::set_replay_playing(bool playing) { replay_->set_playing(playing
 
 void MainWindow::leave_replay() {
   if (!replaying()) return;
-  replay_->leave(scenario_, changes_.markers());
+  replay_->leave(scenario_, changes_.markers(), grazings_);
   cursor_.reset();
   update_compared_plots();
   update_title();

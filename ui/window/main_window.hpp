@@ -254,6 +254,7 @@ class MainWindow : public QMainWindow {
   ScenarioFile* file_ = nullptr;  ///< Where the settings came from or went to.
   SettingsUndo* undo_ = nullptr;  ///< Undo and redo of applied changes.
   ChangeLog changes_;             ///< The run's live changes, marked on the plots.
+  std::vector<double> grazings_;  ///< The run's near-grazings' times, s, marked on the plots.
   PinnedRuns pinned_;
   std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
   std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.

@@ -18,9 +18,11 @@ void ReplayView::show(ReplayLog log) {
   scrubber_.set_replaying(true);
   log_ = std::move(log);
   plots_.set_markers(log_->markers);
+  plots_.set_grazings({});
 }
 
-void ReplayView::leave(const Scenario& settings, const std::vector<ChangeMarker>& changes) {
+void ReplayView::leave(const Scenario& settings, const std::vector<ChangeMarker>& changes,
+                       const std::vector<double>& grazings_s) {
   if (!log_) return;
   log_.reset();
   runs_.show_run();
@@ -29,6 +31,7 @@ void ReplayView::leave(const Scenario& settings, const std::vector<ChangeMarker>
   plots_.set_cursor(std::nullopt);
   plots_.set_scenario(settings);
   plots_.set_markers(changes);
+  plots_.set_grazings(grazings_s);
   arm_.set_plant(settings.plant);
 }
 

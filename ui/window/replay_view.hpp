@@ -1,6 +1,7 @@
 // File ▸ Replay a CSV log as the window shows it: the log in the run's place on the plots and
 // in the 3D view, with its own scenario and change markers, and Play moving the cursor
-// through it at the set speed. Leaving it brings the run back as it was.
+// through it at the set speed (a log lists no near-grazings). Leaving it brings the run back
+// as it was.
 #pragma once
 
 #include <optional>
@@ -24,9 +25,10 @@ class ReplayView {
 
   /// Shows `log` (the run is put aside the first time), paused.
   void show(ReplayLog log);
-  /// Back to the run, with its `settings` and `changes` on the plots again and no cursor
-  /// (nothing to do when no log is shown).
-  void leave(const Scenario& settings, const std::vector<ChangeMarker>& changes);
+  /// Back to the run, with its `settings`, `changes` and near-grazings (`grazings_s`, their
+  /// times) on the plots again and no cursor (nothing to do when no log is shown).
+  void leave(const Scenario& settings, const std::vector<ChangeMarker>& changes,
+             const std::vector<double>& grazings_s);
   bool active() const { return log_.has_value(); }
   /// The log shown (only while active()).
   const ReplayLog& log() const { return *log_; }
