@@ -102,6 +102,15 @@ QCheckBox* verify_box(smarm::ui::CompareDock* dock) {
   return nullptr;
 }
 
+// A metric's row as the table heads it: its label, and its unit in brackets ("°" for degrees).
+QString header(const smarm::MetricInfo& m) {
+  const QString label = QString::fromUtf8(m.label.data(), static_cast<int>(m.label.size()));
+  const QString unit = m.unit == "deg"
+                           ? QString("°")
+                           : QString::fromUtf8(m.unit.data(), static_cast<int>(m.unit.size()));
+  return unit.isEmpty() ? label : QString("%1 (%2)").arg(label, unit);
+}
+
 QStringList cells(QTableWidget* t) {
   QStringList out;
   for (int r = 0; r < t->rowCount(); ++r) {
@@ -235,11 +244,9 @@ class SensitivityWindowTest : public QObject {
     int checked = 0;
     for (int r = 0; r < table->rowCount() - 1; ++r) {
       const QString row = table->verticalHeaderItem(r)->text();
-      const auto metric = std::find_if(
-          smarm::kMetrics.begin(), smarm::kMetrics.end(), [&](const smarm::MetricInfo& m) {
-            return row.section(" (", 0, 0) ==
-                   QString::fromUtf8(m.label.data(), static_cast<int>(m.label.size()));
-          });
+      const auto metric =
+          std::find_if(smarm::kMetrics.begin(), smarm::kMetrics.end(),
+                       [&](const smarm::MetricInfo& m) { return header(m) == row; });
       QVERIFY2(metric != smarm::kMetrics.end(), qPrintable(row));
       for (int c = 0; c < 2; ++c) {
         const smarm::FigureSpread* f =
