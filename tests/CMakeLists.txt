@@ -254,10 +254,8 @@ if(SMARM_BUILD_GUI)
   target_compile_definitions(smarm_ui_recording_tests PRIVATE SMARM_FFPROBE="${FFPROBE}")
   smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
   # How far the numbers can be trusted (docs/model.md §10): near-grazings on the time axis, the
-  # Compare tab's Verify. SLOW: whole 240 s runs, and Verify's ten runs of them twice (8–15 s).
-  smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp
-                     SLOW verifyShowsEachFiguresSpreadAndOffBringsThePlainFiguresBack
-                          aChangedComparisonIsVerifiedAgain)
+  # Compare tab's Verify (2–3 s each: whole 240 s runs, and Verify's ten of them).
+  smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot

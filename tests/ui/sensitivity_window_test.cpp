@@ -189,16 +189,26 @@ class SensitivityWindowTest : public QObject {
     QTRY_VERIFY2(marks_match(panel, {}, &why), qPrintable(why));
   }
 
-  // A run without a grazing (the stress-shifted rule: docs/model.md §10) has no mark at all.
-  void aRunThatNeverGrazesHasNoMark() {
-    const smarm::Scenario preset = smarm::load_preset("paper-tracking-stress-rule");
-    QVERIFY(grazing_times(preset, 240.0).empty());
-    TestWindow w(preset, {.size = QSize(1280, 720)});
+  // Another scenario's run takes its own marks: the paper's seven go with it, and a run
+  // that never grazes (the stress-shifted rule: docs/model.md §10) has none, nor a legend
+  // entry for them.
+  void anotherRunTakesItsOwnMarksAndOneThatNeverGrazesHasNone() {
+    const smarm::Scenario stress_rule = smarm::load_preset("paper-tracking-stress-rule");
+    QVERIFY(grazing_times(stress_rule, 240.0).empty());
+    TestWindow w("paper-tracking", {.size = QSize(1280, 720)});
     QVERIFY(w.exposed());
     w.plot_panel()->set_whole_run(true);
     w.run_until(240.0);
     QString why;
-    QVERIFY2(marks_match(w.plot_panel(), {}, &why), qPrintable(why));
+    QTRY_VERIFY2(marks_match(w.plot_panel(),
+                             grazing_times(smarm::load_preset("paper-tracking"), 240.0), &why),
+                 qPrintable(why));
+    const int restarts = w.restarts();
+    w.load_preset("paper-tracking-stress-rule");
+    QTRY_VERIFY(w.restarts() > restarts);
+    QVERIFY(w.scenario().plant.branch_rule == stress_rule.plant.branch_rule);
+    w.run_until(240.0);
+    QTRY_VERIFY2(marks_match(w.plot_panel(), {}, &why), qPrintable(why));
     const auto items = w.plot_panel()->plot(0)->itemList();
     QVERIFY(std::none_of(items.begin(), items.end(), [](const QwtPlotItem* item) {
       return item->testItemAttribute(QwtPlotItem::Legend) &&
@@ -252,7 +262,9 @@ class SensitivityWindowTest : public QObject {
         const smarm::FigureSpread* f =
             runs[static_cast<std::size_t>(c)].verdict->find(metric->name);
         if (!f || !std::isfinite(f->value)) continue;
-        QCOMPARE(table->item(r, c)->text(), QString::fromStdString(smarm::value_with_spread(*f)));
+        // On two lines, the spread under the value.
+        QCOMPARE(table->item(r, c)->text().replace('\n', ' '),
+                 QString::fromStdString(smarm::value_with_spread(*f)));
         const bool amber = table->item(r, c)->background().style() != Qt::NoBrush;
         QCOMPARE(amber, f->sensitive());
         ++checked;
@@ -296,15 +308,19 @@ class SensitivityWindowTest : public QObject {
     const int before = w.applied_changes();
     emit dock->controller_changed(1, pid);
     QVERIFY(w.applied_since(before));
-    QTRY_VERIFY_WITH_TIMEOUT(dock->metrics_table()->item(0, 1)->text().contains("±"), 120000);
 
     s.compare[1] = pid;
     auto runs = smarm::run_comparison(s, s.compare, s.metrics_from_s);
     smarm::verify_comparison(s, runs, s.metrics_from_s, smarm::VerifySettings{}, 2);
     const smarm::FigureSpread* rms = runs[1].verdict->find("rms_error_deg");
     QVERIFY(rms);
-    QCOMPARE(dock->metrics_table()->item(0, 1)->text(),
-             QString::fromStdString(smarm::value_with_spread(*rms)));
+    const QString expected = QString::fromStdString(smarm::value_with_spread(*rms));
+    // The first verification's PID figure is another one.
+    auto first = smarm::run_comparison(paper_comparison(), paper_comparison().compare, 120.0);
+    QVERIFY(first[1].metrics && std::abs(first[1].metrics->rms_error_deg - rms->value) > 0.01);
+    QTRY_COMPARE_WITH_TIMEOUT(dock->metrics_table()->item(0, 1)->text().replace('\n', ' '),
+                              expected, 120000);
+    QVERIFY(!progress->isVisible());
   }
 };
 

@@ -156,12 +156,13 @@ CompareDock::CompareDock(QWidget* parent) : QWidget(parent) {
       "A column per controller, headed by its name in its colour. Bold: the best of the row, "
       "the lowest. —: not defined for this run (no step reference, or not risen or settled "
       "yet)");
-  ml->addWidget(table_);
+  // Verify's progress over the table, where it is seen as the tick is.
   verify_progress_ = new QProgressBar;
   verify_progress_->setTextVisible(true);
-  verify_progress_->setFormat("%v of %m runs");
+  verify_progress_->setFormat("verifying: %v of %m runs");
   verify_progress_->setVisible(false);
   ml->addWidget(verify_progress_);
+  ml->addWidget(table_);
   verify_note_ = new QLabel;
   verify_note_->setWordWrap(true);
   verify_note_->setVisible(false);
@@ -368,28 +369,33 @@ void CompareDock::set_verified(const std::vector<ComparedRun>& runs, double dura
   verify_busy_ = false;
   verify_progress_->setVisible(false);
   const VerifySettings v;
-  QString note = QString(
-                     "Verified (docs/model.md §10): each run made again from t = 0 to %1 s "
-                     "with the settings now (live changes made during the run are not in "
-                     "it), and under %2 perturbations: tolerances ten times tighter, the "
-                     "other step rule, and 10⁻⁶ jitters of every parameter and gain (seed "
-                     "%3). Each figure ± its spread; amber: a spread above max(1 %, 0.01), a "
-                     "figure that turns on a hair.")
-                     .arg(duration_s, 0, 'g', 6)
-                     .arg(v.perturbations)
-                     .arg(static_cast<qulonglong>(v.seed));
+  // What a teacher reads first: which runs a hair decides; then how it was found.
+  QStringList verdicts;
   const std::vector<std::string> names = comparison_names(shown_);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const QString name =
         i < names.size() ? QString::fromStdString(names[i]) : QString::fromStdString(runs[i].name);
     if (!runs[i].metrics) {
-      note += QString("\n%1: the run failed: %2").arg(name, QString::fromStdString(runs[i].error));
+      verdicts
+          << QString("%1: the run failed: %2").arg(name, QString::fromStdString(runs[i].error));
     } else if (runs[i].verdict && !runs[i].verdict->robust()) {
       QStringList why = sensitive_labels(*runs[i].verdict);
       for (const std::string& f : runs[i].verdict->failures) why << QString::fromStdString(f);
-      note += QString("\n%1 is sensitive: %2.").arg(name, why.join(", "));
+      verdicts << QString("%1 is sensitive: %2.").arg(name, why.join(", "));
     }
   }
+  if (verdicts.isEmpty()) verdicts << "Every run is robust.";
+  const QString note =
+      verdicts.join("\n") +
+      QString(
+          "\nEach run made again from t = 0 to %1 s with the settings now (without the live "
+          "run's changes), and under %2 perturbations (tolerances ten times tighter, the other "
+          "step rule, 10⁻⁶ jitters of every parameter and gain; seed %3): each figure ± its "
+          "spread, on amber where the spread is above max(1 %, 0.01) and the figure turns on "
+          "a hair (docs/model.md §10).")
+          .arg(duration_s, 0, 'g', 6)
+          .arg(v.perturbations)
+          .arg(static_cast<qulonglong>(v.seed));
   verify_note_->setText(note);
   verify_note_->setStyleSheet(QString());
   verify_note_->setVisible(verifying());
@@ -483,7 +489,8 @@ void CompareDock::show_table() {
       } else if (const FigureSpread* f =
                      run && run->verdict ? run->verdict->find(row.name) : nullptr;
                  f && std::isfinite(v)) {
-        item->setText(QString::fromStdString(value_with_spread(*f)));
+        // On two lines, so that four columns still share the dock.
+        item->setText(QString::fromStdString(value_with_spread(*f)).replace(" ± ", "\n± "));
         item->setToolTip(spread_tooltip(*f, row));
         if (f->sensitive()) item->setBackground(kSensitiveBackground);
       }
@@ -550,7 +557,9 @@ void CompareDock::fit_table() {
     }
     w += column_w;
   }
+  if (w == table_->minimumWidth()) return;
   table_->setMinimumWidth(w);
+  emit width_changed();  // Verify's wider figures: the window widens the tab
 }
 
 }  // namespace smarm::ui

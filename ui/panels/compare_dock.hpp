@@ -88,6 +88,8 @@ class CompareDock : public QWidget {
   void metrics_from_changed(double t_s);
   /// Verify was ticked or unticked.
   void verify_toggled(bool on);
+  /// The table's columns took another width (Verify's figures are wider).
+  void width_changed();
   void refused(const QString& message);
 
  protected:

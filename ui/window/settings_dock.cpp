@@ -47,6 +47,7 @@ SettingsDock::SettingsDock(QWidget* parent)
   tabs_->setTabToolTip(2, "Two to four controllers side by side, with their metrics");
   setWidget(tabs_);
   setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  connect(compare_, &CompareDock::width_changed, this, &SettingsDock::fit_width);
   fit_width();
 }
 
