@@ -29,7 +29,6 @@ void ComparisonVerifier::cancel() {
   stop_ = true;
   // The runs look at the flag at every solver step: this waits milliseconds, not a run.
   if (thread_.joinable()) thread_.join();
-  request_.reset();
 }
 
 void ComparisonVerifier::start(const VerifyRequest& request) {
@@ -41,7 +40,6 @@ void ComparisonVerifier::start(const VerifyRequest& request) {
     emit failed(QString("Cannot verify this comparison: %1").arg(QString::fromUtf8(e.what())));
     return;
   }
-  request_ = request;
   stop_ = false;
   done_ = false;
   runs_done_ = 0;

@@ -9,7 +9,6 @@
 #include <QTimer>
 #include <atomic>
 #include <memory>
-#include <optional>
 #include <thread>
 #include <vector>
 
@@ -38,9 +37,6 @@ class ComparisonVerifier : public QObject {
   void start(const VerifyRequest& request);
   /// Stops the verification in progress; nothing is reported of it.
   void cancel();
-  /// The request in progress or last finished (nullopt: none since the last cancel()).
-  const std::optional<VerifyRequest>& request() const { return request_; }
-  bool busy() const { return thread_.joinable() && !done_.load(); }
   /// Threads the runs share (at least 1).
   void set_threads(int threads) { threads_ = std::max(1, threads); }
 
@@ -55,7 +51,6 @@ class ComparisonVerifier : public QObject {
  private:
   void poll();
 
-  std::optional<VerifyRequest> request_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> done_{false};
