@@ -260,6 +260,9 @@ if(SMARM_BUILD_GUI)
   smarm_window_suite(model_view smarm_ui_model_view_tests ui/model_view_test.cpp)
   # File ▸ Fit to a log… (issue 26): a fit of one parameter, Apply and its undo, Cancel.
   smarm_window_suite(fit smarm_ui_fit_tests ui/fit_dialog_test.cpp)
+  # How far the numbers can be trusted (docs/model.md §10): near-grazings on the time axis, the
+  # Compare tab's Verify (2–3 s each: whole 240 s runs, and Verify's ten of them).
+  smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp)
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
