@@ -9,6 +9,7 @@
 #include <qwt_plot_legenditem.h>
 #include <qwt_plot_marker.h>
 #include <qwt_scale_draw.h>
+#include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
 
@@ -27,6 +28,7 @@
 #include <QTabWidget>
 #include <QtTest/QtTest>
 #include <cmath>
+#include <set>
 
 #include "core/control/controller_registry.hpp"
 #include "core/lesson/lesson.hpp"
@@ -190,6 +192,39 @@ class TextSizeTest : public QObject {
     QCOMPARE(after.size(), before.size());
   }
 
+  // The time plots share one time axis: a time is at the same x on each, at any text size
+  // (at large text only the lowest shows the time numbers, and its axis once mapped the times
+  // onto a span shorter by half its last number), and as the numbers grow with the run.
+  void theTimePlotsLineUp() {
+    TestWindow w("paper-tracking", {.size = k720p});
+    QVERIFY(w.exposed());
+    for (const double until : {20.0, 240.0}) {
+      w.run_until(until);
+      for (const double scale : {1.0, 1.5, 2.0, 2.5}) {
+        w.set_presentation("both", scale);
+        settle();
+        PlotPanel* panel = w.plot_panel();
+        QStringList at;
+        std::set<std::pair<int, int>> xs;
+        for (int i = 0; i < static_cast<int>(panel->time_plot_count()); ++i) {
+          QwtPlot* plot = panel->plot(i);
+          const QwtInterval range = plot->axisInterval(QwtPlot::xBottom);
+          const QwtScaleMap map = plot->canvasMap(QwtPlot::xBottom);
+          const int x0 = plot->canvas()->mapTo(panel, QPoint(0, 0)).x();
+          const std::pair<int, int> ends{
+              x0 + static_cast<int>(std::lround(map.transform(range.minValue()))),
+              x0 + static_cast<int>(std::lround(map.transform(range.maxValue())))};
+          xs.insert(ends);
+          at << QString("%1…%2").arg(ends.first).arg(ends.second);
+        }
+        QVERIFY2(xs.size() == 1, qPrintable(QString("at t %1, %2: the time window at x %3")
+                                                .arg(until)
+                                                .arg(scale)
+                                                .arg(at.join(", "))));
+      }
+    }
+  }
+
   // No two numbers of an axis overlap, on any plot, at any text size.
   void axisNumbersNeverOverlap() {
     TestWindow w("paper-tracking", {.size = k720p});
@@ -207,7 +242,10 @@ class TextSizeTest : public QObject {
                      plot->axisWidget(QwtPlot::yLeft)->height(),
                  qPrintable(QString("plot %1 at %2: %3").arg(i).arg(scale).arg(title.text())));
         for (const int axis : {QwtPlot::yLeft, QwtPlot::xBottom}) {
-          if (!plot->axisEnabled(axis)) continue;  // at large text only the lowest has time
+          // At large text only the lowest shows the time numbers (the others' axes are bare).
+          if (!plot->axisEnabled(axis) ||
+              !plot->axisWidget(axis)->scaleDraw()->hasComponent(QwtAbstractScaleDraw::Labels))
+            continue;
           const auto rects = tick_label_rects(plot, axis);
           const QwtInterval range = plot->axisInterval(axis);
           QVERIFY2(

@@ -182,6 +182,27 @@ bool PlotPanel::align_axes() {
     plots_[i]->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
     changed = changed || before[i] != extent + 4.0;
   }
+  // The time axis maps onto its widget less the room its first and last numbers take beyond
+  // it: the same room on every plot, numbered or bare.
+  int start = 0;
+  int end = 0;
+  for (QwtPlot* p : plots_) {
+    QwtScaleWidget* w = p->axisWidget(QwtPlot::xBottom);
+    if (!w->scaleDraw()->hasComponent(QwtAbstractScaleDraw::Labels)) continue;
+    int s0 = 0;
+    int e0 = 0;
+    w->scaleDraw()->getBorderDistHint(w->font(), s0, e0);  // its numbers' own, no minimum
+    start = std::max(start, s0);
+    end = std::max(end, e0);
+  }
+  for (QwtPlot* p : plots_) {
+    QwtScaleWidget* w = p->axisWidget(QwtPlot::xBottom);
+    int s0 = 0;
+    int e0 = 0;
+    w->getMinBorderDist(s0, e0);
+    changed = changed || s0 != start || e0 != end;
+    w->setMinBorderDist(start, end);
+  }
   return changed;
 }
 
@@ -202,8 +223,15 @@ void PlotPanel::arrange_time_plots() {
     const bool titled = away || (enlarged_ ? *enlarged_ == i : i + 1 == plots_.size());
     set_axis_title(plots_[i], QwtPlot::xBottom, titled ? "time (s)" : QString(), text_scale_);
     // At large text the plots share the time numbers under the lowest one: the room of the
-    // others' goes to their curves.
-    plots_[i]->enableAxis(QwtPlot::xBottom, titled || text_scale_ <= 1.0);
+    // others' goes to their curves. Their axes stay, bare, so that align_axes() can give them
+    // the lowest one's ends: a time is then at the same x on every plot.
+    const bool numbered = titled || text_scale_ <= 1.0;
+    QwtScaleWidget* axis = plots_[i]->axisWidget(QwtPlot::xBottom);
+    for (const auto part : {QwtAbstractScaleDraw::Labels, QwtAbstractScaleDraw::Ticks,
+                            QwtAbstractScaleDraw::Backbone})
+      axis->scaleDraw()->enableComponent(part, numbered);
+    axis->setMargin(numbered ? 4 : 0);  // 4 and 2: Qwt's own
+    axis->setSpacing(numbered ? 2 : 0);
   }
 }
 
