@@ -225,6 +225,33 @@ class TextSizeTest : public QObject {
     }
   }
 
+  // Paused at t = 0 (how a lecture often starts), before the run has data, the hysteresis
+  // plot shows its angle's or ξ's own axis: at large text on its short plot its numbers take
+  // a coarser step rather than overlap (its 15° step once stacked seven numbers in 80 px).
+  void theHysteresisAxisNumbersNeverOverlapBeforeTheRunHasData() {
+    TestWindow w("compare-tracking", {.size = k720p});
+    QVERIFY(w.exposed());
+    for (const auto mode :
+         {PlotPanel::XYMode::theta_vs_voltage, PlotPanel::XYMode::xi_vs_temperature}) {
+      w.plot_panel()->set_xy_mode(mode);
+      for (const double scale : {1.0, 1.5, 2.0, 2.5}) {
+        w.set_presentation("both", scale);
+        settle();
+        QwtPlot* plot = w.plot_panel()->plot(PlotPanel::kXYPlot);
+        const auto rects = tick_label_rects(plot, QwtPlot::yLeft);
+        QVERIFY2(rects.size() >= 2,
+                 qPrintable(QString("at %1: %2 numbers").arg(scale).arg(rects.size())));
+        for (std::size_t k = 1; k < rects.size(); ++k) {
+          QVERIFY2(!rects[k - 1].intersects(rects[k]),
+                   qPrintable(QString("at %1: numbers %2 and %3 overlap (%4 px tall)")
+                                  .arg(scale)
+                                  .arg(text_of(rects[k - 1]), text_of(rects[k]))
+                                  .arg(plot->canvas()->height())));
+        }
+      }
+    }
+  }
+
   // No two numbers of an axis overlap, on any plot, at any text size.
   void axisNumbersNeverOverlap() {
     TestWindow w("paper-tracking", {.size = k720p});

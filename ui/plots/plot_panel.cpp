@@ -285,6 +285,7 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
         refit_pending_ = false;
         apply_y_ranges(last_T_top_);
         fit_tick_counts(xy_->plot());
+        xy_->fit_y_step();
         xy_->fit_titles(text_scale_);
         grazing_marks_->set_text_scale(text_scale_);
         for (QwtPlot* p : every_plot()) p->replot();

@@ -17,6 +17,7 @@
 
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/plot_zoomer.hpp"
+#include "ui/plots/tick_fit.hpp"
 #include "ui/plots/transformation_marks.hpp"
 
 namespace smarm::ui {
@@ -104,11 +105,8 @@ void XYPlot::set_mode(XYMode mode) {
     const QSignalBlocker quiet(choice_);
     choice_->setCurrentIndex(mode == XYMode::theta_vs_voltage ? 0 : 1);
   }
-  if (mode == XYMode::theta_vs_voltage) {
-    plot_->setAxisScale(QwtPlot::yLeft, -5.0, 90.0, 15.0);
-  } else {
-    plot_->setAxisScale(QwtPlot::yLeft, -0.05, 1.05, 0.25);
-  }
+  y_by_data_ = false;
+  fit_y_step();
   fit_titles(text_scale_);
   const XYFields f = xy_fields(mode);
   series_ = new HistorySeries(history_, f.x, f.y);
@@ -153,6 +151,8 @@ void XYPlot::fit_axes(const std::vector<QRectF>& others, std::pair<double, doubl
   if (!data.isValid()) {
     const auto [x0, x1] = theta_v ? voltage_V : std::pair{0.0, T_top_C};
     plot_->setAxisScale(QwtPlot::xBottom, x0, x1);
+    y_by_data_ = false;
+    fit_y_step();
     return;
   }
   // A 0–3.2 V loop fills the plot; a margin of at least half of `least` either side.
@@ -165,7 +165,19 @@ void XYPlot::fit_axes(const std::vector<QRectF>& others, std::pair<double, doubl
   if (theta_v) {
     const auto [y0, y1] = fit(data.top(), data.bottom(), 5.0);
     plot_->setAxisScale(QwtPlot::yLeft, y0, y1);
+    y_by_data_ = true;
   }
+}
+
+void XYPlot::fit_y_step() {
+  if (y_by_data_) return;  // Qwt divides it, with as many numbers as fit (fit_tick_counts)
+  const bool theta_v = mode_ == XYMode::theta_vs_voltage;
+  const double lo = theta_v ? -5.0 : -0.05;
+  const double hi = theta_v ? 90.0 : 1.05;
+  const QFontMetrics m(plot_->axisFont(QwtPlot::yLeft));
+  plot_->setAxisScale(QwtPlot::yLeft, lo, hi,
+                      fitted_step(hi - lo, theta_v ? 15.0 : 0.25, plot_->canvas()->height(),
+                                  tick_room(m.height(), m.height())));
 }
 
 }  // namespace smarm::ui

@@ -51,6 +51,9 @@ class XYPlot : public QWidget {
   /// The axis titles at `text_scale`, each the short one ("θ (°)") where the long one does not
   /// fit along its axis.
   void fit_titles(double text_scale);
+  /// The angle's or ξ's own axis (before the run has data for it) at its 15° or 0.25 step,
+  /// or a coarser one where the plot is too short for that many numbers at its font.
+  void fit_y_step();
   bool whole_run() const { return whole_run_; }
   /// The choice follows silently; the span itself is the caller's set_range().
   void set_whole_run(bool whole);
@@ -80,6 +83,7 @@ class XYPlot : public QWidget {
   const RunHistory* history_;
   XYMode mode_ = XYMode::theta_vs_voltage;
   double text_scale_ = 1.0;
+  bool y_by_data_ = false;  ///< The y axis spans the data (θ–V with data), not the mode's own.
   bool whole_run_ = true;
   QComboBox* choice_ = nullptr;
   QComboBox* span_ = nullptr;
