@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/base/units.hpp"
+#include "core/model/taut_balance.hpp"
 #include "core/model/thermal.hpp"
 
 namespace smarm {
@@ -88,17 +89,10 @@ PlantRates Plant::rates_in(const PlantModes& m, const PlantState& x, double volt
     r.dT_C_per_s = q / (mc - L * br.dxi_dT);
   } else {
     // The heat balance with latent heat, eq. (9) and dξ/dt = ∂ξ/∂T dT/dt + ∂ξ/∂σ dσ/dt, solved
-    // together for dT/dt and dσ/dt (docs/model.md §3.4). The determinant is positive.
-    //   (m c − L ξ_T) Ṫ − L ξ_σ σ̇ = q
-    //   −(Ω ξ_T + Θ) Ṫ + (1 − Ω ξ_σ) σ̇ = E ε̇
-    const double a11 = mc - L * br.dxi_dT;
-    const double a12 = -L * br.dxi_dsigma;
-    const double a21 = -(Omega * br.dxi_dT + Theta);
-    const double a22 = 1.0 - Omega * br.dxi_dsigma;
-    const double b2 = E * eps_rate;
-    const double det = a11 * a22 - a12 * a21;
-    r.dT_C_per_s = (q * a22 - a12 * b2) / det;
-    r.dsigma_Pa_per_s = (a11 * b2 - a21 * q) / det;
+    // together for dT/dt and dσ/dt (docs/model.md §3.4).
+    const TautBalance t = taut_balance(mc, L, Omega, Theta, E, eps_rate, br);
+    r.dT_C_per_s = (q * t.a22 - t.a12 * t.b2) / t.det;
+    r.dsigma_Pa_per_s = (t.a11 * t.b2 - t.a21 * q) / t.det;
   }
   r.dxi_per_s = br.dxi_dT * r.dT_C_per_s + br.dxi_dsigma * r.dsigma_Pa_per_s;
   r.latent_W = L * r.dxi_per_s;

@@ -5,6 +5,7 @@
 
 #include "core/base/units.hpp"
 #include "core/model/plant.hpp"
+#include "core/model/taut_balance.hpp"
 #include "core/model/thermal.hpp"
 
 namespace smarm {
@@ -63,12 +64,7 @@ PlantRatePartials Plant::rate_partials(const PlantState& x, double voltage_V) co
   } else {
     // A z = b with z = (Ṫ, σ̇) (docs/model.md §3.4); ∂z/∂v = A⁻¹ (∂b/∂v − ∂A/∂v z).
     const double Omega = -E * p_.eps_L;
-    const double a11 = mc - L * br.dxi_dT;
-    const double a12 = -L * br.dxi_dsigma;
-    const double a21 = -(Omega * br.dxi_dT + Theta);
-    const double a22 = 1.0 - Omega * br.dxi_dsigma;
-    const double b2 = E * eps_rate;
-    const double det = a11 * a22 - a12 * a21;
+    const auto [a11, a12, a21, a22, b2, det] = taut_balance(mc, L, Omega, Theta, E, eps_rate, br);
     dT = (q * a22 - a12 * b2) / det;
     dsigma = (a11 * b2 - a21 * q) / det;
     for (int v = 0; v < kVars; ++v) {
