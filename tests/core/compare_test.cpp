@@ -17,6 +17,16 @@
 namespace smarm {
 namespace {
 
+// What parse_controller_spec() says of `spec` against `s`: its message, or "no error".
+std::string spec_error(const std::string& spec, const Scenario& s) {
+  try {
+    parse_controller_spec(spec, s);
+  } catch (const ScenarioError& e) {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
+
 TEST(Compare, ThePresetsCompareTheThreeLawsOnThePapersRuns) {
   for (const char* name : {"compare-step", "compare-tracking"}) {
     const Scenario s = load_preset(name);
@@ -132,14 +142,7 @@ TEST(Compare, ControllersFromTheCommandLine) {
   EXPECT_EQ(parse_controller_spec("adaptive:projection=true", s)["projection"], 1.0);
   // Not in the compare list: the kind's defaults.
   EXPECT_EQ(parse_controller_spec("pid", load_preset("step")), default_controller_settings("pid"));
-  auto error = [&](const std::string& spec) {
-    try {
-      parse_controller_spec(spec, s);
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto error = [&](const std::string& spec) { return spec_error(spec, s); };
   EXPECT_EQ(error("pif"),
             "--controller pif: controller.type: unknown controller type 'pif' (known: " +
                 controller_type_list() + ")");
@@ -159,14 +162,7 @@ TEST(Compare, ControllersFromTheCommandLine) {
 // key it gives twice is refused rather than the last one winning.
 TEST(Compare, AControllerSpecIsRefusedAsItself) {
   const Scenario s = load_preset("compare-step");
-  auto error = [&](const std::string& spec) {
-    try {
-      parse_controller_spec(spec, s);
-    } catch (const ScenarioError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto error = [&](const std::string& spec) { return spec_error(spec, s); };
   EXPECT_EQ(error("pid:Kp=1e309"),
             "--controller pid:Kp=1e309: controller.Kp: number out of range: 1e309 is beyond a "
             "double (about ±1.8e308)");
