@@ -15,6 +15,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTextBrowser>
+#include <QThread>
 #include <QTimer>
 #include <QtTest/QtTest>
 #include <fstream>
@@ -265,6 +266,32 @@ More.
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{1});
     w.lesson_back();  // before the pin: its overlay goes
     QCOMPARE(w.plot_panel()->overlay_count(), std::size_t{0});
+  }
+
+  // Next pressed as a step's run ends: the worker has stopped, and its word of it reaches
+  // the window only after the next step has started its own run. That late stop neither
+  // pauses the new run nor checks the new step against the old one's samples (issue 22:
+  // the next step's run sat at t = 0, 1 run in 10 under load).
+  void aNextAsAStepsRunEndsRunsTheNextStep() {
+    const smarm::Lesson lesson = builtin("4.");
+    MainWindow w(smarm::load_preset("paper-tracking"), false);
+    w.show();
+    w.set_speed(20.0);
+    w.open_lesson(lesson);
+    w.lesson_next();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s >= 105.0, 60000);
+    QVERIFY(w.running());
+    // Events held: the worker runs on to 120 s (0.75 s at 20×), stops, and its report of
+    // that waits in the window's queue while Next is pressed.
+    QThread::msleep(2000);
+    w.lesson_next();  // step 3 loads its scenario and runs it to 120 s
+    w.set_speed(100.0);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.history().empty() && w.history().latest().t_s > 1.0, 10000);
+    QVERIFY(w.lesson_checks().empty());  // not checked against step 2's run
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !w.history().empty() && w.history().latest().t_s == 120.0 && !w.running(), 60000);
+    QCOMPARE(w.lesson_checks().size(), lesson.steps[2].expect.size());
+    for (const auto& o : w.lesson_checks()) QVERIFY2(o.holds, qPrintable(QString::number(o.lhs)));
   }
 
   // At 1280×720 the step's text shows more than a few lines and the marked control is

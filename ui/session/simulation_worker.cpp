@@ -171,14 +171,14 @@ void SimulationWorker::tick() {
   if (std::isfinite(stop_at_s_) && t0 >= stop_at_s_ * (1.0 - 1e-12)) {
     running_ = false;
     stop_at_s_ = std::numeric_limits<double>::quiet_NaN();
-    emit stopped_at(t0);
+    emit stopped_at(t0, running_requests_);
     emit_status();
     return;
   }
   const double end = sim_->scenario().duration_s;
   if (!run_past_end_ && t0 >= end * (1.0 - 1e-12)) {
     running_ = false;
-    emit reached_end(t0);
+    emit reached_end(t0, running_requests_);
     emit_status();
     return;
   }

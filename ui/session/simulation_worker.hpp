@@ -98,10 +98,13 @@ class SimulationWorker : public QObject {
   void rejected(const QString& message);
   /// The simulator was rebuilt or reset: the GUI should forget the samples it has.
   void restarted(const smarm::Scenario& scenario);
-  /// Running reached the scenario's duration and stopped there.
-  void reached_end(double t_s);
-  /// Running reached the time set_stop_at() asked for, and paused there.
-  void stopped_at(double t_s);
+  /// Running reached the scenario's duration and stopped there. `running_requests`: the
+  /// set_running() calls taken by then (WorkerStatus::running_requests): a window that has
+  /// asked again since knows this stop is overtaken by its later Run or Pause.
+  void reached_end(double t_s, long running_requests);
+  /// Running reached the time set_stop_at() asked for, and paused there (`running_requests`
+  /// as for reached_end).
+  void stopped_at(double t_s, long running_requests);
   /// A change was applied (gains, parameters, reference): what the simulator now runs.
   void applied(const smarm::Scenario& scenario, double t_s);
   /// The times of the run's near-grazings so far (docs/model.md §10: Simulator::grazings(),

@@ -306,8 +306,8 @@ void MainWindow::wire_simulation() {
     grazings_ = times_s;
     if (!replaying()) plots_->set_grazings(times_s);
   });
-  connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s) {
-    set_running(false);
+  connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s, long requests) {
+    if (!worker_stopped(requests)) return;
     lessons_->reached(t_s);
     const bool asked = pause_at_ && std::abs(t_s - *pause_at_) <= 1e-9 * std::max(1.0, t_s);
     pause_at_.reset();
@@ -316,8 +316,8 @@ void MainWindow::wire_simulation() {
               : QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
     statusBar()->showMessage(run_state_message_, 8000);
   });
-  connect(worker, &SimulationWorker::reached_end, this, [this](double t_s) {
-    set_running(false);
+  connect(worker, &SimulationWorker::reached_end, this, [this](double t_s, long requests) {
+    if (!worker_stopped(requests)) return;
     run_state_message_ = QString(
                              "The run has reached its duration, %1 s: Reset to run it again, or "
                              "tick Simulation ▸ Run past the end")
@@ -374,6 +374,16 @@ void MainWindow::set_running(bool running) {
   status_.running = running;
   ++running_requests_;
   sim_.post([running](SimulationWorker& w) { w.set_running(running); });
+}
+
+bool MainWindow::worker_stopped(long requests) {
+  // Overtaken: the window asked to run or pause after the worker stopped (a lesson's Next as
+  // the step's run ends). That later request is what holds; pausing now would stop the run it
+  // started, and the stop's time belongs to the step before.
+  if (requests < running_requests_) return false;
+  toolbar_->show_running(shown_running_.has_value());
+  status_.running = false;
+  return true;
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }

@@ -220,6 +220,9 @@ class MainWindow : public QMainWindow {
   void wire_settings();
   /// The simulation's reports come to the window.
   void wire_simulation();
+  /// The worker stopped running (a step's end, the duration) when it had taken `requests`
+  /// Run/Pause requests: shows it paused and true, or false when a later request overtook it.
+  bool worker_stopped(long requests);
   void on_frame();
   void on_restarted(const Scenario& s);
   void on_applied(const Scenario& s, double t_s);
