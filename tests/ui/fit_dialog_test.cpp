@@ -13,6 +13,7 @@
 #include "core/sim/simulator.hpp"
 #include "tests/ui/window_fixture.hpp"
 #include "ui/panels/fit_dialog.hpp"
+#include "ui/plots/plot_panel.hpp"
 
 using smarm::test::TestWindow;
 using smarm::ui::FitDialog;
@@ -93,6 +94,27 @@ class FitDialogTest : public QObject {
     QVERIFY2(std::abs(shown.section(" ± ", 0, 0).toDouble() - 24.0) < 1e-3, qPrintable(shown));
     QVERIFY(d->summary_text().contains("theta_deg: residual RMS"));
 
+    // The log replayed with the fitted model over it: the log as the file has it (from 0),
+    // and the model, the plant at the fitted h0 driven by the log's voltage, within 0.01° of
+    // it (the log was made with h0 = 24 and no noise).
+    QVERIFY(w.replaying());
+    QVERIFY2(w.windowTitle().contains("fit to rig.csv"), qPrintable(w.windowTitle()));
+    QCOMPARE(w.plot_panel()->compared_count(), std::size_t{1});
+    const smarm::CsvLog logged = smarm::read_csv_log_file(log.toStdString());
+    const auto measured = w.history().samples();
+    QVERIFY(w.fitted_run());
+    const auto model = w.fitted_run()->samples();
+    QCOMPARE(measured.size(), logged.samples.size());
+    QCOMPARE(model.size(), logged.samples.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      QCOMPARE(measured[i].t_s, logged.samples[i].t_s);  // the log starts at 0
+      QCOMPARE(measured[i].theta_deg, logged.samples[i].theta_deg);
+      QCOMPARE(model[i].t_s, logged.samples[i].t_s);
+      worst = std::max(worst, std::abs(model[i].theta_deg - logged.samples[i].theta_deg));
+    }
+    QVERIFY2(worst < 0.01, qPrintable(QString::number(worst)));
+
     QVERIFY(!w.can_undo());
     const int before = w.applied_changes();
     d->findChild<QPushButton*>("fit_apply")->click();
@@ -103,6 +125,10 @@ class FitDialogTest : public QObject {
     w.undo();
     QTRY_COMPARE(w.scenario().plant.h0_W_per_m2K, 20.0);
     QVERIFY(!w.can_undo());  // the fit was one change
+    w.set_running(true);     // back to the simulation: the log goes with the fit's run
+    QVERIFY(!w.replaying());
+    QCOMPARE(w.plot_panel()->compared_count(), std::size_t{0});
+    QVERIFY(!w.fitted_run());
   }
 
   void cancelStopsTheFit() {

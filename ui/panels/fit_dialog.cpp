@@ -12,6 +12,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
+#include <memory>
 
 #include "core/fit/fit_report.hpp"
 #include "core/fit/fit_solver.hpp"
@@ -20,6 +21,23 @@
 
 namespace smarm::ui {
 namespace {
+
+// The fitted run and the log on the fit's times, from the log's first row at 0.
+std::shared_ptr<FittedRun> fitted_run(const FitProblem& problem, const CsvLog& log,
+                                      const FitResult& result, const std::string& path) {
+  auto run = std::make_shared<FittedRun>();
+  run->log_path = QString::fromStdString(path);
+  const std::vector<double> values = result.values();
+  run->scenario = problem.scenario_at(values);
+  run->model = problem.samples(values);
+  const FitData& data = problem.data();
+  for (std::size_t i = 0; i < log.samples.size() && i < data.t_s.size(); ++i) {
+    Sample s = log.samples[i];
+    s.t_s = data.t_s[i];
+    run->measured.push_back(s);
+  }
+  return run;
+}
 
 QString key_of(const PlantParameterInfo& info) {
   return "plant." + QString::fromUtf8(info.key.data(), static_cast<int>(info.key.size()));
@@ -158,6 +176,7 @@ void FitDialog::start() {
   const Scenario base = scenario_;
   worker_ = std::thread([this, specs, path, base] {
     std::optional<FitResult> result;
+    std::shared_ptr<FittedRun> run;
     QString error;
     try {
       if (specs.empty()) throw FitError("tick at least one parameter to fit");
@@ -175,6 +194,7 @@ void FitDialog::start() {
             this, [this, text] { progress_->setFormat(text); }, Qt::QueuedConnection);
       };
       result = fit(problem, settings);
+      run = fitted_run(problem, log, *result, path);
     } catch (const Interrupted&) {
       error = "cancelled";
     } catch (const std::exception& e) {
@@ -183,10 +203,10 @@ void FitDialog::start() {
     done_ = true;
     QMetaObject::invokeMethod(
         this,
-        [this, result, error] {
+        [this, result, run, error] {
           join();
           if (result) {
-            show_result(*result);
+            show_result(*result, run);
           } else {
             show_failure(error);
           }
@@ -197,7 +217,7 @@ void FitDialog::start() {
 
 void FitDialog::cancel() { stop_ = true; }
 
-void FitDialog::show_result(const FitResult& r) {
+void FitDialog::show_result(const FitResult& r, const std::shared_ptr<const FittedRun>& run) {
   result_ = r;
   fit_->setEnabled(true);
   cancel_->setEnabled(false);
@@ -226,6 +246,7 @@ void FitDialog::show_result(const FitResult& r) {
   for (const auto& w : r.warnings) lines << "⚠ " + QString::fromStdString(w);
   summary_->setText(lines.join("\n"));
   apply_->setEnabled(true);
+  if (run) emit fitted_run_ready(*run);
   emit finished(true);
 }
 

@@ -9,9 +9,11 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "core/fit/fit_result.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/sim/sample.hpp"
 
 class QLabel;
 class QLineEdit;
@@ -20,6 +22,15 @@ class QPushButton;
 class QTableWidget;
 
 namespace smarm::ui {
+
+/// A fit's outcome on the log's times (from 0): the plant at the fitted values driven by the
+/// log's voltage, and the log itself, for the window's plots to draw one over the other.
+struct FittedRun {
+  QString log_path;
+  Scenario scenario;             ///< The fitted plant, the log's voltage as its program.
+  std::vector<Sample> model;     ///< Every quantity at every sample of the log.
+  std::vector<Sample> measured;  ///< The log's rows (what it lacks is NaN).
+};
 
 class FitDialog : public QDialog {
   Q_OBJECT
@@ -48,10 +59,12 @@ class FitDialog : public QDialog {
   void finished(bool ok);
   /// Apply: the scenario's plant with the fitted values (only identified ones changed).
   void apply_requested(const smarm::PlantParameters& plant);
+  /// A fit's result is shown: its run and the log, to draw over each other.
+  void fitted_run_ready(const smarm::ui::FittedRun& run);
 
  private:
   void browse();
-  void show_result(const FitResult& r);
+  void show_result(const FitResult& r, const std::shared_ptr<const FittedRun>& run);
   void show_failure(const QString& why);
   void apply();
   void join();

@@ -4,10 +4,12 @@
 
 #include <QElapsedTimer>
 #include <QString>
+#include <memory>
 #include <vector>
 
 #include "core/io/changes.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/sim/run_history.hpp"
 #include "core/sim/sample.hpp"
 
 namespace smarm::ui {
@@ -17,6 +19,11 @@ struct ReplayLog {
   std::vector<Sample> samples;
   Scenario scenario;  ///< From LOG.scenario.json when present, else the defaults named after it.
   std::vector<ChangeMarker> markers;  ///< From LOG.changes.csv when present.
+  /// The model fitted to this log (File ▸ Fit to a log…), on its times, drawn beside it;
+  /// null for a log replayed alone.
+  std::shared_ptr<const RunHistory> fitted;
+  /// What the title calls it; empty: the file name of `path`.
+  QString title;
 };
 
 /// Reads a log (and its sidecar); throws std::exception with the reason.

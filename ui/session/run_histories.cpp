@@ -48,10 +48,12 @@ void RunHistories::restarted() {
   }
 }
 
-void RunHistories::show_log(std::span<const Sample> samples) {
+void RunHistories::show_log(std::span<const Sample> samples,
+                            std::shared_ptr<const RunHistory> fitted) {
   if (!aside_) aside_ = std::move(own_);
   own_ = RunHistory();
   own_.append(samples);
+  fitted_ = std::move(fitted);
   recompute_peak();
 }
 
@@ -59,6 +61,7 @@ void RunHistories::show_run() {
   if (!aside_) return;
   own_ = std::move(*aside_);
   aside_.reset();
+  fitted_.reset();
   recompute_peak();
 }
 

@@ -34,10 +34,15 @@ class RunHistories {
   void restarted();
 
   /// Shows a log's samples in the own run's place; the run is put aside (the first time).
-  void show_log(std::span<const Sample> samples);
+  /// `fitted`: the model fitted to that log (File ▸ Fit to a log…), drawn beside it while it
+  /// is shown; null for a log alone.
+  void show_log(std::span<const Sample> samples,
+                std::shared_ptr<const RunHistory> fitted = nullptr);
   /// The run put aside comes back (nothing when no log is shown).
   void show_run();
   bool showing_log() const { return aside_.has_value(); }
+  /// The model fitted to the log shown; null when none (or no log is shown).
+  const std::shared_ptr<const RunHistory>& fitted() const { return fitted_; }
 
   /// The own run, or the log shown. Always the same object (the plots hold it).
   const RunHistory& own() const { return own_; }
@@ -66,6 +71,7 @@ class RunHistories {
   RunHistory own_;
   std::uint64_t own_run_ = 0;        ///< The buffer's run that own_ holds.
   std::optional<RunHistory> aside_;  ///< The run a log's replay put aside.
+  std::shared_ptr<const RunHistory> fitted_;
   std::array<std::shared_ptr<RunHistory>, SimulationThread::kCompanions> companions_;
   std::array<std::uint64_t, SimulationThread::kCompanions> companion_runs_{};
   double peak_T_C_ = 0.0;

@@ -39,9 +39,19 @@ CompareView::CompareView(const Scenario& settings, const RunHistories& runs, Plo
 // The verifier's thread ends before the dock it reports to.
 CompareView::~CompareView() { verifier_->cancel(); }
 
+namespace {
+// A log against the model fitted to it: the measurement in the palette's black, the model in
+// its blue over it, as a figure of a fit draws them.
+constexpr int kModelColour = 0;
+constexpr int kMeasuredColour = 3;
+}  // namespace
+
 bool CompareView::update_plots() {
   std::vector<Drawn> drawn;
-  if (runs_.compared(settings_) > 0) {
+  const std::shared_ptr<const RunHistory>& fitted = runs_.fitted();
+  if (fitted) {
+    drawn = {{"measured", "measured", kMeasuredColour}, {"fitted", "fitted model", kModelColour}};
+  } else if (runs_.compared(settings_) > 0) {
     const auto labels = comparison_labels(settings_.compare);
     const auto names = comparison_names(settings_.compare);
     const auto colours = compare_colours_of(settings_);
@@ -49,12 +59,12 @@ bool CompareView::update_plots() {
       drawn.push_back({labels[i], names[i], colours[i]});
   }
   if (drawn == plotted_) return false;
-  const bool began = plotted_.empty() && !drawn.empty();
+  const bool began = plotted_.empty() && !drawn.empty() && !fitted;
   plotted_ = drawn;
   std::vector<PlotPanel::ComparedTrace> others;
   for (std::size_t i = 1; i < drawn.size(); ++i) {
-    others.push_back({runs_.shared_companion(i - 1), QString::fromStdString(drawn[i].name),
-                      comparison_colour(drawn[i].colour)});
+    others.push_back({fitted ? fitted : runs_.shared_companion(i - 1),
+                      QString::fromStdString(drawn[i].name), comparison_colour(drawn[i].colour)});
   }
   if (drawn.empty()) {
     plots_.set_compared(QString(), QColor(), {});

@@ -28,9 +28,10 @@ class CompareView {
               CompareDock& dock);
   ~CompareView();
 
-  /// The plots draw the runs of the compare list, each named and in its colour (nothing more
-  /// to do when those are the ones drawn). Returns true when Compare mode has just begun: its
-  /// tab is worth showing.
+  /// The plots draw the runs of the compare list, each named and in its colour, or a log
+  /// shown with the model fitted to it (RunHistories::fitted()), the log in black and the
+  /// model in blue (nothing more to do when those are the ones drawn). Returns true when
+  /// Compare mode has just begun: its tab is worth showing.
   bool update_plots();
   /// The metrics of every run now, from the Compare tab's time on, over whole samples only.
   void update_metrics();

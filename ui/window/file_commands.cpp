@@ -3,6 +3,8 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QStatusBar>
+#include <memory>
 
 #include "core/lesson/lesson.hpp"
 #include "ui/panels/export_dialog.hpp"
@@ -160,6 +162,24 @@ void FileCommands::fit_to_log() {
   // The fitted plant goes the way an edit of the Plant parameters tab goes.
   QObject::connect(dialog, &FitDialog::apply_requested, window_.parameter_editor(),
                    &ParameterEditor::parameters_changed);
+  // The log replayed with the fitted model over it, on the plots: Run goes back to the
+  // simulation.
+  QObject::connect(dialog, &FitDialog::fitted_run_ready, &window_, [this](const FittedRun& run) {
+    const QString name = QFileInfo(run.log_path).fileName();
+    ReplayLog log;
+    log.path = run.log_path;
+    log.title = "fit to " + name;
+    log.samples = run.measured;
+    log.scenario = run.scenario;
+    auto fitted = std::make_shared<RunHistory>();
+    fitted->append(run.model);
+    log.fitted = std::move(fitted);
+    window_.show_replay(std::move(log));
+    window_.statusBar()->showMessage(
+        QString("%1 (black) and the fitted model (blue): Apply keeps its values; Run returns to "
+                "the simulation")
+            .arg(name));
+  });
   dialog->show();
 }
 

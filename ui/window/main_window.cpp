@@ -474,7 +474,10 @@ void MainWindow::update_compared_plots() {
 
 void MainWindow::update_title() {
   QString title = QString::fromStdString(scenario_.name);
-  if (replaying()) title = "replay of " + QFileInfo(replay_->log().path).fileName();
+  if (replaying()) {
+    const ReplayLog& log = replay_->log();
+    title = log.title.isEmpty() ? "replay of " + QFileInfo(log.path).fileName() : log.title;
+  }
   setWindowTitle(
       QString("SMArm Workbench — %1%2").arg(title, modified() && !replaying() ? " *" : ""));
 }
@@ -660,18 +663,23 @@ bool MainWindow::open_replay(const QString& csv_path, QString* error) {
     if (error) *error = QString::fromUtf8(e.what());
     return false;
   }
-  set_running(false);
   const std::size_t n = log.samples.size();
-  const double start = log.samples.front().t_s;
-  replay_->show(std::move(log));  // the run goes aside while the log plays
-  update_compared_plots();        // a log is one run: the compared ones step aside
-  scrub_to(start);
-  update_title();
+  show_replay(std::move(log));
   statusBar()->showMessage(
       QString("Replaying %1 (%2 samples): press Play; Run goes back to the simulation")
           .arg(csv_path)
           .arg(n));
   return true;
+}
+
+void MainWindow::show_replay(ReplayLog log) {
+  if (log.samples.empty()) return;
+  set_running(false);
+  const double start = log.samples.front().t_s;
+  replay_->show(std::move(log));  // the run goes aside while the log plays
+  update_compared_plots();        // a log is one run (or one and the model fitted to it)
+  scrub_to(start);
+  update_title();
 }
 
 void MainWindow::set_replay_playing(bool playing) { replay_->set_playing(playing); }

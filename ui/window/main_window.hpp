@@ -164,6 +164,11 @@ class MainWindow : public QMainWindow {
   void resume_live();
   std::optional<double> cursor() const { return cursor_; }
   bool open_replay(const QString& csv_path, QString* error = nullptr);
+  /// Shows `log` as a replay, paused at its start (with the model fitted to it beside it,
+  /// File ▸ Fit to a log…); Run goes back to the simulation.
+  void show_replay(ReplayLog log);
+  /// The model fitted to the log shown; null when none.
+  std::shared_ptr<const RunHistory> fitted_run() const { return runs_.fitted(); }
   void set_replay_playing(bool playing);
   bool replaying() const { return replay_->active(); }
   void pin_overlay();

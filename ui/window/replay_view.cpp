@@ -12,7 +12,7 @@ ReplayView::ReplayView(RunHistories& runs, PlotPanel& plots, ArmView& arm,
     : runs_(runs), plots_(plots), arm_(arm), scrubber_(scrubber) {}
 
 void ReplayView::show(ReplayLog log) {
-  runs_.show_log(log.samples);
+  runs_.show_log(log.samples, log.fitted);
   plots_.set_scenario(log.scenario);
   arm_.set_plant(log.scenario.plant);
   scrubber_.set_replaying(true);
