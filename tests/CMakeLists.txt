@@ -51,6 +51,7 @@ add_executable(smarm_core_tests
   core/jacobian_test.cpp
   core/file_io_test.cpp
   core/fit_test.cpp
+  core/fit_intervals_test.cpp
   core/model_equations_test.cpp
   core/paper_captions_test.cpp
   core/paper_figures_test.cpp

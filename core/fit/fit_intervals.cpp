@@ -97,9 +97,14 @@ void describe_optimum(const FitProblem& problem, const std::vector<double>& u, c
     if (has_up && has_down) {
       const auto rp = residuals(*plus), rm = residuals(*minus);
       const Eigen::VectorXd f = difference(rp, r0, up[j]), b = difference(r0, rm, down[j]);
-      J.col(static_cast<Eigen::Index>(j)) = difference(rp, rm, up[j] + down[j]);
       const double scale = std::max(f.norm(), b.norm());
       kink[j] = scale > 0.0 && (f - b).norm() > kKink * scale;
+      // At a kink the central difference averages two slopes, which may cancel (a V-shaped
+      // cost reads as flat): the shallower side stands for it, the conservative one; its
+      // interval comes from the profile below.
+      J.col(static_cast<Eigen::Index>(j)) = !kink[j] ? difference(rp, rm, up[j] + down[j])
+                                            : f.norm() < b.norm() ? f
+                                                                  : b;
     } else if (has_up) {
       J.col(static_cast<Eigen::Index>(j)) = difference(residuals(*plus), r0, up[j]);
     } else if (has_down) {
