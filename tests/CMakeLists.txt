@@ -149,8 +149,8 @@ set_tests_properties(cluster.sbatch_script PROPERTIES LABELS cluster TIMEOUT 120
 
 if(SMARM_BUILD_GUI)
   # What the plots compute without drawing (HistorySeries): no X server, no QApplication.
-  add_executable(smarm_plots_tests ui/history_series_test.cpp ui/pop_out_geometry_test.cpp
-                                   ui/tick_fit_test.cpp)
+  add_executable(smarm_plots_tests ui/axis_fit_test.cpp ui/history_series_test.cpp
+                                   ui/pop_out_geometry_test.cpp ui/tick_fit_test.cpp)
   target_link_libraries(smarm_plots_tests PRIVATE smarm_plots smarm_warnings GTest::gtest_main)
   smarm_gtest_suite(smarm_plots_tests LABEL plots PROPERTIES ENVIRONMENT QT_QPA_PLATFORM=offscreen)
 

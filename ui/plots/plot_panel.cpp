@@ -7,7 +7,6 @@
 #include <qwt_plot_zoneitem.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
-#include <QLabel>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -16,6 +15,8 @@
 
 #include "core/base/units.hpp"
 #include "core/model/transformation_temperatures.hpp"
+#include "ui/plots/axis_fit.hpp"
+#include "ui/plots/band_caption.hpp"
 #include "ui/plots/change_line.hpp"
 #include "ui/plots/grazing_marks.hpp"
 #include "ui/plots/plot_magnifier.hpp"
@@ -24,6 +25,7 @@
 #include "ui/plots/pop_out_window.hpp"
 #include "ui/plots/run_overlay.hpp"
 #include "ui/plots/tick_fit.hpp"
+#include "ui/plots/time_zones.hpp"
 
 namespace smarm::ui {
 namespace {
@@ -34,31 +36,13 @@ constexpr std::size_t kWholeUpTo = 4000;
 // A figure's curves keep this many buckets whatever its size (a reader zooms into a PDF).
 constexpr std::size_t kFigureBuckets = 1000;
 
-// Sets n zones of the pool to the time intervals where pred holds, hiding the rest.
-template <typename Pred>
-void mark_intervals(std::vector<QwtPlotZoneItem*>& pool, QwtPlot* plot, QColor color,
-                    const SampleView& s, std::size_t i0, std::size_t i1, Pred pred) {
-  std::size_t used = 0;
-  std::size_t i = i0;
-  while (i < i1) {
-    while (i < i1 && !pred(s[i])) ++i;
-    if (i >= i1) break;
-    const std::size_t start = i;
-    while (i < i1 && pred(s[i])) ++i;
-    if (used == pool.size()) pool.push_back(add_band(plot, color, Qt::Vertical));
-    pool[used]->setInterval(s[start].t_s, s[std::min(i, i1 - 1)].t_s);
-    pool[used]->setVisible(true);
-    ++used;
-  }
-  for (std::size_t k = used; k < pool.size(); ++k) pool[k]->setVisible(false);
-}
-
 }  // namespace
 
 PlotPanel::PlotPanel(const RunHistory* history, QWidget* parent)
     : QWidget(parent), history_(history) {
   build_time_plots();
   grazing_marks_ = std::make_unique<GrazingMarks>(plots_);
+  zones_ = std::make_unique<TimeZones>(plots_);
   xy_ = new XYPlot(history_);
   connect(xy_, &XYPlot::mode_chosen, this, &PlotPanel::set_xy_mode);
   connect(xy_, &XYPlot::whole_run_chosen, this, &PlotPanel::set_xy_whole_run);
@@ -91,12 +75,9 @@ void PlotPanel::build_time_plots() {
     layout->addWidget(plots_[i], specs[i].stretch);
   }
   set_axis_title(plots_.back(), QwtPlot::xBottom, "time (s)");
-  band_label_ = new QLabel(this);
-  band_label_->setStyleSheet("color: #555; font-size: 8pt;");
-  band_label_->setMinimumWidth(40);  // cut to its width at large text, not the other way
-  band_label_->installEventFilter(this);
-  layout->addWidget(band_label_);
-  align_axes();
+  caption_ = new BandCaption(this);
+  layout->addWidget(caption_);
+  align_axes(plots_);
 }
 
 void PlotPanel::add_time_plot(std::size_t i, const PlotSpec& spec) {
@@ -160,50 +141,6 @@ void PlotPanel::add_mouse(std::size_t i, const PlotSpec& spec) {
   panner->setMouseButton(Qt::MiddleButton);
   connect(panner, &QwtPlotPanner::panned, this, [this, plot](int, int) { inspect(plot); });
   new PlotMagnifier(plot->canvas(), [this, plot] { inspect(plot); });
-}
-
-bool PlotPanel::align_axes() {
-  // The widest numbers of any time plot set the left axis of all, so that their canvases line
-  // up; measured without the minimum set before (extent() includes it), so that the axes
-  // follow their numbers and a smaller text gets its narrower axes back.
-  std::vector<double> before;
-  for (QwtPlot* p : plots_) {
-    QwtAbstractScaleDraw* draw = p->axisWidget(QwtPlot::yLeft)->scaleDraw();
-    before.push_back(draw->minimumExtent());
-    draw->setMinimumExtent(0.0);
-  }
-  int extent = 0;
-  for (QwtPlot* p : plots_) {
-    QwtScaleWidget* w = p->axisWidget(QwtPlot::yLeft);
-    extent = std::max(extent, static_cast<int>(w->scaleDraw()->extent(w->font())));
-  }
-  bool changed = false;
-  for (std::size_t i = 0; i < plots_.size(); ++i) {
-    plots_[i]->axisWidget(QwtPlot::yLeft)->scaleDraw()->setMinimumExtent(extent + 4.0);
-    changed = changed || before[i] != extent + 4.0;
-  }
-  // The time axis maps onto its widget less the room its first and last numbers take beyond
-  // it: the same room on every plot, numbered or bare.
-  int start = 0;
-  int end = 0;
-  for (QwtPlot* p : plots_) {
-    QwtScaleWidget* w = p->axisWidget(QwtPlot::xBottom);
-    if (!w->scaleDraw()->hasComponent(QwtAbstractScaleDraw::Labels)) continue;
-    int s0 = 0;
-    int e0 = 0;
-    w->scaleDraw()->getBorderDistHint(w->font(), s0, e0);  // its numbers' own, no minimum
-    start = std::max(start, s0);
-    end = std::max(end, e0);
-  }
-  for (QwtPlot* p : plots_) {
-    QwtScaleWidget* w = p->axisWidget(QwtPlot::xBottom);
-    int s0 = 0;
-    int e0 = 0;
-    w->getMinBorderDist(s0, e0);
-    changed = changed || s0 != start || e0 != end;
-    w->setMinBorderDist(start, end);
-  }
-  return changed;
 }
 
 void PlotPanel::set_enlarged(std::optional<std::size_t> index) {
@@ -273,7 +210,6 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* e) {
   if (e->type() == QEvent::Resize) {
     for (std::size_t i = 0; i < plots_.size(); ++i)
       if (watched == plots_[i]->axisWidget(QwtPlot::yLeft)) fit_axis_title(i);
-    if (watched == band_label_) show_band_text();
     const bool canvas = (xy_ && watched == xy_->plot()->canvas()) ||
                         std::any_of(plots_.begin(), plots_.end(),
                                     [watched](const QwtPlot* p) { return watched == p->canvas(); });
@@ -441,15 +377,11 @@ void PlotPanel::set_text_scale(double scale) {
   // marker line drawn so far (later ones are drawn at the scale).
   for (QwtPlot* plot : every_plot()) scale_plot_lines(plot, ratio);
   for (QwtPlot* plot : every_plot()) scale_plot_text(plot, text_scale_);
-  QFont f = band_label_->font();
-  f.setPointSizeF(kNotePt * text_scale_);
-  band_label_->setFont(f);
-  band_label_->setStyleSheet("color: #555;");
-  show_band_text();
+  caption_->set_text_scale(text_scale_);
   xy_->fit_titles(text_scale_);
   for (std::size_t i = 0; i < plots_.size(); ++i) fit_axis_title(i);
   arrange_time_plots();
-  align_axes();
+  align_axes(plots_);
   refresh();
 }
 
@@ -551,7 +483,7 @@ void PlotPanel::refresh() {
   update_xy(T_top);
   for (QwtPlot* plot : every_plot()) plot->replot();
   // The numbers of the new scales may want wider (or allow narrower) axes.
-  if (align_axes()) {
+  if (align_axes(plots_)) {
     for (QwtPlot* plot : plots_) {
       plot->updateLayout();
       plot->replot();
@@ -611,23 +543,6 @@ double PlotPanel::temperature_top() const {
   return T_top;
 }
 
-// As many numbers on each axis of `plot` as have room at this text size: a short or narrow
-// plot at large text gets fewer, never overlapping ones.
-void PlotPanel::fit_tick_counts(QwtPlot* plot) {
-  const QFontMetrics y_font(plot->axisFont(QwtPlot::yLeft));
-  plot->setAxisMaxMajor(
-      QwtPlot::yLeft,
-      fitted_max_major(plot->canvas()->height(), tick_room(y_font.height(), y_font.height())));
-  const QFontMetrics x_font(plot->axisFont(QwtPlot::xBottom));
-  const QwtInterval x = plot->axisInterval(QwtPlot::xBottom);
-  const double widest = std::max(std::abs(x.minValue()), std::abs(x.maxValue()));
-  const QString longest = QString::number(widest, 'f', widest < 10.0 ? 1 : 0);
-  plot->setAxisMaxMajor(
-      QwtPlot::xBottom,
-      fitted_max_major(plot->canvas()->width(),
-                       tick_room(x_font.horizontalAdvance(longest + "0"), x_font.height())));
-}
-
 void PlotPanel::apply_y_ranges(double T_top) {
   last_T_top_ = T_top;
   const auto& specs = time_plot_specs();
@@ -650,30 +565,10 @@ void PlotPanel::apply_y_ranges(double T_top) {
         fixed(scenario_.plant.theta_min_rad * kDeg - 5.0,
               scenario_.plant.theta_max_rad * kDeg + 5.0);
         break;
-      case YRange::voltage_limits: {
-        // V_max's label above its line and V_min's under it, inside the canvas; on a plot too
-        // short for that (large text), both inside the limits.
-        Decorations& d = decorations_[i];
-        const double label_px =
-            (d.v_max_line ? d.v_max_line->label().textSize().height() + d.v_max_line->spacing()
-                          : 0.0) +
-            6.0;
-        const bool outside = 4.0 * label_px <= height_px;
-        const double range = g.v_max_V - g.v_min_V;
-        const double margin =
-            outside ? std::max(0.05 * range, label_px * range / (height_px - 2.0 * label_px))
-                    : 0.05 * range;
-        if (d.v_max_line && d.v_min_line) {
-          d.v_max_line->setLabelAlignment(Qt::AlignLeft |
-                                          (outside ? Qt::AlignTop : Qt::AlignBottom));
-          d.v_min_line->setLabelAlignment(Qt::AlignLeft |
-                                          (outside ? Qt::AlignBottom : Qt::AlignTop));
-        }
-        plot->setAxisScale(
-            QwtPlot::yLeft, g.v_min_V - margin, g.v_max_V + margin,
-            fitted_step(range + 2.0 * margin, nice_step(range / 5.0), height_px, y_room));
+      case YRange::voltage_limits:
+        fit_voltage_axis(plot, decorations_[i].v_min_line, decorations_[i].v_max_line, g, height_px,
+                         y_room);
         break;
-      }
       case YRange::temperature:
         plot->setAxisScale(QwtPlot::yLeft, 0.0, T_top);
         break;
@@ -692,65 +587,15 @@ void PlotPanel::mark_transformation() {
     d.austenite_band->setInterval(at.A_s_C, at.A_f_C);
     d.martensite_band->setInterval(at.M_f_C, at.M_s_C);
   }
-  const QString bands =
-      QString(
-          "Bands: austenite %1–%2 °C (orange), martensite %3–%4 °C (blue), shifted by σ = %5 "
-          "MPa.")
-          .arg(at.A_s_C, 0, 'f', 0)
-          .arg(at.A_f_C, 0, 'f', 0)
-          .arg(at.M_f_C, 0, 'f', 0)
-          .arg(at.M_s_C, 0, 'f', 0)
-          .arg(sigma * 1e-6, 0, 'f', 0);
   // While comparing there are no time zones (update_zones): one run's would read as all's.
-  const QString zones =
-      compared_.empty()
-          ? QString(
-                " Red time zones: command beyond a voltage limit / T over %1 °C; purple: σ "
-                "over %2 MPa.")
-                .arg(safety_.max_temperature_C, 0, 'f', 0)
-                .arg(safety_.max_stress_MPa, 0, 'f', 0)
-          : QString(" No time zones while comparing: each would be one run's.");
-  band_text_ = bands + zones;
-  show_band_text();
+  caption_->describe(at, sigma * 1e-6, safety_, !compared_.empty());
   xy_->mark_transformation(at);
-}
-
-// The caption under the plots: whole, wrapped, at 100 %; at larger text one line cut with "…"
-// and whole in its tooltip, so that its lines do not take the plots' height.
-void PlotPanel::show_band_text() {
-  const bool large = text_scale_ > 1.0;
-  band_label_->setWordWrap(!large);
-  band_label_->setToolTip(large ? band_text_ : QString());
-  const QString shown =
-      large ? band_label_->fontMetrics().elidedText(band_text_, Qt::ElideRight,
-                                                    std::max(40, band_label_->width() - 4))
-            : band_text_;
-  if (band_label_->text() != shown) band_label_->setText(shown);
 }
 
 // Time spans with the command saturated, the wire too hot or too stressed; none while
 // comparing (one run's zones would be read as every run's).
 void PlotPanel::update_zones(std::size_t i0, std::size_t i1) {
-  const auto& s = history_->samples();
-  if (!compared_.empty()) i1 = i0;
-  const ActuatorSettings& g = scenario_.actuator;
-  const auto& specs = time_plot_specs();
-  for (std::size_t i = 0; i < specs.size(); ++i) {
-    Decorations& d = decorations_[i];
-    if (specs[i].has(Decoration::saturation_zones)) {
-      mark_intervals(
-          d.saturation_zones, plots_[i], mark_colour(Mark::saturation_zone), s, i0, i1,
-          [&](const Sample& x) { return x.command_V > g.v_max_V || x.command_V < g.v_min_V; });
-    }
-    if (specs[i].has(Decoration::hot_zones)) {
-      mark_intervals(d.hot_zones, plots_[i], mark_colour(Mark::hot_zone), s, i0, i1,
-                     [&](const Sample& x) { return x.temperature_C > safety_.max_temperature_C; });
-    }
-    if (specs[i].has(Decoration::stress_zones)) {
-      mark_intervals(d.stress_zones, plots_[i], mark_colour(Mark::stress_zone), s, i0, i1,
-                     [&](const Sample& x) { return x.stress_MPa > safety_.max_stress_MPa; });
-    }
-  }
+  zones_->update(history_->samples(), i0, compared_.empty() ? i1 : i0, scenario_.actuator, safety_);
 }
 
 void PlotPanel::update_cursor_lines() {

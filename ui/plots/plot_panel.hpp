@@ -25,12 +25,13 @@ class QwtPlotCurve;
 class QwtPlotMarker;
 class QwtPlotZoneItem;
 class QwtPlotZoomer;
-class QLabel;
 
 namespace smarm::ui {
 
+class BandCaption;
 class GrazingMarks;
 class RunOverlay;
+class TimeZones;
 
 /// The time plots and the X–Y plot of one run (the window's, or a figure's), with the runs
 /// drawn over it: pinned overlays and the other runs of a comparison (RunOverlay).
@@ -151,17 +152,13 @@ class PlotPanel : public QWidget {
   std::pair<double, double> time_window() const;
   void decimate(std::size_t i0, std::size_t i1, double t0_s, double t1_s);
   double temperature_top() const;
-  void fit_tick_counts(QwtPlot* plot);
   void apply_y_ranges(double T_top);
   void mark_transformation();
-  void show_band_text();
   void update_zones(std::size_t i0, std::size_t i1);
   void update_cursor_lines();
   void update_xy(double T_top);
   // Compare mode's look of the panel's own run:
   void restyle_own_run(const QString& primary_label, const std::optional<QColor>& primary);
-  /// True when the axes' width changed.
-  bool align_axes();
   void arrange_time_plots();
   void fit_axis_title(std::size_t i);
   void inspect(QwtPlot* source);
@@ -187,15 +184,12 @@ class PlotPanel : public QWidget {
     QwtPlotMarker* T_limit_line = nullptr;
     QwtPlotZoneItem* austenite_band = nullptr;
     QwtPlotZoneItem* martensite_band = nullptr;
-    std::vector<QwtPlotZoneItem*> saturation_zones;
-    std::vector<QwtPlotZoneItem*> hot_zones;
-    std::vector<QwtPlotZoneItem*> stress_zones;
   };
   std::vector<Decorations> decorations_;
   std::vector<QwtPlotZoomer*> zoomers_;
-  XYPlot* xy_ = nullptr;  ///< Placed by the window, apart from the time plots.
-  QLabel* band_label_ = nullptr;
-  QString band_text_;  ///< The caption's whole text.
+  XYPlot* xy_ = nullptr;            ///< Placed by the window, apart from the time plots.
+  BandCaption* caption_ = nullptr;  ///< Under the time plots.
+  std::unique_ptr<TimeZones> zones_;
   std::optional<double> cursor_;
   std::vector<QwtPlotMarker*> cursor_lines_;
   std::vector<ChangeMarker> markers_;
