@@ -14,7 +14,6 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <cmath>
 
 #include "core/scenario/presets.hpp"
 #include "ui/panels/compare_dock.hpp"
@@ -32,6 +31,8 @@
 #include "ui/window/presentation.hpp"
 #include "ui/window/replay_view.hpp"
 #include "ui/window/run_export.hpp"
+#include "ui/window/run_state.hpp"
+#include "ui/window/settings_requests.hpp"
 #include "ui/window/widget_picture.hpp"
 #include "ui/window/window_layout.hpp"
 
@@ -209,7 +210,7 @@ void MainWindow::build_bars() {
   addToolBar(toolbar_);
   connect(toolbar_, &RunToolbar::running_toggled, this, &MainWindow::set_running);
   connect(toolbar_, &RunToolbar::step_requested, this, [this](double dt_s) {
-    if (!status_.running) sim_.post([dt_s](SimulationWorker& w) { w.step_once(dt_s); });
+    if (!run_->running()) sim_.post([dt_s](SimulationWorker& w) { w.step_once(dt_s); });
   });
   connect(toolbar_, &RunToolbar::reset_requested, this, &MainWindow::reset_run);
   connect(toolbar_, &RunToolbar::speed_changed, this,
@@ -231,50 +232,19 @@ void MainWindow::build_bars() {
   }
 
   readouts_ = std::make_unique<RunReadouts>(statusBar());
+  run_ = std::make_unique<RunState>(RunState::Parts{
+      .sim = sim_, .toolbar = *toolbar_, .readouts = *readouts_, .status_bar = *statusBar()});
   statusBar()->addPermanentWidget(recording_->status_label());
 }
 
 void MainWindow::wire_settings() {
-  ControlDock* controls = control_dock();
-  connect(controls, &ControlDock::actuator_changed, this, [this](const ActuatorSettings& a) {
-    sim_.post([a](SimulationWorker& w) { w.set_actuator(a); });
-  });
-  connect(controls, &ControlDock::controller_changed, this, [this](const ControllerSettings& c) {
-    sim_.post([c](SimulationWorker& w) { w.set_controller(c); });
-  });
-  connect(controls, &ControlDock::reference_changed, this, [this](const SignalSpec& r) {
-    sim_.post([r](SimulationWorker& w) { w.set_reference(r); });
-  });
-  connect(controls, &ControlDock::ambient_changed, this, [this](double T) {
-    PlantParameters p = scenario_.plant;
-    p.T_amb_C = T;
-    send_plant(p);
-  });
-  connect(controls, &ControlDock::latent_heat_changed, this, [this](bool on) {
-    PlantParameters p = scenario_.plant;
-    p.latent_heat = on;
-    send_plant(p);
-  });
-  connect(controls, &ControlDock::branch_rule_changed, this, [this](BranchRule rule) {
-    PlantParameters p = scenario_.plant;
-    p.branch_rule = rule;
-    send_plant(p);
-  });
-  connect(controls, &ControlDock::safety_changed, this, [this](const SafetyLimits& l) {
+  auto* requests = new SettingsRequests(*settings_, sim_, scenario_, this);
+  connect(requests, &SettingsRequests::refused, this, &MainWindow::on_rejected);
+  connect(control_dock(), &ControlDock::safety_changed, this, [this](const SafetyLimits& l) {
     plots_->set_safety_limits(l);
     arm_->set_safety_limits(l.max_temperature_C, l.max_stress_MPa);
   });
-  connect(parameter_editor(), &ParameterEditor::parameters_changed, this, &MainWindow::send_plant);
   CompareDock* compare = compare_dock();
-  connect(
-      compare, &CompareDock::controller_changed, this,
-      [this](int index, const ControllerSettings& c) {
-        if (index == 0) {
-          sim_.post([c](SimulationWorker& w) { w.set_controller(c); });
-        } else {
-          sim_.post([index, c](SimulationWorker& w) { w.set_compared_controller(index - 1, c); });
-        }
-      });
   connect(compare, &CompareDock::comparison_requested, this, &MainWindow::set_comparison);
   connect(compare, &CompareDock::metrics_from_changed, this,
           [this] { compare_view_->update_metrics(); });
@@ -283,21 +253,6 @@ void MainWindow::wire_settings() {
 
 void MainWindow::wire_simulation() {
   SimulationWorker* worker = sim_.worker();
-  connect(worker, &SimulationWorker::status, this, [this](const WorkerStatus& st) {
-    // Sent before the worker took the latest Run or Pause: whether it runs is what the
-    // window asked, not what the status says.
-    const bool asked = status_.running;
-    status_ = st;
-    if (st.running_requests < running_requests_) status_.running = asked;
-    if (!shown_running_) {
-      readouts_->show(status_);
-      return;
-    }
-    WorkerStatus shown = status_;
-    shown.running = true;
-    shown.achieved_factor = shown.requested_factor = *shown_running_;
-    readouts_->show(shown);
-  });
   connect(worker, &SimulationWorker::restarted, this, &MainWindow::on_restarted);
   connect(worker, &SimulationWorker::applied, this, &MainWindow::on_applied);
   connect(worker, &SimulationWorker::failed, this, &MainWindow::on_failed);
@@ -306,24 +261,7 @@ void MainWindow::wire_simulation() {
     grazings_ = times_s;
     if (!replaying()) plots_->set_grazings(times_s);
   });
-  connect(worker, &SimulationWorker::stopped_at, this, [this](double t_s, long requests) {
-    if (!worker_stopped(requests)) return;
-    lessons_->reached(t_s);
-    const bool asked = pause_at_ && std::abs(t_s - *pause_at_) <= 1e-9 * std::max(1.0, t_s);
-    pause_at_.reset();
-    run_state_message_ =
-        asked ? QString("Paused at t = %1 s, as Simulation ▸ Pause at… asked").arg(t_s, 0, 'g', 9)
-              : QString("Paused at t = %1 s, where the lesson's step ends").arg(t_s, 0, 'g', 6);
-    statusBar()->showMessage(run_state_message_, 8000);
-  });
-  connect(worker, &SimulationWorker::reached_end, this, [this](double t_s, long requests) {
-    if (!worker_stopped(requests)) return;
-    run_state_message_ = QString(
-                             "The run has reached its duration, %1 s: Reset to run it again, or "
-                             "tick Simulation ▸ Run past the end")
-                             .arg(t_s, 0, 'g', 6);
-    statusBar()->showMessage(run_state_message_, 10000);
-  });
+  connect(run_.get(), &RunState::stopped_at, lessons_, &LessonRunner::reached);
 }
 
 QString MainWindow::shortcuts_text() const { return keyboard_shortcuts_text(*menuBar()); }
@@ -340,18 +278,7 @@ void MainWindow::lesson_next() { lessons_->next(); }
 void MainWindow::lesson_back() { lessons_->back(); }
 void MainWindow::close_lesson() { lessons_->close(); }
 
-void MainWindow::fit_to(const QRect& available) {
-  // 1440×880 where there is room; else the screen's available area, on it, with room for the
-  // window manager's frame and title bar (not known before the window is shown).
-  const QSize frame(16, 40);
-  const QSize size(std::min(1440, available.width() - frame.width()),
-                   std::min(880, available.height() - frame.height()));
-  setMinimumSize(std::min(minimumSizeHint().width(), size.width()),
-                 std::min(minimumSizeHint().height(), size.height()));
-  resize(size);
-  move(available.topLeft() +
-       QPoint((available.width() - size.width()) / 2, (available.height() - size.height()) / 2));
-}
+void MainWindow::fit_to(const QRect& available) { fit_window(*this, available); }
 
 void MainWindow::set_presentation(const QString& parts, double text_scale) {
   shown_parts_ = parts == "plots" || parts == "scene" ? parts : QString("both");
@@ -370,53 +297,16 @@ QAction* MainWindow::show_settings_action() const { return presentation_->show_s
 
 void MainWindow::set_running(bool running) {
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
-  toolbar_->show_running(running || shown_running_.has_value());
-  status_.running = running;
-  ++running_requests_;
-  sim_.post([running](SimulationWorker& w) { w.set_running(running); });
-}
-
-bool MainWindow::worker_stopped(long requests) {
-  // Overtaken: the window asked to run or pause after the worker stopped (a lesson's Next as
-  // the step's run ends). That later request is what holds; pausing now would stop the run it
-  // started, and the stop's time belongs to the step before.
-  if (requests < running_requests_) return false;
-  toolbar_->show_running(shown_running_.has_value());
-  status_.running = false;
-  return true;
+  run_->set_running(running);
 }
 
 void MainWindow::set_speed(double factor) { toolbar_->set_speed(factor); }
 
 bool MainWindow::pause_at(double t_s, QString* error) {
-  // On the output grid, so the sample at that time is the last one drawn.
-  const double rate = scenario_.output_rate_hz;
-  const double t = std::round(t_s * rate) / rate;
-  QString why;
-  if (!std::isfinite(t_s) || t_s < 0.0) {
-    why = "the time must be a number of seconds, 0 or more";
-  } else if (t <= status_.sim_time_s) {
-    why = QString("t = %1 s is not after the run's time now, %2 s")
-              .arg(t, 0, 'g', 9)
-              .arg(status_.sim_time_s, 0, 'g', 9);
-  }
-  if (!why.isEmpty()) {
-    if (error) *error = why;
-    return false;
-  }
-  pause_at_ = t;
-  sim_.post([t](SimulationWorker& w) { w.set_stop_at(t); });
-  statusBar()->showMessage(QString("The run pauses at t = %1 s%2")
-                               .arg(t, 0, 'g', 9)
-                               .arg(status_.running ? "" : " (press Run)"),
-                           8000);
-  return true;
+  return run_->pause_at(t_s, scenario_.output_rate_hz, error);
 }
 
-void MainWindow::show_as_running(double factor) {
-  shown_running_ = factor;
-  toolbar_->show_running(true);
-}
+void MainWindow::show_as_running(double factor) { run_->show_as_running(factor); }
 
 void MainWindow::set_plot_window(double seconds) { toolbar_->set_plot_window(seconds); }
 
@@ -433,15 +323,6 @@ void MainWindow::load_preset(const QString& name) {
   } catch (const ScenarioError& e) {
     on_rejected(QString::fromUtf8(e.what()));
   }
-}
-
-void MainWindow::send_plant(const PlantParameters& p) {
-  if (const auto errors = validate(p); !errors.empty()) {
-    on_rejected(QString::fromStdString(errors.front().field + ": " + errors.front().message));
-    show_scenario(scenario_);
-    return;
-  }
-  sim_.post([p](SimulationWorker& w) { w.set_plant_parameters(p); });
 }
 
 void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
@@ -484,11 +365,8 @@ bool MainWindow::modified() const { return file_->modified(scenario_); }
 const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_restarted(const Scenario& s) {
-  leave_replay();  // first: the run it brings back is the one to replace
-  // A new run has not reached its end, nor the lesson's pause: a line saying so is stale.
-  if (!run_state_message_.isEmpty() && statusBar()->currentMessage() == run_state_message_)
-    statusBar()->clearMessage();
-  run_state_message_.clear();
+  leave_replay();     // first: the run it brings back is the one to replace
+  run_->restarted();  // a line saying the old run ended or paused is stale
   // The worker has started a new run in the buffer. Samples of it may already be in the
   // history (drained before this signal arrived): clear only what belongs to the old run.
   runs_.restarted();
@@ -708,7 +586,7 @@ void MainWindow::on_frame() {
     plots_->set_cursor(cursor_);
   }
   drain_samples();
-  readouts_->frame_drawn(status_.running);
+  readouts_->frame_drawn(run_->running());
 }
 
 void MainWindow::run_until(double t_s) {
@@ -719,11 +597,11 @@ void MainWindow::run_until(double t_s) {
       0.5 * static_cast<double>(SimulationThread::kBufferSamples) / scenario_.output_rate_hz;
   double next = t_s;
   do {
-    next = std::min(t_s, status_.sim_time_s + piece_s);
+    next = std::min(t_s, run_->status().sim_time_s + piece_s);
     sim_.run_until(next);
     QApplication::processEvents();  // the worker's status, and a failure if one came
     drain_samples();
-  } while (next < t_s && status_.sim_time_s >= next - 1e-9 * std::max(1.0, next));
+  } while (next < t_s && run_->status().sim_time_s >= next - 1e-9 * std::max(1.0, next));
 }
 
 QImage MainWindow::render_window() { return picture_of(this, arm_); }

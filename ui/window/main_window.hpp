@@ -26,6 +26,7 @@
 #include "ui/window/lesson_runner.hpp"
 #include "ui/window/replay_view.hpp"
 #include "ui/window/run_readouts.hpp"
+#include "ui/window/run_state.hpp"
 #include "ui/window/run_toolbar.hpp"
 #include "ui/window/settings_dock.hpp"
 #include "ui/window/window_menus.hpp"
@@ -101,8 +102,8 @@ class MainWindow : public QMainWindow {
   QAction* run_action() const { return toolbar_->run(); }
   QAction* reset_action() const { return toolbar_->reset(); }
   QAction* run_past_end_action() const { return menus_->run_past_end(); }
-  bool running() const { return status_.running; }
-  const WorkerStatus& status() const { return status_; }
+  bool running() const { return run_->running(); }
+  const WorkerStatus& status() const { return run_->status(); }
   /// The simulation's worker (on its own thread; its signals reach the window queued).
   SimulationWorker* worker() const { return sim_.worker(); }
   double frames_per_second() const { return readouts_->frames_per_second(); }
@@ -155,7 +156,7 @@ class MainWindow : public QMainWindow {
   /// there is the last drawn). False with the reason when that is not after the run's time.
   bool pause_at(double t_s, QString* error = nullptr);
   /// The time Pause at… asked for and the run has not reached yet.
-  std::optional<double> pause_requested() const { return pause_at_; }
+  std::optional<double> pause_requested() const { return run_->pause_requested(); }
   const PinnedRuns& pinned() const { return pinned_; }
   const QString& current_file() const;
 
@@ -216,19 +217,16 @@ class MainWindow : public QMainWindow {
   void build_layout();
   /// The toolbar, the menus and the status bar.
   void build_bars();
-  /// The settings dock's edits go to the simulation.
+  /// The settings dock's edits go to the simulation (SettingsRequests) and its limits to the
+  /// plots and the arm.
   void wire_settings();
   /// The simulation's reports come to the window.
   void wire_simulation();
-  /// The worker stopped running (a step's end, the duration) when it had taken `requests`
-  /// Run/Pause requests: shows it paused and true, or false when a later request overtook it.
-  bool worker_stopped(long requests);
   void on_frame();
   void on_restarted(const Scenario& s);
   void on_applied(const Scenario& s, double t_s);
   void on_failed(const QString& message);
   void on_rejected(const QString& message);
-  void send_plant(const PlantParameters& p);
   void show_scenario(const Scenario& s);
   /// The plots draw the runs of the compare list; entering Compare mode shows its tab.
   void update_compared_plots();
@@ -249,9 +247,6 @@ class MainWindow : public QMainWindow {
   SimulationThread sim_;
   RunHistories runs_;
   QString failure_;  ///< The last failure of the running simulation, if any.
-  WorkerStatus status_;
-  std::optional<double> shown_running_;  ///< show_as_running()'s factor, if set.
-  QString run_state_message_;            ///< The status line a run's end or pause showed.
   int applied_changes_ = 0;
   int restarts_ = 0;
   ScenarioFile* file_ = nullptr;  ///< Where the settings came from or went to.
@@ -259,10 +254,8 @@ class MainWindow : public QMainWindow {
   ChangeLog changes_;             ///< The run's live changes, marked on the plots.
   std::vector<double> grazings_;  ///< The run's near-grazings' times, s, marked on the plots.
   PinnedRuns pinned_;
-  std::optional<double> cursor_;    ///< The time looked back at (nothing: live).
-  std::optional<double> pause_at_;  ///< Simulation ▸ Pause at…'s time, until reached.
+  std::optional<double> cursor_;  ///< The time looked back at (nothing: live).
   QString shown_parts_ = "both";
-  long running_requests_ = 0;  ///< set_running() calls posted to the worker.
   bool remembered_layout_ = true;
 
   ArmView* arm_ = nullptr;
@@ -280,6 +273,7 @@ class MainWindow : public QMainWindow {
   RunToolbar* toolbar_ = nullptr;
   WindowMenus* menus_ = nullptr;
   std::unique_ptr<RunReadouts> readouts_;
+  std::unique_ptr<RunState> run_;  ///< Run and Pause, and where the worker stopped.
   std::unique_ptr<FileCommands> files_;
   std::unique_ptr<RunExport> export_;
   std::unique_ptr<ReplayView> replay_;  ///< The CSV log being replayed, if any.

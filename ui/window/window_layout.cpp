@@ -3,6 +3,7 @@
 #include <QMainWindow>
 #include <QSettings>
 #include <QSplitter>
+#include <algorithm>
 
 namespace smarm::ui {
 namespace {
@@ -35,6 +36,19 @@ void restore_window_layout(QMainWindow& window, std::initializer_list<QSplitter*
       s->restoreState(state);
     }
   }
+}
+
+void fit_window(QWidget& window, const QRect& available) {
+  // 1440×880 where there is room; else the screen's available area, on it, with room for the
+  // window manager's frame and title bar (not known before the window is shown).
+  const QSize frame(16, 40);
+  const QSize size(std::min(1440, available.width() - frame.width()),
+                   std::min(880, available.height() - frame.height()));
+  window.setMinimumSize(std::min(window.minimumSizeHint().width(), size.width()),
+                        std::min(window.minimumSizeHint().height(), size.height()));
+  window.resize(size);
+  window.move(available.topLeft() + QPoint((available.width() - size.width()) / 2,
+                                           (available.height() - size.height()) / 2));
 }
 
 }  // namespace smarm::ui
