@@ -17,6 +17,22 @@ option(SMARM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(SMARM_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
 set(SMARM_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined or thread")
 option(SMARM_FUZZ "Build the libFuzzer targets (needs clang; implies address,undefined)" OFF)
+# The Python module (python/, docs/python.md): on where Debian's pybind11 is installed. Always
+# built for this interpreter, Debian's, not the first python3 on the PATH (a pyenv's, whose
+# NumPy and pybind11 are not Debian's).
+set(SMARM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+# Python first, pinned: pybind11's CMake package then binds to it, not to a PATH search.
+set(Python_EXECUTABLE ${SMARM_PYTHON_EXECUTABLE})
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
+if(Python_FOUND)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND)
+  set(smarm_python_default ON)
+else()
+  set(smarm_python_default OFF)
+endif()
+option(SMARM_PYTHON "Build the Python module smarm (pybind11, NumPy)" ${smarm_python_default})
 
 # Every target of ours gets the same warnings through this interface library.
 add_library(smarm_warnings INTERFACE)
@@ -75,6 +91,9 @@ if(SMARM_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(SMARM_PYTHON)
+  add_subdirectory(python)
+endif()
 add_subdirectory(packaging)
 
 if(SMARM_BUILD_TESTS)

@@ -77,6 +77,8 @@ foreach(row IN LISTS SMARM_LAYER_TABLE)
           set(kind md4c)
         elseif(header MATCHES "^ceres/")
           set(kind ceres)
+        elseif(header MATCHES "^(pybind11/|Python\\.h$)")
+          set(kind python)
         endif()
         if(kind)
           list(FIND externals "${kind}" at)
@@ -93,7 +95,7 @@ endforeach()
 
 # Every source file of core/, ui/ and app/ is in a layer.
 file(GLOB_RECURSE all RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/core/*.?pp ${SOURCE_DIR}/ui/*.?pp
-     ${SOURCE_DIR}/app/*.?pp)
+     ${SOURCE_DIR}/app/*.?pp ${SOURCE_DIR}/python/*.?pp)
 foreach(file IN LISTS all)
   get_filename_component(dir "${file}" DIRECTORY)
   list(FIND folders "${dir}" at)

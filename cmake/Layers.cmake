@@ -6,7 +6,8 @@
 #
 # A row: "FOLDER : LAYERS IT MAY INCLUDE : EXTERNAL HEADERS IT MAY INCLUDE".
 # External: qt (Qt and Qwt), osg (OpenSceneGraph and OpenGL), av (FFmpeg), sundials, eigen,
-# md4c (the Markdown parser), ceres (Ceres Solver, the fit's optimiser).
+# md4c (the Markdown parser), ceres (Ceres Solver, the fit's optimiser), python (pybind11 and
+# Python's C API: the Python module only, so that the core never needs Python).
 set(SMARM_LAYER_TABLE
   # The core: no Qt, no OpenSceneGraph (the command line and CI use it alone).
   "core/base     : : "
@@ -29,7 +30,9 @@ set(SMARM_LAYER_TABLE
   "ui/window     : core/* ui/plots ui/scene ui/widgets ui/media ui/session ui/panels : qt osg"
   # The programs: smarm has no Qt (ldd checks it); the workbench's main() uses the window.
   "app/smarm     : core/* : "
-  "app/workbench : core/* ui/* : qt")
+  "app/workbench : core/* ui/* : qt"
+  # The Python module `smarm` (docs/python.md): the core's libraries, bound with pybind11.
+  "python        : core/* : python")
 
 # smarm_layer(FOLDER SOURCES file.cpp… [PUBLIC_LINK target…] [PRIVATE_LINK target…])
 # builds the layer FOLDER (a row of the table) as the static library smarm_<name>
