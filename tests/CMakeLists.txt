@@ -303,3 +303,27 @@ if(SMARM_FUZZ)
     target_link_options(${target}_fuzz PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
+
+# The Python module (python/, docs/python.md): pytest under Debian's Python, the module from
+# the build tree, the smarm binary beside it to compare with; and the worked examples of
+# examples/, each run to its figures.
+if(SMARM_PYTHON)
+  set(python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "SMARM_BIN=$<TARGET_FILE:smarm>"
+                 "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  foreach(part scenario run simulator sweep concurrency memory interrupt fit)
+    add_test(NAME python.${part}
+             COMMAND ${SMARM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${part}.py)
+    set_tests_properties(python.${part} PROPERTIES LABELS python TIMEOUT 300
+                         ENVIRONMENT "${python_env}")
+  endforeach()
+  # Two runs on two cores at once: alone, so that other tests do not take its cores.
+  set_tests_properties(python.concurrency PROPERTIES RUN_SERIAL TRUE)
+  foreach(example gain_sweep_heat_map monte_carlo_histogram live_gain_change)
+    add_test(NAME python.example.${example}
+             COMMAND ${SMARM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/${example}.py
+                     ${CMAKE_CURRENT_BINARY_DIR}/python-examples)
+    set_tests_properties(python.example.${example} PROPERTIES LABELS python TIMEOUT 300
+                         ENVIRONMENT "${python_env}")
+  endforeach()
+endif()
