@@ -5,6 +5,7 @@
 #   share/smarm/presets/*.json                   the presets (also built in)
 #   share/applications, share/metainfo, share/icons/hicolor/…, share/man/man1
 #   share/doc/smarm/                              README, docs, copyright, changelog
+#   lib/python3/dist-packages/smarm.cpython-3X-<multiarch>.so, smarm.pyi   the Python module
 include(GNUInstallDirs)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/presets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/smarm/presets
@@ -35,6 +36,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model.m
               ${PROJECT_SOURCE_DIR}/docs/paper.md ${PROJECT_SOURCE_DIR}/docs/architecture.md
               ${PROJECT_SOURCE_DIR}/docs/lessons.md ${PROJECT_SOURCE_DIR}/docs/recording.md
               ${PROJECT_SOURCE_DIR}/docs/performance.md ${PROJECT_SOURCE_DIR}/docs/identification.md
+              ${PROJECT_SOURCE_DIR}/docs/python.md
         DESTINATION ${doc})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${doc})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/debian/copyright ${generated}/changelog.gz
@@ -87,6 +89,14 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://smarm-workbench.github.io/")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/): built for Debian's Python of this release, whose ABI its file
+# name carries (smarm.cpython-311-…so), and NumPy, which it imports at run time. dpkg-shlibdeps
+# adds the C++ runtime; a module links no libpython, so it cannot find these.
+if(SMARM_PYTHON)
+  math(EXPR next_minor "${Python_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}~), python3 (<< ${Python_VERSION_MAJOR}.${next_minor}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

@@ -59,10 +59,25 @@ check_programs() {
   [ "$(stat -c %s "$work/window.png")" -gt 30000 ] || fail "the screenshot looks empty"
 }
 
+# The Python module, imported by Debian's Python from where the package put it (`$1`: its
+# dist-packages folder, given as PYTHONPATH; empty: where /usr/bin/python3 looks by itself).
+check_python() {
+  dpkg-deb -f "$deb" Depends | grep -q python3-numpy || fail "the package does not depend on python3-numpy"
+  PYTHONPATH="$1" /usr/bin/python3 -c '
+import os, sys, smarm
+where = os.path.dirname(smarm.__file__)
+assert where.endswith("dist-packages"), where
+r = smarm.run(smarm.Scenario.preset("step"), duration=2)
+assert len(r.samples["theta_deg"]) == 201 and r.metrics["rms_error_deg"] > 0
+print("deb_test: import smarm from", where)
+' || fail "/usr/bin/python3 -c 'import smarm' failed"
+}
+
 case "$mode" in
   unpack)
     dpkg-deb -x "$deb" "$work/root"
     check_programs "$work/root/usr/bin"
+    check_python "$work/root/usr/lib/python3/dist-packages"
     for f in usr/share/applications/org.smarm.Workbench.desktop \
              usr/share/metainfo/org.smarm.Workbench.metainfo.xml \
              usr/share/icons/hicolor/scalable/apps/org.smarm.Workbench.svg \
@@ -70,7 +85,8 @@ case "$mode" in
              usr/share/man/man1/smarm.1.gz usr/share/man/man1/smarm-workbench.1.gz \
              usr/share/doc/smarm/copyright usr/share/doc/smarm/model.md \
              usr/share/doc/smarm/identification.md usr/share/smarm/presets/identify-cooling.json \
-             usr/share/smarm/presets/paper-tracking.json; do
+             usr/share/smarm/presets/paper-tracking.json usr/share/doc/smarm/python.md \
+             usr/lib/python3/dist-packages/smarm.pyi; do
       [ -f "$work/root/$f" ] || fail "the package lacks $f"
     done
     desktop-file-validate "$work/root/usr/share/applications/org.smarm.Workbench.desktop"
@@ -83,10 +99,12 @@ case "$mode" in
     export DEBIAN_FRONTEND=noninteractive
     apt-get install -y -qq "$deb" > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; fail "apt-get install"; }
     check_programs /usr/bin
+    (cd / && check_python "")
     man -w smarm > /dev/null 2>&1 || echo "deb_test: (man is not installed here; the pages are in the package)"
     apt-get purge -y -qq smarm > "$work/apt.log" 2>&1 || { cat "$work/apt.log"; fail "apt-get purge"; }
     for p in /usr/bin/smarm /usr/bin/smarm-workbench /usr/share/smarm /usr/share/doc/smarm \
-             /usr/share/applications/org.smarm.Workbench.desktop /usr/lib/*/smarm; do
+             /usr/share/applications/org.smarm.Workbench.desktop /usr/lib/*/smarm \
+             /usr/lib/python3/dist-packages/smarm.*; do
       [ ! -e "$p" ] || fail "$p is left after apt-get purge"
     done
     if dpkg -s smarm > /dev/null 2>&1; then fail "dpkg still knows smarm after the purge"; fi
