@@ -1,8 +1,9 @@
 """The GIL is released while the core runs: two Python threads run two simulations at once.
 
 On a shared machine a wall-time ratio is a measurement, not a property, so it is printed (as a
-benchmark prints it); what is asserted is that the two runs overlap in time, which they
-cannot while one of them holds the GIL.
+benchmark prints it). What is asserted is what only a released GIL allows: while two threads
+each run a simulation, the main thread keeps running Python code, never held up for long
+(with the GIL held, it would stand still for a whole run at a time).
 """
 import math
 import threading
@@ -11,34 +12,42 @@ import time
 import smarm
 
 
-def timed_run(scenario, spans, i):
-    start = time.perf_counter()
-    smarm.run(scenario)
-    spans[i] = (start, time.perf_counter())
-
-
 def test_two_threads_run_at_once():
     s = smarm.Scenario.preset("paper-tracking")
-    s["duration_s"] = 40
+    smarm.run(s, duration=10)  # a warm-up
+    # Runs of half a second at least: long beside a thread's start and Python's switch
+    # interval, and beside the main thread's sleeps below.
+    duration, one = 20.0, 0.0
+    while one < 0.5:
+        duration *= 2 if one == 0.0 else max(1.2, 0.6 / one)
+        s["duration_s"] = math.ceil(duration)
+        t0 = time.perf_counter()
+        smarm.run(s)
+        one = time.perf_counter() - t0
+
+    results = [None, None]
+
+    def run(i):
+        results[i] = smarm.run(s).metrics["rms_error_deg"]
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    # The main thread's longest wait between two of its own steps while the runs go on,
+    # their starts included (a thread holding the GIL holds up the next one's start too).
     t0 = time.perf_counter()
-    smarm.run(s)  # also a warm-up
-    # Runs of half a second or so: long beside a thread's start.
-    s["duration_s"] = 40 * max(1, math.ceil(0.5 / (time.perf_counter() - t0)))
-    t0 = time.perf_counter()
-    smarm.run(s)
-    one = time.perf_counter() - t0
-    spans = [None, None]
-    threads = [threading.Thread(target=timed_run, args=(s, spans, i)) for i in range(2)]
-    t0 = time.perf_counter()
+    longest, last, steps = 0.0, t0, 0
     for t in threads:
         t.start()
+    while any(t.is_alive() for t in threads):
+        now = time.perf_counter()
+        longest = max(longest, now - last)
+        last = now
+        steps += 1
+        time.sleep(0.001)  # leave the two cores to the runs
     for t in threads:
         t.join()
     two = time.perf_counter() - t0
-    print(f"one run {one:.3f} s, two threads {two:.3f} s: ratio {two / one:.2f}")
-    (a0, a1), (b0, b1) = spans
-    # Each started before the other ended: while one run held the GIL, the other thread
-    # could not even have started its run until the first had ended.
-    assert a0 < b1 and b0 < a1, f"the runs did not overlap: {spans}"
-    overlap = min(a1, b1) - max(a0, b0)
-    assert overlap > 0.5 * min(a1 - a0, b1 - b0), f"the runs barely overlapped: {spans}"
+    print(f"one run {one:.3f} s, two threads {two:.3f} s: ratio {two / one:.2f}; "
+          f"the main thread's longest wait {longest * 1e3:.1f} ms over {steps} steps")
+    assert results[0] == results[1], "the two runs of one scenario differ"
+    assert longest < 0.5 * one, (
+        f"the main thread stood still {longest:.3f} s while a run of {one:.3f} s went on")
