@@ -27,7 +27,9 @@ find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module NumPy)
 if(Python_FOUND)
   find_package(pybind11 2.10 CONFIG QUIET)
 endif()
-if(Python_FOUND AND pybind11_FOUND)
+# Not under the sanitizers: their runtime must be the first library of the process, and
+# /usr/bin/python3 is not built with it (.ci/run's ASan build leaves the module out).
+if(Python_FOUND AND pybind11_FOUND AND NOT SMARM_SANITIZE AND NOT SMARM_FUZZ)
   set(smarm_python_default ON)
 else()
   set(smarm_python_default OFF)
