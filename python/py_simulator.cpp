@@ -55,12 +55,28 @@ RunResult snapshot(const Scenario& scenario, const std::vector<Sample>& samples)
 
 }  // namespace
 
+class PySimulator::InUse {
+ public:
+  explicit InUse(std::atomic<bool>& busy) : busy_(busy) {
+    if (busy_.exchange(true)) {
+      throw std::runtime_error("this Simulator is running in another thread (one call at a time)");
+    }
+  }
+  ~InUse() { busy_.store(false); }
+  InUse(const InUse&) = delete;
+  InUse& operator=(const InUse&) = delete;
+
+ private:
+  std::atomic<bool>& busy_;
+};
+
 PySimulator::PySimulator(const PyScenario& scenario)
     : sim_(std::make_unique<Simulator>(scenario.scenario())) {
   journal_.start = scenario.scenario();
 }
 
 void PySimulator::advance_to(double t_s) {
+  const InUse in_use(busy_);
   if (!std::isfinite(t_s) || t_s < sim_->time_s()) {
     throw ScenarioError("advance_to(" + num(t_s) + ")", "",
                         "must be a time from now (" + num(sim_->time_s()) + " s) on");
@@ -77,6 +93,7 @@ void PySimulator::advance_to(double t_s) {
 }
 
 void PySimulator::set(const std::string& key, py::handle value) {
+  const InUse in_use(busy_);
   const std::string assignment = key + "=" + override_text(value);
   ScenarioDocument d{scenario_to_json(sim_->scenario()), "the running simulation", {}};
   apply_override(d.doc, assignment);
@@ -100,7 +117,18 @@ void PySimulator::set(const std::string& key, py::handle value) {
   if (failure) std::rethrow_exception(failure);
 }
 
-void PySimulator::save_session(const std::string& path) const {
+double PySimulator::time_s() {
+  const InUse in_use(busy_);
+  return sim_->time_s();
+}
+
+RunResult PySimulator::result() {
+  const InUse in_use(busy_);
+  return snapshot(sim_->scenario(), samples_);
+}
+
+void PySimulator::save_session(const std::string& path) {
+  const InUse in_use(busy_);
   Session s;
   s.journal = journal_;
   s.time_s = sim_->time_s();
@@ -120,17 +148,14 @@ void bind_simulator(py::module_& m) {
            "A live change from the current time, keyed as `--set`: set(\"controller.K\", 5). "
            "Plant, controller, actuator and reference keys; ValueError (nothing changed) "
            "otherwise.")
-      .def_property_readonly("time_s", &PySimulator::time_s, "The simulated time now, s.")
       .def_property_readonly(
-          "samples",
-          [](const PySimulator& s) {
-            return sample_arrays(py::cast(snapshot(s.scenario(), s.samples())));
-          },
+          "time_s", [](PySimulator& s) { return s.time_s(); }, "The simulated time now, s.")
+      .def_property_readonly(
+          "samples", [](PySimulator& s) { return sample_arrays(py::cast(s.result())); },
           "{column: numpy.ndarray} of the samples so far (a copy: the run goes on), named "
           "and in units as the CSV's columns.")
-      .def(
-          "result", [](const PySimulator& s) { return snapshot(s.scenario(), s.samples()); },
-          "The samples so far as a smarm.Result (to_csv(), samples); its metrics are empty.")
+      .def("result", &PySimulator::result,
+           "The samples so far as a smarm.Result (to_csv(), samples); its metrics are empty.")
       .def_property_readonly(
           "scenario",
           [](const PySimulator& s) { return to_python(scenario_to_json(s.scenario())); },

@@ -4,6 +4,7 @@
 // workbench's simulation worker does, so a saved session replays it to the same bits.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "core/sim/sample.hpp"
 #include "core/sim/simulator.hpp"
 #include "python/py_scenario.hpp"
+#include "python/run_result.hpp"
 
 namespace smarm::python {
 
@@ -28,14 +30,20 @@ class PySimulator {
   /// (nothing changed) for a bad value or a key a running simulation cannot change.
   void set(const std::string& key, pybind11::handle value);
 
-  double time_s() const { return sim_->time_s(); }
+  /// The simulated time now, s.
+  double time_s();
   const Scenario& scenario() const { return sim_->scenario(); }
   const RunJournal& journal() const { return journal_; }
-  const std::vector<Sample>& samples() const { return samples_; }
+  /// The samples so far, copied (the simulator's own grow as it runs).
+  RunResult result();
   /// The run so far as a session file (docs/sessions.md) the workbench opens.
-  void save_session(const std::string& path) const;
+  void save_session(const std::string& path);
 
  private:
+  /// Marks the simulator in use by a call that released the GIL, so that another Python
+  /// thread's call on the same Simulator is refused (RuntimeError), not a data race.
+  class InUse;
+  std::atomic<bool> busy_{false};
   std::unique_ptr<Simulator> sim_;
   RunJournal journal_;
   std::vector<Sample> samples_;

@@ -89,7 +89,6 @@ std::vector<std::string> sample_specs(const py::dict& sample) {
 struct SweepResult {
   std::unique_ptr<Sweep> sweep;
   std::vector<SweepRow> rows;
-  bool interrupted = false;
 
   std::string csv() const {
     std::ostringstream out;
@@ -174,7 +173,6 @@ void bind_studies(py::module_& m) {
           },
           "Per metric over the runs: runs with a value, mean and the 5, 50 and 95 % "
           "quantiles (the table `smarm sweep --samples` prints).")
-      .def_readonly("interrupted", &SweepResult::interrupted)
       .def("csv", &SweepResult::csv, "The CSV text `smarm sweep` writes for these rows.")
       .def(
           "to_csv",

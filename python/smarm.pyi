@@ -106,8 +106,6 @@ class SweepResult:
     @property
     def spread(self) -> dict[str, dict[str, float]]:
         """Per metric: runs, mean, p05, p50, p95."""
-    @property
-    def interrupted(self) -> bool: ...
     def csv(self) -> str:
         """The CSV text `smarm sweep` writes."""
     def to_csv(self, path: str) -> None: ...

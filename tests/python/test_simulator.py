@@ -76,3 +76,24 @@ def test_a_refused_live_change_changes_nothing():
     assert sim.journal == []
     sim.advance_to(2.0)
     assert sim.time_s == 2.0
+
+
+def test_one_call_at_a_time_on_a_simulator():
+    import threading
+    import time
+
+    s = smarm.Scenario.preset("paper-tracking")
+    s["duration_s"] = 4000
+    sim = smarm.Simulator(s)
+    worker = threading.Thread(target=sim.advance_to, args=(4000.0,))
+    worker.start()
+    refused = None
+    while worker.is_alive() and refused is None:
+        try:
+            sim.time_s
+        except RuntimeError as e:
+            refused = str(e)
+        time.sleep(0.001)
+    worker.join()
+    assert refused == "this Simulator is running in another thread (one call at a time)"
+    assert sim.time_s == 4000.0
