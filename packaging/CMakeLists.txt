@@ -73,7 +73,11 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "The SMArm Workbench developers")
 set(CPACK_PACKAGE_CONTACT "SMArm Workbench developers <smarm-workbench@users.noreply.github.com>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulate, teach and tune the control of an SMA-actuated arm")
-# The extended description; CPack indents it and puts the summary above.
+# The extended description; CPack indents it and puts the summary above. Its lines stay
+# under Debian's 80 columns (lintian: extended-description-line-too-long): the CVODE build
+# line is broken after its kind and before its compiler.
+string(REPLACE ": " ":\n" smarm_cvode_lines "${SMARM_CVODE_BUILD}")
+string(REPLACE ", built with " ",\nbuilt with " smarm_cvode_lines "${smarm_cvode_lines}")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "SMArm Workbench simulates a one-joint robot arm pulled by a shape-memory-alloy
 wire, heated by a voltage and cooled only by air, with the strong temperature
@@ -84,7 +88,7 @@ smarm-workbench shows it live: a 3D view of the arm, plots of angle, voltage,
 temperature and martensite fraction, and controls applied while it runs.
 smarm runs it headless for scripts, sweeps, CSV logs and the paper's figures.
 
-The solver is SUNDIALS' CVODE, ${SMARM_CVODE_BUILD}.")
+The solver is SUNDIALS' CVODE, ${smarm_cvode_lines}.")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://smarm-workbench.github.io/")

@@ -92,8 +92,12 @@ case "$mode" in
     desktop-file-validate "$work/root/usr/share/applications/org.smarm.Workbench.desktop"
     appstreamcli validate --no-net "$work/root/usr/share/metainfo/org.smarm.Workbench.metainfo.xml"
     lintian --tag-display-limit 0 "$deb" > "$work/lintian.txt" 2>&1 || true
-    if grep -q '^E:' "$work/lintian.txt"; then cat "$work/lintian.txt"; fail "lintian reports errors"; fi
-    echo "deb_test: lintian: $(grep -c '^W:' "$work/lintian.txt" || true) warnings, no errors"
+    # packaging/README.md promises no errors and no warnings.
+    if grep -qE '^(E|W):' "$work/lintian.txt"; then
+      cat "$work/lintian.txt"
+      fail "lintian reports errors or warnings"
+    fi
+    echo "deb_test: lintian: no errors, no warnings"
     ;;
   apt)
     export DEBIAN_FRONTEND=noninteractive
