@@ -92,6 +92,8 @@ class FitDialogTest : public QObject {
     const QString shown = r->item(0, 1)->text();  // "23.99999998811 ± 0.00000000058 W/(m² K)"
     QVERIFY2(shown.contains(" ± "), qPrintable(shown));
     QVERIFY2(std::abs(shown.section(" ± ", 0, 0).toDouble() - 24.0) < 1e-3, qPrintable(shown));
+    // The range it was fitted in, with its unit, as the value has it.
+    QCOMPARE(r->item(0, 2)->text(), QString("10 … 40 W/(m² K)"));
     QVERIFY(d->summary_text().contains("theta_deg: residual RMS"));
 
     // The log replayed with the fitted model over it: the log as the file has it (from 0),

@@ -230,7 +230,9 @@ void FitDialog::show_result(const FitResult& r, const std::shared_ptr<const Fitt
     results_->setItem(row, 0, text_item(QString::fromStdString(e.key)));
     results_->setItem(row, 1,
                       text_item(QString::fromStdString(value_with_interval(e) + " " + e.unit)));
-    results_->setItem(row, 2, text_item(QString("%1 … %2").arg(e.lo).arg(e.hi)));
+    results_->setItem(
+        row, 2,
+        text_item(QString("%1 … %2 %3").arg(e.lo).arg(e.hi).arg(QString::fromStdString(e.unit))));
     QString note = e.interval_method == "profile" ? "profile" : "";
     if (e.at_bound) note += (note.isEmpty() ? "" : ", ") + QString("at its bound");
     results_->setItem(row, 3, text_item(note));
