@@ -65,6 +65,15 @@ if(CMAKE_LIBRARY_ARCHITECTURE AND NOT CMAKE_INSTALL_LIBDIR MATCHES "${CMAKE_LIBR
 endif()
 
 include(Cvode)  # SUNDIALS::cvode …, built here optimised or Debian's (cmake/Cvode.cmake)
+# The FMU's binary (app/fmu, docs/fmu.md) links CVODE statically to need nothing beyond glibc:
+# only with the bundled CVODE (Debian's libsundials is shared), and not under the sanitizers,
+# whose runtime would have to be the importer's first library (as for the Python module).
+if(smarm_cvode_mode STREQUAL "bundled" AND NOT SMARM_SANITIZE AND NOT SMARM_FUZZ)
+  set(smarm_fmu_default ON)
+else()
+  set(smarm_fmu_default OFF)
+endif()
+option(SMARM_FMU "Build the FMU binary for `smarm fmu` (needs the bundled CVODE)" ${smarm_fmu_default})
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)

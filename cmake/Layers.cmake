@@ -20,6 +20,8 @@ set(SMARM_LAYER_TABLE
   "core/study    : core/base core/model core/control core/solve core/scenario core/sim core/io : "
   "core/lesson   : core/base core/model core/control core/scenario core/sim : md4c"
   "core/fit      : core/base core/model core/control core/scenario core/sim core/io : eigen ceres"
+  # The arm as an FMU (docs/fmu.md): the simulator only, so its binary needs no Ceres or md4c.
+  "core/fmu      : core/base core/model core/control core/solve core/scenario core/sim : "
   # The workbench: each part over the core; the window over every part.
   "ui/plots      : core/* : qt"
   "ui/scene      : core/* : qt osg"
@@ -31,6 +33,8 @@ set(SMARM_LAYER_TABLE
   # The programs: smarm has no Qt (ldd checks it); the workbench's main() uses the window.
   "app/smarm     : core/* : "
   "app/workbench : core/* ui/* : qt"
+  # The FMU's binary: FMI 2.0's C functions over core/fmu alone (nothing beyond glibc).
+  "app/fmu       : core/base core/model core/control core/solve core/scenario core/sim core/fmu : "
   # The Python module `smarm` (docs/python.md): the core's libraries, bound with pybind11.
   "python        : core/* : python")
 
