@@ -77,6 +77,8 @@ option(SMARM_FMU "Build the FMU binary for `smarm fmu` (needs the bundled CVODE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
+# `smarm fmu` deflates the FMU's files (app/smarm/zip_archive.cpp).
+find_package(ZLIB REQUIRED)
 # The fit's optimiser (docs/identification.md says why this one).
 find_package(Ceres 2.1 REQUIRED)
 

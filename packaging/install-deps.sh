@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential dpkg-dev cmake ninja-build pkg-config clang-format
-  libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev zlib1g-dev
   libgtest-dev libbenchmark-dev libmd4c-html0-dev libceres-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg

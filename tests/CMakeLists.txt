@@ -120,6 +120,11 @@ endif()
 # 5 s alone, 7 s beside the other tests.
 smarm_gtest_suite(smarm_cli_tests LABEL cli SLOW CliTest.ALongRunStreamsToItsCsvInConstantMemory)
 
+# The FMU of `smarm fmu` (docs/fmu.md), loaded as an FMI tool loads it.
+if(SMARM_FMU)
+  add_subdirectory(fmu)
+endif()
+
 # smarm's commands as functions (app/smarm), and the values of their options.
 add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
 target_link_libraries(smarm_command_tests PRIVATE smarm_commands smarm_warnings GTest::gtest_main)

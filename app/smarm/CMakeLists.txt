@@ -8,6 +8,7 @@ add_library(smarm_commands STATIC
   figure_options.cpp
   fit_command.cpp
   figure_outputs.cpp
+  fmu_command.cpp
   merge_command.cpp
   option_values.cpp
   output_file.cpp
@@ -19,8 +20,13 @@ add_library(smarm_commands STATIC
   scenario_options.cpp
   signals.cpp
   sweep_command.cpp
-  verify_options.cpp)
-target_link_libraries(smarm_commands PUBLIC smarm_core CLI11::CLI11 PRIVATE smarm_warnings)
+  verify_options.cpp
+  zip_archive.cpp)
+target_link_libraries(smarm_commands PUBLIC smarm_core CLI11::CLI11 PRIVATE smarm_warnings ZLIB::ZLIB)
+# `smarm fmu` finds the FMU's binary where the package installs it, relative to the program.
+file(RELATIVE_PATH smarm_fmu_reldir /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${SMARM_PLUGIN_INSTALL_DIR})
+set_property(SOURCE fmu_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SMARM_PLUGIN_RELDIR="${smarm_fmu_reldir}")
 add_dependencies(smarm_commands smarm_layer_check smarm_version_header)
 # main() and the dispatch, nothing else.
 add_executable(smarm smarm_main.cpp)
@@ -31,4 +37,7 @@ set_target_properties(smarm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY
 install(TARGETS smarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(SMARM_BUILD_GUI)
   add_dependencies(smarm smarm_figures)
+endif()
+if(SMARM_FMU)
+  add_dependencies(smarm smarm_fmu_binary)
 endif()

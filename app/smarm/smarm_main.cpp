@@ -11,6 +11,7 @@
 #include "app/smarm/compare_command.hpp"
 #include "app/smarm/exit_status.hpp"
 #include "app/smarm/fit_command.hpp"
+#include "app/smarm/fmu_command.hpp"
 #include "app/smarm/merge_command.hpp"
 #include "app/smarm/paper_command.hpp"
 #include "app/smarm/presets_command.hpp"
@@ -44,6 +45,7 @@ constexpr const char* kFooter = R"(Examples:
   smarm compare --preset paper-tracking --controller adaptive --controller pid:Kp=40,Ki=16 \
                 --controller sliding_mode --metrics-from 120 --csv compare.csv
   smarm fit rig.csv --preset identify-cooling --param plant.h0_W_per_m2K --out fitted.json
+  smarm fmu arm.fmu --preset paper-tracking     (an FMI 2.0 FMU for Simulink, OpenModelica)
   smarm presets
 
 Exit status: 0 success, 2 bad input or an output that cannot be written (the message names
@@ -77,6 +79,8 @@ int main(int argc, char** argv) {
   CLI::App* merge_cmd = add_merge_command(app, merge);
   FitOptions fit;
   CLI::App* fit_cmd = add_fit_command(app, fit);
+  FmuOptions fmu;
+  CLI::App* fmu_cmd = add_fmu_command(app, fmu);
 
   // Without a command CLI11 says only that a subcommand is required: the messages name them.
   std::string commands;
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) status = sweep_command(sweep);
     if (*merge_cmd) status = merge_command(merge);
     if (*fit_cmd) status = fit_command(fit);
+    if (*fmu_cmd) status = fmu_command(fmu);
     // Rows or a summary lost on a full disk or a closed pipe are a failure, not a success.
     smarm::check_standard_output();
   } catch (const smarm::SolverError& e) {
