@@ -3,6 +3,9 @@ target_link_libraries(smarm_bench PRIVATE smarm_core smarm_warnings benchmark::b
 # The fit of issue 26: six parameters, a 480 s log at 100 Hz (docs/identification.md).
 add_executable(smarm_fit_bench fit_bench.cpp)
 target_link_libraries(smarm_fit_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
+# The FMU's state functions and doStep (docs/fmu.md, "State").
+add_executable(smarm_fmu_bench fmu_bench.cpp)
+target_link_libraries(smarm_fmu_bench PRIVATE smarm_core smarm_warnings benchmark::benchmark)
 
 if(SMARM_BUILD_GUI)
   # Opening the worst lessons the reader accepts: read, checked, shown (no display needed).

@@ -2,6 +2,7 @@
 # Layout, under the prefix (/usr for the package):
 #   bin/smarm, bin/smarm-workbench
 #   lib/<multiarch>/smarm/libsmarm_figures.so    the figure plug-in smarm loads (private)
+#   lib/<multiarch>/smarm/smarm_arm.so           the FMU's binary `smarm fmu` zips (private)
 #   share/smarm/presets/*.json                   the presets (also built in)
 #   share/applications, share/metainfo, share/icons/hicolor/…, share/man/man1
 #   share/doc/smarm/                              README, docs, copyright, changelog
@@ -36,7 +37,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/model.m
               ${PROJECT_SOURCE_DIR}/docs/paper.md ${PROJECT_SOURCE_DIR}/docs/architecture.md
               ${PROJECT_SOURCE_DIR}/docs/lessons.md ${PROJECT_SOURCE_DIR}/docs/recording.md
               ${PROJECT_SOURCE_DIR}/docs/performance.md ${PROJECT_SOURCE_DIR}/docs/identification.md
-              ${PROJECT_SOURCE_DIR}/docs/python.md
+              ${PROJECT_SOURCE_DIR}/docs/python.md ${PROJECT_SOURCE_DIR}/docs/fmu.md
         DESTINATION ${doc})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${doc})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/debian/copyright ${generated}/changelog.gz

@@ -185,7 +185,13 @@ FmuStatus FmuModel::set(FmuType type, std::span<const unsigned> vr,
       return report(FmuStatus::error, what + v->name + " = " + num(x) + ": outside [" +
                                           num(v->min) + ", " + num(v->max) + "]");
     }
-    if (v->source == FmuSource::input_reference) reference_set = true;
+    if (v->source == FmuSource::input_reference) {
+      // An importer gives every input its start value before the run, connected or not: that
+      // leaves the scenario's own reference (docs/fmu.md). Any other value, or any value
+      // once the run has started, is the input taking over.
+      if (!running && !reference_set && x == v->start) continue;
+      reference_set = true;
+    }
     set_parameter_value(*v, s, x);
     changes.push_back({v->vr, x});
   }

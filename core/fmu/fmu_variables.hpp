@@ -29,10 +29,12 @@ enum class FmuSource {
   plant,             ///< plant_parameter_table()[index], in the table's unit.
   plant_latent_heat,
   plant_branch_rule,
-  actuator,         ///< index 0 V_min, 1 V_max, 2 T_t.
-  gain,             ///< The controller's parameter `key`.
-  input_voltage,    ///< Plant-only: the wire voltage, held over each step.
-  input_reference,  ///< With the controller: the reference angle, held over each step.
+  actuator,       ///< index 0 V_min, 1 V_max, 2 T_t.
+  gain,           ///< The controller's parameter `key`.
+  input_voltage,  ///< Plant-only: the wire voltage, held over each step.
+  /// With the controller: the reference angle, held over each step, from the first time it is
+  /// set (other than to its start value before the run); until then the scenario's.
+  input_reference,
 };
 
 struct FmuVariable {

@@ -110,8 +110,19 @@ void expect_row(Instance& fmu, const Csv& run, std::size_t k) {
 }
 
 TEST_F(FmuTest, FixedStepsWithTheControllerInsideAreTheRunBitForBit) {
-  Instance fmu(*controller_);
-  fmu.initialize();
+  const FmuHost& h = *controller_;
+  Instance fmu(h);
+  // The sequence of an importer that gives every input its start value: the reference input
+  // at its start leaves the scenario's own reference.
+  ASSERT_EQ(h.fn<decltype(fmi2SetupExperiment)>("fmi2SetupExperiment")(fmu.c(), fmi2False, 0, 0,
+                                                                       fmi2True, 20.0),
+            fmi2OK);
+  ASSERT_EQ(fmu.set_real("reference_deg", 0.0), fmi2OK) << fmu.log().last();
+  ASSERT_EQ(h.fn<decltype(fmi2EnterInitializationMode)>("fmi2EnterInitializationMode")(fmu.c()),
+            fmi2OK);
+  ASSERT_EQ(fmu.set_real("reference_deg", 0.0), fmi2OK) << fmu.log().last();
+  ASSERT_EQ(h.fn<decltype(fmi2ExitInitializationMode)>("fmi2ExitInitializationMode")(fmu.c()),
+            fmi2OK);
   expect_row(fmu, *run_, 0);
   // The in-process run of the same scenario: the doubles themselves, not only ten digits.
   Scenario s = load_preset("step");
@@ -127,6 +138,23 @@ TEST_F(FmuTest, FixedStepsWithTheControllerInsideAreTheRunBitForBit) {
     ASSERT_EQ(fmu.real("temperature_C"), samples[k].temperature_C);
     ASSERT_EQ(fmu.real("controller.beta_hat"), samples[k].controller_state[0]);
   }
+}
+
+TEST_F(FmuTest, TheReferenceInputDrivesTheController) {
+  Instance fmu(*controller_);
+  fmu.initialize();
+  // 15° held from t = 0 on instead of the scenario's step to 30° at 1 s: the run of the
+  // scenario with a constant reference of 15°.
+  const Csv run =
+      run_csv(*dir_, std::string(kScenario) +
+                         " --set reference.type=constant --set reference.offset_deg=15");
+  double t = 0;
+  for (std::size_t k = 1; k < run.rows.size(); ++k, t += 0.01) {
+    ASSERT_EQ(fmu.set_real("reference_deg", 15.0), fmi2OK) << fmu.log().last();
+    ASSERT_EQ(fmu.step(t, 0.01), fmi2OK) << fmu.log().last();
+    expect_row(fmu, run, k);
+  }
+  EXPECT_NEAR(fmu.real("theta_ref_deg"), 15.0, 1e-12);
 }
 
 TEST_F(FmuTest, VariableStepsGiveTheSameRunAtTheOutputGrid) {

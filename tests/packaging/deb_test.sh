@@ -47,6 +47,13 @@ check_programs() {
   "$bin/smarm" fit "$work/cooling.csv" --param plant.h0_W_per_m2K --fit-to temperature_C \
     --json > "$work/fit.json" || fail "smarm fit"
   grep -q '"plant.h0_W_per_m2K"' "$work/fit.json" || fail "smarm fit printed no result"
+  # smarm fmu finds the FMU's binary where the package installed it (built with SMARM_FMU).
+  if [ -f "$build/app/smarm_arm.so" ]; then
+    "$bin/smarm" fmu "$work/arm.fmu" --preset step > /dev/null ||
+      fail "smarm fmu: the FMU binary was not found beside the installed smarm"
+    python3 -m zipfile -l "$work/arm.fmu" | grep -q 'binaries/linux64/smarm_arm.so' ||
+      fail "the FMU holds no binary"
+  fi
   "$bin/smarm" run --preset step --json > "$work/run.json" || fail "smarm run --preset step"
   grep -q '"rms_error_deg"' "$work/run.json" || fail "smarm run printed no summary"
   "$bin/smarm" run --preset step --duration 5 --png "$work/figure.png" > /dev/null ||
