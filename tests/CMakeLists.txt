@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Labels: each test has the label of its part (core, cli, session, plots, ui, layers,
-# cluster, packaging, python), and a test that takes more than about 5 s on a 2-core machine also
+# cluster, packaging, python, fmu), and a test that takes more than about 5 s on a 2-core machine also
 # has the label slow, so that `ctest -LE slow` gives the quick run (under a minute) and
 # plain ctest everything. The label is given where the test is declared: in LABELS for
 # add_test, in SLOW of smarm_window_suite for a window test function, and in SLOW of
