@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
+#include <stdexcept>
 
 #include "core/base/text.hpp"
 #include "core/solve/cvode_integrator.hpp"
@@ -25,6 +27,22 @@ bool same_time(double a, double b) {
 std::string_view type_name(FmuType t) {
   return t == FmuType::real ? "Real" : t == FmuType::integer ? "Integer" : "Boolean";
 }
+
+// What is wrong with `x` as a value of `v` on its own (the scenario's rules between values are
+// validate()'s), or nothing.
+std::optional<std::string> value_error(const FmuVariable& v, double x) {
+  if (!std::isfinite(x)) return v.name + " = " + num(x) + ": not a finite number";
+  if (v.type != FmuType::real && x != std::floor(x))
+    return v.name + " = " + num(x) + ": not a whole number";
+  if (v.has_range && (x < v.min || x > v.max)) {
+    return v.name + " = " + num(x) + ": outside [" + num(v.min) + ", " + num(v.max) + "]";
+  }
+  return std::nullopt;
+}
+
+// The longest simulated time a deserialized state may have, s: far beyond any scenario's
+// duration (1e6 s), and a bound on the time restoring it takes.
+constexpr double kMaxStateTime_s = 1e7;
 
 }  // namespace
 
@@ -178,13 +196,7 @@ FmuStatus FmuModel::set(FmuType type, std::span<const unsigned> vr,
       return report(FmuStatus::error, what + v->name + " is an output: it cannot be set");
     }
     const double x = values[i];
-    if (!std::isfinite(x)) {
-      return report(FmuStatus::error, what + v->name + " = " + num(x) + ": not a finite number");
-    }
-    if (v->has_range && (x < v->min || x > v->max)) {
-      return report(FmuStatus::error, what + v->name + " = " + num(x) + ": outside [" +
-                                          num(v->min) + ", " + num(v->max) + "]");
-    }
+    if (const auto wrong = value_error(*v, x)) return report(FmuStatus::error, what + *wrong);
     if (v->source == FmuSource::input_reference) {
       // An importer gives every input its start value before the run, connected or not: that
       // leaves the scenario's own reference (docs/fmu.md). Any other value, or any value
@@ -328,9 +340,30 @@ FmuStatus FmuModel::deserialize(std::string_view bytes, FmuSnapshot& out) {
   if (check_state_call("fmi2DeSerializeFMUstate") != FmuStatus::ok) return FmuStatus::error;
   try {
     FmuSnapshot s = deserialize_snapshot(bytes, base_dir_);
-    for (const auto& e : s.journal)
-      for (const FmuChange& c : e.changes)
-        if (!variable(c.vr)) throw std::runtime_error("a change of an unknown value reference");
+    // Bytes from elsewhere are checked as the values a master sets are: the replay must meet
+    // only what a live run could have made.
+    validate(s.start, "FMU state");
+    auto check = [&](const std::vector<FmuChange>& changes) {
+      for (const FmuChange& c : changes) {
+        const FmuVariable* v = variable(c.vr);
+        if (!v || v->causality == FmuCausality::output) {
+          throw std::runtime_error("a change of value reference " + std::to_string(c.vr) +
+                                   ", which is no parameter or input of this FMU");
+        }
+        if (const auto wrong = value_error(*v, c.value)) throw std::runtime_error(*wrong);
+      }
+    };
+    double last = 0.0;
+    for (const auto& e : s.journal) {
+      if (e.t_s < last || e.t_s > s.t_s)
+        throw std::runtime_error("the changes are out of time order");
+      last = e.t_s;
+      check(e.changes);
+    }
+    check(s.pending);
+    if (s.t_s < 0.0 || s.t_s > kMaxStateTime_s) {
+      throw std::runtime_error("the time " + num(s.t_s) + " s is not one a run reaches");
+    }
     out = std::move(s);
   } catch (const std::exception& e) {
     return report(FmuStatus::error, std::string("fmi2DeSerializeFMUstate: ") + e.what());

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/fmu/fmu_resources.hpp"
 #include "core/scenario/presets.hpp"
 #include "core/sim/simulator.hpp"
 #include "tests/fmu/fmu_host.hpp"
@@ -274,11 +275,22 @@ TEST_F(FmuTest, ASavedStateRestoredAndContinuedIsTheUninterruptedRun) {
   EXPECT_EQ(free_state(fmu.c(), &state), fmi2OK);
   EXPECT_EQ(state, nullptr);
   EXPECT_EQ(free_state(other.c(), &copy), fmi2OK);
-  // Bytes that are no state are refused with a message.
+  // Bytes that are no state are refused with a message; so is a state whose journal holds
+  // what no run could have made (a branch rule beyond the two there are, a change of an
+  // output), which the replay would otherwise meet.
   fmi2FMUstate junk = nullptr;
   EXPECT_EQ(deserialize(other.c(), "{}", 2, &junk), fmi2Error);
   EXPECT_EQ(junk, nullptr);
   EXPECT_NE(other.log().last().find("fmi2DeSerializeFMUstate"), std::string::npos);
+  const std::string text(bytes.begin(), bytes.end());
+  const auto change = text.find("[2000,4.0]");
+  ASSERT_NE(change, std::string::npos) << text.substr(0, 200);
+  for (const char* forged : {"[1101,7.0]", "[1,4.0]", "[2000,-1]"}) {
+    const std::string bad = text.substr(0, change) + forged + text.substr(change + 10);
+    EXPECT_EQ(deserialize(other.c(), bad.data(), bad.size(), &junk), fmi2Error) << forged;
+    EXPECT_EQ(junk, nullptr);
+    EXPECT_NE(other.log().last().find("fmi2DeSerializeFMUstate"), std::string::npos);
+  }
 }
 
 TEST_F(FmuTest, TwoInstancesInOneProcessAreIndependent) {
@@ -396,6 +408,17 @@ TEST_F(FmuTest, InstantiationRefusesAWrongGuidTypeOrResourceLocation) {
       instantiate("a", fmi2CoSimulation, h.guid().c_str(), encoded.c_str(), &cb, 0, 0);
   EXPECT_NE(c, nullptr) << log.last();
   h.fn<decltype(fmi2FreeInstance)>("fmi2FreeInstance")(c);
+}
+
+TEST(FmuResourceUri, FileUrisArePercentDecodedAndOthersRefused) {
+  EXPECT_EQ(path_of_file_uri("file:///tmp/a%20b/resources"), fs::path("/tmp/a b/resources"));
+  EXPECT_EQ(path_of_file_uri("file:///tmp/%C3%A9t%c3%a9/"), fs::path("/tmp/\xC3\xA9t\xC3\xA9/"));
+  EXPECT_EQ(path_of_file_uri("file:/tmp/x"), fs::path("/tmp/x"));
+  EXPECT_EQ(path_of_file_uri("file://localhost/tmp/x"), fs::path("/tmp/x"));
+  for (const char* bad : {"/tmp/x", "http://x/y", "file://server/share", "file:///a%2",
+                          "file:///a%zz", "file:///a%00b", "file:relative/x", "file://"}) {
+    EXPECT_THROW(path_of_file_uri(bad), std::invalid_argument) << bad;
+  }
 }
 
 TEST_F(FmuTest, ASolverFailureIsAnErrorWithAMessageNotACrash) {
