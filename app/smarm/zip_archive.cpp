@@ -31,7 +31,7 @@ std::uint32_t checked32(std::size_t n, const char* what) {
 // Raw deflate (no zlib header), as ZIP's method 8 stores it.
 std::string deflated(std::string_view data) {
   z_stream z{};
-  if (deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, -15, 9, Z_DEFAULT_STRATEGY) != Z_OK) {
+  if (deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, -15, 9, Z_DEFAULT_STRATEGY) != Z_OK) {
     throw std::runtime_error("zip: zlib's deflate cannot start");
   }
   std::string out(deflateBound(&z, static_cast<uLong>(data.size())), '\0');
