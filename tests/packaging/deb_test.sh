@@ -51,8 +51,9 @@ check_programs() {
   if [ -f "$build/app/smarm_arm.so" ]; then
     "$bin/smarm" fmu "$work/arm.fmu" --preset step > /dev/null ||
       fail "smarm fmu: the FMU binary was not found beside the installed smarm"
-    python3 -m zipfile -l "$work/arm.fmu" | grep -q 'binaries/linux64/smarm_arm.so' ||
-      fail "the FMU holds no binary"
+    local listing
+    listing="$(python3 -m zipfile -l "$work/arm.fmu")" || fail "the FMU is no zip archive"
+    grep -q 'binaries/linux64/smarm_arm.so' <<< "$listing" || fail "the FMU holds no binary"
   fi
   "$bin/smarm" run --preset step --json > "$work/run.json" || fail "smarm run --preset step"
   grep -q '"rms_error_deg"' "$work/run.json" || fail "smarm run printed no summary"
