@@ -311,6 +311,28 @@ TEST_F(FmuTest, TwoInstancesInOneProcessAreIndependent) {
   EXPECT_NE(a.real("theta_deg"), b.real("theta_deg"));
 }
 
+TEST_F(FmuTest, ALiveParameterChangeTakesEffectFromTheNextCommunicationPoint) {
+  // The plant alone at 0 V rests at the ambient temperature; a warmer ambient set between
+  // steps draws the wire to it (the heat balance's time constant m c_p / (h A_w) is 14 s),
+  // from the communication point on, not before.
+  Instance fmu(*plant_);
+  fmu.initialize();
+  ASSERT_EQ(fmu.step(0, 5), fmi2OK) << fmu.log().last();
+  EXPECT_NEAR(fmu.real("temperature_C"), 25.0, 1e-9);
+  ASSERT_EQ(fmu.set_real("plant.T_amb_C", 35.0), fmi2OK) << fmu.log().last();
+  EXPECT_EQ(fmu.real("plant.T_amb_C"), 35.0);
+  EXPECT_NEAR(fmu.real("temperature_C"), 25.0, 1e-9);  // not yet: the change applies at the step
+  ASSERT_EQ(fmu.step(5, 1), fmi2OK) << fmu.log().last();
+  const double after_one = fmu.real("temperature_C");
+  EXPECT_GT(after_one, 25.1);
+  EXPECT_LT(after_one, 30.0);
+  ASSERT_EQ(fmu.step(6, 300), fmi2OK) << fmu.log().last();
+  EXPECT_NEAR(fmu.real("temperature_C"), 35.0, 0.05);
+  // A value the scenario's rules refuse is refused whole: A_f below A_s.
+  EXPECT_EQ(fmu.set_real("plant.A_f_C", 50.0), fmi2Error);
+  EXPECT_NE(fmu.log().last().find("A_f_C"), std::string::npos) << fmu.log().last();
+}
+
 // Every call out of the standard's order (FMI 2.0 §4.2.4) and every bad argument: fmi2Error,
 // a message naming the call through the logger, and the instance as it was.
 TEST_F(FmuTest, OutOfOrderCallsAndBadArgumentsAreRefusedWithAMessage) {
