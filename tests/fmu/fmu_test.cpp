@@ -311,6 +311,49 @@ TEST_F(FmuTest, TwoInstancesInOneProcessAreIndependent) {
   EXPECT_NE(a.real("theta_deg"), b.real("theta_deg"));
 }
 
+TEST_F(FmuTest, TheExperimentsStartIsTheScenariosStartAndItsToleranceTheSolvers) {
+  const FmuHost& h = *controller_;
+  auto setup = h.fn<decltype(fmi2SetupExperiment)>("fmi2SetupExperiment");
+  auto enter = h.fn<decltype(fmi2EnterInitializationMode)>("fmi2EnterInitializationMode");
+  auto exit = h.fn<decltype(fmi2ExitInitializationMode)>("fmi2ExitInitializationMode");
+  auto status = h.fn<decltype(fmi2GetRealStatus)>("fmi2GetRealStatus");
+  {
+    // Started at t = 100 s: the scenario runs from its own t = 0 there.
+    Instance fmu(h);
+    ASSERT_EQ(setup(fmu.c(), fmi2False, 0, 100.0, fmi2False, 0), fmi2OK);
+    ASSERT_EQ(enter(fmu.c()), fmi2OK);
+    ASSERT_EQ(exit(fmu.c()), fmi2OK);
+    double t = 100.0;
+    for (std::size_t k = 1; k <= 300; ++k, t += 0.01) {
+      ASSERT_EQ(fmu.step(t, 0.01), fmi2OK) << fmu.log().last();
+      expect_row(fmu, *run_, k);
+    }
+    double reached = 0;
+    ASSERT_EQ(status(fmu.c(), fmi2LastSuccessfulTime, &reached), fmi2OK);
+    EXPECT_NEAR(reached, 103.0, 1e-9);
+  }
+  {
+    // A looser tolerance is another (close) run; one beyond the solver's range is refused.
+    Instance fmu(h);
+    EXPECT_EQ(setup(fmu.c(), fmi2True, 5.0, 0, fmi2False, 0), fmi2Error);
+    EXPECT_NE(fmu.log().last().find("fmi2SetupExperiment"), std::string::npos);
+    ASSERT_EQ(setup(fmu.c(), fmi2True, 1e-5, 0, fmi2False, 0), fmi2OK);
+    ASSERT_EQ(enter(fmu.c()), fmi2OK);
+    ASSERT_EQ(exit(fmu.c()), fmi2OK);
+    const std::size_t theta = run_->column("theta_deg");
+    double t = 0, worst = 0;
+    bool differs = false;
+    for (std::size_t k = 1; k <= 300; ++k, t += 0.01) {
+      ASSERT_EQ(fmu.step(t, 0.01), fmi2OK) << fmu.log().last();
+      const double d = std::abs(fmu.real("theta_deg") - std::stod(run_->rows[k][theta]));
+      worst = std::max(worst, d);
+      differs = differs || csv_text(fmu.real("theta_deg")) != run_->rows[k][theta];
+    }
+    EXPECT_TRUE(differs);
+    EXPECT_LT(worst, 0.1);
+  }
+}
+
 TEST_F(FmuTest, ALiveParameterChangeTakesEffectFromTheNextCommunicationPoint) {
   // The plant alone at 0 V rests at the ambient temperature; a warmer ambient set between
   // steps draws the wire to it (the heat balance's time constant m c_p / (h A_w) is 14 s),
