@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Labels: each test has the label of its part (core, cli, session, plots, ui, layers,
-# cluster, packaging, python), and a test that takes more than about 5 s on a 2-core machine also
+# cluster, packaging, python, fmu), and a test that takes more than about 5 s on a 2-core machine also
 # has the label slow, so that `ctest -LE slow` gives the quick run (under a minute) and
 # plain ctest everything. The label is given where the test is declared: in LABELS for
 # add_test, in SLOW of smarm_window_suite for a window test function, and in SLOW of
@@ -119,6 +119,11 @@ endif()
 # SLOW: a million samples (1000 s at 1 kHz) streamed to a CSV while the memory is watched:
 # 5 s alone, 7 s beside the other tests.
 smarm_gtest_suite(smarm_cli_tests LABEL cli SLOW CliTest.ALongRunStreamsToItsCsvInConstantMemory)
+
+# The FMU of `smarm fmu` (docs/fmu.md), loaded as an FMI tool loads it.
+if(SMARM_FMU)
+  add_subdirectory(fmu)
+endif()
 
 # smarm's commands as functions (app/smarm), and the values of their options.
 add_executable(smarm_command_tests cli/commands_test.cpp cli/option_values_test.cpp)
