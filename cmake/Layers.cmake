@@ -20,6 +20,7 @@ set(SMARM_LAYER_TABLE
   "core/study    : core/base core/model core/control core/solve core/scenario core/sim core/io : "
   "core/lesson   : core/base core/model core/control core/scenario core/sim : md4c"
   "core/fit      : core/base core/model core/control core/scenario core/sim core/io : eigen ceres"
+  "core/rig      : core/base core/model core/control core/solve core/scenario core/sim core/io : "
   # The workbench: each part over the core; the window over every part.
   "ui/plots      : core/* : qt"
   "ui/scene      : core/* : qt osg"

@@ -1,12 +1,13 @@
 # The simulation core, no Qt: a library per layer (cmake/Layers.cmake, docs/architecture.md),
 # and smarm_core, all of them, for the programs and the tests.
-foreach(layer base model control solve scenario sim io study lesson fit)
+foreach(layer base model control solve scenario sim io study lesson fit rig)
   add_subdirectory(${layer})
 endforeach()
 
 add_library(smarm_core INTERFACE)
 target_link_libraries(smarm_core INTERFACE smarm_base smarm_model smarm_control smarm_solve
-                      smarm_scenario smarm_sim smarm_io smarm_study smarm_lesson smarm_fit)
+                      smarm_scenario smarm_sim smarm_io smarm_study smarm_lesson smarm_fit
+                      smarm_rig)
 
 # The version and the git revision, as a header regenerated at every build (smarm_version.hpp).
 set(SMARM_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/smarm_version.hpp)
