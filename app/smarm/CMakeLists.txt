@@ -15,6 +15,8 @@ add_library(smarm_commands STATIC
   presets_command.cpp
   progress.cpp
   replay_command.cpp
+  rig_command.cpp
+  rig_sim_command.cpp
   run_command.cpp
   scenario_options.cpp
   signals.cpp

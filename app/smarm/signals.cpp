@@ -35,4 +35,16 @@ void die_on_interrupt() {
     sigaction(SIGINT, &g_before_stop, nullptr);
 }
 
+void stop_on_termination() {
+  stop_on_interrupt();
+  for (const int sig : {SIGTERM, SIGHUP}) {
+    struct sigaction now {};
+    if (sigaction(sig, nullptr, &now) != 0 || now.sa_handler == SIG_IGN) continue;
+    struct sigaction stop {};
+    stop.sa_handler = on_interrupt;
+    sigemptyset(&stop.sa_mask);
+    sigaction(sig, &stop, nullptr);
+  }
+}
+
 }  // namespace smarm::cli

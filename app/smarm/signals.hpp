@@ -20,4 +20,9 @@ void stop_on_interrupt();
 /// Ctrl-C does again what it did before stop_on_interrupt() (removes the temporaries and dies).
 void die_on_interrupt();
 
+/// From now on, Ctrl-C, SIGTERM and SIGHUP raise stop_flag() instead of ending the process:
+/// a run on a rig sends S and keeps its log whichever ends it (not undone: the command ends
+/// the process after).
+void stop_on_termination();
+
 }  // namespace smarm::cli

@@ -15,6 +15,8 @@
 #include "app/smarm/paper_command.hpp"
 #include "app/smarm/presets_command.hpp"
 #include "app/smarm/replay_command.hpp"
+#include "app/smarm/rig_command.hpp"
+#include "app/smarm/rig_sim_command.hpp"
 #include "app/smarm/run_command.hpp"
 #include "app/smarm/signals.hpp"
 #include "app/smarm/sweep_command.hpp"
@@ -44,11 +46,15 @@ constexpr const char* kFooter = R"(Examples:
   smarm compare --preset paper-tracking --controller adaptive --controller pid:Kp=40,Ki=16 \
                 --controller sliding_mode --metrics-from 120 --csv compare.csv
   smarm fit rig.csv --preset identify-cooling --param plant.h0_W_per_m2K --out fitted.json
+  smarm rig-sim --pty --preset step --offset plant.h0_W_per_m2K=90   (prints /dev/pts/N)
+  smarm rig --port /dev/pts/N --preset step --duration 20 --csv rig.csv
   smarm presets
 
 Exit status: 0 success, 2 bad input or an output that cannot be written (the message names
-the file, key and reason), 3 solver failure (the message gives the simulated time), 130
-interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no file).)";
+the file, key and reason), 3 solver failure (the message gives the simulated time), 4 the
+rig ended a `smarm rig` run early (fault, no data, hang-up, safety; the log is kept), 130
+interrupted (Ctrl-C; a sweep writes the rows finished so far, a run leaves no file, a rig
+run sends S and keeps its log).)";
 
 }  // namespace
 
@@ -77,6 +83,10 @@ int main(int argc, char** argv) {
   CLI::App* merge_cmd = add_merge_command(app, merge);
   FitOptions fit;
   CLI::App* fit_cmd = add_fit_command(app, fit);
+  RigOptions rig;
+  CLI::App* rig_cmd = add_rig_command(app, rig);
+  RigSimOptions rig_sim;
+  CLI::App* rig_sim_cmd = add_rig_sim_command(app, rig_sim);
 
   // Without a command CLI11 says only that a subcommand is required: the messages name them.
   std::string commands;
@@ -117,6 +127,8 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) status = sweep_command(sweep);
     if (*merge_cmd) status = merge_command(merge);
     if (*fit_cmd) status = fit_command(fit);
+    if (*rig_cmd) status = rig_command(rig);
+    if (*rig_sim_cmd) status = rig_sim_command(rig_sim);
     // Rows or a summary lost on a full disk or a closed pipe are a failure, not a success.
     smarm::check_standard_output();
   } catch (const smarm::SolverError& e) {

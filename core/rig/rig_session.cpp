@@ -69,7 +69,7 @@ RigSession::RigSession(SerialPort port, RigSessionSettings settings)
 }
 
 RigSession::~RigSession() {
-  if (!port_.is_open()) return;
+  if (!port_.is_open() || stop_sent_) return;
   try {
     port_.write_line(format_stop_command(), milliseconds(50));
   } catch (const SerialError&) {
@@ -89,6 +89,7 @@ RigCounts RigSession::counts() const { return {samples_.load(), garbled_.load(),
 
 RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& sink) {
   RigOutcome out;
+  stop_sent_ = false;
   long parse_errors = 0;
   const auto garbled_now = [&] { return parse_errors + port_.overlong_lines(); };
   double t_now_s = 0.0;
@@ -279,6 +280,7 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
     try {
       port_.write_line(format_stop_command(), milliseconds(50));
       out.stop_sent = true;
+      stop_sent_ = true;
     } catch (const SerialError&) {
       out.stop_sent = false;
     }

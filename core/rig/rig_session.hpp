@@ -111,7 +111,7 @@ class RigSession {
   /// Takes the port; checks the scenario (ScenarioError) and that its controller can run on
   /// a rig (std::invalid_argument: an open-loop program is refused, the rig needs a law).
   RigSession(SerialPort port, RigSessionSettings settings);
-  /// Sends S if the port is still open (a worker that dies still stops the rig).
+  /// Sends S if run() has not (a worker that dies mid-run still stops the rig).
   ~RigSession();
   RigSession(const RigSession&) = delete;
   RigSession& operator=(const RigSession&) = delete;
@@ -137,6 +137,7 @@ class RigSession {
   mutable std::mutex mutex_;  ///< Guards pending_controller_.
   std::optional<ControllerSettings> pending_controller_;
   std::atomic<long> samples_{0}, garbled_{0}, dropped_{0};
+  bool stop_sent_ = false;  ///< run() has sent its S: the destructor need not.
 };
 
 }  // namespace smarm

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <optional>
-#include <deque>
 #include <random>
 #include <stdexcept>
 #include <vector>
