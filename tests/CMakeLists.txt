@@ -328,3 +328,15 @@ if(SMARM_PYTHON)
                          ENVIRONMENT "${python_env}")
   endforeach()
 endif()
+
+# A rig in the loop (docs/rig.md): the protocol, the controller in discrete time, the session
+# against a rig played over a pty, and `smarm rig` against `smarm rig-sim`. Real time, about
+# 35 s in all: label rig (and slow), run alone with ctest -L rig.
+add_executable(smarm_rig_tests rig/rig_protocol_test.cpp rig/sampled_controller_test.cpp
+                               rig/rig_session_test.cpp rig/rig_cli_test.cpp)
+target_link_libraries(smarm_rig_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
+target_compile_definitions(smarm_rig_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
+add_dependencies(smarm_rig_tests smarm)
+smarm_gtest_suite(smarm_rig_tests LABEL rig SLOW
+                  RigCli.AClosedLoopStepTracksLikeTheModelAloneAndItsLogFits
+                  RigCli.CtrlCAndSigtermSendStopAndKeepTheLog)

@@ -106,7 +106,7 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
 
   std::optional<Ending> ending;
   std::exception_ptr sink_failure;
-  std::vector<std::string> lines;
+  std::vector<std::string> lines, carried;
   try {
     // --- Handshake: H, then HELLO; D lines of a rig already streaming are passed over.
     port_.write_line(format_hello_command());
@@ -131,9 +131,13 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
         ending = Ending{RigEventKind::disconnected, port_.name() + ": hung up"};
         break;
       }
-      for (const std::string& line : lines) {
-        const RigLine m = parse_rig_line(line);
-        if (const auto* h = std::get_if<RigHello>(&m); h && !connected) {
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (connected) {  // what came after HELLO in the same read is the run's
+          carried.push_back(std::move(lines[i]));
+          continue;
+        }
+        const RigLine m = parse_rig_line(lines[i]);
+        if (const auto* h = std::get_if<RigHello>(&m)) {
           out.hello = *h;
           connected = true;
         } else if (const auto* f = std::get_if<RigFault>(&m)) {
@@ -142,7 +146,7 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
         } else if (const auto* e = std::get_if<RigLineError>(&m)) {
           count_garbled(*e);
         }
-        // D lines before HELLO (and after it in the same read) belong to no run.
+        // D lines before HELLO belong to no run.
       }
     }
 
@@ -184,7 +188,10 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           break;
         }
         lines.clear();
-        const auto status = port_.read_lines(std::min(left + milliseconds(1), kLoopTurn), lines);
+        lines.swap(carried);
+        const auto status =
+            lines.empty() ? port_.read_lines(std::min(left + milliseconds(1), kLoopTurn), lines)
+                          : SerialPort::ReadStatus::data;
         if (status == SerialPort::ReadStatus::closed) {
           ending = Ending{RigEventKind::disconnected, port_.name() + ": hung up"};
           break;

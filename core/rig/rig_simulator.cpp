@@ -160,12 +160,14 @@ class RigSimulator::Impl {
       stalled_ = true;
       return;
     }
-    if (s_.drop > 0.0 && uniform_(rng_) < s_.drop) {
-      ++out_.dropped;
-      return;
-    }
     RigData d;
     d.t_ms = std::round(t * 1000.0);
+    const std::string at = " t_ms=" + std::to_string(std::lround(d.t_ms));
+    if (s_.drop > 0.0 && uniform_(rng_) < s_.drop) {
+      ++out_.dropped;
+      log("drop" + at);
+      return;
+    }
     d.theta_deg = x.theta_deg + (s_.noise_deg > 0.0 ? s_.noise_deg * normal_(rng_) : 0.0);
     d.temperature_C = s_.measures_temperature
                           ? x.temperature_C + (s_.noise_C > 0.0 ? s_.noise_C * normal_(rng_) : 0.0)
@@ -175,6 +177,7 @@ class RigSimulator::Impl {
     if (s_.garble > 0.0 && uniform_(rng_) < s_.garble) {
       line = garbled(line);
       ++out_.garbled;
+      log("garble" + at);
     }
     const auto due = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                         std::chrono::duration<double, std::milli>(s_.delay_ms));
@@ -210,6 +213,7 @@ class RigSimulator::Impl {
         if (q.data) last_data_s_ = rig_time(Clock::now());
       } else {
         ++out_.dropped;
+        log("full");  // nobody reads: the line is lost
       }
     }
   }

@@ -48,7 +48,9 @@ class RigSimulator {
  public:
   /// The plant at rest; nothing is sent until the first H (the PC's connect), which
   /// restarts it at t = 0. `events`, if given, gets one line per event, flushed: rig time,
-  /// wall time since start, what ("hello", "S last_D=1.230", "stall", "watchdog", "end").
+  /// wall time since start, what: "hello", "S last_D=1.2300" (an S, and when the last D line
+  /// went out, rig time), "drop t_ms=N" and "garble t_ms=N" (that sample lost or garbled),
+  /// "full" (a line nobody read), "stall", "watchdog" (no V for pc_watchdog_s), "end".
   RigSimulator(SerialPort port, RigSimSettings settings, std::ostream* events = nullptr);
   ~RigSimulator();
   RigSimulator(const RigSimulator&) = delete;
