@@ -50,7 +50,7 @@ CLI::App* add_rig_command(CLI::App& app, RigOptions& opt) {
                   "Send S after this long without data, ms (default 150)")
       ->type_name("MS");
   cmd->add_option("--omega-filter", opt.omega_filter_s,
-                  "Time constant of the rate estimate, s (default 0.02)")
+                  "Time constant of the rate estimate, s (default 0.1)")
       ->type_name("S");
   cmd->add_option("--max-temperature", opt.max_temperature_C,
                   "Send S when the measured wire temperature passes this, °C (default 150)")

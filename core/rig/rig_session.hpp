@@ -18,6 +18,7 @@
 #include "core/model/safety_limits.hpp"
 #include "core/rig/period_stats.hpp"
 #include "core/rig/rig_protocol.hpp"
+#include "core/rig/sampled_controller.hpp"
 #include "core/rig/serial_port.hpp"
 #include "core/scenario/scenario.hpp"
 #include "core/sim/sample.hpp"
@@ -39,7 +40,7 @@ struct RigSessionSettings {
   SafetyLimits safety;
   std::chrono::milliseconds watchdog = kRigWatchdog;
   std::chrono::milliseconds hello_timeout = kRigHelloTimeout;
-  double omega_filter_s = 0.02;  ///< τ of the rate estimate (core/rig/sampled_controller.hpp).
+  double omega_filter_s = kDefaultOmegaFilter_s;  ///< τ of ω̂ (core/rig/sampled_controller.hpp).
 };
 
 /// One sample of the run: what the rig measured, what the PC commanded after it, and the

@@ -21,9 +21,12 @@
 
 namespace smarm {
 
-/// The filter's time constant τ of ω̂ unless told otherwise, s: two samples at 100 Hz,
-/// enough to take a potentiometer's noise of a few tenths of a degree out of the rate.
-inline constexpr double kDefaultOmegaFilter_s = 0.02;
+/// The filter's time constant τ of ω̂ unless told otherwise, s. Ten samples at 100 Hz: a
+/// difference of two readings with 0.1° of noise is 14 °/s of noise in the rate, which the
+/// adaptive law's gain turns into volts and its adaptation into drift (τ = 20 ms tracks 1.7°
+/// RMS worse on the 20° step of docs/rig.md, τ = 0.1 s 0.5°); the arm's own motions take a
+/// second or more, so the filter's 0.1 s of lag costs them little.
+inline constexpr double kDefaultOmegaFilter_s = 0.1;
 /// The longest step of the law's ODE between two samples, s.
 inline constexpr double kSampledControllerStep_s = 1e-3;
 

@@ -27,7 +27,9 @@ void make_raw(int fd, const std::string& device) {
   tio.c_cflag |= CLOCAL | CREAD;
   tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | PARENB | CRTSCTS);
   tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
-  tio.c_cc[VMIN] = 0;
+  // VMIN 1 with O_NONBLOCK: a read with nothing waiting is EAGAIN, not a 0 that looks like an
+  // end of file.
+  tio.c_cc[VMIN] = 1;
   tio.c_cc[VTIME] = 0;
   if (cfsetispeed(&tio, B115200) != 0 || cfsetospeed(&tio, B115200) != 0 ||
       tcsetattr(fd, TCSANOW, &tio) != 0) {
@@ -149,10 +151,7 @@ SerialPort::ReadStatus SerialPort::read_lines(std::chrono::milliseconds timeout,
   char buf[512];
   for (;;) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
-    if (n == 0) {
-      hung_up = true;
-      break;
-    }
+    if (n == 0) break;  // nothing more now (a hang-up is EIO or POLLHUP, below)
     if (n < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) break;
       if (errno == EINTR) continue;

@@ -219,7 +219,8 @@ TEST_F(RigCli, GarbledAndDroppedLinesAreCountedAndIgnored) {
   const double last_ms = std::round(j["t_end_s"].get<double>() * 1000.0);
   long garbled = 0, dropped = 0;
   for (const auto& e : events_of(path("events.txt"))) {
-    if (e.size() < 4 || value_after(e[3], "t_ms=") >= last_ms) continue;
+    if (e.size() < 4 || (e[2] != "garble" && e[2] != "drop")) continue;
+    if (value_after(e[3], "t_ms=") >= last_ms) continue;
     if (e[2] == "garble") ++garbled;
     if (e[2] == "drop") ++dropped;
   }
