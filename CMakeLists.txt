@@ -103,6 +103,8 @@ if(SMARM_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+# The rig's firmware, when avr-gcc is installed (docs/rig.md).
+add_subdirectory(firmware)
 
 if(SMARM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

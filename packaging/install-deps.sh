@@ -13,6 +13,7 @@ packages=(
   clang-14 libclang-rt-14-dev
   lintian appstream desktop-file-utils
   slurm-wlm munge
+  gcc-avr binutils-avr avr-libc
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
 )
 
