@@ -178,15 +178,11 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           }
           if (pending) law.set_controller(*pending);
         }
+        // What is waiting is read before the silence is judged: a PC that was not scheduled
+        // for a while finds the rig's lines queued, and the rig has not gone quiet.
         const auto silent = Clock::now() - last_data;
-        const auto left = std::chrono::duration_cast<milliseconds>(settings_.watchdog - silent);
-        if (left.count() <= 0) {
-          ending =
-              Ending{RigEventKind::stale, "no data from the rig for " +
-                                              num(std::round(ms_between(last_data, Clock::now()))) +
-                                              " ms: stopped it"};
-          break;
-        }
+        const auto left = std::max(
+            milliseconds(0), std::chrono::duration_cast<milliseconds>(settings_.watchdog - silent));
         lines.clear();
         lines.swap(carried);
         const auto status =
@@ -265,6 +261,13 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
             ending = Ending{RigEventKind::finished, "finished: " + num(sc.duration_s) + " s"};
           }
           if (ending) break;
+        }
+        // Garbled lines are no data: a rig that sends only junk goes stale too.
+        if (!ending && Clock::now() - last_data >= settings_.watchdog) {
+          ending =
+              Ending{RigEventKind::stale, "no data from the rig for " +
+                                              num(std::round(ms_between(last_data, Clock::now()))) +
+                                              " ms: stopped it"};
         }
       }
       out.period = periods.summary();

@@ -151,7 +151,10 @@ SerialPort::ReadStatus SerialPort::read_lines(std::chrono::milliseconds timeout,
   char buf[512];
   for (;;) {
     const ssize_t n = ::read(fd_, buf, sizeof buf);
-    if (n == 0) break;  // nothing more now (a hang-up is EIO or POLLHUP, below)
+    if (n == 0) {  // an end of file with POLLHUP is a hang-up; without, nothing more now
+      hung_up = (p.revents & POLLHUP) != 0;
+      break;
+    }
     if (n < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK) break;
       if (errno == EINTR) continue;
@@ -181,7 +184,7 @@ SerialPort::ReadStatus SerialPort::read_lines(std::chrono::milliseconds timeout,
     }
   }
   if (lines.size() > before) return ReadStatus::data;
-  if (hung_up || (p.revents & (POLLHUP | POLLERR) && !(p.revents & POLLIN))) {
+  if (hung_up || ((p.revents & (POLLHUP | POLLERR)) && !(p.revents & POLLIN))) {
     return ReadStatus::closed;
   }
   return ReadStatus::timeout;

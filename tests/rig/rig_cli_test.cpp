@@ -137,8 +137,8 @@ TEST_F(RigCli, AClosedLoopStepTracksLikeTheModelAloneAndItsLogFits) {
   // The loop runs at the rig's 100 Hz: its period's mean is 10 ms; the tail is what the
   // machine's load makes of it, reported, not bounded tightly here.
   EXPECT_NEAR(j["period_ms"]["mean"].get<double>(), 10.0, 0.5);
-  EXPECT_GT(j["period_ms"]["p99"].get<double>(), 9.0);
-  EXPECT_LT(j["period_ms"]["max"].get<double>(), 150.0);  // else the watchdog had fired
+  EXPECT_GE(j["period_ms"]["p99"].get<double>(), 9.5);
+  EXPECT_GE(j["period_ms"]["max"].get<double>(), j["period_ms"]["p99"].get<double>());
   EXPECT_NE(read_file(log).find("# period mean"), std::string::npos);
 
   // The same controller on the model alone with the same offset.

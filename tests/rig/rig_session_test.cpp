@@ -172,6 +172,32 @@ TEST(RigSession, NoDataForTheWatchdogSendsStopWithin200ms) {
   EXPECT_NE(o.end.message.find("no data"), std::string::npos);
 }
 
+TEST(RigSession, ARigThatSendsOnlyJunkGoesStale) {
+  FakeRig rig;
+  RigSession session(SerialPort::open(rig.device()), settings_of(step_scenario()));
+  std::atomic<bool> stop{false};
+  auto done = std::async(std::launch::async, [&] { return session.run(stop, {}); });
+  ASSERT_EQ(rig.next(), "H");
+  rig.send(format_hello({"t-1", 10.0}));
+  rig.send(data_line(0));
+  ASSERT_TRUE(rig.next().starts_with("V "));
+  // Junk every 10 ms, no D: garbled lines keep the line busy but are no data.
+  std::atomic<bool> sent_s{false};
+  auto junk = std::async(std::launch::async, [&] {
+    for (int i = 0; i < 100 && !sent_s; ++i) {
+      rig.send("D x\n");
+      std::this_thread::sleep_for(10ms);
+    }
+  });
+  const auto lines = rig.until("S", 2000ms);
+  sent_s = true;
+  junk.get();
+  EXPECT_EQ(lines.back(), "S");
+  const RigOutcome o = done.get();
+  EXPECT_EQ(o.end.kind, RigEventKind::stale);
+  EXPECT_GE(o.garbled, 10);
+}
+
 TEST(RigSession, AHangUpEndsTheRunAndNoHelloIsReported) {
   {
     FakeRig rig;
@@ -240,6 +266,7 @@ TEST(RigSession, TheModelTwinFollowsTheRigSimulatorOnTheSameVoltage) {
   SerialPort master = SerialPort::open_pty(slave);
   RigSimSettings sim;
   sim.scenario = step_scenario();
+  sim.duration_s = 2.5;  // ends by itself half a second after the session's 2 s
   RigSimulator rig(std::move(master), sim);
   std::atomic<bool> stop_rig{false};
   auto rig_done = std::async(std::launch::async, [&] { return rig.run(stop_rig); });
@@ -255,7 +282,6 @@ TEST(RigSession, TheModelTwinFollowsTheRigSimulatorOnTheSameVoltage) {
                            ++n;
                          },
                          {}});
-  stop_rig = true;
   const RigSimOutcome so = rig_done.get();
   EXPECT_EQ(o.end.kind, RigEventKind::finished) << o.end.message;
   EXPECT_GE(n, 199);
