@@ -14,7 +14,7 @@ using namespace smarm::cli_testing;
 TEST_F(CliTest, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
   expect_one_line(smarm("bogus"), 2,
                   "smarm: unknown command 'bogus' (commands: run, presets, paper, compare, "
-                  "replay, sweep, merge, fit; smarm --help)");
+                  "replay, sweep, merge, fit, rig, rig-sim; smarm --help)");
   // A stranger's word is quoted short.
   const Result long_word = smarm(std::string(5000, 'x'));
   expect_one_line(long_word, 2, "smarm: unknown command 'xxxx");
@@ -24,7 +24,7 @@ TEST_F(CliTest, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
   // With no command at all, the same list.
   expect_one_line(smarm(""), 2,
                   "subcommand is required (commands: run, presets, paper, compare, replay, "
-                  "sweep, merge, fit; smarm --help)");
+                  "sweep, merge, fit, rig, rig-sim; smarm --help)");
   expect_one_line(smarm("run --bogus"), 2, "--bogus (see smarm --help)");
 }
 
