@@ -170,14 +170,6 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           ending = Ending{RigEventKind::stopped, "stopped"};
           break;
         }
-        {
-          std::optional<ControllerSettings> pending;
-          {
-            const std::lock_guard lock(mutex_);
-            pending.swap(pending_controller_);
-          }
-          if (pending) law.set_controller(*pending);
-        }
         // What is waiting is read before the silence is judged: a PC that was not scheduled
         // for a while finds the rig's lines queued, and the rig has not gone quiet.
         const auto silent = Clock::now() - last_data;
@@ -234,10 +226,20 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           // the rig applies from now on (docs/rig.md, "The model twin").
           r.model = twin.advance_to(t_now_s);
           twin.set_voltage(d.voltage_V);
+          {  // settings posted by another thread: from this sample on
+            std::optional<ControllerSettings> pending;
+            {
+              const std::lock_guard lock(mutex_);
+              pending.swap(pending_controller_);
+            }
+            if (pending) law.set_controller(*pending);
+          }
           const SampledController::Step step = law.sample(t_now_s, d.theta_deg);
           r.theta_ref_deg = step.theta_ref_deg;
           r.omega_deg_s = step.omega_deg_s;
           r.command_V = step.command_V;
+          ++out.samples;  // counted before its command goes, so counts() is never behind it
+          samples_.store(out.samples);
           const bool too_hot = std::isfinite(d.temperature_C) &&
                                d.temperature_C > settings_.safety.max_temperature_C;
           r.sent_V = too_hot ? 0.0 : step.applied_V;
@@ -254,8 +256,6 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           last_sent = sent;
           r.garbled = garbled_now();
           r.dropped = dropped;
-          ++out.samples;
-          samples_.store(out.samples);
           if (sink.record) sink.record(r);
           if (!ending && t_now_s >= sc.duration_s - 1e-9) {
             ending = Ending{RigEventKind::finished, "finished: " + num(sc.duration_s) + " s"};

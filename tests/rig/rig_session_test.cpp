@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/control/controller_registry.hpp"
 #include "core/rig/rig_protocol.hpp"
 #include "core/rig/rig_session.hpp"
 #include "core/rig/rig_simulator.hpp"
@@ -261,33 +262,68 @@ TEST(RigSession, AMeasuredTemperatureOverTheSafetyLimitSendsStop) {
 
 TEST(RigSession, TheModelTwinFollowsTheRigSimulatorOnTheSameVoltage) {
   // The rig simulator with the scenario's own plant and no noise: measured and model agree to
-  // the printed precision of a D line (0.001°) plus the solver's tolerance.
-  std::string slave;
-  SerialPort master = SerialPort::open_pty(slave);
-  RigSimSettings sim;
-  sim.scenario = step_scenario();
-  sim.duration_s = 2.5;  // ends by itself half a second after the session's 2 s
-  RigSimulator rig(std::move(master), sim);
-  std::atomic<bool> stop_rig{false};
-  auto rig_done = std::async(std::launch::async, [&] { return rig.run(stop_rig); });
-  RigSessionSettings st = settings_of(step_scenario(2.0));
-  st.safety.max_temperature_C = 400.0;  // the step preset's gains heat the wire past 150 °C
-  RigSession session(SerialPort::open(slave), st);
+  // the printed precision of a D line (0.001°) plus the solver's tolerance, with the lines on
+  // time and 40 ms late (the twin runs on the voltage the rig reports, whenever it arrives).
+  for (const double delay_ms : {0.0, 40.0}) {
+    std::string slave;
+    SerialPort master = SerialPort::open_pty(slave);
+    RigSimSettings sim;
+    sim.scenario = step_scenario();
+    sim.delay_ms = delay_ms;
+    sim.duration_s = 2.5;  // ends by itself half a second after the session's 2 s
+    RigSimulator rig(std::move(master), sim);
+    std::atomic<bool> stop_rig{false};
+    auto rig_done = std::async(std::launch::async, [&] { return rig.run(stop_rig); });
+    RigSessionSettings st = settings_of(step_scenario(2.0));
+    st.safety.max_temperature_C = 400.0;  // the step preset's gains heat the wire past 150 °C
+    RigSession session(SerialPort::open(slave), st);
+    std::atomic<bool> stop{false};
+    double worst = 0.0, highest = 0.0;
+    long n = 0;
+    const RigOutcome o =
+        session.run(stop, {[&](const RigRecord& r) {
+                             worst = std::max(worst, std::abs(r.theta_deg - r.model.theta_deg));
+                             highest = std::max(highest, r.theta_deg);
+                             ++n;
+                           },
+                           {}});
+    const RigSimOutcome so = rig_done.get();
+    EXPECT_EQ(o.end.kind, RigEventKind::finished) << o.end.message;
+    EXPECT_GE(n, 199);
+    EXPECT_GT(highest, 1.0) << "the step moved the arm";
+    EXPECT_LT(worst, 0.002) << delay_ms;
+    EXPECT_EQ(so.stops, 1);
+    EXPECT_EQ(o.garbled, 0);
+  }
+}
+
+TEST(RigSession, NewControllerSettingsApplyFromTheNextSample) {
+  FakeRig rig;
+  Scenario s = step_scenario();
+  s.controller = default_controller_settings("pid");
+  s.controller.set("Kp", 1.0);
+  s.controller.set("Ki", 0.0);
+  s.controller.set("Kd", 0.0);
+  s.reference->start_s = 0.0;  // 30° from the start: e = 30° = 0.5236 rad
+  RigSession session(SerialPort::open(rig.device()), settings_of(s));
   std::atomic<bool> stop{false};
-  double worst = 0.0;
-  long n = 0;
-  const RigOutcome o =
-      session.run(stop, {[&](const RigRecord& r) {
-                           worst = std::max(worst, std::abs(r.theta_deg - r.model.theta_deg));
-                           ++n;
-                         },
-                         {}});
-  const RigSimOutcome so = rig_done.get();
-  EXPECT_EQ(o.end.kind, RigEventKind::finished) << o.end.message;
-  EXPECT_GE(n, 199);
-  EXPECT_LT(worst, 0.002);
-  EXPECT_EQ(so.stops, 1);
-  EXPECT_EQ(o.garbled, 0);
+  auto done = std::async(std::launch::async, [&] { return session.run(stop, {}); });
+  ASSERT_EQ(rig.next(), "H");
+  rig.send(format_hello({"t-1", 10.0}));
+  rig.send(data_line(0));
+  EXPECT_EQ(rig.next(), "V 0.524");  // K_p e
+  ControllerSettings doubled = s.controller;
+  doubled.set("Kp", 2.0);
+  session.set_controller(doubled);  // from this thread, while run() runs on the other
+  ControllerSettings bad = s.controller;
+  bad.set("Kp", -1.0);
+  EXPECT_THROW(session.set_controller(bad), std::invalid_argument);
+  rig.send(data_line(1));
+  EXPECT_EQ(rig.next(), "V 1.047");
+  EXPECT_EQ(session.counts().samples, 2);
+  session.stop();
+  EXPECT_EQ(rig.until("S", 1000ms).back(), "S");
+  EXPECT_EQ(done.get().end.kind, RigEventKind::stopped);
 }
 
 }  // namespace
