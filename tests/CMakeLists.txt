@@ -333,7 +333,8 @@ endif()
 # against a rig played over a pty, and `smarm rig` against `smarm rig-sim`. Real time, about
 # 35 s in all: label rig (and slow), run alone with ctest -L rig.
 add_executable(smarm_rig_tests rig/rig_protocol_test.cpp rig/sampled_controller_test.cpp
-                               rig/rig_session_test.cpp rig/rig_cli_test.cpp)
+                               rig/rig_session_test.cpp rig/rig_simulator_test.cpp
+                               rig/rig_cli_test.cpp)
 target_link_libraries(smarm_rig_tests PRIVATE smarm_core smarm_warnings GTest::gtest_main)
 target_compile_definitions(smarm_rig_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
 add_dependencies(smarm_rig_tests smarm)
