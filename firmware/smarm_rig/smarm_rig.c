@@ -262,17 +262,24 @@ static void restart(void) {
   send_hello();
 }
 
-static void command(char* line) {
+static void heard_from_pc(void) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { ms_since_command = 0; }
+}
+
+static void command(char* line) {
   if (line[0] == 'H' && line[1] == '\0') {
     restart();
   } else if (line[0] == 'S' && line[1] == '\0') {
     pending_mv = 0;
+    heard_from_pc();
   } else if (line[0] == 'V' && line[1] == ' ') {
     const int32_t mv = parse_milli(line + 2);
-    if (mv >= 0) pending_mv = mv > RIG_V_MAX_MV ? RIG_V_MAX_MV : mv;
+    if (mv >= 0) {
+      pending_mv = mv > RIG_V_MAX_MV ? RIG_V_MAX_MV : mv;
+      heard_from_pc();
+    }
   }
-  /* Anything else is ignored, as the protocol says. */
+  /* Anything else is ignored, as the protocol says, and keeps no watchdog alive. */
 }
 
 static void sample(void) {
