@@ -47,7 +47,7 @@ CLI::App* add_rig_command(CLI::App& app, RigOptions& opt) {
       ->type_name("OUT.csv")
       ->required();
   cmd->add_option("--watchdog-ms", opt.watchdog_ms,
-                  "Send S after this long without data, ms (default 150)")
+                  "Send S after this long without data, ms (default 120)")
       ->type_name("MS");
   cmd->add_option("--omega-filter", opt.omega_filter_s,
                   "Time constant of the rate estimate, s (default 0.1)")

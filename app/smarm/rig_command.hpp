@@ -21,7 +21,7 @@ struct RigOptions {
   ScenarioOptions scenario;  ///< The controller, reference, limits, model and duration.
   std::string port;          ///< The serial device (/dev/ttyACM0, a pty).
   std::string csv;           ///< Where the log goes ("-": standard output).
-  std::string watchdog_ms = "150";
+  std::string watchdog_ms = "120";
   std::string omega_filter_s = "0.1";
   std::string max_temperature_C = "150";
   bool json = false;  ///< The summary as one JSON object.

@@ -25,9 +25,9 @@
 
 namespace smarm {
 
-/// The silence after the last D line at which the PC sends S, ms: 150, so that S reaches the
+/// The silence after the last D line at which the PC sends S, ms: 120, so that S reaches the
 /// rig within 200 ms of the last sample it sent (docs/rig.md, "Safety").
-inline constexpr std::chrono::milliseconds kRigWatchdog{150};
+inline constexpr std::chrono::milliseconds kRigWatchdog{120};
 /// How long the PC waits for HELLO after sending H, ms.
 inline constexpr std::chrono::milliseconds kRigHelloTimeout{3000};
 

@@ -196,7 +196,7 @@ TEST_F(RigCli, WhenTheRigStallsThePcSendsStopWithin200ms) {
       stopped = true;
       const double at = std::stod(e[0]);
       const double last = value_after(e[3], "last_D=");
-      EXPECT_GE(at - last, 0.14);
+      EXPECT_GE(at - last, 0.11);
       EXPECT_LE(at - last, 0.200) << "S " << at << " s, last D " << last << " s";
     }
   }

@@ -166,7 +166,7 @@ TEST(RigSession, NoDataForTheWatchdogSendsStopWithin200ms) {
   const auto lines = rig.until("S", 2000ms);
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - last).count();
   ASSERT_EQ(lines.back(), "S");
-  EXPECT_GE(ms, 140.0);  // not before the watchdog's 150 ms (less the clock's grain)
+  EXPECT_GE(ms, 110.0);  // not before the watchdog's 120 ms (less the clock's grain)
   EXPECT_LE(ms, 200.0);
   const RigOutcome o = done.get();
   EXPECT_EQ(o.end.kind, RigEventKind::stale);
