@@ -161,7 +161,7 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
       PeriodStats periods;
       std::optional<double> t0_ms, last_ms;
       double min_step_ms = std::numeric_limits<double>::infinity();
-      long dropped = 0;
+      long dropped = 0, received = 0;
       Clock::time_point last_data = Clock::now();
       std::optional<Clock::time_point> last_sent;
 
@@ -207,13 +207,15 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           const auto now = Clock::now();
           last_data = now;
           if (!t0_ms) t0_ms = d.t_ms;
-          if (last_ms) {
-            const double step = d.t_ms - *last_ms;
-            // The rig's period is its smallest step; a step of more than 1.5 of them lost lines.
-            if (step < min_step_ms) min_step_ms = step;
-            if (step > 1.5 * min_step_ms) dropped += std::lround(step / min_step_ms) - 1;
-          }
+          if (last_ms) min_step_ms = std::min(min_step_ms, d.t_ms - *last_ms);
           last_ms = d.t_ms;
+          ++received;
+          // The rig's period is its smallest step so far: the samples it sent since the first
+          // are the span over that, and those not received are lost (a gap before the period
+          // was seen is counted once it is).
+          if (std::isfinite(min_step_ms)) {
+            dropped = std::max(0L, std::lround((*last_ms - *t0_ms) / min_step_ms) + 1 - received);
+          }
           dropped_.store(dropped);
           t_now_s = (d.t_ms - *t0_ms) / 1000.0;
 

@@ -126,6 +126,24 @@ TEST(RigSession, GarbledLinesAreCountedAndIgnoredAndAFaultSendsStop) {
   EXPECT_EQ(events.front().kind, RigEventKind::connected);
 }
 
+TEST(RigSession, MissingSamplesAreCountedEvenBeforeThePeriodIsSeen) {
+  FakeRig rig;
+  RigSession session(SerialPort::open(rig.device()), settings_of(step_scenario()));
+  std::atomic<bool> stop{false};
+  auto done = std::async(std::launch::async, [&] { return session.run(stop, {}); });
+  ASSERT_EQ(rig.next(), "H");
+  rig.send(format_hello({"t-1", 10.0}));
+  // t = 0, (10 lost), 20, 30, 40, (50, 60 lost), 70: three of eight samples lost.
+  for (const int k : {0, 2, 3, 4, 7}) {
+    rig.send(data_line(k));
+    ASSERT_TRUE(rig.next().starts_with("V "));
+  }
+  session.stop();
+  const RigOutcome o = done.get();
+  EXPECT_EQ(o.samples, 5);
+  EXPECT_EQ(o.dropped, 3);
+}
+
 TEST(RigSession, TheCommandIsClampedByTheRigsVmaxAndTheScenarios) {
   for (const double rig_v_max : {2.0, 20.0}) {
     FakeRig rig;
