@@ -57,7 +57,7 @@ struct RigRecord {
   double period_ms = 0.0;      ///< Wall time since the previous command was sent (NaN first).
   Sample model;                ///< The twin at t_s (θ, T, ξ, σ … on the reported voltage).
   long garbled = 0;            ///< Lines garbled so far (malformed, unknown, too long).
-  long dropped = 0;            ///< Samples missed so far (gaps in the rig's t_ms).
+  long dropped = 0;            ///< Samples lost so far (docs/rig.md §1).
 };
 
 /// Why a run ended, or something worth saying while it runs.
@@ -94,7 +94,7 @@ struct RigOutcome {
   RigEvent end;            ///< The event that ended it (finished, stopped, stale, …).
   long samples = 0;        ///< Records handed out.
   long garbled = 0;        ///< Lines garbled (malformed, unknown, too long), ignored.
-  long dropped = 0;        ///< Samples missed (gaps in t_ms beyond 1.5 periods).
+  long dropped = 0;        ///< Samples the rig sent and the PC did not read (docs/rig.md §1).
   bool stop_sent = false;  ///< S was written to the port at the end.
   PeriodSummary period;    ///< The loop's period (time between commands), ms.
   RigHello hello;
