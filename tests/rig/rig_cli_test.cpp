@@ -166,9 +166,10 @@ TEST_F(RigCli, AClosedLoopStepTracksLikeTheModelAloneAndItsLogFits) {
   // The twin (h0 = 20, the scenario's) differs from the rig (30): the difference is there.
   EXPECT_GT(j["rms_model_difference_deg"].get<double>(), 0.1);
 
-  // The log fits: h0 back to about 30 from the scenario's 20.
+  // The log fits: h0 back to about 30 from the scenario's 20 (a range with 30 inside it:
+  // the default range ends at 30, where a fit held at its bound would look right).
   const Result f = smarm("fit " + log +
-                         " --preset step --param plant.h0_W_per_m2K --fit-to "
+                         " --preset step --param plant.h0_W_per_m2K=10:40 --fit-to "
                          "theta_deg:0.1,temperature_C:0.2 --json --jobs 1");
   ASSERT_EQ(f.status, 0) << f.err;
   const auto fit = nlohmann::json::parse(f.out);
