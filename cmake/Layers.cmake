@@ -22,6 +22,7 @@ set(SMARM_LAYER_TABLE
   "core/fit      : core/base core/model core/control core/scenario core/sim core/io : eigen ceres"
   # The arm as an FMU (docs/fmu.md): the simulator only, so its binary needs no Ceres or md4c.
   "core/fmu      : core/base core/model core/control core/solve core/scenario core/sim : "
+  "core/rig      : core/base core/model core/control core/solve core/scenario core/sim core/io : "
   # The workbench: each part over the core; the window over every part.
   "ui/plots      : core/* : qt"
   "ui/scene      : core/* : qt osg"
