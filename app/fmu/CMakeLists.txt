@@ -10,8 +10,12 @@ set_target_properties(smarm_fmu_binary PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map)
+# --gc-sections drops what no fmi2* function reaches, libstdc++'s std::random_device among
+# it (pulled in by its copy-on-write strings, it calls arc4random, glibc 2.36): the binary
+# then needs glibc 2.35 and loads on Ubuntu 22.04 (docs/fmu.md, "The binary"; a test holds it).
 target_link_options(smarm_fmu_binary PRIVATE -static-libstdc++ -static-libgcc
-                    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map -Wl,-z,defs)
+                    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map -Wl,-z,defs
+                    -Wl,--gc-sections)
 add_dependencies(smarm_fmu_binary smarm_layer_check)
 # Beside the figure plug-in, where `smarm fmu` looks for it (app/smarm/fmu_command.cpp).
 install(TARGETS smarm_fmu_binary LIBRARY DESTINATION ${SMARM_PLUGIN_INSTALL_DIR})

@@ -5,12 +5,14 @@
 #include <csignal>
 
 #include <fcntl.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -136,9 +138,20 @@ std::filesystem::path resolve_links(const std::filesystem::path& target) {
   return p.lexically_normal();
 }
 
+// The seed from getrandom(2) (glibc 2.25), not std::random_device, whose libstdc++ calls
+// arc4random (glibc 2.36): the FMU's binary links this file in, and the older glibc it then
+// needs lets it load on Ubuntu 22.04 (docs/fmu.md, "The binary"). O_EXCL below makes a clash
+// of names harmless, so a clock seed where getrandom fails is enough.
+std::uint64_t temporary_name_seed() {
+  std::uint64_t seed = 0;
+  if (::getrandom(&seed, sizeof seed, GRND_NONBLOCK) != static_cast<ssize_t>(sizeof seed)) {
+    seed = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  }
+  return seed ^ (static_cast<std::uint64_t>(::getpid()) << 32);
+}
+
 std::string random_suffix() {
-  thread_local std::mt19937_64 rng{std::random_device{}() ^
-                                   (static_cast<std::uint64_t>(::getpid()) << 32)};
+  thread_local std::mt19937_64 rng{temporary_name_seed()};
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));
   return buf;

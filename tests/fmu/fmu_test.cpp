@@ -3,8 +3,10 @@
 // independent reference, since the FMU must be that run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -530,6 +532,18 @@ TEST_F(FmuTest, TheBinaryNeedsNothingBeyondGlibcAndExportsOnlyFmi2) {
     EXPECT_NE(line.find(" fmi2"), std::string::npos) << line;
   }
   EXPECT_EQ(exported, 34);  // the common and the co-simulation functions of FMI 2.0
+
+  // docs/fmu.md promises glibc 2.35 (Ubuntu 22.04): no symbol of a later version is needed.
+  int newest_minor = 0;
+  std::istringstream versions(symbols.out);
+  while (std::getline(versions, line)) {
+    const auto at = line.find("GLIBC_2.");
+    if (at == std::string::npos) continue;
+    const int minor = std::atoi(line.c_str() + at + 8);
+    if (minor > 35) ADD_FAILURE() << "needs a glibc later than 2.35: " << line;
+    newest_minor = std::max(newest_minor, minor);
+  }
+  EXPECT_GE(newest_minor, 2);  // objdump listed the versions
 }
 
 TEST_F(FmuTest, TheFmuCarriesItsScenarioAndTheValueReferencesAreTheDocumentedOnes) {
