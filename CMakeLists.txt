@@ -72,7 +72,7 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 
 if(SMARM_BUILD_GUI)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg OpenGL Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg OpenGL Test SerialPort)
   find_package(Qwt 6.1 REQUIRED)
   find_package(OpenGL REQUIRED)
   find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgViewer osgGA osgDB osgUtil osgText)

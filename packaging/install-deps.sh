@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev libmd4c-html0-dev libceres-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libopenscenegraph-dev
+  libqt5serialport5-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev ffmpeg
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
   clang-14 libclang-rt-14-dev

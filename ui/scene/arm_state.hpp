@@ -4,6 +4,7 @@
 
 #include <QColor>
 #include <QString>
+#include <QStringList>
 #include <limits>
 #include <vector>
 
@@ -34,6 +35,9 @@ struct ArmState {
   std::vector<ComparedArm> compared{};
   QColor own_colour{};  ///< Compare mode: this run's colour and name in the readout.
   QString own_name{};
+  /// Red banners of the window's own, above the view's warnings ("Rig stopped: no data for
+  /// 200 ms; S sent").
+  QStringList alerts{};
 };
 
 /// Ambient blue to hot red, for the wire and the colour bar.

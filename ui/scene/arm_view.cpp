@@ -534,7 +534,7 @@ bool ArmView::event(QEvent* e) {
 }
 
 QStringList ArmView::warnings() const {
-  QStringList out;
+  QStringList out = state_.alerts;
   const double lo = plant_.theta_min_rad / kRadPerDeg;
   const double hi = plant_.theta_max_rad / kRadPerDeg;
   if (std::isfinite(state_.theta_ref_deg) &&

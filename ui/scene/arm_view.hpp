@@ -57,7 +57,8 @@ class ArmView : public QOpenGLWidget {
   void set_text_scale(double scale);
   double text_scale() const { return text_scale_; }
   bool part_labels() const { return labels_; }
-  /// The warnings shown now, top to bottom ("θ_d 95° is beyond the end stop at 85°", …).
+  /// The warnings shown now, top to bottom: the state's alerts, then the view's own ("θ_d 95° is
+  /// beyond the end stop at 85°", …).
   QStringList warnings() const;
   /// The banners (notes and warnings) as last drawn: where each is, in the widget's pixels,
   /// and its whole text (a banner wraps rather than cut its text; its tooltip repeats it).

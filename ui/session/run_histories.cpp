@@ -57,11 +57,65 @@ void RunHistories::show_log(std::span<const Sample> samples,
   recompute_peak();
 }
 
+void RunHistories::show_rig() {
+  show_log({});
+  // The same objects for a new run on the rig: the plots hold them.
+  if (!rig_model_) {
+    rig_model_ = std::make_shared<RunHistory>();
+    difference_ = std::make_shared<RunHistory>();
+  }
+  rig_model_->clear();
+  difference_->clear();
+  fitted_ = rig_model_;
+  difference_shown_ = difference_;
+  unpaired_measured_.clear();
+  unpaired_model_.clear();
+}
+
+namespace {
+// measured − model of one time, every quantity (a NaN where either lacks it); the reference
+// and the controller's states are the PC's own, the same on both sides, so left out.
+Sample difference_of(const Sample& measured, const Sample& model) {
+  Sample d;
+  for (const SampleField& f : kSampleFields) d.*f.member = measured.*f.member - model.*f.member;
+  d.t_s = measured.t_s;
+  d.theta_ref_deg = std::numeric_limits<double>::quiet_NaN();
+  d.error_deg = std::numeric_limits<double>::quiet_NaN();
+  return d;
+}
+}  // namespace
+
+void RunHistories::append_rig(std::span<const Sample> measured, std::span<const Sample> model) {
+  if (!rig_model_) return;
+  unpaired_measured_.insert(unpaired_measured_.end(), measured.begin(), measured.end());
+  unpaired_model_.insert(unpaired_model_.end(), model.begin(), model.end());
+  const std::size_t n = std::min(unpaired_measured_.size(), unpaired_model_.size());
+  if (n == 0) return;
+  const std::span<const Sample> m(unpaired_measured_.data(), n);
+  const std::span<const Sample> twin(unpaired_model_.data(), n);
+  std::vector<Sample> d;
+  d.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    d.push_back(difference_of(m[i], twin[i]));
+    peak_T_C_ = std::max(peak_T_C_, m[i].temperature_C);
+  }
+  own_.append(m);
+  rig_model_->append(twin);
+  difference_->append(d);
+  unpaired_measured_.erase(unpaired_measured_.begin(),
+                           unpaired_measured_.begin() + static_cast<std::ptrdiff_t>(n));
+  unpaired_model_.erase(unpaired_model_.begin(),
+                        unpaired_model_.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
 void RunHistories::show_run() {
   if (!aside_) return;
   own_ = std::move(*aside_);
   aside_.reset();
   fitted_.reset();
+  rig_model_.reset();
+  difference_.reset();
+  difference_shown_.reset();
   recompute_peak();
 }
 

@@ -44,6 +44,19 @@ class RunHistories {
   /// The model fitted to the log shown; null when none (or no log is shown).
   const std::shared_ptr<const RunHistory>& fitted() const { return fitted_; }
 
+  /// A rig in the loop (docs/rig.md): its measurements take the own run's place (the run is
+  /// put aside the first time, as for a log), the model twin is drawn beside them as
+  /// fitted() and their difference as difference(), all empty until append_rig() brings
+  /// samples. show_run() ends it.
+  void show_rig();
+  /// Appends samples the rig and the model made in lock step: measured[i] and model[i] are
+  /// of one time (only pairs are appended; an unpaired tail waits for its partner).
+  void append_rig(std::span<const Sample> measured, std::span<const Sample> model);
+  bool showing_rig() const { return rig_model_ != nullptr; }
+  /// measured − model at each time of a rig's run (every quantity; NaN where the rig does not
+  /// measure it); null when no rig is shown.
+  const std::shared_ptr<const RunHistory>& difference() const { return difference_shown_; }
+
   /// The own run, or the log shown. Always the same object (the plots hold it).
   const RunHistory& own() const { return own_; }
   /// The run of compared controller i + 2 (i < SimulationThread::kCompanions).
@@ -72,6 +85,10 @@ class RunHistories {
   std::uint64_t own_run_ = 0;        ///< The buffer's run that own_ holds.
   std::optional<RunHistory> aside_;  ///< The run a log's replay put aside.
   std::shared_ptr<const RunHistory> fitted_;
+  std::shared_ptr<RunHistory> rig_model_;   ///< The rig's model twin (fitted_ while shown).
+  std::shared_ptr<RunHistory> difference_;  ///< measured − model of a rig's run.
+  std::shared_ptr<const RunHistory> difference_shown_;
+  std::vector<Sample> unpaired_measured_, unpaired_model_;
   std::array<std::shared_ptr<RunHistory>, SimulationThread::kCompanions> companions_;
   std::array<std::uint64_t, SimulationThread::kCompanions> companion_runs_{};
   double peak_T_C_ = 0.0;

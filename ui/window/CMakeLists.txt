@@ -18,8 +18,8 @@ file(CONFIGURE OUTPUT ${SMARM_QRC} CONTENT "${SMARM_QRC_TEXT}")
 smarm_layer(ui/window
   SOURCES bundled_resources.cpp compare_view.cpp error_box.cpp file_commands.cpp help_text.cpp
           history_scrubber.cpp lesson_runner.cpp main_window.cpp main_window_session.cpp
-          menu_table.cpp number_box_keys.cpp pause_at_dialog.cpp presentation.cpp replay_view.cpp
-          run_export.cpp run_readouts.cpp run_state.cpp run_toolbar.cpp settings_dock.cpp
+          main_window_rig.cpp menu_table.cpp number_box_keys.cpp pause_at_dialog.cpp presentation.cpp
+          replay_view.cpp rig_control.cpp run_export.cpp run_readouts.cpp run_state.cpp run_toolbar.cpp settings_dock.cpp
           settings_requests.cpp widget_picture.cpp window_layout.cpp
           window_menus.cpp ${SMARM_QRC}
   PUBLIC_LINK Qt5::Widgets)

@@ -40,16 +40,23 @@ CompareView::CompareView(const Scenario& settings, const RunHistories& runs, Plo
 CompareView::~CompareView() { verifier_->cancel(); }
 
 namespace {
-// A log against the model fitted to it: the measurement in the palette's black, the model in
-// its blue over it, as a figure of a fit draws them.
+// A log against the model fitted to it, or a rig against its model twin: the measurement in
+// the palette's black, the model in its blue over it, as a figure of a fit draws them.
 constexpr int kModelColour = 0;
 constexpr int kMeasuredColour = 3;
+// A rig in the loop: their difference in pink, about zero when the model matches the rig.
+constexpr int kDifferenceColour = 2;
 }  // namespace
 
 bool CompareView::update_plots() {
   std::vector<Drawn> drawn;
   const std::shared_ptr<const RunHistory>& fitted = runs_.fitted();
-  if (fitted) {
+  const std::shared_ptr<const RunHistory>& difference = runs_.difference();
+  if (fitted && difference) {
+    drawn = {{"measured", "measured", kMeasuredColour},
+             {"model", "model", kModelColour},
+             {"difference", "measured − model", kDifferenceColour}};
+  } else if (fitted) {
     drawn = {{"measured", "measured", kMeasuredColour}, {"fitted", "fitted model", kModelColour}};
   } else if (runs_.compared(settings_) > 0) {
     const auto labels = comparison_labels(settings_.compare);
@@ -63,8 +70,11 @@ bool CompareView::update_plots() {
   plotted_ = drawn;
   std::vector<PlotPanel::ComparedTrace> others;
   for (std::size_t i = 1; i < drawn.size(); ++i) {
-    others.push_back({fitted ? fitted : runs_.shared_companion(i - 1),
-                      QString::fromStdString(drawn[i].name), comparison_colour(drawn[i].colour)});
+    const std::shared_ptr<const RunHistory> run = !fitted  ? runs_.shared_companion(i - 1)
+                                                  : i == 1 ? fitted
+                                                           : difference;
+    others.push_back(
+        {run, QString::fromStdString(drawn[i].name), comparison_colour(drawn[i].colour)});
   }
   if (drawn.empty()) {
     plots_.set_compared(QString(), QColor(), {});
@@ -132,6 +142,16 @@ void CompareView::update_verification() {
 }
 
 void CompareView::add_arms(ArmState& arm, double t_s) const {
+  if (runs_.showing_rig() && runs_.fitted() && !runs_.fitted()->empty()) {
+    // The rig's measured arm, and its model twin as the translucent one.
+    const RunHistory& model = *runs_.fitted();
+    const std::size_t j = std::min(model.size() - 1, model.lower_index(t_s - 1e-9));
+    arm.own_colour = comparison_colour(kMeasuredColour);
+    arm.own_name = "measured";
+    arm.compared.push_back(
+        {model.samples()[j].theta_deg, comparison_colour(kModelColour), "model", "model"});
+    return;
+  }
   const std::size_t n = runs_.compared(settings_);
   if (n == 0 || plotted_.size() != n + 1) return;
   arm.own_colour = comparison_colour(plotted_.front().colour);

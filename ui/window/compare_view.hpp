@@ -30,7 +30,8 @@ class CompareView {
 
   /// The plots draw the runs of the compare list, each named and in its colour, or a log
   /// shown with the model fitted to it (RunHistories::fitted()), the log in black and the
-  /// model in blue (nothing more to do when those are the ones drawn). Returns true when
+  /// model in blue, or a rig's measurements, its model twin and their difference (pink)
+  /// (nothing more to do when those are the ones drawn). Returns true when
   /// Compare mode has just begun: its tab is worth showing.
   bool update_plots();
   /// The metrics of every run now, from the Compare tab's time on, over whole samples only.
@@ -42,7 +43,8 @@ class CompareView {
   /// starts no verification at each step), ms.
   static constexpr int kVerifySettle_ms = 300;
   /// Marks the run of `arm` as the first of the comparison, and adds the compared arms where
-  /// their runs were at the same time t_s (or at their last sample, when behind).
+  /// their runs were at the same time t_s (or at their last sample, when behind); with a rig,
+  /// `arm` is the measured one and the model twin's is added.
   void add_arms(ArmState& arm, double t_s) const;
 
  private:

@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "core/scenario/presets.hpp"
 #include "ui/panels/compare_dock.hpp"
@@ -30,6 +31,7 @@
 #include "ui/window/number_box_keys.hpp"
 #include "ui/window/presentation.hpp"
 #include "ui/window/replay_view.hpp"
+#include "ui/window/rig_control.hpp"
 #include "ui/window/run_export.hpp"
 #include "ui/window/run_state.hpp"
 #include "ui/window/settings_requests.hpp"
@@ -218,12 +220,15 @@ void MainWindow::build_bars() {
   new NumberBoxKeys(this, toolbar_->run());
 
   files_ = std::make_unique<FileCommands>(*this);
+  build_rig();
   menus_ = new WindowMenus(*this, {.files = files_.get(),
                                    .toolbar = toolbar_,
                                    .record = recording_->action(),
                                    .undo = undo_->stack(),
                                    .file = file_,
-                                   .sim = &sim_});
+                                   .sim = &sim_,
+                                   .rig_connect = rig_->connect_action(),
+                                   .rig_disconnect = rig_->disconnect_action()});
   if (remembered_layout_) {
     set_presentation(QSettings().value("presentation/show", "both").toString(),
                      QSettings().value("presentation/text_scale", 1.0).toDouble());
@@ -234,6 +239,7 @@ void MainWindow::build_bars() {
   readouts_ = std::make_unique<RunReadouts>(statusBar());
   run_ = std::make_unique<RunState>(RunState::Parts{
       .sim = sim_, .toolbar = *toolbar_, .readouts = *readouts_, .status_bar = *statusBar()});
+  statusBar()->addPermanentWidget(rig_->status_label());
   statusBar()->addPermanentWidget(recording_->status_label());
 }
 
@@ -296,6 +302,13 @@ double MainWindow::text_scale() const { return presentation_->text_scale(); }
 QAction* MainWindow::show_settings_action() const { return presentation_->show_settings(); }
 
 void MainWindow::set_running(bool running) {
+  if (rig_->connected()) {  // Run and Pause drive the rig; the simulation waits
+    const QString why = rig_->set_running(running);
+    toolbar_->show_running(rig_->running());
+    if (!why.isEmpty()) statusBar()->showMessage("Rig: " + why, 10000);
+    return;
+  }
+  if (running && showing_rig()) leave_rig();   // back to the simulation's run
   if (running && replaying()) leave_replay();  // back to the run the replay interrupted
   run_->set_running(running);
 }
@@ -327,6 +340,10 @@ void MainWindow::load_preset(const QString& name) {
 
 void MainWindow::set_comparison(const std::vector<ControllerSettings>& others,
                                 const std::vector<int>& colours) {
+  if (showing_rig()) {
+    on_rejected("one controller drives a rig: Rig ▸ Disconnect, then Run, first");
+    return;
+  }
   if (replaying()) {
     on_rejected("leave the replay first (Run goes back to the simulation)");
     return;
@@ -342,7 +359,7 @@ void MainWindow::show_scenario(const Scenario& s) {
   menus_->compare()->setChecked(s.compare.size() >= kMinCompared);
   settings_->fit_width();  // room for the Compare tab's columns
   parameter_editor()->set_parameters_silently(s.plant);
-  plots_->set_scenario(s);
+  plots_->set_scenario(showing_rig() ? rig_->rig_scenario() : s);  // the rig's v_max too
   arm_->set_plant(s.plant);
   update_compared_plots();
   update_title();
@@ -355,7 +372,9 @@ void MainWindow::update_compared_plots() {
 
 void MainWindow::update_title() {
   QString title = QString::fromStdString(scenario_.name);
-  if (replaying()) {
+  if (showing_rig()) {
+    title = QString("%1 on the rig%2").arg(title, rig_->connected() ? " " + rig_->device() : "");
+  } else if (replaying()) {
     const ReplayLog& log = replay_->log();
     title = log.title.isEmpty() ? "replay of " + QFileInfo(log.path).fileName() : log.title;
   }
@@ -368,6 +387,8 @@ bool MainWindow::modified() const { return file_->modified(scenario_); }
 const QString& MainWindow::current_file() const { return file_->path(); }
 
 void MainWindow::on_restarted(const Scenario& s) {
+  if (rig_->connected()) rig_->disconnect("disconnected: the simulation started again");
+  leave_rig();
   leave_replay();     // first: the run it brings back is the one to replace
   run_->restarted();  // a line saying the old run ended or paused is stale
   // The worker has started a new run in the buffer. Samples of it may already be in the
@@ -404,6 +425,10 @@ void MainWindow::on_applied(const Scenario& s, double t_s) {
   scenario_ = s;
   show_scenario(s);
   ++applied_changes_;
+  if (rig_->running()) {
+    const QString note = rig_->apply(s);  // the gains go to the run on the rig too
+    if (!note.isEmpty()) statusBar()->showMessage(note, 10000);
+  }
 }
 
 void MainWindow::on_failed(const QString& message) {
@@ -420,6 +445,7 @@ void MainWindow::on_rejected(const QString& message) {
 }
 
 void MainWindow::drain_samples() {
+  if (showing_rig()) rig_->drain_into(runs_);
   if (runs_.drain()) {
     statusBar()->showMessage(
         QString("The history keeps its last %1 samples whole; older ones are thinned to "
@@ -444,6 +470,16 @@ void MainWindow::update_arm() {
   a.bar_top_C = runs_.peak_temperature_C();
   a.overlay_theta_deg = pinned_.latest_theta_at(s.t_s);
   compare_view_->add_arms(a, s.t_s);
+  if (showing_rig()) {
+    // A rig measures θ (and perhaps T): the wire's colour and the stress are the model's.
+    const RunHistory& model = *runs_.fitted();
+    if (!model.empty()) {
+      const Sample& m = model.samples()[std::min(model.size() - 1, i)];
+      if (!std::isfinite(a.temperature_C)) a.temperature_C = m.temperature_C;
+      a.stress_MPa = m.stress_MPa;
+    }
+    if (!rig_->alert().isEmpty()) a.alerts << rig_->alert();
+  }
   arm_->set_state(a);
 }
 
@@ -581,6 +617,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     }
   }
   if (files_->settle_unsaved("closing")) {
+    rig_->disconnect("disconnected: the window closed");  // S before the process ends
     model_view_->close();  // the equations go with the workbench they describe
     e->accept();
   } else {

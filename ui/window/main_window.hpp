@@ -50,6 +50,7 @@ class LessonPanel;
 class ModelView;
 class ParameterEditor;
 class Presentation;
+class RigControl;
 class RunExport;
 
 class MainWindow : public QMainWindow {
@@ -186,6 +187,16 @@ class MainWindow : public QMainWindow {
   /// The run of controller i + 2 of the comparison (i < compare list size − 1).
   const RunHistory& compared_history(std::size_t i) const { return runs_.companion(i); }
 
+  // A rig in the loop (docs/rig.md): Rig ▸ Connect…, its run on the rig beside the model.
+  /// The Rig menu's commands, its status and its last stop's reason.
+  RigControl* rig() const { return rig_; }
+  /// The plots and the 3D view show a rig's run (measured, model, their difference), live
+  /// while connected and after it stopped, until Run goes back to the simulation.
+  bool showing_rig() const { return runs_.showing_rig(); }
+  /// The rig's model twin and measured − model (null while no rig's run is shown).
+  std::shared_ptr<const RunHistory> rig_model() const { return runs_.fitted(); }
+  std::shared_ptr<const RunHistory> rig_difference() const { return runs_.difference(); }
+
   /// Help ▸ Keyboard shortcuts: every menu action's, from the menus.
   QString shortcuts_text() const;
   /// Help ▸ Model (docs/model.md §3.7): opens the equations with their present values, or
@@ -239,6 +250,14 @@ class MainWindow : public QMainWindow {
   void update_arm();
   void update_scrubber();
   void leave_replay();
+  /// The Rig menu and its reports (main_window_rig.cpp).
+  void build_rig();
+  /// A run on the rig started: the simulation pauses, the plots and the arm show the rig.
+  void on_rig_started();
+  /// The run on the rig ended (`alert`: why, when it stopped by itself).
+  void on_rig_ended(const QString& alert);
+  /// Back from a rig's run to the simulation's.
+  void leave_rig();
   /// The session of the run now (the journal and time from the worker); throws
   /// std::runtime_error when the run cannot be saved as one.
   Session session();
@@ -283,6 +302,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<RunExport> export_;
   std::unique_ptr<ReplayView> replay_;  ///< The CSV log being replayed, if any.
   std::unique_ptr<CompareView> compare_view_;
+  RigControl* rig_ = nullptr;
   QTimer* frame_timer_ = nullptr;
 };
 

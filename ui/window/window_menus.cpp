@@ -140,6 +140,8 @@ std::vector<MenuItem> WindowMenus::table() {
                                : std::vector<ControllerSettings>{});
                       },
                   .keep = &compare_}}},
+      {.text = "&Rig",
+       .items = {{.shared = parts_.rig_connect}, {.shared = parts_.rig_disconnect}}},
       {.text = "&View", .items = view_items()},
       {.text = "&Help",
        .items = {

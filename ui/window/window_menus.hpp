@@ -1,5 +1,5 @@
 // The window's menu bar as a table (ui/window/menu_table.hpp): File, Edit, Simulation,
-// Presets, Compare, View and Help, each entry a row that calls the window's own functions
+// Presets, Compare, Rig, View and Help, each entry a row that calls the window's own functions
 // (PlotJuggler keeps its menu bar apart from its window the same way).
 #pragma once
 
@@ -24,12 +24,14 @@ class WindowMenus : public QObject {
  public:
   /// What the menus share with the rest of the window.
   struct Parts {
-    FileCommands* files;    ///< The commands that ask for a file first.
-    RunToolbar* toolbar;    ///< Run, Step, Reset, Follow live and Reset view, in menus too.
-    QAction* record;        ///< File ▸ Record video (the recording's own action).
-    QUndoStack* undo;       ///< Edit ▸ Undo and Redo.
-    ScenarioFile* file;     ///< File ▸ Open recent.
-    SimulationThread* sim;  ///< Simulation ▸ Run past the end.
+    FileCommands* files;      ///< The commands that ask for a file first.
+    RunToolbar* toolbar;      ///< Run, Step, Reset, Follow live and Reset view, in menus too.
+    QAction* record;          ///< File ▸ Record video (the recording's own action).
+    QUndoStack* undo;         ///< Edit ▸ Undo and Redo.
+    ScenarioFile* file;       ///< File ▸ Open recent.
+    SimulationThread* sim;    ///< Simulation ▸ Run past the end.
+    QAction* rig_connect;     ///< Rig ▸ Connect… (RigControl's).
+    QAction* rig_disconnect;  ///< Rig ▸ Disconnect.
   };
   /// Fills the menu bar of `window`.
   WindowMenus(MainWindow& window, const Parts& parts);
