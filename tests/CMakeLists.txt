@@ -265,6 +265,11 @@ if(SMARM_BUILD_GUI)
   # Compare tab's Verify (2–3 s each: whole 240 s runs, and Verify's ten of them).
   smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp)
 
+  # A rig in the loop (issue 29, docs/rig.md): the window against `smarm rig-sim --pty`.
+  smarm_window_suite(rig smarm_ui_rig_tests ui/rig_window_test.cpp)
+  target_compile_definitions(smarm_ui_rig_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
+  add_dependencies(smarm_ui_rig_tests smarm)
+
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot
            COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:smarm-workbench> -DXVFB_RUN=${XVFB_RUN}
