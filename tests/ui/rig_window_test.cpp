@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QMenuBar>
@@ -111,6 +112,15 @@ QString connect_through_dialog(TestWindow& w, const QString& device) {
   return error;
 }
 
+// The paper's start-up heats the wire past the Controls tab's safe 150 °C, where a run on a
+// rig stops: these tests allow it.
+[[nodiscard]] bool allow_the_start_up(TestWindow& w) {
+  auto* safe_T = w.findChild<QDoubleSpinBox*>("safe_temperature");
+  if (!safe_T) return false;
+  safe_T->setValue(400.0);
+  return true;
+}
+
 bool has_samples(TestWindow& w, std::size_t n, int timeout_ms = 8000) {
   QElapsedTimer clock;
   clock.start();
@@ -129,11 +139,13 @@ class RigWindowTest : public QObject {
  private slots:
   void theLivePathShowsMeasuredAndModelCurves() {
     TestWindow w("paper-tracking");
+    QVERIFY(allow_the_start_up(w));
     RigSim sim(w.scenario());
     QVERIFY2(sim.device.startsWith("/dev/"), qPrintable("rig-sim said: " + sim.device));
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
     QVERIFY(w.rig()->running());
-    QVERIFY(has_samples(w, 150));  // 1.5 s at 100 Hz
+    QVERIFY2(has_samples(w, 150),  // 1.5 s at 100 Hz
+             qPrintable(QString("%1 samples; %2").arg(w.history().size()).arg(w.rig()->alert())));
     QVERIFY(w.showing_rig());
     // Measured (the run shown), the model and measured − model, one of each per time.
     QCOMPARE(w.plot_panel()->compared_count(), std::size_t(2));
@@ -172,6 +184,7 @@ class RigWindowTest : public QObject {
 
   void aRigThatStopsStreamingGetsStopWithin200ms() {
     TestWindow w("paper-tracking");
+    QVERIFY(allow_the_start_up(w));
     RigSim sim(w.scenario(), {"--stall-at", "1.5"});
     QVERIFY(sim.device.startsWith("/dev/"));
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
@@ -193,6 +206,7 @@ class RigWindowTest : public QObject {
 
   void closingTheWindowSendsStop() {
     auto w = std::make_unique<TestWindow>("paper-tracking");
+    QVERIFY(allow_the_start_up(*w));
     RigSim sim(w->scenario());
     QVERIFY(sim.device.startsWith("/dev/"));
     QCOMPARE(connect_through_dialog(*w, sim.device), QString());
@@ -205,6 +219,7 @@ class RigWindowTest : public QObject {
 
   void pauseSendsStopAndRunDrivesTheRigAgain() {
     TestWindow w("paper-tracking");
+    QVERIFY(allow_the_start_up(w));
     RigSim sim(w.scenario());
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
     QVERIFY(has_samples(w, 30));
@@ -226,6 +241,19 @@ class RigWindowTest : public QObject {
     w.set_running(true);
     QVERIFY(!w.showing_rig());
     QVERIFY(w.running());
+  }
+
+  void theSafeTemperatureOfTheControlsStopsTheRig() {
+    TestWindow w("paper-tracking");  // safe T 150 °C, which the start-up passes in about 1 s
+    RigSim sim(w.scenario());
+    QCOMPARE(connect_through_dialog(w, sim.device), QString());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.rig()->running(), 8000);
+    QVERIFY2(w.rig()->alert().contains("safety") && w.rig()->alert().contains("150 °C"),
+             qPrintable(w.rig()->alert()));
+    QTRY_COMPARE_WITH_TIMEOUT(sim.stop_latencies_s().size(), std::size_t(1), 1000);
+    w.drain_samples();
+    // The last sample measured is over the limit, and the model beside it is not far off.
+    QVERIFY(w.history().latest().temperature_C > 150.0);
   }
 
   void aMissingDeviceOrASilentPortIsRefused() {

@@ -85,8 +85,10 @@ ControlDock::ControlDock(QWidget* parent) : QWidget(parent) {
   rule_note->setWordWrap(true);
   rule_note->setStyleSheet("color: #555555;");
   keep_font_relative(rule_note, 0.9);
-  safe_T_ =
-      make_spin_box(30.0, 1000.0, 0, " °C", "The wire and the temperature plot warn above this");
+  safe_T_ = make_spin_box(30.0, 1000.0, 0, " °C",
+                          "The wire and the temperature plot warn above this; a run on a rig "
+                          "stops (0 V) when the wire it measures passes it");
+  safe_T_->setObjectName("safe_temperature");
   safe_sigma_ = make_spin_box(1.0, 5000.0, 0, " MPa",
                               "The wire and the temperature plot warn above this stress");
   el->addRow("Ambient", ambient_);
