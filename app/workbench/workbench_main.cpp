@@ -18,6 +18,7 @@
 #include "smarm_version.hpp"
 #include "ui/media/video_encoder.hpp"
 #include "ui/window/main_window.hpp"
+#include "ui/window/rig_control.hpp"
 
 namespace {
 
@@ -67,6 +68,10 @@ struct Options {
                                "Text and line size for --screenshot and --record, 100 … 250 %, as "
                                "View ▸ Text and line size (default 100)",
                                "PERCENT", "100"};
+  QCommandLineOption rig{"rig",
+                         "Connect to the rig on this serial device at start, as Rig ▸ Connect… "
+                         "does (docs/rig.md): the controller drives it, the model beside it",
+                         "DEVICE"};
 
   void add_to(QCommandLineParser& cli) const {
     cli.setApplicationDescription(
@@ -77,13 +82,14 @@ struct Options {
         "  smarm-workbench my-scenario.json --speed 10\n"
         "  smarm-workbench --preset paper-tracking --screenshot out.png --at 90\n"
         "  smarm-workbench --preset paper-tracking --record out.mp4 --from 0 --to 60 --fps 30 "
-        "--speed 5");
+        "--speed 5\n"
+        "  smarm-workbench --preset step --rig /dev/ttyACM0");
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addPositionalArgument("scenario", "A scenario JSON file to open (instead of a preset)",
                               "[FILE]");
     cli.addOptions({preset, screenshot, at, paused, speed, quit_after, plot_window, record, from,
-                    to, fps, part, size, text_size});
+                    to, fps, part, size, text_size, rig});
   }
 };
 
@@ -241,7 +247,7 @@ int main(int argc, char** argv) {
   opts.add_to(cli);
   cli.process(app);
   const auto& [preset, screenshot, at, paused, speed, quit_after, plot_window, record, from, to,
-               fps, part, window_size, text_size] = opts;
+               fps, part, window_size, text_size, rig] = opts;
 
   smarm::Scenario scenario;
   try {
@@ -311,6 +317,16 @@ int main(int argc, char** argv) {
   window.set_speed(*factor);
   window.set_plot_window(*window_s);
   window.show();
+  if (cli.isSet(rig)) {
+    const QString device = cli.value(rig);
+    QTimer::singleShot(0, &window, [&window, device] {
+      const QString why = window.rig()->connect_to(device);
+      if (why.isEmpty()) return;
+      std::fprintf(stderr, "smarm-workbench: error: --rig %s: %s\n", qPrintable(device),
+                   qPrintable(why));
+      QApplication::exit(1);
+    });
+  }
   if (cli.isSet(quit_after)) {
     bool ok = false;
     const double seconds = cli.value(quit_after).toDouble(&ok);

@@ -432,8 +432,10 @@ void PlotPanel::set_compared(const QString& primary_label, const QColor& primary
   const bool comparing = !others.empty();
   restyle_own_run(primary_label, comparing ? std::optional(primary_colour) : std::nullopt);
   for (auto& trace : others) {
-    compared_.push_back(std::make_unique<RunOverlay>(
-        std::move(trace.run), trace.label, compared_style(trace.colour), plots_, xy_, text_scale_));
+    OverlayStyle style = compared_style(trace.colour);
+    style.on_xy = trace.on_xy;
+    compared_.push_back(std::make_unique<RunOverlay>(std::move(trace.run), trace.label, style,
+                                                     plots_, xy_, text_scale_));
   }
   refresh();
 }

@@ -100,6 +100,7 @@ class PlotPanel : public QWidget {
     std::shared_ptr<const RunHistory> run;
     QString label;
     QColor colour;
+    bool on_xy = true;  ///< Also on the X–Y plot (not a difference of two runs: no loop).
   };
   /// Compare mode: the panel's own run is drawn in `primary_colour` under `primary_label`
   /// (its other curves but θ_d hidden), `others` beside it. Empty `others`: back to one run.

@@ -73,8 +73,8 @@ bool CompareView::update_plots() {
     const std::shared_ptr<const RunHistory> run = !fitted  ? runs_.shared_companion(i - 1)
                                                   : i == 1 ? fitted
                                                            : difference;
-    others.push_back(
-        {run, QString::fromStdString(drawn[i].name), comparison_colour(drawn[i].colour)});
+    others.push_back({run, QString::fromStdString(drawn[i].name),
+                      comparison_colour(drawn[i].colour), run != difference});
   }
   if (drawn.empty()) {
     plots_.set_compared(QString(), QColor(), {});

@@ -478,6 +478,10 @@ void MainWindow::update_arm() {
       if (!std::isfinite(a.temperature_C)) a.temperature_C = m.temperature_C;
       a.stress_MPa = m.stress_MPa;
     }
+    // A rig reports the voltage applied since its last sample, the command is the one sent
+    // after it: a saturation note only when the command is beyond the limits that apply.
+    const ActuatorSettings limits = rig_->rig_scenario().actuator;
+    if (a.command_V >= limits.v_min_V && a.command_V <= limits.v_max_V) a.command_V = a.voltage_V;
     if (!rig_->alert().isEmpty()) a.alerts << rig_->alert();
   }
   arm_->set_state(a);

@@ -13,6 +13,7 @@
 #include "ui/window/main_window.hpp"
 #include "ui/window/replay_view.hpp"
 #include "ui/window/rig_control.hpp"
+#include "ui/window/run_readouts.hpp"
 #include "ui/window/run_state.hpp"
 
 namespace smarm::ui {
@@ -33,6 +34,7 @@ void MainWindow::on_rig_started() {
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   runs_.show_rig();
+  readouts_->set_shown(false);
   plots_->set_markers({});
   plots_->set_grazings({});
   plots_->set_scenario(rig_->rig_scenario());
@@ -61,6 +63,7 @@ void MainWindow::on_rig_ended(const QString& alert) {
 void MainWindow::leave_rig() {
   if (!showing_rig()) return;
   runs_.show_run();
+  readouts_->set_shown(true);
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   plots_->set_scenario(scenario_);

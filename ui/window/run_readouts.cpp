@@ -26,6 +26,10 @@ void RunReadouts::show(const WorkerStatus& st) {
   steps_->setText(QString("solver steps %1").arg(st.solver_steps));
 }
 
+void RunReadouts::set_shown(bool shown) {
+  for (QLabel* l : {time_, factor_, steps_}) l->setVisible(shown);
+}
+
 void RunReadouts::frame_drawn(bool running) {
   ++frames_;
   const double elapsed = clock_.elapsed() / 1000.0;

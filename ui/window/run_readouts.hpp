@@ -21,6 +21,9 @@ class RunReadouts {
   /// A frame was drawn. Once a second the frame rate is measured again, and shown while
   /// the run is `running` (paused, the window only redraws).
   void frame_drawn(bool running);
+  /// Shows or hides the simulation's readouts (hidden while a rig's run is shown: its own
+  /// status line says what the rig does).
+  void set_shown(bool shown);
   /// Frames drawn per second, as last measured.
   double frames_per_second() const { return fps_; }
 
