@@ -247,7 +247,8 @@ class RigWindowTest : public QObject {
     TestWindow w("paper-tracking");  // safe T 150 °C, which the start-up passes in about 1 s
     RigSim sim(w.scenario());
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
-    QTRY_VERIFY_WITH_TIMEOUT(!w.rig()->running(), 8000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.rig()->alert().isEmpty(), 8000);
+    QVERIFY(!w.rig()->running());
     QVERIFY2(w.rig()->alert().contains("safety") && w.rig()->alert().contains("150 °C"),
              qPrintable(w.rig()->alert()));
     QTRY_COMPARE_WITH_TIMEOUT(sim.stop_latencies_s().size(), std::size_t(1), 1000);
