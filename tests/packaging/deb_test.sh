@@ -42,6 +42,9 @@ check_programs() {
   # depends on what Ceres needs at run time.
   dpkg-deb -f "$deb" Depends | grep -q libgoogle-glog ||
     fail "the package does not depend on glog, which Ceres needs"
+  # Rig ▸ Connect… lists ports with QtSerialPort.
+  dpkg-deb -f "$deb" Depends | grep -q libqt5serialport5 ||
+    fail "the package does not depend on libqt5serialport5, which Rig ▸ Connect… needs"
   "$bin/smarm" run --preset identify-cooling --csv "$work/cooling.csv" > /dev/null ||
     fail "smarm run --preset identify-cooling"
   "$bin/smarm" fit "$work/cooling.csv" --param plant.h0_W_per_m2K --fit-to temperature_C \
