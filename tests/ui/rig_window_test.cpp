@@ -260,8 +260,17 @@ class RigWindowTest : public QObject {
   void aMissingDeviceOrASilentPortIsRefused() {
     TestWindow w("paper-tracking");
     const QString missing = connect_through_dialog(w, "/dev/no-such-rig");
-    QVERIFY2(missing.contains("/dev/no-such-rig") && missing.contains("No such file"),
+    QVERIFY2(missing.contains("/dev/no-such-rig") && missing.contains("No such file") &&
+                 missing.contains("is the rig plugged in?"),
              qPrintable(missing));
+    // A file that is no device is not opened at all.
+    QTemporaryDir dir;
+    const QString file = dir.filePath("not-a-port");
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.close();
+    const QString not_a_port = connect_through_dialog(w, file);
+    QVERIFY2(not_a_port.contains("not a serial device"), qPrintable(not_a_port));
     // A pseudo-terminal nobody answers on: no HELLO within 2 s.
     const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
     QVERIFY(master >= 0);
