@@ -266,9 +266,20 @@ if(SMARM_BUILD_GUI)
   smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp)
 
   # A rig in the loop (issue 29, docs/rig.md): the window against `smarm rig-sim --pty`.
+  # Real time on both sides (the rig at 100 Hz, the PC's 150 ms watchdog): each runs alone,
+  # so that another test's load does not stall the rig and stop the run.
   smarm_window_suite(rig smarm_ui_rig_tests ui/rig_window_test.cpp)
   target_compile_definitions(smarm_ui_rig_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
   add_dependencies(smarm_ui_rig_tests smarm)
+  set(rig_serial ${CMAKE_CURRENT_BINARY_DIR}/smarm_ui_rig_serial.cmake)
+  file(WRITE ${rig_serial} "if(EXISTS \"${CMAKE_CURRENT_BINARY_DIR}/smarm_ui_rig_tests_tests.cmake\")\n"
+       "  set_tests_properties(ui.rig.theLivePathShowsMeasuredAndModelCurves\n"
+       "    ui.rig.aRigThatStopsStreamingGetsStopWithin200ms ui.rig.closingTheWindowSendsStop\n"
+       "    ui.rig.pauseSendsStopAndRunDrivesTheRigAgain\n"
+       "    ui.rig.theSafeTemperatureOfTheControlsStopsTheRig\n"
+       "    ui.rig.aMissingDeviceOrASilentPortIsRefused PROPERTIES RUN_SERIAL TRUE)\n"
+       "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${rig_serial})
 
   # The headless screenshot of the README: it must be a real picture of the window.
   add_test(NAME ui.screenshot

@@ -121,7 +121,9 @@ QString connect_through_dialog(TestWindow& w, const QString& device) {
   return true;
 }
 
-bool has_samples(TestWindow& w, std::size_t n, int timeout_ms = 8000) {
+// Waits until the rig's run shown has n samples; false, with what it has and why the rig
+// stopped in `why`, when it does not within the time.
+bool has_samples(TestWindow& w, std::size_t n, QString* why = nullptr, int timeout_ms = 8000) {
   QElapsedTimer clock;
   clock.start();
   while (clock.elapsed() < timeout_ms) {
@@ -129,6 +131,7 @@ bool has_samples(TestWindow& w, std::size_t n, int timeout_ms = 8000) {
     w.drain_samples();
     if (w.history().size() >= n) return true;
   }
+  if (why) *why = QString("%1 samples; %2").arg(w.history().size()).arg(w.rig()->alert());
   return false;
 }
 
@@ -144,8 +147,8 @@ class RigWindowTest : public QObject {
     QVERIFY2(sim.device.startsWith("/dev/"), qPrintable("rig-sim said: " + sim.device));
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
     QVERIFY(w.rig()->running());
-    QVERIFY2(has_samples(w, 150),  // 1.5 s at 100 Hz
-             qPrintable(QString("%1 samples; %2").arg(w.history().size()).arg(w.rig()->alert())));
+    QString why;
+    QVERIFY2(has_samples(w, 150, &why), qPrintable(why));  // 1.5 s at 100 Hz
     QVERIFY(w.showing_rig());
     // Measured (the run shown), the model and measured − model, one of each per time.
     QCOMPARE(w.plot_panel()->compared_count(), std::size_t(2));
@@ -193,7 +196,9 @@ class RigWindowTest : public QObject {
     const std::vector<double> latencies = sim.stop_latencies_s();
     QCOMPARE(latencies.size(), std::size_t(1));
     QVERIFY2(latencies[0] > 0.0 && latencies[0] <= 0.200,
-             qPrintable(QString::number(latencies[0])));
+             qPrintable(QString("S came %1 ms after the last D line; the simulator's events: %2")
+                            .arg(1000.0 * latencies[0], 0, 'f', 0)
+                            .arg(sim.events().join(" | "))));
     // Said on screen: a red banner over the 3D view and the status line.
     QTRY_VERIFY(w.rig()->alert().contains("stale"));
     w.drain_samples();
@@ -210,7 +215,8 @@ class RigWindowTest : public QObject {
     RigSim sim(w->scenario());
     QVERIFY(sim.device.startsWith("/dev/"));
     QCOMPARE(connect_through_dialog(*w, sim.device), QString());
-    QVERIFY(has_samples(*w, 50));
+    QString why;
+    QVERIFY2(has_samples(*w, 50, &why), qPrintable(why));
     QVERIFY(sim.stop_latencies_s().empty());
     QVERIFY(w->close());
     QVERIFY(!w->rig()->running());
@@ -222,7 +228,8 @@ class RigWindowTest : public QObject {
     QVERIFY(allow_the_start_up(w));
     RigSim sim(w.scenario());
     QCOMPARE(connect_through_dialog(w, sim.device), QString());
-    QVERIFY(has_samples(w, 30));
+    QString why;
+    QVERIFY2(has_samples(w, 30, &why), qPrintable(why));
     w.set_running(false);  // Pause
     QVERIFY(!w.rig()->running());
     QTRY_COMPARE_WITH_TIMEOUT(sim.stop_latencies_s().size(), std::size_t(1), 1000);
@@ -231,7 +238,7 @@ class RigWindowTest : public QObject {
     w.set_running(true);
     QVERIFY(w.rig()->running());
     QVERIFY(w.run_action()->isChecked());
-    QVERIFY(has_samples(w, 30));
+    QVERIFY2(has_samples(w, 30, &why), qPrintable(why));
     QAction* disconnect = rig_entry(w.menuBar(), "&Disconnect");
     QVERIFY(disconnect && disconnect->isEnabled());
     disconnect->trigger();
