@@ -274,7 +274,8 @@ if(SMARM_BUILD_GUI)
   set(rig_serial ${CMAKE_CURRENT_BINARY_DIR}/smarm_ui_rig_serial.cmake)
   file(WRITE ${rig_serial} "if(EXISTS \"${CMAKE_CURRENT_BINARY_DIR}/smarm_ui_rig_tests_tests.cmake\")\n"
        "  set_tests_properties(ui.rig.theLivePathShowsMeasuredAndModelCurves\n"
-       "    ui.rig.aRigThatStopsStreamingGetsStopWithin200ms ui.rig.closingTheWindowSendsStop\n"
+       "    ui.rig.aRigThatStopsStreamingGetsStopWithin200ms ui.rig.aRigThatHangsUpIsReported\n"
+       "    ui.rig.closingTheWindowSendsStop\n"
        "    ui.rig.pauseSendsStopAndRunDrivesTheRigAgain\n"
        "    ui.rig.theSafeTemperatureOfTheControlsStopsTheRig\n"
        "    ui.rig.aMissingDeviceOrASilentPortIsRefused PROPERTIES RUN_SERIAL TRUE)\n"

@@ -209,6 +209,27 @@ class RigWindowTest : public QObject {
     QVERIFY(w.showing_rig());
   }
 
+  void aRigThatHangsUpIsReported() {
+    TestWindow w("paper-tracking");
+    QVERIFY(allow_the_start_up(w));
+    RigSim sim(w.scenario());
+    QCOMPARE(connect_through_dialog(w, sim.device), QString());
+    QString why;
+    QVERIFY2(has_samples(w, 30, &why), qPrintable(why));
+    sim.process.kill();  // unplugged: the pty's other end is gone
+    QTRY_VERIFY_WITH_TIMEOUT(!w.rig()->alert().isEmpty(), 3000);
+    // The core tells a hang-up (a port's error) or the silence after it (a pty's other end
+    // gone reads as no data): either way the banner says S did not reach the rig.
+    const QString alert = w.rig()->alert();
+    QVERIFY2((alert.contains("disconnected") || alert.contains("stale")) &&
+                 alert.contains("S could not be sent"),
+             qPrintable(alert));
+    QVERIFY(!w.rig()->running());
+    QVERIFY(!w.run_action()->isChecked());
+    w.drain_samples();
+    QVERIFY(w.arm_view()->warnings().contains(w.rig()->alert()));
+  }
+
   void closingTheWindowSendsStop() {
     auto w = std::make_unique<TestWindow>("paper-tracking");
     QVERIFY(allow_the_start_up(*w));

@@ -212,7 +212,9 @@ void MainWindow::build_bars() {
   addToolBar(toolbar_);
   connect(toolbar_, &RunToolbar::running_toggled, this, &MainWindow::set_running);
   connect(toolbar_, &RunToolbar::step_requested, this, [this](double dt_s) {
-    if (!run_->running()) sim_.post([dt_s](SimulationWorker& w) { w.step_once(dt_s); });
+    // Not behind a rig's run: the simulation it hides would step unseen.
+    if (!run_->running() && !showing_rig())
+      sim_.post([dt_s](SimulationWorker& w) { w.step_once(dt_s); });
   });
   connect(toolbar_, &RunToolbar::reset_requested, this, &MainWindow::reset_run);
   connect(toolbar_, &RunToolbar::speed_changed, this,

@@ -3,6 +3,7 @@
 // with the model twin and their difference beside them, the compare path of a fitted log
 // (RunHistories::show_rig(), CompareView); Run after the rig is let go goes back to the
 // simulation's run as it was.
+#include <QLabel>
 #include <QStatusBar>
 
 #include "ui/panels/control_dock.hpp"
@@ -64,6 +65,7 @@ void MainWindow::leave_rig() {
   if (!showing_rig()) return;
   runs_.show_run();
   readouts_->set_shown(true);
+  if (!rig_->connected()) rig_->status_label()->hide();
   cursor_.reset();
   plots_->set_cursor(std::nullopt);
   plots_->set_scenario(scenario_);
