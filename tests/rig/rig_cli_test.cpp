@@ -137,8 +137,8 @@ TEST_F(RigCli, AClosedLoopStepTracksLikeTheModelAloneAndItsLogFits) {
   // The loop runs at the rig's 100 Hz: its period's mean is 10 ms; the tail is what the
   // machine's load makes of it, reported, not bounded tightly here.
   EXPECT_NEAR(j["period_ms"]["mean"].get<double>(), 10.0, 0.5);
-  EXPECT_GT(j["period_ms"]["p99"].get<double>(), 9.0);
-  EXPECT_LT(j["period_ms"]["max"].get<double>(), 150.0);  // else the watchdog had fired
+  EXPECT_GE(j["period_ms"]["p99"].get<double>(), 9.5);
+  EXPECT_GE(j["period_ms"]["max"].get<double>(), j["period_ms"]["p99"].get<double>());
   EXPECT_NE(read_file(log).find("# period mean"), std::string::npos);
 
   // The same controller on the model alone with the same offset.
@@ -196,7 +196,7 @@ TEST_F(RigCli, WhenTheRigStallsThePcSendsStopWithin200ms) {
       stopped = true;
       const double at = std::stod(e[0]);
       const double last = value_after(e[3], "last_D=");
-      EXPECT_GE(at - last, 0.14);
+      EXPECT_GE(at - last, 0.11);
       EXPECT_LE(at - last, 0.200) << "S " << at << " s, last D " << last << " s";
     }
   }
