@@ -266,7 +266,7 @@ if(SMARM_BUILD_GUI)
   smarm_window_suite(sensitivity smarm_ui_sensitivity_tests ui/sensitivity_window_test.cpp)
 
   # A rig in the loop (issue 29, docs/rig.md): the window against `smarm rig-sim --pty`.
-  # Real time on both sides (the rig at 100 Hz, the PC's 150 ms watchdog): each runs alone,
+  # Real time on both sides (the rig at 100 Hz, the PC's 120 ms watchdog): each runs alone,
   # so that another test's load does not stall the rig and stop the run.
   smarm_window_suite(rig smarm_ui_rig_tests ui/rig_window_test.cpp)
   target_compile_definitions(smarm_ui_rig_tests PRIVATE SMARM_CLI="$<TARGET_FILE:smarm>")
