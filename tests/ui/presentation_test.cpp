@@ -210,6 +210,30 @@ class PresentationTest : public QObject {
     }
   }
 
+  // The saturation note says only what its one decimal can show: a command a hair below the
+  // limit ("asks -0.0 V", as a law at rest or a rig's loop asks) is no saturation to a class.
+  void aSaturationNoteNeedsAnExcessItsDecimalShows() {
+    TestWindow w("step", {.size = QSize(1280, 720)});
+    QVERIFY(w.exposed());
+    auto saturation_notes = [&](double voltage_V, double command_V) {
+      smarm::ui::ArmState a = w.arm_view()->state();
+      a.voltage_V = voltage_V;
+      a.command_V = command_V;
+      w.arm_view()->set_state(a);
+      (void)w.arm_view()->grabFramebuffer();  // a paint, which lays the banners out
+      QStringList found;
+      for (const auto& [rect, text] : w.arm_view()->banners())
+        if (text.startsWith("Saturated")) found << text;
+      return found;
+    };
+    QVERIFY(saturation_notes(0.0, -0.02).isEmpty());
+    QVERIFY(saturation_notes(10.0, 10.04).isEmpty());
+    QCOMPARE(saturation_notes(0.0, -0.3),
+             QStringList{"Saturated at 0.0 V: the controller asks -0.3 V"});
+    QCOMPARE(saturation_notes(10.0, 12.3),
+             QStringList{"Saturated at 10.0 V: the controller asks 12.3 V"});
+  }
+
   void aHeadlessRecordingShowsARunningWorkbench() {
     TestWindow w("paper-tracking");
     w.show_as_running(5.0);

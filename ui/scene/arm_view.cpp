@@ -494,8 +494,10 @@ void ArmView::draw_overlay() {
                    .notes = {},
                    .warnings = warnings(),
                    .parts = labels_ ? part_labels_now() : std::vector<PartLabel>{}};
-  // A note, not a warning: the actuator saturates (the paper's start-up sits at 10 V).
-  if (std::isfinite(state_.command_V) && std::abs(state_.command_V - state_.voltage_V) > 1e-3) {
+  // A note, not a warning: the actuator saturates (the paper's start-up sits at 10 V). Only
+  // an excess the note's one decimal shows: a law at rest asking a hair below 0 V would
+  // otherwise read "Saturated at 0.0 V: the controller asks -0.0 V".
+  if (std::isfinite(state_.command_V) && std::abs(state_.command_V - state_.voltage_V) >= 0.05) {
     c.notes << QString("Saturated at %1 V: the controller asks %2 V")
                    .arg(state_.voltage_V, 0, 'f', 1)
                    .arg(state_.command_V, 0, 'f', 1);
