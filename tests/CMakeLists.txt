@@ -353,7 +353,7 @@ endif()
 
 # A rig in the loop (docs/rig.md): the protocol, the controller in discrete time, the session
 # against a rig played over a pty, and `smarm rig` against `smarm rig-sim`. Real time, about
-# 35 s in all: label rig (and slow), run alone with ctest -L rig.
+# 35 s in all: label rig; the cases in real time run alone (below).
 add_executable(smarm_rig_tests rig/rig_protocol_test.cpp rig/sampled_controller_test.cpp
                                rig/rig_session_test.cpp rig/rig_simulator_test.cpp
                                rig/rig_cli_test.cpp)
@@ -363,3 +363,14 @@ add_dependencies(smarm_rig_tests smarm)
 smarm_gtest_suite(smarm_rig_tests LABEL rig SLOW
                   RigCli.AClosedLoopStepTracksLikeTheModelAloneAndItsLogFits
                   RigCli.CtrlCAndSigtermSendStopAndKeepTheLog)
+# The cases in real time (a session, the rig simulator or the commands over a pty, against
+# the PC's 120 ms watchdog) run alone, as the window's do: beside another test on 2 cores, a
+# starved process once went 120 ms without reading its rig and the run ended stale.
+set(rig_core_serial ${CMAKE_CURRENT_BINARY_DIR}/smarm_rig_tests_serial.cmake)
+file(WRITE ${rig_core_serial}
+     "foreach(name IN LISTS smarm_rig_tests_TESTS)\n"
+     "  if(name MATCHES [==[^Rig(Session|Simulator|Cli)[.]]==])\n"
+     "    set_tests_properties(\${name} PROPERTIES RUN_SERIAL TRUE)\n"
+     "  endif()\n"
+     "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${rig_core_serial})

@@ -16,6 +16,14 @@ inline std::string num(double v) {
   return buf;
 }
 
+/// A number with `decimals` digits after the point ("150.7"): a measurement on screen, where
+/// num()'s six digits would claim more than the sensor knows.
+inline std::string fixed(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
 /// The offset of the first byte that is not part of well-formed UTF-8 (no overlong forms,
 /// no surrogates, nothing above U+10FFFF), or nothing when the whole text is well formed.
 inline std::optional<std::size_t> invalid_utf8_at(std::string_view text) {

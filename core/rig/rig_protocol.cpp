@@ -45,12 +45,6 @@ std::string_view trimmed(std::string_view line) {
   return line;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 }  // namespace
 
 RigLine parse_rig_line(std::string_view raw) {

@@ -247,7 +247,7 @@ RigOutcome RigSession::run(const std::atomic<bool>& stop_flag, const RigSink& si
           r.sent_V = too_hot ? 0.0 : step.applied_V;
           if (too_hot) {
             ending = Ending{RigEventKind::safety,
-                            "the wire is at " + num(d.temperature_C) + " °C, over the safe " +
+                            "the wire is at " + fixed(d.temperature_C, 1) + " °C, over the safe " +
                                 num(settings_.safety.max_temperature_C) + " °C: stopped it"};
           } else {
             port_.write_line(format_voltage_command(r.sent_V));

@@ -1,20 +1,10 @@
 #include "core/study/paper_captions.hpp"
 
-#include <cstdio>
-
 #include <nlohmann/json.hpp>
 
+#include "core/base/text.hpp"
+
 namespace smarm {
-namespace {
-
-// A number with a fixed count of decimals, as a caption quotes it.
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-}  // namespace
 
 std::string hysteresis_caption(const HysteresisFigures& h) {
   return "Paper: the arm's open-loop input–output behaviour is a hysteresis loop. This model, V "

@@ -273,9 +273,13 @@ TEST(RigSession, AMeasuredTemperatureOverTheSafetyLimitSendsStop) {
   rig.send(format_hello({"t-1", 10.0}));
   rig.send(data_line(0, 0.0, 0.0, 79.0));
   ASSERT_TRUE(rig.next().starts_with("V "));
-  rig.send(data_line(1, 0.0, 0.0, 81.0));
+  rig.send(data_line(1, 0.0, 0.0, 81.04));
   EXPECT_EQ(rig.next(), "S");
-  EXPECT_EQ(done.get().end.kind, RigEventKind::safety);
+  const RigOutcome o = done.get();
+  EXPECT_EQ(o.end.kind, RigEventKind::safety);
+  // Said as a thermometer reads, not to num()'s six digits ("81.04 °C").
+  EXPECT_NE(o.end.message.find("the wire is at 81.0 °C, over the safe 80 °C"), std::string::npos)
+      << o.end.message;
 }
 
 TEST(RigSession, TheModelTwinFollowsTheRigSimulatorOnTheSameVoltage) {
