@@ -188,7 +188,7 @@ static int32_t pwm_set_mv(int32_t mv) {
 
 /* ---- ADC ----------------------------------------------------------------------------- */
 static void adc_init(void) {
-  ADMUX = _BV(REFS0);                                          /* AVcc reference */
+  ADMUX = _BV(REFS0);                                        /* AVcc reference */
   ADCSRA = _BV(ADEN) | _BV(ADPS2) | _BV(ADPS1) | _BV(ADPS0); /* 125 kHz */
 }
 
@@ -223,9 +223,9 @@ static volatile uint8_t sample_due;
 static volatile uint8_t ms_in_period;
 
 static void tick_init(void) {
-  TCCR2A = _BV(WGM21);            /* CTC */
-  TCCR2B = _BV(CS22);             /* /64: 250 kHz */
-  OCR2A = 249;                    /* 1 kHz exactly */
+  TCCR2A = _BV(WGM21); /* CTC */
+  TCCR2B = _BV(CS22);  /* /64: 250 kHz */
+  OCR2A = 249;         /* 1 kHz exactly */
   TIMSK2 = _BV(OCIE2A);
 }
 
@@ -239,9 +239,9 @@ ISR(TIMER2_COMPA_vect) {
 }
 
 /* ---- The protocol -------------------------------------------------------------------- */
-static int32_t pending_mv;  /* the voltage last commanded: applied at the next sample */
-static int32_t applied_mv;  /* the voltage applied now */
-static uint8_t faulted;     /* over temperature: 0 V until the next H */
+static int32_t pending_mv; /* the voltage last commanded: applied at the next sample */
+static int32_t applied_mv; /* the voltage applied now */
+static uint8_t faulted;    /* over temperature: 0 V until the next H */
 
 static void send_hello(void) {
   uart_puts("HELLO smarm-rig " RIG_VERSION " ");
@@ -290,8 +290,7 @@ static void sample(void) {
     quiet_ms = ms_since_command;
   }
   if (quiet_ms >= RIG_PC_WATCHDOG_MS) pending_mv = 0; /* the PC is gone */
-  const int32_t theta_mdeg =
-      ((int32_t)adc_mean4(0) - RIG_ADC_AT_ZERO) * RIG_MDEG_PER_COUNT;
+  const int32_t theta_mdeg = ((int32_t)adc_mean4(0) - RIG_ADC_AT_ZERO) * RIG_MDEG_PER_COUNT;
 #if RIG_THERMISTOR
   const double temp_C = thermistor_C(adc_mean4(1));
   if (!faulted && !isnan(temp_C) && temp_C > RIG_MAX_TEMPERATURE_C) {
